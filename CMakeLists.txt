@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(dexcube VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DEXCUBE_WERROR "Treat warnings as errors in dexcube's own targets" OFF)
+option(DEXCUBE_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+
+include(CTest)
+
+# Outward rounding needs every floating-point operation exactly as written:
+# no contraction into fma behind our back, no fast-math, no x87 excess precision.
+add_library(dexcube_flags INTERFACE)
+add_library(dexcube::flags ALIAS dexcube_flags)
+target_compile_options(dexcube_flags INTERFACE
+  -ffp-contract=off -fno-fast-math -fno-finite-math-only
+  $<$<BOOL:${DEXCUBE_NATIVE}>:-march=native>)
+add_library(dexcube_warnings INTERFACE)
+target_compile_options(dexcube_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${DEXCUBE_WERROR}>:-Werror>)
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
+
+add_subdirectory(solver)
+add_subdirectory(models)
+add_subdirectory(scenarios)
+
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)

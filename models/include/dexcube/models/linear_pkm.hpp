@@ -1,0 +1,64 @@
+// The family: three linear actuators, parallelogram legs of length L_i.
+//
+// Leg i: the carriage a_i = a0_i + rho_i e_i slides along the unit
+// direction e_i; the leg ends at the platform point b_i = p + o_i. With
+// q_i = p + o_i - a0_i (the spec's `offset` is o_i - a0_i),
+//   u_i   = b_i - a_i = q_i perp + eta_i e_i,
+//   eta_i = branch_i sqrt(L_i^2 - |q_i perp|^2),
+//   rho_i = q_i . e_i - eta_i.
+// The Orthoglide (orthogonal e_i) and the UraneSX (parallel e_i) are presets.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "dexcube/box.hpp"
+#include "dexcube/interval.hpp"
+#include "dexcube/mechanism.hpp"
+
+namespace dexcube {
+
+struct LegSpec {
+  Vec3<Interval> direction;  // e_i, a unit vector (enclosed)
+  Vec3<Interval> offset;     // o_i - a0_i
+  Interval length;           // L_i > 0
+  int branch = +1;           // sign of eta_i = u_i . e_i: +1, carriage behind b_i
+};
+
+// Exact description of one cylinder for exact-arithmetic checks: the axis
+// is the coordinate `axis` (the actuator direction), the axis passes through
+// the point whose other two coordinates are centre_rational[k] +
+// centre_sqrt3[k] * sqrt(3), and the radius is L. Rationals are decimal or
+// "p/q" strings as in the scenario file.
+struct ExactCylinder {
+  int axis = 2;
+  std::array<std::string, 3> centre_rational{"0", "0", "0"};
+  std::array<std::string, 3> centre_sqrt3{"0", "0", "0"};
+  std::string length = "1";
+};
+
+struct PkmSpec {
+  std::string name;
+  std::array<LegSpec, 3> legs;
+  // Present when every direction is a coordinate axis and every parameter
+  // came from a decimal or rational literal.
+  bool has_exact = false;
+  std::array<ExactCylinder, 3> exact;
+};
+
+// The Orthoglide: e_i the coordinate axes, isotropic at the origin where
+// every leg is aligned with its actuator (paper §2). `leg_length` is a
+// decimal or rational literal.
+PkmSpec orthoglide_spec(const std::string& leg_length);
+
+// The UraneSX: all e_i = z, base points at radius R and platform points at
+// radius r, at 0, 120 and 240 degrees with the first on +x (paper §2, §4.2).
+PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
+                     const std::string& small_r);
+
+// Builds the mechanism; throws std::invalid_argument naming the leg and
+// what is wrong (non-unit direction, L <= 0, branch not +-1, ...).
+std::unique_ptr<Mechanism> make_mechanism(const PkmSpec& spec);
+
+}  // namespace dexcube

@@ -1,0 +1,13 @@
+# dexcube::solver - pure mathematics: intervals, AD, verdicts, paving, search.
+# No file or terminal I/O, no models/, no TOML or JSON.
+add_library(dexcube_solver
+  src/interval.cpp
+  src/criterion.cpp
+  src/verify.cpp
+  src/pave.cpp
+)
+add_library(dexcube::solver ALIAS dexcube_solver)
+target_include_directories(dexcube_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dexcube_solver
+  PUBLIC dexcube::flags Eigen3::Eigen
+  PRIVATE dexcube_warnings TBB::tbb Threads::Threads)

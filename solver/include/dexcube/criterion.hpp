@@ -1,0 +1,84 @@
+// The kinetostatic criterion psi_min <= psi_i <= psi_max in a form that
+// needs no matrix inverse.
+//
+// psi_i are the singular values of J = A^{-1} B (paper §3.2). The squares
+// 1/psi_i^2 are the eigenvalues of M = J^{-T} J^{-1} = A^T B^{-2} A, which
+// are also those of B^{-1} A A^T B^{-1}, that is, the generalised eigenvalues
+// of the pencil (A A^T, B^2). Inside the cylinders B^2 = diag(clearance_i)
+// is positive definite, so with lo = 1/psi_max^2 and hi = 1/psi_min^2
+//
+//   all psi_i in [psi_min, psi_max]
+//     <=>  P_lo = A A^T - lo B^2  is positive semidefinite, and
+//          P_hi = hi B^2 - A A^T  is positive semidefinite
+//
+// (congruence by B^{-1}). Both are polynomial in the clearances and the
+// Gram entries u_i . u_j, with diagonals L_i^2 - lo c_i and hi c_i - L_i^2.
+// A point outside cylinder i has hi c_i - L_i^2 < 0, so the same test
+// rejects it: no separate case for the geometric workspace is needed there.
+#pragma once
+
+#include <array>
+
+#include "dexcube/interval.hpp"
+#include "dexcube/mechanism.hpp"
+
+namespace dexcube {
+
+struct Criteria {
+  Interval psi_min;  // enclosure of the scenario's lower bound
+  Interval psi_max;  // enclosure of the scenario's upper bound
+
+  // Bounds on the eigenvalues of M = (J J^T)^{-1}, enclosed.
+  Interval lambda_lo() const { return Interval(1.0) / sqr(psi_max); }
+  Interval lambda_hi() const { return Interval(1.0) / sqr(psi_min); }
+};
+
+// A symmetric 3x3 matrix by its upper triangle.
+template <class T>
+struct Sym3 {
+  T a00, a01, a02, a11, a12, a22;
+};
+
+template <class T>
+T det(const Sym3<T>& m) {
+  // cofactor expansion along the first row
+  return m.a00 * (m.a11 * m.a22 - sqr_of(m.a12)) - m.a01 * (m.a01 * m.a22 - m.a12 * m.a02) +
+         m.a02 * (m.a01 * m.a12 - m.a11 * m.a02);
+}
+
+// Leading principal minors m1, m2 (m3 is det).
+template <class T>
+T minor1(const Sym3<T>& m) { return m.a00; }
+template <class T>
+T minor2(const Sym3<T>& m) { return m.a00 * m.a11 - sqr_of(m.a01); }
+
+// P_lo = A A^T - lo B^2.
+template <class T>
+Sym3<T> lower_pencil(const LegGram<T>& g, const std::array<T, 3>& length_sq, const T& lo) {
+  return {length_sq[0] - lo * g.clearance[0], g.gram[0], g.gram[1],
+          length_sq[1] - lo * g.clearance[1], g.gram[2], length_sq[2] - lo * g.clearance[2]};
+}
+
+// P_hi = hi B^2 - A A^T.
+template <class T>
+Sym3<T> upper_pencil(const LegGram<T>& g, const std::array<T, 3>& length_sq, const T& hi) {
+  return {hi * g.clearance[0] - length_sq[0], -g.gram[0], -g.gram[1],
+          hi * g.clearance[1] - length_sq[1], -g.gram[2], hi * g.clearance[2] - length_sq[2]};
+}
+
+// Point evaluation in double precision, for local solvers and sampling:
+// the eigenvalues of M, the transmission factors psi, and signed margins.
+struct PointMargins {
+  bool in_cylinders = false;         // every clearance > 0
+  std::array<double, 3> clearance{}; // L_i^2 - |q_i perp|^2
+  std::array<double, 3> psi{};       // ascending; NaN outside the cylinders
+  double lower = 0.0;                // min psi - psi_min  (>= 0 required)
+  double upper = 0.0;                // psi_max - max psi  (>= 0 required)
+  // min(lower, upper), or the most negative clearance (negated
+  // distance-like) outside the cylinders: >= 0 iff the point is dextrous.
+  double margin() const;
+};
+
+PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
+
+}  // namespace dexcube

@@ -1,0 +1,51 @@
+// Paving of the dextrous workspace (paper §4.2): a set inversion that splits
+// a region into boxes proven inside, proven outside, and boundary boxes
+// narrower than epsilon.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "dexcube/box.hpp"
+#include "dexcube/criterion.hpp"
+#include "dexcube/mechanism.hpp"
+#include "dexcube/termination.hpp"
+
+namespace dexcube {
+
+struct PaveProgress {
+  std::size_t boxes_done = 0;
+  std::size_t boxes_pending = 0;
+  double inner_volume = 0.0;
+  double boundary_volume = 0.0;
+  double seconds = 0.0;
+};
+
+struct PaveOptions {
+  double epsilon = 0.01;        // boundary boxes are no wider than this
+  Box region{};                 // where to pave
+  int threads = 0;              // 0: all cores
+  std::size_t max_boxes = 50'000'000;
+  double time_limit = 0.0;      // seconds; 0: none
+  // Called from one thread about every 0.2 s; must be cheap.
+  std::function<void(const PaveProgress&)> progress;
+};
+
+struct PaveResult {
+  std::vector<Box> inner;
+  std::vector<Box> boundary;
+  std::vector<Box> outer;
+  Interval inner_volume;     // sum of inner boxes, outward rounded
+  Interval boundary_volume;  // sum of boundary boxes, outward rounded
+  std::size_t verifications = 0;
+  double seconds = 0.0;
+  int threads = 1;
+  int dimension = 3;
+  Termination termination = Termination::Converged;
+};
+
+// Deterministic: the same boxes in the same order for any thread count.
+PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptions& options);
+
+}  // namespace dexcube

@@ -1,0 +1,22 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+# Where the IEEE 1788 test vectors live when the shared folder is beside us.
+get_filename_component(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/../shared/itf1788" ABSOLUTE)
+
+add_executable(solver_tests
+  main.cpp
+  solver/interval_test.cpp
+  solver/verify_test.cpp
+)
+target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_compile_definitions(solver_tests PRIVATE DEXCUBE_ITF1788_DIR="${DEXCUBE_ITF1788_DIR}")
+catch_discover_tests(solver_tests TEST_PREFIX "solver/")
+
+add_executable(models_tests
+  main.cpp
+  models/linear_pkm_test.cpp
+)
+target_link_libraries(models_tests PRIVATE dexcube::models Catch2::Catch2 Eigen3::Eigen dexcube_warnings)
+catch_discover_tests(models_tests TEST_PREFIX "models/")
