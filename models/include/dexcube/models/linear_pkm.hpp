@@ -12,6 +12,8 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "dexcube/box.hpp"
 #include "dexcube/interval.hpp"
@@ -26,15 +28,16 @@ struct LegSpec {
   int branch = +1;           // sign of eta_i = u_i . e_i: +1, carriage behind b_i
 };
 
-// Exact description of one cylinder for exact-arithmetic checks: the axis
-// is the coordinate `axis` (the actuator direction), the axis passes through
-// the point whose other two coordinates are centre_rational[k] +
-// centre_sqrt3[k] * sqrt(3), and the radius is L. Rationals are decimal or
-// "p/q" strings as in the scenario file.
+// Exact description of one cylinder, for exact-arithmetic checks (CGAL):
+// the points p with sum over k != axis of (p_k - centre_k)^2 <= length^2,
+// where centre_k = factor * (rational[k] + sqrt3[k] * sqrt(3)) and factor is
+// the signed sum of the literals in `factor` (the UraneSX's R - r). Every
+// string is a decimal or "p/q" literal as written in the scenario file.
 struct ExactCylinder {
-  int axis = 2;
-  std::array<std::string, 3> centre_rational{"0", "0", "0"};
-  std::array<std::string, 3> centre_sqrt3{"0", "0", "0"};
+  int axis = 2;  // the actuator direction is this coordinate axis
+  std::vector<std::pair<int, std::string>> factor{{+1, "1"}};
+  std::array<std::string, 3> rational{"0", "0", "0"};
+  std::array<std::string, 3> sqrt3{"0", "0", "0"};
   std::string length = "1";
 };
 

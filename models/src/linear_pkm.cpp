@@ -1,0 +1,287 @@
+#include "dexcube/models/linear_pkm.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dexcube {
+namespace {
+
+// Constants of one leg, held at each scalar type the solver evaluates with.
+template <class S>
+struct LegConstants {
+  Vec3<S> e;       // actuator direction
+  Vec3<S> f1, f2;  // orthonormal complement of e
+  Vec3<S> offset;  // o_i - a0_i
+  S length_sq;     // L_i^2
+  int branch = 1;
+};
+
+template <class S>
+S dot(const Vec3<S>& a, const Vec3<S>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// A coordinate axis k with sign, if v is exactly one.
+int exact_axis(const Vec3<Interval>& v) {
+  for (int k = 0; k < 3; ++k) {
+    const bool unit = is_thin(v[k]) && std::fabs(v[k].inf()) == 1.0;
+    const bool others_zero = is_thin(v[(k + 1) % 3]) && v[(k + 1) % 3].inf() == 0.0 &&
+                             is_thin(v[(k + 2) % 3]) && v[(k + 2) % 3].inf() == 0.0;
+    if (unit && others_zero) return k;
+  }
+  return -1;
+}
+
+Vec3<Interval> cross(const Vec3<Interval>& a, const Vec3<Interval>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The scalar types the model is instantiated for, and how a constant
+// enclosed as an Interval becomes one of them.
+template <class S>
+S constant(const Interval& x);
+template <>
+double constant<double>(const Interval& x) { return mid(x); }
+template <>
+Interval constant<Interval>(const Interval& x) { return x; }
+template <>
+DualD constant<DualD>(const Interval& x) { return DualD(mid(x)); }
+template <>
+DualI constant<DualI>(const Interval& x) { return DualI(x); }
+
+template <class S>
+Vec3<S> constant(const Vec3<Interval>& v) {
+  return {constant<S>(v[0]), constant<S>(v[1]), constant<S>(v[2])};
+}
+
+template <class S>
+S sqrt_of(const S& x) {
+  using std::sqrt;
+  return sqrt(x);
+}
+
+class LinearPkm final : public Mechanism {
+ public:
+  explicit LinearPkm(const PkmSpec& spec) : name_(spec.name) {
+    for (int i = 0; i < 3; ++i) {
+      const LegSpec& leg = spec.legs[i];
+      const std::string where = "leg " + std::to_string(i + 1) + ": ";
+      if (!certainly_positive(leg.length) || !is_bounded(leg.length)) {
+        throw std::invalid_argument(where + "length must be a finite number > 0");
+      }
+      if (leg.branch != 1 && leg.branch != -1) {
+        throw std::invalid_argument(where + "branch must be +1 or -1");
+      }
+      const Interval norm_sq = sqr(leg.direction[0]) + sqr(leg.direction[1]) + sqr(leg.direction[2]);
+      if (!contains(norm_sq, 1.0) && !(std::fabs(mid(norm_sq) - 1.0) < 1e-12)) {
+        throw std::invalid_argument(where + "direction must be a unit vector");
+      }
+      Vec3<Interval> f1, f2;
+      const int k = exact_axis(leg.direction);
+      axis_[i] = k;
+      if (k >= 0) {
+        f1 = {Interval(0.0), Interval(0.0), Interval(0.0)};
+        f2 = f1;
+        f1[(k + 1) % 3] = Interval(1.0);
+        f2[(k + 2) % 3] = Interval(1.0);
+      } else {
+        // Complement through the axis least aligned with e, in intervals, so
+        // that the exact complement lies in the enclosure.
+        int least = 0;
+        for (int j = 1; j < 3; ++j) {
+          if (mag(leg.direction[j]) < mag(leg.direction[least])) least = j;
+        }
+        Vec3<Interval> ek{Interval(0.0), Interval(0.0), Interval(0.0)};
+        ek[least] = Interval(1.0);
+        const Vec3<Interval> c = cross(leg.direction, ek);
+        const Interval n = sqrt(sqr(c[0]) + sqr(c[1]) + sqr(c[2]));
+        f1 = {c[0] / n, c[1] / n, c[2] / n};
+        f2 = cross(leg.direction, f1);
+      }
+      set_leg(i, leg, f1, f2);
+    }
+    classify();
+  }
+
+  std::string name() const override { return name_; }
+  int dimension() const override { return dimension_; }
+  Box workspace_bounds() const override { return bounds_; }
+  std::array<Interval, 3> length_squared() const override {
+    return {ci_[0].length_sq, ci_[1].length_sq, ci_[2].length_sq};
+  }
+
+  LegGram<double> legs(const Vec3<double>& p) const override { return eval(cd_, p); }
+  LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
+  LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
+  LegGram<DualI> legs(const Vec3<DualI>& p) const override { return eval(cdi_, p); }
+
+  Vec3<double> joints(const Vec3<double>& p) const override { return rho(cd_, p); }
+  Vec3<Interval> joints(const Vec3<Interval>& p) const override { return rho(ci_, p); }
+  Vec3<DualI> joints(const Vec3<DualI>& p) const override { return rho(cdi_, p); }
+
+ private:
+  template <class S>
+  static void fill(LegConstants<S>& c, const LegSpec& leg, const Vec3<Interval>& f1,
+                   const Vec3<Interval>& f2) {
+    c.e = constant<S>(leg.direction);
+    c.f1 = constant<S>(f1);
+    c.f2 = constant<S>(f2);
+    c.offset = constant<S>(leg.offset);
+    c.length_sq = constant<S>(sqr(leg.length));
+    c.branch = leg.branch;
+  }
+
+  void set_leg(int i, const LegSpec& leg, const Vec3<Interval>& f1, const Vec3<Interval>& f2) {
+    fill(cd_[i], leg, f1, f2);
+    fill(ci_[i], leg, f1, f2);
+    fill(cdd_[i], leg, f1, f2);
+    fill(cdi_[i], leg, f1, f2);
+    legs_[i] = leg;
+  }
+
+  // Perpendicular components of q_i = p + offset_i in the basis (f1, f2).
+  // For an axis-aligned actuator these are plain coordinates, with no
+  // cancellation in interval arithmetic.
+  template <class S>
+  static std::array<S, 2> perp(const LegConstants<S>& c, const Vec3<S>& q, int axis) {
+    if (axis >= 0) return {q[(axis + 1) % 3], q[(axis + 2) % 3]};
+    return {dot(c.f1, q), dot(c.f2, q)};
+  }
+
+  template <class S>
+  LegGram<S> eval(const std::array<LegConstants<S>, 3>& legs, const Vec3<S>& p) const {
+    LegGram<S> g;
+    std::array<Vec3<S>, 3> u;
+    for (int i = 0; i < 3; ++i) {
+      const LegConstants<S>& c = legs[i];
+      const Vec3<S> q{p[0] + c.offset[0], p[1] + c.offset[1], p[2] + c.offset[2]};
+      const auto [s1, s2] = perp(c, q, axis_[i]);
+      g.clearance[i] = c.length_sq - (sqr_of(s1) + sqr_of(s2));
+      // eta_i = branch sqrt(L^2 - |q perp|^2); over a box straddling the
+      // cylinder the Interval sqrt keeps the part where it is defined.
+      S eta = sqrt_of(g.clearance[i]);
+      if (c.branch < 0) eta = -eta;
+      // u_i = q_i perp + eta_i e_i  (paper eq. (2): u_i = b_i - a_i)
+      for (int k = 0; k < 3; ++k) u[i][k] = s1 * c.f1[k] + s2 * c.f2[k] + eta * c.e[k];
+    }
+    g.gram = {dot(u[0], u[1]), dot(u[0], u[2]), dot(u[1], u[2])};
+    return g;
+  }
+
+  template <class S>
+  Vec3<S> rho(const std::array<LegConstants<S>, 3>& legs, const Vec3<S>& p) const {
+    Vec3<S> r;
+    for (int i = 0; i < 3; ++i) {
+      const LegConstants<S>& c = legs[i];
+      const Vec3<S> q{p[0] + c.offset[0], p[1] + c.offset[1], p[2] + c.offset[2]};
+      const auto [s1, s2] = perp(c, q, axis_[i]);
+      S eta = sqrt_of(c.length_sq - (sqr_of(s1) + sqr_of(s2)));
+      if (c.branch < 0) eta = -eta;
+      // rho_i = q_i . e_i - eta_i
+      r[i] = (axis_[i] >= 0 ? (c.e[axis_[i]] * q[axis_[i]]) : dot(c.e, q)) - eta;
+    }
+    return r;
+  }
+
+  // Planar when all actuators are along z (the criterion then ignores z);
+  // bounds from the axis-aligned cylinders, else from their radii.
+  void classify() {
+    const bool all_z = axis_[0] == 2 && axis_[1] == 2 && axis_[2] == 2;
+    bool parallel = true;
+    for (int i = 1; i < 3; ++i) {
+      const Interval d = abs(ci_[i].e[0] * ci_[0].e[0] + ci_[i].e[1] * ci_[0].e[1] +
+                             ci_[i].e[2] * ci_[0].e[2]);
+      if (!(d.inf() >= 1.0)) parallel = false;
+    }
+    if (parallel && !all_z) {
+      throw std::invalid_argument("parallel actuators must all be along z (planar analysis in x-y)");
+    }
+    dimension_ = all_z ? 2 : 3;
+    const double inf = rounding::kInf;
+    Box b{Interval(-inf, inf), Interval(-inf, inf), Interval(-inf, inf)};
+    double reach = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const Interval L = sqrt(ci_[i].length_sq);
+      reach = std::max(reach, L.sup() + mag(ci_[i].offset[0]) + mag(ci_[i].offset[1]) +
+                                  mag(ci_[i].offset[2]));
+      if (axis_[i] < 0) continue;
+      // cylinder i bounds the two coordinates other than its axis:
+      // |q_k| <= L, q = p + offset
+      for (int k = 0; k < 3; ++k) {
+        if (k == axis_[i]) continue;
+        const Interval range = Interval(-L.sup(), L.sup()) - ci_[i].offset[k];
+        b[k] = intersect(b[k], range);
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!is_bounded(b[k])) b[k] = Interval(-reach, reach);
+    }
+    if (dimension_ == 2) b[2] = Interval(0.0);
+    bounds_ = b;
+  }
+
+  std::string name_;
+  std::array<LegSpec, 3> legs_;
+  std::array<int, 3> axis_{-1, -1, -1};
+  int dimension_ = 3;
+  Box bounds_{};
+  std::array<LegConstants<double>, 3> cd_;
+  std::array<LegConstants<Interval>, 3> ci_;
+  std::array<LegConstants<DualD>, 3> cdd_;
+  std::array<LegConstants<DualI>, 3> cdi_;
+};
+
+Vec3<Interval> thin_vec(double x, double y, double z) { return {Interval(x), Interval(y), Interval(z)}; }
+
+}  // namespace
+
+PkmSpec orthoglide_spec(const std::string& leg_length) {
+  PkmSpec spec;
+  spec.name = "orthoglide";
+  const Interval L = Interval::enclose(leg_length);
+  for (int i = 0; i < 3; ++i) {
+    Vec3<Interval> e = thin_vec(0, 0, 0);
+    e[i] = Interval(1.0);
+    // Actuator i along axis i through the origin; the platform point is the
+    // tool centre point, so o_i - a0_i = 0. At p = 0 each leg lies along its
+    // actuator (rho_i = -L): the isotropic configuration of §2.
+    spec.legs[i] = LegSpec{e, thin_vec(0, 0, 0), L, +1};
+    spec.exact[i].axis = i;
+    spec.exact[i].length = leg_length;
+  }
+  spec.has_exact = true;
+  return spec;
+}
+
+PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
+                     const std::string& small_r) {
+  PkmSpec spec;
+  spec.name = "uranesx";
+  const Interval L = Interval::enclose(leg_length);
+  const Interval d = Interval::enclose(big_r) - Interval::enclose(small_r);  // R - r
+  const Interval half_sqrt3 = sqrt(Interval(3.0)) / Interval(2.0);
+  // Base point A_i at radius R and platform point B_i at radius r, both at
+  // angle 0, 120, 240 degrees: o_i - a0_i = (r - R)(cos, sin, 0).
+  const std::array<Interval, 3> cos_t{Interval(1.0), Interval(-0.5), Interval(-0.5)};
+  const std::array<Interval, 3> sin_t{Interval(0.0), half_sqrt3, -half_sqrt3};
+  // The cylinder centres (R - r)(cos, sin): rational part and sqrt(3) part.
+  const std::array<const char*, 3> cos_q{"1", "-1/2", "-1/2"};
+  const std::array<const char*, 3> sin_s{"0", "1/2", "-1/2"};
+  for (int i = 0; i < 3; ++i) {
+    spec.legs[i] = LegSpec{thin_vec(0, 0, 1), {-d * cos_t[i], -d * sin_t[i], Interval(0.0)}, L, +1};
+    ExactCylinder& ex = spec.exact[i];
+    ex.axis = 2;
+    ex.factor = {{+1, big_r}, {-1, small_r}};
+    ex.rational = {std::string(cos_q[i]), "0", "0"};
+    ex.sqrt3 = {"0", std::string(sin_s[i]), "0"};
+    ex.length = leg_length;
+  }
+  spec.has_exact = true;
+  return spec;
+}
+
+std::unique_ptr<Mechanism> make_mechanism(const PkmSpec& spec) {
+  return std::make_unique<LinearPkm>(spec);
+}
+
+}  // namespace dexcube
