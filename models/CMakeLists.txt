@@ -5,3 +5,4 @@ add_library(dexcube_models
 add_library(dexcube::models ALIAS dexcube_models)
 target_include_directories(dexcube_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dexcube_models PUBLIC dexcube::solver PRIVATE dexcube_warnings)
+add_subdirectory(exact)
