@@ -5,9 +5,11 @@ add_library(dexcube_solver
   src/criterion.cpp
   src/verify.cpp
   src/pave.cpp
+  src/largest_cube.cpp
 )
 add_library(dexcube::solver ALIAS dexcube_solver)
 target_include_directories(dexcube_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dexcube_solver
   PUBLIC dexcube::flags Eigen3::Eigen
   PRIVATE dexcube_warnings TBB::tbb Threads::Threads)
+add_subdirectory(local)

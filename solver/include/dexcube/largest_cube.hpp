@@ -1,0 +1,96 @@
+// The largest axis-aligned cube (dimension 3) or square (dimension 2)
+// enclosed in the dextrous workspace W, with certified two-sided bounds
+// (paper §4.3; docs/method.md and docs/results.md say how this relates).
+//
+// For a centre c let h*(c) be the largest half-edge h with cube(c, h) in W.
+// largest_cube() bounds H = max of h*(c) over the centres c in a region:
+//   edge       = 2 h_lower: the cube of this edge at `center` is proven
+//                inside W by certify_inside() (a constructive proof);
+//   edge_upper = 2 h_upper: no cube of a larger edge centred in the region
+//                lies in W. Each centre box C of a branch and bound is
+//                bounded by points proven outside W (verify() on a thin box
+//                says Outside): a cube centred in C holding no such point w
+//                has half-edge below max over c in C of |w - c|_inf.
+// and stops when edge_upper - edge <= accuracy or at a limit.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+
+#include "dexcube/box.hpp"
+#include "dexcube/criterion.hpp"
+#include "dexcube/interval.hpp"
+#include "dexcube/mechanism.hpp"
+#include "dexcube/termination.hpp"
+
+namespace dexcube {
+
+// The local optimiser behind the proposals (lower bound) and the witness
+// searches (upper bound). It changes speed, never soundness.
+enum class LocalSolver { Nlopt, Ipopt };
+
+const char* to_string(LocalSolver s);
+
+struct CubeProgress {
+  double seconds = 0.0;
+  std::size_t boxes = 0;       // centre boxes processed
+  std::size_t open_boxes = 0;  // still to process
+  double edge = 0.0;           // current certified edge (0 before any)
+  double edge_upper = 0.0;     // current proven upper bound
+};
+
+struct LargestCubeOptions {
+  // Stop when edge_upper - edge <= accuracy (edge units, the paper's alpha).
+  double accuracy = 1e-3;
+  // Where the centre may lie; mech.workspace_bounds() when absent. For a
+  // planar mechanism only x and y are used (z is taken as [0, 0]).
+  std::optional<Box> region;
+  int threads = 0;             // 0: all cores; the result does not depend on it
+  double time_limit = 0.0;     // seconds; 0: none
+  std::size_t max_boxes = 5'000'000;  // centre boxes processed before giving up
+  LocalSolver local = LocalSolver::Nlopt;
+  // Verifications one certify_inside() call of a proposal may spend.
+  std::size_t certify_budget = 400'000;
+  // Called from the calling thread about every 0.2 s; must be cheap.
+  std::function<void(const CubeProgress&)> progress;
+};
+
+struct LargestCubeStats {
+  double seconds = 0.0;
+  std::size_t boxes = 0;              // centre boxes processed
+  std::size_t verifications = 0;      // verify() calls, certify_inside() pieces included
+  std::size_t proposals_tried = 0;    // local solves whose cube was sent to the certifier
+  std::size_t proposals_accepted = 0; // ... that raised the lower bound
+  std::size_t witnesses = 0;          // points proven outside W
+  int threads = 1;
+};
+
+struct LargestCubeResult {
+  int dimension = 3;
+  // Centre of the certified cube (NaN when none was certified: Empty, or a
+  // limit struck before the first certificate); z = 0 for dimension 2.
+  Point center{};
+  double edge = 0.0;        // certified: cube(center, edge / 2) lies in W
+  double edge_upper = 0.0;  // proven: no enclosed cube centred in the region is larger
+  Termination termination = Termination::Converged;
+  // Enclosures of the actuator coordinates rho_i over the certified cube
+  // (for dimension 2: over the square at z = 0).
+  Vec3<Interval> joint_ranges{};
+  // Actuator strokes the cube needs, rounded up from joint_ranges: the
+  // width of rho_i's range; for dimension 2 the edge plus that width, the
+  // travel to sweep the square at every height of a cube (paper §4.4).
+  Vec3<double> strokes{};
+  // psi_range[i] encloses psi_i (ascending: psi_1 <= psi_2 <= psi_3) over
+  // the certified cube. Proven by certify_inside() with narrowed criteria:
+  // psi_1 and psi_3 get both ends tightened, psi_2 lies in [inf psi_1,
+  // sup psi_3]. Each end is within ~1e-4 of the bound that could be proven.
+  std::array<Interval, 3> psi_range{};
+  LargestCubeStats stats;
+};
+
+LargestCubeResult largest_cube(const Mechanism& mech, const Criteria& criteria,
+                               const LargestCubeOptions& options = {});
+
+}  // namespace dexcube

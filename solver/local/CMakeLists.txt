@@ -1,0 +1,21 @@
+# dexcube::local - local (non-rigorous) optimisation behind one target, so
+# that only these translation units see NLopt's and Ipopt's headers.
+find_package(NLopt REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+add_library(dexcube_local
+  src/local_search.cpp
+  src/nlopt_backend.cpp
+  src/ipopt_backend.cpp
+)
+add_library(dexcube::local ALIAS dexcube_local)
+# Uses only the header-only parts of the solver's vocabulary (Mechanism,
+# Box, Dual, Criteria), so it needs dexcube_solver's headers but not the
+# library: dexcube_solver links this one.
+target_include_directories(dexcube_local
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
+target_link_libraries(dexcube_local
+  PUBLIC dexcube::flags Eigen3::Eigen
+  PRIVATE dexcube_warnings NLopt::nlopt PkgConfig::IPOPT)
+
+target_link_libraries(dexcube_solver PRIVATE dexcube::local)

@@ -1,0 +1,69 @@
+// Local (non-rigorous) optimisation for the largest-cube search: proposals
+// for the certifier and candidate witnesses for the upper bound. Everything
+// here is double precision and heuristic; nothing it returns is trusted
+// without a verify() or certify_inside() on top.
+//
+// The backends (NLopt's SLSQP, Ipopt) stay behind this header: it exposes
+// only dexcube types.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "dexcube/box.hpp"
+#include "dexcube/criterion.hpp"
+#include "dexcube/mechanism.hpp"
+
+namespace dexcube::local {
+
+enum class Backend { Nlopt, Ipopt };
+
+// The criterion as two functions that are smooth where the extreme
+// eigenvalues of M = (J J^T)^{-1} are simple (criterion.hpp):
+//   g_lo = log lambda_min(M) - log(1/psi_max^2)   (>= 0: psi_max respected)
+//   g_hi = log(1/psi_min^2) - log lambda_max(M)   (>= 0: psi_min respected)
+// Outside a cylinder both are -50 + (the most negative clearance).
+struct SmoothMargins {
+  std::array<double, 2> g{};
+  std::array<Point, 2> gradient{};  // d g_j / d p (z part is 0 for dimension 2)
+  double margin() const { return g[0] < g[1] ? g[0] : g[1]; }
+};
+
+SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
+
+struct WorstPoint {
+  Point point{};
+  double margin = 0.0;  // min(g_lo, g_hi) at point
+  std::size_t evaluations = 0;
+};
+
+// An approximate minimiser of the margin over a box (first dimension()
+// coordinates): a 3^dim (or 5^dim when `fine`) grid of starts, then local
+// descents from the lowest few. Returns at once, without descending, when
+// a start already has margin < good_enough (a search for any point outside
+// W can stop at the first one).
+WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
+                       Backend backend, bool fine = false, double good_enough = -1e300);
+
+struct LocalCubeOptions {
+  Backend backend = Backend::Nlopt;
+  Box region{};           // centres are kept in here
+  int max_exchanges = 25; // outer iterations of the exchange method
+};
+
+struct LocalCube {
+  Point center{};
+  double half_edge = 0.0;  // approximate h*(center)
+  bool converged = false;  // the worst point of the final cube has margin >= -1e-9
+  std::size_t evaluations = 0;
+};
+
+// The exchange method for the semi-infinite program
+//   max h  s.t.  g_j(c + h s) >= 0  for all s in [-1, 1]^dim, j = lo, hi,
+// started from `start`: solve the program over a finite set S of relative
+// points (corners, edge midpoints, face centres), add the worst point of
+// the cube found by worst_point(), repeat.
+LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, const Point& start,
+                             const LocalCubeOptions& options);
+
+}  // namespace dexcube::local

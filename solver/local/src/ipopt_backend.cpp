@@ -1,0 +1,114 @@
+// Ipopt 3.11 through its C interface, with a limited-memory Hessian (the
+// cube problems have no second derivatives at hand).
+#include <IpStdCInterface.h>
+
+#include <algorithm>
+#include <mutex>
+
+#include "nlp.hpp"
+
+namespace dexcube::local {
+namespace {
+
+// MUMPS as linked into Ipopt 3.11 keeps global state; two solves at once
+// from different threads corrupt each other.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+struct Context {
+  const NlpProblem* problem = nullptr;
+  int evaluations = 0;
+  std::vector<double> g, jac;
+};
+
+Bool eval_f(Index /*n*/, Number* x, Bool /*new_x*/, Number* obj, UserDataPtr data) {
+  auto* ctx = static_cast<Context*>(data);
+  ++ctx->evaluations;
+  *obj = ctx->problem->objective(x, nullptr);
+  return TRUE;
+}
+
+Bool eval_grad_f(Index /*n*/, Number* x, Bool /*new_x*/, Number* grad, UserDataPtr data) {
+  auto* ctx = static_cast<Context*>(data);
+  ctx->problem->objective(x, grad);
+  return TRUE;
+}
+
+Bool eval_g(Index /*n*/, Number* x, Bool /*new_x*/, Index /*m*/, Number* g, UserDataPtr data) {
+  auto* ctx = static_cast<Context*>(data);
+  ctx->problem->constraints(x, g, nullptr);
+  return TRUE;
+}
+
+Bool eval_jac_g(Index n, Number* x, Bool /*new_x*/, Index m, Index /*nele*/, Index* rows,
+                Index* cols, Number* values, UserDataPtr data) {
+  auto* ctx = static_cast<Context*>(data);
+  if (values == nullptr) {  // dense structure
+    for (Index i = 0; i < m; ++i) {
+      for (Index j = 0; j < n; ++j) {
+        rows[i * n + j] = i;
+        cols[i * n + j] = j;
+      }
+    }
+    return TRUE;
+  }
+  ctx->g.resize(static_cast<std::size_t>(m));
+  ctx->problem->constraints(x, ctx->g.data(), values);
+  return TRUE;
+}
+
+Bool eval_h(Index, Number*, Bool, Number, Index, Number*, Bool, Index, Index*, Index*, Number*,
+            UserDataPtr) {
+  return FALSE;  // limited-memory quasi-Newton instead
+}
+
+void set_str(IpoptProblem p, const char* key, const char* value) {
+  AddIpoptStrOption(p, const_cast<char*>(key), const_cast<char*>(value));
+}
+
+}  // namespace
+
+NlpSolution solve_with_ipopt(const NlpProblem& problem, std::vector<double> x0) {
+  NlpSolution out;
+  Context ctx;
+  ctx.problem = &problem;
+  std::vector<double> lower = problem.lower, upper = problem.upper;
+  std::vector<double> g_lower(static_cast<std::size_t>(problem.m), -1e20);
+  std::vector<double> g_upper(static_cast<std::size_t>(problem.m), 0.0);
+  for (int i = 0; i < problem.n; ++i) x0[i] = std::clamp(x0[i], lower[i], upper[i]);
+
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
+  IpoptProblem p = CreateIpoptProblem(problem.n, lower.data(), upper.data(), problem.m,
+                                      g_lower.data(), g_upper.data(), problem.m * problem.n, 0,
+                                      0, eval_f, eval_g, eval_grad_f, eval_jac_g, eval_h);
+  if (p == nullptr) {
+    out.x = std::move(x0);
+    return out;
+  }
+  // No terminal output from inside the solver library.
+  AddIpoptIntOption(p, const_cast<char*>("print_level"), 0);
+  set_str(p, "sb", "yes");
+  set_str(p, "hessian_approximation", "limited-memory");
+  set_str(p, "mu_strategy", "adaptive");
+  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-11);
+  AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-12);
+  AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-9);
+  AddIpoptNumOption(p, const_cast<char*>("bound_push"), 1e-10);
+  AddIpoptNumOption(p, const_cast<char*>("bound_frac"), 1e-10);
+  AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(20, problem.max_evaluations / 2));
+  double f = 0.0;
+  std::vector<double> g(static_cast<std::size_t>(problem.m));
+  const ApplicationReturnStatus status =
+      IpoptSolve(p, x0.data(), problem.m > 0 ? g.data() : nullptr, &f, nullptr, nullptr, nullptr,
+                 &ctx);
+  FreeIpoptProblem(p);
+  out.x = std::move(x0);
+  out.f = f;
+  out.evaluations = ctx.evaluations;
+  out.success = status == Solve_Succeeded || status == Solved_To_Acceptable_Level;
+  return out;
+}
+
+}  // namespace dexcube::local

@@ -1,0 +1,286 @@
+#include "dexcube/local/local_search.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "nlp.hpp"
+
+namespace dexcube::local {
+namespace {
+
+constexpr double kOutside = -50.0;
+
+NlpSolution solve(const NlpProblem& problem, std::vector<double> x0, Backend backend) {
+  return backend == Backend::Ipopt ? solve_with_ipopt(problem, std::move(x0))
+                                   : solve_with_nlopt(problem, std::move(x0));
+}
+
+// The relative points {-1, 0, 1}^dim (or {-1, -1/2, 0, 1/2, 1}^dim).
+std::vector<Point> grid(int dim, int per_axis) {
+  std::vector<Point> out;
+  int total = 1;
+  for (int k = 0; k < dim; ++k) total *= per_axis;
+  for (int i = 0; i < total; ++i) {
+    Point s{0.0, 0.0, 0.0};
+    int r = i;
+    for (int k = 0; k < dim; ++k) {
+      s[k] = -1.0 + 2.0 * (r % per_axis) / (per_axis - 1);
+      r /= per_axis;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  SmoothMargins out;
+  const Vec3<DualD> x{DualD::variable(p[0], 0), DualD::variable(p[1], 1), DualD::variable(p[2], 2)};
+  const LegGram<DualD> legs = mech.legs(x);
+  int worst = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (legs.clearance[i].v < legs.clearance[worst].v) worst = i;
+  }
+  const int dim = mech.dimension();
+  if (!(legs.clearance[worst].v > 0.0)) {
+    for (int j = 0; j < 2; ++j) {
+      out.g[j] = kOutside + legs.clearance[worst].v;
+      for (int k = 0; k < dim; ++k) out.gradient[j][k] = legs.clearance[worst].d[k];
+    }
+    return out;
+  }
+  const auto lsq = mech.length_squared();
+  // M = |B|^{-1} A A^T |B|^{-1}, eigenvalues 1/psi_i^2 (criterion.hpp).
+  std::array<DualD, 3> inv_eta;
+  for (int i = 0; i < 3; ++i) inv_eta[i] = DualD(1) / sqrt(legs.clearance[i]);
+  DualD m[3][3];
+  for (int i = 0; i < 3; ++i) m[i][i] = DualD(mid(lsq[i])) * inv_eta[i] * inv_eta[i];
+  const int pair[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+  for (int q = 0; q < 3; ++q) {
+    const int i = pair[q][0], j = pair[q][1];
+    m[i][j] = m[j][i] = legs.gram[q] * inv_eta[i] * inv_eta[j];
+  }
+  Eigen::Matrix3d mv;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) mv(i, j) = m[i][j].v;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mv);
+  const double psi_min = mid(criteria.psi_min), psi_max = mid(criteria.psi_max);
+  const double log_lo = -2.0 * std::log(psi_max), log_hi = -2.0 * std::log(psi_min);
+  const int which[2] = {0, 2};  // lambda_min for g_lo, lambda_max for g_hi
+  for (int j = 0; j < 2; ++j) {
+    const double lambda = eig.eigenvalues()[which[j]];
+    const Eigen::Vector3d v = eig.eigenvectors().col(which[j]);
+    if (!(lambda > 0.0)) {  // singular A: treat like leaving the workspace
+      out.g[j] = kOutside;
+      continue;
+    }
+    // Simple eigenvalue with unit eigenvector v: d lambda = v^T dM v.
+    Point d{0.0, 0.0, 0.0};
+    for (int k = 0; k < dim; ++k) {
+      double s = 0.0;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) s += v[a] * v[b] * m[a][b].d[k];
+      }
+      d[k] = s / lambda;
+    }
+    if (j == 0) {
+      out.g[0] = std::log(lambda) - log_lo;
+      out.gradient[0] = d;
+    } else {
+      out.g[1] = log_hi - std::log(lambda);
+      out.gradient[1] = {-d[0], -d[1], -d[2]};
+    }
+  }
+  return out;
+}
+
+WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
+                       Backend backend, bool fine, double good_enough) {
+  const int dim = mech.dimension();
+  WorstPoint best;
+  best.margin = rounding::kInf;
+  const Point c = mid(box);
+  Point r{0.0, 0.0, 0.0};
+  for (int k = 0; k < dim; ++k) r[k] = 0.5 * (box[k].sup() - box[k].inf());
+
+  struct Start {
+    double value;
+    int j;
+    Point p;
+  };
+  std::vector<Start> starts;
+  for (const Point& s : grid(dim, fine ? 5 : 3)) {
+    Point p = c;
+    for (int k = 0; k < dim; ++k) {
+      p[k] = s[k] < 0 ? box[k].inf() : (s[k] > 0 ? box[k].sup() : c[k]);
+      if (std::fabs(s[k]) == 0.5) p[k] = c[k] + s[k] * 2.0 * r[k] * 0.5;
+    }
+    const SmoothMargins g = smooth_margins(mech, criteria, p);
+    ++best.evaluations;
+    const int j = g.g[0] < g.g[1] ? 0 : 1;
+    starts.push_back({g.g[j], j, p});
+    if (g.g[j] < best.margin) best = {p, g.g[j], best.evaluations};
+  }
+  bool flat = true;
+  for (int k = 0; k < dim; ++k) flat = flat && r[k] > 0.0;
+  // A thin box, or a start already good enough, or already outside.
+  if (!flat || best.margin < good_enough || best.margin <= kOutside + 1.0) return best;
+
+  std::stable_sort(starts.begin(), starts.end(),
+                   [](const Start& a, const Start& b) { return a.value < b.value; });
+  const int descents = std::min<int>(2, static_cast<int>(starts.size()));
+  for (int t = 0; t < descents; ++t) {
+    const int j = starts[t].j;
+    NlpProblem nlp;
+    nlp.n = dim;
+    for (int k = 0; k < dim; ++k) {
+      nlp.lower.push_back(box[k].inf());
+      nlp.upper.push_back(box[k].sup());
+    }
+    nlp.max_evaluations = 60;
+    nlp.xtol_abs = 1e-13;
+    Point base = c;
+    std::size_t evals = 0;
+    nlp.objective = [&](const double* x, double* grad) {
+      Point p = base;
+      for (int k = 0; k < dim; ++k) p[k] = x[k];
+      const SmoothMargins g = smooth_margins(mech, criteria, p);
+      ++evals;
+      if (grad != nullptr) {
+        for (int k = 0; k < dim; ++k) grad[k] = g.gradient[j][k];
+      }
+      return g.g[j];
+    };
+    std::vector<double> x0(starts[t].p.begin(), starts[t].p.begin() + dim);
+    const NlpSolution sol = solve(nlp, x0, backend);
+    best.evaluations += evals;
+    Point p = base;
+    for (int k = 0; k < dim; ++k) p[k] = std::clamp(sol.x[k], box[k].inf(), box[k].sup());
+    const double value = smooth_margins(mech, criteria, p).margin();
+    ++best.evaluations;
+    if (value < best.margin) {
+      best.point = p;
+      best.margin = value;
+    }
+  }
+  return best;
+}
+
+LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, const Point& start,
+                             const LocalCubeOptions& options) {
+  const int dim = mech.dimension();
+  LocalCube out;
+  Point c = start;
+  for (int k = 0; k < 3; ++k) {
+    c[k] = k < dim ? std::clamp(c[k], options.region[k].inf(), options.region[k].sup()) : 0.0;
+  }
+  if (dim == 3) c[2] = std::clamp(start[2], options.region[2].inf(), options.region[2].sup());
+  out.center = c;
+  const SmoothMargins at_centre = smooth_margins(mech, criteria, c);
+  ++out.evaluations;
+  if (at_centre.margin() < 0.0) return out;
+
+  const Box bounds = mech.workspace_bounds();
+  double h_max = 0.0;
+  for (int k = 0; k < dim; ++k) h_max = std::max(h_max, 0.5 * width(bounds[k]));
+
+  std::vector<Point> relative;
+  for (const Point& s : grid(dim, 3)) {
+    bool zero = true;
+    for (int k = 0; k < dim; ++k) zero = zero && s[k] == 0.0;
+    if (!zero) relative.push_back(s);
+  }
+
+  // A feasible start for h: the grid points of the cube stay dextrous.
+  double h_ok = 0.0, h_bad = h_max;
+  for (int it = 0; it < 12; ++it) {
+    const double h = 0.5 * (h_ok + h_bad);
+    bool ok = true;
+    for (const Point& s : relative) {
+      Point p = c;
+      for (int k = 0; k < dim; ++k) p[k] = c[k] + h * s[k];
+      ++out.evaluations;
+      if (smooth_margins(mech, criteria, p).margin() < 0.0) {
+        ok = false;
+        break;
+      }
+    }
+    (ok ? h_ok : h_bad) = h;
+  }
+  double h = h_ok;
+
+  for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
+    NlpProblem nlp;
+    nlp.n = dim + 1;
+    nlp.m = 2 * static_cast<int>(relative.size());
+    for (int k = 0; k < dim; ++k) {
+      nlp.lower.push_back(options.region[k].inf());
+      nlp.upper.push_back(options.region[k].sup());
+    }
+    nlp.lower.push_back(0.0);
+    nlp.upper.push_back(h_max);
+    nlp.max_evaluations = 200;
+    nlp.xtol_abs = 1e-13;
+    std::size_t evals = 0;
+    nlp.objective = [dim](const double* x, double* grad) {
+      if (grad != nullptr) {
+        for (int k = 0; k < dim; ++k) grad[k] = 0.0;
+        grad[dim] = -1.0;
+      }
+      return -x[dim];
+    };
+    nlp.constraints = [&](const double* x, double* g, double* jac) {
+      const int n = dim + 1;
+      for (std::size_t q = 0; q < relative.size(); ++q) {
+        const Point& s = relative[q];
+        Point p = c;
+        for (int k = 0; k < dim; ++k) p[k] = x[k] + x[dim] * s[k];
+        const SmoothMargins sm = smooth_margins(mech, criteria, p);
+        ++evals;
+        for (int j = 0; j < 2; ++j) {
+          const std::size_t row = 2 * q + static_cast<std::size_t>(j);
+          g[row] = -sm.g[j];
+          if (jac != nullptr) {
+            double dh = 0.0;
+            for (int k = 0; k < dim; ++k) {
+              jac[row * n + k] = -sm.gradient[j][k];
+              dh -= sm.gradient[j][k] * s[k];
+            }
+            jac[row * n + dim] = dh;
+          }
+        }
+      }
+    };
+    std::vector<double> x0(c.begin(), c.begin() + dim);
+    x0.push_back(h);
+    const NlpSolution sol = solve(nlp, x0, options.backend);
+    out.evaluations += evals;
+    Point cn = c;
+    for (int k = 0; k < dim; ++k) cn[k] = sol.x[k];
+    const double hn = sol.x[dim];
+    const WorstPoint worst =
+        worst_point(mech, criteria, cube_box(cn, hn, dim), options.backend, exchange > 0);
+    out.evaluations += worst.evaluations;
+    if (worst.margin >= -1e-9 || hn <= 0.0) {
+      out.center = cn;
+      out.half_edge = hn;
+      out.converged = worst.margin >= -1e-9;
+      return out;
+    }
+    // Keep the last centre only if its cube is no worse than before.
+    c = cn;
+    h = hn;
+    Point s{0.0, 0.0, 0.0};
+    for (int k = 0; k < dim; ++k) s[k] = std::clamp((worst.point[k] - cn[k]) / hn, -1.0, 1.0);
+    relative.push_back(s);
+  }
+  out.center = c;
+  out.half_edge = h;
+  return out;
+}
+
+}  // namespace dexcube::local

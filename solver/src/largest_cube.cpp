@@ -1,0 +1,459 @@
+#include "dexcube/largest_cube.hpp"
+
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <vector>
+
+#include "dexcube/local/local_search.hpp"
+#include "dexcube/verify.hpp"
+
+namespace dexcube {
+
+const char* to_string(LocalSolver s) {
+  switch (s) {
+    case LocalSolver::Nlopt: return "nlopt";
+    case LocalSolver::Ipopt: return "ipopt";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Centre boxes processed together; fixed so that the search, and so the
+// result, is the same for every thread count.
+constexpr std::size_t kBatch = 16;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// max over c in [a, b] of |w - c|, rounded up.
+double farthest(double w, const Interval& c) {
+  const double to_inf = w >= c.inf() ? rounding::sub_up(w, c.inf()) : rounding::sub_up(c.inf(), w);
+  const double to_sup = w >= c.sup() ? rounding::sub_up(w, c.sup()) : rounding::sub_up(c.sup(), w);
+  return std::max(to_inf, to_sup);
+}
+
+struct Node {
+  Box box;
+  double ub = kInf;  // proven: h*(c) <= ub for every centre c in box
+  int depth = 0;
+  std::uint64_t seq = 0;
+};
+
+struct NodeOrder {
+  // Largest upper bound first; the older node on ties, for determinism.
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.ub != b.ub) return a.ub < b.ub;
+    return a.seq > b.seq;
+  }
+};
+
+struct Candidate {
+  Point center{};
+  double half_edge = -kInf;  // -inf: nothing certified
+  bool tried = false;        // a cube was sent to the certifier
+};
+
+struct Outcome {
+  bool split = false;
+  double ub = -kInf;  // the node's bound when it was dropped
+  std::array<Box, 2> children{};
+  std::vector<Point> witnesses;
+  std::size_t verifications = 0;
+  bool proposed = false;
+  Candidate candidate;
+};
+
+class Search {
+ public:
+  Search(const Mechanism& mech, const Criteria& criteria, const LargestCubeOptions& options)
+      : mech_(mech),
+        criteria_(criteria),
+        options_(options),
+        dim_(mech.dimension()),
+        bounds_(mech.workspace_bounds()),
+        backend_(options.local == LocalSolver::Ipopt ? local::Backend::Ipopt
+                                                     : local::Backend::Nlopt) {}
+
+  // The proven bound of a centre box from the workspace bounds (the cube
+  // lies in W, which lies in bounds_) and the witnesses [0, count).
+  double upper_bound(const Box& c, double inherited, std::size_t count, double drop_at) const {
+    double u = inherited;
+    for (int k = 0; k < dim_; ++k) {
+      u = std::min(u, rounding::sub_up(c[k].sup(), bounds_[k].inf()));
+      u = std::min(u, rounding::sub_up(bounds_[k].sup(), c[k].inf()));
+    }
+    for (std::size_t i = 0; i < count && u > drop_at; ++i) {
+      const Point& w = witnesses_[i];
+      double d = 0.0;
+      for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(w[k], c[k]));
+      u = std::min(u, d);
+    }
+    return u;
+  }
+
+  // Certifies a cube near a local solution: the largest of h - tau, h - 4
+  // tau, h - 16 tau that certify_inside() proves, or nothing.
+  Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications) const {
+    const double tau = options_.accuracy / 16.0;
+    double step = tau;
+    Candidate out;
+    for (int attempt = 0; attempt < 3; ++attempt, step *= 4.0) {
+      const double try_h = h - step;
+      if (try_h < 0.0 || try_h <= floor) break;
+      out.tried = true;
+      const CertifyResult r = certify_inside(mech_, cube_box(c, try_h, dim_), criteria_,
+                                             {options_.certify_budget, 1e-12});
+      verifications += r.boxes;
+      if (r.verdict == Verdict::Inside) return {c, try_h, true};
+    }
+    return out;
+  }
+
+  Candidate propose(const Point& start, double floor, std::size_t& verifications) const {
+    local::LocalCubeOptions lo;
+    lo.backend = backend_;
+    lo.region = region_;
+    const local::LocalCube cube = local::local_largest_cube(mech_, criteria_, start, lo);
+    // A cube no better than the certified one is not worth a certificate.
+    if (!(cube.half_edge > 0.0) ||
+        cube.half_edge - options_.accuracy / 16.0 <= floor + options_.accuracy / 32.0) {
+      return {};
+    }
+    return certify_proposal(cube.center, cube.half_edge, floor, verifications);
+  }
+
+  Outcome process(const Node& node, double h_lower, std::size_t witness_count, bool want_proposal) const {
+    Outcome out;
+    const bool have_lower = h_lower > -kInf;
+    const double drop_at = have_lower ? h_lower + 0.5 * options_.accuracy : -kInf;
+    double ub = upper_bound(node.box, node.ub, witness_count, drop_at);
+    if (ub <= drop_at || ub < 0.0) {
+      out.ub = ub < 0.0 ? -kInf : ub;
+      return out;
+    }
+    ++out.verifications;
+    if (verify(mech_, node.box, criteria_) == Verdict::Outside) return out;  // no centre is dextrous
+
+    if (have_lower) {
+      // Every cube of half-edge h_t centred in the box contains K; a point of
+      // K outside W bounds them all by h_t.
+      const double h_t = h_lower + 0.45 * options_.accuracy;
+      Box k_box = node.box;
+      bool empty = false;
+      for (int k = 0; k < dim_; ++k) {
+        const double lo = node.box[k].sup() - h_t, hi = node.box[k].inf() + h_t;
+        if (!(lo <= hi)) empty = true;
+        k_box[k] = Interval(lo, hi);
+      }
+      if (!empty) {
+        const local::WorstPoint wp = local::worst_point(mech_, criteria_, k_box, backend_, false, -1e-9);
+        if (wp.margin < 0.0) {
+          ++out.verifications;
+          if (verify(mech_, thin_box(wp.point), criteria_) == Verdict::Outside) {
+            out.witnesses.push_back(wp.point);
+            double d = 0.0;
+            for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(wp.point[k], node.box[k]));
+            ub = std::min(ub, d);
+          }
+        }
+      }
+    }
+    if (want_proposal) {
+      out.proposed = true;
+      out.candidate = propose(mid(node.box), h_lower, out.verifications);
+    }
+    out.ub = ub;
+    if (ub <= drop_at) return out;
+    const int k = widest_coordinate(node.box, dim_);
+    const double m = mid(node.box[k]);
+    if (!(node.box[k].inf() < m && m < node.box[k].sup())) return out;  // cannot split: kept as is
+    out.split = true;
+    out.children = bisect(node.box, k);
+    return out;
+  }
+
+  LargestCubeResult run();
+
+ private:
+  void finish_ranges(LargestCubeResult& result) const;
+
+  const Mechanism& mech_;
+  const Criteria& criteria_;
+  const LargestCubeOptions& options_;
+  int dim_;
+  Box bounds_;
+  Box region_{};
+  local::Backend backend_;
+  std::vector<Point> witnesses_;
+};
+
+LargestCubeResult Search::run() {
+  const auto t0 = Clock::now();
+  LargestCubeResult result;
+  result.dimension = dim_;
+  result.center = {kNaN, kNaN, kNaN};
+  region_ = options_.region.value_or(bounds_);
+  if (dim_ == 2) region_[2] = Interval(0.0);
+  const int threads = options_.threads > 0 ? options_.threads : tbb::info::default_concurrency();
+  result.stats.threads = threads;
+  tbb::task_arena arena(threads);
+
+  double h_lower = -kInf;
+  Point best{kNaN, kNaN, kNaN};
+  double dropped_max = -kInf;  // the largest bound of a dropped or stuck box
+  std::priority_queue<Node, std::vector<Node>, NodeOrder> open;
+  std::uint64_t seq = 0;
+  LargestCubeStats& stats = result.stats;
+
+  auto accept = [&](const Candidate& c) {
+    if (c.half_edge > h_lower) {
+      h_lower = c.half_edge;
+      best = c.center;
+      ++stats.proposals_accepted;
+    }
+  };
+
+  if (!is_empty(region_)) {
+    // The paper's first step: the largest cube about the region's centre.
+    const Candidate first = propose(mid(region_), -kInf, stats.verifications);
+    stats.proposals_tried += first.tried ? 1 : 0;
+    accept(first);
+    open.push({region_, kInf, 0, seq++});
+  }
+
+  auto upper_now = [&]() {
+    double u = dropped_max;
+    if (!open.empty()) u = std::max(u, open.top().ub);
+    return u;
+  };
+  auto last_report = t0;
+  Termination termination = Termination::Converged;
+  std::vector<Node> batch;
+  std::vector<Outcome> outcomes;
+  while (!open.empty()) {
+    if (h_lower > -kInf && upper_now() <= h_lower + 0.5 * options_.accuracy) break;
+    if (options_.time_limit > 0.0 && seconds_since(t0) > options_.time_limit) {
+      termination = Termination::TimeLimit;
+      break;
+    }
+    if (stats.boxes >= options_.max_boxes) {
+      termination = Termination::BoxLimit;
+      break;
+    }
+    batch.clear();
+    while (!open.empty() && batch.size() < kBatch) {
+      batch.push_back(open.top());
+      open.pop();
+    }
+    outcomes.assign(batch.size(), Outcome{});
+    const std::size_t witness_count = witnesses_.size();
+    const double h_snapshot = h_lower;
+    // Proposals from boxes still far from being settled, a few per level.
+    auto wants_proposal = [&](const Node& n) {
+      return n.depth % 3 == 0 &&
+             (h_snapshot == -kInf || n.ub > h_snapshot + options_.accuracy);
+    };
+    auto work = [&](std::size_t i) {
+      outcomes[i] = process(batch[i], h_snapshot, witness_count, wants_proposal(batch[i]));
+    };
+    if (threads > 1) {
+      arena.execute([&] {
+        tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t i) { work(i); });
+      });
+    } else {
+      for (std::size_t i = 0; i < batch.size(); ++i) work(i);
+    }
+    // Merge in batch order: the same state for every thread count.
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      Outcome& o = outcomes[i];
+      ++stats.boxes;
+      stats.verifications += o.verifications;
+      stats.proposals_tried += o.candidate.tried ? 1 : 0;
+      accept(o.candidate);
+      for (const Point& w : o.witnesses) witnesses_.push_back(w);
+      if (o.split) {
+        for (const Box& child : o.children) open.push({child, o.ub, batch[i].depth + 1, seq++});
+      } else {
+        dropped_max = std::max(dropped_max, o.ub);
+      }
+    }
+    if (options_.progress && seconds_since(last_report) > 0.2) {
+      last_report = Clock::now();
+      options_.progress({seconds_since(t0), stats.boxes, open.size(),
+                         h_lower > -kInf ? 2.0 * h_lower : 0.0, 2.0 * std::max(upper_now(), h_lower)});
+    }
+  }
+
+  const double upper = upper_now();
+  stats.witnesses = witnesses_.size();
+  if (h_lower == -kInf && termination == Termination::Converged) {
+    // Every centre box was proven outside W (upper stays -inf) or nothing
+    // could be certified although the search was complete.
+    termination = upper == -kInf ? Termination::Empty : Termination::BoxLimit;
+  }
+  result.termination = termination;
+  if (h_lower > -kInf) {
+    result.center = best;
+    result.edge = 2.0 * h_lower;
+    result.edge_upper = 2.0 * std::max(upper, h_lower);
+    finish_ranges(result);
+  } else {
+    result.edge = 0.0;
+    result.edge_upper = upper == -kInf ? 0.0 : 2.0 * upper;
+  }
+  stats.seconds = seconds_since(t0);
+  if (options_.progress) {
+    options_.progress({stats.seconds, stats.boxes, open.size(), result.edge, result.edge_upper});
+  }
+  return result;
+}
+
+// Proves every point of `box` non-dextrous for `criteria` by bisection.
+bool certify_outside(const Mechanism& mech, const Box& box, const Criteria& criteria,
+                     std::size_t budget, std::size_t& verifications) {
+  const int dim = mech.dimension();
+  std::vector<Box> stack{box};
+  while (!stack.empty()) {
+    const Box b = stack.back();
+    stack.pop_back();
+    if (budget-- == 0) return false;
+    ++verifications;
+    const Verdict v = verify(mech, b, criteria);
+    if (v == Verdict::Outside) continue;
+    if (v == Verdict::Inside) return false;
+    const int k = widest_coordinate(b, dim);
+    if (width(b[k]) < 1e-12) return false;
+    const auto halves = bisect(b, k);
+    stack.push_back(halves[1]);
+    stack.push_back(halves[0]);
+  }
+  return true;
+}
+
+void Search::finish_ranges(LargestCubeResult& result) const {
+  const double h = 0.5 * result.edge;
+  const Box cube = cube_box(result.center, h, dim_);
+  std::size_t& verifications = result.stats.verifications;
+
+  // rho_i over the cube: natural extension intersected with the mean-value
+  // form on 4^dim pieces.
+  constexpr int kPieces = 4;
+  Vec3<Interval> rho{Interval::empty(), Interval::empty(), Interval::empty()};
+  const int total = dim_ == 3 ? kPieces * kPieces * kPieces : kPieces * kPieces;
+  for (int idx = 0; idx < total; ++idx) {
+    Box piece = cube;
+    int r = idx;
+    for (int k = 0; k < dim_; ++k) {
+      const int j = r % kPieces;
+      r /= kPieces;
+      const double w = (cube[k].sup() - cube[k].inf()) / kPieces;
+      const double lo = j == 0 ? cube[k].inf() : cube[k].inf() + j * w;
+      const double hi = j == kPieces - 1 ? cube[k].sup() : cube[k].inf() + (j + 1) * w;
+      piece[k] = Interval(lo, hi);
+    }
+    // Adjacent pieces share their rounded cut points, so they cover the cube.
+    const Vec3<DualI> x{DualI::variable(piece[0], 0), DualI::variable(piece[1], 1),
+                        DualI::variable(piece[2], 2)};
+    const Vec3<DualI> jx = mech_.joints(x);
+    const Point m = mid(piece);
+    const Vec3<Interval> jm = mech_.joints(thin_box(m));
+    for (int i = 0; i < 3; ++i) {
+      Interval mv = jm[i];
+      for (int k = 0; k < dim_; ++k) mv = mv + jx[i].d[k] * (piece[k] - Interval(m[k]));
+      rho[i] = hull(rho[i], intersect(mv, jx[i].v));
+    }
+  }
+  result.joint_ranges = rho;
+  for (int i = 0; i < 3; ++i) {
+    const double w = width(rho[i]);
+    result.strokes[i] = dim_ == 2 ? rounding::add_up(result.edge, w) : w;
+  }
+
+  // psi ranges: sample to find where the extremes are, then prove bounds a
+  // little beyond them with narrowed criteria (falling back to the
+  // scenario's bounds, which the certified cube satisfies).
+  double s1_min = kInf, s1_max = -kInf, s3_min = kInf, s3_max = -kInf;
+  constexpr int kSamples = 7;
+  const int samples = dim_ == 3 ? kSamples * kSamples * kSamples : kSamples * kSamples;
+  for (int idx = 0; idx < samples; ++idx) {
+    Point p = result.center;
+    int r = idx;
+    for (int k = 0; k < dim_; ++k) {
+      p[k] = result.center[k] - h + 2.0 * h * (r % kSamples) / (kSamples - 1);
+      r /= kSamples;
+    }
+    const PointMargins pm = point_margins(mech_, p, criteria_);
+    s1_min = std::min(s1_min, pm.psi[0]);
+    s1_max = std::max(s1_max, pm.psi[0]);
+    s3_min = std::min(s3_min, pm.psi[2]);
+    s3_max = std::max(s3_max, pm.psi[2]);
+  }
+  const std::size_t budget = options_.certify_budget;
+  const Interval huge(1e6), tiny(1e-6);
+  auto slack = [](double v, int t) { return std::ldexp(1e-4, 2 * t) * std::max(1.0, std::fabs(v)); };
+  double psi1_lo = criteria_.psi_min.inf(), psi3_hi = criteria_.psi_max.sup();
+  double psi1_hi = psi3_hi, psi3_lo = psi1_lo;
+  for (int t = 0; t < 3; ++t) {
+    const double a = s1_min - slack(s1_min, t);
+    if (!(a > psi1_lo)) break;
+    const CertifyResult r = certify_inside(mech_, cube, {Interval(a), criteria_.psi_max}, {budget, 1e-12});
+    verifications += r.boxes;
+    if (r.verdict == Verdict::Inside) {
+      psi1_lo = a;
+      break;
+    }
+  }
+  for (int t = 0; t < 3; ++t) {
+    const double b = s3_max + slack(s3_max, t);
+    if (!(b < psi3_hi)) break;
+    const CertifyResult r = certify_inside(mech_, cube, {criteria_.psi_min, Interval(b)}, {budget, 1e-12});
+    verifications += r.boxes;
+    if (r.verdict == Verdict::Inside) {
+      psi3_hi = b;
+      break;
+    }
+  }
+  psi1_hi = psi3_hi;
+  psi3_lo = psi1_lo;
+  for (int t = 0; t < 3; ++t) {
+    // Every point fails psi >= a' with psi_3 <= 1e6, so psi_1 < a' there.
+    const double a = s1_max + slack(s1_max, t);
+    if (!(a < psi1_hi)) break;
+    if (certify_outside(mech_, cube, {Interval(a), huge}, budget, verifications)) {
+      psi1_hi = a;
+      break;
+    }
+  }
+  for (int t = 0; t < 3; ++t) {
+    const double b = s3_min - slack(s3_min, t);
+    if (!(b > psi3_lo)) break;
+    if (certify_outside(mech_, cube, {tiny, Interval(b)}, budget, verifications)) {
+      psi3_lo = b;
+      break;
+    }
+  }
+  result.psi_range = {Interval(psi1_lo, psi1_hi), Interval(psi1_lo, psi3_hi), Interval(psi3_lo, psi3_hi)};
+}
+
+}  // namespace
+
+LargestCubeResult largest_cube(const Mechanism& mech, const Criteria& criteria,
+                               const LargestCubeOptions& options) {
+  Search search(mech, criteria, options);
+  return search.run();
+}
+
+}  // namespace dexcube
