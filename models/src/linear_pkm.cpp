@@ -113,7 +113,10 @@ class LinearPkm final : public Mechanism {
   LegGram<double> legs(const Vec3<double>& p) const override { return eval(cd_, p); }
   LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
   LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
-  LegGram<DualI> legs(const Vec3<DualI>& p) const override { return eval(cdi_, p); }
+  LegGram<DualI> legs(const Vec3<DualI>& p) const override {
+    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(p);
+    return eval(cdi_, p);
+  }
 
   Vec3<double> joints(const Vec3<double>& p) const override { return rho(cd_, p); }
   Vec3<Interval> joints(const Vec3<Interval>& p) const override { return rho(ci_, p); }
@@ -162,7 +165,14 @@ class LinearPkm final : public Mechanism {
       S eta = sqrt_of(g.clearance[i]);
       if (c.branch < 0) eta = -eta;
       // u_i = q_i perp + eta_i e_i  (paper eq. (2): u_i = b_i - a_i)
-      for (int k = 0; k < 3; ++k) u[i][k] = s1 * c.f1[k] + s2 * c.f2[k] + eta * c.e[k];
+      const int axis = axis_[i];
+      if (axis >= 0) {
+        u[i][axis] = c.e[axis_[i]] * eta;
+        u[i][(axis + 1) % 3] = s1;
+        u[i][(axis + 2) % 3] = s2;
+      } else {
+        for (int k = 0; k < 3; ++k) u[i][k] = s1 * c.f1[k] + s2 * c.f2[k] + eta * c.e[k];
+      }
     }
     g.gram = {dot(u[0], u[1]), dot(u[0], u[2]), dot(u[1], u[2])};
     return g;
@@ -183,6 +193,61 @@ class LinearPkm final : public Mechanism {
     return r;
   }
 
+  // The usual seeding p_k = variable k (what the certifier passes).
+  static bool seeded_by_coordinates(const Vec3<DualI>& p) {
+    for (int k = 0; k < 3; ++k) {
+      for (int j = 0; j < 3; ++j) {
+        const Interval& d = p[k].d[j];
+        if (!is_thin(d) || d.inf() != (j == k ? 1.0 : 0.0)) return false;
+      }
+    }
+    return true;
+  }
+
+  // eval<DualI> for axis-aligned actuators with coordinate seeding, with the
+  // sparsity written out: u_i's components other than its axis are plain
+  // coordinates (gradient a unit vector), and grad eta_i = -q_i perp / eta_i.
+  // The same enclosures as the dense dual arithmetic, in a fifth of the work.
+  LegGram<DualI> eval_axes_gradient(const Vec3<DualI>& p) const {
+    LegGram<DualI> g;
+    std::array<Vec3<Interval>, 3> u;       // u_i
+    std::array<Vec3<Interval>, 3> grad_e;  // grad of u_i[axis_i] (zero on the axis)
+    for (int i = 0; i < 3; ++i) {
+      const LegConstants<Interval>& c = ci_[i];
+      const int a = axis_[i], k1 = (a + 1) % 3, k2 = (a + 2) % 3;
+      const Interval s1 = p[k1].v + c.offset[k1];
+      const Interval s2 = p[k2].v + c.offset[k2];
+      DualI& cl = g.clearance[i];
+      cl.v = c.length_sq - (sqr(s1) + sqr(s2));
+      cl.d[a] = Interval(0.0);
+      cl.d[k1] = -(s1 + s1);
+      cl.d[k2] = -(s2 + s2);
+      Interval eta = sqrt(cl.v);
+      if (c.branch < 0) eta = -eta;
+      const Interval ea = c.e[a];  // +-1
+      u[i][a] = ea * eta;
+      u[i][k1] = s1;
+      u[i][k2] = s2;
+      // grad (e_a eta) = e_a grad c / (2 eta) = -e_a q_perp / eta
+      grad_e[i][a] = Interval(0.0);
+      grad_e[i][k1] = -(ea * s1) / eta;
+      grad_e[i][k2] = -(ea * s2) / eta;
+    }
+    const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
+    for (int n = 0; n < 3; ++n) {
+      const int i = pairs[n][0], j = pairs[n][1];
+      DualI& gij = g.gram[n];
+      gij.v = u[i][0] * u[j][0] + u[i][1] * u[j][1] + u[i][2] * u[j][2];
+      // grad (u_i . u_j) = J_i^T u_j + J_j^T u_i, J_i = d u_i / d p
+      for (int k = 0; k < 3; ++k) {
+        gij.d[k] = u[j][axis_[i]] * grad_e[i][k] + u[i][axis_[j]] * grad_e[j][k];
+        if (k != axis_[i]) gij.d[k] = gij.d[k] + u[j][k];
+        if (k != axis_[j]) gij.d[k] = gij.d[k] + u[i][k];
+      }
+    }
+    return g;
+  }
+
   // Planar when all actuators are along z (the criterion then ignores z);
   // bounds from the axis-aligned cylinders, else from their radii.
   void classify() {
@@ -197,6 +262,7 @@ class LinearPkm final : public Mechanism {
       throw std::invalid_argument("parallel actuators must all be along z (planar analysis in x-y)");
     }
     dimension_ = all_z ? 2 : 3;
+    all_axes_ = axis_[0] >= 0 && axis_[1] >= 0 && axis_[2] >= 0;
     const double inf = rounding::kInf;
     Box b{Interval(-inf, inf), Interval(-inf, inf), Interval(-inf, inf)};
     double reach = 0.0;
@@ -224,6 +290,7 @@ class LinearPkm final : public Mechanism {
   std::array<LegSpec, 3> legs_;
   std::array<int, 3> axis_{-1, -1, -1};
   int dimension_ = 3;
+  bool all_axes_ = false;
   Box bounds_{};
   std::array<LegConstants<double>, 3> cd_;
   std::array<LegConstants<Interval>, 3> ci_;

@@ -31,32 +31,76 @@ int negative_eigenvalues(const Sym3<Interval>& p) {
   return changes;
 }
 
-// Mean-value form f(c) + sum_k f'_k(X) (X_k - c_k), intersected with the
-// natural extension f(X) carried in the dual's value.
-Interval mean_value(const DualI& fx, const Interval& fc, const Box& x, const Point& c) {
+
+}  // namespace
+
+BoxVerifier::BoxVerifier(const Mechanism& mech, const Criteria& criteria)
+    : mech_(mech),
+      lo_(criteria.lambda_lo()),
+      hi_(criteria.lambda_hi()),
+      lsq_(mech.length_squared()) {}
+
+Verdict BoxVerifier::operator()(const Box& box) const { return full(box, nullptr, nullptr); }
+
+
+// The pencils at a box centre, evaluated on the thin centre box.
+struct CentreValues {
+  Sym3<Interval> plo, phi;
+  Interval det_lo, det_hi;
+};
+
+namespace {
+
+CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Interval, 3>& lsq,
+                           const Interval& lo, const Interval& hi) {
+  const LegGram<Interval> gc = mech.legs(thin_box(c));
+  CentreValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}};
+  v.det_lo = det(v.plo);
+  v.det_hi = det(v.phi);
+  return v;
+}
+
+// Both determinants certainly nonzero on the connected box: no eigenvalue of
+// either pencil crosses zero, so the inertia everywhere is the centre's.
+Verdict decide(const Interval& dlo, const Interval& dhi, const CentreValues& cv) {
+  // An odd number of eigenvalues of a pencil is negative at every point.
+  if (certainly_negative(dlo) || certainly_negative(dhi)) return Verdict::Outside;
+  if (possibly_zero(dlo) || possibly_zero(dhi)) return Verdict::Unknown;
+  const int nlo = negative_eigenvalues(cv.plo);
+  const int nhi = negative_eigenvalues(cv.phi);
+  if (nlo == 0 && nhi == 0) return Verdict::Inside;
+  if (nlo > 0 || nhi > 0) return Verdict::Outside;
+  return Verdict::Unknown;
+}
+
+// f(c) + sum_k g_k (X_k - c_k) with an enclosure g of grad f over X.
+Interval mean_value(const Interval& fc, const std::array<Interval, 3>& g, const Box& x, const Point& c) {
   Interval r = fc;
   for (int k = 0; k < 3; ++k) {
     if (is_thin(x[k])) continue;
-    r = r + fx.d[k] * (x[k] - Interval(c[k]));
+    r = r + g[k] * (x[k] - Interval(c[k]));
   }
-  return intersect(r, fx.v);
-}
-
-template <class T>
-std::array<T, 3> lift(const std::array<Interval, 3>& v) {
-  return {T(v[0]), T(v[1]), T(v[2])};
+  return r;
 }
 
 }  // namespace
 
-Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria) {
-  const Interval lo = criteria.lambda_lo();
-  const Interval hi = criteria.lambda_hi();
-  const std::array<Interval, 3> lsq = mech.length_squared();
+Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age) const {
+  if (!known.has_gradient || !known.in_cylinders) return full(box, &known, nullptr);
+  // The inherited gradients enclose those over this sub-box.
+  const Point c = mid(box);
+  const CentreValues cv = centre_values(mech_, c, lsq_, lo_, hi_);
+  const Verdict v = decide(mean_value(cv.det_lo, known.grad_lo, box, c),
+                           mean_value(cv.det_hi, known.grad_hi, box, c), cv);
+  if (v != Verdict::Unknown || known.age < max_age) return v;
+  return full(box, &known, &cv);
+}
 
+Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValues* centre) const {
+  if (known) *known = BoxKnowledge{};
   const Vec3<DualI> p{DualI::variable(box[0], 0), DualI::variable(box[1], 1),
                       DualI::variable(box[2], 2)};
-  const LegGram<DualI> g = mech.legs(p);
+  const LegGram<DualI> g = mech_.legs(p);
 
   bool in_cylinders = true;
   for (int i = 0; i < 3; ++i) {
@@ -64,54 +108,45 @@ Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria) 
     if (certainly_negative(c)) return Verdict::Outside;  // outside cylinder i
     // Diagonal of P_hi: hi c_i - L_i^2 < 0 means psi_max is exceeded (and
     // holds for points outside the cylinder too, which are not dextrous).
-    if (certainly_negative(hi * c - lsq[i])) return Verdict::Outside;
+    if (certainly_negative(hi_ * c - lsq_[i])) return Verdict::Outside;
     if (!certainly_positive(c)) in_cylinders = false;
   }
 
-  const std::array<DualI, 3> lsq_d = lift<DualI>(lsq);
-  const DualI det_lo = det(lower_pencil(g, lsq_d, DualI(lo)));
-  const DualI det_hi = det(upper_pencil(g, lsq_d, DualI(hi)));
+  const DualI det_lo = det(lower_pencil(g, lsq_, lo_));
+  const DualI det_hi = det(upper_pencil(g, lsq_, hi_));
 
   if (!in_cylinders) {
     // Natural enclosures over the part of the box inside the cylinders.
     if (certainly_negative(det_lo.v) || certainly_negative(det_hi.v)) return Verdict::Outside;
     return Verdict::Unknown;
   }
+  if (known) *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0};
 
   const Point c = mid(box);
-  const LegGram<Interval> gc = mech.legs(thin_box(c));
-  const Sym3<Interval> plo_c = lower_pencil(gc, lsq, lo);
-  const Sym3<Interval> phi_c = upper_pencil(gc, lsq, hi);
+  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_, lo_, hi_);
+  return decide(intersect(mean_value(cv.det_lo, det_lo.d, box, c), det_lo.v),
+                intersect(mean_value(cv.det_hi, det_hi.d, box, c), det_hi.v), cv);
+}
 
-  const Interval dlo = mean_value(det_lo, det(plo_c), box, c);
-  const Interval dhi = mean_value(det_hi, det(phi_c), box, c);
-  // An odd number of eigenvalues of a pencil is negative at every point.
-  if (certainly_negative(dlo) || certainly_negative(dhi)) return Verdict::Outside;
-  if (possibly_zero(dlo) || possibly_zero(dhi)) return Verdict::Unknown;
-
-  // Neither determinant vanishes on the connected box, so no eigenvalue
-  // crosses zero: the inertia everywhere is the inertia at the centre.
-  const int nlo = negative_eigenvalues(plo_c);
-  const int nhi = negative_eigenvalues(phi_c);
-  if (nlo == 0 && nhi == 0) return Verdict::Inside;
-  if (nlo > 0 || nhi > 0) return Verdict::Outside;
-  return Verdict::Unknown;
+Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria) {
+  return BoxVerifier(mech, criteria)(box);
 }
 
 CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criteria& criteria,
                              const CertifyOptions& options) {
   CertifyResult result;
   const int dim = mech.dimension();
-  std::vector<Box> stack{box};
+  const BoxVerifier verifier(mech, criteria);
+  std::vector<std::pair<Box, BoxKnowledge>> stack{{box, BoxKnowledge{}}};
   while (!stack.empty()) {
-    const Box b = stack.back();
+    auto [b, known] = stack.back();
     stack.pop_back();
     if (result.boxes >= options.max_boxes) {
       result.verdict = Verdict::Unknown;
       return result;
     }
     ++result.boxes;
-    const Verdict v = verify(mech, b, criteria);
+    const Verdict v = verifier(b, known);
     if (v == Verdict::Inside) continue;
     if (v == Verdict::Outside) {
       result.verdict = Verdict::Outside;
@@ -123,8 +158,9 @@ CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criter
       return result;
     }
     const auto halves = bisect(b, k);
-    stack.push_back(halves[1]);
-    stack.push_back(halves[0]);
+    ++known.age;
+    stack.push_back({halves[1], known});
+    stack.push_back({halves[0], known});
   }
   result.verdict = Verdict::Inside;
   return result;

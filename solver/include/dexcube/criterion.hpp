@@ -46,24 +46,49 @@ T det(const Sym3<T>& m) {
          m.a02 * (m.a01 * m.a12 - m.a11 * m.a02);
 }
 
+// det over a box with its gradient, by Jacobi's formula
+//   grad det P = sum_ij cof_ij(P) grad P_ij,
+// with the cofactors enclosed from the entries' value enclosures: for every
+// x in the box, cof_ij(P(x)) lies in cof_ij(P(X)) and grad P_ij(x) in the
+// dual's gradient part, so the result encloses grad det over X. Half the
+// products of differentiating the cofactor expansion directly.
+template <class T, int N>
+Dual<T, N> det(const Sym3<Dual<T, N>>& m) {
+  const T c00 = m.a11.v * m.a22.v - sqr_of(m.a12.v);
+  const T c01 = m.a12.v * m.a02.v - m.a01.v * m.a22.v;
+  const T c02 = m.a01.v * m.a12.v - m.a11.v * m.a02.v;
+  const T c11 = m.a00.v * m.a22.v - sqr_of(m.a02.v);
+  const T c12 = m.a01.v * m.a02.v - m.a00.v * m.a12.v;
+  const T c22 = m.a00.v * m.a11.v - sqr_of(m.a01.v);
+  Dual<T, N> r(m.a00.v * c00 + m.a01.v * c01 + m.a02.v * c02);
+  // off-diagonal entries appear twice in the symmetric matrix
+  const T t01 = c01 + c01, t02 = c02 + c02, t12 = c12 + c12;
+  for (int k = 0; k < N; ++k) {
+    r.d[k] = c00 * m.a00.d[k] + c11 * m.a11.d[k] + c22 * m.a22.d[k] + t01 * m.a01.d[k] +
+             t02 * m.a02.d[k] + t12 * m.a12.d[k];
+  }
+  return r;
+}
+
 // Leading principal minors m1, m2 (m3 is det).
 template <class T>
 T minor1(const Sym3<T>& m) { return m.a00; }
 template <class T>
 T minor2(const Sym3<T>& m) { return m.a00 * m.a11 - sqr_of(m.a01); }
 
-// P_lo = A A^T - lo B^2.
-template <class T>
-Sym3<T> lower_pencil(const LegGram<T>& g, const std::array<T, 3>& length_sq, const T& lo) {
-  return {length_sq[0] - lo * g.clearance[0], g.gram[0], g.gram[1],
-          length_sq[1] - lo * g.clearance[1], g.gram[2], length_sq[2] - lo * g.clearance[2]};
+// P_lo = A A^T - lo B^2. T is the scalar of the evaluation (double,
+// Interval or a dual over one), C that of the constants lo and L_i^2.
+template <class T, class C>
+Sym3<T> lower_pencil(const LegGram<T>& g, const std::array<C, 3>& length_sq, const C& lo) {
+  return {T(length_sq[0]) - lo * g.clearance[0], g.gram[0], g.gram[1],
+          T(length_sq[1]) - lo * g.clearance[1], g.gram[2], T(length_sq[2]) - lo * g.clearance[2]};
 }
 
 // P_hi = hi B^2 - A A^T.
-template <class T>
-Sym3<T> upper_pencil(const LegGram<T>& g, const std::array<T, 3>& length_sq, const T& hi) {
-  return {hi * g.clearance[0] - length_sq[0], -g.gram[0], -g.gram[1],
-          hi * g.clearance[1] - length_sq[1], -g.gram[2], hi * g.clearance[2] - length_sq[2]};
+template <class T, class C>
+Sym3<T> upper_pencil(const LegGram<T>& g, const std::array<C, 3>& length_sq, const C& hi) {
+  return {hi * g.clearance[0] - T(length_sq[0]), -g.gram[0], -g.gram[1],
+          hi * g.clearance[1] - T(length_sq[1]), -g.gram[2], hi * g.clearance[2] - T(length_sq[2])};
 }
 
 // Point evaluation in double precision, for local solvers and sampling:

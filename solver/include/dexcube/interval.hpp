@@ -24,6 +24,8 @@ class Interval {
   constexpr Interval() = default;
   // The thin interval [x, x]: a double is a binary number, so this is exact.
   // A decimal such as 0.1 is not; enclose it with Interval::enclose("0.1").
+  // Interval(+inf) is [+inf, +inf]: no real number, yet not empty (the
+  // measure of an unbounded box is this), unlike Interval(+inf, +inf).
   constexpr explicit Interval(double x) : inf_(x), sup_(x) {}
   // Small integers are exact doubles; lets generic code write T(2).
   constexpr explicit Interval(int n) : inf_(n), sup_(n) {}
@@ -40,7 +42,10 @@ class Interval {
   static constexpr Interval entire() { return Interval(Raw{}, -rounding::kInf, rounding::kInf); }
 
   // Encloses a decimal ("0.086", "-1.5e-3", "3") or rational ("3/26")
-  // literal: the exact rational value lies in the result. Throws
+  // literal: the exact rational value lies in the result, at most two ulps
+  // wide for a decimal, a few for a quotient. A value beyond the binary64
+  // range gives [max, +inf] or [-inf, -max], still an enclosure, so it does
+  // not throw; check is_bounded where a finite parameter is needed. Throws
   // std::invalid_argument when the text is not such a literal.
   static Interval enclose(std::string_view text);
 
@@ -139,7 +144,8 @@ inline double rad(const Interval& x) {
   return std::max(rounding::sub_up(m, x.inf()), rounding::sub_up(x.sup(), m));
 }
 
-// Magnitude max |x| and mignitude min |x|.
+// Magnitude max |x| and mignitude min |x|. Both are +inf for the empty set
+// (IEEE 1788 says NaN; +inf keeps mag conservative as an upper bound).
 inline double mag(const Interval& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
 inline double mig(const Interval& x) {
   if (possibly_zero(x)) return 0.0;
@@ -151,17 +157,17 @@ inline double mig(const Interval& x) {
 inline Interval operator+(const Interval& x) { return x; }
 inline Interval operator-(const Interval& x) { return make_unchecked(-x.sup(), -x.inf()); }
 
-inline Interval operator+(const Interval& x, const Interval& y) {
+[[gnu::always_inline]] inline Interval operator+(const Interval& x, const Interval& y) {
   if (is_empty(x) || is_empty(y)) return Interval::empty();
   return make_unchecked(rounding::add_down(x.inf(), y.inf()), rounding::add_up(x.sup(), y.sup()));
 }
 
-inline Interval operator-(const Interval& x, const Interval& y) {
+[[gnu::always_inline]] inline Interval operator-(const Interval& x, const Interval& y) {
   if (is_empty(x) || is_empty(y)) return Interval::empty();
   return make_unchecked(rounding::sub_down(x.inf(), y.sup()), rounding::sub_up(x.sup(), y.inf()));
 }
 
-inline Interval operator*(const Interval& x, const Interval& y) {
+[[gnu::always_inline]] inline Interval operator*(const Interval& x, const Interval& y) {
   using rounding::mul_down;
   using rounding::mul_up;
   if (is_empty(x) || is_empty(y)) return Interval::empty();
@@ -193,7 +199,7 @@ inline Interval& Interval::operator*=(const Interval& y) { return *this = *this 
 inline Interval& Interval::operator/=(const Interval& y) { return *this = *this / y; }
 
 // x^2, tighter than x*x when x straddles zero.
-inline Interval sqr(const Interval& x) {
+[[gnu::always_inline]] inline Interval sqr(const Interval& x) {
   if (is_empty(x)) return x;
   const double lo = mig(x), hi = mag(x);
   return make_unchecked(rounding::mul_down(lo, lo), rounding::mul_up(hi, hi));

@@ -28,6 +28,10 @@ struct PaveOptions {
   int threads = 0;              // 0: all cores
   std::size_t max_boxes = 50'000'000;
   double time_limit = 0.0;      // seconds; 0: none
+  // A box that is still undecided at width epsilon is halved up to this
+  // many times, keeping only the undecided half as the boundary box; the
+  // decided halves join the inner or outer boxes. 0: plain bisection paving.
+  int peel = 2;
   // Called from one thread about every 0.2 s; must be cheap.
   std::function<void(const PaveProgress&)> progress;
 };

@@ -1,6 +1,7 @@
 // Box verification, the paper's module M(B) (§4.1).
 #pragma once
 
+#include <array>
 #include <cstddef>
 
 #include "dexcube/box.hpp"
@@ -8,6 +9,8 @@
 #include "dexcube/mechanism.hpp"
 
 namespace dexcube {
+
+struct CentreValues;
 
 // Three-valued answer; deliberately not convertible to bool.
 enum class Verdict {
@@ -31,6 +34,40 @@ const char* to_string(Verdict v);
 // Determinants are enclosed by the natural extension intersected with the
 // mean-value form f(c) + grad f(X) (X - c), gradients by forward-mode AD.
 Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria);
+
+// What a verification learnt about a box that stays true on its sub-boxes:
+// that it lies inside the cylinders, and enclosures of the gradients of
+// det P_lo and det P_hi over it. A sub-box can be verified with these
+// inherited enclosures by one point evaluation at its centre instead of a
+// fresh automatic differentiation over the box.
+struct BoxKnowledge {
+  bool has_gradient = false;
+  bool in_cylinders = false;
+  std::array<Interval, 3> grad_lo{};
+  std::array<Interval, 3> grad_hi{};
+  int age = 0;  // bisections since the gradients were computed
+};
+
+// verify() with its constants computed once, and the inherited variant.
+class BoxVerifier {
+ public:
+  BoxVerifier(const Mechanism& mech, const Criteria& criteria);
+
+  // Same verdict rules as verify().
+  Verdict operator()(const Box& box) const;
+
+  // Verifies `box` using what is known of an enclosing box and updates
+  // `known` for the box's children. When the inherited gradients are older
+  // than `max_age` bisections and do not decide, fresh ones are computed.
+  Verdict operator()(const Box& box, BoxKnowledge& known, int max_age = 3) const;
+
+ private:
+  Verdict full(const Box& box, BoxKnowledge* known, const CentreValues* centre) const;
+
+  const Mechanism& mech_;
+  Interval lo_, hi_;
+  std::array<Interval, 3> lsq_;
+};
 
 struct CertifyOptions {
   std::size_t max_boxes = 200000;  // verifications before giving up
