@@ -27,16 +27,16 @@ Interval operator/(const Interval& x, const Interval& y) {
   }
   // 0 is in y and y is not [0, 0].
   if (a == 0.0 && b == 0.0) return Interval(0.0);
-  if (a <= 0.0 && 0.0 <= b) return Interval::entire();
-  if (a > 0.0) {
+  if ((a < 0.0 && 0.0 < b) || (c < 0.0 && 0.0 < d)) return Interval::entire();
+  // x >= 0 or x <= 0 (a zero bound included), y = [0, d] or [c, 0]: one
+  // half-line. With a zero bound of x the finite end is 0, as in
+  // [0, 30] / [0, 3] = [0, +inf]; div_down(0, .) and div_up(0, .) give it.
+  if (a >= 0.0) {
     if (c == 0.0) return make_unchecked(div_down(a, d), kInf);
-    if (d == 0.0) return make_unchecked(-kInf, div_up(a, c));
-    return Interval::entire();
+    return make_unchecked(-kInf, div_up(a, c));
   }
-  // b < 0
   if (c == 0.0) return make_unchecked(-kInf, div_up(b, d));
-  if (d == 0.0) return make_unchecked(div_down(b, c), kInf);
-  return Interval::entire();
+  return make_unchecked(div_down(b, c), kInf);
 }
 
 Interval abs(const Interval& x) {
@@ -61,9 +61,13 @@ namespace {
 double scale_down(double v, int k) {
   const double r = std::ldexp(v, k);
   if (std::isinf(v) || v == 0.0) return r;
-  if (std::ldexp(r, -k) == v) return r;  // exact
+  const double back = std::ldexp(r, -k);
+  if (back == v) return r;  // exact
   if (std::isinf(r)) return r > 0.0 ? rounding::kMax : r;
-  return rounding::next_down(r);
+  // r underflowed, so it is subnormal or zero and back = r * 2^-k is exact
+  // (or overflows, on the side of r away from v): it tells on which side of
+  // the exact v * 2^k the rounded r lies.
+  return back > v ? rounding::next_down(r) : r;
 }
 
 // A decimal literal [+-]digits[.digits][(e|E)[+-]digits], validated strictly.
