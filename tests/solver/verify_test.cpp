@@ -1,0 +1,208 @@
+// Verdict soundness by sampling (STYLE.md kind 3): every point sampled in a
+// box judged Inside is dextrous by a double-precision evaluation, every point
+// in a box judged Outside is not; and the paving's volume bounds bracket a
+// Monte Carlo estimate.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/pave.hpp"
+#include "dexcube/verify.hpp"
+
+using namespace dexcube;
+
+namespace {
+
+const Criteria kPaper{Interval::enclose("0.5"), Interval::enclose("2")};
+
+// Samples: the corners, the centre and random points of the box.
+std::vector<Point> samples(const Box& b, int dim, std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Point> out;
+  for (int c = 0; c < (1 << dim); ++c) {
+    Point p = mid(b);
+    for (int k = 0; k < dim; ++k) p[k] = (c >> k & 1) ? b[k].sup() : b[k].inf();
+    out.push_back(p);
+  }
+  out.push_back(mid(b));
+  for (int s = 0; s < n; ++s) {
+    Point p = mid(b);
+    for (int k = 0; k < dim; ++k) p[k] = b[k].inf() + (b[k].sup() - b[k].inf()) * unit(rng);
+    out.push_back(p);
+  }
+  return out;
+}
+
+struct Tally {
+  int inside = 0, outside = 0, unknown = 0;
+};
+
+// Random boxes of widths from 1e-3 to 0.5 over the region; margins within
+// 1e-9 of zero are not held against a verdict (double rounding).
+Tally check_verdicts(const Mechanism& mech, const Criteria& crit, std::uint64_t seed, int boxes,
+                     bool inherited) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int dim = mech.dimension();
+  const Box region = mech.workspace_bounds();
+  const BoxVerifier verifier(mech, crit);
+  Tally t;
+  for (int n = 0; n < boxes; ++n) {
+    Box b = region;
+    const double w = std::pow(10.0, -3.0 + 2.7 * unit(rng));
+    for (int k = 0; k < dim; ++k) {
+      const double lo = region[k].inf() + (width(region[k]) - w) * unit(rng);
+      b[k] = Interval(lo, lo + w);
+    }
+    Verdict v;
+    if (inherited) {
+      // knowledge from an enclosing box, as the paver passes it down
+      Box parent = b;
+      for (int k = 0; k < dim; ++k) parent[k] = Interval(b[k].inf() - w * unit(rng), b[k].sup() + w * unit(rng));
+      BoxKnowledge known;
+      (void)verifier(parent, known, 0);
+      known.age = 1;
+      v = verifier(b, known, 1 << 20);
+    } else {
+      v = verify(mech, b, crit);
+    }
+    if (v == Verdict::Unknown) {
+      ++t.unknown;
+      continue;
+    }
+    for (const Point& p : samples(b, dim, rng, 40)) {
+      const double m = point_margins(mech, p, crit).margin();
+      if (v == Verdict::Inside) {
+        REQUIRE(m >= -1e-9);
+      } else {
+        REQUIRE(m <= 1e-9);
+      }
+    }
+    (v == Verdict::Inside ? t.inside : t.outside)++;
+  }
+  return t;
+}
+
+double monte_carlo_measure(const Mechanism& mech, const Criteria& crit, const Box& region, int n,
+                           double& sigma) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int dim = mech.dimension();
+  int hits = 0;
+  for (int s = 0; s < n; ++s) {
+    Point p = mid(region);
+    for (int k = 0; k < dim; ++k) p[k] = region[k].inf() + width(region[k]) * unit(rng);
+    if (point_margins(mech, p, crit).margin() >= 0) ++hits;
+  }
+  const double f = double(hits) / n, v = measure(region, dim);
+  sigma = v * std::sqrt(f * (1 - f) / n);
+  return v * f;
+}
+
+}  // namespace
+
+TEST_CASE("Inside and Outside verdicts hold at sampled points", "[verify]") {
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
+  const Criteria tight{Interval::enclose("0.7"), Interval::enclose("1.4")};
+  for (bool inherited : {false, true}) {
+    const Tally a = check_verdicts(*ortho, kPaper, 1, 3000, inherited);
+    const Tally b = check_verdicts(*urane, kPaper, 2, 3000, inherited);
+    const Tally c = check_verdicts(*ortho, tight, 3, 3000, inherited);
+    INFO("inherited " << inherited);
+    // the test means something only if verdicts of both kinds were issued
+    CHECK(a.inside > 100);
+    CHECK(a.outside > 100);
+    CHECK(b.inside > 100);
+    CHECK(b.outside > 100);
+    CHECK(c.inside > 50);
+    CHECK(c.outside > 100);
+  }
+}
+
+TEST_CASE("the paper's Orthoglide cube: 0.640 proven inside, 0.644 refuted", "[verify]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  const Point c{0.086, 0.086, 0.086};
+  const CertifyResult ok = certify_inside(*mech, cube_box(c, 0.32, 3), kPaper);
+  CHECK(ok.verdict == Verdict::Inside);
+  const CertifyResult too_big = certify_inside(*mech, cube_box(c, 0.322, 3), kPaper);
+  REQUIRE(too_big.verdict == Verdict::Outside);
+  // The refutation is real: a point of that cube violates the criterion.
+  // The paper's cube's corner region towards (-,-,-) is where psi_max breaks.
+  double worst = 1.0;
+  const int n = 40;
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      for (int face = 0; face < 6; ++face) {
+        Point p;
+        const int k = face / 2;
+        p[k] = c[k] + (face % 2 ? 0.322 : -0.322);
+        p[(k + 1) % 3] = c[(k + 1) % 3] - 0.322 + 0.644 * i / n;
+        p[(k + 2) % 3] = c[(k + 2) % 3] - 0.322 + 0.644 * j / n;
+        worst = std::min(worst, point_margins(*mech, p, kPaper).margin());
+      }
+    }
+  }
+  CHECK(worst < 0.0);
+}
+
+TEST_CASE("a box far outside the cylinders is Outside, a tiny box at the origin Inside", "[verify]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  CHECK(verify(*mech, {Interval(0.9, 1.0), Interval(0.9, 1.0), Interval(-0.1, 0.1)}, kPaper) ==
+        Verdict::Outside);
+  CHECK(verify(*mech, {Interval(-0.01, 0.01), Interval(-0.01, 0.01), Interval(-0.01, 0.01)}, kPaper) ==
+        Verdict::Inside);
+}
+
+TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[pave]") {
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  PaveOptions opt;
+  opt.epsilon = 0.05;
+  opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+  opt.threads = 1;
+  const PaveResult one = pave(*ortho, kPaper, opt);
+  opt.threads = 2;
+  const PaveResult two = pave(*ortho, kPaper, opt);
+  REQUIRE(one.inner.size() == two.inner.size());
+  REQUIRE(one.boundary.size() == two.boundary.size());
+  REQUIRE(one.outer.size() == two.outer.size());
+  for (std::size_t i = 0; i < one.boundary.size(); ++i) {
+    REQUIRE(is_equal(one.boundary[i][0], two.boundary[i][0]));
+    REQUIRE(is_equal(one.boundary[i][1], two.boundary[i][1]));
+    REQUIRE(is_equal(one.boundary[i][2], two.boundary[i][2]));
+  }
+  double sigma = 0;
+  const double mc = monte_carlo_measure(*ortho, kPaper, opt.region, 200000, sigma);
+  CHECK(one.inner_volume.sup() <= mc + 4 * sigma);
+  CHECK(mc - 4 * sigma <= (one.inner_volume + one.boundary_volume).sup());
+  for (const Box& b : one.boundary) CHECK(max_width(b, 3) <= opt.epsilon);
+  CHECK(one.termination == Termination::Converged);
+}
+
+TEST_CASE("planar paving of the UraneSX brackets its dextrous area", "[pave]") {
+  const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
+  PaveOptions opt;
+  opt.epsilon = 0.01;
+  opt.region = urane->workspace_bounds();
+  const PaveResult r = pave(*urane, kPaper, opt);
+  CHECK(r.dimension == 2);
+  double sigma = 0;
+  const double mc = monte_carlo_measure(*urane, kPaper, opt.region, 200000, sigma);
+  CHECK(r.inner_volume.sup() <= mc + 4 * sigma);
+  CHECK(mc - 4 * sigma <= (r.inner_volume + r.boundary_volume).sup());
+  CHECK(r.inner.size() > 100);
+}
+
+TEST_CASE("a time limit still returns a sound paving", "[pave]") {
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  PaveOptions opt;
+  opt.epsilon = 0.001;
+  opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+  opt.max_boxes = 20000;
+  const PaveResult r = pave(*ortho, kPaper, opt);
+  CHECK(r.termination == Termination::BoxLimit);
+  double sigma = 0;
+  const double mc = monte_carlo_measure(*ortho, kPaper, opt.region, 100000, sigma);
+  CHECK(r.inner_volume.sup() <= mc + 4 * sigma);
+  CHECK(mc - 4 * sigma <= (r.inner_volume + r.boundary_volume).sup());
+}
