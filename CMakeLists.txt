@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DEXCUBE_WERROR "Treat warnings as errors in dexcube's own targets" OFF)
-option(DEXCUBE_NATIVE "Compile for the build machine's CPU (-march=native)" OFF)
+# On by default: the outward rounding calls std::fma, a library call unless
+# the target has the instruction. Results do not depend on this option.
+option(DEXCUBE_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 
 include(CTest)
 

@@ -1,0 +1,145 @@
+// Certifier throughput and paving benchmark (docs/performance.md).
+//
+//   build/bench/pave_bench [--runs N] [--quick]
+//
+// Prints markdown tables: box verifications per second on one core, the
+// proof of the paper's Orthoglide cube, and pavings of the Orthoglide over
+// [-1, 1]^3 and of the UraneSX, at 1 and 2 threads. Each time is the median
+// of N runs (default 5) in one process, so ratios are taken in one run.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/pave.hpp"
+#include "dexcube/verify.hpp"
+
+using namespace dexcube;
+
+namespace {
+
+double median_seconds(int runs, const std::function<void()>& work) {
+  std::vector<double> t;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    work();
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+// Boxes of widths 1e-3 .. 0.3 spread over the workspace: the mix a paving
+// and a cube certification see.
+std::vector<Box> random_boxes(const Mechanism& mech, std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Box region = mech.workspace_bounds();
+  std::vector<Box> boxes;
+  for (std::size_t i = 0; i < n; ++i) {
+    Box b = region;
+    const double w = std::pow(10.0, -3.0 + 2.5 * unit(rng));
+    for (int k = 0; k < mech.dimension(); ++k) {
+      const double lo = region[k].inf() + (width(region[k]) - w) * unit(rng);
+      b[k] = Interval(lo, lo + w);
+    }
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 5;
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--quick")) quick = true;
+  }
+  if (quick) runs = 1;
+  const Criteria paper{Interval::enclose("0.5"), Interval::enclose("2")};
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
+
+  std::printf("## Box verification throughput (1 thread, median of %d runs)\n\n", runs);
+  std::printf("| mechanism | verifier | boxes | verifications/s |\n|---|---|---:|---:|\n");
+  for (const Mechanism* mech : {ortho.get(), urane.get()}) {
+    const std::vector<Box> boxes = random_boxes(*mech, quick ? 20000 : 100000);
+    const BoxVerifier verifier(*mech, paper);
+    std::size_t inside = 0;
+    const double t_full = median_seconds(runs, [&] {
+      for (const Box& b : boxes) inside += verifier(b) == Verdict::Inside;
+    });
+    // The paver's path: gradients inherited from a box twice as wide.
+    std::vector<BoxKnowledge> known(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      Box parent = boxes[i];
+      for (int k = 0; k < 3; ++k) {
+        if (!is_thin(parent[k])) parent[k] = Interval(parent[k].inf(), parent[k].sup() + width(parent[k]));
+      }
+      (void)verifier(parent, known[i], 0);
+      known[i].age = 1;
+    }
+    const double t_inherit = median_seconds(runs, [&] {
+      for (std::size_t i = 0; i < boxes.size(); ++i) {
+        BoxKnowledge k = known[i];
+        inside += verifier(boxes[i], k, 1 << 20) == Verdict::Inside;
+      }
+    });
+    std::printf("| %s | full (AD over the box) | %zu | %.0f |\n", mech->name().c_str(), boxes.size(),
+                boxes.size() / t_full);
+    std::printf("| %s | inherited gradients | %zu | %.0f |\n", mech->name().c_str(), boxes.size(),
+                boxes.size() / t_inherit);
+    if (inside == 0) std::printf("(no box inside?)\n");
+  }
+
+  std::printf("\n## Proving the paper's Orthoglide cube (1 thread)\n\n");
+  std::printf("| cube | verdict | boxes | time (ms) |\n|---|---|---:|---:|\n");
+  for (double edge : {0.640, 0.644}) {
+    CertifyResult r;
+    const double t = median_seconds(runs, [&] {
+      r = certify_inside(*ortho, cube_box({0.086, 0.086, 0.086}, edge / 2, 3), paper);
+    });
+    std::printf("| edge %.3f at (0.086, 0.086, 0.086) | %s | %zu | %.2f |\n", edge, to_string(r.verdict),
+                r.boxes, 1e3 * t);
+  }
+
+  std::printf("\n## Paving (median of %d runs)\n\n", runs);
+  std::printf("| mechanism | region | epsilon | peel | threads | time (s) | inner | boundary | "
+              "boxes inner/boundary/outer | verifications |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
+  struct Case {
+    const Mechanism* mech;
+    const char* region_name;
+    Box region;
+    double eps;
+    int peel;
+  };
+  const Box cube{Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+  std::vector<Case> cases{{ortho.get(), "[-1,1]^3", cube, 0.02, 2},
+                          {ortho.get(), "[-1,1]^3", cube, 0.01, 0},
+                          {ortho.get(), "[-1,1]^3", cube, 0.01, 2},
+                          {urane.get(), "workspace bounds", urane->workspace_bounds(), 0.001, 2}};
+  if (quick) cases.erase(cases.begin() + 1);
+  for (const Case& c : cases) {
+    for (int threads : {1, 2}) {
+      PaveResult r;
+      PaveOptions opt;
+      opt.epsilon = c.eps;
+      opt.region = c.region;
+      opt.threads = threads;
+      opt.peel = c.peel;
+      const double t = median_seconds(runs, [&] { r = pave(*c.mech, paper, opt); });
+      std::printf("| %s | %s | %g | %d | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu |\n",
+                  c.mech->name().c_str(), c.region_name, c.eps, c.peel, threads, t, r.inner_volume.inf(),
+                  r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(),
+                  r.verifications);
+    }
+  }
+  return 0;
+}
