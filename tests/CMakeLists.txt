@@ -28,3 +28,6 @@ add_executable(exact_tests
 )
 target_link_libraries(exact_tests PRIVATE dexcube::exact Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 catch_discover_tests(exact_tests TEST_PREFIX "exact/")
+
+# Scenario loader and the dexcube command end to end (tests/scenarios/).
+add_subdirectory(scenarios)

@@ -1,0 +1,31 @@
+# Thin wrappers around CMake. `make run` and `make test` work on a fresh
+# Debian machine: both install the packages dexcube needs first (in the
+# recipe rather than as prerequisites, so that `make -j` keeps the order).
+BUILD_DIR ?= build
+JOBS ?= 2
+
+.PHONY: all deps build run test clean
+
+all: build
+
+deps:
+	scripts/install-deps
+
+build:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# The Orthoglide paved at a coarse accuracy until `solve` can find its
+# largest cube.
+run:
+	scripts/install-deps
+	$(MAKE) --no-print-directory build
+	./$(BUILD_DIR)/dexcube pave scenarios/orthoglide.toml --set task.accuracy=0.02
+
+test:
+	scripts/install-deps
+	$(MAKE) --no-print-directory build
+	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+clean:
+	rm -rf $(BUILD_DIR)

@@ -1,0 +1,57 @@
+// JSON results: the common header every result carries, and a result file
+// that appears only when the run succeeds.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+#include "dexcube/interval.hpp"
+#include "dexcube/scenarios/scenario.hpp"
+
+namespace dexcube::scenarios {
+
+// The version compiled into the library (the CMake project version).
+const char* version();
+
+// [inf, sup]
+nlohmann::json to_json(const Interval& x);
+
+// The double nearest a literal's value, for reports (never for solving):
+// correctly rounded for decimals, the enclosure's midpoint for "p/q".
+double nearest_double(const Real& x);
+
+// The scenario as it was run: file, overrides, and every parameter as the
+// literal it was written as.
+nlohmann::json scenario_json(const Scenario& scenario);
+
+// {"task": task, "dexcube_version", "mechanism": {name, preset, dimension,
+// literals}, "criteria": {...}, "scenario": scenario_json(...)}; a task adds
+// its own results to this object.
+nlohmann::json result_header(const Scenario& scenario, std::string_view task);
+
+// Where --json writes. The path "-" is standard output; any other path
+// gets a temporary file beside it at construction (so an unwritable
+// directory fails before a long run), and commit() renames it into place.
+// Destroyed without commit(), it removes the temporary file, and SIGINT or
+// SIGTERM remove it too: a failed run leaves no result file behind.
+class OutputFile {
+ public:
+  explicit OutputFile(std::string path);  // throws std::runtime_error
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  bool to_stdout() const { return path_ == "-"; }
+  // Writes the JSON (indented, full double precision) and renames the file
+  // into place; throws std::runtime_error on any I/O failure.
+  void commit(const nlohmann::json& result);
+
+ private:
+  std::string path_;
+  std::string temp_;
+  int fd_ = -1;
+};
+
+}  // namespace dexcube::scenarios

@@ -1,0 +1,157 @@
+// Scenario files: which machine, which criterion and which task a run is
+// about, read from TOML and checked completely before anything is solved.
+// The format is documented in docs/scenarios.md.
+//
+// Every real parameter keeps the literal it was written as ("0.086",
+// "3/26") next to an enclosure of its exact value, so that the certifier
+// works with the number the user meant and exact checks can use the text.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dexcube/box.hpp"
+#include "dexcube/criterion.hpp"
+#include "dexcube/interval.hpp"
+#include "dexcube/mechanism.hpp"
+#include "dexcube/models/linear_pkm.hpp"
+
+namespace dexcube::scenarios {
+
+// A scenario that cannot be used. `file` is the scenario path, `key` the
+// dotted key at fault (or `--set KEY` when an override put it there), and
+// what() is the single line "FILE: KEY: message".
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, std::string key, std::string message);
+
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  std::string key_;
+  std::string message_;
+};
+
+// A real parameter: the literal as written (decimal or "p/q"; integers and
+// TOML floats are turned back into their decimal text) and its enclosure.
+struct Real {
+  std::string literal;
+  Interval value;
+};
+
+// Encloses a literal the way the loader does; throws ScenarioError naming
+// `key` when it is not a finite decimal or rational literal.
+Real parse_real(std::string_view literal, const std::string& key);
+
+enum class TaskKind { Verify, Pave, LargestCube, Sweep };
+
+const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep"
+
+struct LegParams {
+  Vec3<Real> direction;
+  Vec3<Real> offset;
+  Real length;
+  int branch = +1;
+};
+
+struct MechanismParams {
+  std::string preset;                   // "orthoglide", "uranesx" or "custom"
+  std::optional<Real> leg_length;       // L; required by both presets
+  std::optional<Real> base_radius;      // uranesx: R
+  std::optional<Real> platform_radius;  // uranesx: r
+  std::string units;                    // echoed, never interpreted
+  std::vector<LegParams> legs;          // custom: exactly three
+};
+
+struct CriteriaParams {
+  Real psi_min;
+  Real psi_max;
+};
+
+struct TaskParams {
+  TaskKind kind = TaskKind::Pave;
+  std::optional<Real> accuracy;              // required except for verify
+  std::vector<std::array<Real, 2>> region;   // `dimension` rows, or empty: workspace bounds
+  int threads = 0;                           // 0: all cores
+  double time_limit = 0.0;                   // seconds; 0: none
+  std::optional<std::size_t> max_boxes;
+  std::vector<Real> center;                  // verify: `dimension` coordinates
+  std::optional<Real> edge;                  // verify: cube edge
+};
+
+struct SweepParams {
+  std::string parameter;    // "mechanism.base_radius", ...
+  bool offsets = false;     // `given` are offsets added to the scenario's value
+  std::vector<Real> given;  // the values or offsets as written
+  std::vector<Real> values; // the parameter at each point (exact sums for offsets)
+  std::vector<Real> paper;  // reference results, one per point (optional)
+  std::vector<std::vector<Real>> paper_centers;  // one centre per point (optional)
+};
+
+struct Reference {
+  std::optional<Real> edge;
+  std::vector<Real> center;  // empty or `dimension` coordinates
+};
+
+// One KEY=VALUE replacement applied to the parsed file before validation.
+// VALUE is TOML; a bare word that is not TOML (uranesx, 7/13) is a string.
+struct Override {
+  std::string key;     // dotted, with [i] for array elements: mechanism.leg[0].length
+  std::string value;
+  std::string origin;  // how errors name it; "--set KEY" when empty
+};
+
+// Splits "KEY=VALUE"; throws ScenarioError when there is no '=' or no key.
+Override parse_override(std::string_view assignment);
+
+// The TOML keys the loader knows, "table.key" (for --help and suggestions).
+const std::vector<std::string>& known_keys();
+
+struct Scenario {
+  std::string file;
+  std::string description;
+  MechanismParams mechanism;
+  CriteriaParams criteria;
+  TaskParams task;
+  std::optional<SweepParams> sweep;
+  std::optional<Reference> reference;
+  std::vector<Override> overrides;  // as applied, in order
+
+  PkmSpec spec;                             // what `model` was built from
+  std::shared_ptr<const Mechanism> model;   // never null in a loaded scenario
+  int dimension = 3;                        // model->dimension()
+};
+
+// Reads and validates a scenario file; throws ScenarioError.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The same from text already in memory; `file` names it in errors.
+Scenario parse_scenario(std::string_view text, const std::string& file,
+                        const std::vector<Override>& overrides = {});
+
+// The criterion as the solver takes it.
+Criteria solver_criteria(const Scenario& scenario);
+
+// task.region as a box containing every row's real interval (outward
+// rounded), or the model's workspace bounds when no region is given.
+Box task_region(const Scenario& scenario);
+
+// The verify cube [c - e/2, c + e/2] from task.center and task.edge, as a
+// box that contains the real cube; throws ScenarioError when either is
+// missing.
+Box task_cube(const Scenario& scenario);
+
+// One scenario per sweep point: the swept parameter replaced by that
+// point's value, the model rebuilt, `sweep` cleared and task.kind kept.
+std::vector<Scenario> sweep_points(const Scenario& scenario);
+
+}  // namespace dexcube::scenarios

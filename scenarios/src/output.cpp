@@ -1,0 +1,195 @@
+#include "dexcube/scenarios/output.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <stdexcept>
+
+#ifndef DEXCUBE_VERSION
+#define DEXCUBE_VERSION "unknown"
+#endif
+
+namespace dexcube::scenarios {
+
+const char* version() { return DEXCUBE_VERSION; }
+
+nlohmann::json to_json(const Interval& x) { return nlohmann::json::array({x.inf(), x.sup()}); }
+
+double nearest_double(const Real& x) {
+  if (x.literal.find('/') == std::string::npos) {
+    std::string_view text = x.literal;
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    double d = 0.0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), d);
+    if (r.ec == std::errc() && r.ptr == text.data() + text.size() && contains(x.value, d)) return d;
+  }
+  return mid(x.value);
+}
+
+namespace {
+
+using nlohmann::json;
+
+json literals(const std::vector<Real>& xs) {
+  json out = json::array();
+  for (const Real& x : xs) out.push_back(x.literal);
+  return out;
+}
+
+json literals(const Vec3<Real>& xs) { return json::array({xs[0].literal, xs[1].literal, xs[2].literal}); }
+
+json mechanism_literals(const MechanismParams& m) {
+  json out = {{"preset", m.preset}};
+  if (m.leg_length) out["leg_length"] = m.leg_length->literal;
+  if (m.base_radius) out["base_radius"] = m.base_radius->literal;
+  if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
+  if (!m.units.empty()) out["units"] = m.units;
+  if (!m.legs.empty()) {
+    json legs = json::array();
+    for (const LegParams& leg : m.legs) {
+      legs.push_back({{"direction", literals(leg.direction)},
+                      {"offset", literals(leg.offset)},
+                      {"length", leg.length.literal},
+                      {"branch", leg.branch}});
+    }
+    out["leg"] = legs;
+  }
+  return out;
+}
+
+json criteria_json(const CriteriaParams& c) {
+  return {{"psi", json::array({c.psi_min.literal, c.psi_max.literal})}};
+}
+
+json task_json(const TaskParams& t) {
+  json out = {{"kind", to_string(t.kind)}, {"threads", t.threads}, {"time_limit", t.time_limit}};
+  if (t.accuracy) out["accuracy"] = t.accuracy->literal;
+  if (!t.region.empty()) {
+    json rows = json::array();
+    for (const auto& row : t.region) rows.push_back({row[0].literal, row[1].literal});
+    out["region"] = rows;
+  }
+  if (t.max_boxes) out["max_boxes"] = *t.max_boxes;
+  if (!t.center.empty()) out["center"] = literals(t.center);
+  if (t.edge) out["edge"] = t.edge->literal;
+  return out;
+}
+
+json sweep_json(const SweepParams& s) {
+  json out = {{"parameter", s.parameter},
+              {s.offsets ? "offsets" : "values", literals(s.given)},
+              {"points", literals(s.values)}};
+  if (!s.paper.empty()) out["paper"] = literals(s.paper);
+  if (!s.paper_centers.empty()) {
+    json centers = json::array();
+    for (const auto& c : s.paper_centers) centers.push_back(literals(c));
+    out["paper_centers"] = centers;
+  }
+  return out;
+}
+
+json reference_json(const Reference& r) {
+  json out = json::object();
+  if (r.edge) out["edge"] = r.edge->literal;
+  if (!r.center.empty()) out["center"] = literals(r.center);
+  return out;
+}
+
+// The temporary file a signal must remove; a fixed buffer because the
+// handler may only make async-signal-safe calls.
+char g_temp_path[4096] = {};
+
+extern "C" void remove_temp_and_reraise(int sig) {
+  if (g_temp_path[0] != '\0') ::unlink(g_temp_path);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+[[noreturn]] void io_error(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+json scenario_json(const Scenario& s) {
+  json overrides = json::array();
+  for (const Override& o : s.overrides) overrides.push_back(o.key + "=" + o.value);
+  json out = {{"file", s.file},
+              {"overrides", overrides},
+              {"mechanism", mechanism_literals(s.mechanism)},
+              {"criteria", criteria_json(s.criteria)},
+              {"task", task_json(s.task)}};
+  if (!s.description.empty()) out["description"] = s.description;
+  if (s.sweep) out["sweep"] = sweep_json(*s.sweep);
+  if (s.reference) out["reference"] = reference_json(*s.reference);
+  return out;
+}
+
+json result_header(const Scenario& s, std::string_view task) {
+  json mechanism = mechanism_literals(s.mechanism);
+  mechanism["name"] = s.model->name();
+  mechanism["dimension"] = s.dimension;
+  json criteria = criteria_json(s.criteria);
+  criteria["psi_enclosure"] = {to_json(s.criteria.psi_min.value), to_json(s.criteria.psi_max.value)};
+  return {{"task", std::string(task)},
+          {"dexcube_version", version()},
+          {"mechanism", mechanism},
+          {"criteria", criteria},
+          {"scenario", scenario_json(s)}};
+}
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) throw std::runtime_error("--json: empty file name");
+  if (to_stdout()) return;
+  temp_ = path_ + ".tmp.XXXXXX";
+  if (temp_.size() >= sizeof g_temp_path) throw std::runtime_error(path_ + ": path too long");
+  fd_ = ::mkstemp(temp_.data());
+  if (fd_ < 0) io_error(path_, "cannot create the result file");
+  std::strcpy(g_temp_path, temp_.c_str());
+  std::signal(SIGINT, remove_temp_and_reraise);
+  std::signal(SIGTERM, remove_temp_and_reraise);
+}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!temp_.empty()) {
+    ::unlink(temp_.c_str());
+    g_temp_path[0] = '\0';
+  }
+}
+
+void OutputFile::commit(const nlohmann::json& result) {
+  const std::string text = result.dump(2) + "\n";
+  if (to_stdout()) {
+    std::cout << text << std::flush;
+    if (!std::cout) throw std::runtime_error("--json -: cannot write to standard output");
+    return;
+  }
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) io_error(temp_, "cannot write");
+    done += static_cast<std::size_t>(n);
+  }
+  // mkstemp makes the file 0600; a result is an ordinary file.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd_, 0666 & ~mask);
+  if (::fsync(fd_) != 0) io_error(temp_, "cannot write");
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) io_error(temp_, "cannot write");
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) io_error(path_, "cannot rename the result into place");
+  temp_.clear();
+  g_temp_path[0] = '\0';
+}
+
+}  // namespace dexcube::scenarios

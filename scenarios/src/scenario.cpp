@@ -1,0 +1,985 @@
+#include "dexcube/scenarios/scenario.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+#include "literal.hpp"
+
+namespace dexcube::scenarios {
+
+ScenarioError::ScenarioError(std::string file, std::string key, std::string message)
+    : std::runtime_error([&] {
+        std::string line;
+        if (!file.empty()) line += file + ": ";
+        if (!key.empty()) line += key + ": ";
+        return line + message;
+      }()),
+      file_(std::move(file)),
+      key_(std::move(key)),
+      message_(std::move(message)) {}
+
+const char* to_string(TaskKind kind) {
+  switch (kind) {
+    case TaskKind::Verify: return "verify";
+    case TaskKind::Pave: return "pave";
+    case TaskKind::LargestCube: return "largest_cube";
+    case TaskKind::Sweep: return "sweep";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// The model refuses directions farther than this from unit length
+// (models/src/linear_pkm.cpp); the loader says so first, with the value.
+constexpr double kUnitTolerance = 1e-12;
+
+// Keys per table, in the order docs/scenarios.md lists them.
+const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
+      {"", {"description", "mechanism", "criteria", "task", "sweep", "reference"}},
+      {"mechanism", {"preset", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
+      {"mechanism.leg", {"direction", "offset", "length", "branch"}},
+      {"criteria", {"psi"}},
+      {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge"}},
+      {"sweep", {"parameter", "values", "offsets", "paper", "paper_centers"}},
+      {"reference", {"edge", "center"}},
+  };
+  return tables;
+}
+
+const std::vector<std::string>& table_keys(const std::string& table) {
+  for (const auto& [name, keys] : schema()) {
+    if (name == table) return keys;
+  }
+  static const std::vector<std::string> none;
+  return none;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      const std::size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
+      row[j] = std::min({up + 1, row[j - 1] + 1, substitute});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string join(const std::string& prefix, std::string_view key) {
+  return prefix.empty() ? std::string(key) : prefix + "." + std::string(key);
+}
+
+std::string indexed(const std::string& key, std::size_t i) {
+  return key + "[" + std::to_string(i) + "]";
+}
+
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::date: return "a date";
+    case toml::node_type::time: return "a time";
+    case toml::node_type::date_time: return "a date-time";
+    case toml::node_type::none: break;
+  }
+  return "nothing";
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::string one_line(std::string_view text) {
+  std::string out;
+  for (char c : trim(text)) {
+    if (c == '\n') {
+      out += "; ";
+    } else if (c != '\r') {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// The shortest decimal that reads back as x: equal to the literal written
+// in the file whenever that literal had at most 15 significant digits.
+std::string shortest_decimal(double x) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, r.ptr);
+}
+
+// The piece of a line between two 1-based columns, which toml++ counts in
+// code points, not bytes.
+std::string_view columns(std::string_view line, std::size_t begin, std::size_t end) {
+  std::size_t column = 1, i = 0, from = std::string_view::npos;
+  while (i <= line.size()) {
+    if (column == begin) from = i;
+    if (column == end) break;
+    if (i == line.size()) return {};
+    ++i;
+    while (i < line.size() && (static_cast<unsigned char>(line[i]) & 0xC0) == 0x80) ++i;
+    ++column;
+  }
+  if (from == std::string_view::npos || column != end) return {};
+  return line.substr(from, i - from);
+}
+
+// Everything the loader needs while reading one scenario: where each
+// parsed buffer came from (for the text of float literals) and which keys
+// an override put there (for naming it in errors).
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  void add_buffer(std::string source_path, std::string text) {
+    buffers_[std::move(source_path)] = std::move(text);
+  }
+  void add_origin(std::string key, std::string origin) {
+    origins_.emplace_back(std::move(key), std::move(origin));
+  }
+
+  // How an error names `key`: the key itself, or the override that set it
+  // or one of its parents.
+  std::string label(const std::string& key) const {
+    for (auto it = origins_.rbegin(); it != origins_.rend(); ++it) {
+      const std::string& k = it->first;
+      if (key == k) return it->second;
+      if (key.size() > k.size() && key.compare(0, k.size(), k) == 0 &&
+          (key[k.size()] == '.' || key[k.size()] == '[')) {
+        return it->second + " (" + key + ")";
+      }
+    }
+    return key;
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    throw ScenarioError(file_, label(key), message);
+  }
+
+  // The decimal text of a TOML float: the token as written when the
+  // source region can be read back and denotes the same double, else the
+  // shortest round-trip decimal (see docs/scenarios.md, "Numbers").
+  std::string float_literal(const toml::value<double>& node) const {
+    const double x = node.get();
+    const toml::source_region& src = node.source();
+    if (src.path && src.begin.line == src.end.line) {
+      const auto buffer = buffers_.find(*src.path);
+      if (buffer != buffers_.end()) {
+        std::string_view text = buffer->second;
+        for (toml::source_index line = 1; line < src.begin.line; ++line) {
+          const auto nl = text.find('\n');
+          if (nl == std::string_view::npos) {
+            text = {};
+            break;
+          }
+          text.remove_prefix(nl + 1);
+        }
+        text = text.substr(0, text.find('\n'));
+        std::string token;
+        for (char c : columns(text, src.begin.column, src.end.column)) {
+          if (c != '_') token += c;
+        }
+        if (!token.empty() && token.front() == '+') token.erase(0, 1);
+        double check = 0.0;
+        const auto r = std::from_chars(token.data(), token.data() + token.size(), check);
+        if (!token.empty() && r.ec == std::errc() && r.ptr == token.data() + token.size() &&
+            check == x) {
+          return token;
+        }
+      }
+    }
+    return shortest_decimal(x);
+  }
+
+ private:
+  std::string file_;
+  std::map<std::string, std::string> buffers_;
+  std::vector<std::pair<std::string, std::string>> origins_;
+};
+
+// ---- typed reads -------------------------------------------------------------
+
+void check_keys(const Reader& r, const toml::table& table, const std::string& schema_name,
+                const std::string& prefix) {
+  const auto& known = table_keys(schema_name);
+  for (const auto& [k, node] : table) {
+    const std::string key(k.str());
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    std::string hint;
+    std::size_t best = std::string::npos;
+    for (const auto& candidate : known) {
+      const std::size_t d = edit_distance(key, candidate);
+      if (d < best && d <= std::max<std::size_t>(2, candidate.size() / 3)) {
+        best = d;
+        hint = "; did you mean '" + join(prefix, candidate) + "'?";
+      }
+    }
+    if (hint.empty()) {
+      for (const auto& [other, keys] : schema()) {
+        if (other != schema_name && std::find(keys.begin(), keys.end(), key) != keys.end()) {
+          hint = "; '" + key + "' belongs in " +
+                 (other.empty() ? std::string("the top level") : "[" + other + "]");
+          break;
+        }
+      }
+    }
+    if (hint.empty()) {
+      hint = "; known keys here:";
+      for (const auto& candidate : known) hint += " " + candidate;
+    }
+    r.fail(join(prefix, key), "unknown key" + hint);
+  }
+}
+
+const toml::table& as_table(const Reader& r, const toml::node& n, const std::string& key) {
+  if (const auto* t = n.as_table()) return *t;
+  r.fail(key, std::string("expected a table, got ") + type_name(n));
+}
+
+const toml::table* optional_table(const Reader& r, const toml::table& parent,
+                                  const std::string& prefix, std::string_view name) {
+  const toml::node* n = parent.get(name);
+  return n ? &as_table(r, *n, join(prefix, name)) : nullptr;
+}
+
+const toml::table& required_table(const Reader& r, const toml::table& parent,
+                                  const std::string& prefix, std::string_view name) {
+  if (const auto* t = optional_table(r, parent, prefix, name)) return *t;
+  r.fail(join(prefix, name), "missing; every scenario needs a [" + join(prefix, name) + "] table");
+}
+
+std::string read_string(const Reader& r, const toml::node& n, const std::string& key) {
+  if (const auto* s = n.as_string()) return s->get();
+  r.fail(key, std::string("expected a string, got ") + type_name(n));
+}
+
+std::int64_t read_integer(const Reader& r, const toml::node& n, const std::string& key) {
+  if (const auto* i = n.as_integer()) return i->get();
+  if (const auto* f = n.as_floating_point()) {
+    const double x = f->get();
+    if (std::isfinite(x) && x == std::trunc(x) && std::fabs(x) < 9.0e15) {
+      return static_cast<std::int64_t>(x);
+    }
+  }
+  r.fail(key, std::string("expected an integer, got ") + type_name(n));
+}
+
+const toml::array& read_array(const Reader& r, const toml::node& n, const std::string& key,
+                              const std::string& what) {
+  if (const auto* a = n.as_array()) return *a;
+  r.fail(key, "expected " + what + ", got " + type_name(n));
+}
+
+Real enclose_literal(const Reader& r, std::string literal, const std::string& key) {
+  Real out;
+  try {
+    out.value = Interval::enclose(literal);
+  } catch (const std::invalid_argument&) {
+    r.fail(key, "expected a decimal or rational literal such as \"0.086\" or \"3/26\", got \"" +
+                    literal + "\"");
+  }
+  if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup())) {
+    r.fail(key, "expected a finite number, got " + literal);
+  }
+  out.literal = std::move(literal);
+  return out;
+}
+
+Real read_real(const Reader& r, const toml::node& n, const std::string& key) {
+  if (const auto* i = n.as_integer()) return enclose_literal(r, std::to_string(i->get()), key);
+  if (const auto* f = n.as_floating_point()) {
+    if (!std::isfinite(f->get())) {
+      r.fail(key, "expected a finite number, got " + shortest_decimal(f->get()));
+    }
+    return enclose_literal(r, r.float_literal(*f), key);
+  }
+  if (const auto* s = n.as_string()) return enclose_literal(r, std::string(trim(s->get())), key);
+  r.fail(key, std::string("expected a number or a string holding a decimal or rational "
+                          "literal (\"3/26\"), got ") +
+                  type_name(n));
+}
+
+std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key) {
+  const toml::array& a = read_array(r, n, key, "an array of numbers");
+  std::vector<Real> out;
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_real(r, a[i], indexed(key, i)));
+  return out;
+}
+
+// A fixed number of reals (a vector or a [min, max] pair).
+std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
+                             std::size_t count, const std::string& what) {
+  const toml::array& a = read_array(r, n, key, what);
+  if (a.size() != count) {
+    r.fail(key, "expected " + what + ", got " + std::to_string(a.size()) +
+                    (a.size() == 1 ? " element" : " elements"));
+  }
+  return read_reals(r, n, key);
+}
+
+void require_positive(const Reader& r, const Real& x, const std::string& key) {
+  if (!certainly_positive(x.value)) r.fail(key, "expected a number > 0, got " + x.literal);
+}
+
+void require_nonnegative(const Reader& r, const Real& x, const std::string& key) {
+  if (!certainly_nonnegative(x.value)) r.fail(key, "expected a number >= 0, got " + x.literal);
+}
+
+std::string quoted_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("\"" + names[i] + "\"");
+  }
+  return out;
+}
+
+std::string closest(std::string_view word, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& name : names) {
+    const std::size_t d = edit_distance(word, name);
+    if (d < best_d && d <= std::max<std::size_t>(2, name.size() / 3)) {
+      best_d = d;
+      best = name;
+    }
+  }
+  return best;
+}
+
+std::string choose(const Reader& r, const toml::node& n, const std::string& key,
+                   const std::vector<std::string>& names) {
+  const std::string value = read_string(r, n, key);
+  if (std::find(names.begin(), names.end(), value) != names.end()) return value;
+  const std::string hint = closest(value, names);
+  r.fail(key, "unknown value \"" + value + "\"; expected " + quoted_list(names) +
+                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+}
+
+// ---- overrides -------------------------------------------------------------
+
+// A word that is not TOML but clearly meant as a string: uranesx, 7/13.
+bool bare_word(std::string_view v) {
+  if (v.empty()) return false;
+  return std::all_of(v.begin(), v.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_+-./", c) != nullptr;
+  });
+}
+
+struct Segment {
+  std::string name;
+  std::vector<std::size_t> indices;
+};
+
+std::vector<Segment> split_key(const Reader& r, const std::string& key) {
+  std::vector<Segment> out;
+  std::size_t i = 0;
+  while (true) {
+    Segment seg;
+    while (i < key.size() && key[i] != '.' && key[i] != '[') seg.name += key[i++];
+    if (seg.name.empty()) r.fail(key, "malformed key: expected NAME(.NAME)*, with [i] for elements");
+    while (i < key.size() && key[i] == '[') {
+      const auto close = key.find(']', i);
+      std::size_t index = 0;
+      const char* first = key.data() + i + 1;
+      const char* last = close == std::string::npos ? first : key.data() + close;
+      const auto res = std::from_chars(first, last, index);
+      if (close == std::string::npos || first == last || res.ptr != last) {
+        r.fail(key, "malformed key: expected an element index such as leg[0]");
+      }
+      seg.indices.push_back(index);
+      i = close + 1;
+    }
+    out.push_back(std::move(seg));
+    if (i == key.size()) break;
+    if (key[i] != '.') r.fail(key, "malformed key: expected '.' after ']'");
+    ++i;
+  }
+  return out;
+}
+
+// Moves `value` into `root` at `key`, creating tables on the way.
+void place(const Reader& r, toml::table& root, const std::string& key, toml::node& value) {
+  const std::vector<Segment> segments = split_key(r, key);
+  toml::table* table = &root;
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    const Segment& seg = segments[s];
+    const bool last = s + 1 == segments.size();
+    if (last && seg.indices.empty()) {
+      value.visit([&](auto& v) { table->insert_or_assign(seg.name, std::move(v)); });
+      return;
+    }
+    toml::node* node = table->get(seg.name);
+    if (node == nullptr) {
+      if (!seg.indices.empty()) r.fail(key, "no array '" + seg.name + "' to index");
+      table->insert(seg.name, toml::table{});
+      node = table->get(seg.name);
+    }
+    for (std::size_t k = 0; k < seg.indices.size(); ++k) {
+      toml::array* array = node->as_array();
+      const std::size_t index = seg.indices[k];
+      if (array == nullptr) r.fail(key, "'" + seg.name + "' is not an array");
+      if (index >= array->size()) {
+        r.fail(key, "'" + seg.name + "' has " + std::to_string(array->size()) +
+                        " elements, no element " + std::to_string(index));
+      }
+      if (last && k + 1 == seg.indices.size()) {
+        value.visit([&](auto& v) { array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index), std::move(v)); });
+        return;
+      }
+      node = array->get(index);
+    }
+    table = node->as_table();
+    if (table == nullptr) r.fail(key, "'" + seg.name + "' is " + type_name(*node) + ", not a table");
+  }
+}
+
+void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_t index) {
+  const std::string origin = ov.origin.empty() ? "--set " + ov.key : ov.origin;
+  r.add_origin(ov.key, origin);
+  const std::string source = "\x1f override " + std::to_string(index);
+  std::string text = "v = " + ov.value;
+  toml::table parsed;
+  try {
+    parsed = toml::parse(std::string_view(text), std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    if (!bare_word(ov.value)) {
+      r.fail(ov.key, "cannot read '" + ov.value + "' as a TOML value (" +
+                         one_line(e.description()) + "); quote strings: KEY='\"text\"'");
+    }
+    text = "v = \"" + ov.value + "\"";
+    parsed = toml::parse(std::string_view(text), std::string_view(source));
+  }
+  if (parsed.size() != 1 || !parsed.contains("v")) {
+    r.fail(ov.key, "expected a single TOML value, got '" + ov.value + "'");
+  }
+  r.add_buffer(source, text);
+  place(r, root, ov.key, *parsed.get("v"));
+}
+
+// ---- sections ----------------------------------------------------------------
+
+const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom"};
+const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep"};
+// Parameters a sweep may vary, and the presets that have them.
+const std::vector<std::string> kSweepable = {"mechanism.leg_length", "mechanism.base_radius",
+                                             "mechanism.platform_radius"};
+
+LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
+                   const std::optional<Real>& default_length) {
+  const toml::table& t = as_table(r, n, key);
+  check_keys(r, t, "mechanism.leg", key);
+  LegParams leg;
+  const std::string vec = "an array of 3 numbers [x, y, z]";
+  for (const char* name : {"direction", "offset"}) {
+    const std::string k = join(key, name);
+    const toml::node* v = t.get(name);
+    if (v == nullptr) r.fail(k, std::string("missing; every leg needs a ") + name + " " + vec);
+    const std::vector<Real> xyz = read_reals(r, *v, k, 3, vec);
+    Vec3<Real>& dst = std::string_view(name) == "direction" ? leg.direction : leg.offset;
+    for (int i = 0; i < 3; ++i) dst[static_cast<std::size_t>(i)] = xyz[static_cast<std::size_t>(i)];
+  }
+  const Interval norm_sq =
+      sqr(leg.direction[0].value) + sqr(leg.direction[1].value) + sqr(leg.direction[2].value);
+  if (!contains(norm_sq, 1.0) && !(std::fabs(mid(norm_sq) - 1.0) < kUnitTolerance)) {
+    std::ostringstream got;
+    got.precision(17);
+    got << mid(norm_sq);
+    r.fail(join(key, "direction"),
+           "expected a unit vector (|e|^2 = 1 within 1e-12), got |e|^2 = " + got.str() +
+               "; write the components with at least 13 significant digits or as exact "
+               "values such as \"3/5\"");
+  }
+  if (const toml::node* v = t.get("length")) {
+    leg.length = read_real(r, *v, join(key, "length"));
+  } else if (default_length) {
+    leg.length = *default_length;
+  } else {
+    r.fail(join(key, "length"), "missing; give the leg a length or set mechanism.leg_length");
+  }
+  require_positive(r, leg.length, join(key, "length"));
+  if (const toml::node* v = t.get("branch")) {
+    const std::int64_t b = read_integer(r, *v, join(key, "branch"));
+    if (b != 1 && b != -1) r.fail(join(key, "branch"), "expected 1 or -1, got " + std::to_string(b));
+    leg.branch = static_cast<int>(b);
+  }
+  return leg;
+}
+
+MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
+  const toml::table& t = required_table(r, root, "", "mechanism");
+  check_keys(r, t, "mechanism", "mechanism");
+  MechanismParams m;
+  const toml::node* preset = t.get("preset");
+  if (preset == nullptr) r.fail("mechanism.preset", "missing; expected " + quoted_list(kPresets));
+  m.preset = choose(r, *preset, "mechanism.preset", kPresets);
+  if (const toml::node* v = t.get("units")) m.units = read_string(r, *v, "mechanism.units");
+
+  auto optional_real = [&](const char* name) -> std::optional<Real> {
+    if (const toml::node* v = t.get(name)) return read_real(r, *v, join("mechanism", name));
+    return std::nullopt;
+  };
+  m.leg_length = optional_real("leg_length");
+  m.base_radius = optional_real("base_radius");
+  m.platform_radius = optional_real("platform_radius");
+  if (m.leg_length) require_positive(r, *m.leg_length, "mechanism.leg_length");
+  if (m.base_radius) require_positive(r, *m.base_radius, "mechanism.base_radius");
+  if (m.platform_radius) require_nonnegative(r, *m.platform_radius, "mechanism.platform_radius");
+
+  const std::string only_for = "only used by preset ";
+  if (m.preset != "custom" && !m.leg_length) {
+    r.fail("mechanism.leg_length", "missing; preset \"" + m.preset + "\" needs the leg length L");
+  }
+  if (m.preset == "uranesx") {
+    if (!m.base_radius) r.fail("mechanism.base_radius", "missing; preset \"uranesx\" needs R");
+    if (!m.platform_radius) {
+      r.fail("mechanism.platform_radius", "missing; preset \"uranesx\" needs r");
+    }
+  } else {
+    if (m.base_radius) r.fail("mechanism.base_radius", only_for + "\"uranesx\"");
+    if (m.platform_radius) r.fail("mechanism.platform_radius", only_for + "\"uranesx\"");
+  }
+  const toml::node* legs = t.get("leg");
+  if (m.preset == "custom") {
+    const std::string what = "three [[mechanism.leg]] tables";
+    if (legs == nullptr) r.fail("mechanism.leg", "missing; preset \"custom\" needs " + what);
+    const toml::array& a = read_array(r, *legs, "mechanism.leg", what);
+    if (a.size() != 3) {
+      r.fail("mechanism.leg", "expected " + what + ", got " + std::to_string(a.size()));
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      m.legs.push_back(read_leg(r, a[i], indexed("mechanism.leg", i), m.leg_length));
+    }
+  } else if (legs != nullptr) {
+    r.fail("mechanism.leg", only_for + "\"custom\"");
+  }
+  return m;
+}
+
+CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
+  const toml::table& t = required_table(r, root, "", "criteria");
+  check_keys(r, t, "criteria", "criteria");
+  const toml::node* psi = t.get("psi");
+  const std::string what = "[psi_min, psi_max]";
+  if (psi == nullptr) r.fail("criteria.psi", "missing; expected " + what);
+  const std::vector<Real> bounds = read_reals(r, *psi, "criteria.psi", 2, what);
+  CriteriaParams c{bounds[0], bounds[1]};
+  if (!certainly_positive(c.psi_min.value)) {
+    r.fail("criteria.psi", "expected psi_min > 0, got " + c.psi_min.literal);
+  }
+  if (!certainly_less(c.psi_min.value, c.psi_max.value)) {
+    r.fail("criteria.psi", "expected psi_min < psi_max, got [" + c.psi_min.literal + ", " +
+                               c.psi_max.literal + "]");
+  }
+  return c;
+}
+
+TaskParams read_task(const Reader& r, const toml::table& root) {
+  const toml::table& t = required_table(r, root, "", "task");
+  check_keys(r, t, "task", "task");
+  TaskParams task;
+  const toml::node* kind = t.get("kind");
+  if (kind == nullptr) r.fail("task.kind", "missing; expected " + quoted_list(kKinds));
+  const std::string k = choose(r, *kind, "task.kind", kKinds);
+  task.kind = k == "verify"         ? TaskKind::Verify
+              : k == "pave"         ? TaskKind::Pave
+              : k == "largest_cube" ? TaskKind::LargestCube
+                                    : TaskKind::Sweep;
+
+  if (const toml::node* v = t.get("accuracy")) {
+    task.accuracy = read_real(r, *v, "task.accuracy");
+    require_positive(r, *task.accuracy, "task.accuracy");
+  } else if (task.kind != TaskKind::Verify) {
+    r.fail("task.accuracy", "missing; task kind \"" + k + "\" needs an accuracy > 0");
+  }
+  if (const toml::node* v = t.get("region")) {
+    const std::string what = "rows [min, max], one per coordinate";
+    const toml::array& rows = read_array(r, *v, "task.region", "an array of " + what);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::string key = indexed("task.region", i);
+      const std::vector<Real> row = read_reals(r, rows[i], key, 2, "a row [min, max]");
+      if (!certainly_less(row[0].value, row[1].value)) {
+        r.fail(key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+      }
+      task.region.push_back({row[0], row[1]});
+    }
+  }
+  if (const toml::node* v = t.get("threads")) {
+    const std::int64_t n = read_integer(r, *v, "task.threads");
+    if (n < 0 || n > 4096) {
+      r.fail("task.threads", "expected 0 (all cores) to 4096, got " + std::to_string(n));
+    }
+    task.threads = static_cast<int>(n);
+  }
+  if (const toml::node* v = t.get("time_limit")) {
+    const Real limit = read_real(r, *v, "task.time_limit");
+    require_nonnegative(r, limit, "task.time_limit");
+    task.time_limit = mid(limit.value);
+  }
+  if (const toml::node* v = t.get("max_boxes")) {
+    const std::int64_t n = read_integer(r, *v, "task.max_boxes");
+    if (n <= 0) r.fail("task.max_boxes", "expected an integer > 0, got " + std::to_string(n));
+    task.max_boxes = static_cast<std::size_t>(n);
+  }
+  if (const toml::node* v = t.get("center")) task.center = read_reals(r, *v, "task.center");
+  if (const toml::node* v = t.get("edge")) {
+    task.edge = read_real(r, *v, "task.edge");
+    require_positive(r, *task.edge, "task.edge");
+  }
+  return task;
+}
+
+std::optional<Real> base_value(const MechanismParams& m, const std::string& parameter) {
+  if (parameter == "mechanism.leg_length") return m.leg_length;
+  if (parameter == "mechanism.base_radius") return m.base_radius;
+  if (parameter == "mechanism.platform_radius") return m.platform_radius;
+  return std::nullopt;
+}
+
+void set_value(MechanismParams& m, const std::string& parameter, const Real& x) {
+  if (parameter == "mechanism.leg_length") m.leg_length = x;
+  if (parameter == "mechanism.base_radius") m.base_radius = x;
+  if (parameter == "mechanism.platform_radius") m.platform_radius = x;
+}
+
+std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
+                                      const MechanismParams& m, TaskKind kind) {
+  const toml::table* t = optional_table(r, root, "", "sweep");
+  if (t == nullptr) {
+    if (kind == TaskKind::Sweep) {
+      r.fail("sweep", "missing; task kind \"sweep\" needs a [sweep] table");
+    }
+    return std::nullopt;
+  }
+  check_keys(r, *t, "sweep", "sweep");
+  SweepParams s;
+  const toml::node* p = t->get("parameter");
+  if (p == nullptr) r.fail("sweep.parameter", "missing; expected " + quoted_list(kSweepable));
+  s.parameter = choose(r, *p, "sweep.parameter", kSweepable);
+  const std::optional<Real> base = base_value(m, s.parameter);
+  if (!base) {
+    r.fail("sweep.parameter", "preset \"" + m.preset + "\" has no " + s.parameter);
+  }
+  const toml::node* values = t->get("values");
+  const toml::node* offsets = t->get("offsets");
+  if ((values == nullptr) == (offsets == nullptr)) {
+    r.fail(values ? "sweep.offsets" : "sweep.values",
+           "give exactly one of sweep.values (the parameter itself) or sweep.offsets (added to "
+           "its scenario value)");
+  }
+  s.offsets = offsets != nullptr;
+  const std::string key = s.offsets ? "sweep.offsets" : "sweep.values";
+  s.given = read_reals(r, s.offsets ? *offsets : *values, key);
+  if (s.given.empty()) r.fail(key, "expected at least one value");
+  for (std::size_t i = 0; i < s.given.size(); ++i) {
+    Real x = s.given[i];
+    if (s.offsets) {
+      // R' = R + lambda, kept exact so the point is still a literal.
+      std::string sum;
+      try {
+        sum = add_literals(base->literal, s.given[i].literal);
+      } catch (const std::invalid_argument& e) {
+        r.fail(indexed(key, i), e.what());
+      }
+      x = enclose_literal(r, sum, indexed(key, i));
+      x.value = intersect(x.value, base->value + s.given[i].value);
+    }
+    if (s.parameter == "mechanism.platform_radius") {
+      require_nonnegative(r, x, indexed(key, i));
+    } else {
+      require_positive(r, x, indexed(key, i));
+    }
+    s.values.push_back(std::move(x));
+  }
+  if (const toml::node* v = t->get("paper")) {
+    s.paper = read_reals(r, *v, "sweep.paper");
+    if (s.paper.size() != s.values.size()) {
+      r.fail("sweep.paper", "expected " + std::to_string(s.values.size()) +
+                                " values, one per sweep point, got " +
+                                std::to_string(s.paper.size()));
+    }
+  }
+  if (const toml::node* v = t->get("paper_centers")) {
+    const toml::array& a = read_array(r, *v, "sweep.paper_centers", "an array of centres");
+    if (a.size() != s.values.size()) {
+      r.fail("sweep.paper_centers", "expected " + std::to_string(s.values.size()) +
+                                        " centres, one per sweep point, got " +
+                                        std::to_string(a.size()));
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      s.paper_centers.push_back(read_reals(r, a[i], indexed("sweep.paper_centers", i)));
+    }
+  }
+  return s;
+}
+
+std::optional<Reference> read_reference(const Reader& r, const toml::table& root) {
+  const toml::table* t = optional_table(r, root, "", "reference");
+  if (t == nullptr) return std::nullopt;
+  check_keys(r, *t, "reference", "reference");
+  Reference ref;
+  if (const toml::node* v = t->get("edge")) {
+    ref.edge = read_real(r, *v, "reference.edge");
+    require_positive(r, *ref.edge, "reference.edge");
+  }
+  if (const toml::node* v = t->get("center")) ref.center = read_reals(r, *v, "reference.center");
+  return ref;
+}
+
+// ---- the model ---------------------------------------------------------------
+
+PkmSpec build_spec(const MechanismParams& m) {
+  if (m.preset == "orthoglide") return orthoglide_spec(m.leg_length->literal);
+  if (m.preset == "uranesx") {
+    return uranesx_spec(m.leg_length->literal, m.base_radius->literal, m.platform_radius->literal);
+  }
+  PkmSpec spec;
+  spec.name = "custom";
+  spec.has_exact = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LegParams& leg = m.legs[i];
+    LegSpec& out = spec.legs[i];
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.direction[k] = leg.direction[k].value;
+      out.offset[k] = leg.offset[k].value;
+    }
+    out.length = leg.length.value;
+    out.branch = leg.branch;
+    // Exact cylinders exist when e_i is a signed coordinate axis; the axis
+    // passes through p = -offset (clearance = L^2 - |(p + offset) perp|^2).
+    int axis = -1;
+    for (int k = 0; k < 3; ++k) {
+      const Interval& e = leg.direction[static_cast<std::size_t>(k)].value;
+      if (is_thin(e) && std::fabs(e.inf()) == 1.0) axis = k;
+    }
+    if (axis < 0) {
+      spec.has_exact = false;
+      continue;
+    }
+    ExactCylinder& cyl = spec.exact[i];
+    cyl.axis = axis;
+    cyl.length = leg.length.literal;
+    for (std::size_t k = 0; k < 3; ++k) {
+      cyl.rational[k] =
+          static_cast<int>(k) == axis ? "0" : negate_literal(leg.offset[k].literal);
+      cyl.sqrt3[k] = "0";
+    }
+  }
+  return spec;
+}
+
+void build_model(const Reader& r, Scenario& s, const std::string& key) {
+  try {
+    s.spec = build_spec(s.mechanism);
+    s.model = std::shared_ptr<const Mechanism>(make_mechanism(s.spec));
+  } catch (const std::invalid_argument& e) {
+    r.fail(key, one_line(e.what()));
+  }
+  s.dimension = s.model->dimension();
+}
+
+std::string coordinates(int dim) { return dim == 2 ? "(x, y)" : "(x, y, z)"; }
+
+std::string planar_note(const Scenario& s) {
+  return s.dimension == 2 ? " for the planar " + s.model->name() : "";
+}
+
+void check_point(const Reader& r, const Scenario& s, const std::vector<Real>& point,
+                 const std::string& key) {
+  if (point.size() != static_cast<std::size_t>(s.dimension)) {
+    r.fail(key, "expected " + std::to_string(s.dimension) + " coordinates " +
+                    coordinates(s.dimension) + planar_note(s) + ", got " +
+                    std::to_string(point.size()));
+  }
+}
+
+void check_dimensions(const Reader& r, const Scenario& s) {
+  if (!s.task.region.empty() && s.task.region.size() != static_cast<std::size_t>(s.dimension)) {
+    r.fail("task.region", "expected " + std::to_string(s.dimension) + " rows " +
+                              (s.dimension == 2 ? "[[xmin, xmax], [ymin, ymax]]"
+                                                : "[[xmin, xmax], [ymin, ymax], [zmin, zmax]]") +
+                              planar_note(s) + ", got " + std::to_string(s.task.region.size()));
+  }
+  if (!s.task.center.empty()) check_point(r, s, s.task.center, "task.center");
+  if (s.reference && !s.reference->center.empty()) {
+    check_point(r, s, s.reference->center, "reference.center");
+  }
+  if (s.sweep) {
+    for (std::size_t i = 0; i < s.sweep->paper_centers.size(); ++i) {
+      check_point(r, s, s.sweep->paper_centers[i], indexed("sweep.paper_centers", i));
+    }
+  }
+}
+
+Scenario sweep_point(const Scenario& s, std::size_t i) {
+  Scenario p = s;
+  set_value(p.mechanism, s.sweep->parameter, s.sweep->values[i]);
+  if (s.task.kind == TaskKind::Sweep) p.task.kind = TaskKind::LargestCube;
+  if (!s.sweep->paper.empty() || !s.sweep->paper_centers.empty()) {
+    Reference ref;
+    if (!s.sweep->paper.empty()) ref.edge = s.sweep->paper[i];
+    if (!s.sweep->paper_centers.empty()) ref.center = s.sweep->paper_centers[i];
+    p.reference = ref;
+  }
+  p.sweep.reset();
+  return p;
+}
+
+std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw ScenarioError(path, "", "cannot read the scenario: no such file");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ScenarioError(path, "", "cannot read the scenario: it is a directory");
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in) throw ScenarioError(path, "", std::string("cannot read the scenario: ") + std::strerror(errno));
+  return text.str();
+}
+
+}  // namespace
+
+Real parse_real(std::string_view literal, const std::string& key) {
+  return enclose_literal(Reader(""), std::string(trim(literal)), key);
+}
+
+Override parse_override(std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  const std::string_view key = trim(assignment.substr(0, eq));
+  if (eq == std::string_view::npos || key.empty()) {
+    throw ScenarioError("", "--set " + std::string(assignment),
+                        "expected KEY=VALUE, such as task.accuracy=1e-4");
+  }
+  const std::string_view value = trim(assignment.substr(eq + 1));
+  if (value.empty()) {
+    throw ScenarioError("", "--set " + std::string(key), "missing VALUE after '='");
+  }
+  return Override{std::string(key), std::string(value), ""};
+}
+
+const std::vector<std::string>& known_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> out;
+    for (const auto& [table, names] : schema()) {
+      for (const auto& name : names) out.push_back(join(table, name));
+    }
+    return out;
+  }();
+  return keys;
+}
+
+Scenario parse_scenario(std::string_view text, const std::string& file,
+                        const std::vector<Override>& overrides) {
+  Reader r(file);
+  const std::string source = "\x1f file";
+  r.add_buffer(source, std::string(text));
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    throw ScenarioError(file,
+                        "line " + std::to_string(at.line) + ", column " + std::to_string(at.column),
+                        "invalid TOML: " + one_line(e.description()));
+  }
+  for (std::size_t i = 0; i < overrides.size(); ++i) apply_override(r, root, overrides[i], i);
+
+  check_keys(r, root, "", "");
+  Scenario s;
+  s.file = file;
+  s.overrides = overrides;
+  if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
+  s.mechanism = read_mechanism(r, root);
+  s.criteria = read_criteria(r, root);
+  s.task = read_task(r, root);
+  s.sweep = read_sweep(r, root, s.mechanism, s.task.kind);
+  s.reference = read_reference(r, root);
+  build_model(r, s, "mechanism");
+  check_dimensions(r, s);
+  if (s.sweep) {
+    const std::string key = s.sweep->offsets ? "sweep.offsets" : "sweep.values";
+    for (std::size_t i = 0; i < s.sweep->values.size(); ++i) {
+      Scenario point = sweep_point(s, i);
+      build_model(r, point, indexed(key, i));
+    }
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_scenario(read_file(path), path, overrides);
+}
+
+Criteria solver_criteria(const Scenario& scenario) {
+  return Criteria{scenario.criteria.psi_min.value, scenario.criteria.psi_max.value};
+}
+
+Box task_region(const Scenario& scenario) {
+  if (scenario.task.region.empty()) return scenario.model->workspace_bounds();
+  Box box{Interval(0.0), Interval(0.0), Interval(0.0)};
+  for (std::size_t k = 0; k < scenario.task.region.size(); ++k) {
+    const auto& row = scenario.task.region[k];
+    box[k] = Interval(row[0].value.inf(), row[1].value.sup());
+  }
+  return box;
+}
+
+Box task_cube(const Scenario& scenario) {
+  const std::string file = scenario.file;
+  if (scenario.task.center.empty()) {
+    throw ScenarioError(file, "task.center", "missing; verifying a cube needs its centre");
+  }
+  if (!scenario.task.edge) {
+    throw ScenarioError(file, "task.edge", "missing; verifying a cube needs its edge length");
+  }
+  // cube_box() takes a double centre; a decimal centre such as 0.086 is not
+  // one, so the box is built from the enclosures to contain the real cube.
+  const Interval h = scenario.task.edge->value * Interval(0.5);
+  Box box{Interval(0.0), Interval(0.0), Interval(0.0)};
+  for (std::size_t k = 0; k < scenario.task.center.size(); ++k) {
+    const Interval& c = scenario.task.center[k].value;
+    box[k] = Interval((c - h).inf(), (c + h).sup());
+  }
+  return box;
+}
+
+std::vector<Scenario> sweep_points(const Scenario& scenario) {
+  std::vector<Scenario> points;
+  if (!scenario.sweep) return points;
+  const Reader r(scenario.file);
+  for (std::size_t i = 0; i < scenario.sweep->values.size(); ++i) {
+    Scenario p = sweep_point(scenario, i);
+    build_model(r, p, indexed(scenario.sweep->offsets ? "sweep.offsets" : "sweep.values", i));
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+}  // namespace dexcube::scenarios

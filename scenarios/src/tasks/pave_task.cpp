@@ -1,0 +1,106 @@
+// dexcube pave: the dextrous workspace as inner, boundary and outer boxes
+// (paper §4.2).
+#include <fmt/core.h>
+
+#include <string>
+#include <vector>
+
+#include "dexcube/pave.hpp"
+#include "dexcube/scenarios/output.hpp"
+#include "progress.hpp"
+#include "task.hpp"
+
+namespace dexcube::scenarios {
+namespace {
+
+nlohmann::json box_list(const std::vector<Box>& boxes, int dim) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Box& b : boxes) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int k = 0; k < dim; ++k) rows.push_back(to_json(b[static_cast<std::size_t>(k)]));
+    out.push_back(std::move(rows));
+  }
+  return out;
+}
+
+std::string region_text(const Box& region, int dim) {
+  std::string out;
+  for (int k = 0; k < dim; ++k) {
+    const Interval& x = region[static_cast<std::size_t>(k)];
+    out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json run_pave(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  if (!s.task.accuracy) {
+    throw ScenarioError(s.file, "task.accuracy", "missing; paving needs an accuracy > 0");
+  }
+  const int dim = s.dimension;
+  const char* measure = dim == 2 ? "area" : "volume";
+
+  PaveOptions options;
+  // The enclosure's lower end: boundary boxes are then no wider than the
+  // literal the user wrote, whatever its binary rounding.
+  options.epsilon = s.task.accuracy->value.inf();
+  options.region = task_region(s);
+  options.threads = s.task.threads;
+  options.time_limit = s.task.time_limit;
+  if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+  ProgressLine progress(ctx.show_progress);
+  if (ctx.show_progress) {
+    options.progress = [&progress, measure](const PaveProgress& p) {
+      progress.show(fmt::format("pave: {:.1f} s, {} boxes done, {} pending, inner {} {:.6g}, "
+                                "boundary {:.6g}",
+                                p.seconds, p.boxes_done, p.boxes_pending, measure,
+                                p.inner_volume, p.boundary_volume));
+    };
+  }
+  const PaveResult r = pave(*s.model, solver_criteria(s), options);
+  progress.clear();
+
+  fmt::print(ctx.report, "dexcube pave: {} ({}D), psi in [{}, {}], epsilon {}\n", s.model->name(),
+             dim, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+             s.task.accuracy->literal);
+  fmt::print(ctx.report, "  region {}\n", region_text(options.region, dim));
+  fmt::print(ctx.report, "  inner {:<9} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
+             r.inner_volume.inf(), r.inner_volume.inf(), r.inner_volume.sup());
+  fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
+             r.boundary_volume.inf(), r.boundary_volume.inf(), r.boundary_volume.sup());
+  fmt::print(ctx.report, "  boxes: {} inner, {} boundary, {} outer\n", r.inner.size(),
+             r.boundary.size(), r.outer.size());
+  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}\n",
+             to_string(r.termination), r.verifications, r.seconds, r.threads,
+             r.threads == 1 ? "" : "s");
+
+  nlohmann::json out = result_header(s, "pave");
+  out["dimension"] = dim;
+  out["epsilon"] = options.epsilon;
+  out["region"] = box_list({options.region}, dim)[0];
+  // Volumes for every dimension (for a planar machine they are areas), so
+  // scripts can read one key; the enclosures are outward rounded sums.
+  out["inner_volume"] = r.inner_volume.inf();
+  out["inner_volume_enclosure"] = to_json(r.inner_volume);
+  out["boundary_volume"] = r.boundary_volume.inf();
+  out["boundary_volume_enclosure"] = to_json(r.boundary_volume);
+  if (dim == 2) {
+    out["inner_area"] = r.inner_volume.inf();
+    out["inner_area_enclosure"] = to_json(r.inner_volume);
+    out["boundary_area"] = r.boundary_volume.inf();
+    out["boundary_area_enclosure"] = to_json(r.boundary_volume);
+  }
+  out["boxes"] = {{"inner", r.inner.size()}, {"boundary", r.boundary.size()}, {"outer", r.outer.size()}};
+  out["termination"] = to_string(r.termination);
+  out["stats"] = {{"seconds", r.seconds}, {"threads", r.threads}, {"verifications", r.verifications}};
+  if (ctx.flags.write_boxes) {
+    out["inner_boxes"] = box_list(r.inner, dim);
+    out["boundary_boxes"] = box_list(r.boundary, dim);
+    out["outer_boxes"] = box_list(r.outer, dim);
+  }
+  return out;
+}
+
+}  // namespace dexcube::scenarios

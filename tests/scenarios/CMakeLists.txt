@@ -1,0 +1,171 @@
+# Scenario loader unit tests, and the dexcube command end to end.
+
+add_executable(scenarios_tests
+  ${PROJECT_SOURCE_DIR}/tests/main.cpp
+  scenario_test.cpp
+)
+target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
+target_compile_definitions(scenarios_tests PRIVATE
+  DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  DEXCUBE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  DEXCUBE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(scenarios_tests TEST_PREFIX "scenarios/")
+
+# One CTest case per command line (as nlopt does), checked by run_cli.cmake.
+#   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex]
+#                    [JSON] [STDOUT_JSON] [NO_OUTPUT] [CHECKS check...]
+#                    ARGS arg...)
+# JSON adds --json FILE and reads FILE back; STDOUT_JSON reads the JSON
+# from standard output (the ARGS say --json -); NO_OUTPUT adds --json FILE
+# and requires that FILE is not created.
+set(DEXCUBE_CLI_DIR ${CMAKE_CURRENT_BINARY_DIR}/cli)
+file(MAKE_DIRECTORY ${DEXCUBE_CLI_DIR})
+set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(dexcube_cli_test name)
+  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
+  set(defs "")
+  set(args ${T_ARGS})
+  set(out ${DEXCUBE_CLI_DIR}/${name}.json)
+  if(DEFINED T_STATUS)
+    list(APPEND defs "-DEXPECT_STATUS=${T_STATUS}")
+  endif()
+  if(DEFINED T_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${T_STDERR}")
+  endif()
+  if(DEFINED T_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+  endif()
+  if(T_JSON)
+    list(APPEND defs "-DJSON=${out}")
+    list(APPEND args --json ${out})
+  elseif(T_STDOUT_JSON)
+    list(APPEND defs "-DJSON=-")
+  endif()
+  if(T_NO_OUTPUT)
+    list(APPEND defs "-DNO_OUTPUT=${out}")
+    list(APPEND args --json ${out})
+  endif()
+  if(T_CHECKS)
+    list(JOIN T_CHECKS "&&" checks)
+    list(APPEND defs "-DCHECKS=${checks}")
+  endif()
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake
+            -- $<TARGET_FILE:dexcube> ${args})
+  if(NOT DEFINED T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+# ---- shipped scenarios load ---------------------------------------------------
+foreach(s orthoglide uranesx orthoglide-pave uranesx-sweep)
+  dexcube_cli_test(check_${s} JSON
+    ARGS check ${SCN}/${s}.toml
+    CHECKS task==check "dexcube_version=~^[0-9]+[.][0-9]+" scenario.file=~${s}[.]toml$)
+endforeach()
+
+# ---- verify -------------------------------------------------------------------
+# The paper's Orthoglide cube (edge 0.644 at 0.086, 0.086, 0.086, §4.4),
+# slightly shrunk: proven inside by bisecting it.
+dexcube_cli_test(verify_orthoglide_paper_cube JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 --bisect
+  CHECKS task==verify verdict==inside method==certify_inside mechanism.name==orthoglide
+         mechanism.dimension==3 center_literal.0==0.086 edge_literal==0.64 edge==0.64
+         scenario.reference.edge==0.644 criteria.psi.0==0.5 "stats.verifications>0")
+# One verification of the same cube may fail to decide, never say outside.
+dexcube_cli_test(verify_orthoglide_paper_cube_single JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64
+  CHECKS method==verify "verdict=~^(inside|unknown)$")
+# The same cube through preset = "custom" and `solve` (task.kind = verify).
+dexcube_cli_test(solve_custom_orthoglide_cube JSON
+  ARGS solve ${DATA}/custom-orthoglide.toml
+  CHECKS task==verify mechanism.preset==custom "verdict=~^(inside|unknown)$")
+# Edge 1.2 at the origin reaches corners that are not dextrous: never inside.
+dexcube_cli_test(verify_orthoglide_big_cube JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2
+  CHECKS "verdict=~^(outside|unknown)$")
+dexcube_cli_test(verify_orthoglide_big_cube_bisect JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2 --bisect
+  CHECKS "verdict=~^(outside|unknown)$")
+# A cube wholly outside the workspace.
+dexcube_cli_test(verify_orthoglide_far_cube JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5
+  CHECKS verdict==outside)
+# The UraneSX is planar: a square, two coordinates.
+dexcube_cli_test(verify_uranesx_square JSON
+  ARGS verify ${SCN}/uranesx.toml --center -0.0178,-0.0045 --edge 0.4 --bisect
+  CHECKS verdict==inside mechanism.dimension==2 mechanism.base_radius==7/13
+         mechanism.platform_radius==3/26)
+dexcube_cli_test(verify_json_stdout STDOUT_JSON STDERR "verdict: "
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --json -
+  CHECKS task==verify verdict==inside)
+
+# ---- pave ---------------------------------------------------------------------
+dexcube_cli_test(pave_orthoglide JSON STDOUT "inner volume"
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 --threads 2
+  CHECKS task==pave dimension==3 termination==converged "inner_volume>0.5"
+         "boundary_volume>0" "inner_volume_enclosure.0>0" "boxes.inner>0" "boxes.boundary>0"
+         "boxes.outer>0" "epsilon<0.05" "epsilon>0.049" stats.threads==2 "stats.verifications>0"
+         "stats.seconds>0" scenario.task.accuracy==0.05 scenario.overrides.0==task.accuracy=0.05)
+dexcube_cli_test(pave_uranesx JSON
+  ARGS pave ${SCN}/uranesx.toml --set task.accuracy=0.05
+  CHECKS task==pave dimension==2 "inner_area>0" "boundary_area>0" "inner_volume>0")
+dexcube_cli_test(pave_time_limit JSON
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --time-limit 0.5
+  CHECKS "termination=~^(time_limit|converged)$" scenario.task.time_limit==0.5)
+dexcube_cli_test(solve_pave JSON
+  ARGS solve ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
+  CHECKS task==pave termination==converged)
+dexcube_cli_test(solve_largest_cube_not_yet NO_OUTPUT STATUS 1 STDERR "not implemented yet"
+  ARGS solve ${SCN}/orthoglide.toml)
+
+# ---- bad input: status 2, one line naming file and key, no result file ------------
+dexcube_cli_test(error_missing_file NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: [^:]*no-such[.]toml: cannot read the scenario: no such file"
+  ARGS pave ${DATA}/no-such.toml)
+dexcube_cli_test(error_bad_toml NO_OUTPUT STATUS 2
+  STDERR "bad-syntax[.]toml: line 4, column [0-9]+: invalid TOML"
+  ARGS pave ${DATA}/bad-syntax.toml)
+dexcube_cli_test(error_misspelled_key NO_OUTPUT STATUS 2
+  STDERR "misspelled[.]toml: mechanism[.]leg_lenght: unknown key; did you mean 'mechanism[.]leg_length'[?]"
+  ARGS pave ${DATA}/misspelled.toml)
+dexcube_cli_test(error_set_unknown_key NO_OUTPUT STATUS 2
+  STDERR "orthoglide[.]toml: --set task[.]acuracy: unknown key; did you mean 'task[.]accuracy'"
+  ARGS pave ${SCN}/orthoglide.toml --set task.acuracy=0.1)
+dexcube_cli_test(error_set_psi_order NO_OUTPUT STATUS 2
+  STDERR "--set criteria[.]psi: expected psi_min < psi_max, got .1[.]5, 0[.]5."
+  ARGS pave ${SCN}/orthoglide.toml --set criteria.psi=[1.5,0.5])
+dexcube_cli_test(error_set_accuracy NO_OUTPUT STATUS 2
+  STDERR "--set task[.]accuracy: expected a number > 0, got 0"
+  ARGS pave ${SCN}/orthoglide.toml --set task.accuracy=0)
+dexcube_cli_test(error_set_preset NO_OUTPUT STATUS 2
+  STDERR "--set mechanism[.]preset: unknown value \"hexapod\""
+  ARGS pave ${SCN}/orthoglide.toml --set mechanism.preset=hexapod)
+dexcube_cli_test(error_set_syntax NO_OUTPUT STATUS 2
+  STDERR "--set criteria[.]psi: cannot read"
+  ARGS pave ${SCN}/orthoglide.toml --set criteria.psi=[0.5,)
+dexcube_cli_test(error_set_no_equals NO_OUTPUT STATUS 2
+  STDERR "--set task[.]accuracy: expected KEY=VALUE"
+  ARGS pave ${SCN}/orthoglide.toml --set task.accuracy)
+dexcube_cli_test(error_planar_center NO_OUTPUT STATUS 2
+  STDERR "uranesx[.]toml: --center: expected 2 coordinates [(]x, y[)] for the planar uranesx, got 3"
+  ARGS verify ${SCN}/uranesx.toml --center 0,0,0 --edge 0.1)
+dexcube_cli_test(error_bad_edge NO_OUTPUT STATUS 2
+  STDERR "--edge: expected a decimal or rational literal"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1/0)
+dexcube_cli_test(error_missing_edge NO_OUTPUT STATUS 2
+  STDERR "orthoglide[.]toml: task[.]edge: missing"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0)
+dexcube_cli_test(error_threads NO_OUTPUT STATUS 2
+  STDERR "--threads: expected 0 [(]all cores[)] to 4096, got -3"
+  ARGS pave ${SCN}/orthoglide.toml --threads -3)
+dexcube_cli_test(error_unknown_command STATUS 2 STDERR "unknown command 'pavee'"
+  ARGS pavee ${SCN}/orthoglide.toml)
+dexcube_cli_test(error_unknown_option STATUS 2 STDERR "^dexcube: error: .*--frobnicate"
+  ARGS pave ${SCN}/orthoglide.toml --frobnicate)
+dexcube_cli_test(error_unwritable_output STATUS 2 STDERR "cannot create the result file"
+  ARGS pave ${SCN}/orthoglide.toml --json ${DEXCUBE_CLI_DIR}/no-such-dir/out.json)
