@@ -6,6 +6,7 @@ add_library(dexcube_solver
   src/verify.cpp
   src/pave.cpp
   src/largest_cube.cpp
+  src/sampling.cpp
 )
 add_library(dexcube::solver ALIAS dexcube_solver)
 target_include_directories(dexcube_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
