@@ -32,3 +32,12 @@ catch_discover_tests(exact_tests TEST_PREFIX "exact/")
 
 # Scenario loader and the dexcube command end to end (tests/scenarios/).
 add_subdirectory(scenarios)
+
+# The largest-cube search end to end (seconds, not milliseconds): its own
+# executable so that the fast solver tests stay fast.
+add_executable(largest_cube_tests
+  main.cpp
+  solver/largest_cube_test.cpp
+)
+target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 dexcube_warnings)
+catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")

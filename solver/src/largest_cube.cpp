@@ -60,6 +60,43 @@ struct NodeOrder {
   }
 };
 
+// Witnesses bucketed by a uniform grid over the workspace bounds, so that a
+// box looks only at the witnesses near it. Which witnesses are looked at
+// affects how tight a bound is, never whether it is valid.
+class WitnessGrid {
+ public:
+  static constexpr int kCells = 32;
+
+  void reset(const Box& bounds, int dim) {
+    dim_ = dim;
+    for (int k = 0; k < 3; ++k) {
+      lo_[k] = k < dim ? bounds[k].inf() : 0.0;
+      scale_[k] = k < dim ? kCells / (bounds[k].sup() - bounds[k].inf()) : 0.0;
+    }
+    const int n = dim == 3 ? kCells * kCells * kCells : kCells * kCells;
+    cells_.assign(static_cast<std::size_t>(n), {});
+  }
+  // Monotone in x, clamped: every point of [a, b] maps into [index(a), index(b)].
+  int index(int k, double x) const {
+    if (k >= dim_) return 0;
+    const double t = std::floor((x - lo_[k]) * scale_[k]);
+    if (!(t >= 0.0)) return 0;
+    return t >= kCells - 1 ? kCells - 1 : static_cast<int>(t);
+  }
+  const std::vector<std::uint32_t>& cell(int i0, int i1, int i2) const {
+    return cells_[static_cast<std::size_t>((i2 * kCells + i1) * kCells + i0)];
+  }
+  void add(const Point& w, std::uint32_t id) {
+    const int i0 = index(0, w[0]), i1 = index(1, w[1]), i2 = index(2, w[2]);
+    cells_[static_cast<std::size_t>((i2 * kCells + i1) * kCells + i0)].push_back(id);
+  }
+
+ private:
+  int dim_ = 3;
+  std::array<double, 3> lo_{}, scale_{};
+  std::vector<std::vector<std::uint32_t>> cells_;
+};
+
 struct Candidate {
   Point center{};
   double half_edge = -kInf;  // -inf: nothing certified
@@ -95,11 +132,26 @@ class Search {
       u = std::min(u, rounding::sub_up(c[k].sup(), bounds_[k].inf()));
       u = std::min(u, rounding::sub_up(bounds_[k].sup(), c[k].inf()));
     }
-    for (std::size_t i = 0; i < count && u > drop_at; ++i) {
-      const Point& w = witnesses_[i];
-      double d = 0.0;
-      for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(w[k], c[k]));
-      u = std::min(u, d);
+    if (!(u > drop_at)) return u;
+    // Only a witness within |w - mid c|_inf < u of the centre can lower u.
+    std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+    for (int k = 0; k < dim_; ++k) {
+      lo[k] = grid_.index(k, c[k].sup() - u);
+      hi[k] = grid_.index(k, c[k].inf() + u);
+    }
+    for (int i0 = lo[0]; i0 <= hi[0]; ++i0) {
+      for (int i1 = lo[1]; i1 <= hi[1]; ++i1) {
+        for (int i2 = lo[2]; i2 <= hi[2]; ++i2) {
+          for (const std::uint32_t i : grid_.cell(i0, i1, i2)) {
+            if (i >= count) break;  // cells list witnesses in the order found
+            const Point& w = witnesses_[i];
+            double d = 0.0;
+            for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(w[k], c[k]));
+            u = std::min(u, d);
+          }
+          if (!(u > drop_at)) return u;
+        }
+      }
     }
     return u;
   }
@@ -159,7 +211,7 @@ class Search {
         k_box[k] = Interval(lo, hi);
       }
       if (!empty) {
-        const local::WorstPoint wp = local::worst_point(mech_, criteria_, k_box, backend_, false, -1e-9);
+        const local::WorstPoint wp = local::worst_point(mech_, criteria_, k_box, local::Backend::Nlopt, false, -1e-9);
         if (wp.margin < 0.0) {
           ++out.verifications;
           if (verify(mech_, thin_box(wp.point), criteria_) == Verdict::Outside) {
@@ -198,6 +250,7 @@ class Search {
   Box region_{};
   local::Backend backend_;
   std::vector<Point> witnesses_;
+  WitnessGrid grid_;
 };
 
 LargestCubeResult Search::run() {
@@ -210,6 +263,7 @@ LargestCubeResult Search::run() {
   const int threads = options_.threads > 0 ? options_.threads : tbb::info::default_concurrency();
   result.stats.threads = threads;
   tbb::task_arena arena(threads);
+  grid_.reset(bounds_, dim_);
 
   double h_lower = -kInf;
   Point best{kNaN, kNaN, kNaN};
@@ -230,6 +284,7 @@ LargestCubeResult Search::run() {
     // The paper's first step: the largest cube about the region's centre.
     const Candidate first = propose(mid(region_), -kInf, stats.verifications);
     stats.proposals_tried += first.tried ? 1 : 0;
+    ++stats.local_solves;
     accept(first);
     open.push({region_, kInf, 0, seq++});
   }
@@ -261,10 +316,16 @@ LargestCubeResult Search::run() {
     outcomes.assign(batch.size(), Outcome{});
     const std::size_t witness_count = witnesses_.size();
     const double h_snapshot = h_lower;
-    // Proposals from boxes still far from being settled, a few per level.
+    // Proposals from the coarse levels only, where distinct boxes may lie in
+    // distinct basins of the local solver; deeper boxes would mostly find
+    // the same local optimum again. A box holding the best centre already
+    // had its chance.
     auto wants_proposal = [&](const Node& n) {
-      return n.depth % 3 == 0 &&
-             (h_snapshot == -kInf || n.ub > h_snapshot + options_.accuracy);
+      if (n.depth % 3 != 0 || n.depth > 4 * dim_) return false;
+      if (h_snapshot > -kInf && !(n.ub > h_snapshot + options_.accuracy)) return false;
+      bool holds_best = h_snapshot > -kInf;
+      for (int k = 0; k < dim_; ++k) holds_best = holds_best && contains(n.box[k], best[k]);
+      return !holds_best;
     };
     auto work = [&](std::size_t i) {
       outcomes[i] = process(batch[i], h_snapshot, witness_count, wants_proposal(batch[i]));
@@ -282,8 +343,12 @@ LargestCubeResult Search::run() {
       ++stats.boxes;
       stats.verifications += o.verifications;
       stats.proposals_tried += o.candidate.tried ? 1 : 0;
+      stats.local_solves += o.proposed ? 1 : 0;
       accept(o.candidate);
-      for (const Point& w : o.witnesses) witnesses_.push_back(w);
+      for (const Point& w : o.witnesses) {
+        grid_.add(w, static_cast<std::uint32_t>(witnesses_.size()));
+        witnesses_.push_back(w);
+      }
       if (o.split) {
         for (const Box& child : o.children) open.push({child, o.ub, batch[i].depth + 1, seq++});
       } else {

@@ -46,7 +46,7 @@ struct LargestCubeOptions {
   double accuracy = 1e-3;
   // Where the centre may lie; mech.workspace_bounds() when absent. For a
   // planar mechanism only x and y are used (z is taken as [0, 0]).
-  std::optional<Box> region;
+  std::optional<Box> region{};
   int threads = 0;             // 0: all cores; the result does not depend on it
   double time_limit = 0.0;     // seconds; 0: none
   std::size_t max_boxes = 5'000'000;  // centre boxes processed before giving up
@@ -54,13 +54,14 @@ struct LargestCubeOptions {
   // Verifications one certify_inside() call of a proposal may spend.
   std::size_t certify_budget = 400'000;
   // Called from the calling thread about every 0.2 s; must be cheap.
-  std::function<void(const CubeProgress&)> progress;
+  std::function<void(const CubeProgress&)> progress{};
 };
 
 struct LargestCubeStats {
   double seconds = 0.0;
   std::size_t boxes = 0;              // centre boxes processed
   std::size_t verifications = 0;      // verify() calls, certify_inside() pieces included
+  std::size_t local_solves = 0;       // local max-min solves (proposals)
   std::size_t proposals_tried = 0;    // local solves whose cube was sent to the certifier
   std::size_t proposals_accepted = 0; // ... that raised the lower bound
   std::size_t witnesses = 0;          // points proven outside W

@@ -92,12 +92,11 @@ NlpSolution solve_with_ipopt(const NlpProblem& problem, std::vector<double> x0) 
   set_str(p, "sb", "yes");
   set_str(p, "hessian_approximation", "limited-memory");
   set_str(p, "mu_strategy", "adaptive");
-  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-11);
-  AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-12);
-  AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-9);
-  AddIpoptNumOption(p, const_cast<char*>("bound_push"), 1e-10);
-  AddIpoptNumOption(p, const_cast<char*>("bound_frac"), 1e-10);
-  AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(20, problem.max_evaluations / 2));
+  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-10);
+  AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-11);
+  AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-8);
+  AddIpoptIntOption(p, const_cast<char*>("acceptable_iter"), 5);
+  AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(20, problem.max_evaluations / 4));
   double f = 0.0;
   std::vector<double> g(static_cast<std::size_t>(problem.m));
   const ApplicationReturnStatus status =

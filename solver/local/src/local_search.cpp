@@ -11,6 +11,9 @@ namespace dexcube::local {
 namespace {
 
 constexpr double kOutside = -50.0;
+// Constraint violation accepted from the subproblem solver (Ipopt stops a
+// few 1e-9 outside); certification starts well below the local optimum.
+constexpr double kFeasible = 1e-8;
 
 NlpSolution solve(const NlpProblem& problem, std::vector<double> x0, Backend backend) {
   return backend == Backend::Ipopt ? solve_with_ipopt(problem, std::move(x0))
@@ -67,7 +70,10 @@ SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, co
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) mv(i, j) = m[i][j].v;
   }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(mv);
+  // Closed form for 3x3: several times faster than the iterative solver,
+  // and accurate enough for a local search.
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(mv);
   const double psi_min = mid(criteria.psi_min), psi_max = mid(criteria.psi_max);
   const double log_lo = -2.0 * std::log(psi_max), log_hi = -2.0 * std::log(psi_min);
   const int which[2] = {0, 2};  // lambda_min for g_lo, lambda_max for g_hi
@@ -98,6 +104,27 @@ SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, co
   return out;
 }
 
+double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  const LegGram<double> legs = mech.legs(p);
+  const double c_min = std::min({legs.clearance[0], legs.clearance[1], legs.clearance[2]});
+  if (!(c_min > 0.0)) return kOutside + c_min;
+  const auto lsq = mech.length_squared();
+  Eigen::Matrix3d m;
+  const Eigen::Vector3d inv_eta(1.0 / std::sqrt(legs.clearance[0]), 1.0 / std::sqrt(legs.clearance[1]),
+                                1.0 / std::sqrt(legs.clearance[2]));
+  m << mid(lsq[0]), legs.gram[0], legs.gram[1],  //
+      legs.gram[0], mid(lsq[1]), legs.gram[2],   //
+      legs.gram[1], legs.gram[2], mid(lsq[2]);
+  m = inv_eta.asDiagonal() * m * inv_eta.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(m, Eigen::EigenvaluesOnly);
+  const double l0 = eig.eigenvalues()[0], l2 = eig.eigenvalues()[2];
+  if (!(l0 > 0.0)) return kOutside;
+  const double log_lo = -2.0 * std::log(mid(criteria.psi_max));
+  const double log_hi = -2.0 * std::log(mid(criteria.psi_min));
+  return std::min(std::log(l0) - log_lo, log_hi - std::log(l2));
+}
+
 WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
                        Backend backend, bool fine, double good_enough) {
   const int dim = mech.dimension();
@@ -119,11 +146,10 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
       p[k] = s[k] < 0 ? box[k].inf() : (s[k] > 0 ? box[k].sup() : c[k]);
       if (std::fabs(s[k]) == 0.5) p[k] = c[k] + s[k] * 2.0 * r[k] * 0.5;
     }
-    const SmoothMargins g = smooth_margins(mech, criteria, p);
+    const double v = margin_value(mech, criteria, p);
     ++best.evaluations;
-    const int j = g.g[0] < g.g[1] ? 0 : 1;
-    starts.push_back({g.g[j], j, p});
-    if (g.g[j] < best.margin) best = {p, g.g[j], best.evaluations};
+    starts.push_back({v, -1, p});
+    if (v < best.margin) best = {p, v, best.evaluations};
   }
   bool flat = true;
   for (int k = 0; k < dim; ++k) flat = flat && r[k] > 0.0;
@@ -134,7 +160,9 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
                    [](const Start& a, const Start& b) { return a.value < b.value; });
   const int descents = std::min<int>(2, static_cast<int>(starts.size()));
   for (int t = 0; t < descents; ++t) {
-    const int j = starts[t].j;
+    const SmoothMargins at = smooth_margins(mech, criteria, starts[t].p);
+    ++best.evaluations;
+    const int j = at.g[0] < at.g[1] ? 0 : 1;
     NlpProblem nlp;
     nlp.n = dim;
     for (int k = 0; k < dim; ++k) {
@@ -160,7 +188,7 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
     best.evaluations += evals;
     Point p = base;
     for (int k = 0; k < dim; ++k) p[k] = std::clamp(sol.x[k], box[k].inf(), box[k].sup());
-    const double value = smooth_margins(mech, criteria, p).margin();
+    const double value = margin_value(mech, criteria, p);
     ++best.evaluations;
     if (value < best.margin) {
       best.point = p;
@@ -180,9 +208,8 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
   }
   if (dim == 3) c[2] = std::clamp(start[2], options.region[2].inf(), options.region[2].sup());
   out.center = c;
-  const SmoothMargins at_centre = smooth_margins(mech, criteria, c);
   ++out.evaluations;
-  if (at_centre.margin() < 0.0) return out;
+  if (margin_value(mech, criteria, c) < 0.0) return out;
 
   const Box bounds = mech.workspace_bounds();
   double h_max = 0.0;
@@ -204,7 +231,7 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
       Point p = c;
       for (int k = 0; k < dim; ++k) p[k] = c[k] + h * s[k];
       ++out.evaluations;
-      if (smooth_margins(mech, criteria, p).margin() < 0.0) {
+      if (margin_value(mech, criteria, p) < 0.0) {
         ok = false;
         break;
       }
@@ -262,13 +289,15 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
     Point cn = c;
     for (int k = 0; k < dim; ++k) cn[k] = sol.x[k];
     const double hn = sol.x[dim];
+    // The inner problem is many tiny bound-constrained descents, where
+    // Ipopt's set-up cost per solve dominates: always SLSQP.
     const WorstPoint worst =
-        worst_point(mech, criteria, cube_box(cn, hn, dim), options.backend, exchange > 0);
+        worst_point(mech, criteria, cube_box(cn, hn, dim), Backend::Nlopt, exchange > 0);
     out.evaluations += worst.evaluations;
-    if (worst.margin >= -1e-9 || hn <= 0.0) {
+    if (worst.margin >= -kFeasible || hn <= 0.0) {
       out.center = cn;
       out.half_edge = hn;
-      out.converged = worst.margin >= -1e-9;
+      out.converged = worst.margin >= -kFeasible;
       return out;
     }
     // Keep the last centre only if its cube is no worse than before.

@@ -46,7 +46,7 @@ NlpSolution solve_with_nlopt(const NlpProblem& problem, std::vector<double> x0) 
                                      tol.data());
   }
   nlopt_set_xtol_abs1(opt, problem.xtol_abs);
-  nlopt_set_ftol_abs(opt, problem.ftol_abs);
+  if (problem.ftol_abs > 0.0) nlopt_set_ftol_abs(opt, problem.ftol_abs);
   nlopt_set_maxeval(opt, problem.max_evaluations);
   for (int i = 0; i < problem.n; ++i) {
     x0[i] = std::clamp(x0[i], problem.lower[i], problem.upper[i]);

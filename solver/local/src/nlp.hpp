@@ -17,7 +17,7 @@ struct NlpProblem {
   // g(x) into g (m values); the Jacobian row-major (m x n) when jac is not null.
   std::function<void(const double* x, double* g, double* jac)> constraints;
   double xtol_abs = 1e-12;
-  double ftol_abs = 1e-14;
+  double ftol_abs = 0.0;  // SLSQP may take a null first step: no f-based stop
   int max_evaluations = 400;
 };
 

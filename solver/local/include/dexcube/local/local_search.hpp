@@ -31,6 +31,9 @@ struct SmoothMargins {
 
 SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
+// min(g_lo, g_hi) alone, without derivatives.
+double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p);
+
 struct WorstPoint {
   Point point{};
   double margin = 0.0;  // min(g_lo, g_hi) at point
@@ -54,7 +57,7 @@ struct LocalCubeOptions {
 struct LocalCube {
   Point center{};
   double half_edge = 0.0;  // approximate h*(center)
-  bool converged = false;  // the worst point of the final cube has margin >= -1e-9
+  bool converged = false;  // the worst point of the final cube has margin >= -1e-8
   std::size_t evaluations = 0;
 };
 
