@@ -9,9 +9,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DEXCUBE_WERROR "Treat warnings as errors in dexcube's own targets" OFF)
-# On by default: the outward rounding calls std::fma, a library call unless
-# the target has the instruction. Results do not depend on this option.
-option(DEXCUBE_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
+# On by default where the build machine has it: the outward rounding calls
+# std::fma, a library call unless the target has the FMA instruction.
+# Results do not depend on this option. (Not -march=native: GCC 12.2 at -O3
+# with AVX-512 miscompiled the Orthoglide preset's construction here, which
+# tests/models caught; -mavx2 -mfma builds pass every test.)
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mfma -mavx2")
+check_cxx_source_runs("
+  #include <immintrin.h>
+  int main() { __m256d a = _mm256_set1_pd(2.0); a = _mm256_fmadd_pd(a, a, a);
+               return _mm256_cvtsd_f64(a) == 6.0 ? 0 : 1; }" DEXCUBE_HAVE_FMA)
+unset(CMAKE_REQUIRED_FLAGS)
+option(DEXCUBE_FMA "Compile with -mfma -mavx2 (needs an x86-64-v3 CPU)" ${DEXCUBE_HAVE_FMA})
 
 include(CTest)
 
@@ -21,7 +31,7 @@ add_library(dexcube_flags INTERFACE)
 add_library(dexcube::flags ALIAS dexcube_flags)
 target_compile_options(dexcube_flags INTERFACE
   -ffp-contract=off -fno-fast-math -fno-finite-math-only
-  $<$<BOOL:${DEXCUBE_NATIVE}>:-march=native>)
+  $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 add_library(dexcube_warnings INTERFACE)
 target_compile_options(dexcube_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${DEXCUBE_WERROR}>:-Werror>)

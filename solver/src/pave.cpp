@@ -26,7 +26,9 @@ Peeled peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& kno
   Peeled out;
   Box rest = box;
   for (int t = 0; t < times; ++t) {
-    const auto halves = bisect(rest, widest_coordinate(rest, dim));
+    // Across the boundary surface, so that one half can clear it.
+    const int axis = known.normal_axis < dim ? known.normal_axis : widest_coordinate(rest, dim);
+    const auto halves = bisect(rest, axis);
     BoxKnowledge k0 = known, k1 = known;
     k0.age = k1.age = t + 1;
     constexpr int kNoRefresh = 1 << 20;

@@ -83,6 +83,23 @@ Interval mean_value(const Interval& fc, const std::array<Interval, 3>& g, const 
   return r;
 }
 
+// The coordinate along which an undecided determinant varies most over the
+// box: roughly the normal of the boundary surface crossing it.
+int normal_axis(const Interval& dlo, const Interval& dhi, const BoxKnowledge& known, const Box& box) {
+  const std::array<Interval, 3>& g = possibly_zero(dlo) ? known.grad_lo : known.grad_hi;
+  int best = 0;
+  double best_spread = -1.0;
+  for (int k = 0; k < 3; ++k) {
+    const double spread = mag(g[k]) * (box[k].sup() - box[k].inf());
+    if (spread > best_spread) {
+      best = k;
+      best_spread = spread;
+    }
+  }
+  (void)dhi;
+  return best;
+}
+
 }  // namespace
 
 Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age) const {
@@ -90,8 +107,10 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
   // The inherited gradients enclose those over this sub-box.
   const Point c = mid(box);
   const CentreValues cv = centre_values(mech_, c, lsq_, lo_, hi_);
-  const Verdict v = decide(mean_value(cv.det_lo, known.grad_lo, box, c),
-                           mean_value(cv.det_hi, known.grad_hi, box, c), cv);
+  const Interval dlo = mean_value(cv.det_lo, known.grad_lo, box, c);
+  const Interval dhi = mean_value(cv.det_hi, known.grad_hi, box, c);
+  const Verdict v = decide(dlo, dhi, cv);
+  if (v == Verdict::Unknown) known.normal_axis = normal_axis(dlo, dhi, known, box);
   if (v != Verdict::Unknown || known.age < max_age) return v;
   return full(box, &known, &cv);
 }
@@ -120,12 +139,16 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
     if (certainly_negative(det_lo.v) || certainly_negative(det_hi.v)) return Verdict::Outside;
     return Verdict::Unknown;
   }
-  if (known) *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0};
-
   const Point c = mid(box);
   const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_, lo_, hi_);
-  return decide(intersect(mean_value(cv.det_lo, det_lo.d, box, c), det_lo.v),
-                intersect(mean_value(cv.det_hi, det_hi.d, box, c), det_hi.v), cv);
+  const Interval dlo = intersect(mean_value(cv.det_lo, det_lo.d, box, c), det_lo.v);
+  const Interval dhi = intersect(mean_value(cv.det_hi, det_hi.d, box, c), det_hi.v);
+  const Verdict v = decide(dlo, dhi, cv);
+  if (known) {
+    *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0, 0};
+    if (v == Verdict::Unknown) known->normal_axis = normal_axis(dlo, dhi, *known, box);
+  }
+  return v;
 }
 
 Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria) {

@@ -46,6 +46,9 @@ struct BoxKnowledge {
   std::array<Interval, 3> grad_lo{};
   std::array<Interval, 3> grad_hi{};
   int age = 0;  // bisections since the gradients were computed
+  // For an undecided box: the coordinate along which the undecided
+  // determinant varies most (about the boundary's normal).
+  int normal_axis = 0;
 };
 
 // verify() with its constants computed once, and the inherited variant.
