@@ -3,3 +3,8 @@
 # Certifier throughput and paving (docs/performance.md).
 add_executable(pave_bench pave_bench.cpp)
 target_link_libraries(pave_bench PRIVATE dexcube::solver dexcube::models)
+
+# Certifier versus sampling (docs/certifier_vs_sampling.md); writes into docs/.
+add_executable(certifier_vs_sampling certifier_vs_sampling.cpp)
+target_link_libraries(certifier_vs_sampling PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+target_compile_definitions(certifier_vs_sampling PRIVATE DEXCUBE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
