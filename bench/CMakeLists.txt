@@ -8,3 +8,7 @@ target_link_libraries(pave_bench PRIVATE dexcube::solver dexcube::models)
 add_executable(certifier_vs_sampling certifier_vs_sampling.cpp)
 target_link_libraries(certifier_vs_sampling PRIVATE dexcube::solver dexcube::models dexcube_warnings)
 target_compile_definitions(certifier_vs_sampling PRIVATE DEXCUBE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+
+# Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).
+add_executable(largest_cube_bench largest_cube_bench.cpp)
+target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)

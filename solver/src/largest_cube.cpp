@@ -321,7 +321,7 @@ LargestCubeResult Search::run() {
     // the same local optimum again. A box holding the best centre already
     // had its chance.
     auto wants_proposal = [&](const Node& n) {
-      if (n.depth % 3 != 0 || n.depth > 4 * dim_) return false;
+      if (n.depth % 3 != 0 || n.depth > 2 * dim_) return false;
       if (h_snapshot > -kInf && !(n.ub > h_snapshot + options_.accuracy)) return false;
       bool holds_best = h_snapshot > -kInf;
       for (int k = 0; k < dim_; ++k) holds_best = holds_best && contains(n.box[k], best[k]);

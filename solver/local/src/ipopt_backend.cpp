@@ -96,7 +96,7 @@ NlpSolution solve_with_ipopt(const NlpProblem& problem, std::vector<double> x0) 
   AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-11);
   AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-8);
   AddIpoptIntOption(p, const_cast<char*>("acceptable_iter"), 5);
-  AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(20, problem.max_evaluations / 4));
+  AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(10, problem.max_evaluations / 8));
   double f = 0.0;
   std::vector<double> g(static_cast<std::size_t>(problem.m));
   const ApplicationReturnStatus status =
