@@ -10,6 +10,11 @@ add_library(dexcube_scenarios
   src/scenario.cpp
   src/literal.cpp
   src/output.cpp
+  src/figures/svg.cpp
+  src/figures/paving_svg.cpp
+  src/figures/sweep_svg.cpp
+  src/figures/mesh.cpp
+  src/figures/figure_files.cpp
 )
 add_library(dexcube::scenarios ALIAS dexcube_scenarios)
 target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -25,6 +30,7 @@ add_executable(dexcube
   src/tasks/verify_task.cpp
   src/tasks/pave_task.cpp
   src/tasks/sampling_task.cpp
+  src/tasks/figures_task.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios CLI11::CLI11 fmt::fmt dexcube_warnings)
 set_target_properties(dexcube PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

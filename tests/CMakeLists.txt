@@ -33,6 +33,20 @@ catch_discover_tests(exact_tests TEST_PREFIX "exact/")
 # Scenario loader and the dexcube command end to end (tests/scenarios/).
 add_subdirectory(scenarios)
 
+# Figures: the SVG, VTK and OBJ writers and the --svg/--vtk/--obj flags.
+add_executable(figures_tests
+  main.cpp
+  scenarios/figures_test.cpp
+)
+target_link_libraries(figures_tests PRIVATE dexcube::scenarios Catch2::Catch2 dexcube_warnings)
+target_include_directories(figures_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
+target_compile_definitions(figures_tests PRIVATE
+  DEXCUBE_EXE="$<TARGET_FILE:dexcube>"
+  DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  DEXCUBE_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+add_dependencies(figures_tests dexcube)
+catch_discover_tests(figures_tests TEST_PREFIX "figures/")
+
 # The largest-cube search end to end (seconds, not milliseconds): its own
 # executable so that the fast solver tests stay fast.
 add_executable(largest_cube_tests

@@ -14,6 +14,7 @@
 
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/scenario.hpp"
+#include "figures/figure_files.hpp"
 #include "tasks/task.hpp"
 
 namespace dexcube::scenarios {
@@ -31,6 +32,8 @@ struct CommonOptions {
   std::vector<std::string> sets;
   std::optional<int> threads;
   std::string time_limit;
+  figures::FigurePaths figures;           // --svg, --vtk, --obj
+  std::optional<double> figure_accuracy;  // --figure-accuracy
 };
 
 struct VerifyOptions {
@@ -38,6 +41,25 @@ struct VerifyOptions {
   std::string edge;
   bool bisect = false;
 };
+
+void add_figure_options(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--svg", o.figures.svg,
+                 "Draw the paving and the cube (x-y for a planar machine, three sections "
+                 "through the cube centre otherwise), or the sweep, as SVG to FILE")
+      ->type_name("FILE");
+  cmd.add_option("--vtk", o.figures.vtk,
+                 "Write the inner and boundary boxes and the cube as a VTK unstructured grid "
+                 "(cell field kind: 1 inner, 2 boundary, 3 cube) to FILE, for ParaView")
+      ->type_name("FILE");
+  cmd.add_option("--obj", o.figures.obj,
+                 "Write the cube and the surface of the union of the inner boxes as a "
+                 "Wavefront OBJ mesh to FILE")
+      ->type_name("FILE");
+  cmd.add_option("--figure-accuracy", o.figure_accuracy,
+                 "Epsilon of the paving drawn around the cube by solve (default 0.02)")
+      ->type_name("EPS")
+      ->check(CLI::PositiveNumber);
+}
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
   cmd.add_option("scenario", o.scenario, "Scenario file (TOML), see docs/scenarios.md")
@@ -56,6 +78,7 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
         ->type_name("N");
     cmd.add_option("--time-limit", o.time_limit, "Stop after S seconds, 0 for none (task.time_limit)")
         ->type_name("S");
+    add_figure_options(cmd, o);
   }
 }
 
@@ -108,10 +131,21 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       throw UsageError(e.what());
     }
   }
+  std::optional<figures::FigureFiles> figure_files;
+  try {
+    figure_files.emplace(common.figures);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
+  TaskFlags task_flags = flags;
+  if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout,
-                        ::isatty(STDERR_FILENO) == 1, flags};
+                        ::isatty(STDERR_FILENO) == 1, task_flags, &*figure_files};
   const nlohmann::json result = task(ctx);
   std::fflush(ctx.report);
+  // Figures first: a figure the task could not draw fails the run before
+  // any file appears.
+  figure_files->commit();
   if (output) output->commit(result);
   return 0;
 }

@@ -102,12 +102,16 @@ json reference_json(const Reference& r) {
   return out;
 }
 
-// The temporary file a signal must remove; a fixed buffer because the
-// handler may only make async-signal-safe calls.
-char g_temp_path[4096] = {};
+// The temporary files a signal must remove, one slot per live OutputFile
+// (the JSON result and the --svg/--vtk/--obj figures); fixed buffers
+// because the handler may only make async-signal-safe calls.
+constexpr int kTempSlots = 8;
+char g_temp_path[kTempSlots][4096] = {};
 
 extern "C" void remove_temp_and_reraise(int sig) {
-  if (g_temp_path[0] != '\0') ::unlink(g_temp_path);
+  for (auto& path : g_temp_path) {
+    if (path[0] != '\0') ::unlink(path);
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -149,10 +153,14 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw std::runtime_error("--json: empty file name");
   if (to_stdout()) return;
   temp_ = path_ + ".tmp.XXXXXX";
-  if (temp_.size() >= sizeof g_temp_path) throw std::runtime_error(path_ + ": path too long");
+  if (temp_.size() >= sizeof g_temp_path[0]) throw std::runtime_error(path_ + ": path too long");
+  for (int i = 0; i < kTempSlots && slot_ < 0; ++i) {
+    if (g_temp_path[i][0] == '\0') slot_ = i;
+  }
+  if (slot_ < 0) throw std::runtime_error(path_ + ": too many output files");
   fd_ = ::mkstemp(temp_.data());
   if (fd_ < 0) io_error(path_, "cannot create the result file");
-  std::strcpy(g_temp_path, temp_.c_str());
+  std::strcpy(g_temp_path[slot_], temp_.c_str());
   std::signal(SIGINT, remove_temp_and_reraise);
   std::signal(SIGTERM, remove_temp_and_reraise);
 }
@@ -161,12 +169,13 @@ OutputFile::~OutputFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!temp_.empty()) {
     ::unlink(temp_.c_str());
-    g_temp_path[0] = '\0';
+    g_temp_path[slot_][0] = '\0';
   }
 }
 
-void OutputFile::commit(const nlohmann::json& result) {
-  const std::string text = result.dump(2) + "\n";
+void OutputFile::commit(const nlohmann::json& result) { commit_text(result.dump(2) + "\n"); }
+
+void OutputFile::commit_text(std::string_view text) {
   if (to_stdout()) {
     std::cout << text << std::flush;
     if (!std::cout) throw std::runtime_error("--json -: cannot write to standard output");
@@ -189,7 +198,7 @@ void OutputFile::commit(const nlohmann::json& result) {
   if (::close(fd) != 0) io_error(temp_, "cannot write");
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) io_error(path_, "cannot rename the result into place");
   temp_.clear();
-  g_temp_path[0] = '\0';
+  g_temp_path[slot_][0] = '\0';
 }
 
 }  // namespace dexcube::scenarios

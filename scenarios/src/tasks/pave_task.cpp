@@ -7,6 +7,7 @@
 
 #include "dexcube/pave.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "figures_task.hpp"
 #include "progress.hpp"
 #include "task.hpp"
 
@@ -100,6 +101,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
     out["boundary_boxes"] = box_list(r.boundary, dim);
     out["outer_boxes"] = box_list(r.outer, dim);
   }
+  draw_figures(ctx, &r, std::nullopt);
   return out;
 }
 

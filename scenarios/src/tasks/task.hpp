@@ -11,10 +11,15 @@
 
 namespace dexcube::scenarios {
 
+namespace figures {
+class FigureFiles;
+}
+
 // Command-line switches that only some tasks read.
 struct TaskFlags {
   bool bisect = false;       // verify: certify_inside() rather than one verify()
   bool write_boxes = false;  // pave: list every box in the JSON result
+  double figure_accuracy = 0.02;  // solve: epsilon of the paving drawn around the cube
 };
 
 struct TaskContext {
@@ -22,6 +27,9 @@ struct TaskContext {
   std::FILE* report = stdout;  // the readable summary (stderr when JSON goes to stdout)
   bool show_progress = false;  // redraw a progress line on stderr
   TaskFlags flags;
+  // Where --svg/--vtk/--obj go (tasks/figures_task.hpp draws them); null
+  // when the command asked for none.
+  figures::FigureFiles* figures = nullptr;
 };
 
 // Throws ScenarioError for a scenario the task cannot use, and any other

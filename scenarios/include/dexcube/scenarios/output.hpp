@@ -47,11 +47,14 @@ class OutputFile {
   // Writes the JSON (indented, full double precision) and renames the file
   // into place; throws std::runtime_error on any I/O failure.
   void commit(const nlohmann::json& result);
+  // The same for any text (the figures), written as it is.
+  void commit_text(std::string_view text);
 
  private:
   std::string path_;
   std::string temp_;
   int fd_ = -1;
+  int slot_ = -1;  // which signal-cleanup slot holds temp_
 };
 
 }  // namespace dexcube::scenarios

@@ -1,0 +1,42 @@
+// Where --svg, --vtk and --obj write. Like the JSON result (OutputFile),
+// each figure gets a temporary file beside its destination before the run
+// (so an unwritable directory fails early) and is renamed into place only
+// when the run succeeded and the figure was drawn.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "dexcube/scenarios/output.hpp"
+
+namespace dexcube::scenarios::figures {
+
+enum class FigureFormat { Svg = 0, Vtk = 1, Obj = 2 };
+
+const char* flag_name(FigureFormat f);  // "--svg", "--vtk", "--obj"
+
+struct FigurePaths {
+  std::string svg, vtk, obj;  // empty: not asked
+};
+
+class FigureFiles {
+ public:
+  // Throws std::runtime_error naming the flag when a file cannot be created
+  // or the path is "-" (figures are files, not standard output).
+  explicit FigureFiles(const FigurePaths& paths);
+
+  bool wants(FigureFormat f) const { return files_[index(f)].has_value(); }
+  bool any() const;
+  void set(FigureFormat f, std::string text);
+  // Renames every figure into place; throws std::runtime_error, before
+  // writing any, when one that was asked for was not drawn.
+  void commit();
+
+ private:
+  static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }
+  std::array<std::optional<OutputFile>, 3> files_;
+  std::array<std::optional<std::string>, 3> texts_;
+};
+
+}  // namespace dexcube::scenarios::figures

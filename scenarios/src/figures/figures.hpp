@@ -1,0 +1,107 @@
+// Pictures of what was proven: SVG pavings and cubes, sweep plots, and 3D
+// meshes (VTK for ParaView, Wavefront OBJ). Every writer is a pure function
+// from results to the file's text; the command writes the text atomically
+// (figure_files.hpp).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dexcube/box.hpp"
+#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/pave.hpp"
+
+namespace dexcube::scenarios {
+struct Scenario;
+}
+
+namespace dexcube::scenarios::figures {
+
+// Leg i's cylinder |(p - axis_point) perp direction| <= radius, the set
+// where the leg can reach (q_i perp = 0 on the axis, so axis_point is
+// -offset_i), at the nearest doubles: for drawing only.
+struct Cylinder {
+  Point axis_point{};
+  Point direction{0.0, 0.0, 1.0};  // unit
+  double radius = 1.0;
+};
+
+std::vector<Cylinder> cylinders(const PkmSpec& spec);
+
+// A cube (dimension 3) or square (dimension 2) to draw: the certified one,
+// with the proven upper bound on the edge, or a reference (the paper's).
+struct CubeFigure {
+  Point center{};
+  double edge = 0.0;
+  std::optional<double> edge_upper{};
+};
+
+// What every paving figure says about the machine.
+struct FigureInfo {
+  std::string title;                // e.g. "uranesx: dextrous workspace, psi in [0.5, 2]"
+  std::string subtitle;             // e.g. "paving epsilon 0.02; square edge in [0.51, 0.511]"
+  std::vector<Cylinder> cylinders;  // drawn as their traces
+};
+
+// The title and cylinders of a loaded scenario.
+FigureInfo figure_info(const Scenario& scenario);
+
+struct PavingSvgOptions {
+  // Merge boxes of one kind that share a whole face into larger rectangles.
+  bool merge = true;
+  // More rectangles than this (after merging) in one panel: rasterise that
+  // panel onto its pixel grid (one rectangle per run of pixels of a kind).
+  std::size_t max_rects = 40'000;
+  double plot_size = 640.0;  // pixels, the longer side of a panel
+};
+
+// Planar machine: the x-y paving (outer, inner and boundary boxes in three
+// colours), the cylinder circles, the square and its centre, the reference
+// square dashed, axes, legend and title.
+std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
+                       const std::optional<CubeFigure>& cube,
+                       const std::optional<CubeFigure>& reference = std::nullopt,
+                       const PavingSvgOptions& options = {});
+
+// Spatial machine: three sections through `center` side by side, x-y at
+// z = center z, y-z at x = center x and x-z at y = center y. A section holds
+// the boxes whose closed-open range [inf, sup) along the normal contains the
+// plane (so neighbours sharing the plane are not drawn twice), the cube's
+// and reference's squares, and the cylinder traces (circles, ellipses or
+// pairs of lines).
+std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const Point& center,
+                         const std::optional<CubeFigure>& cube,
+                         const std::optional<CubeFigure>& reference = std::nullopt,
+                         const PavingSvgOptions& options = {});
+
+struct SweepPointFigure {
+  double x = 0.0;                   // the swept value (or offset) as plotted
+  double edge = 0.0;                // certified edge
+  double edge_upper = 0.0;          // proven upper bound
+  std::optional<double> paper{};    // the paper's edge at this point
+};
+
+std::string sweep_svg(const std::vector<SweepPointFigure>& points, const std::string& title,
+                      const std::string& xlabel);
+
+// VTK legacy ASCII unstructured grid: every inner and boundary box as a
+// hexahedron (shared corners written once), then the cube, with the cell
+// field "kind": 1 inner, 2 boundary, 3 cube. A planar paving (dimension 2)
+// is extruded to z in [0, height]; height <= 0 means the cube's edge, or a
+// tenth of the paving's larger width when there is no cube.
+std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                       const std::string& title, double height = 0.0);
+
+// Wavefront OBJ with two objects: "cube", and "inner_union", the outer
+// faces of the union of the inner boxes (exact: faces between an inner and a
+// non-inner cell of the grid of every box endpoint, coplanar faces merged
+// into rectangles, so vertices may lie on a neighbour's edge). Planar
+// pavings are extruded as for paving_vtk(). Throws std::runtime_error when
+// that grid would exceed max_cells.
+std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                       const std::string& title, double height = 0.0,
+                       std::size_t max_cells = 64'000'000);
+
+}  // namespace dexcube::scenarios::figures

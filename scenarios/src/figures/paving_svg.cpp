@@ -1,0 +1,404 @@
+// The paving as SVG: x-y for a planar machine, three sections through the
+// cube centre for a spatial one.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <tuple>
+
+#include "dexcube/scenarios/scenario.hpp"
+#include "figures.hpp"
+#include "svg.hpp"
+
+namespace dexcube::scenarios::figures {
+
+std::vector<Cylinder> cylinders(const PkmSpec& spec) {
+  std::vector<Cylinder> out;
+  for (const LegSpec& leg : spec.legs) {
+    Cylinder c;
+    for (std::size_t k = 0; k < 3; ++k) {
+      c.axis_point[k] = -mid(leg.offset[k]);
+      c.direction[k] = mid(leg.direction[k]);
+    }
+    c.radius = mid(leg.length);
+    out.push_back(c);
+  }
+  return out;
+}
+
+FigureInfo figure_info(const Scenario& s) {
+  FigureInfo info;
+  info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
+               ", " + s.criteria.psi_max.literal + "]";
+  if (s.mechanism.preset == "uranesx" && s.mechanism.base_radius && s.mechanism.platform_radius) {
+    info.title += ", R = " + s.mechanism.base_radius->literal + ", r = " +
+                  s.mechanism.platform_radius->literal;
+  }
+  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal;
+  info.cylinders = cylinders(s.spec);
+  return info;
+}
+
+namespace {
+
+const char* const kOuterColour = "#dcdfe3";
+const char* const kInnerColour = "#6fa8dc";
+const char* const kBoundaryColour = "#f6b26b";
+const char* const kCylinderColour = "#444444";
+const char* const kCubeColour = "#c0392b";
+const char* const kReferenceColour = "#111111";
+
+enum Kind { Outer = 0, Inner = 1, Boundary = 2 };
+
+// An axis-aligned rectangle in data coordinates.
+struct Rect {
+  double x0, x1, y0, y1;
+};
+
+using Layers = std::array<std::vector<Rect>, 3>;  // by Kind
+
+// Joins rectangles that share a whole edge: first along x within rows of
+// equal y-range, then along y within columns of equal x-range. Box
+// endpoints come from bisection, so shared faces are equal doubles.
+std::vector<Rect> merge(std::vector<Rect> rs) {
+  const auto pass = [](std::vector<Rect>& v, bool along_x) {
+    const auto key = [along_x](const Rect& r) {
+      return along_x ? std::tie(r.y0, r.y1, r.x0) : std::tie(r.x0, r.x1, r.y0);
+    };
+    std::sort(v.begin(), v.end(), [&](const Rect& a, const Rect& b) { return key(a) < key(b); });
+    std::vector<Rect> out;
+    for (const Rect& r : v) {
+      if (!out.empty()) {
+        Rect& last = out.back();
+        if (along_x && last.y0 == r.y0 && last.y1 == r.y1 && last.x1 == r.x0) {
+          last.x1 = r.x1;
+          continue;
+        }
+        if (!along_x && last.x0 == r.x0 && last.x1 == r.x1 && last.y1 == r.y0) {
+          last.y1 = r.y1;
+          continue;
+        }
+      }
+      out.push_back(r);
+    }
+    v = std::move(out);
+  };
+  pass(rs, true);
+  pass(rs, false);
+  return rs;
+}
+
+// Rectangles in pixels, one per run of equal pixels, for pavings too fine
+// to draw box by box. A pixel takes the kind of the boxes covering its
+// centre, boundary over inner over outer; a box narrower than a pixel
+// still marks the pixel holding its centre, so thin boundary bands show.
+Layers rasterise(const Layers& layers, const Frame& f) {
+  const int w = std::max(1, static_cast<int>(std::ceil(f.width)));
+  const int h = std::max(1, static_cast<int>(std::ceil(f.height)));
+  std::vector<signed char> grid(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), -1);
+  const auto span = [](double a, double b, int n) {
+    int i0 = static_cast<int>(std::ceil(a - 0.5)), i1 = static_cast<int>(std::ceil(b - 0.5));
+    if (i1 <= i0) {
+      i0 = static_cast<int>(std::floor((a + b) / 2));
+      i1 = i0 + 1;
+    }
+    return std::pair{std::clamp(i0, 0, n), std::clamp(i1, 0, n)};
+  };
+  for (int kind = Outer; kind <= Boundary; ++kind) {
+    for (const Rect& r : layers[static_cast<std::size_t>(kind)]) {
+      const auto [i0, i1] = span(f.px(r.x0) - f.left, f.px(r.x1) - f.left, w);
+      const auto [j0, j1] = span(f.py(r.y1) - f.top, f.py(r.y0) - f.top, h);
+      for (int j = j0; j < j1; ++j) {
+        for (int i = i0; i < i1; ++i) {
+          signed char& g = grid[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                static_cast<std::size_t>(i)];
+          g = std::max(g, static_cast<signed char>(kind));
+        }
+      }
+    }
+  }
+  // Runs per row, extended downwards while the row below has the same run.
+  Layers out;
+  std::map<std::tuple<int, int, int>, std::pair<std::size_t, int>> open;  // run -> (rect, last row)
+  for (int j = 0; j < h; ++j) {
+    for (int i = 0; i < w;) {
+      const signed char k = grid[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                                 static_cast<std::size_t>(i)];
+      int e = i + 1;
+      while (e < w && grid[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) +
+                           static_cast<std::size_t>(e)] == k) {
+        ++e;
+      }
+      if (k >= 0) {
+        auto& layer = out[static_cast<std::size_t>(k)];
+        const auto key = std::tuple{i, e, static_cast<int>(k)};
+        const auto it = open.find(key);
+        if (it != open.end() && it->second.second == j - 1) {
+          layer[it->second.first].y1 = j + 1;
+          it->second.second = j;
+        } else {
+          // Pixel rectangles, stored as x0, x1, y0 (top), y1 (bottom).
+          layer.push_back(Rect{static_cast<double>(i), static_cast<double>(e),
+                               static_cast<double>(j), static_cast<double>(j + 1)});
+          open[key] = {layer.size() - 1, j};
+        }
+      }
+      i = e;
+    }
+  }
+  return out;
+}
+
+double round2(double x) { return std::round(x * 100.0) / 100.0; }
+
+const char* kind_colour(int kind) {
+  return kind == Inner ? kInnerColour : kind == Boundary ? kBoundaryColour : kOuterColour;
+}
+
+const char* kind_name(int kind) {
+  return kind == Inner ? "inner" : kind == Boundary ? "boundary" : "outer";
+}
+
+// The boxes, as rectangles in frame f, clipped to it.
+void draw_boxes(Svg& svg, const Frame& f, Layers layers, const PavingSvgOptions& options) {
+  std::size_t total = 0;
+  for (auto& layer : layers) {
+    if (options.merge) layer = merge(std::move(layer));
+    total += layer.size();
+  }
+  const bool raster = total > options.max_rects;
+  if (raster) {
+    svg.comment("rasterised: " + std::to_string(total) + " rectangles after merging exceed " +
+                std::to_string(options.max_rects) + "; one rectangle per run of pixels");
+    layers = rasterise(layers, f);
+  }
+  for (int kind = Outer; kind <= Boundary; ++kind) {
+    svg.open_group(std::string("class=\"") + kind_name(kind) + "\" fill=\"" + kind_colour(kind) +
+                   "\" shape-rendering=\"crispEdges\"");
+    for (const Rect& r : layers[static_cast<std::size_t>(kind)]) {
+      if (raster) {
+        svg.rect(f.left + r.x0, f.top + r.y0, r.x1 - r.x0, r.y1 - r.y0);
+      } else {
+        // Both edges rounded as written, so that neighbours meet without a seam.
+        const double x0 = round2(f.px(r.x0)), x1 = round2(f.px(r.x1));
+        const double y0 = round2(f.py(r.y1)), y1 = round2(f.py(r.y0));
+        svg.rect(x0, y0, x1 - x0, y1 - y0);
+      }
+    }
+    svg.close_group();
+  }
+}
+
+// The trace of a cylinder in the plane {p : p_n = t}, drawn in coordinates
+// (p_a, p_b): an ellipse when the axis crosses the plane (a circle when it is
+// normal to it), two lines when the axis is parallel to the plane and
+// closer than the radius, nothing when it is farther.
+void draw_cylinder(Svg& svg, const Frame& f, const Cylinder& c, int a, int b, int n, double t) {
+  const auto A = static_cast<std::size_t>(a), B = static_cast<std::size_t>(b),
+             N = static_cast<std::size_t>(n);
+  const double en = c.direction[N];
+  const double ea = c.direction[A], eb = c.direction[B];
+  const std::string style = std::string("fill=\"none\" stroke=\"") + kCylinderColour +
+                            "\" stroke-width=\"1.2\" stroke-dasharray=\"6 3\"";
+  if (std::abs(en) > 1e-12) {
+    const double s = (t - c.axis_point[N]) / en;
+    const double ca = c.axis_point[A] + s * ea, cb = c.axis_point[B] + s * eb;
+    // |d perp e|^2 = |d|^2 - (d.e)^2 on the plane: eigenvalue e_n^2 along
+    // (e_a, e_b), 1 across it.
+    const double along = c.radius / std::abs(en);
+    const double degrees = std::hypot(ea, eb) > 1e-12 ? std::atan2(eb, ea) * 180.0 / std::numbers::pi : 0.0;
+    if (std::abs(std::abs(en) - 1.0) < 1e-12) {
+      svg.circle(f.px(ca), f.py(cb), c.radius * f.sx(), style);
+      return;
+    }
+    // y points down on screen, so a counter-clockwise data angle is negated.
+    svg.ellipse(f.px(ca), f.py(cb), along * f.sx(), c.radius * f.sy(), -degrees, style);
+    return;
+  }
+  const double dist = std::abs(c.axis_point[N] - t);
+  if (dist >= c.radius) return;
+  const double half = std::sqrt(c.radius * c.radius - dist * dist);
+  const double norm = std::hypot(ea, eb);
+  const double ua = ea / norm, ub = eb / norm;  // along the axis, in the plane
+  const double big = 4.0 * std::max(f.xmax - f.xmin, f.ymax - f.ymin) +
+                     std::abs(c.axis_point[A]) + std::abs(c.axis_point[B]);
+  for (double side : {-1.0, 1.0}) {
+    const double pa = c.axis_point[A] - side * half * ub, pb = c.axis_point[B] + side * half * ua;
+    svg.line(f.px(pa - big * ua), f.py(pb - big * ub), f.px(pa + big * ua), f.py(pb + big * ub), style);
+  }
+}
+
+void draw_square(Svg& svg, const Frame& f, const CubeFigure& c, int a, int b, bool reference) {
+  const double h = c.edge / 2;
+  const double ca = c.center[static_cast<std::size_t>(a)], cb = c.center[static_cast<std::size_t>(b)];
+  if (reference) {
+    svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
+             std::string("class=\"reference\" fill=\"none\" stroke=\"") + kReferenceColour +
+                 "\" stroke-width=\"1.5\" stroke-dasharray=\"5 4\"");
+    return;
+  }
+  svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
+           std::string("class=\"cube\" fill=\"") + kCubeColour +
+               "\" fill-opacity=\"0.12\" stroke=\"" + kCubeColour + "\" stroke-width=\"2\"");
+  const double x = f.px(ca), y = f.py(cb);
+  svg.open_group(std::string("class=\"cube-center\" stroke=\"") + kCubeColour + "\" stroke-width=\"2\"");
+  svg.line(x - 6, y, x + 6, y);
+  svg.line(x, y - 6, x, y + 6);
+  svg.close_group();
+}
+
+std::vector<LegendEntry> legend_entries(bool has_cube, bool has_reference, bool spatial) {
+  using S = LegendEntry::Symbol;
+  std::vector<LegendEntry> out{
+      {S::Fill, kInnerColour, "inner: proven dextrous"},
+      {S::Fill, kBoundaryColour, "boundary: undecided, \u2264 \u03b5"},
+      {S::Fill, kOuterColour, "outer: proven not dextrous"},
+      {S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L"},
+  };
+  if (has_cube) out.push_back({S::Line, kCubeColour, spatial ? "certified cube" : "certified square"});
+  if (has_reference) out.push_back({S::DashedLine, kReferenceColour, "paper's result"});
+  return out;
+}
+
+// The data rectangle a panel shows: the hull of the boxes (and squares),
+// padded by 3%.
+std::array<double, 4> extent(const Layers& layers, const std::vector<const CubeFigure*>& squares,
+                             int a, int b) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& layer : layers) {
+    for (const Rect& r : layer) {
+      x0 = std::min(x0, r.x0), x1 = std::max(x1, r.x1);
+      y0 = std::min(y0, r.y0), y1 = std::max(y1, r.y1);
+    }
+  }
+  for (const CubeFigure* c : squares) {
+    const double h = c->edge / 2;
+    x0 = std::min(x0, c->center[static_cast<std::size_t>(a)] - h);
+    x1 = std::max(x1, c->center[static_cast<std::size_t>(a)] + h);
+    y0 = std::min(y0, c->center[static_cast<std::size_t>(b)] - h);
+    y1 = std::max(y1, c->center[static_cast<std::size_t>(b)] + h);
+  }
+  if (!(x1 > x0) || !(y1 > y0)) return {-1.0, 1.0, -1.0, 1.0};
+  const double pad = 0.03 * std::max(x1 - x0, y1 - y0);
+  return {x0 - pad, x1 + pad, y0 - pad, y1 + pad};
+}
+
+Layers project(const PaveResult& p, int a, int b, int n, double t, double top) {
+  Layers out;
+  const auto add = [&](const std::vector<Box>& boxes, Kind kind) {
+    for (const Box& x : boxes) {
+      if (n >= 0) {
+        const Interval& z = x[static_cast<std::size_t>(n)];
+        if (!(z.inf() <= t && (t < z.sup() || z.sup() == top))) continue;
+      }
+      const Interval& u = x[static_cast<std::size_t>(a)];
+      const Interval& v = x[static_cast<std::size_t>(b)];
+      out[kind].push_back(Rect{u.inf(), u.sup(), v.inf(), v.sup()});
+    }
+  };
+  add(p.outer, Outer);
+  add(p.inner, Inner);
+  add(p.boundary, Boundary);
+  return out;
+}
+
+double top_along(const PaveResult& p, int n) {
+  double top = -INFINITY;
+  for (const auto* boxes : {&p.inner, &p.boundary, &p.outer}) {
+    for (const Box& x : *boxes) top = std::max(top, x[static_cast<std::size_t>(n)].sup());
+  }
+  return top;
+}
+
+const char* axis_name(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
+
+void draw_titles(Svg& svg, const FigureInfo& info, double x) {
+  svg.text(x, 26, info.title, R"(class="title" font-family="sans-serif" font-size="17" font-weight="bold")");
+  if (!info.subtitle.empty()) {
+    svg.text(x, 46, info.subtitle, R"(class="subtitle" font-family="sans-serif" font-size="13" fill="#333")");
+  }
+}
+
+struct Panel {
+  int a, b, n;   // drawn axes and the section's normal (-1: none)
+  double t;      // the section's coordinate along n
+  std::string heading;
+};
+
+void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
+                const FigureInfo& info, const Panel& p, const std::optional<CubeFigure>& cube,
+                const std::optional<CubeFigure>& reference, const PavingSvgOptions& options,
+                const std::string& id) {
+  svg.clip_to(f, id);
+  svg.open_group("clip-path=\"url(#" + id + ")\"");
+  draw_boxes(svg, f, layers, options);
+  svg.open_group(R"(class="cylinders")");
+  for (const Cylinder& c : info.cylinders) draw_cylinder(svg, f, c, p.a, p.b, p.n < 0 ? 2 : p.n, p.t);
+  svg.close_group();
+  if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
+  if (cube) draw_square(svg, f, *cube, p.a, p.b, false);
+  svg.close_group();
+  svg.axes(f, axis_name(p.a), axis_name(p.b));
+  if (!p.heading.empty()) {
+    svg.text(f.left + f.width / 2, f.top - 8, p.heading,
+             R"(class="panel-title" font-family="sans-serif" font-size="13" text-anchor="middle")");
+  }
+}
+
+}  // namespace
+
+std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
+                       const std::optional<CubeFigure>& cube,
+                       const std::optional<CubeFigure>& reference, const PavingSvgOptions& options) {
+  const Layers layers = project(paving, 0, 1, -1, 0.0, 0.0);
+  std::vector<const CubeFigure*> squares;
+  if (cube) squares.push_back(&*cube);
+  const auto [x0, x1, y0, y1] = extent(layers, squares, 0, 1);
+  const double left = 80, top = 70;
+  const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
+  const double legend_x = f.left + f.width + 30;
+  Svg svg(std::max(legend_x + 210, 760.0), f.top + f.height + 60);
+  draw_titles(svg, info, left - 60);
+  draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
+  svg.legend(legend_x, f.top, legend_entries(cube.has_value(), reference.has_value(), false));
+  return svg.str();
+}
+
+std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const Point& center,
+                         const std::optional<CubeFigure>& cube,
+                         const std::optional<CubeFigure>& reference, const PavingSvgOptions& options) {
+  // (a, b, normal): x-y at z, y-z at x, x-z at y.
+  const std::array<std::array<int, 3>, 3> planes{{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
+  const double size = options.plot_size * 0.6;
+  const double gap = 85, left = 80, top = 90;
+  std::vector<const CubeFigure*> squares;
+  if (cube) squares.push_back(&*cube);
+  std::array<Layers, 3> layers;
+  std::array<Frame, 3> frames;
+  double x = left, height = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto [a, b, n] = planes[i];
+    const double t = center[static_cast<std::size_t>(n)];
+    layers[i] = project(paving, a, b, n, t, top_along(paving, n));
+    const auto [x0, x1, y0, y1] = extent(layers[i], squares, a, b);
+    frames[i] = equal_aspect_frame(x, top, size, size, x0, x1, y0, y1);
+    x = frames[i].left + frames[i].width + gap;
+    height = std::max(height, frames[i].height);
+  }
+  const double legend_x = x - gap + 30;
+  Svg svg(legend_x + 210, top + height + 60);
+  draw_titles(svg, info, left - 60);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto [a, b, n] = planes[i];
+    const double t = center[static_cast<std::size_t>(n)];
+    const std::string heading = std::string(axis_name(a)) + "\u2013" + axis_name(b) + " section at " +
+                                axis_name(n) + " = " + num(t, 4);
+    draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading}, cube, reference,
+               options, std::string("section-") + axis_name(a) + axis_name(b));
+  }
+  svg.legend(legend_x, top, legend_entries(cube.has_value(), reference.has_value(), true));
+  return svg.str();
+}
+
+}  // namespace dexcube::scenarios::figures

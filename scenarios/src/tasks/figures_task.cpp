@@ -1,0 +1,110 @@
+#include "figures_task.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "../figures/figure_files.hpp"
+#include "dexcube/scenarios/output.hpp"
+#include "progress.hpp"
+
+namespace dexcube::scenarios {
+
+using figures::CubeFigure;
+using figures::FigureFormat;
+
+std::optional<CubeFigure> reference_cube(const Scenario& s) {
+  if (!s.reference || !s.reference->edge || s.reference->center.size() != static_cast<std::size_t>(s.dimension)) {
+    return std::nullopt;
+  }
+  CubeFigure c;
+  for (std::size_t k = 0; k < s.reference->center.size(); ++k) {
+    c.center[k] = nearest_double(s.reference->center[k]);
+  }
+  c.edge = nearest_double(*s.reference->edge);
+  return c;
+}
+
+namespace {
+
+// Certified bounds shown rounded the safe way: the edge down, the bound up.
+std::string down4(double x) { return fmt::format("{:.4f}", std::floor(x * 1e4) / 1e4); }
+std::string up4(double x) { return fmt::format("{:.4f}", std::ceil(x * 1e4) / 1e4); }
+
+PaveResult figure_paving(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  PaveOptions options;
+  options.epsilon = ctx.flags.figure_accuracy;
+  options.region = task_region(s);
+  options.threads = s.task.threads;
+  ProgressLine progress(ctx.show_progress);
+  if (ctx.show_progress) {
+    options.progress = [&progress](const PaveProgress& p) {
+      progress.show(fmt::format("figures: paving, {:.1f} s, {} boxes done, {} pending", p.seconds,
+                                p.boxes_done, p.boxes_pending));
+    };
+  }
+  PaveResult r = pave(*s.model, solver_criteria(s), options);
+  progress.clear();
+  fmt::print(ctx.report, "  figures: paved at epsilon {} ({} inner, {} boundary, {} outer boxes, {:.3g} s)\n",
+             options.epsilon, r.inner.size(), r.boundary.size(), r.outer.size(), r.seconds);
+  return r;
+}
+
+}  // namespace
+
+void draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                  const std::optional<CubeFigure>& cube) {
+  if (ctx.figures == nullptr || !ctx.figures->any()) return;
+  const Scenario& s = ctx.scenario;
+  std::optional<PaveResult> own;
+  if (paving == nullptr) {
+    own = figure_paving(ctx);
+    paving = &*own;
+  }
+  figures::FigureInfo info = figures::figure_info(s);
+  const bool planar = s.dimension == 2;
+  // A pave task's own paving was made at task.accuracy; one made here for
+  // the figures at --figure-accuracy.
+  const std::string epsilon = own || !s.task.accuracy ? fmt::format("{:.4g}", ctx.flags.figure_accuracy)
+                                                      : s.task.accuracy->literal;
+  std::string sub = fmt::format("paving \u03b5 = {}: {} inner, {} boundary, {} outer boxes", epsilon,
+                                paving->inner.size(), paving->boundary.size(), paving->outer.size());
+  if (cube) {
+    sub += fmt::format("; certified {} edge {}", planar ? "square" : "cube", down4(cube->edge));
+    if (cube->edge_upper) sub += fmt::format(" (none larger than {})", up4(*cube->edge_upper));
+    sub += planar ? fmt::format(" at ({:.4f}, {:.4f})", cube->center[0], cube->center[1])
+                  : fmt::format(" at ({:.4f}, {:.4f}, {:.4f})", cube->center[0], cube->center[1],
+                                cube->center[2]);
+  }
+  info.subtitle = sub;
+  const std::optional<CubeFigure> reference = reference_cube(s);
+
+  if (ctx.figures->wants(FigureFormat::Svg)) {
+    if (planar) {
+      ctx.figures->set(FigureFormat::Svg, figures::paving_svg(*paving, info, cube, reference));
+    } else {
+      const Point center = cube ? cube->center : mid(task_region(s));
+      ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference));
+    }
+  }
+  const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");
+  if (ctx.figures->wants(FigureFormat::Vtk)) {
+    ctx.figures->set(FigureFormat::Vtk, figures::paving_vtk(*paving, cube, title));
+  }
+  if (ctx.figures->wants(FigureFormat::Obj)) {
+    ctx.figures->set(FigureFormat::Obj, figures::paving_obj(*paving, cube, title));
+  }
+}
+
+void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,
+                       const std::string& xlabel) {
+  if (ctx.figures == nullptr || !ctx.figures->wants(FigureFormat::Svg)) return;
+  const Scenario& s = ctx.scenario;
+  const std::string title = s.model->name() + ": largest dextrous " +
+                            (s.dimension == 2 ? "square" : "cube") + ", \u03c8 \u2208 [" +
+                            s.criteria.psi_min.literal + ", " + s.criteria.psi_max.literal + "]";
+  ctx.figures->set(FigureFormat::Svg, figures::sweep_svg(points, title, xlabel));
+}
+
+}  // namespace dexcube::scenarios

@@ -1,0 +1,28 @@
+// The figures a task draws for --svg, --vtk and --obj.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "../figures/figures.hpp"
+#include "dexcube/pave.hpp"
+#include "task.hpp"
+
+namespace dexcube::scenarios {
+
+// Draws the paving and the cube (either may be absent) into ctx.figures:
+// the x-y paving (planar) or three sections through the cube centre, or
+// through the region's centre without a cube (spatial), the VTK grid and
+// the OBJ surface. Without a paving, and only when a figure is asked for,
+// paves task_region() at ctx.flags.figure_accuracy first.
+void draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                  const std::optional<figures::CubeFigure>& cube);
+
+// The sweep plot for --svg (the sweep draws no 3D figure).
+void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,
+                       const std::string& xlabel);
+
+// The scenario's [reference] cube, when it gives both edge and centre.
+std::optional<figures::CubeFigure> reference_cube(const Scenario& scenario);
+
+}  // namespace dexcube::scenarios

@@ -1,0 +1,515 @@
+// The figure writers (SVG, VTK, OBJ) and the --svg/--vtk/--obj flags.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/pave.hpp"
+#include "figures/figures.hpp"
+#include "figures/svg.hpp"
+
+namespace fig = dexcube::scenarios::figures;
+using dexcube::Box;
+using dexcube::Interval;
+using dexcube::PaveResult;
+
+namespace {
+
+// ---- a tiny XML reader: enough to prove well-formedness and to find elements ----
+
+struct Element {
+  std::string name;
+  std::map<std::string, std::string> attrs;
+  std::vector<std::string> ancestors_class;  // the class of every enclosing element, outermost first
+  std::string text;                          // character data directly inside
+};
+
+bool name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.';
+}
+
+// Throws std::runtime_error at the first violation: unbalanced or crossed
+// tags, unquoted or repeated attributes, a raw '<' or '&' in text, more
+// than one root, text outside the root.
+std::vector<Element> parse_xml(const std::string& s) {
+  std::vector<Element> out;
+  std::vector<std::size_t> open;  // indices into out
+  std::size_t i = 0, roots = 0;
+  const auto fail = [&](const std::string& what) {
+    throw std::runtime_error("XML at offset " + std::to_string(i) + ": " + what);
+  };
+  const auto check_text = [&](const std::string& t) {
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      if (t[k] == '<') fail("raw < in text");
+      if (t[k] == '&') {
+        const auto semi = t.find(';', k);
+        if (semi == std::string::npos) fail("unterminated entity");
+        const std::string e = t.substr(k + 1, semi - k - 1);
+        if (e != "amp" && e != "lt" && e != "gt" && e != "quot" && e != "apos" && e.rfind('#', 0) != 0) {
+          fail("unknown entity &" + e + ";");
+        }
+      }
+    }
+  };
+  while (i < s.size()) {
+    if (s[i] != '<') {
+      const auto next = s.find('<', i);
+      const std::string t = s.substr(i, next == std::string::npos ? std::string::npos : next - i);
+      check_text(t);
+      if (open.empty() && t.find_first_not_of(" \n\r\t") != std::string::npos) fail("text outside the root");
+      if (!open.empty()) out[open.back()].text += t;
+      i = next == std::string::npos ? s.size() : next;
+      continue;
+    }
+    if (s.compare(i, 4, "<!--") == 0) {
+      const auto end = s.find("-->", i + 4);
+      if (end == std::string::npos) fail("unterminated comment");
+      if (s.substr(i + 4, end - i - 4).find("--") != std::string::npos) fail("-- inside a comment");
+      i = end + 3;
+      continue;
+    }
+    if (s.compare(i, 2, "<?") == 0) {
+      if (i != 0) fail("processing instruction not at the start");
+      const auto end = s.find("?>", i);
+      if (end == std::string::npos) fail("unterminated declaration");
+      i = end + 2;
+      continue;
+    }
+    if (s.compare(i, 2, "</") == 0) {
+      std::size_t k = i + 2;
+      while (k < s.size() && name_char(s[k])) ++k;
+      const std::string name = s.substr(i + 2, k - i - 2);
+      if (k >= s.size() || s[k] != '>') fail("bad end tag");
+      if (open.empty() || out[open.back()].name != name) fail("end tag </" + name + "> does not match");
+      open.pop_back();
+      i = k + 1;
+      continue;
+    }
+    std::size_t k = i + 1;
+    while (k < s.size() && name_char(s[k])) ++k;
+    Element e;
+    e.name = s.substr(i + 1, k - i - 1);
+    if (e.name.empty()) fail("empty tag name");
+    for (std::size_t p : open) {
+      const auto c = out[p].attrs.find("class");
+      e.ancestors_class.push_back(c == out[p].attrs.end() ? "" : c->second);
+    }
+    bool self_closing = false;
+    while (true) {
+      while (k < s.size() && std::isspace(static_cast<unsigned char>(s[k]))) ++k;
+      if (k >= s.size()) fail("unterminated tag");
+      if (s[k] == '>') {
+        ++k;
+        break;
+      }
+      if (s.compare(k, 2, "/>") == 0) {
+        self_closing = true;
+        k += 2;
+        break;
+      }
+      const std::size_t a = k;
+      while (k < s.size() && name_char(s[k])) ++k;
+      const std::string attr = s.substr(a, k - a);
+      if (attr.empty() || k >= s.size() || s[k] != '=') fail("bad attribute in <" + e.name + ">");
+      ++k;
+      if (k >= s.size() || (s[k] != '"' && s[k] != '\'')) fail("unquoted attribute " + attr);
+      const char q = s[k];
+      const auto end = s.find(q, k + 1);
+      if (end == std::string::npos) fail("unterminated attribute");
+      const std::string value = s.substr(k + 1, end - k - 1);
+      check_text(value);
+      if (!e.attrs.emplace(attr, value).second) fail("repeated attribute " + attr);
+      k = end + 1;
+    }
+    if (open.empty()) {
+      if (++roots > 1) fail("more than one root element");
+    }
+    out.push_back(std::move(e));
+    if (!self_closing) open.push_back(out.size() - 1);
+    i = k;
+  }
+  if (!open.empty()) throw std::runtime_error("XML: <" + out[open.back()].name + "> is never closed");
+  if (roots != 1) throw std::runtime_error("XML: no root element");
+  return out;
+}
+
+bool inside_class(const Element& e, const std::string& cls) {
+  return std::find(e.ancestors_class.begin(), e.ancestors_class.end(), cls) != e.ancestors_class.end();
+}
+
+std::size_t count(const std::vector<Element>& xs, const std::string& name, const std::string& cls) {
+  return static_cast<std::size_t>(std::count_if(xs.begin(), xs.end(), [&](const Element& e) {
+    return e.name == name && inside_class(e, cls);
+  }));
+}
+
+const Element* find_class(const std::vector<Element>& xs, const std::string& cls) {
+  for (const Element& e : xs) {
+    const auto c = e.attrs.find("class");
+    if (c != e.attrs.end() && c->second == cls) return &e;
+  }
+  return nullptr;
+}
+
+double attr(const Element& e, const std::string& name) { return std::stod(e.attrs.at(name)); }
+
+Box box2(double x0, double x1, double y0, double y1) {
+  return {Interval(x0, x1), Interval(y0, y1), Interval(0.0)};
+}
+
+Box box3(double x0, double x1, double y0, double y1, double z0, double z1) {
+  return {Interval(x0, x1), Interval(y0, y1), Interval(z0, z1)};
+}
+
+PaveResult planar(std::vector<Box> inner, std::vector<Box> boundary, std::vector<Box> outer) {
+  PaveResult p;
+  p.dimension = 2;
+  p.inner = std::move(inner);
+  p.boundary = std::move(boundary);
+  p.outer = std::move(outer);
+  return p;
+}
+
+fig::FigureInfo uranesx_info() {
+  fig::FigureInfo info;
+  info.title = "uranesx & <test>";
+  info.cylinders = fig::cylinders(dexcube::uranesx_spec("1", "7/13", "3/26"));
+  return info;
+}
+
+// The lines of a text file after the line starting with `keyword`, and
+// that line's second field.
+std::size_t header_count(const std::string& text, const std::string& keyword) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(keyword + " ", 0) == 0) return std::stoul(line.substr(keyword.size() + 1));
+  }
+  throw std::runtime_error("no " + keyword + " line");
+}
+
+struct ObjCounts {
+  std::size_t vertices = 0, faces = 0, max_index = 0;
+  std::vector<std::string> objects;
+};
+
+ObjCounts obj_counts(const std::string& text) {
+  ObjCounts c;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") ++c.vertices;
+    if (tag == "o") c.objects.push_back(line.substr(2));
+    if (tag == "f") {
+      ++c.faces;
+      std::size_t idx = 0, n = 0;
+      while (ls >> idx) c.max_index = std::max(c.max_index, idx), ++n;
+      if (n != 4) throw std::runtime_error("a face that is not a quad: " + line);
+    }
+  }
+  return c;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST_CASE("svg helpers: numbers, escapes, ticks", "[figures]") {
+  CHECK(fig::num(0.5) == "0.5");
+  CHECK(fig::num(12.0) == "12");
+  CHECK(fig::num(-0.0001) == "0");
+  CHECK(fig::num(-0.01781, 4) == "-0.0178");
+  CHECK(fig::xml_escape("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
+  const auto t = fig::nice_ticks(-0.58, 0.79, 6);
+  REQUIRE(t.size() >= 4);
+  CHECK(t.front() >= -0.58);
+  CHECK(t.back() <= 0.79);
+  CHECK(std::find(t.begin(), t.end(), 0.0) != t.end());
+  CHECK(fig::nice_ticks(1.0, 1.0).empty());
+}
+
+TEST_CASE("the tiny XML checker rejects what is not well formed", "[figures]") {
+  CHECK_NOTHROW(parse_xml("<?xml version=\"1.0\"?>\n<a x=\"1\"><b/><!-- c --><c>t &amp; u</c></a>\n"));
+  CHECK_THROWS(parse_xml("<a><b></a></b>"));
+  CHECK_THROWS(parse_xml("<a x=1/>"));
+  CHECK_THROWS(parse_xml("<a>1 < 2</a>"));
+  CHECK_THROWS(parse_xml("<a/><b/>"));
+  CHECK_THROWS(parse_xml("<a>"));
+  CHECK_THROWS(parse_xml("<a x=\"1\" x=\"2\"/>"));
+}
+
+TEST_CASE("planar paving SVG: one rect per box, cylinders, legend, square", "[figures]") {
+  // Non-touching boxes, so merging cannot join any.
+  const PaveResult p = planar({box2(-0.2, 0.0, -0.2, 0.0), box2(0.1, 0.3, 0.1, 0.3), box2(-0.4, -0.3, 0.2, 0.3)},
+                              {box2(0.4, 0.45, 0.0, 0.05), box2(0.5, 0.55, 0.0, 0.05)},
+                              {box2(-0.6, -0.5, -0.6, -0.5)});
+  const fig::CubeFigure square{{-0.0178, -0.0045, 0.0}, 0.2, 0.21};
+  const fig::CubeFigure paper{{0.0, 0.0, 0.0}, 0.3, std::nullopt};
+  for (bool merge : {false, true}) {
+    const std::string svg = fig::paving_svg(p, uranesx_info(), square, paper, {.merge = merge});
+    const auto xs = parse_xml(svg);
+    REQUIRE(xs.front().name == "svg");
+    CHECK(count(xs, "rect", "inner") == 3);
+    CHECK(count(xs, "rect", "boundary") == 2);
+    CHECK(count(xs, "rect", "outer") == 1);
+    // The UraneSX's three cylinders are normal to the x-y plane: circles.
+    CHECK(count(xs, "circle", "cylinders") == 3);
+    CHECK(count(xs, "text", "legend") == 6);
+    REQUIRE(find_class(xs, "title") != nullptr);
+    CHECK(find_class(xs, "title")->text == "uranesx &amp; &lt;test&gt;");
+
+    // The data-to-pixel map from two inner boxes, then the square and the
+    // circles where that map puts them.
+    std::vector<const Element*> inner;
+    for (const Element& e : xs) {
+      if (e.name == "rect" && inside_class(e, "inner")) inner.push_back(&e);
+    }
+    REQUIRE(inner.size() == 3);
+    std::sort(inner.begin(), inner.end(),
+              [](const Element* l, const Element* r) { return attr(*l, "x") < attr(*r, "x"); });
+    const Element* a = inner[1];
+    const Element* b = inner[2];
+    // a = [-0.2, 0] x [-0.2, 0], b = [0.1, 0.3] x [0.1, 0.3]
+    const double sx = attr(*a, "width") / 0.2;
+    const double x0 = attr(*a, "x") + 0.2 * sx;          // pixel of x = 0
+    const double y0 = attr(*a, "y");                     // pixel of y = 0 (top edge of a)
+    CHECK(attr(*b, "x") == Approx(x0 + 0.1 * sx).margin(0.02));
+    CHECK(attr(*b, "y") == Approx(y0 - 0.3 * sx).margin(0.02));
+    CHECK(attr(*a, "height") == Approx(attr(*a, "width")).margin(0.02));  // equal aspect
+    const Element* cube = find_class(xs, "cube");
+    REQUIRE(cube != nullptr);
+    CHECK(attr(*cube, "x") == Approx(x0 + (-0.0178 - 0.1) * sx).margin(0.02));
+    CHECK(attr(*cube, "y") == Approx(y0 - (-0.0045 + 0.1) * sx).margin(0.02));
+    CHECK(attr(*cube, "width") == Approx(0.2 * sx).margin(0.02));
+    CHECK(attr(*cube, "height") == Approx(0.2 * sx).margin(0.02));
+    const Element* ref = find_class(xs, "reference");
+    REQUIRE(ref != nullptr);
+    CHECK(attr(*ref, "x") == Approx(x0 - 0.15 * sx).margin(0.02));
+    CHECK(count(xs, "line", "cube-center") == 2);
+    // Cylinder 0 is centred at (R - r, 0) = (11/26, 0), radius L = 1.
+    bool found = false;
+    for (const Element& e : xs) {
+      if (e.name == "circle" && inside_class(e, "cylinders") &&
+          std::abs(attr(e, "cx") - (x0 + 11.0 / 26 * sx)) < 0.02) {
+        found = true;
+        CHECK(attr(e, "cy") == Approx(y0).margin(0.02));
+        CHECK(attr(e, "r") == Approx(sx).margin(0.1));  // sx itself is known to ~0.05
+      }
+    }
+    CHECK(found);
+  }
+}
+
+TEST_CASE("paving SVG merges boxes sharing a face and rasterises huge pavings", "[figures]") {
+  SECTION("merge") {
+    const PaveResult p = planar({box2(0, 1, 0, 1), box2(1, 2, 0, 1), box2(0, 1, 1, 2), box2(1, 2, 1, 2)}, {}, {});
+    const auto merged = parse_xml(fig::paving_svg(p, uranesx_info(), std::nullopt));
+    CHECK(count(merged, "rect", "inner") == 1);
+    const auto plain = parse_xml(fig::paving_svg(p, uranesx_info(), std::nullopt, std::nullopt, {.merge = false}));
+    CHECK(count(plain, "rect", "inner") == 4);
+  }
+  SECTION("raster") {
+    // A 200 x 200 checkerboard: 40000 boxes no merge can join.
+    std::vector<Box> inner, outer;
+    for (int i = 0; i < 200; ++i) {
+      for (int j = 0; j < 200; ++j) {
+        ((i + j) % 2 ? inner : outer).push_back(box2(i / 200.0, (i + 1) / 200.0, j / 200.0, (j + 1) / 200.0));
+      }
+    }
+    const std::string svg = fig::paving_svg(planar(inner, {}, outer), uranesx_info(), std::nullopt,
+                                            std::nullopt, {.max_rects = 1000, .plot_size = 100});
+    const auto xs = parse_xml(svg);
+    CHECK(svg.find("rasterised") != std::string::npos);
+    // At most one rectangle per pixel of the 100 x 100 panel.
+    CHECK(count(xs, "rect", "inner") + count(xs, "rect", "outer") <= 100 * 100);
+    CHECK(count(xs, "rect", "inner") > 0);
+    CHECK(svg.size() < 1'000'000);
+  }
+}
+
+TEST_CASE("sections SVG: three panels, half-open selection, traces", "[figures]") {
+  PaveResult p;
+  p.dimension = 3;
+  p.inner = {box3(0, 0.5, 0, 0.5, 0, 0.5), box3(0, 0.5, 0, 0.5, 0.5, 1)};
+  p.boundary = {box3(-0.5, 0, -0.5, 0, -0.5, 0)};
+  fig::FigureInfo info;
+  info.title = "orthoglide";
+  info.cylinders = fig::cylinders(dexcube::orthoglide_spec("1"));
+  const fig::CubeFigure cube{{0.25, 0.25, 0.5}, 0.4, std::nullopt};
+  const auto xs = parse_xml(fig::sections_svg(p, info, cube.center, cube));
+  // The plane z = 0.5 meets both inner boxes, but only the one whose
+  // [inf, sup) along z holds it is drawn: one rect in x-y; in y-z at
+  // x = 0.25 and x-z at y = 0.25 both boxes, merged into one.
+  CHECK(count(xs, "rect", "inner") == 3);
+  CHECK(count(xs, "rect", "boundary") == 0);  // [-0.5, 0) misses every plane
+  std::size_t cubes = 0;
+  for (const Element& e : xs) cubes += e.attrs.count("class") && e.attrs.at("class") == "cube";
+  CHECK(cubes == 3);
+  // Per panel: one circle (the cylinder normal to it) and two pairs of lines.
+  CHECK(count(xs, "circle", "cylinders") == 3);
+  CHECK(count(xs, "line", "cylinders") == 3 * 4);
+  std::size_t headings = 0;
+  for (const Element& e : xs) headings += e.attrs.count("class") && e.attrs.at("class") == "panel-title";
+  CHECK(headings == 3);
+}
+
+TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures]") {
+  const std::vector<fig::SweepPointFigure> pts{{0.0, 0.51, 0.511, 0.510}, {0.05, 0.47, 0.4712, 0.470},
+                                               {0.1, 0.42, 0.421, std::nullopt}};
+  const auto xs = parse_xml(fig::sweep_svg(pts, "uranesx sweep", "lambda"));
+  CHECK(count(xs, "line", "brackets") == 3);
+  CHECK(count(xs, "circle", "edges") == 3);
+  CHECK(count(xs, "circle", "paper") == 2);
+  CHECK(count(xs, "text", "legend") == 3);
+}
+
+TEST_CASE("VTK: one hexahedron per inner and boundary box plus the cube, shared corners once",
+          "[figures]") {
+  PaveResult p;
+  p.dimension = 3;
+  p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 0, 1, 0, 1)};
+  p.boundary = {box3(2, 2.5, 0, 0.5, 0, 0.5)};
+  const fig::CubeFigure cube{{0.5, 0.5, 0.5}, 0.5, std::nullopt};
+  const std::string vtk = fig::paving_vtk(p, cube, "test");
+  CHECK(vtk.rfind("# vtk DataFile Version 3.0\ntest\nASCII\nDATASET UNSTRUCTURED_GRID\n", 0) == 0);
+  // The two inner boxes share four corners, the boundary box shares
+  // (2, 0, 0) with the second; the cube [0.25, 0.75]^3 shares none.
+  std::set<std::array<double, 3>> corners;
+  for (const Box& b : {p.inner[0], p.inner[1], p.boundary[0], box3(0.25, 0.75, 0.25, 0.75, 0.25, 0.75)}) {
+    for (int m = 0; m < 8; ++m) {
+      corners.insert({m & 1 ? b[0].sup() : b[0].inf(), m & 2 ? b[1].sup() : b[1].inf(), m & 4 ? b[2].sup() : b[2].inf()});
+    }
+  }
+  CHECK(header_count(vtk, "POINTS") == corners.size());
+  CHECK(header_count(vtk, "CELLS") == 4);
+  CHECK(header_count(vtk, "CELL_TYPES") == 4);
+  CHECK(header_count(vtk, "CELL_DATA") == 4);
+  CHECK(vtk.find("SCALARS kind int 1\nLOOKUP_TABLE default\n1\n1\n2\n3\n") != std::string::npos);
+}
+
+TEST_CASE("VTK and OBJ of a real planar paving are extruded and counted", "[figures]") {
+  const auto mech = dexcube::make_mechanism(dexcube::uranesx_spec("1", "7/13", "3/26"));
+  const dexcube::Criteria criteria{Interval(0.5), Interval(2.0)};
+  dexcube::PaveOptions o;
+  o.epsilon = 0.05;
+  o.region = mech->workspace_bounds();
+  o.threads = 1;
+  const PaveResult p = dexcube::pave(*mech, criteria, o);
+  REQUIRE(p.dimension == 2);
+  REQUIRE(!p.inner.empty());
+  const fig::CubeFigure square{{0.0, 0.0, 0.0}, 0.3, std::nullopt};
+  const std::string vtk = fig::paving_vtk(p, square, "uranesx");
+  std::set<std::array<double, 3>> corners;
+  std::vector<Box> all = p.inner;
+  all.insert(all.end(), p.boundary.begin(), p.boundary.end());
+  for (Box b : all) {
+    b[2] = Interval(0.0, 0.3);  // extruded to the square's edge
+    for (int m = 0; m < 8; ++m) {
+      corners.insert({m & 1 ? b[0].sup() : b[0].inf(), m & 2 ? b[1].sup() : b[1].inf(), m & 4 ? b[2].sup() : b[2].inf()});
+    }
+  }
+  for (int m = 0; m < 8; ++m) corners.insert({m & 1 ? 0.15 : -0.15, m & 2 ? 0.15 : -0.15, m & 4 ? 0.3 : 0.0});
+  CHECK(header_count(vtk, "POINTS") == corners.size());
+  CHECK(header_count(vtk, "CELLS") == p.inner.size() + p.boundary.size() + 1);
+
+  const ObjCounts c = obj_counts(fig::paving_obj(p, square, "uranesx"));
+  CHECK(c.objects == std::vector<std::string>{"cube", "inner_union"});
+  CHECK(c.max_index == c.vertices);
+  CHECK(c.faces > 6);
+  // Merged faces never outnumber the exposed faces of the boxes themselves.
+  CHECK(c.faces <= 6 + 6 * p.inner.size());
+}
+
+TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "[figures]") {
+  PaveResult p;
+  p.dimension = 3;
+  SECTION("one box") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.vertices == 8);
+    CHECK(c.faces == 6);
+    CHECK(c.objects == std::vector<std::string>{"inner_union"});
+  }
+  SECTION("two boxes sharing a face are one block") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 0, 1, 0, 1)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, fig::CubeFigure{{0.5, 0.5, 0.5}, 0.5, std::nullopt}, "t"));
+    CHECK(c.vertices == 8 + 8);
+    CHECK(c.faces == 6 + 6);
+    CHECK(c.max_index == 16);
+  }
+  SECTION("an L-shaped prism") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 0, 1, 0, 1), box3(0, 1, 1, 2, 0, 1)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    // Top and bottom: two rectangles each; six side walls, x = 0 and y = 0 whole.
+    CHECK(c.faces == 10);
+    // The 12 corners of the L, and (0, 1, z) where the top's rectangles meet.
+    CHECK(c.vertices == 14);
+  }
+  SECTION("too fine a grid is refused") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 1, 2, 1, 2)};
+    CHECK_THROWS_WITH(fig::paving_obj(p, std::nullopt, "t", 0.0, 4), Catch::Contains("pave more coarsely"));
+  }
+}
+
+#if defined(DEXCUBE_EXE) && defined(DEXCUBE_SCENARIO_DIR) && defined(DEXCUBE_TEST_OUTPUT_DIR)
+namespace {
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(DEXCUBE_EXE) + " " + args + " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("dexcube pave --svg --vtk --obj writes all three", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
+  fs::create_directories(dir);
+  const std::string svg = (dir / "u.svg").string(), vtk = (dir / "u.vtk").string(),
+                    obj = (dir / "u.obj").string(), json = (dir / "u.json").string();
+  for (const auto& f : {svg, vtk, obj, json}) fs::remove(f);
+  REQUIRE(run(std::string("pave ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --set task.accuracy=0.05 --svg " +
+              svg + " --vtk " + vtk + " --obj " + obj + " --json " + json) == 0);
+  const auto xs = parse_xml(slurp(svg));
+  CHECK(count(xs, "circle", "cylinders") == 3);
+  CHECK(count(xs, "rect", "inner") > 0);
+  CHECK(header_count(slurp(vtk), "CELLS") > 0);
+  CHECK(obj_counts(slurp(obj)).faces > 0);
+  CHECK(fs::exists(json));
+  // No temporary file is left beside them.
+  for (const auto& e : fs::directory_iterator(dir)) CHECK(e.path().string().find(".tmp.") == std::string::npos);
+}
+
+TEST_CASE("dexcube pave --svg into a missing directory fails first and writes nothing", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli-err";
+  fs::create_directories(dir);
+  const std::string json = (dir / "e.json").string();
+  fs::remove(json);
+  CHECK(run(std::string("pave ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --set task.accuracy=0.05 --json " +
+            json + " --svg " + (dir / "no-such-dir" / "e.svg").string()) == 2);
+  CHECK(!fs::exists(json));
+  CHECK(run(std::string("pave ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --svg -") == 2);
+}
+#endif
