@@ -2,6 +2,7 @@
 
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -122,7 +123,40 @@ class Search {
         dim_(mech.dimension()),
         bounds_(mech.workspace_bounds()),
         backend_(options.local == LocalSolver::Ipopt ? local::Backend::Ipopt
-                                                     : local::Backend::Nlopt) {}
+                                                     : local::Backend::Nlopt),
+        threads_(options.threads > 0 ? options.threads : tbb::info::default_concurrency()),
+        arena_(threads_) {}
+
+  // certify_inside() on the 2^dim halves-of-halves of a box in parallel: the
+  // same proof, and the same verdict and count for any thread count.
+  CertifyResult certify_split(const Box& box, const Criteria& criteria, std::size_t budget) const {
+    std::vector<Box> pieces{box};
+    for (int k = 0; k < dim_; ++k) {
+      std::vector<Box> next;
+      for (const Box& b : pieces) {
+        const auto halves = bisect(b, k);
+        next.push_back(halves[0]);
+        next.push_back(halves[1]);
+      }
+      pieces = std::move(next);
+    }
+    std::vector<CertifyResult> parts(pieces.size());
+    const std::size_t each = budget / pieces.size() + 1;
+    auto run = [&](std::size_t i) { parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12}); };
+    if (threads_ > 1) {
+      arena_.execute([&] { tbb::parallel_for(std::size_t(0), pieces.size(), run); });
+    } else {
+      for (std::size_t i = 0; i < pieces.size(); ++i) run(i);
+    }
+    CertifyResult out;
+    out.verdict = Verdict::Inside;
+    for (const CertifyResult& r : parts) {
+      out.boxes += r.boxes;
+      if (r.verdict == Verdict::Outside) out.verdict = Verdict::Outside;
+      if (r.verdict == Verdict::Unknown && out.verdict == Verdict::Inside) out.verdict = Verdict::Unknown;
+    }
+    return out;
+  }
 
   // The proven bound of a centre box from the workspace bounds (the cube
   // lies in W, which lies in bounds_) and the witnesses [0, count).
@@ -166,8 +200,8 @@ class Search {
       const double try_h = h - step;
       if (try_h < 0.0 || try_h <= floor) break;
       out.tried = true;
-      const CertifyResult r = certify_inside(mech_, cube_box(c, try_h, dim_), criteria_,
-                                             {options_.certify_budget, 1e-12});
+      const CertifyResult r =
+          certify_split(cube_box(c, try_h, dim_), criteria_, options_.certify_budget);
       verifications += r.boxes;
       if (r.verdict == Verdict::Inside) return {c, try_h, true};
     }
@@ -249,6 +283,8 @@ class Search {
   Box bounds_;
   Box region_{};
   local::Backend backend_;
+  int threads_;
+  mutable tbb::task_arena arena_;
   std::vector<Point> witnesses_;
   WitnessGrid grid_;
 };
@@ -260,9 +296,9 @@ LargestCubeResult Search::run() {
   result.center = {kNaN, kNaN, kNaN};
   region_ = options_.region.value_or(bounds_);
   if (dim_ == 2) region_[2] = Interval(0.0);
-  const int threads = options_.threads > 0 ? options_.threads : tbb::info::default_concurrency();
+  const int threads = threads_;
   result.stats.threads = threads;
-  tbb::task_arena arena(threads);
+  tbb::task_arena& arena = arena_;
   grid_.reset(bounds_, dim_);
 
   double h_lower = -kInf;
@@ -469,47 +505,69 @@ void Search::finish_ranges(LargestCubeResult& result) const {
   const std::size_t budget = options_.certify_budget;
   const Interval huge(1e6), tiny(1e-6);
   auto slack = [](double v, int t) { return std::ldexp(1e-4, 2 * t) * std::max(1.0, std::fabs(v)); };
+  // Four independent proofs (each relies only on the cube's certificate for
+  // psi_min <= psi <= psi_max), run side by side.
   double psi1_lo = criteria_.psi_min.inf(), psi3_hi = criteria_.psi_max.sup();
-  double psi1_hi = psi3_hi, psi3_lo = psi1_lo;
-  for (int t = 0; t < 3; ++t) {
-    const double a = s1_min - slack(s1_min, t);
-    if (!(a > psi1_lo)) break;
-    const CertifyResult r = certify_inside(mech_, cube, {Interval(a), criteria_.psi_max}, {budget, 1e-12});
-    verifications += r.boxes;
-    if (r.verdict == Verdict::Inside) {
-      psi1_lo = a;
-      break;
+  double psi1_hi = kInf, psi3_lo = -kInf;
+  std::array<std::size_t, 4> spent{0, 0, 0, 0};
+  auto raise_psi1_lo = [&] {
+    for (int t = 0; t < 3; ++t) {
+      const double a = s1_min - slack(s1_min, t);
+      if (!(a > criteria_.psi_min.inf())) break;
+      const CertifyResult r = certify_inside(mech_, cube, {Interval(a), criteria_.psi_max}, {budget, 1e-12});
+      spent[0] += r.boxes;
+      if (r.verdict == Verdict::Inside) {
+        psi1_lo = a;
+        break;
+      }
     }
-  }
-  for (int t = 0; t < 3; ++t) {
-    const double b = s3_max + slack(s3_max, t);
-    if (!(b < psi3_hi)) break;
-    const CertifyResult r = certify_inside(mech_, cube, {criteria_.psi_min, Interval(b)}, {budget, 1e-12});
-    verifications += r.boxes;
-    if (r.verdict == Verdict::Inside) {
-      psi3_hi = b;
-      break;
+  };
+  auto lower_psi3_hi = [&] {
+    for (int t = 0; t < 3; ++t) {
+      const double b = s3_max + slack(s3_max, t);
+      if (!(b < criteria_.psi_max.sup())) break;
+      const CertifyResult r = certify_inside(mech_, cube, {criteria_.psi_min, Interval(b)}, {budget, 1e-12});
+      spent[1] += r.boxes;
+      if (r.verdict == Verdict::Inside) {
+        psi3_hi = b;
+        break;
+      }
     }
-  }
-  psi1_hi = psi3_hi;
-  psi3_lo = psi1_lo;
-  for (int t = 0; t < 3; ++t) {
-    // Every point fails psi >= a' with psi_3 <= 1e6, so psi_1 < a' there.
-    const double a = s1_max + slack(s1_max, t);
-    if (!(a < psi1_hi)) break;
-    if (certify_outside(mech_, cube, {Interval(a), huge}, budget, verifications)) {
-      psi1_hi = a;
-      break;
+  };
+  auto lower_psi1_hi = [&] {
+    for (int t = 0; t < 3; ++t) {
+      // Every point fails psi >= a with psi_3 <= 1e6, so psi_1 < a there.
+      const double a = s1_max + slack(s1_max, t);
+      if (!(a < criteria_.psi_max.sup())) break;
+      if (certify_outside(mech_, cube, {Interval(a), huge}, budget, spent[2])) {
+        psi1_hi = a;
+        break;
+      }
     }
-  }
-  for (int t = 0; t < 3; ++t) {
-    const double b = s3_min - slack(s3_min, t);
-    if (!(b > psi3_lo)) break;
-    if (certify_outside(mech_, cube, {tiny, Interval(b)}, budget, verifications)) {
-      psi3_lo = b;
-      break;
+  };
+  auto raise_psi3_lo = [&] {
+    for (int t = 0; t < 3; ++t) {
+      // Every point fails psi <= b with psi_1 >= 1e-6, so psi_3 > b there.
+      const double b = s3_min - slack(s3_min, t);
+      if (!(b > criteria_.psi_min.inf())) break;
+      if (certify_outside(mech_, cube, {tiny, Interval(b)}, budget, spent[3])) {
+        psi3_lo = b;
+        break;
+      }
     }
+  };
+  if (threads_ > 1) {
+    arena_.execute([&] { tbb::parallel_invoke(raise_psi1_lo, lower_psi3_hi, lower_psi1_hi, raise_psi3_lo); });
+  } else {
+    raise_psi1_lo();
+    lower_psi3_hi();
+    lower_psi1_hi();
+    raise_psi3_lo();
   }
+  for (const std::size_t n : spent) verifications += n;
+  // psi_1 <= psi_3 <= sup psi_3 and psi_3 >= psi_1 >= inf psi_1.
+  psi1_hi = std::min(psi1_hi, psi3_hi);
+  psi3_lo = std::max(psi3_lo, psi1_lo);
   result.psi_range = {Interval(psi1_lo, psi1_hi), Interval(psi1_lo, psi3_hi), Interval(psi3_lo, psi3_hi)};
 }
 
