@@ -6,6 +6,8 @@
 //
 // Each timing is the median of N runs (default 5). Prints Markdown tables.
 #include <algorithm>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,18 +34,28 @@ double median(std::vector<double> v) {
 struct Timed {
   LargestCubeResult result;
   double median_seconds = 0.0;
+  double median_cpu = 0.0;  // user + system time of all threads
 };
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 Timed timed(const Mechanism& mech, const Criteria& criteria, const LargestCubeOptions& options,
             int runs) {
   Timed t;
-  std::vector<double> seconds;
+  std::vector<double> seconds, cpu;
   for (int i = 0; i < runs; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     t.result = largest_cube(mech, criteria, options);
+    cpu.push_back(cpu_seconds() - c0);
     seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   t.median_seconds = median(seconds);
+  t.median_cpu = median(cpu);
   return t;
 }
 
@@ -94,16 +106,16 @@ int main(int argc, char** argv) {
   const auto orthoglide = make_mechanism(orthoglide_spec("1"));
 
   std::printf("## Orthoglide, psi in [0.5, 2]: accuracy and threads (median of %d runs)\n\n", runs);
-  std::printf("| accuracy | threads | seconds | boxes | verifications | witnesses | local solves | edge | edge_upper |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| accuracy | threads | wall s | cpu s | boxes | verifications | witnesses | local solves | edge | edge_upper |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
   const std::vector<double> accuracies = quick ? std::vector<double>{1e-3, 1e-4}
                                                : std::vector<double>{1e-2, 1e-3, 1e-4, 1e-5};
   for (double acc : accuracies) {
     for (int threads : {1, 2}) {
       const Timed t = timed(*orthoglide, kPsi, {.accuracy = acc, .threads = threads}, runs);
       const LargestCubeResult& r = t.result;
-      std::printf("| %.0e | %d | %.3f | %zu | %zu | %zu | %zu | %.7f | %.7f |\n", acc, threads,
-                  t.median_seconds, r.stats.boxes, r.stats.verifications, r.stats.witnesses,
+      std::printf("| %.0e | %d | %.3f | %.3f | %zu | %zu | %zu | %zu | %.7f | %.7f |\n", acc, threads,
+                  t.median_seconds, t.median_cpu, r.stats.boxes, r.stats.verifications, r.stats.witnesses,
                   r.stats.local_solves, r.edge, r.edge_upper);
     }
   }

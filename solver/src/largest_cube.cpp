@@ -125,7 +125,10 @@ class Search {
         backend_(options.local == LocalSolver::Ipopt ? local::Backend::Ipopt
                                                      : local::Backend::Nlopt),
         threads_(options.threads > 0 ? options.threads : tbb::info::default_concurrency()),
-        arena_(threads_) {}
+        arena_(threads_),
+        // A hair under accuracy / 2, so that edge_upper - edge computed in
+        // double stays <= accuracy.
+        half_accuracy_(0.5 * options.accuracy * (1.0 - 1e-9)) {}
 
   // certify_inside() on the 2^dim halves-of-halves of a box in parallel: the
   // same proof, and the same verdict and count for any thread count.
@@ -212,7 +215,12 @@ class Search {
     local::LocalCubeOptions lo;
     lo.backend = backend_;
     lo.region = region_;
-    const local::LocalCube cube = local::local_largest_cube(mech_, criteria_, start, lo);
+    local::LocalCube cube = local::local_largest_cube(mech_, criteria_, start, lo);
+    // The certified centre must lie in the region that edge_upper is about
+    // (Ipopt may relax bounds by ~1e-8).
+    for (int k = 0; k < dim_; ++k) {
+      cube.center[k] = std::clamp(cube.center[k], region_[k].inf(), region_[k].sup());
+    }
     // A cube no better than the certified one is not worth a certificate.
     if (!(cube.half_edge > 0.0) ||
         cube.half_edge - options_.accuracy / 16.0 <= floor + options_.accuracy / 32.0) {
@@ -224,7 +232,7 @@ class Search {
   Outcome process(const Node& node, double h_lower, std::size_t witness_count, bool want_proposal) const {
     Outcome out;
     const bool have_lower = h_lower > -kInf;
-    const double drop_at = have_lower ? h_lower + 0.5 * options_.accuracy : -kInf;
+    const double drop_at = have_lower ? h_lower + half_accuracy_ : -kInf;
     double ub = upper_bound(node.box, node.ub, witness_count, drop_at);
     if (ub <= drop_at || ub < 0.0) {
       out.ub = ub < 0.0 ? -kInf : ub;
@@ -285,6 +293,7 @@ class Search {
   local::Backend backend_;
   int threads_;
   mutable tbb::task_arena arena_;
+  double half_accuracy_;
   std::vector<Point> witnesses_;
   WitnessGrid grid_;
 };
@@ -335,7 +344,7 @@ LargestCubeResult Search::run() {
   std::vector<Node> batch;
   std::vector<Outcome> outcomes;
   while (!open.empty()) {
-    if (h_lower > -kInf && upper_now() <= h_lower + 0.5 * options_.accuracy) break;
+    if (h_lower > -kInf && upper_now() <= h_lower + half_accuracy_) break;
     if (options_.time_limit > 0.0 && seconds_since(t0) > options_.time_limit) {
       termination = Termination::TimeLimit;
       break;
@@ -400,6 +409,12 @@ LargestCubeResult Search::run() {
 
   const double upper = upper_now();
   stats.witnesses = witnesses_.size();
+  if (h_lower > -kInf && termination == Termination::Converged &&
+      !(upper <= h_lower + half_accuracy_)) {
+    // Boxes too narrow to split kept their bounds: the accuracy was not
+    // reached, though both bounds hold.
+    termination = Termination::BoxLimit;
+  }
   if (h_lower == -kInf && termination == Termination::Converged) {
     // Every centre box was proven outside W (upper stays -inf) or nothing
     // could be certified although the search was complete.
