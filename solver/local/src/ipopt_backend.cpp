@@ -20,7 +20,20 @@ std::mutex& ipopt_mutex() {
 struct Context {
   const NlpProblem* problem = nullptr;
   int evaluations = 0;
-  std::vector<double> g, jac;
+  // Ipopt asks for g and its Jacobian at the same x in two calls; one
+  // evaluation of the problem gives both.
+  std::vector<double> x, g, jac;
+  bool cached = false;
+
+  void evaluate(const Number* at) {
+    const std::size_t n = static_cast<std::size_t>(problem->n);
+    if (cached && std::equal(x.begin(), x.end(), at)) return;
+    x.assign(at, at + n);
+    g.resize(static_cast<std::size_t>(problem->m));
+    jac.resize(static_cast<std::size_t>(problem->m) * n);
+    problem->constraints(at, g.data(), jac.data());
+    cached = true;
+  }
 };
 
 Bool eval_f(Index /*n*/, Number* x, Bool /*new_x*/, Number* obj, UserDataPtr data) {
@@ -38,7 +51,8 @@ Bool eval_grad_f(Index /*n*/, Number* x, Bool /*new_x*/, Number* grad, UserDataP
 
 Bool eval_g(Index /*n*/, Number* x, Bool /*new_x*/, Index /*m*/, Number* g, UserDataPtr data) {
   auto* ctx = static_cast<Context*>(data);
-  ctx->problem->constraints(x, g, nullptr);
+  ctx->evaluate(x);
+  std::copy(ctx->g.begin(), ctx->g.end(), g);
   return TRUE;
 }
 
@@ -54,8 +68,8 @@ Bool eval_jac_g(Index n, Number* x, Bool /*new_x*/, Index m, Index /*nele*/, Ind
     }
     return TRUE;
   }
-  ctx->g.resize(static_cast<std::size_t>(m));
-  ctx->problem->constraints(x, ctx->g.data(), values);
+  ctx->evaluate(x);
+  std::copy(ctx->jac.begin(), ctx->jac.end(), values);
   return TRUE;
 }
 

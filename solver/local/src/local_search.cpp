@@ -136,19 +136,18 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
 
   struct Start {
     double value;
-    int j;
     Point p;
   };
   std::vector<Start> starts;
   for (const Point& s : grid(dim, fine ? 5 : 3)) {
     Point p = c;
     for (int k = 0; k < dim; ++k) {
-      p[k] = s[k] < 0 ? box[k].inf() : (s[k] > 0 ? box[k].sup() : c[k]);
-      if (std::fabs(s[k]) == 0.5) p[k] = c[k] + s[k] * 2.0 * r[k] * 0.5;
+      // the faces exactly, so that corners are the box's own corners
+      p[k] = s[k] == -1.0 ? box[k].inf() : (s[k] == 1.0 ? box[k].sup() : c[k] + s[k] * r[k]);
     }
     const double v = margin_value(mech, criteria, p);
     ++best.evaluations;
-    starts.push_back({v, -1, p});
+    starts.push_back({v, p});
     if (v < best.margin) best = {p, v, best.evaluations};
   }
   bool flat = true;
@@ -206,7 +205,6 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
   for (int k = 0; k < 3; ++k) {
     c[k] = k < dim ? std::clamp(c[k], options.region[k].inf(), options.region[k].sup()) : 0.0;
   }
-  if (dim == 3) c[2] = std::clamp(start[2], options.region[2].inf(), options.region[2].sup());
   out.center = c;
   ++out.evaluations;
   if (margin_value(mech, criteria, c) < 0.0) return out;
