@@ -49,7 +49,8 @@ struct LargestCubeOptions {
   std::optional<Box> region{};
   int threads = 0;             // 0: all cores; the result does not depend on it
   double time_limit = 0.0;     // seconds; 0: none
-  std::size_t max_boxes = 5'000'000;  // centre boxes processed before giving up
+  // Centre boxes processed before giving up (checked between batches of 16).
+  std::size_t max_boxes = 5'000'000;
   LocalSolver local = LocalSolver::Nlopt;
   // Verifications one certify_inside() call of a proposal may spend.
   std::size_t certify_budget = 400'000;
@@ -73,8 +74,12 @@ struct LargestCubeResult {
   // Centre of the certified cube (NaN when none was certified: Empty, or a
   // limit struck before the first certificate); z = 0 for dimension 2.
   Point center{};
-  double edge = 0.0;        // certified: cube(center, edge / 2) lies in W
-  double edge_upper = 0.0;  // proven: no enclosed cube centred in the region is larger
+  // Certified: cube(center, edge / 2) lies in W (0 with a NaN centre when
+  // nothing was certified).
+  double edge = 0.0;
+  // Proven: no cube centred in the region with a larger edge lies in W
+  // (0 for Empty: no centre in the region is even dextrous).
+  double edge_upper = 0.0;
   Termination termination = Termination::Converged;
   // Enclosures of the actuator coordinates rho_i over the certified cube
   // (for dimension 2: over the square at z = 0).
@@ -84,9 +89,12 @@ struct LargestCubeResult {
   // travel to sweep the square at every height of a cube (paper §4.4).
   Vec3<double> strokes{};
   // psi_range[i] encloses psi_i (ascending: psi_1 <= psi_2 <= psi_3) over
-  // the certified cube. Proven by certify_inside() with narrowed criteria:
-  // psi_1 and psi_3 get both ends tightened, psi_2 lies in [inf psi_1,
-  // sup psi_3]. Each end is within ~1e-4 of the bound that could be proven.
+  // the certified cube, proven by certify_inside() (or a full cover by
+  // Outside boxes) with narrowed criteria: each end of psi_1's and psi_3's
+  // range is the extreme seen on a 7^dim sample grid widened by 1e-4 (up to
+  // 1.6e-3 when the narrower claim cannot be proven), else the scenario's
+  // bound (psi_1's upper end falls back to sup psi_3, psi_3's lower end to
+  // inf psi_1); psi_2 gets [inf psi_1, sup psi_3].
   std::array<Interval, 3> psi_range{};
   LargestCubeStats stats;
 };
