@@ -29,7 +29,6 @@ add_executable(dexcube
   src/tasks/progress.cpp
   src/tasks/verify_task.cpp
   src/tasks/pave_task.cpp
-  src/tasks/sampling_task.cpp
   src/tasks/figures_task.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios CLI11::CLI11 fmt::fmt dexcube_warnings)
