@@ -27,5 +27,18 @@ test:
 	$(MAKE) --no-print-directory build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
 
+# The paving and cube figures in docs/figures/, regenerated from the shipped
+# scenarios by the dexcube command (README.md, "Figures", says what each
+# one shows).
+FIGURES_DIR ?= docs/figures
+.PHONY: figures
+figures:
+	$(MAKE) --no-print-directory build
+	mkdir -p $(FIGURES_DIR)
+	./$(BUILD_DIR)/dexcube pave scenarios/uranesx.toml --set task.accuracy=0.01 \
+	    --svg $(FIGURES_DIR)/uranesx-paving.svg
+	./$(BUILD_DIR)/dexcube pave scenarios/orthoglide.toml --set task.accuracy=0.02 \
+	    --svg $(FIGURES_DIR)/orthoglide-sections.svg
+
 clean:
 	rm -rf $(BUILD_DIR)

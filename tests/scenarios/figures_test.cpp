@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -203,23 +204,44 @@ std::size_t header_count(const std::string& text, const std::string& keyword) {
 struct ObjCounts {
   std::size_t vertices = 0, faces = 0, max_index = 0;
   std::vector<std::string> objects;
+  // Volume enclosed by each object's faces (divergence theorem): positive
+  // and equal to the solid's volume only if every face points outwards and
+  // the surface is closed.
+  std::map<std::string, double> volume;
 };
 
 ObjCounts obj_counts(const std::string& text) {
   ObjCounts c;
+  std::vector<std::array<double, 3>> points;
   std::istringstream in(text);
   std::string line;
   while (std::getline(in, line)) {
     std::istringstream ls(line);
     std::string tag;
     ls >> tag;
-    if (tag == "v") ++c.vertices;
+    if (tag == "v") {
+      ++c.vertices;
+      std::array<double, 3> p{};
+      ls >> p[0] >> p[1] >> p[2];
+      points.push_back(p);
+    }
     if (tag == "o") c.objects.push_back(line.substr(2));
     if (tag == "f") {
       ++c.faces;
-      std::size_t idx = 0, n = 0;
-      while (ls >> idx) c.max_index = std::max(c.max_index, idx), ++n;
-      if (n != 4) throw std::runtime_error("a face that is not a quad: " + line);
+      std::size_t idx = 0;
+      std::vector<std::size_t> ids;
+      while (ls >> idx) c.max_index = std::max(c.max_index, idx), ids.push_back(idx);
+      if (ids.size() != 4) throw std::runtime_error("a face that is not a quad: " + line);
+      if (c.max_index > points.size()) throw std::runtime_error("a face before its vertices: " + line);
+      const auto det = [&](std::size_t a, std::size_t b, std::size_t d) {
+        const auto& p = points[a - 1];
+        const auto& q = points[b - 1];
+        const auto& r = points[d - 1];
+        return (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
+                p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0;
+      };
+      c.volume[c.objects.empty() ? "" : c.objects.back()] +=
+          det(ids[0], ids[1], ids[2]) + det(ids[0], ids[2], ids[3]);
     }
   }
   return c;
@@ -438,6 +460,10 @@ TEST_CASE("VTK and OBJ of a real planar paving are extruded and counted", "[figu
   CHECK(c.faces > 6);
   // Merged faces never outnumber the exposed faces of the boxes themselves.
   CHECK(c.faces <= 6 + 6 * p.inner.size());
+  // Closed and outward: the enclosed volumes are the cube's and the inner
+  // area times the extrusion height.
+  CHECK(c.volume.at("cube") == Approx(0.3 * 0.3 * 0.3));
+  CHECK(c.volume.at("inner_union") == Approx(mid(p.inner_volume) * 0.3).epsilon(1e-9));
 }
 
 TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "[figures]") {
@@ -464,6 +490,7 @@ TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "
     CHECK(c.faces == 10);
     // The 12 corners of the L, and (0, 1, z) where the top's rectangles meet.
     CHECK(c.vertices == 14);
+    CHECK(c.volume.at("inner_union") == Approx(3.0));
   }
   SECTION("too fine a grid is refused") {
     p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 1, 2, 1, 2)};

@@ -257,7 +257,9 @@ std::vector<LegendEntry> legend_entries(bool has_cube, bool has_reference, bool 
       {S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L"},
   };
   if (has_cube) out.push_back({S::Line, kCubeColour, spatial ? "certified cube" : "certified square"});
-  if (has_reference) out.push_back({S::DashedLine, kReferenceColour, "paper's result"});
+  if (has_reference) {
+    out.push_back({S::DashedLine, kReferenceColour, spatial ? "paper's cube" : "paper's square"});
+  }
   return out;
 }
 

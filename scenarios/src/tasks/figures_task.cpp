@@ -25,6 +25,11 @@ std::optional<CubeFigure> reference_cube(const Scenario& s) {
   return c;
 }
 
+std::optional<CubeFigure> cube_figure(const LargestCubeResult& r) {
+  if (!(r.edge > 0) || std::isnan(r.center[0])) return std::nullopt;
+  return CubeFigure{r.center, r.edge, r.edge_upper};
+}
+
 namespace {
 
 // Certified bounds shown rounded the safe way: the edge down, the bound up.
@@ -84,7 +89,8 @@ void draw_figures(const TaskContext& ctx, const PaveResult* paving,
     if (planar) {
       ctx.figures->set(FigureFormat::Svg, figures::paving_svg(*paving, info, cube, reference));
     } else {
-      const Point center = cube ? cube->center : mid(task_region(s));
+      // Through the cube, else through the paper's cube, else the region's centre.
+      const Point center = cube ? cube->center : reference ? reference->center : mid(task_region(s));
       ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference));
     }
   }

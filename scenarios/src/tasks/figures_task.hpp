@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "../figures/figures.hpp"
+#include "dexcube/largest_cube.hpp"
 #include "dexcube/pave.hpp"
 #include "task.hpp"
 
@@ -21,6 +22,10 @@ void draw_figures(const TaskContext& ctx, const PaveResult* paving,
 // The sweep plot for --svg (the sweep draws no 3D figure).
 void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,
                        const std::string& xlabel);
+
+// The certified cube of a largest_cube() result with its proven upper
+// bound; nullopt when none was certified (the centre is NaN).
+std::optional<figures::CubeFigure> cube_figure(const LargestCubeResult& result);
 
 // The scenario's [reference] cube, when it gives both edge and centre.
 std::optional<figures::CubeFigure> reference_cube(const Scenario& scenario);
