@@ -157,6 +157,15 @@ void marker(std::ostringstream& s, const std::string& kind, double x, double y,
   }
 }
 
+// 1000 -> "1e3", 10648 -> "1.1e4".
+std::string short_count(std::size_t n) {
+  std::string t = fmt("%.2g", static_cast<double>(n));
+  for (const char* junk : {"+0", "+"}) {
+    if (const auto p = t.find(junk); p != std::string::npos) t.erase(p, std::strlen(junk));
+  }
+  return t;
+}
+
 std::string decade_label(int e) {
   if (e == 0) return "1";
   if (e == 1) return "10";
@@ -507,7 +516,7 @@ int main(int argc, char** argv) {
       if (s.r.termination == Termination::Empty) continue;
       Series& se = ss[s.pattern == SamplePattern::Grid ? 0 : 1];
       se.pts.push_back({s.seconds, std::max(std::abs(s.r.edge - truth), 1e-7)});
-      se.labels.push_back(fmt("%.3g", static_cast<double>(s.r.samples_evaluated)));
+      se.labels.push_back(short_count(s.r.samples_evaluated));
     }
     for (const CertifiedRow& r : res.sweep) {
       ss[2].pts.push_back({r.seconds, std::max(r.r.edge_upper - r.r.edge, 1e-7)});
