@@ -55,3 +55,22 @@ add_executable(largest_cube_tests
 )
 target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 dexcube_warnings)
 catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")
+
+# ---- dexcube solve --method sampling end to end (issue 4) -----------------------
+# The sampling baseline through the command, JSON on standard output. The
+# sample points are fixed, so the estimate is too: above the proven upper
+# bound 0.64396 (docs/certifier_vs_sampling.md), as sampling typically is.
+# CMake reads a JSON false as OFF.
+function(dexcube_sampling_cli_test name checks)
+  list(JOIN checks "&&" joined)
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_COMMAND} -DJSON=- "-DCHECKS=${joined}"
+            -P ${PROJECT_SOURCE_DIR}/tests/scenarios/run_cli.cmake -- $<TARGET_FILE:dexcube> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+dexcube_sampling_cli_test(solve_sampling_orthoglide_sobol
+  "task==largest_cube;method==sampling;certified=~^(OFF|false)$;dimension==3;termination==converged;samples.evaluated==20000;samples.pattern==sobol;edge>0.64396;edge<0.8;center.0>0;stats.seconds>0"
+  solve ${PROJECT_SOURCE_DIR}/scenarios/orthoglide.toml --method sampling --samples 20000 --json -)
+dexcube_sampling_cli_test(solve_sampling_uranesx_grid
+  "method==sampling;certified=~^(OFF|false)$;dimension==2;samples.evaluated==19881;samples.pattern==grid;edge>0.5195;edge<0.56"
+  solve ${PROJECT_SOURCE_DIR}/scenarios/uranesx.toml --method sampling --samples 20000 --pattern grid --json -)
