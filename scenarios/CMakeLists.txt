@@ -29,7 +29,8 @@ add_executable(dexcube
   src/tasks/progress.cpp
   src/tasks/verify_task.cpp
   src/tasks/pave_task.cpp
+  src/tasks/solve_task.cpp
   src/tasks/figures_task.cpp
 )
-target_link_libraries(dexcube PRIVATE dexcube::scenarios CLI11::CLI11 fmt::fmt dexcube_warnings)
+target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
 set_target_properties(dexcube PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

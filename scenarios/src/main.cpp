@@ -201,6 +201,23 @@ int main_impl(int argc, char** argv) {
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind)");
   add_common(*solve_cmd, solve_common, true);
+  std::string local_name = "nlopt", method_name = "certified", pattern_name = "sobol";
+  TaskFlags solve_flags;
+  solve_cmd->add_option("--local", local_name, "Local solver proposing cubes: nlopt or ipopt (default nlopt)")
+      ->check(CLI::IsMember({"nlopt", "ipopt"}))
+      ->type_name("nlopt|ipopt");
+  solve_cmd->add_option("--method", method_name,
+                        "certified (interval proof, default) or sampling (the uncertified baseline)")
+      ->check(CLI::IsMember({"certified", "sampling"}))
+      ->type_name("certified|sampling");
+  solve_cmd->add_option("--samples", solve_flags.samples, "Sample count for --method sampling")
+      ->check(CLI::PositiveNumber)
+      ->type_name("N");
+  solve_cmd->add_option("--pattern", pattern_name, "Sample pattern for --method sampling: grid or sobol")
+      ->check(CLI::IsMember({"grid", "sobol"}))
+      ->type_name("grid|sobol");
+  solve_cmd->add_option("--csv", solve_flags.csv, "Sweep: also write the table as CSV to FILE")
+      ->type_name("FILE");
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and echo it (JSON with --json)");
   add_common(*check_cmd, check_common, false);
@@ -239,7 +256,12 @@ int main_impl(int argc, char** argv) {
   if (pave_cmd->parsed()) {
     return run(pave_common, {}, run_pave, TaskFlags{.write_boxes = write_boxes}, false);
   }
-  if (solve_cmd->parsed()) return run(solve_common, {}, nullptr, TaskFlags{}, true);
+  if (solve_cmd->parsed()) {
+    solve_flags.local = local_name == "ipopt" ? LocalSolver::Ipopt : LocalSolver::Nlopt;
+    solve_flags.sampling = method_name == "sampling";
+    solve_flags.pattern = pattern_name == "grid" ? SamplePattern::Grid : SamplePattern::Sobol;
+    return run(solve_common, {}, nullptr, solve_flags, true);
+  }
   return check(check_common);
 }
 

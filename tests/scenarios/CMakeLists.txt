@@ -120,8 +120,34 @@ dexcube_cli_test(pave_time_limit JSON
 dexcube_cli_test(solve_pave JSON
   ARGS solve ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
   CHECKS task==pave termination==converged)
-dexcube_cli_test(solve_largest_cube_not_yet NO_OUTPUT STATUS 1 STDERR "not implemented yet"
-  ARGS solve ${SCN}/orthoglide.toml)
+# The largest cube end to end (CMake reads JSON true/false as ON/OFF). The bounds are checked against the bracket
+# [0.64395, 0.64396] proven at accuracy 1e-5 (docs/results.md): any correct
+# run at accuracy 1e-3 has edge >= 0.64295 and edge_upper <= 0.64496.
+dexcube_cli_test(solve_orthoglide JSON
+  ARGS solve ${SCN}/orthoglide.toml
+  CHECKS task==largest_cube method==certified certified==ON dimension==3 termination==converged
+         edge>0.64295 edge<0.64396 edge_upper>0.64395 edge_upper<0.64496
+         center.0>0.08 center.0<0.093 exact_cylinder_check.inside==ON
+         reference.verdict=~bracket|above)
+dexcube_cli_test(solve_orthoglide_1e4 JSON
+  ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
+  CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
+dexcube_cli_test(solve_uranesx JSON
+  ARGS solve ${SCN}/uranesx.toml
+  CHECKS dimension==2 termination==converged edge>0.51848 edge<0.51950 edge_upper>0.51948
+         edge_upper<0.52050 center.1>-0.002 center.1<0.002 joint_ranges.0.0<0)
+dexcube_cli_test(solve_uranesx_sweep JSON
+  ARGS solve ${SCN}/uranesx-sweep.toml
+  CHECKS task==sweep rows.0.edge>0.51848 rows.0.edge_upper<0.52050 rows.0.paper_edge==0.51
+         rows.4.edge>0.32306 rows.4.edge_upper<0.32507 rows.4.value_literal==48/65)
+dexcube_cli_test(solve_empty_region JSON
+  ARGS solve ${SCN}/orthoglide.toml --set "task.region=[[0.95,1],[0.95,1],[-0.05,0.05]]"
+  CHECKS termination==empty edge==0)
+dexcube_cli_test(solve_sampling JSON
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples 20000
+  CHECKS method==sampling certified==OFF edge>0.5)
+dexcube_cli_test(solve_bad_method NO_OUTPUT STATUS 2 STDERR "--method"
+  ARGS solve ${SCN}/orthoglide.toml --method guess)
 
 # ---- bad input: status 2, one line naming file and key, no result file ------------
 dexcube_cli_test(error_missing_file NO_OUTPUT STATUS 2

@@ -7,6 +7,10 @@
 
 #include <cstdio>
 
+#include <string>
+
+#include "dexcube/largest_cube.hpp"
+#include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 
 namespace dexcube::scenarios {
@@ -20,6 +24,11 @@ struct TaskFlags {
   bool bisect = false;       // verify: certify_inside() rather than one verify()
   bool write_boxes = false;  // pave: list every box in the JSON result
   double figure_accuracy = 0.02;  // solve: epsilon of the paving drawn around the cube
+  LocalSolver local = LocalSolver::Nlopt;  // solve: --local nlopt|ipopt
+  bool sampling = false;                   // solve: --method sampling (not certified)
+  std::size_t samples = 100'000;           // solve: --samples N
+  SamplePattern pattern = SamplePattern::Sobol;  // solve: --pattern grid|sobol
+  std::string csv;                         // sweep: --csv FILE
 };
 
 struct TaskContext {
@@ -38,6 +47,8 @@ using TaskFunction = nlohmann::json (*)(const TaskContext&);
 
 nlohmann::json run_verify(const TaskContext& ctx);
 nlohmann::json run_pave(const TaskContext& ctx);
+nlohmann::json run_largest_cube(const TaskContext& ctx);
+nlohmann::json run_sweep(const TaskContext& ctx);
 
 // The function for a task kind, or nullptr while it is not implemented.
 TaskFunction find_task(TaskKind kind);

@@ -6,8 +6,8 @@ TaskFunction find_task(TaskKind kind) {
   switch (kind) {
     case TaskKind::Verify: return run_verify;
     case TaskKind::Pave: return run_pave;
-    case TaskKind::LargestCube: return nullptr;
-    case TaskKind::Sweep: return nullptr;
+    case TaskKind::LargestCube: return run_largest_cube;
+    case TaskKind::Sweep: return run_sweep;
   }
   return nullptr;
 }

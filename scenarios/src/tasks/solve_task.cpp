@@ -1,0 +1,269 @@
+// dexcube solve: the largest cube (square for a planar machine) in the
+// dextrous workspace with certified bounds (paper §4.3-4.4), its sampling
+// baseline, and sweeps over one parameter (Table 1).
+#include <fmt/core.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "dexcube/largest_cube.hpp"
+#include "dexcube/models/exact_check.hpp"
+#include "dexcube/sampling.hpp"
+#include "dexcube/scenarios/output.hpp"
+#include "figures_task.hpp"
+#include "progress.hpp"
+#include "task.hpp"
+
+namespace dexcube::scenarios {
+namespace {
+
+nlohmann::json point_json(const Point& p, int dim) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < dim; ++k) out.push_back(p[static_cast<std::size_t>(k)]);
+  return out;
+}
+
+std::string point_text(const Point& p, int dim) {
+  std::string out = "(";
+  for (int k = 0; k < dim; ++k) out += fmt::format("{}{:.6f}", k ? ", " : "", p[static_cast<std::size_t>(k)]);
+  return out + ")";
+}
+
+double accuracy_of(const Scenario& s) {
+  if (!s.task.accuracy) {
+    throw ScenarioError(s.file, "task.accuracy", "missing; the largest cube needs an accuracy > 0");
+  }
+  // The lower end: the run stops no later than the literal asks.
+  return s.task.accuracy->value.inf();
+}
+
+LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+  LargestCubeOptions options;
+  options.accuracy = accuracy_of(s);
+  options.region = task_region(s);
+  options.threads = s.task.threads;
+  options.time_limit = s.task.time_limit;
+  options.local = ctx.flags.local;
+  if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+  ProgressLine progress(ctx.show_progress);
+  if (ctx.show_progress) {
+    options.progress = [&progress, &label](const CubeProgress& p) {
+      progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]", label,
+                                p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+    };
+  }
+  LargestCubeResult r = largest_cube(*s.model, solver_criteria(s), options);
+  progress.clear();
+  return r;
+}
+
+// Every field a certified result carries, shared by solve and sweep rows.
+nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
+  const int dim = r.dimension;
+  nlohmann::json out;
+  out["method"] = "certified";
+  out["certified"] = true;
+  out["dimension"] = dim;
+  out["termination"] = to_string(r.termination);
+  const bool found = std::isfinite(r.center[0]);
+  out["center"] = found ? point_json(r.center, dim) : nlohmann::json(nullptr);
+  out["edge"] = r.edge;
+  out["edge_upper"] = r.edge_upper;
+  out["gap"] = r.edge_upper - r.edge;
+  out["accuracy"] = accuracy_of(s);
+  if (found) {
+    nlohmann::json joints = nlohmann::json::array();
+    nlohmann::json strokes = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i) {
+      joints.push_back(to_json(r.joint_ranges[static_cast<std::size_t>(i)]));
+      strokes.push_back(r.strokes[static_cast<std::size_t>(i)]);
+    }
+    out["joint_ranges"] = joints;
+    out["strokes"] = strokes;
+    nlohmann::json psi = nlohmann::json::array();
+    for (const Interval& p : r.psi_range) psi.push_back(to_json(p));
+    out["psi_range"] = psi;
+    // The second, exact check of the geometric workspace (CGAL).
+    if (s.spec.has_exact) {
+      const ExactCheckResult ex = exact_box_in_cylinders(s.spec, cube_box(r.center, r.edge / 2, dim), dim);
+      out["exact_cylinder_check"] = {{"inside", ex.inside},
+                                     {"min_clearance", ex.min_clearance},
+                                     {"corners_checked", ex.corners_checked}};
+      if (!ex.inside) throw std::runtime_error("CGAL exact check: the certified cube leaves cylinder " +
+                                               std::to_string(ex.failing_cylinder + 1));
+    }
+  }
+  out["stats"] = {{"seconds", r.stats.seconds},
+                  {"threads", r.stats.threads},
+                  {"boxes", r.stats.boxes},
+                  {"verifications", r.stats.verifications},
+                  {"proposals_tried", r.stats.proposals_tried},
+                  {"proposals_accepted", r.stats.proposals_accepted},
+                  {"witnesses", r.stats.witnesses},
+                  {"local_solver", to_string(local)}};
+  return out;
+}
+
+void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r) {
+  const int dim = r.dimension;
+  const char* shape = dim == 2 ? "square" : "cube";
+  if (!std::isfinite(r.center[0])) {
+    fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
+  } else {
+    fmt::print(report, "  certified {}: centre {}, edge {:.6f}\n", shape, point_text(r.center, dim), r.edge);
+  }
+  fmt::print(report, "  proven: no enclosed {} has an edge above {:.6f} (gap {:.2g}, accuracy {})\n", shape,
+             r.edge_upper, r.edge_upper - r.edge, s.task.accuracy->literal);
+  if (std::isfinite(r.center[0])) {
+    for (int i = 0; i < 3; ++i) {
+      const Interval& j = r.joint_ranges[static_cast<std::size_t>(i)];
+      fmt::print(report, "  actuator {}: rho in [{:.6f}, {:.6f}], stroke {:.6f}\n", i + 1, j.inf(), j.sup(),
+                 r.strokes[static_cast<std::size_t>(i)]);
+    }
+    fmt::print(report, "  psi over the {}: [{:.4f}, {:.4f}] [{:.4f}, {:.4f}] [{:.4f}, {:.4f}]\n", shape,
+               r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
+               r.psi_range[2].inf(), r.psi_range[2].sup());
+  }
+  fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
+             "{:.3g} s on {} thread{}\n",
+             to_string(r.termination), r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
+             r.stats.proposals_tried, r.stats.witnesses, r.stats.seconds, r.stats.threads,
+             r.stats.threads == 1 ? "" : "s");
+}
+
+void add_reference(nlohmann::json& out, const Scenario& s, double edge, double edge_upper) {
+  if (!s.reference || !s.reference->edge) return;
+  const double paper = nearest_double(*s.reference->edge);
+  nlohmann::json ref = {{"edge", paper}, {"edge_literal", s.reference->edge->literal}};
+  if (!s.reference->center.empty()) {
+    nlohmann::json c = nlohmann::json::array();
+    for (const Real& x : s.reference->center) c.push_back(nearest_double(x));
+    ref["center"] = c;
+  }
+  // Where the paper's value stands against the certified bracket.
+  ref["verdict"] = paper > edge_upper ? "above the proven upper bound"
+                   : paper < edge ? "below the certified edge"
+                                  : "within the certified bracket";
+  out["reference"] = ref;
+}
+
+nlohmann::json run_sampling(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  SamplingOptions options;
+  options.samples = ctx.flags.samples;
+  options.pattern = ctx.flags.pattern;
+  options.region = task_region(s);
+  options.threads = s.task.threads;
+  const SamplingResult r = largest_cube_sampling(*s.model, solver_criteria(s), options);
+  const int dim = r.dimension;
+  fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {} ({}D), psi in [{}, {}]\n",
+             s.model->name(), dim, s.criteria.psi_min.literal, s.criteria.psi_max.literal);
+  fmt::print(ctx.report, "  {} {} samples ({} dextrous), spacing {:.3g}\n", r.samples_evaluated,
+             to_string(ctx.flags.pattern), r.dextrous_samples, r.spacing);
+  if (std::isfinite(r.center[0])) {
+    fmt::print(ctx.report, "  estimated {}: centre {}, edge {:.6f} (an estimate: nothing is proven)\n",
+               dim == 2 ? "square" : "cube", point_text(r.center, dim), r.edge);
+  } else {
+    fmt::print(ctx.report, "  no dextrous sample\n");
+  }
+  fmt::print(ctx.report, "  {:.3g} s on {} thread{}\n", r.seconds, r.threads, r.threads == 1 ? "" : "s");
+  nlohmann::json out = result_header(s, "largest_cube");
+  out["method"] = "sampling";
+  out["certified"] = false;
+  out["dimension"] = dim;
+  out["termination"] = to_string(r.termination);
+  out["center"] = std::isfinite(r.center[0]) ? point_json(r.center, dim) : nlohmann::json(nullptr);
+  out["edge"] = r.edge;
+  out["samples"] = {{"requested", ctx.flags.samples},
+                    {"evaluated", r.samples_evaluated},
+                    {"dextrous", r.dextrous_samples},
+                    {"pattern", to_string(ctx.flags.pattern)},
+                    {"spacing", r.spacing}};
+  out["stats"] = {{"seconds", r.seconds}, {"threads", r.threads}};
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json run_largest_cube(const TaskContext& ctx) {
+  if (ctx.flags.sampling) return run_sampling(ctx);
+  const Scenario& s = ctx.scenario;
+  const LargestCubeResult r = solve_certified(ctx, s, "solve: ");
+  fmt::print(ctx.report, "dexcube solve: largest {} of {} ({}D), psi in [{}, {}], local solver {}\n",
+             r.dimension == 2 ? "square" : "cube", s.model->name(), r.dimension, s.criteria.psi_min.literal,
+             s.criteria.psi_max.literal, to_string(ctx.flags.local));
+  print_cube(ctx.report, s, r);
+  nlohmann::json out = result_header(s, "largest_cube");
+  const nlohmann::json fields = cube_json(s, r, ctx.flags.local);
+  for (const auto& [k, v] : fields.items()) out[k] = v;
+  add_reference(out, s, r.edge, r.edge_upper);
+  if (out.contains("reference")) {
+    fmt::print(ctx.report, "  paper: edge {} ({})\n", s.reference->edge->literal,
+               out["reference"]["verdict"].get<std::string>());
+  }
+  draw_figures(ctx, nullptr, cube_figure(r));
+  return out;
+}
+
+nlohmann::json run_sweep(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  if (ctx.flags.sampling) {
+    throw ScenarioError(s.file, "task.kind", "sweep runs the certified solver only; drop --method sampling");
+  }
+  const std::vector<Scenario> points = sweep_points(s);
+  const SweepParams& sweep = *s.sweep;
+  fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
+             s.model->name(), sweep.parameter, points.size(), s.criteria.psi_min.literal,
+             s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
+  const char* given_name = sweep.offsets ? "offset" : "value";
+  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}\n", given_name, "value",
+             "center", "edge", "edge_upper", "paper", "time (s)");
+  nlohmann::json rows = nlohmann::json::array();
+  std::vector<figures::SweepPointFigure> plot;
+  std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    const Scenario& p = points[n];
+    const LargestCubeResult r =
+        solve_certified(ctx, p, fmt::format("sweep {}/{}: ", n + 1, points.size()));
+    nlohmann::json row = cube_json(p, r, ctx.flags.local);
+    row["parameter"] = sweep.parameter;
+    row["value"] = nearest_double(sweep.values[n]);
+    row["value_literal"] = sweep.values[n].literal;
+    row[given_name] = nearest_double(sweep.given[n]);
+    std::optional<double> paper;
+    if (n < sweep.paper.size()) {
+      paper = nearest_double(sweep.paper[n]);
+      row["paper_edge"] = *paper;
+    }
+    if (n < sweep.paper_centers.size()) {
+      nlohmann::json c = nlohmann::json::array();
+      for (const Real& x : sweep.paper_centers[n]) c.push_back(nearest_double(x));
+      row["paper_center"] = c;
+    }
+    const bool found = std::isfinite(r.center[0]);
+    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}\n",
+               sweep.given[n].literal, nearest_double(sweep.values[n]),
+               found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
+               paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds);
+    csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
+                       sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0]) : "",
+                       found ? fmt::format("{:.17g}", r.center[1]) : "",
+                       found && r.dimension == 3 ? fmt::format("{:.17g}", r.center[2]) : "", r.edge,
+                       r.edge_upper, paper ? fmt::format("{}", *paper) : "", to_string(r.termination),
+                       r.stats.seconds);
+    plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
+    rows.push_back(std::move(row));
+  }
+  nlohmann::json out = result_header(s, "sweep");
+  out["parameter"] = sweep.parameter;
+  out["rows"] = rows;
+  if (!ctx.flags.csv.empty()) {
+    OutputFile file(ctx.flags.csv);
+    file.commit_text(csv);
+  }
+  draw_sweep_figure(ctx, plot, sweep.offsets ? sweep.parameter + " offset" : sweep.parameter);
+  return out;
+}
+
+}  // namespace dexcube::scenarios
