@@ -35,10 +35,12 @@ FIGURES_DIR ?= docs/figures
 figures:
 	$(MAKE) --no-print-directory build
 	mkdir -p $(FIGURES_DIR)
-	./$(BUILD_DIR)/dexcube pave scenarios/uranesx.toml --set task.accuracy=0.01 \
+	./$(BUILD_DIR)/dexcube solve scenarios/uranesx.toml --figure-accuracy 0.01 \
 	    --svg $(FIGURES_DIR)/uranesx-paving.svg
-	./$(BUILD_DIR)/dexcube pave scenarios/orthoglide.toml --set task.accuracy=0.02 \
+	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide.toml --figure-accuracy 0.02 \
 	    --svg $(FIGURES_DIR)/orthoglide-sections.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-sweep.toml \
+	    --svg $(FIGURES_DIR)/uranesx-sweep.svg
 
 clean:
 	rm -rf $(BUILD_DIR)

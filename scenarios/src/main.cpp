@@ -122,6 +122,12 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       return 1;
     }
   }
+  // Checked before the run, not after a long sweep.
+  if (by_kind && scenario.task.kind == TaskKind::Sweep &&
+      (!common.figures.vtk.empty() || !common.figures.obj.empty())) {
+    throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
+                     ": a sweep draws no 3D figure (only --svg, the edge against the parameter)");
+  }
 
   std::optional<OutputFile> output;
   if (!common.json.empty()) {

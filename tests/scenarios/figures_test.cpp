@@ -399,7 +399,8 @@ TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures
   const std::vector<fig::SweepPointFigure> pts{{0.0, 0.51, 0.511, 0.510}, {0.05, 0.47, 0.4712, 0.470},
                                                {0.1, 0.42, 0.421, std::nullopt}};
   const auto xs = parse_xml(fig::sweep_svg(pts, "uranesx sweep", "lambda"));
-  CHECK(count(xs, "line", "brackets") == 3);
+  CHECK(count(xs, "line", "brackets") == 3 * 3);  // a bar and two caps per point
+  CHECK(count(xs, "text", "bracket-labels") == 3);
   CHECK(count(xs, "circle", "edges") == 3);
   CHECK(count(xs, "circle", "paper") == 2);
   CHECK(count(xs, "text", "legend") == 3);
@@ -538,5 +539,36 @@ TEST_CASE("dexcube pave --svg into a missing directory fails first and writes no
             json + " --svg " + (dir / "no-such-dir" / "e.svg").string()) == 2);
   CHECK(!fs::exists(json));
   CHECK(run(std::string("pave ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --svg -") == 2);
+}
+
+TEST_CASE("dexcube solve --svg --obj draws the certified square on a coarse paving", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
+  fs::create_directories(dir);
+  const std::string svg = (dir / "s.svg").string(), obj = (dir / "s.obj").string();
+  REQUIRE(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --set task.accuracy=0.01 " +
+              "--figure-accuracy 0.05 --svg " + svg + " --obj " + obj) == 0);
+  const auto xs = parse_xml(slurp(svg));
+  REQUIRE(find_class(xs, "cube") != nullptr);
+  CHECK(count(xs, "line", "cube-center") == 2);
+  const ObjCounts c = obj_counts(slurp(obj));
+  CHECK(c.objects == std::vector<std::string>{"cube", "inner_union"});
+  // The square of edge e extruded to height e: a cube of volume e^3 > 0.5^3.
+  CHECK(c.volume.at("cube") > 0.125);
+}
+
+TEST_CASE("dexcube solve on a sweep: --svg plots every point, --vtk is refused up front", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
+  fs::create_directories(dir);
+  const std::string svg = (dir / "sweep.svg").string(), vtk = (dir / "sweep.vtk").string();
+  fs::remove(vtk);
+  CHECK(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR + "/uranesx-sweep.toml --vtk " + vtk) == 2);
+  CHECK(!fs::exists(vtk));
+  REQUIRE(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR + "/uranesx-sweep.toml --set task.accuracy=0.01 --svg " +
+              svg) == 0);
+  const auto xs = parse_xml(slurp(svg));
+  CHECK(count(xs, "circle", "edges") == 5);
+  CHECK(count(xs, "circle", "paper") == 5);
 }
 #endif

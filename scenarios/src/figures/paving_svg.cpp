@@ -47,7 +47,7 @@ const char* const kInnerColour = "#6fa8dc";
 const char* const kBoundaryColour = "#f6b26b";
 const char* const kCylinderColour = "#444444";
 const char* const kCubeColour = "#c0392b";
-const char* const kReferenceColour = "#111111";
+const char* const kReferenceColour = "#1e8449";
 
 enum Kind { Outer = 0, Inner = 1, Boundary = 2 };
 
@@ -235,7 +235,7 @@ void draw_square(Svg& svg, const Frame& f, const CubeFigure& c, int a, int b, bo
   if (reference) {
     svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
              std::string("class=\"reference\" fill=\"none\" stroke=\"") + kReferenceColour +
-                 "\" stroke-width=\"1.5\" stroke-dasharray=\"5 4\"");
+                 "\" stroke-width=\"1.8\" stroke-dasharray=\"3 3\"");
     return;
   }
   svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
@@ -338,8 +338,8 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
   svg.open_group(R"(class="cylinders")");
   for (const Cylinder& c : info.cylinders) draw_cylinder(svg, f, c, p.a, p.b, p.n < 0 ? 2 : p.n, p.t);
   svg.close_group();
-  if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
   if (cube) draw_square(svg, f, *cube, p.a, p.b, false);
+  if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
   svg.close_group();
   svg.axes(f, axis_name(p.a), axis_name(p.b));
   if (!p.heading.empty()) {
@@ -360,10 +360,11 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
   const double left = 80, top = 70;
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
-  Svg svg(std::max(legend_x + 210, 760.0), f.top + f.height + 60);
+  const auto entries = legend_entries(cube.has_value(), reference.has_value(), false);
+  Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, 760.0), f.top + f.height + 60);
   draw_titles(svg, info, left - 60);
   draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
-  svg.legend(legend_x, f.top, legend_entries(cube.has_value(), reference.has_value(), false));
+  svg.legend(legend_x, f.top, entries);
   return svg.str();
 }
 
@@ -389,7 +390,8 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     height = std::max(height, frames[i].height);
   }
   const double legend_x = x - gap + 30;
-  Svg svg(legend_x + 210, top + height + 60);
+  const auto entries = legend_entries(cube.has_value(), reference.has_value(), true);
+  Svg svg(legend_x + Svg::legend_width(entries) + 20, top + height + 60);
   draw_titles(svg, info, left - 60);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b, n] = planes[i];
@@ -399,7 +401,7 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading}, cube, reference,
                options, std::string("section-") + axis_name(a) + axis_name(b));
   }
-  svg.legend(legend_x, top, legend_entries(cube.has_value(), reference.has_value(), true));
+  svg.legend(legend_x, top, entries);
   return svg.str();
 }
 

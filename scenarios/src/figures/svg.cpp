@@ -158,10 +158,18 @@ void Svg::axes(const Frame& f, std::string_view xlabel, std::string_view ylabel)
   close_group();
 }
 
+double Svg::legend_width(const std::vector<LegendEntry>& entries) {
+  // About 6.6 pixels a character at font-size 12 in a sans-serif face
+  // (UTF-8 bytes, so a little more for Greek letters).
+  std::size_t longest = 0;
+  for (const LegendEntry& e : entries) longest = std::max(longest, e.label.size());
+  return std::max(120.0, 44.0 + 6.6 * static_cast<double>(longest));
+}
+
 void Svg::legend(double x, double y, const std::vector<LegendEntry>& entries) {
   const double row = 20.0;
   open_group(R"(class="legend" font-family="sans-serif" font-size="12" fill="#222")");
-  rect(x, y, 190, row * static_cast<double>(entries.size()) + 10,
+  rect(x, y, legend_width(entries), row * static_cast<double>(entries.size()) + 10,
        R"(fill="white" fill-opacity="0.9" stroke="#888")");
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];

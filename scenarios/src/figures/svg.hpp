@@ -71,6 +71,8 @@ class Svg {
   void axes(const Frame& frame, std::string_view xlabel, std::string_view ylabel);
   // Entries stacked downwards from (x, y), the top-left corner of the box.
   void legend(double x, double y, const std::vector<LegendEntry>& entries);
+  // The width legend() gives that box, in pixels.
+  static double legend_width(const std::vector<LegendEntry>& entries);
 
   // The complete document.
   std::string str() const;

@@ -35,6 +35,11 @@ namespace {
 // Certified bounds shown rounded the safe way: the edge down, the bound up.
 std::string down4(double x) { return fmt::format("{:.4f}", std::floor(x * 1e4) / 1e4); }
 std::string up4(double x) { return fmt::format("{:.4f}", std::ceil(x * 1e4) / 1e4); }
+// A coordinate, without the "-0.0000" of a tiny negative.
+std::string coord4(double x) {
+  const std::string s = fmt::format("{:.4f}", x);
+  return s == "-0.0000" ? "0.0000" : s;
+}
 
 PaveResult figure_paving(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
@@ -78,9 +83,8 @@ void draw_figures(const TaskContext& ctx, const PaveResult* paving,
   if (cube) {
     sub += fmt::format("; certified {} edge {}", planar ? "square" : "cube", down4(cube->edge));
     if (cube->edge_upper) sub += fmt::format(" (none larger than {})", up4(*cube->edge_upper));
-    sub += planar ? fmt::format(" at ({:.4f}, {:.4f})", cube->center[0], cube->center[1])
-                  : fmt::format(" at ({:.4f}, {:.4f}, {:.4f})", cube->center[0], cube->center[1],
-                                cube->center[2]);
+    sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
+           (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
   info.subtitle = sub;
   const std::optional<CubeFigure> reference = reference_cube(s);
