@@ -493,9 +493,17 @@ TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "
     CHECK(c.vertices == 14);
     CHECK(c.volume.at("inner_union") == Approx(3.0));
   }
-  SECTION("too fine a grid is refused") {
-    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 1, 2, 1, 2)};
-    CHECK_THROWS_WITH(fig::paving_obj(p, std::nullopt, "t", 0.0, 4), Catch::Contains("pave more coarsely"));
+  SECTION("a big box against small neighbours keeps the uncovered part of its face") {
+    // [0, 2]^3 and, on its face x = 2, two unit boxes at y in [0, 1] and [1, 2], z in [0, 1].
+    p.inner = {box3(0, 2, 0, 2, 0, 2), box3(2, 3, 0, 1, 0, 1), box3(2, 3, 1, 2, 0, 1)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.volume.at("inner_union") == Approx(8.0 + 2.0));
+  }
+  SECTION("too fine a plane is refused") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(0, 1, 2, 3, 0, 1)};
+    // The plane x = 0 holds y in {0, 1, 2, 3} x z in {0, 1}: 3 cells.
+    CHECK_NOTHROW(fig::paving_obj(p, std::nullopt, "t", 0.0, 3));
+    CHECK_THROWS_WITH(fig::paving_obj(p, std::nullopt, "t", 0.0, 2), Catch::Contains("pave more coarsely"));
   }
 }
 

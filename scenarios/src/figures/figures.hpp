@@ -95,11 +95,11 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
                        const std::string& title, double height = 0.0);
 
 // Wavefront OBJ with two objects: "cube", and "inner_union", the outer
-// faces of the union of the inner boxes (exact: faces between an inner and a
-// non-inner cell of the grid of every box endpoint, coplanar faces merged
-// into rectangles, so vertices may lie on a neighbour's edge). Planar
-// pavings are extruded as for paving_vtk(). Throws std::runtime_error when
-// that grid would exceed max_cells.
+// faces of the union of the inner boxes (exact: on each plane holding box
+// faces, the parts where an inner box meets no inner neighbour, merged into
+// rectangles, so a vertex may lie on a neighbour's edge). Planar pavings
+// are extruded as for paving_vtk(). Throws std::runtime_error when one
+// plane's grid of face endpoints would exceed max_cells.
 std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);

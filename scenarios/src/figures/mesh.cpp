@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
@@ -163,56 +162,60 @@ void cube_faces(ObjWriter& w, const Block& b) {
   }
 }
 
-// The boundary of the union of blocks on the grid of their endpoints,
-// greedily merged into rectangles slice by slice.
+// The boundary of the union of non-overlapping blocks, plane by plane: on
+// the plane {p_axis = c} the union's outward faces are where blocks ending
+// at c (normal +axis) do not meet blocks starting at c (normal -axis), and
+// the reverse. Each plane is resolved on the grid of its own rectangles'
+// endpoints and greedily merged into rectangles.
 void union_faces(ObjWriter& w, const std::vector<Block>& blocks, std::size_t max_cells) {
-  if (blocks.empty()) return;
-  std::array<std::vector<double>, 3> g;
-  for (const Block& b : blocks) {
-    for (std::size_t k = 0; k < 3; ++k) g[k].push_back(b.lo[k]), g[k].push_back(b.hi[k]);
-  }
-  for (auto& axis : g) {
-    std::sort(axis.begin(), axis.end());
-    axis.erase(std::unique(axis.begin(), axis.end()), axis.end());
-  }
-  const std::array<std::size_t, 3> n{g[0].size() - 1, g[1].size() - 1, g[2].size() - 1};
-  if (static_cast<double>(n[0]) * static_cast<double>(n[1]) * static_cast<double>(n[2]) >
-      static_cast<double>(max_cells)) {
-    throw std::runtime_error("--obj: the inner boxes span a grid of " + std::to_string(n[0]) + " x " +
-                             std::to_string(n[1]) + " x " + std::to_string(n[2]) +
-                             " cells, more than " + std::to_string(max_cells) +
-                             "; pave more coarsely");
-  }
-  std::vector<std::uint8_t> occupied(n[0] * n[1] * n[2], 0);
-  const auto cell = [&n](std::size_t i, std::size_t j, std::size_t k) { return (k * n[1] + j) * n[0] + i; };
-  const auto index = [&g](std::size_t k, double x) {
-    return static_cast<std::size_t>(std::lower_bound(g[k].begin(), g[k].end(), x) - g[k].begin());
+  struct Face {
+    double c;
+    int sign;  // +1: a block ends here, -1: a block starts here
+    double u0, u1, v0, v1;
   };
-  for (const Block& b : blocks) {
-    const std::size_t i0 = index(0, b.lo[0]), i1 = index(0, b.hi[0]);
-    const std::size_t j0 = index(1, b.lo[1]), j1 = index(1, b.hi[1]);
-    const std::size_t k0 = index(2, b.lo[2]), k1 = index(2, b.hi[2]);
-    for (std::size_t k = k0; k < k1; ++k) {
-      for (std::size_t j = j0; j < j1; ++j) {
-        for (std::size_t i = i0; i < i1; ++i) occupied[cell(i, j, k)] = 1;
-      }
-    }
-  }
   for (int axis = 0; axis < 3; ++axis) {
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
-    const std::size_t nu = n[ua], nv = n[va];
-    std::vector<signed char> mask(nu * nv);
-    for (std::size_t s = 0; s <= n[a]; ++s) {
-      // +1: inner below the slice, not above (outward normal +axis); -1 the reverse.
-      for (std::size_t jv = 0; jv < nv; ++jv) {
-        for (std::size_t iu = 0; iu < nu; ++iu) {
-          std::array<std::size_t, 3> c{};
-          c[ua] = iu, c[va] = jv;
-          int below = 0, above = 0;
-          if (s > 0) c[a] = s - 1, below = occupied[cell(c[0], c[1], c[2])];
-          if (s < n[a]) c[a] = s, above = occupied[cell(c[0], c[1], c[2])];
-          mask[jv * nu + iu] = static_cast<signed char>(below - above);
+    std::vector<Face> faces;
+    faces.reserve(2 * blocks.size());
+    for (const Block& b : blocks) {
+      faces.push_back({b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
+      faces.push_back({b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
+    }
+    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
+    std::vector<double> us, vs;
+    std::vector<signed char> mask;
+    for (std::size_t first = 0; first < faces.size();) {
+      std::size_t last = first;
+      while (last < faces.size() && faces[last].c == faces[first].c) ++last;
+      us.clear(), vs.clear();
+      for (std::size_t i = first; i < last; ++i) {
+        us.push_back(faces[i].u0), us.push_back(faces[i].u1);
+        vs.push_back(faces[i].v0), vs.push_back(faces[i].v1);
+      }
+      for (auto* axis_values : {&us, &vs}) {
+        std::sort(axis_values->begin(), axis_values->end());
+        axis_values->erase(std::unique(axis_values->begin(), axis_values->end()), axis_values->end());
+      }
+      const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
+      if (static_cast<double>(nu) * static_cast<double>(nv) > static_cast<double>(max_cells)) {
+        throw std::runtime_error("--obj: one plane of the inner boxes needs a grid of " + std::to_string(nu) +
+                                 " x " + std::to_string(nv) + " cells, more than " +
+                                 std::to_string(max_cells) + "; pave more coarsely");
+      }
+      mask.assign(nu * nv, 0);
+      const auto at = [](const std::vector<double>& g, double x) {
+        return static_cast<std::size_t>(std::lower_bound(g.begin(), g.end(), x) - g.begin());
+      };
+      // Blocks do not overlap, so a cell is covered by at most one block
+      // ending and one starting here: the sum is +1, -1 or 0.
+      for (std::size_t i = first; i < last; ++i) {
+        const Face& f = faces[i];
+        const std::size_t i0 = at(us, f.u0), i1 = at(us, f.u1), j0 = at(vs, f.v0), j1 = at(vs, f.v1);
+        for (std::size_t jv = j0; jv < j1; ++jv) {
+          for (std::size_t iu = i0; iu < i1; ++iu) {
+            mask[jv * nu + iu] = static_cast<signed char>(mask[jv * nu + iu] + f.sign);
+          }
         }
       }
       for (std::size_t jv = 0; jv < nv; ++jv) {
@@ -233,10 +236,11 @@ void union_faces(ObjWriter& w, const std::vector<Block>& blocks, std::size_t max
           for (std::size_t r = 0; r < hv; ++r) {
             for (std::size_t t = 0; t < wu; ++t) mask[(jv + r) * nu + iu + t] = 0;
           }
-          w.quad(face(axis, m, g[a][s], g[ua][iu], g[ua][iu + wu], g[va][jv], g[va][jv + hv]));
+          w.quad(face(axis, m, faces[first].c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]));
           iu += wu;
         }
       }
+      first = last;
     }
   }
 }
