@@ -128,6 +128,11 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)");
   }
+  const figures::FigurePaths& fp = common.figures;
+  if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty())) {
+    throw UsageError(std::string(!fp.svg.empty() ? "--svg" : !fp.vtk.empty() ? "--vtk" : "--obj") +
+                     ": --method sampling proves no cube to draw; figures need the certified solver");
+  }
 
   std::optional<OutputFile> output;
   if (!common.json.empty()) {

@@ -579,4 +579,14 @@ TEST_CASE("dexcube solve on a sweep: --svg plots every point, --vtk is refused u
   CHECK(count(xs, "circle", "edges") == 5);
   CHECK(count(xs, "circle", "paper") == 5);
 }
+
+TEST_CASE("dexcube solve --method sampling refuses figures: nothing it finds is proven", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path svg = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli" / "sampling.svg";
+  fs::create_directories(svg.parent_path());
+  fs::remove(svg);
+  CHECK(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --method sampling --svg " +
+            svg.string()) == 2);
+  CHECK(!fs::exists(svg));
+}
 #endif
