@@ -15,12 +15,12 @@ build:
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The Orthoglide paved at a coarse accuracy until `solve` can find its
-# largest cube.
+# The default scenario: the Orthoglide's largest certified cube, with the
+# result also written as JSON.
 run:
 	scripts/install-deps
 	$(MAKE) --no-print-directory build
-	./$(BUILD_DIR)/dexcube pave scenarios/orthoglide.toml --set task.accuracy=0.02
+	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide.toml --json $(BUILD_DIR)/orthoglide.json
 
 test:
 	scripts/install-deps
