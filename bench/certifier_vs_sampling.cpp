@@ -34,6 +34,7 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/verify.hpp"
+#include "median.hpp"
 
 #ifndef DEXCUBE_DOCS_DIR
 #define DEXCUBE_DOCS_DIR "docs"
@@ -43,16 +44,7 @@ using namespace dexcube;
 
 namespace {
 
-double median_seconds(int runs, const std::function<void()>& work) {
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    work();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using bench::median_seconds;
 
 std::string fmt(const char* f, auto... args) {
   char buf[512];

@@ -17,21 +17,13 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/pave.hpp"
 #include "dexcube/verify.hpp"
+#include "median.hpp"
 
 using namespace dexcube;
 
 namespace {
 
-double median_seconds(int runs, const std::function<void()>& work) {
-  std::vector<double> t;
-  for (int r = 0; r < runs; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    work();
-    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+using bench::median_seconds;
 
 // Boxes of widths 1e-3 .. 0.3 spread over the workspace: the mix a paving
 // and a cube certification see.

@@ -11,15 +11,6 @@
 namespace dexcube::scenarios {
 namespace {
 
-const char* verdict_name(Verdict v) {
-  switch (v) {
-    case Verdict::Inside: return "inside";
-    case Verdict::Outside: return "outside";
-    case Verdict::Unknown: return "unknown";
-  }
-  return "unknown";
-}
-
 const char* verdict_meaning(Verdict v) {
   switch (v) {
     case Verdict::Inside: return "every point of the cube is dextrous";
@@ -60,7 +51,7 @@ nlohmann::json run_verify(const TaskContext& ctx) {
              s.dimension, s.criteria.psi_min.literal, s.criteria.psi_max.literal);
   fmt::print(ctx.report, "  {} centred at ({}), edge {}\n", s.dimension == 2 ? "square" : "cube",
              literal_list(s.task.center), s.task.edge->literal);
-  fmt::print(ctx.report, "  verdict: {} ({})\n", verdict_name(verdict), verdict_meaning(verdict));
+  fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
   fmt::print(ctx.report, "  {} verification{} in {:.3g} s{}\n", verifications,
              verifications == 1 ? "" : "s", seconds, ctx.flags.bisect ? " (bisecting)" : "");
 
@@ -79,7 +70,7 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   out["edge_literal"] = s.task.edge->literal;
   out["box"] = rows;
   out["method"] = ctx.flags.bisect ? "certify_inside" : "verify";
-  out["verdict"] = verdict_name(verdict);
+  out["verdict"] = to_string(verdict);
   out["stats"] = {{"seconds", seconds}, {"verifications", verifications}};
   return out;
 }
