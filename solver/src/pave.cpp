@@ -1,11 +1,12 @@
 #include "dexcube/pave.hpp"
 
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <atomic>
 #include <chrono>
+#include <mutex>
 
 #include "dexcube/verify.hpp"
 
@@ -18,15 +19,30 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Halves a final boundary box along its widest side up to `times` times,
-// keeping the undecided half, so that the boundary shrinks towards the
-// surface; the inherited gradients make each try one point evaluation.
-template <class Peeled>
-Peeled peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known, int dim, int times) {
-  Peeled out;
+struct Item {
+  Box box;
+  BoxKnowledge known;
+};
+
+// The boxes one part of the paving produced, in the order it produced them.
+struct Pieces {
+  std::vector<Box> inner, boundary, outer;
+  std::size_t verifications = 0;
+
+  void add(Verdict v, const Box& b) {
+    if (v == Verdict::Inside) inner.push_back(b);
+    else if (v == Verdict::Outside) outer.push_back(b);
+    else boundary.push_back(b);
+  }
+};
+
+// Halves a final boundary box across the boundary's normal up to `times`
+// times, keeping the undecided half, so that the boundary shrinks towards
+// the surface; the inherited gradients make each try one point evaluation.
+void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known, int dim, int times,
+          Pieces& out) {
   Box rest = box;
   for (int t = 0; t < times; ++t) {
-    // Across the boundary surface, so that one half can clear it.
     const int axis = known.normal_axis < dim ? known.normal_axis : widest_coordinate(rest, dim);
     const auto halves = bisect(rest, axis);
     BoxKnowledge k0 = known, k1 = known;
@@ -36,24 +52,137 @@ Peeled peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& kno
     const Verdict v1 = verifier(halves[1], k1, kNoRefresh);
     out.verifications += 2;
     const bool d0 = v0 != Verdict::Unknown, d1 = v1 != Verdict::Unknown;
+    if (d0) out.add(v0, halves[0]);
+    if (d1) out.add(v1, halves[1]);
+    if (d0 && d1) return;
     if (!d0 && !d1) break;
-    if (d0) {
-      out.pieces[out.count] = halves[0];
-      out.verdicts[out.count++] = v0;
-    }
-    if (d1) {
-      out.pieces[out.count] = halves[1];
-      out.verdicts[out.count++] = v1;
-    }
-    if (d0 && d1) {
-      out.rest_empty = true;
-      break;
-    }
     rest = d0 ? halves[1] : halves[0];
   }
-  out.rest = rest;
+  out.boundary.push_back(rest);
+}
+
+// Shared by the workers: limits and progress.
+class Budget {
+ public:
+  Budget(const PaveOptions& options, Clock::time_point t0) : options_(options), t0_(t0) {}
+
+  // Counts n verifications; false once a limit is reached (then for good).
+  bool spend(std::size_t n) {
+    const std::size_t total = spent_.fetch_add(n, std::memory_order_relaxed) + n;
+    if (stopped_.load(std::memory_order_relaxed)) return false;
+    if (total >= options_.max_boxes) return stop(Termination::BoxLimit);
+    if (options_.time_limit > 0.0 && seconds_since(t0_) > options_.time_limit) {
+      return stop(Termination::TimeLimit);
+    }
+    return true;
+  }
+
+  bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
+  Termination reason() const { return reason_; }
+  std::size_t spent() const { return spent_.load(); }
+
+  // Volumes finished so far, rounded to nearest: for progress only.
+  void add_volumes(double inner, double boundary) {
+    inner_.fetch_add(inner, std::memory_order_relaxed);
+    boundary_.fetch_add(boundary, std::memory_order_relaxed);
+  }
+
+  // From any worker, at most one at a time and about every 0.2 s.
+  void report(std::size_t subtrees_done, std::size_t subtrees) {
+    if (!options_.progress) return;
+    const double now = seconds_since(t0_);
+    if (now - last_report_.load(std::memory_order_relaxed) < 0.2) return;
+    std::unique_lock lock(report_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    last_report_.store(now, std::memory_order_relaxed);
+    options_.progress({spent(), subtrees - subtrees_done, inner_.load(), boundary_.load(), now});
+  }
+
+ private:
+  bool stop(Termination why) {
+    std::lock_guard lock(stop_mutex_);
+    if (!stopped_.load()) {
+      reason_ = why;
+      stopped_.store(true);
+    }
+    return false;
+  }
+
+  const PaveOptions& options_;
+  Clock::time_point t0_;
+  std::atomic<std::size_t> spent_{0};
+  std::atomic<bool> stopped_{false};
+  std::mutex stop_mutex_;
+  Termination reason_ = Termination::Converged;
+  std::atomic<double> last_report_{0.0};
+  std::atomic<double> inner_{0.0}, boundary_{0.0};
+  std::mutex report_mutex_;
+};
+
+// Verifies one box and either settles it into `out` or returns its halves.
+// Returns the number of children pushed (0 or 2).
+int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& options, Pieces& out,
+         std::array<Item, 2>& children) {
+  // A box that would end as a boundary box gets fresh gradients before it
+  // is given up on.
+  const bool last = max_width(item.box, dim) <= options.epsilon;
+  const Verdict v = verifier(item.box, item.known, last ? 0 : 3);
+  ++out.verifications;
+  if (v != Verdict::Unknown) {
+    out.add(v, item.box);
+    return 0;
+  }
+  if (last) {
+    if (options.peel > 0) {
+      peel(verifier, item.box, item.known, dim, options.peel, out);
+    } else {
+      out.boundary.push_back(item.box);
+    }
+    return 0;
+  }
+  const auto halves = bisect(item.box, widest_coordinate(item.box, dim));
+  BoxKnowledge known = item.known;
+  ++known.age;
+  children = {Item{halves[0], known}, Item{halves[1], known}};
+  return 2;
+}
+
+// The whole subtree below `root`, depth first, in one thread.
+Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, const PaveOptions& options,
+                    Budget& budget) {
+  Pieces out;
+  std::vector<Item> stack{root};
+  std::array<Item, 2> children;
+  std::size_t unspent = 0;
+  while (!stack.empty()) {
+    if (budget.stopped()) {
+      for (const Item& item : stack) out.boundary.push_back(item.box);  // undecided
+      break;
+    }
+    Item item = stack.back();
+    stack.pop_back();
+    const std::size_t before = out.verifications;
+    if (step(verifier, item, dim, options, out, children) == 2) {
+      stack.push_back(children[1]);  // the lower half comes out first
+      stack.push_back(children[0]);
+    }
+    unspent += out.verifications - before;
+    if (unspent >= 256) {
+      budget.spend(unspent);
+      unspent = 0;
+    }
+  }
+  budget.spend(unspent);
+  if (options.progress) {
+    double inner = 0.0, boundary = 0.0;
+    for (const Box& b : out.inner) inner += measure(b, dim);
+    for (const Box& b : out.boundary) boundary += measure(b, dim);
+    budget.add_volumes(inner, boundary);
+  }
   return out;
 }
+
+void append(std::vector<Box>& to, const std::vector<Box>& from) { to.insert(to.end(), from.begin(), from.end()); }
 
 }  // namespace
 
@@ -64,135 +193,58 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   const int dim = result.dimension;
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   result.threads = threads;
-  tbb::task_arena arena(threads);
-
-  // Breadth first, one generation of boxes at a time. Each generation is
-  // verified in parallel into a verdict array, then sorted into the results
-  // in its original order, so the output does not depend on the threads.
   const BoxVerifier verifier(mech, criteria);
-  struct Item {
-    Box box;
-    BoxKnowledge known;
-  };
-  std::vector<Item> level{{options.region, {}}};
-  std::vector<Item> next;  // reused, so each generation does not fault in fresh pages
-  std::vector<Verdict> verdicts;
-  // Pieces cut off a final boundary box (see PaveOptions::peel).
-  struct Peeled {
-    std::array<Box, 4> pieces;
-    std::array<Verdict, 4> verdicts;
-    int count = 0;
-    Box rest;
-    bool rest_empty = false;
-    int verifications = 0;
-  };
-  std::vector<Peeled> peeled;
-  constexpr std::size_t kChunk = 1 << 14;
-  auto last_report = t0;
-  Interval inner_volume(0.0), boundary_volume(0.0);
+  Budget budget(options, t0);
 
-  auto stop_reason = [&]() -> bool {
-    if (options.time_limit > 0.0 && seconds_since(t0) > options.time_limit) {
-      result.termination = Termination::TimeLimit;
-      return true;
-    }
-    if (result.verifications >= options.max_boxes) {
-      result.termination = Termination::BoxLimit;
-      return true;
-    }
-    return false;
-  };
-
-  while (!level.empty()) {
-    next.clear();
-    verdicts.assign(level.size(), Verdict::Unknown);
-    peeled.assign(level.size(), Peeled{});
-    std::size_t done = 0;
-    bool stopped = false;
-    for (std::size_t begin = 0; begin < level.size(); begin += kChunk) {
-      if (stop_reason()) {
-        stopped = true;
-        break;
+  // Breadth first until there are enough undecided boxes to share out; then
+  // each one's subtree depth first, in parallel, each into its own pieces,
+  // joined in the frontier's order. Neither the frontier (a fixed size) nor
+  // the order depends on the number of threads, so neither do the boxes.
+  constexpr std::size_t kFrontier = 4096;
+  Pieces head;
+  std::vector<Item> frontier{{options.region, {}}};
+  while (!frontier.empty() && frontier.size() < kFrontier && !budget.stopped()) {
+    std::vector<Item> next;
+    std::array<Item, 2> children;
+    for (Item& item : frontier) {
+      const std::size_t before = head.verifications;
+      if (step(verifier, item, dim, options, head, children) == 2) {
+        next.push_back(children[0]);
+        next.push_back(children[1]);
       }
-      const std::size_t end = std::min(level.size(), begin + kChunk);
-      arena.execute([&] {
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(begin, end, 64),
-                          [&](const tbb::blocked_range<std::size_t>& r) {
-                            for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                              // A box that would end as a boundary box gets
-                              // fresh gradients before it is given up on.
-                              Item& item = level[i];
-                              const bool last = max_width(item.box, dim) <= options.epsilon;
-                              verdicts[i] = verifier(item.box, item.known, last ? 0 : 3);
-                              if (last && verdicts[i] == Verdict::Unknown && options.peel > 0) {
-                                peeled[i] = peel<Peeled>(verifier, item.box, item.known, dim, options.peel);
-                              }
-                            }
-                          });
-      });
-      result.verifications += end - begin;
-      for (std::size_t i = begin; i < end; ++i) result.verifications += peeled[i].verifications;
-      done = end;
-      if (options.progress && seconds_since(last_report) > 0.2) {
-        last_report = Clock::now();
-        options.progress({result.verifications, level.size() - end + next.size(), mid(inner_volume),
-                          mid(boundary_volume), seconds_since(t0)});
-      }
+      budget.spend(head.verifications - before);
     }
-    for (std::size_t i = 0; i < level.size(); ++i) {
-      const Box& b = level[i].box;
-      if (i >= done) {  // not verified before a limit: undecided
-        result.boundary.push_back(b);
-        boundary_volume = boundary_volume + measure_enclosure(b, dim);
-        continue;
-      }
-      switch (verdicts[i]) {
-        case Verdict::Inside:
-          result.inner.push_back(b);
-          inner_volume = inner_volume + measure_enclosure(b, dim);
-          break;
-        case Verdict::Outside:
-          result.outer.push_back(b);
-          break;
-        case Verdict::Unknown:
-          if (stopped || max_width(b, dim) <= options.epsilon) {
-            const Peeled& pl = peeled[i];
-            for (int n = 0; n < pl.count; ++n) {
-              if (pl.verdicts[n] == Verdict::Inside) {
-                result.inner.push_back(pl.pieces[n]);
-                inner_volume = inner_volume + measure_enclosure(pl.pieces[n], dim);
-              } else {
-                result.outer.push_back(pl.pieces[n]);
-              }
-            }
-            const Box& rest = pl.count > 0 ? pl.rest : b;
-            if (!pl.rest_empty) {
-              result.boundary.push_back(rest);
-              boundary_volume = boundary_volume + measure_enclosure(rest, dim);
-            }
-          } else {
-            const auto halves = bisect(b, widest_coordinate(b, dim));
-            BoxKnowledge known = level[i].known;
-            ++known.age;
-            next.push_back({halves[0], known});
-            next.push_back({halves[1], known});
-          }
-          break;
-      }
-    }
-    if (stopped) {
-      for (const Item& item : next) {
-        result.boundary.push_back(item.box);
-        boundary_volume = boundary_volume + measure_enclosure(item.box, dim);
-      }
-      next.clear();
-    }
-    std::swap(level, next);
+    frontier = std::move(next);
   }
+
+  std::vector<Pieces> parts(frontier.size());
+  std::atomic<std::size_t> finished{0};
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frontier.size(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                          parts[i] = pave_subtree(verifier, frontier[i], dim, options, budget);
+                          budget.report(++finished, frontier.size());
+                        }
+                      });
+  });
+
+  Interval inner_volume(0.0), boundary_volume(0.0);
+  auto take = [&](const Pieces& p) {
+    for (const Box& b : p.inner) inner_volume = inner_volume + measure_enclosure(b, dim);
+    for (const Box& b : p.boundary) boundary_volume = boundary_volume + measure_enclosure(b, dim);
+    append(result.inner, p.inner);
+    append(result.boundary, p.boundary);
+    append(result.outer, p.outer);
+    result.verifications += p.verifications;
+  };
+  take(head);
+  for (const Pieces& p : parts) take(p);
   result.inner_volume = inner_volume;
   result.boundary_volume = boundary_volume;
-  if (result.termination == Termination::Converged && result.inner.empty() &&
-      result.boundary.empty()) {
+  result.termination = budget.stopped() ? budget.reason() : Termination::Converged;
+  if (result.termination == Termination::Converged && result.inner.empty() && result.boundary.empty()) {
     result.termination = Termination::Empty;
   }
   result.seconds = seconds_since(t0);
