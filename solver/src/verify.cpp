@@ -1,5 +1,6 @@
 #include "dexcube/verify.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <vector>
 
 namespace dexcube {
@@ -100,6 +101,39 @@ int normal_axis(const Interval& dlo, const Interval& dhi, const BoxKnowledge& kn
   return best;
 }
 
+// A direction v along which the pencil at the centre is most negative
+// (double precision: any fixed v gives a valid test below).
+Vec3<double> most_negative_direction(const Sym3<Interval>& p) {
+  Eigen::Matrix3d m;
+  m << mid(p.a00), mid(p.a01), mid(p.a02),  //
+      mid(p.a01), mid(p.a11), mid(p.a12),   //
+      mid(p.a02), mid(p.a12), mid(p.a22);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+  const Eigen::Vector3d v = eig.eigenvectors().col(0);  // smallest eigenvalue
+  return {v[0], v[1], v[2]};
+}
+
+// v^T P v for a fixed vector v, over any scalar.
+template <class T>
+T quadratic_form(const Sym3<T>& p, const Vec3<double>& v) {
+  const Interval v0(v[0]), v1(v[1]), v2(v[2]);
+  const Interval two(2.0);
+  return (v0 * v0) * p.a00 + (v1 * v1) * p.a11 + (v2 * v2) * p.a22 + (two * v0 * v1) * p.a01 +
+         (two * v0 * v2) * p.a02 + (two * v1 * v2) * p.a12;
+}
+
+// A pencil that is certainly not semidefinite anywhere on the box: some
+// fixed direction v has v^T P v < 0 at every point. This proves Outside
+// even where a second eigenvalue changes sign inside the box (where the
+// determinant vanishes and the inertia argument cannot be used).
+bool certainly_indefinite(const Sym3<DualI>& over_box, const Sym3<Interval>& at_centre, const Box& box,
+                          const Point& c) {
+  const Vec3<double> v = most_negative_direction(at_centre);
+  const DualI q = quadratic_form(over_box, v);
+  const Interval qc = quadratic_form(at_centre, v);
+  return certainly_negative(intersect(mean_value(qc, q.d, box, c), q.v));
+}
+
 }  // namespace
 
 Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age) const {
@@ -131,8 +165,10 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
     if (!certainly_positive(c)) in_cylinders = false;
   }
 
-  const DualI det_lo = det(lower_pencil(g, lsq_, lo_));
-  const DualI det_hi = det(upper_pencil(g, lsq_, hi_));
+  const Sym3<DualI> plo = lower_pencil(g, lsq_, lo_);
+  const Sym3<DualI> phi = upper_pencil(g, lsq_, hi_);
+  const DualI det_lo = det(plo);
+  const DualI det_hi = det(phi);
 
   if (!in_cylinders) {
     // Natural enclosures over the part of the box inside the cylinders.
@@ -143,7 +179,14 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
   const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_, lo_, hi_);
   const Interval dlo = intersect(mean_value(cv.det_lo, det_lo.d, box, c), det_lo.v);
   const Interval dhi = intersect(mean_value(cv.det_hi, det_hi.d, box, c), det_hi.v);
-  const Verdict v = decide(dlo, dhi, cv);
+  Verdict v = decide(dlo, dhi, cv);
+  if (v == Verdict::Unknown) {
+    const int nlo = negative_eigenvalues(cv.plo), nhi = negative_eigenvalues(cv.phi);
+    if ((nlo > 0 && certainly_indefinite(plo, cv.plo, box, c)) ||
+        (nhi > 0 && certainly_indefinite(phi, cv.phi, box, c))) {
+      v = Verdict::Outside;
+    }
+  }
   if (known) {
     *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0, 0};
     if (v == Verdict::Unknown) known->normal_axis = normal_axis(dlo, dhi, *known, box);

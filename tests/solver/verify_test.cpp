@@ -206,3 +206,44 @@ TEST_CASE("a time limit still returns a sound paving", "[pave]") {
   CHECK(r.inner_volume.sup() <= mc + 4 * sigma);
   CHECK(mc - 4 * sigma <= (r.inner_volume + r.boundary_volume).sup());
 }
+
+TEST_CASE("Outside is proven where a determinant changes sign inside the box", "[verify]") {
+  // Boxes where, by sampling, neither determinant is negative throughout,
+  // one changes sign, and no diagonal entry of P_hi is negative throughout:
+  // the sign, inertia and diagonal arguments cannot prove them Outside; only
+  // a fixed direction v with v^T P v < 0 over the whole box can. Every
+  // sample in them must still be non-dextrous.
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  const Criteria crit{Interval::enclose("0.8"), Interval::enclose("1.25")};
+  const double hi = mid(crit.lambda_hi()), lo = mid(crit.lambda_lo());
+  const auto lsq_i = mech->length_squared();
+  const std::array<double, 3> lsq{mid(lsq_i[0]), mid(lsq_i[1]), mid(lsq_i[2])};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int only_by_direction = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double w = 0.02 + 0.1 * unit(rng);
+    Box b;
+    for (int k = 0; k < 3; ++k) {
+      const double lo_k = -0.6 + 1.2 * unit(rng);
+      b[k] = Interval(lo_k, lo_k + w);
+    }
+    if (verify(*mech, b, crit) != Verdict::Outside) continue;
+    bool in_cylinders = true, neg_lo = false, pos_lo = false, neg_hi = false, pos_hi = false;
+    std::array<bool, 3> diag_ok{false, false, false};
+    for (const Point& p : samples(b, 3, rng, 60)) {
+      REQUIRE(point_margins(*mech, p, crit).margin() <= 1e-9);
+      const LegGram<double> g = mech->legs(p);
+      for (double c : g.clearance) in_cylinders = in_cylinders && c > 1e-9;
+      const double dl = det(lower_pencil(g, lsq, lo));
+      const double dh = det(upper_pencil(g, lsq, hi));
+      (dl < 0 ? neg_lo : pos_lo) = true;
+      (dh < 0 ? neg_hi : pos_hi) = true;
+      for (int i = 0; i < 3; ++i) diag_ok[i] = diag_ok[i] || hi * g.clearance[i] - lsq[i] >= 0;
+    }
+    if (in_cylinders && pos_lo && pos_hi && (neg_lo || neg_hi) && diag_ok[0] && diag_ok[1] && diag_ok[2]) {
+      ++only_by_direction;
+    }
+  }
+  CHECK(only_by_direction > 10);
+}
