@@ -102,22 +102,24 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## Paving (median of %d runs)\n\n", runs);
-  std::printf("| mechanism | region | epsilon | peel | threads | time (s) | inner | boundary | "
+  std::printf("| mechanism | region | epsilon | peel | refresh | threads | time (s) | inner | boundary | "
               "boxes inner/boundary/outer | verifications |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---|---:|\n");
+  std::printf("|---|---|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
   struct Case {
     const Mechanism* mech;
     const char* region_name;
     Box region;
     double eps;
     int peel;
+    bool refresh_final = true;
   };
   const Box cube{Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
   std::vector<Case> cases{{ortho.get(), "[-1,1]^3", cube, 0.02, 2},
+                          {ortho.get(), "[-1,1]^3", cube, 0.01, 0, false},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 0},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 2},
                           {urane.get(), "workspace bounds", urane->workspace_bounds(), 0.001, 2}};
-  if (quick) cases.erase(cases.begin() + 1);
+  if (quick) cases.erase(cases.begin() + 1, cases.begin() + 3);
   for (const Case& c : cases) {
     for (int threads : {1, 2}) {
       PaveResult r;
@@ -126,9 +128,11 @@ int main(int argc, char** argv) {
       opt.region = c.region;
       opt.threads = threads;
       opt.peel = c.peel;
+      opt.refresh_final = c.refresh_final;
       const double t = median_seconds(runs, [&] { r = pave(*c.mech, paper, opt); });
-      std::printf("| %s | %s | %g | %d | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu |\n",
-                  c.mech->name().c_str(), c.region_name, c.eps, c.peel, threads, t, r.inner_volume.inf(),
+      std::printf("| %s | %s | %g | %d | %s | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu |\n",
+                  c.mech->name().c_str(), c.region_name, c.eps, c.peel, c.refresh_final ? "yes" : "no",
+                  threads, t, r.inner_volume.inf(),
                   r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(),
                   r.verifications);
     }

@@ -126,7 +126,7 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
   // A box that would end as a boundary box gets fresh gradients before it
   // is given up on.
   const bool last = max_width(item.box, dim) <= options.epsilon;
-  const Verdict v = verifier(item.box, item.known, last ? 0 : 3);
+  const Verdict v = verifier(item.box, item.known, last && options.refresh_final ? 0 : 3);
   ++out.verifications;
   if (v != Verdict::Unknown) {
     out.add(v, item.box);

@@ -177,6 +177,13 @@ TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[
   CHECK(mc - 4 * sigma <= (one.inner_volume + one.boundary_volume).sup());
   for (const Box& b : one.boundary) CHECK(max_width(b, 3) <= opt.epsilon);
   CHECK(one.termination == Termination::Converged);
+  // The cheaper settings bracket it too, with a larger boundary.
+  opt.peel = 0;
+  opt.refresh_final = false;
+  const PaveResult fast = pave(*ortho, kPaper, opt);
+  CHECK(fast.inner_volume.sup() <= mc + 4 * sigma);
+  CHECK(mc - 4 * sigma <= (fast.inner_volume + fast.boundary_volume).sup());
+  CHECK(fast.boundary_volume.inf() > one.boundary_volume.sup());
 }
 
 TEST_CASE("planar paving of the UraneSX brackets its dextrous area", "[pave]") {
