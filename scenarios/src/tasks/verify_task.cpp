@@ -54,6 +54,10 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
   fmt::print(ctx.report, "  {} verification{} in {:.3g} s{}\n", verifications,
              verifications == 1 ? "" : "s", seconds, ctx.flags.bisect ? " (bisecting)" : "");
+  if (verdict == Verdict::Unknown && !ctx.flags.bisect) {
+    fmt::print(ctx.report, "  one verification of the whole {} decides only small or clear cases; "
+               "--bisect proves it piece by piece\n", s.dimension == 2 ? "square" : "cube");
+  }
 
   nlohmann::json out = result_header(s, "verify");
   nlohmann::json center = nlohmann::json::array();
