@@ -86,7 +86,7 @@ Interval mean_value(const Interval& fc, const std::array<Interval, 3>& g, const 
 
 // The coordinate along which an undecided determinant varies most over the
 // box: roughly the normal of the boundary surface crossing it.
-int normal_axis(const Interval& dlo, const Interval& dhi, const BoxKnowledge& known, const Box& box) {
+int normal_axis(const Interval& dlo, const BoxKnowledge& known, const Box& box) {
   const std::array<Interval, 3>& g = possibly_zero(dlo) ? known.grad_lo : known.grad_hi;
   int best = 0;
   double best_spread = -1.0;
@@ -97,7 +97,6 @@ int normal_axis(const Interval& dlo, const Interval& dhi, const BoxKnowledge& kn
       best_spread = spread;
     }
   }
-  (void)dhi;
   return best;
 }
 
@@ -144,7 +143,7 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
   const Interval dlo = mean_value(cv.det_lo, known.grad_lo, box, c);
   const Interval dhi = mean_value(cv.det_hi, known.grad_hi, box, c);
   const Verdict v = decide(dlo, dhi, cv);
-  if (v == Verdict::Unknown) known.normal_axis = normal_axis(dlo, dhi, known, box);
+  if (v == Verdict::Unknown) known.normal_axis = normal_axis(dlo, known, box);
   if (v != Verdict::Unknown || known.age < max_age) return v;
   return full(box, &known, &cv);
 }
@@ -189,7 +188,7 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
   }
   if (known) {
     *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0, 0};
-    if (v == Verdict::Unknown) known->normal_axis = normal_axis(dlo, dhi, *known, box);
+    if (v == Verdict::Unknown) known->normal_axis = normal_axis(dlo, *known, box);
   }
   return v;
 }

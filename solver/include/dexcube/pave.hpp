@@ -15,9 +15,9 @@
 namespace dexcube {
 
 struct PaveProgress {
-  std::size_t boxes_done = 0;
-  std::size_t boxes_pending = 0;
-  double inner_volume = 0.0;
+  std::size_t boxes_done = 0;     // verifications so far
+  std::size_t boxes_pending = 0;  // frontier boxes whose subtree is not paved yet
+  double inner_volume = 0.0;      // of the finished subtrees, rounded to nearest
   double boundary_volume = 0.0;
   double seconds = 0.0;
 };
