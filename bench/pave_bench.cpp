@@ -1,6 +1,7 @@
 // Certifier throughput and paving benchmark (docs/performance.md).
 //
 //   build/bench/pave_bench [--runs N] [--quick]
+//   build/bench/pave_bench --only EPS PEEL REFRESH THREADS [--runs N]
 //
 // Prints markdown tables: box verifications per second on one core, the
 // proof of the paper's Orthoglide cube, and pavings of the Orthoglide over
@@ -49,14 +50,40 @@ std::vector<Box> random_boxes(const Mechanism& mech, std::size_t n) {
 int main(int argc, char** argv) {
   int runs = 5;
   bool quick = false;
+  // --only: one Orthoglide paving over [-1, 1]^3 (for profiling and A/B runs)
+  double only_eps = 0.0;
+  int only_peel = 0, only_refresh = 0, only_threads = 1;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--quick")) quick = true;
+    if (!std::strcmp(argv[i], "--only") && i + 4 < argc) {
+      only_eps = std::atof(argv[++i]);
+      only_peel = std::atoi(argv[++i]);
+      only_refresh = std::atoi(argv[++i]);
+      only_threads = std::atoi(argv[++i]);
+    }
   }
   if (quick) runs = 1;
   const Criteria paper{Interval::enclose("0.5"), Interval::enclose("2")};
   const auto ortho = make_mechanism(orthoglide_spec("1"));
   const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
+
+  const Box cube{Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+  if (only_eps > 0.0) {
+    PaveOptions opt;
+    opt.epsilon = only_eps;
+    opt.region = cube;
+    opt.threads = only_threads;
+    opt.peel = only_peel;
+    opt.refresh_final = only_refresh != 0;
+    PaveResult r;
+    const double t = median_seconds(runs, [&] { r = pave(*ortho, paper, opt); });
+    std::printf("orthoglide [-1,1]^3 eps %g peel %d refresh %d threads %d: %.3f s  inner %.4f  boundary "
+                "%.4f  boxes %zu/%zu/%zu  verifications %zu\n",
+                only_eps, only_peel, only_refresh, only_threads, t, r.inner_volume.inf(),
+                r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications);
+    return 0;
+  }
 
   std::printf("## Box verification throughput (1 thread, median of %d runs)\n\n", runs);
   std::printf("| mechanism | verifier | boxes | verifications/s |\n|---|---|---:|---:|\n");
@@ -113,7 +140,6 @@ int main(int argc, char** argv) {
     int peel;
     bool refresh_final = true;
   };
-  const Box cube{Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
   std::vector<Case> cases{{ortho.get(), "[-1,1]^3", cube, 0.02, 2},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 0, false},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 0},
