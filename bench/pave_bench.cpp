@@ -79,9 +79,10 @@ int main(int argc, char** argv) {
     PaveResult r;
     const double t = median_seconds(runs, [&] { r = pave(*ortho, paper, opt); });
     std::printf("orthoglide [-1,1]^3 eps %g peel %d refresh %d threads %d: %.3f s  inner %.4f  boundary "
-                "%.4f  boxes %zu/%zu/%zu  verifications %zu\n",
+                "%.4f  boxes %zu/%zu/%zu  verifications %zu (centre %zu, gradients %zu)\n",
                 only_eps, only_peel, only_refresh, only_threads, t, r.inner_volume.inf(),
-                r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications);
+                r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications,
+                r.centre_evaluations, r.gradient_evaluations);
     return 0;
   }
 

@@ -28,6 +28,14 @@ struct Item {
 struct Pieces {
   std::vector<Box> inner, boundary, outer;
   std::size_t verifications = 0;
+  std::size_t centre_evaluations = 0;
+  std::size_t gradient_evaluations = 0;
+
+  void count(const BoxKnowledge::Work& work) {
+    ++verifications;
+    centre_evaluations += work.centre;
+    gradient_evaluations += work.gradients;
+  }
 
   void add(Verdict v, const Box& b) {
     if (v == Verdict::Inside) inner.push_back(b);
@@ -48,9 +56,10 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
     BoxKnowledge k0 = known, k1 = known;
     k0.age = k1.age = t + 1;
     constexpr int kNoRefresh = 1 << 20;
-    const Verdict v0 = verifier(halves[0], k0, kNoRefresh);
-    const Verdict v1 = verifier(halves[1], k1, kNoRefresh);
-    out.verifications += 2;
+    const Verdict v0 = verifier(halves[0], k0, kNoRefresh, true);
+    out.count(k0.work);
+    const Verdict v1 = verifier(halves[1], k1, kNoRefresh, true);
+    out.count(k1.work);
     const bool d0 = v0 != Verdict::Unknown, d1 = v1 != Verdict::Unknown;
     if (d0) out.add(v0, halves[0]);
     if (d1) out.add(v1, halves[1]);
@@ -126,8 +135,8 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
   // A box that would end as a boundary box gets fresh gradients before it
   // is given up on.
   const bool last = max_width(item.box, dim) <= options.epsilon;
-  const Verdict v = verifier(item.box, item.known, last && options.refresh_final ? 0 : 3);
-  ++out.verifications;
+  const Verdict v = verifier(item.box, item.known, last && options.refresh_final ? 0 : 3, last);
+  out.count(item.known.work);
   if (v != Verdict::Unknown) {
     out.add(v, item.box);
     return 0;
@@ -193,7 +202,8 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   const int dim = result.dimension;
   const int threads = options.threads > 0 ? options.threads : tbb::info::default_concurrency();
   result.threads = threads;
-  const BoxVerifier verifier(mech, criteria);
+  BoxVerifier verifier(mech, criteria);
+  verifier.set_forecasting(options.forecast);
   Budget budget(options, t0);
 
   // Breadth first until there are enough undecided boxes to share out; then
@@ -238,6 +248,8 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     append(result.boundary, p.boundary);
     append(result.outer, p.outer);
     result.verifications += p.verifications;
+    result.centre_evaluations += p.centre_evaluations;
+    result.gradient_evaluations += p.gradient_evaluations;
   };
   take(head);
   for (const Pieces& p : parts) take(p);

@@ -1,6 +1,8 @@
 #include "dexcube/verify.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace dexcube {
@@ -39,9 +41,15 @@ BoxVerifier::BoxVerifier(const Mechanism& mech, const Criteria& criteria)
     : mech_(mech),
       lo_(criteria.lambda_lo()),
       hi_(criteria.lambda_hi()),
-      lsq_(mech.length_squared()) {}
+      lsq_(mech.length_squared()),
+      lo_d_(mid(lo_)),
+      hi_d_(mid(hi_)),
+      lsq_d_{mid(lsq_[0]), mid(lsq_[1]), mid(lsq_[2])} {}
 
-Verdict BoxVerifier::operator()(const Box& box) const { return full(box, nullptr, nullptr); }
+Verdict BoxVerifier::operator()(const Box& box) const {
+  BoxKnowledge scratch;
+  return full(box, scratch, nullptr, Mode::Decide);
+}
 
 
 // The pencils at a box centre, evaluated on the thin centre box.
@@ -74,20 +82,48 @@ Verdict decide(const Interval& dlo, const Interval& dhi, const CentreValues& cv)
   return Verdict::Unknown;
 }
 
-// f(c) + sum_k g_k (X_k - c_k) with an enclosure g of grad f over X.
-Interval mean_value(const Interval& fc, const std::array<Interval, 3>& g, const Box& x, const Point& c) {
-  Interval r = fc;
+// The larger distance d_k from c_k to an end of X_k, for each k (0 where
+// X_k is thin), in round to nearest: within a factor (1 + u) of the exact
+// distance (u = 2^-53).
+std::array<double, 3> half_widths(const Box& x, const Point& c) {
+  std::array<double, 3> d{};
   for (int k = 0; k < 3; ++k) {
-    if (is_thin(x[k])) continue;
-    r = r + g[k] * (x[k] - Interval(c[k]));
+    if (!is_thin(x[k])) d[k] = std::max(c[k] - x[k].inf(), x[k].sup() - c[k]);
   }
-  return r;
+  return d;
+}
+
+// An upper bound of sum_k mag(g_k) d_k for the exact distances d_k:
+// g (X - c) lies in [-spread, spread]. In round to nearest, a non-negative
+// result y = fl(x) in the normal range satisfies x <= y (1 + u). A term
+// passes through at most five operations (distance, product, two sums, the
+// final product by F = 1 + 2^-50), so the exact sum is at most the result
+// when F >= (1 + u)^5; the slack F - (1 + u)^5 > 2u absorbs the absolute
+// errors (<= 2^-1075 each) of products below the normal range, and adding
+// the smallest normal number covers a result that is itself that small.
+// An empty or unbounded g gives +inf.
+double spread(const std::array<Interval, 3>& g, const std::array<double, 3>& d) {
+  double s = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0.0) continue;
+    if (is_empty(g[k])) return rounding::kInf;
+    s += mag(g[k]) * d[k];
+  }
+  return s * (1.0 + 0x1p-50) + 0x1p-1022;
+}
+
+// f(c) + sum_k g_k (X_k - c_k) with an enclosure g of grad f over X.
+// X_k - c_k lies in [-d_k, d_k] (see spread) and g_k [-d_k, d_k] =
+// mag(g_k) [-d_k, d_k], so the sum is one symmetric interval.
+Interval mean_value(const Interval& fc, const std::array<Interval, 3>& g, const std::array<double, 3>& d) {
+  const double s = spread(g, d);
+  return fc + Interval(-s, s);
 }
 
 // The coordinate along which an undecided determinant varies most over the
 // box: roughly the normal of the boundary surface crossing it.
-int normal_axis(const Interval& dlo, const BoxKnowledge& known, const Box& box) {
-  const std::array<Interval, 3>& g = possibly_zero(dlo) ? known.grad_lo : known.grad_hi;
+int normal_axis(bool lower_undecided, const BoxKnowledge& known, const Box& box) {
+  const std::array<Interval, 3>& g = lower_undecided ? known.grad_lo : known.grad_hi;
   int best = 0;
   double best_spread = -1.0;
   for (int k = 0; k < 3; ++k) {
@@ -130,26 +166,97 @@ bool certainly_indefinite(const Sym3<DualI>& over_box, const Sym3<Interval>& at_
   const Vec3<double> v = most_negative_direction(at_centre);
   const DualI q = quadratic_form(over_box, v);
   const Interval qc = quadratic_form(at_centre, v);
-  return certainly_negative(intersect(mean_value(qc, q.d, box, c), q.v));
+  return certainly_negative(intersect(mean_value(qc, q.d, half_widths(box, c)), q.v));
 }
 
 }  // namespace
 
-Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age) const {
-  if (!known.has_gradient || !known.in_cylinders) return full(box, &known, nullptr);
-  // The inherited gradients enclose those over this sub-box.
-  const Point c = mid(box);
-  const CentreValues cv = centre_values(mech_, c, lsq_, lo_, hi_);
-  const Interval dlo = mean_value(cv.det_lo, known.grad_lo, box, c);
-  const Interval dhi = mean_value(cv.det_hi, known.grad_hi, box, c);
-  const Verdict v = decide(dlo, dhi, cv);
-  if (v == Verdict::Unknown) known.normal_axis = normal_axis(dlo, known, box);
-  if (v != Verdict::Unknown || known.age < max_age) return v;
-  return full(box, &known, &cv);
+namespace {
+
+// Jacobi's rule in double precision; -1 when a minor is zero.
+int negative_eigenvalues(const Sym3<double>& p) {
+  const double m[3] = {minor1(p), minor2(p), det(p)};
+  int changes = 0;
+  bool previous_positive = true;
+  for (double mk : m) {
+    if (mk == 0.0 || mk != mk) return -1;
+    if ((mk > 0.0) != previous_positive) ++changes;
+    previous_positive = mk > 0.0;
+  }
+  return changes;
 }
 
-Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValues* centre) const {
-  if (known) *known = BoxKnowledge{};
+// sum_k |mid g_k| d_k: the half range over the box of the linear function
+// with the gradients' midpoints, in double precision.
+double linear_half_range(const std::array<Interval, 3>& g, const Box& x) {
+  double s = 0.0;
+  for (int k = 0; k < 3; ++k) s += std::fabs(mid(g[k])) * (0.5 * (x[k].sup() - x[k].inf()));
+  return s;
+}
+
+}  // namespace
+
+// The pencils at a point in double precision: a forecast of the rigorous
+// evaluation, used only to skip work whose verdict would be Unknown anyway.
+BoxVerifier::Forecast BoxVerifier::forecast(const Point& c) const {
+  const LegGram<double> g = mech_.legs(c);
+  const Sym3<double> plo = lower_pencil(g, lsq_d_, lo_d_);
+  const Sym3<double> phi = upper_pencil(g, lsq_d_, hi_d_);
+  return {det(plo), det(phi), negative_eigenvalues(plo), negative_eigenvalues(phi)};
+}
+
+Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
+  known.work = {};
+  if (!known.has_gradient || !known.in_cylinders) return full(box, known, nullptr, Mode::Decide);
+  // The inherited gradients enclose those over this sub-box.
+  const Point c = mid(box);
+  const std::array<double, 3> d = half_widths(box, c);
+  if (forecasting_) {
+    // The test below encloses det P on the box by det P(c) + [-w, w]; it
+    // cannot decide when that contains zero for either pencil and neither
+    // is negative. Forecast det P(c) in double precision and skip it then.
+    const Forecast f = forecast(c);
+    const double w_lo = spread(known.grad_lo, d), w_hi = spread(known.grad_hi, d);
+    const bool lo_open = std::fabs(f.det_lo) < w_lo, hi_open = std::fabs(f.det_hi) < w_hi;
+    const bool negative = f.det_lo + w_lo < 0.0 || f.det_hi + w_hi < 0.0;
+    if ((lo_open || hi_open) && !negative) {
+      known.normal_axis = normal_axis(lo_open, known, box);
+      if (known.age < max_age) return Verdict::Unknown;
+      // Fresh gradients cannot decide a box that the zero set of a
+      // determinant crosses. The forecast says it crosses when the zero of
+      // the linear forecast lies in the box's core and that zero set bounds
+      // the dextrous set there (the other pencil definite, this one with at
+      // most one negative eigenvalue), where no other test could prove the
+      // box outside. Then a final box is left undecided, and another one
+      // only gets fresh gradients for its sub-boxes.
+      const bool lo_cross = std::fabs(f.det_lo) < kCore * linear_half_range(known.grad_lo, box) &&
+                            f.neg_hi == 0 && (f.neg_lo == 0 || f.neg_lo == 1);
+      const bool hi_cross = std::fabs(f.det_hi) < kCore * linear_half_range(known.grad_hi, box) &&
+                            f.neg_lo == 0 && (f.neg_hi == 0 || f.neg_hi == 1);
+      if (lo_cross || hi_cross) {
+        if (final) return Verdict::Unknown;
+        const int axis = known.normal_axis;
+        const Verdict v = full(box, known, nullptr, Mode::GradientsOnly);
+        if (v == Verdict::Unknown) known.normal_axis = axis;
+        return v;
+      }
+    }
+  }
+  const CentreValues cv = centre_values(mech_, c, lsq_, lo_, hi_);
+  known.work.centre = true;
+  const Interval dlo = mean_value(cv.det_lo, known.grad_lo, d);
+  const Interval dhi = mean_value(cv.det_hi, known.grad_hi, d);
+  const Verdict v = decide(dlo, dhi, cv);
+  if (v == Verdict::Unknown) known.normal_axis = normal_axis(possibly_zero(dlo), known, box);
+  if (v != Verdict::Unknown || known.age < max_age) return v;
+  return full(box, known, &cv, Mode::Decide);
+}
+
+Verdict BoxVerifier::full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const {
+  const BoxKnowledge::Work work = known.work;
+  known = BoxKnowledge{};
+  known.work = work;
+  known.work.gradients = true;
   const Vec3<DualI> p{DualI::variable(box[0], 0), DualI::variable(box[1], 1),
                       DualI::variable(box[2], 2)};
   const LegGram<DualI> g = mech_.legs(p);
@@ -169,15 +276,20 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
   const DualI det_lo = det(plo);
   const DualI det_hi = det(phi);
 
-  if (!in_cylinders) {
-    // Natural enclosures over the part of the box inside the cylinders.
-    if (certainly_negative(det_lo.v) || certainly_negative(det_hi.v)) return Verdict::Outside;
-    return Verdict::Unknown;
-  }
+  // Natural enclosures (over the part of the box inside the cylinders).
+  if (certainly_negative(det_lo.v) || certainly_negative(det_hi.v)) return Verdict::Outside;
+  if (!in_cylinders) return Verdict::Unknown;
+  known.has_gradient = known.in_cylinders = true;
+  known.grad_lo = det_lo.d;
+  known.grad_hi = det_hi.d;
+  if (mode == Mode::GradientsOnly) return Verdict::Unknown;
+
   const Point c = mid(box);
   const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_, lo_, hi_);
-  const Interval dlo = intersect(mean_value(cv.det_lo, det_lo.d, box, c), det_lo.v);
-  const Interval dhi = intersect(mean_value(cv.det_hi, det_hi.d, box, c), det_hi.v);
+  known.work.centre = true;
+  const std::array<double, 3> d = half_widths(box, c);
+  const Interval dlo = intersect(mean_value(cv.det_lo, det_lo.d, d), det_lo.v);
+  const Interval dhi = intersect(mean_value(cv.det_hi, det_hi.d, d), det_hi.v);
   Verdict v = decide(dlo, dhi, cv);
   if (v == Verdict::Unknown) {
     const int nlo = negative_eigenvalues(cv.plo), nhi = negative_eigenvalues(cv.phi);
@@ -186,10 +298,7 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge* known, const CentreValue
       v = Verdict::Outside;
     }
   }
-  if (known) {
-    *known = BoxKnowledge{true, true, det_lo.d, det_hi.d, 0, 0};
-    if (v == Verdict::Unknown) known->normal_axis = normal_axis(dlo, *known, box);
-  }
+  if (v == Verdict::Unknown) known.normal_axis = normal_axis(possibly_zero(dlo), known, box);
   return v;
 }
 

@@ -120,6 +120,44 @@ TEST_CASE("Inside and Outside verdicts hold at sampled points", "[verify]") {
   }
 }
 
+// The forecast only skips work: with it, a verdict is the one without it or
+// Unknown, never the opposite decision, and it does skip work.
+TEST_CASE("the forecast turns decisions into Unknown at most", "[verify]") {
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  BoxVerifier with(*ortho, kPaper), without(*ortho, kPaper);
+  without.set_forecasting(false);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int decided_both = 0, skipped = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double w = std::pow(10.0, -3.0 + 2.0 * unit(rng));
+    Box parent{Interval(0.0), Interval(0.0), Interval(0.0)};
+    for (int k = 0; k < 3; ++k) {
+      const double lo = -0.9 + (1.8 - 2 * w) * unit(rng);
+      parent[k] = Interval(lo, lo + 2 * w);
+    }
+    BoxKnowledge k0;
+    (void)without(parent, k0, 0);
+    if (!k0.has_gradient) continue;
+    const Box child = bisect(bisect(parent, n % 3)[n & 1], (n + 1) % 3)[0];
+    const int age = n % 4;
+    const bool final = n % 5 == 0;
+    BoxKnowledge a = k0, b = k0;
+    a.age = b.age = age;
+    const Verdict va = with(child, a, 3, final);
+    const Verdict vb = without(child, b, 3, final);
+    if (va != Verdict::Unknown) {
+      REQUIRE(va == vb);
+      ++decided_both;
+    }
+    if (vb != Verdict::Unknown && va == Verdict::Unknown) ++skipped;
+    if (!a.work.centre && !a.work.gradients) CHECK(va == Verdict::Unknown);
+  }
+  CHECK(decided_both > 2000);
+  INFO("decisions lost to the forecast: " << skipped);
+  CHECK(skipped < decided_both / 50);
+}
+
 TEST_CASE("the paper's Orthoglide cube: 0.640 proven inside, 0.644 refuted", "[verify]") {
   const auto mech = make_mechanism(orthoglide_spec("1"));
   const Point c{0.086, 0.086, 0.086};
@@ -184,6 +222,15 @@ TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[
   CHECK(fast.inner_volume.sup() <= mc + 4 * sigma);
   CHECK(mc - 4 * sigma <= (fast.inner_volume + fast.boundary_volume).sup());
   CHECK(fast.boundary_volume.inf() > one.boundary_volume.sup());
+  // Without the forecast: about the same boxes for more rigorous work.
+  opt.peel = 2;
+  opt.refresh_final = true;
+  opt.forecast = false;
+  const PaveResult plain = pave(*ortho, kPaper, opt);
+  CHECK(plain.inner_volume.sup() <= mc + 4 * sigma);
+  CHECK(mc - 4 * sigma <= (plain.inner_volume + plain.boundary_volume).sup());
+  CHECK(plain.centre_evaluations > one.centre_evaluations + one.centre_evaluations / 2);
+  CHECK(std::fabs(mid(plain.boundary_volume) - mid(one.boundary_volume)) < 0.1 * mid(plain.boundary_volume));
 }
 
 TEST_CASE("planar paving of the UraneSX brackets its dextrous area", "[pave]") {

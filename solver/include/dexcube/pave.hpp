@@ -36,6 +36,10 @@ struct PaveOptions {
   // (automatic differentiation over it) before it is given up on: about 6%
   // less boundary volume for about 20% more time. false: inherited ones only.
   bool refresh_final = true;
+  // Skip rigorous evaluations that a double-precision forecast shows could
+  // not decide (BoxVerifier::set_forecasting): the same boxes up to a few
+  // hundredths of a percent, in about half the time. false: for comparison.
+  bool forecast = true;
   // Called from one thread about every 0.2 s; must be cheap.
   std::function<void(const PaveProgress&)> progress;
 };
@@ -46,7 +50,9 @@ struct PaveResult {
   std::vector<Box> outer;
   Interval inner_volume;     // sum of inner boxes, outward rounded
   Interval boundary_volume;  // sum of boundary boxes, outward rounded
-  std::size_t verifications = 0;
+  std::size_t verifications = 0;         // boxes verified
+  std::size_t centre_evaluations = 0;    // of which: rigorous centre values
+  std::size_t gradient_evaluations = 0;  //   and gradient enclosures over the box
   double seconds = 0.0;
   int threads = 1;
   int dimension = 3;

@@ -49,6 +49,12 @@ struct BoxKnowledge {
   // For an undecided box: the coordinate along which the undecided
   // determinant varies most (about the boundary's normal).
   int normal_axis = 0;
+  // What the last verification evaluated rigorously (for statistics): the
+  // pencils at the box centre, and gradient enclosures over the box.
+  struct Work {
+    bool centre = false;
+    bool gradients = false;
+  } work;
 };
 
 // verify() with its constants computed once, and the inherited variant.
@@ -62,14 +68,40 @@ class BoxVerifier {
   // Verifies `box` using what is known of an enclosing box and updates
   // `known` for the box's children. When the inherited gradients are older
   // than `max_age` bisections and do not decide, fresh ones are computed.
-  Verdict operator()(const Box& box, BoxKnowledge& known, int max_age = 3) const;
+  // `final`: the caller will not bisect the box, so fresh gradients are
+  // only worth computing if they may decide it.
+  //
+  // A double-precision forecast of the centre values skips rigorous work
+  // whose answer would be Unknown (which is always a sound answer): the
+  // inherited test when its enclosure will contain zero, and the decision
+  // with fresh gradients when a determinant's zero set crosses the box
+  // (then only the gradients are refreshed, for the sub-boxes). See
+  // set_forecasting.
+  Verdict operator()(const Box& box, BoxKnowledge& known, int max_age = 3, bool final = false) const;
+
+  // On by default. Off: every call does the rigorous evaluation (for
+  // measuring what the forecast saves; verdicts are sound either way).
+  void set_forecasting(bool on) { forecasting_ = on; }
 
  private:
-  Verdict full(const Box& box, BoxKnowledge* known, const CentreValues* centre) const;
+  struct Forecast {
+    double det_lo, det_hi;
+    int neg_lo, neg_hi;  // negative eigenvalues; -1 if a leading minor is 0
+  };
+  // The share of a box's linear half range within which a forecast zero
+  // counts as crossing the box.
+  static constexpr double kCore = 0.9;
+
+  enum class Mode { Decide, GradientsOnly };
+  Verdict full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
+  Forecast forecast(const Point& c) const;
 
   const Mechanism& mech_;
   Interval lo_, hi_;
   std::array<Interval, 3> lsq_;
+  double lo_d_, hi_d_;
+  std::array<double, 3> lsq_d_;
+  bool forecasting_ = true;
 };
 
 struct CertifyOptions {
