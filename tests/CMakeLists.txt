@@ -8,6 +8,7 @@ get_filename_component(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/../shared/itf1
 add_executable(solver_tests
   main.cpp
   solver/interval_test.cpp
+  solver/ball_test.cpp
   solver/dual_test.cpp
   solver/verify_test.cpp
   solver/sampling_test.cpp
