@@ -48,6 +48,10 @@ template <>
 DualD constant<DualD>(const Interval& x) { return DualD(mid(x)); }
 template <>
 DualI constant<DualI>(const Interval& x) { return DualI(x); }
+template <>
+Ball constant<Ball>(const Interval& x) { return Ball::enclose(x); }
+template <>
+DualB constant<DualB>(const Interval& x) { return DualB(Ball::enclose(x)); }
 
 template <class S>
 Vec3<S> constant(const Vec3<Interval>& v) {
@@ -114,8 +118,13 @@ class LinearPkm final : public Mechanism {
   LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
   LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
   LegGram<DualI> legs(const Vec3<DualI>& p) const override {
-    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(p);
+    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(ci_, p);
     return eval(cdi_, p);
+  }
+  LegGram<Ball> legs(const Vec3<Ball>& p) const override { return eval(cb_, p); }
+  LegGram<DualB> legs(const Vec3<DualB>& p) const override {
+    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(cb_, p);
+    return eval(cdb_, p);
   }
 
   Vec3<double> joints(const Vec3<double>& p) const override { return rho(cd_, p); }
@@ -139,6 +148,8 @@ class LinearPkm final : public Mechanism {
     fill(ci_[i], leg, f1, f2);
     fill(cdd_[i], leg, f1, f2);
     fill(cdi_[i], leg, f1, f2);
+    fill(cb_[i], leg, f1, f2);
+    fill(cdb_[i], leg, f1, f2);
     legs_[i] = leg;
   }
 
@@ -194,49 +205,54 @@ class LinearPkm final : public Mechanism {
   }
 
   // The usual seeding p_k = variable k (what the certifier passes).
-  static bool seeded_by_coordinates(const Vec3<DualI>& p) {
+  static bool is_exactly(const Interval& x, double v) { return is_thin(x) && x.inf() == v; }
+  static bool is_exactly(const Ball& x, double v) { return x.rad() == 0.0 && x.mid() == v; }
+  template <class S>
+  static bool seeded_by_coordinates(const Vec3<Dual<S, 3>>& p) {
     for (int k = 0; k < 3; ++k) {
       for (int j = 0; j < 3; ++j) {
-        const Interval& d = p[k].d[j];
-        if (!is_thin(d) || d.inf() != (j == k ? 1.0 : 0.0)) return false;
+        if (!is_exactly(p[k].d[j], j == k ? 1.0 : 0.0)) return false;
       }
     }
     return true;
   }
 
-  // eval<DualI> for axis-aligned actuators with coordinate seeding, with the
-  // sparsity written out: u_i's components other than its axis are plain
-  // coordinates (gradient a unit vector), and grad eta_i = -q_i perp / eta_i.
-  // The same enclosures as the dense dual arithmetic, in a fifth of the work.
-  LegGram<DualI> eval_axes_gradient(const Vec3<DualI>& p) const {
-    LegGram<DualI> g;
-    std::array<Vec3<Interval>, 3> u;       // u_i
-    std::array<Vec3<Interval>, 3> grad_e;  // grad of u_i[axis_i] (zero on the axis)
+  // eval<Dual<S, 3>> for axis-aligned actuators with coordinate seeding,
+  // with the sparsity written out: u_i's components other than its axis are
+  // plain coordinates (gradient a unit vector), and grad eta_i =
+  // -q_i perp / eta_i. The same enclosures as the dense dual arithmetic, in
+  // a fifth of the work. S is Interval or Ball.
+  template <class S>
+  LegGram<Dual<S, 3>> eval_axes_gradient(const std::array<LegConstants<S>, 3>& legs,
+                                         const Vec3<Dual<S, 3>>& p) const {
+    LegGram<Dual<S, 3>> g;
+    std::array<Vec3<S>, 3> u;       // u_i
+    std::array<Vec3<S>, 3> grad_e;  // grad of u_i[axis_i] (zero on the axis)
     for (int i = 0; i < 3; ++i) {
-      const LegConstants<Interval>& c = ci_[i];
+      const LegConstants<S>& c = legs[i];
       const int a = axis_[i], k1 = (a + 1) % 3, k2 = (a + 2) % 3;
-      const Interval s1 = p[k1].v + c.offset[k1];
-      const Interval s2 = p[k2].v + c.offset[k2];
-      DualI& cl = g.clearance[i];
+      const S s1 = p[k1].v + c.offset[k1];
+      const S s2 = p[k2].v + c.offset[k2];
+      Dual<S, 3>& cl = g.clearance[i];
       cl.v = c.length_sq - (sqr(s1) + sqr(s2));
-      cl.d[a] = Interval(0.0);
+      cl.d[a] = S(0.0);
       cl.d[k1] = -(s1 + s1);
       cl.d[k2] = -(s2 + s2);
-      Interval eta = sqrt(cl.v);
+      S eta = sqrt(cl.v);
       if (c.branch < 0) eta = -eta;
-      const Interval ea = c.e[a];  // +-1
+      const S ea = c.e[a];  // +-1
       u[i][a] = ea * eta;
       u[i][k1] = s1;
       u[i][k2] = s2;
       // grad (e_a eta) = e_a grad c / (2 eta) = -e_a q_perp / eta
-      grad_e[i][a] = Interval(0.0);
+      grad_e[i][a] = S(0.0);
       grad_e[i][k1] = -(ea * s1) / eta;
       grad_e[i][k2] = -(ea * s2) / eta;
     }
     const int pairs[3][2] = {{0, 1}, {0, 2}, {1, 2}};
     for (int n = 0; n < 3; ++n) {
       const int i = pairs[n][0], j = pairs[n][1];
-      DualI& gij = g.gram[n];
+      Dual<S, 3>& gij = g.gram[n];
       gij.v = u[i][0] * u[j][0] + u[i][1] * u[j][1] + u[i][2] * u[j][2];
       // grad (u_i . u_j) = J_i^T u_j + J_j^T u_i, J_i = d u_i / d p
       for (int k = 0; k < 3; ++k) {
@@ -296,6 +312,8 @@ class LinearPkm final : public Mechanism {
   std::array<LegConstants<Interval>, 3> ci_;
   std::array<LegConstants<DualD>, 3> cdd_;
   std::array<LegConstants<DualI>, 3> cdi_;
+  std::array<LegConstants<Ball>, 3> cb_;
+  std::array<LegConstants<DualB>, 3> cdb_;
 };
 
 Vec3<Interval> thin_vec(double x, double y, double z) { return {Interval(x), Interval(y), Interval(z)}; }

@@ -44,7 +44,19 @@ BoxVerifier::BoxVerifier(const Mechanism& mech, const Criteria& criteria)
       lsq_(mech.length_squared()),
       lo_d_(mid(lo_)),
       hi_d_(mid(hi_)),
-      lsq_d_{mid(lsq_[0]), mid(lsq_[1]), mid(lsq_[2])} {}
+      lsq_d_{mid(lsq_[0]), mid(lsq_[1]), mid(lsq_[2])},
+      lo_b_(Ball::enclose(lo_)),
+      hi_b_(Ball::enclose(hi_)),
+      lsq_b_{Ball::enclose(lsq_[0]), Ball::enclose(lsq_[1]), Ball::enclose(lsq_[2])} {}
+
+template <>
+BoxVerifier::Constants<Interval> BoxVerifier::constants<Interval>() const {
+  return {lsq_, lo_, hi_};
+}
+template <>
+BoxVerifier::Constants<Ball> BoxVerifier::constants<Ball>() const {
+  return {lsq_b_, lo_b_, hi_b_};
+}
 
 Verdict BoxVerifier::operator()(const Box& box) const {
   BoxKnowledge scratch;
@@ -60,13 +72,32 @@ struct CentreValues {
 
 namespace {
 
-CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Interval, 3>& lsq,
-                           const Interval& lo, const Interval& hi) {
-  const LegGram<Interval> gc = mech.legs(thin_box(c));
-  CentreValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}};
-  v.det_lo = det(v.plo);
-  v.det_hi = det(v.phi);
-  return v;
+// The arithmetic the verifier evaluates in, and its way back to Interval.
+const Interval& as_interval(const Interval& x) { return x; }
+Interval as_interval(const Ball& x) { return to_interval(x); }
+template <class S>
+std::array<Interval, 3> as_interval(const std::array<S, 3>& x) {
+  return {as_interval(x[0]), as_interval(x[1]), as_interval(x[2])};
+}
+template <class S>
+Sym3<Interval> as_interval(const Sym3<S>& p) {
+  return {as_interval(p.a00), as_interval(p.a01), as_interval(p.a02),
+          as_interval(p.a11), as_interval(p.a12), as_interval(p.a22)};
+}
+template <class S>
+S from_interval(const Interval& x);
+template <>
+Interval from_interval<Interval>(const Interval& x) { return x; }
+template <>
+Ball from_interval<Ball>(const Interval& x) { return Ball::enclose(x); }
+
+// At a point, in ball arithmetic: a few ulps wide like the thin Interval
+// evaluation, in a fraction of the time.
+CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Ball, 3>& lsq,
+                           const Ball& lo, const Ball& hi) {
+  const LegGram<Ball> gc = mech.legs(Vec3<Ball>{Ball(c[0]), Ball(c[1]), Ball(c[2])});
+  const Sym3<Ball> plo = lower_pencil(gc, lsq, lo), phi = upper_pencil(gc, lsq, hi);
+  return {as_interval(plo), as_interval(phi), as_interval(det(plo)), as_interval(det(phi))};
 }
 
 // Both determinants certainly nonzero on the connected box: no eigenvalue of
@@ -148,11 +179,11 @@ Vec3<double> most_negative_direction(const Sym3<Interval>& p) {
   return {v[0], v[1], v[2]};
 }
 
-// v^T P v for a fixed vector v, over any scalar.
-template <class T>
+// v^T P v for a fixed vector v, with P's entries T over the scalar S.
+template <class S, class T>
 T quadratic_form(const Sym3<T>& p, const Vec3<double>& v) {
-  const Interval v0(v[0]), v1(v[1]), v2(v[2]);
-  const Interval two(2.0);
+  const S v0(v[0]), v1(v[1]), v2(v[2]);
+  const S two(2.0);
   return (v0 * v0) * p.a00 + (v1 * v1) * p.a11 + (v2 * v2) * p.a22 + (two * v0 * v1) * p.a01 +
          (two * v0 * v2) * p.a02 + (two * v1 * v2) * p.a12;
 }
@@ -161,12 +192,14 @@ T quadratic_form(const Sym3<T>& p, const Vec3<double>& v) {
 // fixed direction v has v^T P v < 0 at every point. This proves Outside
 // even where a second eigenvalue changes sign inside the box (where the
 // determinant vanishes and the inertia argument cannot be used).
-bool certainly_indefinite(const Sym3<DualI>& over_box, const Sym3<Interval>& at_centre, const Box& box,
-                          const Point& c) {
+template <class S>
+bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Interval>& at_centre,
+                          const Box& box, const Point& c) {
   const Vec3<double> v = most_negative_direction(at_centre);
-  const DualI q = quadratic_form(over_box, v);
-  const Interval qc = quadratic_form(at_centre, v);
-  return certainly_negative(intersect(mean_value(qc, q.d, half_widths(box, c)), q.v));
+  const Dual<S, 3> q = quadratic_form<S>(over_box, v);
+  const Interval qc = quadratic_form<Interval>(at_centre, v);
+  return certainly_negative(
+      intersect(mean_value(qc, as_interval(q.d), half_widths(box, c)), as_interval(q.v)));
 }
 
 }  // namespace
@@ -242,7 +275,7 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
       }
     }
   }
-  const CentreValues cv = centre_values(mech_, c, lsq_, lo_, hi_);
+  const CentreValues cv = centre_values(mech_, c, lsq_b_, lo_b_, hi_b_);
   known.work.centre = true;
   const Interval dlo = mean_value(cv.det_lo, known.grad_lo, d);
   const Interval dhi = mean_value(cv.det_hi, known.grad_hi, d);
@@ -253,17 +286,28 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
 }
 
 Verdict BoxVerifier::full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const {
+  // Ball arithmetic is as tight as Interval on narrow boxes and several
+  // times faster; on wide ones, or where a leg may leave its cylinder (ball
+  // square roots need a positive argument), Interval is tighter.
+  if (known.in_cylinders && max_width(box, 3) <= kBallWidth) return full_in<Ball>(box, known, centre, mode);
+  return full_in<Interval>(box, known, centre, mode);
+}
+
+template <class S>
+Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreValues* centre,
+                             Mode mode) const {
+  using D = Dual<S, 3>;
   const BoxKnowledge::Work work = known.work;
   known = BoxKnowledge{};
   known.work = work;
   known.work.gradients = true;
-  const Vec3<DualI> p{DualI::variable(box[0], 0), DualI::variable(box[1], 1),
-                      DualI::variable(box[2], 2)};
-  const LegGram<DualI> g = mech_.legs(p);
+  const Vec3<D> p{D::variable(from_interval<S>(box[0]), 0), D::variable(from_interval<S>(box[1]), 1),
+                  D::variable(from_interval<S>(box[2]), 2)};
+  const LegGram<D> g = mech_.legs(p);
 
   bool in_cylinders = true;
   for (int i = 0; i < 3; ++i) {
-    const Interval& c = g.clearance[i].v;
+    const Interval c = as_interval(g.clearance[i].v);
     if (certainly_negative(c)) return Verdict::Outside;  // outside cylinder i
     // Diagonal of P_hi: hi c_i - L_i^2 < 0 means psi_max is exceeded (and
     // holds for points outside the cylinder too, which are not dextrous).
@@ -271,25 +315,26 @@ Verdict BoxVerifier::full(const Box& box, BoxKnowledge& known, const CentreValue
     if (!certainly_positive(c)) in_cylinders = false;
   }
 
-  const Sym3<DualI> plo = lower_pencil(g, lsq_, lo_);
-  const Sym3<DualI> phi = upper_pencil(g, lsq_, hi_);
-  const DualI det_lo = det(plo);
-  const DualI det_hi = det(phi);
+  const Sym3<D> plo = lower_pencil(g, constants<S>().lsq, constants<S>().lo);
+  const Sym3<D> phi = upper_pencil(g, constants<S>().lsq, constants<S>().hi);
+  const D det_lo = det(plo);
+  const D det_hi = det(phi);
+  const Interval det_lo_v = as_interval(det_lo.v), det_hi_v = as_interval(det_hi.v);
 
   // Natural enclosures (over the part of the box inside the cylinders).
-  if (certainly_negative(det_lo.v) || certainly_negative(det_hi.v)) return Verdict::Outside;
+  if (certainly_negative(det_lo_v) || certainly_negative(det_hi_v)) return Verdict::Outside;
   if (!in_cylinders) return Verdict::Unknown;
   known.has_gradient = known.in_cylinders = true;
-  known.grad_lo = det_lo.d;
-  known.grad_hi = det_hi.d;
+  known.grad_lo = as_interval(det_lo.d);
+  known.grad_hi = as_interval(det_hi.d);
   if (mode == Mode::GradientsOnly) return Verdict::Unknown;
 
   const Point c = mid(box);
-  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_, lo_, hi_);
+  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_b_, lo_b_, hi_b_);
   known.work.centre = true;
   const std::array<double, 3> d = half_widths(box, c);
-  const Interval dlo = intersect(mean_value(cv.det_lo, det_lo.d, d), det_lo.v);
-  const Interval dhi = intersect(mean_value(cv.det_hi, det_hi.d, d), det_hi.v);
+  const Interval dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);
+  const Interval dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);
   Verdict v = decide(dlo, dhi, cv);
   if (v == Verdict::Unknown) {
     const int nlo = negative_eigenvalues(cv.plo), nhi = negative_eigenvalues(cv.phi);

@@ -147,6 +147,9 @@ TEST_CASE("interval and dual evaluations enclose the double ones", "[model]") {
                            DualI::variable(box[2], 2)};
       const LegGram<DualI> gi = mech->legs(pd);
       const LegGram<Interval> gn = mech->legs(box);
+      const Vec3<DualB> pb{DualB::variable(Ball::enclose(box[0]), 0), DualB::variable(Ball::enclose(box[1]), 1),
+                           DualB::variable(Ball::enclose(box[2]), 2)};
+      const LegGram<DualB> gb = mech->legs(pb);
       bool inside = true;
       for (int i = 0; i < 3; ++i) inside = inside && certainly_positive(gn.clearance[i]);
       if (!inside) continue;
@@ -154,15 +157,25 @@ TEST_CASE("interval and dual evaluations enclose the double ones", "[model]") {
         const Point x{lo[0] + w[0] * unit(rng), lo[1] + w[1] * unit(rng), lo[2] + w[2] * unit(rng)};
         const Vec3<DualD> xd{DualD::variable(x[0], 0), DualD::variable(x[1], 1), DualD::variable(x[2], 2)};
         const LegGram<DualD> gd = mech->legs(xd);
+        const LegGram<Interval> gx = mech->legs(thin_box(x));
+        const LegGram<Ball> gxb = mech->legs(Vec3<Ball>{Ball(x[0]), Ball(x[1]), Ball(x[2])});
         for (int i = 0; i < 3; ++i) {
           REQUIRE(contains(gn.clearance[i], gd.clearance[i].v));
           REQUIRE(contains(gi.clearance[i].v, gd.clearance[i].v));
           REQUIRE(contains(gn.gram[i], gd.gram[i].v));
           REQUIRE(contains(gi.gram[i].v, gd.gram[i].v));
+          REQUIRE(contains(to_interval(gb.clearance[i].v), gd.clearance[i].v));
+          REQUIRE(contains(to_interval(gb.gram[i].v), gd.gram[i].v));
+          // at a point, ball and interval evaluations overlap and are thin
+          REQUIRE(!is_empty(intersect(to_interval(gxb.gram[i]), gx.gram[i])));
+          REQUIRE(!is_empty(intersect(to_interval(gxb.clearance[i]), gx.clearance[i])));
+          REQUIRE(width(to_interval(gxb.gram[i])) <= 1e-14);
           for (int k = 0; k < 3; ++k) {
             // gradient enclosures over the box contain the point gradients
             REQUIRE(contains(gi.clearance[i].d[k], gd.clearance[i].d[k]));
             REQUIRE(contains(gi.gram[i].d[k], gd.gram[i].d[k]));
+            REQUIRE(contains(to_interval(gb.clearance[i].d[k]), gd.clearance[i].d[k]));
+            REQUIRE(contains(to_interval(gb.gram[i].d[k]), gd.gram[i].d[k]));
           }
         }
         ++checked;
@@ -170,6 +183,32 @@ TEST_CASE("interval and dual evaluations enclose the double ones", "[model]") {
     }
   }
   CHECK(checked > 2000);
+}
+
+TEST_CASE("ball gradients over narrow boxes are at most a quarter wider than interval ones", "[model]") {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  double worst = 0.0;
+  for (int n = 0; n < 500; ++n) {
+    Vec3<DualI> pi;
+    Vec3<DualB> pb;
+    for (int k = 0; k < 3; ++k) {
+      const double lo = -0.6 + 1.2 * unit(rng), w = 0.02 * unit(rng) + 1e-6;
+      pi[k] = DualI::variable(Interval(lo, lo + w), k);
+      pb[k] = DualB::variable(Ball::enclose(Interval(lo, lo + w)), k);
+    }
+    const LegGram<DualI> gi = ortho->legs(pi);
+    const LegGram<DualB> gb = ortho->legs(pb);
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const double wi = width(gi.gram[i].d[k]), wb = width(to_interval(gb.gram[i].d[k]));
+        if (wi > 1e-6) worst = std::max(worst, wb / wi);
+      }
+    }
+  }
+  INFO("widest ball/interval ratio " << worst);
+  CHECK(worst < 1.25);  // measured 1.16 (seed 5)
 }
 
 TEST_CASE("the sparse axis-aligned gradient agrees with dense dual arithmetic", "[model]") {

@@ -167,6 +167,25 @@ class Encl {
     apply(e.hi_, mpfr_div, a.hi_, b.lo_, kRootPrec, MPFR_RNDU);
     return e;
   }
+  // Any a, b not containing zero (the exact quotient of points, enclosed).
+  friend Encl quotient(const Encl& a, const Encl& b) {
+    if (a.is_nan() || b.is_nan() || mpfr_sgn(b.lo_) * mpfr_sgn(b.hi_) <= 0) return nan();
+    Encl e;
+    bool first = true;
+    mpfr_t t;
+    mpfr_init2(t, 53);
+    for (mpfr_srcptr x : {a.lo_, a.hi_}) {
+      for (mpfr_srcptr y : {b.lo_, b.hi_}) {
+        apply(t, mpfr_div, x, y, kRootPrec, MPFR_RNDD);
+        if (first || mpfr_less_p(t, e.lo_)) copy(e.lo_, t);
+        apply(t, mpfr_div, x, y, kRootPrec, MPFR_RNDU);
+        if (first || mpfr_greater_p(t, e.hi_)) copy(e.hi_, t);
+        first = false;
+      }
+    }
+    mpfr_clear(t);
+    return e;
+  }
   friend Encl sqr_of(const Encl& a) { return a * a; }
   friend Encl sqrt(const Encl& a) {
     if (a.is_nan() || mpfr_sgn(a.lo_) <= 0) return nan();
@@ -349,13 +368,14 @@ std::vector<Encl> points(Exact& exact, Gen& gen, const Ball& b) {
 
 // ---- one operation at a time -------------------------------------------------
 
-enum class Op { Add, Sub, Mul, Sqr, Neg, Sqrt };
+enum class Op { Add, Sub, Mul, Div, Sqr, Neg, Sqrt };
 
 const char* name(Op op) {
   switch (op) {
     case Op::Add: return "add";
     case Op::Sub: return "sub";
     case Op::Mul: return "mul";
+    case Op::Div: return "div";
     case Op::Sqr: return "sqr";
     case Op::Neg: return "neg";
     case Op::Sqrt: return "sqrt";
@@ -370,6 +390,7 @@ Ball apply(Op op, const Ball& a, const Ball& b) {
     case Op::Add: return a + b;
     case Op::Sub: return a - b;
     case Op::Mul: return a * b;
+    case Op::Div: return a / b;
     case Op::Sqr: return sqr(a);
     case Op::Neg: return -a;
     case Op::Sqrt: return sqrt(a);
@@ -382,6 +403,7 @@ Encl apply(Op op, const Encl& a, const Encl& b) {
     case Op::Add: return a + b;
     case Op::Sub: return a - b;
     case Op::Mul: return a * b;
+    case Op::Div: return quotient(a, b);
     case Op::Sqr: return sqr_of(a);
     case Op::Neg: return -a;
     case Op::Sqrt: return sqrt(a);
@@ -394,6 +416,7 @@ Interval apply(Op op, const Interval& a, const Interval& b) {
     case Op::Add: return a + b;
     case Op::Sub: return a - b;
     case Op::Mul: return a * b;
+    case Op::Div: return a / b;
     case Op::Sqr: return sqr(a);
     case Op::Neg: return -a;
     case Op::Sqrt: return sqrt(a);
@@ -411,6 +434,7 @@ Encl ideal_radius(Op op, const Ball& a, const Ball& b, const Encl& exact_mid) {
   switch (op) {
     case Op::Add: case Op::Sub: return ar + br + rounding;
     case Op::Mul: return am * br + ar * bm + ar * br + rounding;
+    case Op::Div: return (ar + exact_mid.mag() * br) / (bm - br) + rounding;
     case Op::Sqr: return Encl(2) * am * ar + ar * ar + rounding;
     case Op::Neg: return ar;
     case Op::Sqrt: return ar / (sqrt(am - ar) + sqrt(am)) + rounding;
@@ -447,6 +471,8 @@ OpStats check_operation(Op op, int cases, std::uint64_t seed) {
     if (op == Op::Sqrt) {
       const bool positive = a.mid() > a.rad();
       if (is_valid(res) != positive) REQUIRE(is_valid(res) == positive);
+    } else if (op == Op::Div && !(std::fabs(b.mid()) > b.rad())) {
+      if (is_valid(res)) REQUIRE_FALSE(is_valid(res));  // the divisor may be zero
     } else {
       const Encl bound = mid_exact.mag() + need;
       if (mpfr_cmp_d(bound.hi(), 0x1p1020) < 0 && !is_valid(res)) REQUIRE(is_valid(res));
@@ -499,7 +525,7 @@ OpStats check_operation(Op op, int cases, std::uint64_t seed) {
 TEST_CASE("Ball operations contain the exact result at sampled points", "[ball][mpfr]") {
   std::ostringstream report;
   std::uint64_t seed = 0x5eed'ba11'0001ULL;
-  for (const Op op : {Op::Add, Op::Sub, Op::Mul, Op::Sqr, Op::Neg, Op::Sqrt}) {
+  for (const Op op : {Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Sqr, Op::Neg, Op::Sqrt}) {
     const int cases = unary(op) ? 20'000 : 5'000;
     const OpStats st = check_operation(op, cases, seed++);
     report << name(op) << ": " << st.pairs << " operand pairs, " << st.valid << " valid results, " << st.points

@@ -184,6 +184,35 @@ inline constexpr double kMinNormal = 0x1p-1022;
   return Ball::unchecked(positive ? s : std::numeric_limits<double>::quiet_NaN(), up(w));
 }
 
+// Defined only for a divisor certainly away from zero: |b.m| > b.r (exact
+// comparison of doubles); otherwise the result is invalid.
+//
+// For x in a, y in b, with q = fl(a.m / b.m) and D = |b.m| - b.r > 0,
+//   |x/y - q| <= |x/y - a.m/b.m| + |a.m/b.m - q|
+//             <= (a.r + |a.m/b.m| b.r) / D + u|q| + eta,
+// as x/y - a.m/b.m = ((x - a.m) b.m - a.m (y - b.m)) / (y b.m) and |y| >= D.
+// Computed: g = fl(|b.m| - b.r) with D >= g (1 - u) (a difference in the
+// subnormal range is exact), so 1/D <= (1 + u)^2 / g; |a.m/b.m| <=
+// (1 + u)(|q| + 2^-1074) <= (1 + u)^2 s with s = fl(|q| + 2^-1074), which
+// holds whether q is normal (relative error) or not (error <= 2^-1075).
+// The radius is computed as
+//   w = fl(fl(fl(a.r / g) + fl(s fl(b.r / g))) + u|q|),
+// dividing before multiplying so that no quotient by the possibly tiny g
+// follows a rounding in the subnormal range: a term sees at most 8
+// roundings (k = 8 in (S)); the absolute errors (<= eta) of the quotients
+// are either added as they are or multiplied by s, where s eta is below
+// 2^-1021 u |q| + eta and so inside the slack of up() on a radius >= u|q|.
+[[gnu::always_inline]] inline Ball operator/(const Ball& a, const Ball& b) {
+  using namespace ball_detail;
+  const double q = a.mid() / b.mid();
+  const double aq = std::fabs(q);
+  const double g = std::fabs(b.mid()) - b.rad();
+  const double w = (a.rad() / g + (aq + 0x1p-1074) * (b.rad() / g)) + kU * aq;
+  // Fails for NaN and for b.r = inf, so invalid operands stay invalid.
+  const bool nonzero = std::fabs(b.mid()) > b.rad();
+  return Ball::unchecked(nonzero ? q : std::numeric_limits<double>::quiet_NaN(), up(w));
+}
+
 inline Ball& Ball::operator+=(const Ball& y) { return *this = *this + y; }
 inline Ball& Ball::operator-=(const Ball& y) { return *this = *this - y; }
 inline Ball& Ball::operator*=(const Ball& y) { return *this = *this * y; }

@@ -16,6 +16,7 @@
 #include <array>
 #include <string>
 
+#include "dexcube/ball.hpp"
 #include "dexcube/box.hpp"
 #include "dexcube/dual.hpp"
 #include "dexcube/interval.hpp"
@@ -24,6 +25,7 @@ namespace dexcube {
 
 using DualD = Dual<double, 3>;
 using DualI = Dual<Interval, 3>;
+using DualB = Dual<Ball, 3>;
 
 template <class T>
 struct LegGram {
@@ -48,6 +50,10 @@ class Mechanism {
   virtual LegGram<Interval> legs(const Vec3<Interval>& p) const = 0;
   virtual LegGram<DualD> legs(const Vec3<DualD>& p) const = 0;
   virtual LegGram<DualI> legs(const Vec3<DualI>& p) const = 0;
+  // The same enclosures in midpoint-radius arithmetic: faster, and as tight
+  // on thin or narrow arguments (ball.hpp).
+  virtual LegGram<Ball> legs(const Vec3<Ball>& p) const = 0;
+  virtual LegGram<DualB> legs(const Vec3<DualB>& p) const = 0;
 
   // Inverse kinematics: actuator coordinates rho_i (NaN / empty outside).
   virtual Vec3<double> joints(const Vec3<double>& p) const = 0;

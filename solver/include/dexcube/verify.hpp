@@ -92,15 +92,31 @@ class BoxVerifier {
   // counts as crossing the box.
   static constexpr double kCore = 0.9;
 
+  // Boxes at most this wide get their gradients in ball arithmetic.
+  static constexpr double kBallWidth = 0.125;
+
   enum class Mode { Decide, GradientsOnly };
   Verdict full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
+  template <class S>
+  Verdict full_in(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
   Forecast forecast(const Point& c) const;
+
+  template <class S>
+  struct Constants {
+    const std::array<S, 3>& lsq;
+    const S& lo;
+    const S& hi;
+  };
+  template <class S>
+  Constants<S> constants() const;
 
   const Mechanism& mech_;
   Interval lo_, hi_;
   std::array<Interval, 3> lsq_;
   double lo_d_, hi_d_;
   std::array<double, 3> lsq_d_;
+  Ball lo_b_, hi_b_;
+  std::array<Ball, 3> lsq_b_;
   bool forecasting_ = true;
 };
 
