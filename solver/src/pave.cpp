@@ -27,6 +27,7 @@ struct Item {
 // The boxes one part of the paving produced, in the order it produced them.
 struct Pieces {
   std::vector<Box> inner, boundary, outer;
+  Interval inner_volume{0.0}, boundary_volume{0.0};  // filled by sum_volumes
   std::size_t verifications = 0;
   std::size_t centre_evaluations = 0;
   std::size_t gradient_evaluations = 0;
@@ -41,6 +42,13 @@ struct Pieces {
     if (v == Verdict::Inside) inner.push_back(b);
     else if (v == Verdict::Outside) outer.push_back(b);
     else boundary.push_back(b);
+  }
+
+  // Outward-rounded sums, in the order the boxes were produced.
+  void sum_volumes(int dim) {
+    inner_volume = boundary_volume = Interval(0.0);
+    for (const Box& b : inner) inner_volume = inner_volume + measure_enclosure(b, dim);
+    for (const Box& b : boundary) boundary_volume = boundary_volume + measure_enclosure(b, dim);
   }
 };
 
@@ -182,12 +190,8 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, cons
     }
   }
   budget.spend(unspent);
-  if (options.progress) {
-    double inner = 0.0, boundary = 0.0;
-    for (const Box& b : out.inner) inner += measure(b, dim);
-    for (const Box& b : out.boundary) boundary += measure(b, dim);
-    budget.add_volumes(inner, boundary);
-  }
+  out.sum_volumes(dim);
+  if (options.progress) budget.add_volumes(mid(out.inner_volume), mid(out.boundary_volume));
   return out;
 }
 
@@ -240,10 +244,22 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
                       });
   });
 
+  // Each part's volumes were summed in its own thread; the parts are added
+  // in a fixed order, so the enclosures do not depend on the thread count.
+  head.sum_volumes(dim);
+  std::size_t n_inner = head.inner.size(), n_boundary = head.boundary.size(), n_outer = head.outer.size();
+  for (const Pieces& p : parts) {
+    n_inner += p.inner.size();
+    n_boundary += p.boundary.size();
+    n_outer += p.outer.size();
+  }
+  result.inner.reserve(n_inner);
+  result.boundary.reserve(n_boundary);
+  result.outer.reserve(n_outer);
   Interval inner_volume(0.0), boundary_volume(0.0);
   auto take = [&](const Pieces& p) {
-    for (const Box& b : p.inner) inner_volume = inner_volume + measure_enclosure(b, dim);
-    for (const Box& b : p.boundary) boundary_volume = boundary_volume + measure_enclosure(b, dim);
+    inner_volume = inner_volume + p.inner_volume;
+    boundary_volume = boundary_volume + p.boundary_volume;
     append(result.inner, p.inner);
     append(result.boundary, p.boundary);
     append(result.outer, p.outer);

@@ -21,8 +21,8 @@ namespace {
 // Number of negative eigenvalues of a symmetric matrix known only as an
 // enclosure at one point: by Jacobi's rule, the sign changes along
 // 1, m1, m2, m3 when every leading minor is certainly nonzero; -1 otherwise.
-int negative_eigenvalues(const Sym3<Interval>& p) {
-  const Interval m[3] = {minor1(p), minor2(p), det(p)};
+int negative_eigenvalues(const Interval& m1, const Interval& m2, const Interval& m3) {
+  const Interval m[3] = {m1, m2, m3};
   int changes = 0;
   bool previous_positive = true;
   for (const Interval& mk : m) {
@@ -33,7 +33,6 @@ int negative_eigenvalues(const Sym3<Interval>& p) {
   }
   return changes;
 }
-
 
 }  // namespace
 
@@ -64,10 +63,12 @@ Verdict BoxVerifier::operator()(const Box& box) const {
 }
 
 
-// The pencils at a box centre, evaluated on the thin centre box.
+// The pencils at a box centre, enclosed, with their determinants and the
+// number of negative eigenvalues of each (-1: not known).
 struct CentreValues {
-  Sym3<Interval> plo, phi;
+  Sym3<Ball> plo, phi;
   Interval det_lo, det_hi;
+  int neg_lo, neg_hi;
 };
 
 namespace {
@@ -96,8 +97,12 @@ Ball from_interval<Ball>(const Interval& x) { return Ball::enclose(x); }
 CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Ball, 3>& lsq,
                            const Ball& lo, const Ball& hi) {
   const LegGram<Ball> gc = mech.legs(Vec3<Ball>{Ball(c[0]), Ball(c[1]), Ball(c[2])});
-  const Sym3<Ball> plo = lower_pencil(gc, lsq, lo), phi = upper_pencil(gc, lsq, hi);
-  return {as_interval(plo), as_interval(phi), as_interval(det(plo)), as_interval(det(phi))};
+  CentreValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}, -1, -1};
+  v.det_lo = as_interval(det(v.plo));
+  v.det_hi = as_interval(det(v.phi));
+  v.neg_lo = negative_eigenvalues(as_interval(minor1(v.plo)), as_interval(minor2(v.plo)), v.det_lo);
+  v.neg_hi = negative_eigenvalues(as_interval(minor1(v.phi)), as_interval(minor2(v.phi)), v.det_hi);
+  return v;
 }
 
 // Both determinants certainly nonzero on the connected box: no eigenvalue of
@@ -106,8 +111,8 @@ Verdict decide(const Interval& dlo, const Interval& dhi, const CentreValues& cv)
   // An odd number of eigenvalues of a pencil is negative at every point.
   if (certainly_negative(dlo) || certainly_negative(dhi)) return Verdict::Outside;
   if (possibly_zero(dlo) || possibly_zero(dhi)) return Verdict::Unknown;
-  const int nlo = negative_eigenvalues(cv.plo);
-  const int nhi = negative_eigenvalues(cv.phi);
+  const int nlo = cv.neg_lo;
+  const int nhi = cv.neg_hi;
   if (nlo == 0 && nhi == 0) return Verdict::Inside;
   if (nlo > 0 || nhi > 0) return Verdict::Outside;
   return Verdict::Unknown;
@@ -169,11 +174,11 @@ int normal_axis(bool lower_undecided, const BoxKnowledge& known, const Box& box)
 
 // A direction v along which the pencil at the centre is most negative
 // (double precision: any fixed v gives a valid test below).
-Vec3<double> most_negative_direction(const Sym3<Interval>& p) {
+Vec3<double> most_negative_direction(const Sym3<Ball>& p) {
   Eigen::Matrix3d m;
-  m << mid(p.a00), mid(p.a01), mid(p.a02),  //
-      mid(p.a01), mid(p.a11), mid(p.a12),   //
-      mid(p.a02), mid(p.a12), mid(p.a22);
+  m << p.a00.mid(), p.a01.mid(), p.a02.mid(),  //
+      p.a01.mid(), p.a11.mid(), p.a12.mid(),   //
+      p.a02.mid(), p.a12.mid(), p.a22.mid();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
   const Eigen::Vector3d v = eig.eigenvectors().col(0);  // smallest eigenvalue
   return {v[0], v[1], v[2]};
@@ -193,11 +198,11 @@ T quadratic_form(const Sym3<T>& p, const Vec3<double>& v) {
 // even where a second eigenvalue changes sign inside the box (where the
 // determinant vanishes and the inertia argument cannot be used).
 template <class S>
-bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Interval>& at_centre,
-                          const Box& box, const Point& c) {
+bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Ball>& at_centre, const Box& box,
+                          const Point& c) {
   const Vec3<double> v = most_negative_direction(at_centre);
   const Dual<S, 3> q = quadratic_form<S>(over_box, v);
-  const Interval qc = quadratic_form<Interval>(at_centre, v);
+  const Interval qc = as_interval(quadratic_form<Ball>(at_centre, v));
   return certainly_negative(
       intersect(mean_value(qc, as_interval(q.d), half_widths(box, c)), as_interval(q.v)));
 }
@@ -337,9 +342,8 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   const Interval dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);
   Verdict v = decide(dlo, dhi, cv);
   if (v == Verdict::Unknown) {
-    const int nlo = negative_eigenvalues(cv.plo), nhi = negative_eigenvalues(cv.phi);
-    if ((nlo > 0 && certainly_indefinite(plo, cv.plo, box, c)) ||
-        (nhi > 0 && certainly_indefinite(phi, cv.phi, box, c))) {
+    if ((cv.neg_lo > 0 && certainly_indefinite(plo, cv.plo, box, c)) ||
+        (cv.neg_hi > 0 && certainly_indefinite(phi, cv.phi, box, c))) {
       v = Verdict::Outside;
     }
   }
