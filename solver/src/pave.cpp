@@ -4,7 +4,12 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <sys/mman.h>
+
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <utility>
 #include <chrono>
 #include <mutex>
 
@@ -195,7 +200,45 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, cons
   return out;
 }
 
-void append(std::vector<Box>& to, const std::vector<Box>& from) { to.insert(to.end(), from.begin(), from.end()); }
+// Fresh memory costs a page fault per 4 KiB page on first write, which on
+// some virtual machines (this project's among them) takes over 10
+// microseconds: 30 to 60 ms for the 22 MB of an epsilon = 0.01 paving if
+// the copy below took them one by one. On Linux the reserved storage is
+// asked for huge pages and populated in parallel 2 MiB chunks first (its
+// contents are not changed); elsewhere this does nothing.
+void prefault(Box* data, std::size_t n) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kPage = 4096, kChunk = 1 << 21;
+  const auto first = reinterpret_cast<std::uintptr_t>(data), last = reinterpret_cast<std::uintptr_t>(data + n);
+  const std::uintptr_t begin = (first + kPage - 1) & ~(kPage - 1), end = last & ~(kPage - 1);
+  if (end <= begin) return;
+  const std::uintptr_t huge_begin = (first + kChunk - 1) & ~(kChunk - 1), huge_end = last & ~(kChunk - 1);
+  if (huge_end > huge_begin) {
+    (void)madvise(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin, MADV_HUGEPAGE);
+  }
+  const std::size_t chunks = (end - begin + kChunk - 1) / kChunk;
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
+    const std::uintptr_t a = begin + i * kChunk, b = std::min(end, a + kChunk);
+    (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+  });
+#else
+  (void)data;
+  (void)n;
+#endif
+}
+
+// The boxes of one kind of all parts, in the parts' order, copied in parallel.
+void gather(const std::vector<const Pieces*>& parts, std::vector<Box> Pieces::*kind, std::vector<Box>& to) {
+  std::vector<std::size_t> offset{0};
+  for (const Pieces* p : parts) offset.push_back(offset.back() + (p->*kind).size());
+  to.reserve(offset.back());
+  prefault(to.data(), offset.back());
+  to.resize(offset.back());
+  tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t i) {
+    const std::vector<Box>& from = parts[i]->*kind;
+    std::copy(from.begin(), from.end(), to.begin() + static_cast<std::ptrdiff_t>(offset[i]));
+  });
+}
 
 }  // namespace
 
@@ -247,28 +290,21 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   // Each part's volumes were summed in its own thread; the parts are added
   // in a fixed order, so the enclosures do not depend on the thread count.
   head.sum_volumes(dim);
-  std::size_t n_inner = head.inner.size(), n_boundary = head.boundary.size(), n_outer = head.outer.size();
-  for (const Pieces& p : parts) {
-    n_inner += p.inner.size();
-    n_boundary += p.boundary.size();
-    n_outer += p.outer.size();
-  }
-  result.inner.reserve(n_inner);
-  result.boundary.reserve(n_boundary);
-  result.outer.reserve(n_outer);
+  std::vector<const Pieces*> all{&head};
+  for (const Pieces& p : parts) all.push_back(&p);
   Interval inner_volume(0.0), boundary_volume(0.0);
-  auto take = [&](const Pieces& p) {
-    inner_volume = inner_volume + p.inner_volume;
-    boundary_volume = boundary_volume + p.boundary_volume;
-    append(result.inner, p.inner);
-    append(result.boundary, p.boundary);
-    append(result.outer, p.outer);
-    result.verifications += p.verifications;
-    result.centre_evaluations += p.centre_evaluations;
-    result.gradient_evaluations += p.gradient_evaluations;
-  };
-  take(head);
-  for (const Pieces& p : parts) take(p);
+  for (const Pieces* p : all) {
+    inner_volume = inner_volume + p->inner_volume;
+    boundary_volume = boundary_volume + p->boundary_volume;
+    result.verifications += p->verifications;
+    result.centre_evaluations += p->centre_evaluations;
+    result.gradient_evaluations += p->gradient_evaluations;
+  }
+  arena.execute([&] {
+    gather(all, &Pieces::inner, result.inner);
+    gather(all, &Pieces::boundary, result.boundary);
+    gather(all, &Pieces::outer, result.outer);
+  });
   result.inner_volume = inner_volume;
   result.boundary_volume = boundary_volume;
   result.termination = budget.stopped() ? budget.reason() : Termination::Converged;
