@@ -87,16 +87,20 @@ int main(int argc, char** argv) {
   }
 
   std::printf("## Box verification throughput (1 thread, median of %d runs)\n\n", runs);
-  std::printf("| mechanism | verifier | boxes | verifications/s |\n|---|---|---:|---:|\n");
+  std::printf("| mechanism | verifier | boxes | verifications/s | rigorous centre / gradient evaluations |\n"
+              "|---|---|---:|---:|---|\n");
   for (const Mechanism* mech : {ortho.get(), urane.get()}) {
     const std::vector<Box> boxes = random_boxes(*mech, quick ? 20000 : 100000);
-    const BoxVerifier verifier(*mech, paper);
+    BoxVerifier verifier(*mech, paper);
     std::size_t inside = 0;
     const double t_full = median_seconds(runs, [&] {
       for (const Box& b : boxes) inside += verifier(b) == Verdict::Inside;
     });
-    // The paver's path: gradients inherited from a box twice as wide.
+    std::printf("| %s | full: interval AD over the box, no knowledge | %zu | %.0f | all / all |\n",
+                mech->name().c_str(), boxes.size(), boxes.size() / t_full);
+    // The paver's path: what a verification of a box twice as wide learnt.
     std::vector<BoxKnowledge> known(boxes.size());
+    std::vector<std::size_t> in_cylinders;
     for (std::size_t i = 0; i < boxes.size(); ++i) {
       Box parent = boxes[i];
       for (int k = 0; k < 3; ++k) {
@@ -104,17 +108,35 @@ int main(int argc, char** argv) {
       }
       (void)verifier(parent, known[i], 0);
       known[i].age = 1;
+      if (known[i].in_cylinders && max_width(boxes[i], 3) <= 0.125) in_cylinders.push_back(i);
     }
-    const double t_inherit = median_seconds(runs, [&] {
-      for (std::size_t i = 0; i < boxes.size(); ++i) {
+    // A refresh: the same full verification in ball arithmetic, for narrow
+    // boxes known to lie inside the cylinders.
+    const double t_ball = median_seconds(runs, [&] {
+      for (std::size_t i : in_cylinders) {
         BoxKnowledge k = known[i];
-        inside += verifier(boxes[i], k, 1 << 20) == Verdict::Inside;
+        k.has_gradient = false;
+        inside += verifier(boxes[i], k) == Verdict::Inside;
       }
     });
-    std::printf("| %s | full (AD over the box) | %zu | %.0f |\n", mech->name().c_str(), boxes.size(),
-                boxes.size() / t_full);
-    std::printf("| %s | inherited gradients | %zu | %.0f |\n", mech->name().c_str(), boxes.size(),
-                boxes.size() / t_inherit);
+    std::printf("| %s | full: ball AD, narrow boxes inside the cylinders | %zu | %.0f | all / all |\n",
+                mech->name().c_str(), in_cylinders.size(), in_cylinders.size() / t_ball);
+    for (bool forecast : {false, true}) {
+      verifier.set_forecasting(forecast);
+      std::size_t centres = 0, gradients = 0;
+      const double t_inherit = median_seconds(runs, [&] {
+        centres = gradients = 0;
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+          BoxKnowledge k = known[i];
+          inside += verifier(boxes[i], k, 1 << 20) == Verdict::Inside;
+          centres += k.work.centre;
+          gradients += k.work.gradients;
+        }
+      });
+      std::printf("| %s | inherited gradients%s | %zu | %.0f | %zu / %zu |\n", mech->name().c_str(),
+                  forecast ? ", with the forecast (as the paver)" : ", no forecast", boxes.size(),
+                  boxes.size() / t_inherit, centres, gradients);
+    }
     if (inside == 0) std::printf("(no box inside?)\n");
   }
 
@@ -130,9 +152,9 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n## Paving (median of %d runs)\n\n", runs);
-  std::printf("| mechanism | region | epsilon | peel | refresh | threads | time (s) | inner | boundary | "
-              "boxes inner/boundary/outer | verifications |\n");
-  std::printf("|---|---|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
+  std::printf("| mechanism | region | epsilon | peel | refresh | forecast | threads | time (s) | inner | boundary | "
+              "boxes inner/boundary/outer | verifications | rigorous centre / gradient evaluations |\n");
+  std::printf("|---|---|---:|---:|---|---|---:|---:|---:|---:|---|---:|---|\n");
   struct Case {
     const Mechanism* mech;
     const char* region_name;
@@ -140,11 +162,13 @@ int main(int argc, char** argv) {
     double eps;
     int peel;
     bool refresh_final = true;
+    bool forecast = true;
   };
   std::vector<Case> cases{{ortho.get(), "[-1,1]^3", cube, 0.02, 2},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 0, false},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 0},
                           {ortho.get(), "[-1,1]^3", cube, 0.01, 2},
+                          {ortho.get(), "[-1,1]^3", cube, 0.01, 2, true, false},
                           {urane.get(), "workspace bounds", urane->workspace_bounds(), 0.001, 2}};
   if (quick) cases.erase(cases.begin() + 1, cases.begin() + 3);
   for (const Case& c : cases) {
@@ -156,12 +180,13 @@ int main(int argc, char** argv) {
       opt.threads = threads;
       opt.peel = c.peel;
       opt.refresh_final = c.refresh_final;
+      opt.forecast = c.forecast;
       const double t = median_seconds(runs, [&] { r = pave(*c.mech, paper, opt); });
-      std::printf("| %s | %s | %g | %d | %s | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu |\n",
+      std::printf("| %s | %s | %g | %d | %s | %s | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu | %zu / %zu |\n",
                   c.mech->name().c_str(), c.region_name, c.eps, c.peel, c.refresh_final ? "yes" : "no",
-                  threads, t, r.inner_volume.inf(),
-                  r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(),
-                  r.verifications);
+                  c.forecast ? "yes" : "no", threads, t, r.inner_volume.inf(), r.boundary_volume.sup(),
+                  r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications, r.centre_evaluations,
+                  r.gradient_evaluations);
     }
   }
   return 0;
