@@ -1,5 +1,6 @@
 #include "dexcube/pave.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -7,11 +8,15 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
-#include <cstdint>
-#include <utility>
 #include <chrono>
+#include <cstdint>
+#include <cstdlib>
+#include <memory>
 #include <mutex>
+#include <new>
+#include <utility>
 
 #include "dexcube/verify.hpp"
 
@@ -29,13 +34,75 @@ struct Item {
   BoxKnowledge known;
 };
 
-// The boxes one part of the paving produced, in the order it produced them.
+// Fresh memory costs a page fault per 4 KiB page on first write, which on
+// some virtual machines (this project's among them) takes over 10
+// microseconds: an epsilon = 0.01 paving writes about 50 MB of boxes, 0.1 s
+// of faults in 4 KiB pages. Large blocks are therefore asked for huge pages
+// (2 MiB, where Linux gives them, a few faults in all); the contents and
+// the results are the same without.
+constexpr std::size_t kHugePage = std::size_t{1} << 21;
+
+void advise_huge_pages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  (void)madvise(p, bytes, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+// std::allocator, but blocks of 2 MiB and more are 2 MiB aligned and asked
+// for huge pages.
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+
+  static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage; }
+
+  T* allocate(std::size_t n) {
+    if (n * sizeof(T) < kHugePage) return std::allocator<T>().allocate(n);
+    void* p = std::aligned_alloc(kHugePage, rounded(n));
+    if (!p) throw std::bad_alloc();
+    advise_huge_pages(p, rounded(n));
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < kHugePage) std::allocator<T>().deallocate(p, n);
+    else std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+
+using BoxStore = std::vector<Box, HugePageAllocator<Box>>;
+
+// Where one thread writes the boxes it settles, in the order it settles them.
+struct Journal {
+  std::array<BoxStore, 3> boxes;  // by Kind
+  // Starts at one huge page per kind rather than growing through small ones.
+  Journal() {
+    for (BoxStore& b : boxes) b.reserve(kHugePage / sizeof(Box));
+  }
+};
+
+enum Kind { kInner, kBoundary, kOuter };
+
+// The boxes one part of the paving produced, in the order it produced them:
+// a range of its thread's journal for each kind.
 struct Pieces {
-  std::vector<Box> inner, boundary, outer;
-  Interval inner_volume{0.0}, boundary_volume{0.0};  // filled by sum_volumes
+  Journal* journal = nullptr;
+  std::array<std::size_t, 3> begin{}, end{};
+  Interval inner_volume{0.0}, boundary_volume{0.0};  // filled by finish
   std::size_t verifications = 0;
   std::size_t centre_evaluations = 0;
   std::size_t gradient_evaluations = 0;
+
+  explicit Pieces(Journal& j) : journal(&j) {
+    for (int k = 0; k < 3; ++k) begin[k] = end[k] = j.boxes[k].size();
+  }
 
   void count(const BoxKnowledge::Work& work) {
     ++verifications;
@@ -43,17 +110,22 @@ struct Pieces {
     gradient_evaluations += work.gradients;
   }
 
-  void add(Verdict v, const Box& b) {
-    if (v == Verdict::Inside) inner.push_back(b);
-    else if (v == Verdict::Outside) outer.push_back(b);
-    else boundary.push_back(b);
-  }
+  void add(Verdict v, const Box& b) { journal->boxes[kind(v)].push_back(b); }
+  void add_boundary(const Box& b) { journal->boxes[kBoundary].push_back(b); }
+  static Kind kind(Verdict v) { return v == Verdict::Inside ? kInner : v == Verdict::Outside ? kOuter : kBoundary; }
 
-  // Outward-rounded sums, in the order the boxes were produced.
-  void sum_volumes(int dim) {
+  std::size_t size(Kind k) const { return end[k] - begin[k]; }
+  const Box* data(Kind k) const { return journal->boxes[k].data() + begin[k]; }
+
+  // Closes the ranges and sums the volumes (outward rounded, in the order
+  // the boxes were produced).
+  void finish(int dim) {
+    for (int k = 0; k < 3; ++k) end[k] = journal->boxes[k].size();
     inner_volume = boundary_volume = Interval(0.0);
-    for (const Box& b : inner) inner_volume = inner_volume + measure_enclosure(b, dim);
-    for (const Box& b : boundary) boundary_volume = boundary_volume + measure_enclosure(b, dim);
+    for (std::size_t i = 0; i < size(kInner); ++i) inner_volume = inner_volume + measure_enclosure(data(kInner)[i], dim);
+    for (std::size_t i = 0; i < size(kBoundary); ++i) {
+      boundary_volume = boundary_volume + measure_enclosure(data(kBoundary)[i], dim);
+    }
   }
 };
 
@@ -80,7 +152,7 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
     if (!d0 && !d1) break;
     rest = d0 ? halves[1] : halves[0];
   }
-  out.boundary.push_back(rest);
+  out.add_boundary(rest);
 }
 
 // Shared by the workers: limits and progress.
@@ -158,7 +230,7 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
     if (options.peel > 0) {
       peel(verifier, item.box, item.known, dim, options.peel, out);
     } else {
-      out.boundary.push_back(item.box);
+      out.add_boundary(item.box);
     }
     return 0;
   }
@@ -171,14 +243,14 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
 
 // The whole subtree below `root`, depth first, in one thread.
 Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, const PaveOptions& options,
-                    Budget& budget) {
-  Pieces out;
+                    Budget& budget, Journal& journal) {
+  Pieces out(journal);
   std::vector<Item> stack{root};
   std::array<Item, 2> children;
   std::size_t unspent = 0;
   while (!stack.empty()) {
     if (budget.stopped()) {
-      for (const Item& item : stack) out.boundary.push_back(item.box);  // undecided
+      for (const Item& item : stack) out.add_boundary(item.box);  // undecided
       break;
     }
     Item item = stack.back();
@@ -195,30 +267,25 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, cons
     }
   }
   budget.spend(unspent);
-  out.sum_volumes(dim);
+  out.finish(dim);
   if (options.progress) budget.add_volumes(mid(out.inner_volume), mid(out.boundary_volume));
   return out;
 }
 
-// Fresh memory costs a page fault per 4 KiB page on first write, which on
-// some virtual machines (this project's among them) takes over 10
-// microseconds: 30 to 60 ms for the 22 MB of an epsilon = 0.01 paving if
-// the copy below took them one by one. On Linux the reserved storage is
-// asked for huge pages and populated in parallel 2 MiB chunks first (its
-// contents are not changed); elsewhere this does nothing.
+// The final storage is populated in parallel 2 MiB chunks before it is
+// written (Linux; its contents are not changed), so that its page faults
+// are not taken one by one in the serial resize below.
 void prefault(Box* data, std::size_t n) {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE) && defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kPage = 4096, kChunk = 1 << 21;
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t kPage = 4096;
   const auto first = reinterpret_cast<std::uintptr_t>(data), last = reinterpret_cast<std::uintptr_t>(data + n);
   const std::uintptr_t begin = (first + kPage - 1) & ~(kPage - 1), end = last & ~(kPage - 1);
   if (end <= begin) return;
-  const std::uintptr_t huge_begin = (first + kChunk - 1) & ~(kChunk - 1), huge_end = last & ~(kChunk - 1);
-  if (huge_end > huge_begin) {
-    (void)madvise(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin, MADV_HUGEPAGE);
-  }
-  const std::size_t chunks = (end - begin + kChunk - 1) / kChunk;
+  const std::uintptr_t huge_begin = (first + kHugePage - 1) & ~(kHugePage - 1), huge_end = last & ~(kHugePage - 1);
+  if (huge_end > huge_begin) advise_huge_pages(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin);
+  const std::size_t chunks = (end - begin + kHugePage - 1) / kHugePage;
   tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
-    const std::uintptr_t a = begin + i * kChunk, b = std::min(end, a + kChunk);
+    const std::uintptr_t a = begin + i * kHugePage, b = std::min(end, a + kHugePage);
     (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
   });
 #else
@@ -228,15 +295,15 @@ void prefault(Box* data, std::size_t n) {
 }
 
 // The boxes of one kind of all parts, in the parts' order, copied in parallel.
-void gather(const std::vector<const Pieces*>& parts, std::vector<Box> Pieces::*kind, std::vector<Box>& to) {
+void gather(const std::vector<const Pieces*>& parts, Kind kind, std::vector<Box>& to) {
   std::vector<std::size_t> offset{0};
-  for (const Pieces* p : parts) offset.push_back(offset.back() + (p->*kind).size());
+  for (const Pieces* p : parts) offset.push_back(offset.back() + p->size(kind));
   to.reserve(offset.back());
   prefault(to.data(), offset.back());
   to.resize(offset.back());
   tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t i) {
-    const std::vector<Box>& from = parts[i]->*kind;
-    std::copy(from.begin(), from.end(), to.begin() + static_cast<std::ptrdiff_t>(offset[i]));
+    const Box* from = parts[i]->data(kind);
+    std::copy(from, from + parts[i]->size(kind), to.begin() + static_cast<std::ptrdiff_t>(offset[i]));
   });
 }
 
@@ -258,7 +325,8 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   // joined in the frontier's order. Neither the frontier (a fixed size) nor
   // the order depends on the number of threads, so neither do the boxes.
   constexpr std::size_t kFrontier = 4096;
-  Pieces head;
+  Journal head_journal;
+  Pieces head(head_journal);
   std::vector<Item> frontier{{options.region, {}}};
   while (!frontier.empty() && frontier.size() < kFrontier && !budget.stopped()) {
     std::vector<Item> next;
@@ -274,14 +342,15 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     frontier = std::move(next);
   }
 
-  std::vector<Pieces> parts(frontier.size());
+  tbb::enumerable_thread_specific<Journal> journals;
+  std::vector<Pieces> parts(frontier.size(), Pieces(head_journal));
   std::atomic<std::size_t> finished{0};
   tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frontier.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          parts[i] = pave_subtree(verifier, frontier[i], dim, options, budget);
+                          parts[i] = pave_subtree(verifier, frontier[i], dim, options, budget, journals.local());
                           budget.report(++finished, frontier.size());
                         }
                       });
@@ -289,7 +358,7 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
 
   // Each part's volumes were summed in its own thread; the parts are added
   // in a fixed order, so the enclosures do not depend on the thread count.
-  head.sum_volumes(dim);
+  head.finish(dim);
   std::vector<const Pieces*> all{&head};
   for (const Pieces& p : parts) all.push_back(&p);
   Interval inner_volume(0.0), boundary_volume(0.0);
@@ -301,9 +370,9 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     result.gradient_evaluations += p->gradient_evaluations;
   }
   arena.execute([&] {
-    gather(all, &Pieces::inner, result.inner);
-    gather(all, &Pieces::boundary, result.boundary);
-    gather(all, &Pieces::outer, result.outer);
+    gather(all, kInner, result.inner);
+    gather(all, kBoundary, result.boundary);
+    gather(all, kOuter, result.outer);
   });
   result.inner_volume = inner_volume;
   result.boundary_volume = boundary_volume;
