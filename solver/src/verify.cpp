@@ -179,7 +179,8 @@ Vec3<double> most_negative_direction(const Sym3<Ball>& p) {
   m << p.a00.mid(), p.a01.mid(), p.a02.mid(),  //
       p.a01.mid(), p.a11.mid(), p.a12.mid(),   //
       p.a02.mid(), p.a12.mid(), p.a22.mid();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(m);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+  eig.computeDirect(m);  // closed form: less accurate, and any v would do
   const Eigen::Vector3d v = eig.eigenvectors().col(0);  // smallest eigenvalue
   return {v[0], v[1], v[2]};
 }
@@ -240,7 +241,7 @@ BoxVerifier::Forecast BoxVerifier::forecast(const Point& c) const {
   const LegGram<double> g = mech_.legs(c);
   const Sym3<double> plo = lower_pencil(g, lsq_d_, lo_d_);
   const Sym3<double> phi = upper_pencil(g, lsq_d_, hi_d_);
-  return {det(plo), det(phi), negative_eigenvalues(plo), negative_eigenvalues(phi)};
+  return {det(plo), det(phi), plo, phi};
 }
 
 Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
@@ -267,10 +268,11 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
       // most one negative eigenvalue), where no other test could prove the
       // box outside. Then a final box is left undecided, and another one
       // only gets fresh gradients for its sub-boxes.
+      const int neg_lo = negative_eigenvalues(f.plo), neg_hi = negative_eigenvalues(f.phi);
       const bool lo_cross = std::fabs(f.det_lo) < kCore * linear_half_range(known.grad_lo, box) &&
-                            f.neg_hi == 0 && (f.neg_lo == 0 || f.neg_lo == 1);
+                            neg_hi == 0 && (neg_lo == 0 || neg_lo == 1);
       const bool hi_cross = std::fabs(f.det_hi) < kCore * linear_half_range(known.grad_hi, box) &&
-                            f.neg_lo == 0 && (f.neg_hi == 0 || f.neg_hi == 1);
+                            neg_lo == 0 && (neg_hi == 0 || neg_hi == 1);
       if (lo_cross || hi_cross) {
         if (final) return Verdict::Unknown;
         const int axis = known.normal_axis;

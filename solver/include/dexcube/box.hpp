@@ -81,9 +81,14 @@ namespace dexcube {
 
 // Volume or area enclosed with outward rounding, for certified totals.
 inline Interval measure_enclosure(const Box& x, int dim) {
-  Interval v(1.0);
-  for (int k = 0; k < dim; ++k) v = v * (Interval(x[k].sup()) - Interval(x[k].inf()));
-  return v;
+  // Widths are >= 0, so the product's ends are the directed products of
+  // the widths' ends.
+  double lo = 1.0, hi = 1.0;
+  for (int k = 0; k < dim; ++k) {
+    lo = rounding::mul_down(lo, rounding::sub_down(x[k].sup(), x[k].inf()));
+    hi = rounding::mul_up(hi, rounding::sub_up(x[k].sup(), x[k].inf()));
+  }
+  return Interval(lo, hi);
 }
 
 }  // namespace dexcube

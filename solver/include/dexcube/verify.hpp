@@ -86,7 +86,7 @@ class BoxVerifier {
  private:
   struct Forecast {
     double det_lo, det_hi;
-    int neg_lo, neg_hi;  // negative eigenvalues; -1 if a leading minor is 0
+    Sym3<double> plo, phi;
   };
   // The share of a box's linear half range within which a forecast zero
   // counts as crossing the box.
