@@ -51,8 +51,8 @@ void advise_huge_pages(void* p, std::size_t bytes) {
 #endif
 }
 
-// std::allocator, but blocks of 2 MiB and more are 2 MiB aligned and asked
-// for huge pages.
+// std::allocator, but blocks of 1 MiB and more are 2 MiB aligned, rounded up
+// to whole 2 MiB pages, and asked for huge pages.
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -60,17 +60,18 @@ struct HugePageAllocator {
   template <class U>
   HugePageAllocator(const HugePageAllocator<U>&) {}
 
+  static bool huge(std::size_t n) { return n * sizeof(T) >= kHugePage / 2; }
   static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage; }
 
   T* allocate(std::size_t n) {
-    if (n * sizeof(T) < kHugePage) return std::allocator<T>().allocate(n);
+    if (!huge(n)) return std::allocator<T>().allocate(n);
     void* p = std::aligned_alloc(kHugePage, rounded(n));
     if (!p) throw std::bad_alloc();
     advise_huge_pages(p, rounded(n));
     return static_cast<T*>(p);
   }
   void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < kHugePage) std::allocator<T>().deallocate(p, n);
+    if (!huge(n)) std::allocator<T>().deallocate(p, n);
     else std::free(p);
   }
   template <class U>
