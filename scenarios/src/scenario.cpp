@@ -52,7 +52,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"mechanism", {"preset", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
-      {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge"}},
+      {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
+                "refresh_final", "forecast"}},
       {"sweep", {"parameter", "values", "offsets", "paper", "paper_centers"}},
       {"reference", {"edge", "center"}},
   };
@@ -287,6 +288,11 @@ std::int64_t read_integer(const Reader& r, const toml::node& n, const std::strin
     }
   }
   r.fail(key, std::string("expected an integer, got ") + type_name(n));
+}
+
+bool read_bool(const Reader& r, const toml::node& n, const std::string& key) {
+  if (const auto* b = n.as_boolean()) return b->get();
+  r.fail(key, std::string("expected true or false, got ") + type_name(n));
 }
 
 const toml::array& read_array(const Reader& r, const toml::node& n, const std::string& key,
@@ -645,6 +651,13 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
     if (n <= 0) r.fail("task.max_boxes", "expected an integer > 0, got " + std::to_string(n));
     task.max_boxes = static_cast<std::size_t>(n);
   }
+  if (const toml::node* v = t.get("peel")) {
+    const std::int64_t n = read_integer(r, *v, "task.peel");
+    if (n < 0 || n > 8) r.fail("task.peel", "expected an integer from 0 to 8, got " + std::to_string(n));
+    task.peel = static_cast<int>(n);
+  }
+  if (const toml::node* v = t.get("refresh_final")) task.refresh_final = read_bool(r, *v, "task.refresh_final");
+  if (const toml::node* v = t.get("forecast")) task.forecast = read_bool(r, *v, "task.forecast");
   if (const toml::node* v = t.get("center")) task.center = read_reals(r, *v, "task.center");
   if (const toml::node* v = t.get("edge")) {
     task.edge = read_real(r, *v, "task.edge");

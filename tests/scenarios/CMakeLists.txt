@@ -111,6 +111,11 @@ dexcube_cli_test(pave_orthoglide JSON STDOUT "inner volume"
          "boundary_volume>0" "inner_volume_enclosure.0>0" "boxes.inner>0" "boxes.boundary>0"
          "boxes.outer>0" "epsilon<0.05" "epsilon>0.049" stats.threads==2 "stats.verifications>0"
          "stats.seconds>0" scenario.task.accuracy==0.05 scenario.overrides.0==task.accuracy=0.05)
+# The paver's settings reach it (peel 0: plain bisection, no forecast).
+dexcube_cli_test(pave_settings JSON
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 --set task.peel=0 --set task.forecast=false
+  CHECKS termination==converged settings.peel==0 settings.forecast==OFF settings.refresh_final==ON
+         "stats.centre_evaluations>0" "stats.gradient_evaluations>0")
 dexcube_cli_test(pave_uranesx JSON
   ARGS pave ${SCN}/uranesx.toml --set task.accuracy=0.05
   CHECKS task==pave dimension==2 "inner_area>0" "boundary_area>0" "inner_volume>0")
@@ -174,6 +179,12 @@ dexcube_cli_test(error_set_preset NO_OUTPUT STATUS 2
 dexcube_cli_test(error_set_syntax NO_OUTPUT STATUS 2
   STDERR "--set criteria[.]psi: cannot read"
   ARGS pave ${SCN}/orthoglide.toml --set criteria.psi=[0.5,)
+dexcube_cli_test(error_set_peel NO_OUTPUT STATUS 2
+  STDERR "--set task[.]peel: expected an integer from 0 to 8, got 9"
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.peel=9)
+dexcube_cli_test(error_set_forecast NO_OUTPUT STATUS 2
+  STDERR "--set task[.]forecast: expected true or false, got an integer"
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.forecast=1)
 dexcube_cli_test(error_set_no_equals NO_OUTPUT STATUS 2
   STDERR "--set task[.]accuracy: expected KEY=VALUE"
   ARGS pave ${SCN}/orthoglide.toml --set task.accuracy)

@@ -51,6 +51,9 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   options.threads = s.task.threads;
   options.time_limit = s.task.time_limit;
   if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+  if (s.task.peel) options.peel = *s.task.peel;
+  if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
+  if (s.task.forecast) options.forecast = *s.task.forecast;
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, measure](const PaveProgress& p) {
@@ -95,7 +98,12 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   }
   out["boxes"] = {{"inner", r.inner.size()}, {"boundary", r.boundary.size()}, {"outer", r.outer.size()}};
   out["termination"] = to_string(r.termination);
-  out["stats"] = {{"seconds", r.seconds}, {"threads", r.threads}, {"verifications", r.verifications}};
+  out["settings"] = {{"peel", options.peel}, {"refresh_final", options.refresh_final}, {"forecast", options.forecast}};
+  out["stats"] = {{"seconds", r.seconds},
+                  {"threads", r.threads},
+                  {"verifications", r.verifications},
+                  {"centre_evaluations", r.centre_evaluations},
+                  {"gradient_evaluations", r.gradient_evaluations}};
   if (ctx.flags.write_boxes) {
     out["inner_boxes"] = box_list(r.inner, dim);
     out["boundary_boxes"] = box_list(r.boundary, dim);

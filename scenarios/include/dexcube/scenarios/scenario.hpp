@@ -84,6 +84,10 @@ struct TaskParams {
   int threads = 0;                           // 0: all cores
   double time_limit = 0.0;                   // seconds; 0: none
   std::optional<std::size_t> max_boxes;
+  // pave: PaveOptions::peel, refresh_final and forecast (defaults: theirs)
+  std::optional<int> peel;
+  std::optional<bool> refresh_final;
+  std::optional<bool> forecast;
   std::vector<Real> center;                  // verify: `dimension` coordinates
   std::optional<Real> edge;                  // verify: cube edge
 };
