@@ -262,10 +262,14 @@ int main_impl(int argc, char** argv) {
       }
       extra.push_back({"task.edge", "\"" + verify_options.edge + "\"", "--edge"});
     }
-    return run(verify_common, extra, run_verify, TaskFlags{.bisect = verify_options.bisect}, false);
+    TaskFlags flags;
+    flags.bisect = verify_options.bisect;
+    return run(verify_common, extra, run_verify, flags, false);
   }
   if (pave_cmd->parsed()) {
-    return run(pave_common, {}, run_pave, TaskFlags{.write_boxes = write_boxes}, false);
+    TaskFlags flags;
+    flags.write_boxes = write_boxes;
+    return run(pave_common, {}, run_pave, flags, false);
   }
   if (solve_cmd->parsed()) {
     solve_flags.local = local_name == "ipopt" ? LocalSolver::Ipopt : LocalSolver::Nlopt;
