@@ -502,6 +502,7 @@ void Search::finish_ranges(LargestCubeResult& result) const {
   // little beyond them with narrowed criteria (falling back to the
   // scenario's bounds, which the certified cube satisfies).
   double s1_min = kInf, s1_max = -kInf, s3_min = kInf, s3_max = -kInf;
+  std::array<Point, 4> at{result.center, result.center, result.center, result.center};
   constexpr int kSamples = 7;
   const int samples = dim_ == 3 ? kSamples * kSamples * kSamples : kSamples * kSamples;
   for (int idx = 0; idx < samples; ++idx) {
@@ -512,11 +513,40 @@ void Search::finish_ranges(LargestCubeResult& result) const {
       r /= kSamples;
     }
     const PointMargins pm = point_margins(mech_, p, criteria_);
-    s1_min = std::min(s1_min, pm.psi[0]);
-    s1_max = std::max(s1_max, pm.psi[0]);
-    s3_min = std::min(s3_min, pm.psi[2]);
-    s3_max = std::max(s3_max, pm.psi[2]);
+    if (pm.psi[0] < s1_min) s1_min = pm.psi[0], at[0] = p;
+    if (pm.psi[0] > s1_max) s1_max = pm.psi[0], at[1] = p;
+    if (pm.psi[2] < s3_min) s3_min = pm.psi[2], at[2] = p;
+    if (pm.psi[2] > s3_max) s3_max = pm.psi[2], at[3] = p;
   }
+  // The grid misses interior extremes (the Orthoglide's psi_1 peaks at the
+  // isotropic point inside the cube): refine each from its best grid point
+  // by a compass search over the cube, in double precision. The proofs
+  // below only need good guesses; a wrong guess costs a looser bound.
+  auto refine = [&](int which, int sign, double best, Point p) {
+    double step = h / (kSamples - 1);
+    for (int iter = 0; iter < 400 && step > 1e-9 * h; ++iter) {
+      bool moved = false;
+      for (int k = 0; k < dim_ && !moved; ++k) {
+        for (const double dir : {-1.0, 1.0}) {
+          Point q = p;
+          q[k] = std::clamp(p[k] + dir * step, result.center[k] - h, result.center[k] + h);
+          const double v = point_margins(mech_, q, criteria_).psi[which];
+          if (sign * v > sign * best) {
+            best = v;
+            p = q;
+            moved = true;
+            break;
+          }
+        }
+      }
+      if (!moved) step /= 2;
+    }
+    return best;
+  };
+  s1_min = refine(0, -1, s1_min, at[0]);
+  s1_max = refine(0, +1, s1_max, at[1]);
+  s3_min = refine(2, -1, s3_min, at[2]);
+  s3_max = refine(2, +1, s3_max, at[3]);
   const std::size_t budget = options_.certify_budget;
   const Interval huge(1e6), tiny(1e-6);
   auto slack = [](double v, int t) { return std::ldexp(1e-4, 2 * t) * std::max(1.0, std::fabs(v)); };

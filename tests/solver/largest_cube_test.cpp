@@ -116,6 +116,14 @@ TEST_CASE("largest cube of the Orthoglide to 1e-3", "[largest_cube]") {
   for (int k = 0; k < 3; ++k) CHECK(std::fabs(r.center[k] - 0.086) < 2e-3);
   CHECK(r.stats.witnesses > 0);
   CHECK(r.stats.proposals_accepted >= 1);
+  // The cube holds the isotropic point (psi = 1, 1, 1) and touches psi_min
+  // and psi_max: psi_1 spans [0.5, ~1] and psi_3 [~1, ~2], proven tightly.
+  CHECK(r.psi_range[0].inf() == Approx(0.5).margin(1e-3));
+  CHECK(r.psi_range[0].sup() >= 1.0);
+  CHECK(r.psi_range[0].sup() < 1.002);
+  CHECK(r.psi_range[2].inf() <= 1.0);
+  CHECK(r.psi_range[2].inf() > 0.998);
+  CHECK(r.psi_range[2].sup() > 1.99);
 }
 
 TEST_CASE("largest square of the UraneSX, lambda = 0, to 1e-3", "[largest_cube]") {
