@@ -27,10 +27,12 @@ include(CTest)
 
 # Outward rounding needs every floating-point operation exactly as written:
 # no contraction into fma behind our back, no fast-math, no x87 excess precision.
+# -fno-math-errno only lets sqrt be one instruction (errno is never read; the
+# results are the same IEEE results).
 add_library(dexcube_flags INTERFACE)
 add_library(dexcube::flags ALIAS dexcube_flags)
 target_compile_options(dexcube_flags INTERFACE
-  -ffp-contract=off -fno-fast-math -fno-finite-math-only
+  -ffp-contract=off -fno-fast-math -fno-finite-math-only -fno-math-errno
   $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 add_library(dexcube_warnings INTERFACE)
 target_compile_options(dexcube_warnings INTERFACE -Wall -Wextra -Wpedantic

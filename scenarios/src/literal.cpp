@@ -139,9 +139,10 @@ std::string to_literal(const Rational& q) {
     digits.resize(std::char_traits<char>::length(digits.c_str()));
     if (places > 0) {
       if (digits.size() <= places) digits.insert(0, places - digits.size() + 1, '0');
-      digits.insert(digits.size() - places, ".");
+      digits.insert(digits.size() - places, 1, '.');
     }
-    out = (negative ? "-" : "") + digits;
+    if (negative) digits.insert(0, 1, '-');
+    out = digits;
     mpz_clear(scaled);
     mpz_clear(scale);
   }
@@ -164,8 +165,10 @@ std::string negate_literal(std::string_view a) {
   const std::string_view s = trim(a);
   if (s.empty()) not_a_literal(a);
   if (s.front() == '-') return std::string(s.substr(1));
-  if (s.front() == '+') return "-" + std::string(s.substr(1));
-  return "-" + std::string(s);
+  // (built by append: GCC 12 warns falsely about "-" + std::string)
+  std::string out(1, '-');
+  out.append(s.front() == '+' ? s.substr(1) : s);
+  return out;
 }
 
 }  // namespace dexcube::scenarios
