@@ -83,6 +83,7 @@ class LinearPkm final : public Mechanism {
       Vec3<Interval> f1, f2;
       const int k = exact_axis(leg.direction);
       axis_[i] = k;
+      if (k >= 0) axis_sign_[i] = leg.direction[k].inf() > 0.0 ? 1 : -1;
       if (k >= 0) {
         f1 = {Interval(0.0), Interval(0.0), Interval(0.0)};
         f2 = f1;
@@ -114,14 +115,18 @@ class LinearPkm final : public Mechanism {
     return {ci_[0].length_sq, ci_[1].length_sq, ci_[2].length_sq};
   }
 
-  LegGram<double> legs(const Vec3<double>& p) const override { return eval(cd_, p); }
+  LegGram<double> legs(const Vec3<double>& p) const override {
+    return all_axes_ ? eval_axes(cd_, p) : eval(cd_, p);
+  }
   LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
   LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
   LegGram<DualI> legs(const Vec3<DualI>& p) const override {
     if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(ci_, p);
     return eval(cdi_, p);
   }
-  LegGram<Ball> legs(const Vec3<Ball>& p) const override { return eval(cb_, p); }
+  LegGram<Ball> legs(const Vec3<Ball>& p) const override {
+    return all_axes_ ? eval_axes(cb_, p) : eval(cb_, p);
+  }
   LegGram<DualB> legs(const Vec3<DualB>& p) const override {
     if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(cb_, p);
     return eval(cdb_, p);
@@ -217,6 +222,29 @@ class LinearPkm final : public Mechanism {
     return true;
   }
 
+  // eval for axis-aligned actuators (e_i = +-x_a): u_i's other components
+  // are plain coordinates and u_i[a] = +-eta_i, written out for the point
+  // evaluations the certifier does most (double forecasts, ball centres).
+  template <class S>
+  LegGram<S> eval_axes(const std::array<LegConstants<S>, 3>& legs, const Vec3<S>& p) const {
+    LegGram<S> g;
+    std::array<Vec3<S>, 3> u;
+    for (int i = 0; i < 3; ++i) {
+      const LegConstants<S>& c = legs[i];
+      const int a = axis_[i], k1 = (a + 1) % 3, k2 = (a + 2) % 3;
+      const S s1 = p[k1] + c.offset[k1];
+      const S s2 = p[k2] + c.offset[k2];
+      g.clearance[i] = c.length_sq - (sqr_of(s1) + sqr_of(s2));
+      const S eta = sqrt_of(g.clearance[i]);
+      // e_a eta with e_a = +-1 exactly (exact_axis), times the branch sign
+      u[i][a] = (axis_sign_[i] * c.branch > 0) ? eta : -eta;
+      u[i][k1] = s1;
+      u[i][k2] = s2;
+    }
+    g.gram = {dot(u[0], u[1]), dot(u[0], u[2]), dot(u[1], u[2])};
+    return g;
+  }
+
   // eval<Dual<S, 3>> for axis-aligned actuators with coordinate seeding,
   // with the sparsity written out: u_i's components other than its axis are
   // plain coordinates (gradient a unit vector), and grad eta_i =
@@ -305,6 +333,7 @@ class LinearPkm final : public Mechanism {
   std::string name_;
   std::array<LegSpec, 3> legs_;
   std::array<int, 3> axis_{-1, -1, -1};
+  std::array<int, 3> axis_sign_{1, 1, 1};  // the sign of e_i[axis_i]
   int dimension_ = 3;
   bool all_axes_ = false;
   Box bounds_{};
