@@ -39,8 +39,13 @@ struct Tally {
 
 // Random boxes of widths from 1e-3 to 0.5 over the region; margins within
 // 1e-9 of zero are not held against a verdict (double rounding).
+// How a box is verified: from scratch (interval AD), with gradients
+// inherited from an enclosing box, or refreshed in ball arithmetic (an
+// enclosing box showed it inside the cylinders; narrow boxes only).
+enum class Path { Scratch, Inherited, BallRefresh };
+
 Tally check_verdicts(const Mechanism& mech, const Criteria& crit, std::uint64_t seed, int boxes,
-                     bool inherited) {
+                     Path path) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int dim = mech.dimension();
@@ -55,14 +60,21 @@ Tally check_verdicts(const Mechanism& mech, const Criteria& crit, std::uint64_t 
       b[k] = Interval(lo, lo + w);
     }
     Verdict v;
-    if (inherited) {
+    if (path != Path::Scratch) {
       // knowledge from an enclosing box, as the paver passes it down
       Box parent = b;
       for (int k = 0; k < dim; ++k) parent[k] = Interval(b[k].inf() - w * unit(rng), b[k].sup() + w * unit(rng));
       BoxKnowledge known;
       (void)verifier(parent, known, 0);
       known.age = 1;
-      v = verifier(b, known, 1 << 20);
+      if (path == Path::BallRefresh) {
+        if (!known.in_cylinders || max_width(b, dim) > 0.125) continue;
+        known.has_gradient = false;  // a full verification, in balls
+        v = verifier(b, known);
+        REQUIRE(known.work.gradients);
+      } else {
+        v = verifier(b, known, 1 << 20);
+      }
     } else {
       v = verify(mech, b, crit);
     }
@@ -105,11 +117,13 @@ TEST_CASE("Inside and Outside verdicts hold at sampled points", "[verify]") {
   const auto ortho = make_mechanism(orthoglide_spec("1"));
   const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
   const Criteria tight{Interval::enclose("0.7"), Interval::enclose("1.4")};
-  for (bool inherited : {false, true}) {
-    const Tally a = check_verdicts(*ortho, kPaper, 1, 3000, inherited);
-    const Tally b = check_verdicts(*urane, kPaper, 2, 3000, inherited);
-    const Tally c = check_verdicts(*ortho, tight, 3, 3000, inherited);
-    INFO("inherited " << inherited);
+  for (Path path : {Path::Scratch, Path::Inherited, Path::BallRefresh}) {
+    const int n = path == Path::BallRefresh ? 12000 : 3000;  // most boxes do not qualify
+    const Tally a = check_verdicts(*ortho, kPaper, 1, n, path);
+    const Tally b = check_verdicts(*urane, kPaper, 2, n, path);
+    const Tally c = check_verdicts(*ortho, tight, 3, n, path);
+    INFO("path " << static_cast<int>(path) << ": " << a.inside << "/" << a.outside << " " << b.inside << "/"
+                 << b.outside << " " << c.inside << "/" << c.outside);
     // the test means something only if verdicts of both kinds were issued
     CHECK(a.inside > 100);
     CHECK(a.outside > 100);
