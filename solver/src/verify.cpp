@@ -208,10 +208,6 @@ bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Ball>& at
       intersect(mean_value(qc, as_interval(q.d), half_widths(box, c)), as_interval(q.v)));
 }
 
-}  // namespace
-
-namespace {
-
 // Jacobi's rule in double precision; -1 when a minor is zero.
 int negative_eigenvalues(const Sym3<double>& p) {
   const double m[3] = {minor1(p), minor2(p), det(p)};
