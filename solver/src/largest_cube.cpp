@@ -501,10 +501,10 @@ void Search::finish_ranges(LargestCubeResult& result) const {
   // psi ranges: sample to find where the extremes are, then prove bounds a
   // little beyond them with narrowed criteria (falling back to the
   // scenario's bounds, which the certified cube satisfies).
-  double s1_min = kInf, s1_max = -kInf, s3_min = kInf, s3_max = -kInf;
-  std::array<Point, 4> at{result.center, result.center, result.center, result.center};
   constexpr int kSamples = 7;
   const int samples = dim_ == 3 ? kSamples * kSamples * kSamples : kSamples * kSamples;
+  std::vector<Point> grid;
+  std::vector<std::array<double, 2>> grid_psi;  // psi_1, psi_3
   for (int idx = 0; idx < samples; ++idx) {
     Point p = result.center;
     int r = idx;
@@ -513,16 +513,17 @@ void Search::finish_ranges(LargestCubeResult& result) const {
       r /= kSamples;
     }
     const PointMargins pm = point_margins(mech_, p, criteria_);
-    if (pm.psi[0] < s1_min) s1_min = pm.psi[0], at[0] = p;
-    if (pm.psi[0] > s1_max) s1_max = pm.psi[0], at[1] = p;
-    if (pm.psi[2] < s3_min) s3_min = pm.psi[2], at[2] = p;
-    if (pm.psi[2] > s3_max) s3_max = pm.psi[2], at[3] = p;
+    grid.push_back(p);
+    grid_psi.push_back({pm.psi[0], pm.psi[2]});
   }
   // The grid misses interior extremes (the Orthoglide's psi_1 peaks at the
-  // isotropic point inside the cube): refine each from its best grid point
-  // by a compass search over the cube, in double precision. The proofs
-  // below only need good guesses; a wrong guess costs a looser bound.
-  auto refine = [&](int which, int sign, double best, Point p) {
+  // isotropic point inside the cube; the UraneSX's psi_3 has its least
+  // value near x = 0 and other local minima at corners): refine each
+  // extreme by a compass search over the cube, in double precision, from
+  // the centre and the best few grid points. The proofs below only need
+  // good guesses; a wrong guess costs a looser bound.
+  auto compass = [&](int which, int sign, Point p) {
+    double best = point_margins(mech_, p, criteria_).psi[which];
     double step = h / (kSamples - 1);
     for (int iter = 0; iter < 400 && step > 1e-9 * h; ++iter) {
       bool moved = false;
@@ -543,10 +544,23 @@ void Search::finish_ranges(LargestCubeResult& result) const {
     }
     return best;
   };
-  s1_min = refine(0, -1, s1_min, at[0]);
-  s1_max = refine(0, +1, s1_max, at[1]);
-  s3_min = refine(2, -1, s3_min, at[2]);
-  s3_max = refine(2, +1, s3_max, at[3]);
+  auto extreme = [&](int which, int sign) {
+    const int column = which == 0 ? 0 : 1;
+    std::vector<int> order(grid.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+    constexpr std::size_t kStarts = 4;
+    const std::size_t starts = std::min(kStarts, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(starts), order.end(),
+                      [&](int a, int b) { return sign * grid_psi[a][column] > sign * grid_psi[b][column]; });
+    double best = compass(which, sign, result.center);
+    for (std::size_t i = 0; i < starts; ++i) {
+      const double v = compass(which, sign, grid[order[i]]);
+      if (sign * v > sign * best) best = v;
+    }
+    return best;
+  };
+  const double s1_min = extreme(0, -1), s1_max = extreme(0, +1);
+  const double s3_min = extreme(2, -1), s3_max = extreme(2, +1);
   const std::size_t budget = options_.certify_budget;
   const Interval huge(1e6), tiny(1e-6);
   auto slack = [](double v, int t) { return std::ldexp(1e-4, 2 * t) * std::max(1.0, std::fabs(v)); };

@@ -126,6 +126,26 @@ TEST_CASE("largest cube of the Orthoglide to 1e-3", "[largest_cube]") {
   CHECK(r.psi_range[2].sup() > 1.99);
 }
 
+TEST_CASE("psi_3's least value on a UraneSX square is found away from the grid", "[largest_cube]") {
+  // lambda = 0.10 (R' = 7/13 + 1/10): psi_3 has local minima at the
+  // square's corners (about 1.334) and its least value near x = 0 (about
+  // 1.3304), which a 7 x 7 grid misses; the proven lower end must be at or
+  // below the latter and far above the fallback psi_min = 0.5.
+  const auto mech = make_mechanism(uranesx_spec("1", "83/130", "3/26"));
+  const Criteria criteria = psi_between("0.5", "2");
+  const LargestCubeResult r = largest_cube(*mech, criteria, {.accuracy = 1e-3, .threads = 1});
+  check_solution(*mech, criteria, r, 1e-3);
+  double least = 10.0;
+  for (int a = 0; a <= 200; ++a) {
+    for (int b = 0; b <= 200; ++b) {
+      const Point p{r.center[0] + r.edge * (a / 200.0 - 0.5), r.center[1] + r.edge * (b / 200.0 - 0.5), 0.0};
+      least = std::min(least, point_margins(*mech, p, criteria).psi[2]);
+    }
+  }
+  CHECK(r.psi_range[2].inf() <= least);
+  CHECK(r.psi_range[2].inf() > least - 2e-3);
+}
+
 TEST_CASE("largest square of the UraneSX, lambda = 0, to 1e-3", "[largest_cube]") {
   const auto mech = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
   const Criteria criteria = psi_between("0.5", "2");

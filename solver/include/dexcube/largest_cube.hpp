@@ -91,8 +91,8 @@ struct LargestCubeResult {
   // psi_range[i] encloses psi_i (ascending: psi_1 <= psi_2 <= psi_3) over
   // the certified cube, proven by certify_inside() (or a full cover by
   // Outside boxes) with narrowed criteria: each end of psi_1's and psi_3's
-  // range is the extreme seen on a 7^dim sample grid and refined by a
-  // compass search, widened by 1e-4 (up to 1.6e-3 when the narrower claim
+  // range is the extreme found by compass searches from the centre and the
+  // best 4 points of a 7^dim sample grid, widened by 1e-4 (up to 1.6e-3 when the narrower claim
   // cannot be proven), else the scenario's
   // bound (psi_1's upper end falls back to sup psi_3, psi_3's lower end to
   // inf psi_1); psi_2 gets [inf psi_1, sup psi_3].
