@@ -34,11 +34,11 @@ struct Item {
   BoxKnowledge known;
 };
 
-// Fresh memory costs a page fault per 4 KiB page on first write, which on
-// some virtual machines (this project's among them) takes over 10
-// microseconds: an epsilon = 0.01 paving writes about 50 MB of boxes, 0.1 s
-// of faults in 4 KiB pages. Large blocks are therefore asked for huge pages
-// (2 MiB, where Linux gives them, a few faults in all); the contents and
+// Fresh memory costs a page fault per 4 KiB page on first write, which is
+// slow on some virtual machines (this project's among them): an epsilon =
+// 0.01 paving writes about 50 MB of boxes, 19k faults in 4 KiB pages.
+// Large blocks are therefore asked for huge pages (2 MiB, where Linux gives
+// them; docs/performance.md has the counts and times); the contents and
 // the results are the same without.
 constexpr std::size_t kHugePage = std::size_t{1} << 21;
 
