@@ -12,3 +12,7 @@ target_compile_definitions(certifier_vs_sampling PRIVATE DEXCUBE_DOCS_DIR="${PRO
 # Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).
 add_executable(largest_cube_bench largest_cube_bench.cpp)
 target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)
+
+# Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
+add_executable(robustness_bench robustness_bench.cpp)
+target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
