@@ -162,8 +162,9 @@ inline std::vector<RobustnessProblem> make_robustness_problems() {
     }
   }
 
-  // The UraneSX: R' = R - r sets the machine; 7/13 and 3/26 are the
-  // paper's. r = 43/260 gives three lobes, R = 244/260 a small region.
+  // The UraneSX: 7/13 and 3/26 are the paper's. The model depends on R - r
+  // alone, so r = 43/260 at R = 7/13 (issue 9's three lobes) is the machine
+  // of R = 127/260 at r = 3/26; both stay, as the issue lists them.
   const auto uranesx = [&out](const std::string& L, const std::string& R, const std::string& r) {
     const std::string name = "ux-" + (L == "1" ? "" : "L" + L + "-") + "R" + R + "-r" + r;
     out.push_back({name, "uranesx", [=] { return uranesx_spec(L, R, r); }, "0.5", "2"});
