@@ -49,6 +49,10 @@ double farthest(double w, const Interval& c) {
 struct Node {
   Box box;
   double ub = kInf;  // proven: h*(c) <= ub for every centre c in box
+  // A guess [est_lo, est_hi] at h* of this box's midpoint, carried from the
+  // parent's estimate (h* is 1-Lipschitz in the max norm); NaN: none.
+  double est_lo = kNaN;
+  double est_hi = kNaN;
   int depth = 0;
   std::uint64_t seq = 0;
 };
@@ -104,15 +108,37 @@ struct Candidate {
   bool tried = false;        // a cube was sent to the certifier
 };
 
+// What processing one centre box found; merged in batch order.
 struct Outcome {
   bool split = false;
-  double ub = -kInf;  // the node's bound when it was dropped
-  std::array<Box, 2> children{};
+  double ub = -kInf;  // the node's bound (when dropped: what dropped_max keeps)
+  std::array<Node, 2> children{};
   std::vector<Point> witnesses;
   std::size_t verifications = 0;
-  bool proposed = false;
-  Candidate candidate;
+  // The midpoint's cube that looked dextrous (half_edge -inf: none).
+  Point guess_center{};
+  double guess_half_edge = -kInf;
 };
+
+// An estimate of h*(m) for a dextrous point m, in double precision: cube(m,
+// lo) looked dextrous to a worst-point search and cube(m, hi) holds the
+// non-dextrous point w (when has_w).
+struct Estimate {
+  double lo = 0.0;
+  double hi = kInf;
+  bool has_w = false;
+  Point w{};
+};
+
+// The L-infinity radius of a box (first dim coordinates), rounded up.
+double radius_inf(const Box& b, int dim) {
+  double r = 0.0;
+  for (int k = 0; k < dim; ++k) r = std::max(r, rounding::mul_up(0.5, rounding::sub_up(b[k].sup(), b[k].inf())));
+  return r;
+}
+
+// Largest open list kept: about 100 bytes a node, so under 200 MB.
+constexpr std::size_t kMaxOpen = 1'800'000;
 
 class Search {
  public:
@@ -181,10 +207,7 @@ class Search {
         for (int i2 = lo[2]; i2 <= hi[2]; ++i2) {
           for (const std::uint32_t i : grid_.cell(i0, i1, i2)) {
             if (i >= count) break;  // cells list witnesses in the order found
-            const Point& w = witnesses_[i];
-            double d = 0.0;
-            for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(w[k], c[k]));
-            u = std::min(u, d);
+            u = std::min(u, witness_bound(witnesses_[i], c));
           }
           if (!(u > drop_at)) return u;
         }
@@ -193,15 +216,24 @@ class Search {
     return u;
   }
 
-  // Certifies a cube near a local solution: the largest of h - tau, h - 4
-  // tau, h - 16 tau that certify_inside() proves, or nothing.
+  // A cube centred in c that holds the non-dextrous point w is not in W, so
+  // h*(c') <= |w - c'|_inf for every c' in c; the max over c, rounded up.
+  double witness_bound(const Point& w, const Box& c) const {
+    double d = 0.0;
+    for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(w[k], c[k]));
+    return d;
+  }
+
+  // Certifies a cube near a guess: the largest of h - tau, h - 4 tau, h -
+  // 16 tau that certify_inside() proves, or nothing; tau is accuracy / 16
+  // (less for a cube smaller than the accuracy).
   Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications) const {
-    const double tau = options_.accuracy / 16.0;
+    const double tau = std::min(options_.accuracy / 16.0, h / 64.0);
     double step = tau;
     Candidate out;
     for (int attempt = 0; attempt < 3; ++attempt, step *= 4.0) {
       const double try_h = h - step;
-      if (try_h < 0.0 || try_h <= floor) break;
+      if (!(try_h > 0.0) || try_h <= floor) break;
       out.tried = true;
       const CertifyResult r =
           certify_split(cube_box(c, try_h, dim_), criteria_, options_.certify_budget);
@@ -211,7 +243,8 @@ class Search {
     return out;
   }
 
-  Candidate propose(const Point& start, double floor, std::size_t& verifications) const {
+  // A local max-min solve from `start`, its cube clamped to the region.
+  local::LocalCube local_solve(const Point& start) const {
     local::LocalCubeOptions lo;
     lo.backend = backend_;
     lo.region = region_;
@@ -221,15 +254,104 @@ class Search {
     for (int k = 0; k < dim_; ++k) {
       cube.center[k] = std::clamp(cube.center[k], region_[k].inf(), region_[k].sup());
     }
-    // A cube no better than the certified one is not worth a certificate.
-    if (!(cube.half_edge > 0.0) ||
-        cube.half_edge - options_.accuracy / 16.0 <= floor + options_.accuracy / 32.0) {
-      return {};
-    }
-    return certify_proposal(cube.center, cube.half_edge, floor, verifications);
+    return cube;
   }
 
-  Outcome process(const Node& node, double h_lower, std::size_t witness_count, bool want_proposal) const {
+  // Does cube(m, h) hold a non-dextrous point? A worst-point search: the
+  // grid of the cube's corners, edge and face points (5 per axis in the
+  // plane), then one local descent.
+  bool violated(const Point& m, double h, Point& w) const {
+    const local::WorstPoint wp = local::worst_point(mech_, criteria_, cube_box(m, h, dim_), local::Backend::Nlopt,
+                                                    dim_ == 2, 0.0, 1);
+    if (wp.margin < 0.0) {
+      w = wp.point;
+      return true;
+    }
+    return false;
+  }
+
+  // Brackets h*(m) to within tol, starting from the parent's bracket and
+  // never above the box's proven bound `ub`.
+  Estimate estimate(const Point& m, double hint_lo, double hint_hi, double ub, double tol,
+                    int max_tests) const {
+    Estimate e;
+    e.hi = ub;
+    int tests = 0;
+    auto test = [&](double h) {
+      if (!(h > e.lo && h < e.hi)) return;
+      ++tests;
+      Point w{};
+      if (violated(m, h, w)) {
+        e.hi = h;
+        e.w = w;
+        e.has_w = true;
+      } else {
+        e.lo = h;
+      }
+    };
+    if (std::isfinite(hint_lo)) test(hint_lo);
+    if (std::isfinite(hint_hi)) test(hint_hi);
+    while (e.hi - e.lo > tol && tests < max_tests) {
+      const double before = tests;
+      test(0.5 * (e.lo + e.hi));
+      if (tests == before) break;  // no double strictly between
+    }
+    return e;
+  }
+
+  // Proves w outside W (a thin-box verification), nudging it away from m
+  // once when the first try cannot decide.
+  bool prove_witness(const Point& m, Point& w, std::size_t& verifications) const {
+    ++verifications;
+    if (verify(mech_, thin_box(w), criteria_) == Verdict::Outside) return true;
+    Point v = w;
+    for (int k = 0; k < dim_; ++k) v[k] = w[k] + 1e-6 * (w[k] - m[k]);
+    ++verifications;
+    if (verify(mech_, thin_box(v), criteria_) == Verdict::Outside) {
+      w = v;
+      return true;
+    }
+    return false;
+  }
+
+  // A bound that moves with the centre: with s = (w - m) / |w - m|_inf the
+  // relative place where cube(m, .) leaves W, the box O(h) = box + h s holds
+  // c + h s for every centre c in the box; when O(h) is proven Outside,
+  // every cube of half-edge h centred in the box holds a non-dextrous
+  // point, so h bounds h* over the whole box. Where the contact slides
+  // along the boundary as c moves (flat optima), this is tight to second
+  // order in the box's radius, while a fixed point w costs the radius.
+  // Returns the least such h found in [hi, hi + r], or +inf.
+  double moving_bound(const Box& box, const Point& m, const Point& w, double hi, double r,
+                      std::size_t& verifications) const {
+    Point s{0.0, 0.0, 0.0};
+    double norm = 0.0;
+    for (int k = 0; k < dim_; ++k) norm = std::max(norm, std::fabs(w[k] - m[k]));
+    if (!(norm > 0.0)) return kInf;
+    double s_max = 0.0;  // |s|_inf, about 1
+    for (int k = 0; k < dim_; ++k) {
+      s[k] = (w[k] - m[k]) / norm;
+      s_max = std::max(s_max, std::fabs(s[k]));
+    }
+    auto outside_at = [&](double h) {
+      Box o = box;
+      for (int k = 0; k < dim_; ++k) {
+        o[k] = Interval(rounding::add_down(box[k].inf(), rounding::mul_down(h, s[k])),
+                        rounding::add_up(box[k].sup(), rounding::mul_up(h, s[k])));
+      }
+      ++verifications;
+      return verify(mech_, o, criteria_) == Verdict::Outside;
+    };
+    double bad = hi, good = hi + r;
+    if (!outside_at(good)) return kInf;
+    for (int i = 0; i < 4; ++i) {
+      const double h = 0.5 * (bad + good);
+      (outside_at(h) ? good : bad) = h;
+    }
+    return rounding::mul_up(good, s_max);
+  }
+
+  Outcome process(const Node& node, double h_lower, std::size_t witness_count) const {
     Outcome out;
     const bool have_lower = h_lower > -kInf;
     const double drop_at = have_lower ? h_lower + half_accuracy_ : -kInf;
@@ -241,41 +363,59 @@ class Search {
     ++out.verifications;
     if (verify(mech_, node.box, criteria_) == Verdict::Outside) return out;  // no centre is dextrous
 
-    if (have_lower) {
-      // Every cube of half-edge h_t centred in the box contains K; a point of
-      // K outside W bounds them all by h_t.
-      const double h_t = h_lower + 0.45 * options_.accuracy;
-      Box k_box = node.box;
-      bool empty = false;
-      for (int k = 0; k < dim_; ++k) {
-        const double lo = node.box[k].sup() - h_t, hi = node.box[k].inf() + h_t;
-        if (!(lo <= hi)) empty = true;
-        k_box[k] = Interval(lo, hi);
-      }
-      if (!empty) {
-        const local::WorstPoint wp = local::worst_point(mech_, criteria_, k_box, local::Backend::Nlopt, false, -1e-9);
-        if (wp.margin < 0.0) {
-          ++out.verifications;
-          if (verify(mech_, thin_box(wp.point), criteria_) == Verdict::Outside) {
-            out.witnesses.push_back(wp.point);
-            double d = 0.0;
-            for (int k = 0; k < dim_; ++k) d = std::max(d, farthest(wp.point[k], node.box[k]));
-            ub = std::min(ub, d);
-          }
-        }
+    // The box's own bound: a witness near the boundary point that the cube
+    // about the midpoint first touches, so that ub falls to about h*(m) +
+    // radius whatever the lower bound is.
+    const Point m = mid(node.box);
+    const double r = radius_inf(node.box, dim_);
+    Estimate e;
+    bool estimated = false;
+    if (local::margin_value(mech_, criteria_, m) < 0.0) {
+      e.has_w = true;
+      e.w = m;
+      e.hi = 0.0;
+    } else {
+      const double tol = std::max(0.5 * r, options_.accuracy / 16.0);
+      double hint_lo = node.est_lo, hint_hi = node.est_hi;
+      if (!(hint_lo >= 0.0)) hint_lo = kNaN;
+      // A box that cannot be split is estimated once for all.
+      const int k = widest_coordinate(node.box, dim_);
+      const double split_at = mid(node.box[k]);
+      const bool splittable = node.box[k].inf() < split_at && split_at < node.box[k].sup();
+      e = estimate(m, hint_lo, hint_hi, ub, tol, splittable ? 12 : 80);
+      estimated = true;
+    }
+    if (e.has_w && prove_witness(m, e.w, out.verifications)) {
+      out.witnesses.push_back(e.w);
+      ub = std::min(ub, witness_bound(e.w, node.box));
+      if (estimated && ub > drop_at) {
+        const double mb = moving_bound(node.box, m, e.w, e.hi, r, out.verifications);
+        ub = std::min(ub, mb);
       }
     }
-    if (want_proposal) {
-      out.proposed = true;
-      out.candidate = propose(mid(node.box), h_lower, out.verifications);
+    if (estimated && e.lo > 0.0) {
+      out.guess_center = m;
+      out.guess_half_edge = e.lo;
     }
     out.ub = ub;
     if (ub <= drop_at) return out;
     const int k = widest_coordinate(node.box, dim_);
-    const double m = mid(node.box[k]);
-    if (!(node.box[k].inf() < m && m < node.box[k].sup())) return out;  // cannot split: kept as is
+    const double split_at = mid(node.box[k]);
+    if (!(node.box[k].inf() < split_at && split_at < node.box[k].sup())) return out;  // cannot split: kept as is
     out.split = true;
-    out.children = bisect(node.box, k);
+    const auto halves = bisect(node.box, k);
+    for (int i = 0; i < 2; ++i) {
+      Node& child = out.children[static_cast<std::size_t>(i)];
+      child.box = halves[static_cast<std::size_t>(i)];
+      child.ub = ub;
+      child.depth = node.depth + 1;
+      if (estimated) {
+        // |h*(m') - h*(m)| <= |m' - m|_inf for the child's midpoint m'.
+        const double shift = std::fabs(mid(child.box[k]) - m[k]);
+        child.est_lo = std::max(0.0, e.lo - shift);
+        child.est_hi = std::isfinite(e.hi) ? e.hi + shift : kNaN;
+      }
+    }
     return out;
   }
 
@@ -318,6 +458,7 @@ LargestCubeResult Search::run() {
   LargestCubeStats& stats = result.stats;
 
   auto accept = [&](const Candidate& c) {
+    stats.proposals_tried += c.tried ? 1 : 0;
     if (c.half_edge > h_lower) {
       h_lower = c.half_edge;
       best = c.center;
@@ -326,18 +467,23 @@ LargestCubeResult Search::run() {
   };
 
   if (!is_empty(region_)) {
-    // The paper's first step: the largest cube about the region's centre.
-    const Candidate first = propose(mid(region_), -kInf, stats.verifications);
-    stats.proposals_tried += first.tried ? 1 : 0;
-    ++stats.local_solves;
-    accept(first);
-    open.push({region_, kInf, 0, seq++});
+    Node root;
+    root.box = region_;
+    root.seq = seq++;
+    open.push(root);
   }
 
   auto upper_now = [&]() {
     double u = dropped_max;
     if (!open.empty()) u = std::max(u, open.top().ub);
     return u;
+  };
+  // A guess is worth a local solve and a certificate only when it beats the
+  // lower bound by a share of the gap: a bounded number of certificates.
+  auto worth = [&](double guess) {
+    if (h_lower == -kInf) return guess > 0.0;
+    const double gap = upper_now() - h_lower;
+    return guess > h_lower + std::max(options_.accuracy / 8.0, gap / 16.0);
   };
   auto last_report = t0;
   Termination termination = Termination::Converged;
@@ -349,7 +495,7 @@ LargestCubeResult Search::run() {
       termination = Termination::TimeLimit;
       break;
     }
-    if (stats.boxes >= options_.max_boxes) {
+    if (stats.boxes >= options_.max_boxes || open.size() >= kMaxOpen) {
       termination = Termination::BoxLimit;
       break;
     }
@@ -361,43 +507,52 @@ LargestCubeResult Search::run() {
     outcomes.assign(batch.size(), Outcome{});
     const std::size_t witness_count = witnesses_.size();
     const double h_snapshot = h_lower;
-    // Proposals from the coarse levels only, where distinct boxes may lie in
-    // distinct basins of the local solver; deeper boxes would mostly find
-    // the same local optimum again. A box holding the best centre already
-    // had its chance.
-    auto wants_proposal = [&](const Node& n) {
-      if (n.depth % 3 != 0 || n.depth > 2 * dim_) return false;
-      if (h_snapshot > -kInf && !(n.ub > h_snapshot + options_.accuracy)) return false;
-      bool holds_best = h_snapshot > -kInf;
-      for (int k = 0; k < dim_; ++k) holds_best = holds_best && contains(n.box[k], best[k]);
-      return !holds_best;
-    };
-    auto work = [&](std::size_t i) {
-      outcomes[i] = process(batch[i], h_snapshot, witness_count, wants_proposal(batch[i]));
-    };
+    auto work = [&](std::size_t i) { outcomes[i] = process(batch[i], h_snapshot, witness_count); };
     if (threads > 1) {
       arena.execute([&] {
-        tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t i) { work(i); });
+        tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t i) { work(i); }, tbb::simple_partitioner());
       });
     } else {
       for (std::size_t i = 0; i < batch.size(); ++i) work(i);
     }
     // Merge in batch order: the same state for every thread count.
+    int best_guess = -1;
     for (std::size_t i = 0; i < batch.size(); ++i) {
       Outcome& o = outcomes[i];
       ++stats.boxes;
       stats.verifications += o.verifications;
-      stats.proposals_tried += o.candidate.tried ? 1 : 0;
-      stats.local_solves += o.proposed ? 1 : 0;
-      accept(o.candidate);
       for (const Point& w : o.witnesses) {
         grid_.add(w, static_cast<std::uint32_t>(witnesses_.size()));
         witnesses_.push_back(w);
       }
       if (o.split) {
-        for (const Box& child : o.children) open.push({child, o.ub, batch[i].depth + 1, seq++});
+        for (Node& child : o.children) {
+          child.seq = seq++;
+          open.push(child);
+        }
       } else {
         dropped_max = std::max(dropped_max, o.ub);
+      }
+      if (o.guess_half_edge > -kInf &&
+          (best_guess < 0 || o.guess_half_edge > outcomes[static_cast<std::size_t>(best_guess)].guess_half_edge)) {
+        best_guess = static_cast<int>(i);
+      }
+    }
+    // The lower bound, fed by the search: the batch's best guess, improved
+    // by a local max-min solve started there (a point proven dextrous), then
+    // certified.
+    if (best_guess >= 0 && worth(outcomes[static_cast<std::size_t>(best_guess)].guess_half_edge)) {
+      const Outcome& o = outcomes[static_cast<std::size_t>(best_guess)];
+      ++stats.verifications;
+      if (verify(mech_, thin_box(o.guess_center), criteria_) == Verdict::Inside) {
+        ++stats.local_solves;
+        const local::LocalCube cube = local_solve(o.guess_center);
+        Candidate c;
+        if (cube.half_edge > o.guess_half_edge && worth(cube.half_edge)) {
+          c = certify_proposal(cube.center, cube.half_edge, h_lower, stats.verifications);
+          accept(c);
+        }
+        if (c.half_edge == -kInf) accept(certify_proposal(o.guess_center, o.guess_half_edge, h_lower, stats.verifications));
       }
     }
     if (options_.progress && seconds_since(last_report) > 0.2) {
@@ -436,7 +591,6 @@ LargestCubeResult Search::run() {
   }
   return result;
 }
-
 // Proves every point of `box` non-dextrous for `criteria` by bisection.
 bool certify_outside(const Mechanism& mech, const Box& box, const Criteria& criteria,
                      std::size_t budget, std::size_t& verifications) {

@@ -126,7 +126,7 @@ double margin_value(const Mechanism& mech, const Criteria& criteria, const Point
 }
 
 WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
-                       Backend backend, bool fine, double good_enough) {
+                       Backend backend, bool fine, double good_enough, int descents) {
   const int dim = mech.dimension();
   WorstPoint best;
   best.margin = rounding::kInf;
@@ -157,8 +157,8 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
 
   std::stable_sort(starts.begin(), starts.end(),
                    [](const Start& a, const Start& b) { return a.value < b.value; });
-  const int descents = std::min<int>(2, static_cast<int>(starts.size()));
-  for (int t = 0; t < descents; ++t) {
+  const int count = std::min<int>(descents, static_cast<int>(starts.size()));
+  for (int t = 0; t < count; ++t) {
     const SmoothMargins at = smooth_margins(mech, criteria, starts[t].p);
     ++best.evaluations;
     const int j = at.g[0] < at.g[1] ? 0 : 1;

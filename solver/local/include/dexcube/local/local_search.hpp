@@ -44,9 +44,11 @@ struct WorstPoint {
 // coordinates): a 3^dim (or 5^dim when `fine`) grid of starts, then local
 // descents from the lowest few. Returns at once, without descending, when
 // a start already has margin < good_enough (a search for any point outside
-// W can stop at the first one).
+// W can stop at the first one). `descents` local descents start from the
+// lowest grid points (0: the grid alone).
 WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
-                       Backend backend, bool fine = false, double good_enough = -1e300);
+                       Backend backend, bool fine = false, double good_enough = -1e300,
+                       int descents = 2);
 
 struct LocalCubeOptions {
   Backend backend = Backend::Nlopt;
