@@ -118,6 +118,9 @@ struct Outcome {
   // The midpoint's cube that looked dextrous (half_edge -inf: none).
   Point guess_center{};
   double guess_half_edge = -kInf;
+  // Where the midpoint's cube first leaves W, relative (|s|_inf = 1).
+  bool has_contact = false;
+  Point contact{};
 };
 
 // An estimate of h*(m) for a dextrous point m, in double precision: cube(m,
@@ -137,6 +140,9 @@ double radius_inf(const Box& b, int dim) {
   return r;
 }
 
+// Distinct contact places kept for pair certificates.
+constexpr std::size_t kMaxContacts = 12;
+
 // Largest open list kept: about 100 bytes a node, so under 200 MB.
 constexpr std::size_t kMaxOpen = 1'800'000;
 
@@ -154,7 +160,10 @@ class Search {
         arena_(threads_),
         // A hair under accuracy / 2, so that edge_upper - edge computed in
         // double stays <= accuracy.
-        half_accuracy_(0.5 * options.accuracy * (1.0 - 1e-9)) {}
+        half_accuracy_(0.5 * options.accuracy * (1.0 - 1e-9)),
+        lsq_(mech.length_squared()),
+        lambda_lo_(criteria.lambda_lo()),
+        lambda_hi_(criteria.lambda_hi()) {}
 
   // certify_inside() on the 2^dim halves-of-halves of a box in parallel: the
   // same proof, and the same verdict and count for any thread count.
@@ -314,6 +323,19 @@ class Search {
     return false;
   }
 
+  // (w - m) scaled so that its largest component is exactly +-1.
+  Point relative_place(const Point& m, const Point& w) const {
+    Point s{0.0, 0.0, 0.0};
+    int big = 0;
+    for (int k = 1; k < dim_; ++k) {
+      if (std::fabs(w[k] - m[k]) > std::fabs(w[big] - m[big])) big = k;
+    }
+    const double norm = std::fabs(w[big] - m[big]);
+    if (!(norm > 0.0)) return s;
+    for (int k = 0; k < dim_; ++k) s[k] = k == big ? std::copysign(1.0, w[k] - m[k]) : (w[k] - m[k]) / norm;
+    return s;
+  }
+
   // A bound that moves with the centre: with s = (w - m) / |w - m|_inf the
   // relative place where cube(m, .) leaves W, the box O(h) = box + h s holds
   // c + h s for every centre c in the box; when O(h) is proven Outside,
@@ -351,7 +373,86 @@ class Search {
     return rounding::mul_up(good, s_max);
   }
 
-  Outcome process(const Node& node, double h_lower, std::size_t witness_count) const {
+  // det of P_lo (which = 0) or P_hi (1): its value at the point y, and an
+  // enclosure of its gradient over the box x, which must hold y and lie
+  // inside the cylinders.
+  struct Linearised {
+    bool ok = false;
+    Interval value;
+    std::array<Interval, 3> grad{};
+  };
+  Linearised linearise(const Box& x, const Point& y, int which) const {
+    Linearised out;
+    const Vec3<DualI> p{DualI::variable(x[0], 0), DualI::variable(x[1], 1), DualI::variable(x[2], 2)};
+    const LegGram<DualI> g = mech_.legs(p);
+    for (int i = 0; i < 3; ++i) {
+      if (!certainly_positive(g.clearance[i].v)) return out;
+    }
+    const DualI d = which == 0 ? det(lower_pencil(g, lsq_, lambda_lo_)) : det(upper_pencil(g, lsq_, lambda_hi_));
+    const LegGram<Interval> gy = mech_.legs(thin_box(y));
+    out.value = which == 0 ? det(lower_pencil(gy, lsq_, lambda_lo_)) : det(upper_pencil(gy, lsq_, lambda_hi_));
+    out.grad = {d.d[0], d.d[1], d.d[2]};
+    out.ok = !is_empty(out.value);
+    for (const Interval& gk : out.grad) out.ok = out.ok && !is_empty(gk);
+    return out;
+  }
+
+  // The contact place s of one face, edge or corner of the cube, relative:
+  // f_s(c) = det P(c + h s) for the pencil that fails there, linearised
+  // over the centre box.
+  struct ContactForm {
+    bool ok = false;
+    Linearised lin;
+    std::array<Interval, 3> offset{};  // (m + h s) - y, enclosed: y is m + h s rounded
+  };
+  ContactForm contact_form(const Box& box, const Point& m, double h, const Point& s) const {
+    ContactForm f;
+    Point y = m;
+    Box x = box;
+    for (int k = 0; k < dim_; ++k) {
+      y[k] = m[k] + h * s[k];
+      x[k] = Interval(rounding::add_down(box[k].inf(), rounding::mul_down(h, s[k])),
+                      rounding::add_up(box[k].sup(), rounding::mul_up(h, s[k])));
+      f.offset[k] = Interval(m[k]) + Interval(h) * Interval(s[k]) - Interval(y[k]);
+      if (!contains(x[k], y[k])) return f;
+    }
+    const local::SmoothMargins sm = local::smooth_margins(mech_, criteria_, y);
+    f.lin = linearise(x, y, sm.g[0] < sm.g[1] ? 0 : 1);
+    f.ok = f.lin.ok;
+    return f;
+  }
+
+  // Two contacts at once: when a f_1(c) + b f_2(c) < 0 over the centre box
+  // for some weights a, b >= 0, then at every centre c one of the points c +
+  // h s_j has a negative determinant, so is not dextrous, and h bounds h*
+  // over the box. At an optimum held by opposite contacts (a ridge of h*
+  // whose slope no single contact can follow) the weights cancel the
+  // gradients, and the enclosure is second order in the box's radius.
+  bool pair_certificate(const Box& box, const Point& m, const ContactForm& f1, const ContactForm& f2) const {
+    std::array<Interval, 3> delta{};
+    for (int k = 0; k < dim_; ++k) delta[k] = box[k] - Interval(m[k]);
+    std::vector<double> weights{0.0, 1.0};
+    for (int k = 0; k < dim_; ++k) {
+      const double g1 = mid(f1.lin.grad[k]), g2 = mid(f2.lin.grad[k]);
+      if (g2 != g1) {
+        const double t = g2 / (g2 - g1);  // a g1 + (1 - a) g2 = 0
+        if (t > 0.0 && t < 1.0) weights.push_back(t);
+      }
+    }
+    for (const double t : weights) {
+      const Interval a(t), b(1.0 - t);  // both >= 0: any such pair is valid
+      Interval total = a * f1.lin.value + b * f2.lin.value;
+      for (int k = 0; k < dim_; ++k) {
+        total = total + (a * f1.lin.grad[k] + b * f2.lin.grad[k]) * delta[k] +
+                a * f1.lin.grad[k] * f1.offset[k] + b * f2.lin.grad[k] * f2.offset[k];
+      }
+      if (certainly_negative(total)) return true;
+    }
+    return false;
+  }
+
+  Outcome process(const Node& node, double h_lower, std::size_t witness_count,
+                  std::size_t contact_count) const {
     Outcome out;
     const bool have_lower = h_lower > -kInf;
     const double drop_at = have_lower ? h_lower + half_accuracy_ : -kInf;
@@ -389,8 +490,25 @@ class Search {
       out.witnesses.push_back(e.w);
       ub = std::min(ub, witness_bound(e.w, node.box));
       if (estimated && ub > drop_at) {
-        const double mb = moving_bound(node.box, m, e.w, e.hi, r, out.verifications);
-        ub = std::min(ub, mb);
+        ub = std::min(ub, moving_bound(node.box, m, e.w, e.hi, r, out.verifications));
+      }
+      if (estimated && e.hi > 0.0) {
+        out.contact = relative_place(m, e.w);
+        out.has_contact = true;
+      }
+      // The midpoint's cube is below the drop line but the box is not: try
+      // to drop it with its own contact and one seen elsewhere.
+      if (out.has_contact && ub > drop_at && e.hi < drop_at && have_lower) {
+        const double h_t = drop_at;
+        const ContactForm own = contact_form(node.box, m, h_t, out.contact);
+        for (std::size_t j = 0; own.ok && j < contact_count; ++j) {
+          const ContactForm other = contact_form(node.box, m, h_t, contacts_[j]);
+          ++out.verifications;
+          if (other.ok && pair_certificate(node.box, m, own, other)) {
+            ub = h_t;
+            break;
+          }
+        }
       }
     }
     if (estimated && e.lo > 0.0) {
@@ -434,7 +552,11 @@ class Search {
   int threads_;
   mutable tbb::task_arena arena_;
   double half_accuracy_;
+  std::array<Interval, 3> lsq_;
+  Interval lambda_lo_, lambda_hi_;
   std::vector<Point> witnesses_;
+  // Distinct relative contact places s (|s|_inf = 1) seen so far.
+  std::vector<Point> contacts_;
   WitnessGrid grid_;
 };
 
@@ -507,7 +629,8 @@ LargestCubeResult Search::run() {
     outcomes.assign(batch.size(), Outcome{});
     const std::size_t witness_count = witnesses_.size();
     const double h_snapshot = h_lower;
-    auto work = [&](std::size_t i) { outcomes[i] = process(batch[i], h_snapshot, witness_count); };
+    const std::size_t contact_count = contacts_.size();
+    auto work = [&](std::size_t i) { outcomes[i] = process(batch[i], h_snapshot, witness_count, contact_count); };
     if (threads > 1) {
       arena.execute([&] {
         tbb::parallel_for(std::size_t(0), batch.size(), [&](std::size_t i) { work(i); }, tbb::simple_partitioner());
@@ -524,6 +647,15 @@ LargestCubeResult Search::run() {
       for (const Point& w : o.witnesses) {
         grid_.add(w, static_cast<std::uint32_t>(witnesses_.size()));
         witnesses_.push_back(w);
+      }
+      if (o.has_contact && contacts_.size() < kMaxContacts) {
+        bool seen = false;
+        for (const Point& q : contacts_) {
+          double d = 0.0;
+          for (int k = 0; k < dim_; ++k) d = std::max(d, std::fabs(q[k] - o.contact[k]));
+          seen = seen || d < 0.05;
+        }
+        if (!seen) contacts_.push_back(o.contact);
       }
       if (o.split) {
         for (Node& child : o.children) {
