@@ -53,6 +53,7 @@ catch_discover_tests(figures_tests TEST_PREFIX "figures/")
 add_executable(largest_cube_tests
   main.cpp
   solver/largest_cube_test.cpp
+  solver/largest_cube_properties_test.cpp
 )
 target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 dexcube_warnings)
 catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")

@@ -1,0 +1,128 @@
+// Properties every largest-cube answer must have, whatever the problem:
+// monotone in the criterion, homogeneous in the lengths, invariant under a
+// relabelling of the axes. Each compares two certified brackets, so each
+// can fail when the search stops short of the accuracy on one of them.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "dexcube/largest_cube.hpp"
+#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/verify.hpp"
+
+using namespace dexcube;
+
+namespace {
+
+Criteria psi_between(const char* lo, const char* hi) {
+  return {Interval::enclose(lo), Interval::enclose(hi)};
+}
+
+LargestCubeResult solve(const Mechanism& mech, const Criteria& criteria, double accuracy) {
+  LargestCubeOptions options;
+  options.accuracy = accuracy;
+  options.threads = 2;
+  options.time_limit = 60.0;  // a safety net only: every case here converges in well under 2 s
+  return largest_cube(mech, criteria, options);
+}
+
+void require_converged(const LargestCubeResult& r, double accuracy) {
+  REQUIRE(r.termination == Termination::Converged);
+  REQUIRE(r.edge > 0.0);
+  REQUIRE(r.edge_upper - r.edge <= accuracy);
+}
+
+}  // namespace
+
+TEST_CASE("widening the psi range never shrinks the cube", "[largest_cube][properties]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  constexpr double kAccuracy = 1e-3;
+  // Each pair: a range and a wider one; the wider workspace contains the
+  // narrower, so its largest cube is at least as large. Among them the
+  // cases the search used to end at a limit on ([0.4, 2], [0.8, 2.5]).
+  struct Pair {
+    const char *lo, *hi, *wide_lo, *wide_hi;
+  };
+  const Pair pairs[] = {
+      {"0.5", "2", "0.4", "2"},     {"0.8", "2", "0.8", "2.5"}, {"0.8", "3", "0.8", "4"},
+      {"0.5", "1.5", "0.3", "1.5"}, {"0.6", "1.1", "0.5", "1.1"}, {"2/3", "4", "2/3", "5"},
+  };
+  for (const Pair& p : pairs) {
+    INFO("psi [" << p.lo << ", " << p.hi << "] inside [" << p.wide_lo << ", " << p.wide_hi << "]");
+    const LargestCubeResult narrow = solve(*mech, psi_between(p.lo, p.hi), kAccuracy);
+    const LargestCubeResult wide = solve(*mech, psi_between(p.wide_lo, p.wide_hi), kAccuracy);
+    require_converged(narrow, kAccuracy);
+    require_converged(wide, kAccuracy);
+    // The wider problem's upper bound covers the narrower's certified cube.
+    CHECK(wide.edge_upper >= narrow.edge);
+    CHECK(wide.edge >= narrow.edge - kAccuracy);
+  }
+}
+
+TEST_CASE("scaling every length by k scales the cube by k", "[largest_cube][properties]") {
+  const Criteria criteria = psi_between("0.6", "1.5");
+  const auto unit = make_mechanism(orthoglide_spec("1"));
+  constexpr double kAccuracy = 1e-4;
+  const LargestCubeResult base = solve(*unit, criteria, kAccuracy);
+  require_converged(base, kAccuracy);
+  // The accuracy is absolute: scaled with k so that each run asks for the
+  // same relative precision, and the brackets are compared after scaling.
+  for (const char* k : {"0.01", "0.5", "3", "100"}) {
+    INFO("leg length " << k);
+    const double kd = std::stod(k);
+    const auto mech = make_mechanism(orthoglide_spec(k));
+    const LargestCubeResult r = solve(*mech, criteria, kAccuracy * kd);
+    require_converged(r, kAccuracy * kd);
+    // Both brackets hold the same true value k * H.
+    CHECK(r.edge <= kd * base.edge_upper * (1 + 1e-12));
+    CHECK(r.edge_upper >= kd * base.edge * (1 - 1e-12));
+  }
+}
+
+TEST_CASE("relabelling the axes keeps the cube", "[largest_cube][properties]") {
+  // An Orthoglide with unequal legs has no symmetry of its own; relabelling
+  // the axes (x, y, z) -> (y, z, x) gives a congruent machine whose cube is
+  // the same, centred at the relabelled point.
+  const char* lengths[3] = {"1", "0.9", "1.15"};
+  PkmSpec spec = orthoglide_spec("1");
+  spec.name = "unequal";
+  spec.has_exact = false;
+  for (int i = 0; i < 3; ++i) spec.legs[i].length = Interval::enclose(lengths[i]);
+  PkmSpec moved = spec;
+  moved.name = "relabelled";
+  for (int i = 0; i < 3; ++i) {
+    // coordinate k of the original is coordinate (k + 1) % 3 of the new one
+    for (int k = 0; k < 3; ++k) {
+      moved.legs[i].direction[(k + 1) % 3] = spec.legs[i].direction[k];
+      moved.legs[i].offset[(k + 1) % 3] = spec.legs[i].offset[k];
+    }
+  }
+  const auto a = make_mechanism(spec);
+  const auto b = make_mechanism(moved);
+  const Criteria criteria = psi_between("0.5", "2");
+  constexpr double kAccuracy = 1e-4;
+  const LargestCubeResult ra = solve(*a, criteria, kAccuracy);
+  const LargestCubeResult rb = solve(*b, criteria, kAccuracy);
+  require_converged(ra, kAccuracy);
+  require_converged(rb, kAccuracy);
+  CHECK(rb.edge <= ra.edge_upper);
+  CHECK(ra.edge <= rb.edge_upper);
+  // The relabelled centre's cube is certified for the relabelled machine.
+  const Point moved_center{ra.center[2], ra.center[0], ra.center[1]};
+  CHECK(certify_inside(*b, cube_box(moved_center, 0.5 * ra.edge, 3), criteria).verdict == Verdict::Inside);
+}
+
+TEST_CASE("a search that starts outside W still finds the square", "[largest_cube][properties]") {
+  // UraneSX variants whose region midpoint is not dextrous, where the
+  // search used to end without any certified square.
+  const Criteria criteria = psi_between("0.5", "2");
+  for (const char* big_r : {"231/260", "244/260"}) {
+    INFO("R = " << big_r);
+    const auto mech = make_mechanism(uranesx_spec("1", big_r, "3/26"));
+    const LargestCubeResult r = solve(*mech, criteria, 1e-3);
+    require_converged(r, 1e-3);
+    CHECK(r.edge > 0.05);
+    CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 2), criteria).verdict == Verdict::Inside);
+  }
+}
