@@ -5,6 +5,7 @@ add_library(dexcube_solver
   src/criterion.cpp
   src/verify.cpp
   src/pave.cpp
+  src/prove_cube.cpp
   src/largest_cube.cpp
   src/sampling.cpp
 )

@@ -39,7 +39,8 @@ struct CommonOptions {
 struct VerifyOptions {
   std::string center;
   std::string edge;
-  bool bisect = false;
+  bool bisect = false;  // the default's explicit name
+  bool single = false;
 };
 
 void add_figure_options(CLI::App& cmd, CommonOptions& o) {
@@ -201,9 +202,12 @@ int main_impl(int argc, char** argv) {
   verify_cmd->add_option("--center", verify_options.center, "Cube centre X,Y,Z (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]");
   verify_cmd->add_option("--edge", verify_options.edge, "Cube edge length")->type_name("E");
-  verify_cmd->add_flag("--bisect", verify_options.bisect,
-                       "Bisect the cube until every piece is proven (certify_inside); "
-                       "task.max_boxes bounds the work");
+  CLI::Option* bisect_flag = verify_cmd->add_flag(
+      "--bisect", verify_options.bisect,
+      "Bisect the cube until every piece is proven (the default); task.max_boxes bounds the work");
+  verify_cmd->add_flag("--single", verify_options.single,
+                       "One verification of the whole cube instead of the bisection")
+      ->excludes(bisect_flag);
 
   CLI::App* pave_cmd = app.add_subcommand(
       "pave", "Pave the dextrous workspace with boxes (task.accuracy is epsilon), whatever task.kind says");
@@ -263,7 +267,7 @@ int main_impl(int argc, char** argv) {
       extra.push_back({"task.edge", "\"" + verify_options.edge + "\"", "--edge"});
     }
     TaskFlags flags;
-    flags.bisect = verify_options.bisect;
+    flags.single = verify_options.single;
     return run(verify_common, extra, run_verify, flags, false);
   }
   if (pave_cmd->parsed()) {

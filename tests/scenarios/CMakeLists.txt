@@ -70,27 +70,46 @@ endforeach()
 
 # ---- verify -------------------------------------------------------------------
 # The paper's Orthoglide cube (edge 0.644 at 0.086, 0.086, 0.086, §4.4),
-# slightly shrunk: proven inside by bisecting it.
+# slightly shrunk: proven inside by bisecting it (the default; --bisect is
+# its explicit name).
 dexcube_cli_test(verify_orthoglide_paper_cube JSON
   ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 --bisect
-  CHECKS task==verify verdict==inside method==certify_inside mechanism.name==orthoglide
+  CHECKS task==verify verdict==inside method==prove_cube mechanism.name==orthoglide
          mechanism.dimension==3 center_literal.0==0.086 edge_literal==0.64 edge==0.64
-         scenario.reference.edge==0.644 criteria.psi.0==0.5 "stats.verifications>0")
+         scenario.reference.edge==0.644 criteria.psi.0==0.5 "stats.verifications>0"
+         "stats.inside_pieces>0" stats.outside_pieces==0 termination==converged)
+dexcube_cli_test(verify_default_bisects JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64
+  CHECKS verdict==inside method==prove_cube "stats.verifications>1")
 # One verification of the same cube may fail to decide, never say outside.
 dexcube_cli_test(verify_orthoglide_paper_cube_single JSON
-  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64
-  CHECKS method==verify "verdict=~^(inside|unknown)$")
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 --single
+  CHECKS method==verify "verdict=~^(inside|unknown)$" stats.verifications==1)
+dexcube_cli_test(error_single_and_bisect NO_OUTPUT STATUS 2 STDERR "--single"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single --bisect)
 # The same cube through preset = "custom" and `solve` (task.kind = verify).
 dexcube_cli_test(solve_custom_orthoglide_cube JSON
   ARGS solve ${DATA}/custom-orthoglide.toml
-  CHECKS task==verify mechanism.preset==custom "verdict=~^(inside|unknown)$")
-# Edge 1.2 at the origin reaches corners that are not dextrous: never inside.
+  CHECKS task==verify mechanism.preset==custom verdict==inside)
+# Edge 1.2 at the origin holds the dextrous origin and corners that are not
+# dextrous: not inside, and not outside either (issue 10: the bisection used
+# to call this outside).
 dexcube_cli_test(verify_orthoglide_big_cube JSON
-  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2
-  CHECKS "verdict=~^(outside|unknown)$")
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2 --single
+  CHECKS "verdict=~^(not_inside|unknown)$")
 dexcube_cli_test(verify_orthoglide_big_cube_bisect JSON
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2 --bisect
-  CHECKS "verdict=~^(outside|unknown)$")
+  CHECKS verdict==not_inside "witness.point.0=~^-?[0-9]" termination==converged "stats.verifications<1000")
+# The issue's example: psi in [0.5, 1.5], a cube around the isotropic origin
+# that reaches past psi_max. The witness is a point of the cube whose thin
+# box is proven outside, and its psi are shown.
+dexcube_cli_test(verify_not_inside_witness JSON
+  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.e]+, [-0-9.e]+, [-0-9.e]+[)]: psi = "
+  ARGS verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]" --center 0.06965,0.06965,0.06965
+       --edge 0.4645
+  CHECKS verdict==not_inside witness.thin_box_verdict==outside witness.in_cylinders==ON
+         "witness.point.0>-0.163" "witness.point.0<0.303" "witness.point.2>-0.163"
+         "witness.point.2<0.303" "witness.psi.2>1.5" stats.center_dextrous==ON "stats.outside_pieces>0")
 # A cube wholly outside the workspace.
 dexcube_cli_test(verify_orthoglide_far_cube JSON
   ARGS verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5

@@ -21,7 +21,7 @@ class FigureFiles;
 
 // Command-line switches that only some tasks read.
 struct TaskFlags {
-  bool bisect = false;       // verify: certify_inside() rather than one verify()
+  bool single = false;       // verify: one verify() rather than the bisection prove_cube()
   bool write_boxes = false;  // pave: list every box in the JSON result
   double figure_accuracy = 0.02;  // solve: epsilon of the paving drawn around the cube
   LocalSolver local = LocalSolver::Nlopt;  // solve: --local nlopt|ipopt

@@ -1,9 +1,14 @@
-// dexcube verify: one cube, one verdict (the paper's module M(B), §4.1).
+// dexcube verify: one cube, one verdict (the paper's module M(B), §4.1),
+// proven piece by piece by default (prove_cube), or by one verification
+// (--single).
 #include <fmt/core.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <string>
 
+#include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
 #include "task.hpp"
@@ -11,13 +16,23 @@
 namespace dexcube::scenarios {
 namespace {
 
-const char* verdict_meaning(Verdict v) {
+const char* verdict_meaning(BoxVerdict v) {
   switch (v) {
-    case Verdict::Inside: return "every point of the cube is dextrous";
-    case Verdict::Outside: return "no point of the cube is dextrous";
-    case Verdict::Unknown: return "neither could be proven";
+    case BoxVerdict::Inside: return "proven: every point of the cube is dextrous";
+    case BoxVerdict::Outside: return "proven: no point of the cube is dextrous";
+    case BoxVerdict::NotInside: return "proven: a point of the cube is not dextrous";
+    case BoxVerdict::Unknown: return "neither could be proven";
   }
   return "";
+}
+
+BoxVerdict from_single(Verdict v) {
+  switch (v) {
+    case Verdict::Inside: return BoxVerdict::Inside;
+    case Verdict::Outside: return BoxVerdict::Outside;
+    case Verdict::Unknown: break;
+  }
+  return BoxVerdict::Unknown;
 }
 
 std::string literal_list(const std::vector<Real>& xs) {
@@ -26,37 +41,76 @@ std::string literal_list(const std::vector<Real>& xs) {
   return out;
 }
 
+// Whether p lies in the real cube [c - e/2, c + e/2] (not only in the box
+// that encloses it, whose faces are rounded outward): certainly, from the
+// enclosures of the centre and edge literals.
+bool certainly_in_cube(const Scenario& s, const Point& p) {
+  const Interval h = s.task.edge->value * Interval(0.5);
+  for (std::size_t k = 0; k < s.task.center.size(); ++k) {
+    const Interval& c = s.task.center[k].value;
+    if (!((c - h).sup() <= p[k] && p[k] <= (c + h).inf())) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 nlohmann::json run_verify(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   const Box box = task_cube(s);
   const Criteria criteria = solver_criteria(s);
+  const char* shape = s.dimension == 2 ? "square" : "cube";
 
   const auto t0 = std::chrono::steady_clock::now();
-  Verdict verdict = Verdict::Unknown;
-  std::size_t verifications = 1;
-  if (ctx.flags.bisect) {
-    CertifyOptions options;
-    if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
-    const CertifyResult r = certify_inside(*s.model, box, criteria, options);
-    verdict = r.verdict;
-    verifications = r.boxes;
+  ProveResult r;
+  if (ctx.flags.single) {
+    r.verdict = from_single(verify(*s.model, box, criteria));
+    r.verifications = 1;
   } else {
-    verdict = verify(*s.model, box, criteria);
+    ProveOptions options;
+    if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+    r = prove_cube(*s.model, box, criteria, options);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // A not_inside claim is about the real cube; the witness is a point of
+  // the enclosing box, so it must be shown to lie in the cube itself.
+  // (It is a piece's centre, so it misses only for a cube narrower than
+  // the pieces' minimum width; the sound answer is then unknown.)
+  if (r.verdict == BoxVerdict::NotInside && !(r.witness && certainly_in_cube(s, *r.witness))) {
+    r.verdict = BoxVerdict::Unknown;
+    r.witness.reset();
+  }
 
   fmt::print(ctx.report, "dexcube verify: {} ({}D), psi in [{}, {}]\n", s.model->name(),
              s.dimension, s.criteria.psi_min.literal, s.criteria.psi_max.literal);
-  fmt::print(ctx.report, "  {} centred at ({}), edge {}\n", s.dimension == 2 ? "square" : "cube",
-             literal_list(s.task.center), s.task.edge->literal);
-  fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
-  fmt::print(ctx.report, "  {} verification{} in {:.3g} s{}\n", verifications,
-             verifications == 1 ? "" : "s", seconds, ctx.flags.bisect ? " (bisecting)" : "");
-  if (verdict == Verdict::Unknown && !ctx.flags.bisect) {
-    fmt::print(ctx.report, "  one verification of the whole {} decides only small or clear cases; "
-               "--bisect proves it piece by piece\n", s.dimension == 2 ? "square" : "cube");
+  fmt::print(ctx.report, "  {} centred at ({}), edge {}\n", shape, literal_list(s.task.center),
+             s.task.edge->literal);
+  fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(r.verdict), verdict_meaning(r.verdict));
+
+  std::optional<PointMargins> margins;
+  if (r.witness) {
+    margins = point_margins(*s.model, *r.witness, criteria);
+    std::string at;
+    for (int k = 0; k < s.dimension; ++k) at += fmt::format("{}{}", k ? ", " : "", (*r.witness)[static_cast<std::size_t>(k)]);
+    if (margins->in_cylinders) {
+      fmt::print(ctx.report, "  witness ({}): psi = {:.6f}, {:.6f}, {:.6f} (double precision), not all in [{}, {}]\n",
+                 at, margins->psi[0], margins->psi[1], margins->psi[2], s.criteria.psi_min.literal,
+                 s.criteria.psi_max.literal);
+    } else {
+      fmt::print(ctx.report, "  witness ({}): outside the leg cylinders (no psi)\n", at);
+    }
+  }
+  if (ctx.flags.single) {
+    fmt::print(ctx.report, "  1 verification in {:.3g} s (--single)\n", seconds);
+    if (r.verdict == BoxVerdict::Unknown) {
+      fmt::print(ctx.report, "  one verification of the whole {} decides only small or clear cases; "
+                 "without --single it is proven piece by piece\n", shape);
+    }
+  } else {
+    fmt::print(ctx.report, "  {} verifications in {:.3g} s (bisecting: center {}, {} pieces inside, {} outside){}\n",
+               r.verifications, seconds, r.center_dextrous ? "dextrous" : "undecided", r.inside_pieces,
+               r.outside_pieces,
+               r.termination == Termination::BoxLimit ? "; the budget task.max_boxes is spent" : "");
   }
 
   nlohmann::json out = result_header(s, "verify");
@@ -73,9 +127,25 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   out["edge"] = nearest_double(*s.task.edge);
   out["edge_literal"] = s.task.edge->literal;
   out["box"] = rows;
-  out["method"] = ctx.flags.bisect ? "certify_inside" : "verify";
-  out["verdict"] = to_string(verdict);
-  out["stats"] = {{"seconds", seconds}, {"verifications", verifications}};
+  out["method"] = ctx.flags.single ? "verify" : "prove_cube";
+  out["verdict"] = to_string(r.verdict);
+  if (r.witness) {
+    nlohmann::json point = nlohmann::json::array();
+    for (int k = 0; k < s.dimension; ++k) point.push_back((*r.witness)[static_cast<std::size_t>(k)]);
+    nlohmann::json psi = nlohmann::json::array();
+    for (double p : margins->psi) psi.push_back(std::isfinite(p) ? nlohmann::json(p) : nlohmann::json(nullptr));
+    out["witness"] = {{"point", point},
+                      {"in_cylinders", margins->in_cylinders},
+                      {"psi", psi},
+                      {"thin_box_verdict", to_string(r.witness_verdict)}};
+  }
+  out["stats"] = {{"seconds", seconds}, {"verifications", r.verifications}};
+  if (!ctx.flags.single) {
+    out["stats"]["center_dextrous"] = r.center_dextrous;
+    out["stats"]["inside_pieces"] = r.inside_pieces;
+    out["stats"]["outside_pieces"] = r.outside_pieces;
+    out["termination"] = to_string(r.termination);
+  }
   return out;
 }
 
