@@ -673,12 +673,6 @@ std::optional<Real> base_value(const MechanismParams& m, const std::string& para
   return std::nullopt;
 }
 
-void set_value(MechanismParams& m, const std::string& parameter, const Real& x) {
-  if (parameter == "mechanism.leg_length") m.leg_length = x;
-  if (parameter == "mechanism.base_radius") m.base_radius = x;
-  if (parameter == "mechanism.platform_radius") m.platform_radius = x;
-}
-
 std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
                                       const MechanismParams& m, TaskKind kind) {
   const toml::table* t = optional_table(r, root, "", "sweep");
@@ -848,18 +842,87 @@ void check_dimensions(const Reader& r, const Scenario& s) {
   }
 }
 
-Scenario sweep_point(const Scenario& s, std::size_t i) {
-  Scenario p = s;
-  set_value(p.mechanism, s.sweep->parameter, s.sweep->values[i]);
-  if (s.task.kind == TaskKind::Sweep) p.task.kind = TaskKind::LargestCube;
-  if (!s.sweep->paper.empty() || !s.sweep->paper_centers.empty()) {
-    Reference ref;
-    if (!s.sweep->paper.empty()) ref.edge = s.sweep->paper[i];
-    if (!s.sweep->paper_centers.empty()) ref.center = s.sweep->paper_centers[i];
-    p.reference = ref;
+// ---- the problem a reference belongs to --------------------------------------
+
+// A value as text that compares equal exactly when the values are equal:
+// numbers (and strings holding literals) as their exact reduced literal,
+// so 2.0, 2 and "2" agree and 0.1 and 0.10000000000000001 do not.
+std::string canonical(const Reader& r, const toml::node& n) {
+  std::string literal;
+  if (const auto* i = n.as_integer()) {
+    literal = std::to_string(i->get());
+  } else if (const auto* f = n.as_floating_point()) {
+    literal = r.float_literal(*f);
+  } else if (const auto* str = n.as_string()) {
+    literal = std::string(trim(str->get()));
+    try {
+      return add_literals(literal, "0");
+    } catch (const std::invalid_argument&) {
+      return "\"" + str->get() + "\"";
+    }
+  } else if (const auto* b = n.as_boolean()) {
+    return b->get() ? "true" : "false";
+  } else if (const auto* a = n.as_array()) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) out += (i ? ", " : "") + canonical(r, (*a)[i]);
+    return out + "]";
+  } else if (const auto* t = n.as_table()) {
+    std::string out = "{";
+    for (const auto& [k, v] : *t) out += (out.size() > 1 ? ", " : "") + std::string(k.str()) + " = " + canonical(r, v);
+    return out + "}";
+  } else {
+    return type_name(n);
   }
-  p.sweep.reset();
-  return p;
+  try {
+    return add_literals(literal, "0");
+  } catch (const std::invalid_argument&) {
+    return literal;
+  }
+}
+
+void flatten(const Reader& r, const toml::node& n, const std::string& key,
+             std::map<std::string, std::string>& out) {
+  if (const auto* t = n.as_table()) {
+    for (const auto& [k, v] : *t) {
+      if (key == "mechanism" && k.str() == "units") continue;  // echoed, never interpreted
+      flatten(r, v, join(key, k.str()), out);
+    }
+    return;
+  }
+  const auto* a = n.as_array();
+  if (a != nullptr && !a->empty() && a->is_array_of_tables()) {
+    for (std::size_t i = 0; i < a->size(); ++i) flatten(r, (*a)[i], indexed(key, i), out);
+    return;
+  }
+  out[key] = canonical(r, n);
+}
+
+// Every value that defines the problem: the machine, the criterion and
+// the search region.
+std::map<std::string, std::string> problem_values(const Reader& r, const toml::table& root) {
+  std::map<std::string, std::string> out;
+  if (const toml::node* m = root.get("mechanism")) flatten(r, *m, "mechanism", out);
+  if (const toml::node* c = root.get("criteria")) flatten(r, *c, "criteria", out);
+  if (const toml::table* t = root.get_as<toml::table>("task")) {
+    if (const toml::node* region = t->get("region")) flatten(r, *region, "task.region", out);
+  }
+  return out;
+}
+
+std::vector<std::string> problem_differences(const Reader& r, const toml::table& run,
+                                             const toml::table& reference) {
+  const auto a = problem_values(r, run);
+  const auto b = problem_values(r, reference);
+  std::map<std::string, std::pair<std::string, std::string>> all;
+  for (const auto& [k, v] : a) all[k].first = v;
+  for (const auto& [k, v] : b) all[k].second = v;
+  std::vector<std::string> out;
+  for (const auto& [k, v] : all) {
+    if (v.first == v.second) continue;
+    out.push_back(k + " differs: " + (v.first.empty() ? "unset" : v.first) + " vs " +
+                  (v.second.empty() ? "unset" : v.second));
+  }
+  return out;
 }
 
 std::string read_file(const std::string& path) {
@@ -908,8 +971,20 @@ const std::vector<std::string>& known_keys() {
   return keys;
 }
 
-Scenario parse_scenario(std::string_view text, const std::string& file,
-                        const std::vector<Override>& overrides) {
+namespace {
+
+// A sweep point: the parameter set to its value through the same path as
+// --set (an override), the point's paper values as its reference.
+struct SweepPoint {
+  std::string parameter;
+  Real value;
+  std::string origin;  // "sweep.offsets[2]": how errors name it
+  std::optional<Real> paper;
+  std::vector<Real> paper_center;
+};
+
+Scenario parse(std::string_view text, const std::string& file, const std::vector<Override>& overrides,
+               const SweepPoint* point) {
   Reader r(file);
   const std::string source = "\x1f file";
   r.add_buffer(source, std::string(text));
@@ -922,11 +997,30 @@ Scenario parse_scenario(std::string_view text, const std::string& file,
                         "line " + std::to_string(at.line) + ", column " + std::to_string(at.column),
                         "invalid TOML: " + one_line(e.description()));
   }
+  // The problem the file's [reference] was given for: the file's own.
+  toml::table reference_root = root;
   for (std::size_t i = 0; i < overrides.size(); ++i) apply_override(r, root, overrides[i], i);
+  if (point != nullptr) {
+    const Override set{point->parameter, "\"" + point->value.literal + "\"", point->origin};
+    apply_override(r, root, set, overrides.size());
+    root.erase("sweep");
+    if (toml::table* task = root.get_as<toml::table>("task")) {
+      const toml::node* kind = task->get("kind");
+      if (kind != nullptr && kind->value<std::string>() == std::optional<std::string>("sweep")) {
+        task->insert_or_assign("kind", "largest_cube");
+      }
+    }
+    // The paper's value at this point belongs to the file's problem with
+    // the parameter at this value.
+    if (point->paper || !point->paper_center.empty()) {
+      apply_override(r, reference_root, set, overrides.size());
+    }
+  }
 
   check_keys(r, root, "", "");
   Scenario s;
   s.file = file;
+  s.source = std::string(text);
   s.overrides = overrides;
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
   s.mechanism = read_mechanism(r, root);
@@ -934,15 +1028,35 @@ Scenario parse_scenario(std::string_view text, const std::string& file,
   s.task = read_task(r, root);
   s.sweep = read_sweep(r, root, s.mechanism, s.task.kind);
   s.reference = read_reference(r, root);
-  build_model(r, s, "mechanism");
-  check_dimensions(r, s);
-  if (s.sweep) {
-    const std::string key = s.sweep->offsets ? "sweep.offsets" : "sweep.values";
-    for (std::size_t i = 0; i < s.sweep->values.size(); ++i) {
-      Scenario point = sweep_point(s, i);
-      build_model(r, point, indexed(key, i));
-    }
+  if (point != nullptr && (point->paper || !point->paper_center.empty())) {
+    Reference ref;
+    ref.edge = point->paper;
+    ref.center = point->paper_center;
+    s.reference = ref;
   }
+  if (s.reference) s.reference->differs = problem_differences(r, root, reference_root);
+  build_model(r, s, point != nullptr ? point->origin : "mechanism");
+  check_dimensions(r, s);
+  return s;
+}
+
+SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
+  SweepPoint p;
+  p.parameter = sweep.parameter;
+  p.value = sweep.values[i];
+  p.origin = indexed(sweep.offsets ? "sweep.offsets" : "sweep.values", i);
+  if (i < sweep.paper.size()) p.paper = sweep.paper[i];
+  if (i < sweep.paper_centers.size()) p.paper_center = sweep.paper_centers[i];
+  return p;
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& file,
+                        const std::vector<Override>& overrides) {
+  Scenario s = parse(text, file, overrides, nullptr);
+  // Every point is checked now, not when the sweep reaches it.
+  (void)sweep_points(s);
   return s;
 }
 
@@ -986,11 +1100,9 @@ Box task_cube(const Scenario& scenario) {
 std::vector<Scenario> sweep_points(const Scenario& scenario) {
   std::vector<Scenario> points;
   if (!scenario.sweep) return points;
-  const Reader r(scenario.file);
   for (std::size_t i = 0; i < scenario.sweep->values.size(); ++i) {
-    Scenario p = sweep_point(scenario, i);
-    build_model(r, p, indexed(scenario.sweep->offsets ? "sweep.offsets" : "sweep.values", i));
-    points.push_back(std::move(p));
+    const SweepPoint point = sweep_point(*scenario.sweep, i);
+    points.push_back(parse(scenario.source, scenario.file, scenario.overrides, &point));
   }
   return points;
 }

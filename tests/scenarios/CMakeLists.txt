@@ -152,7 +152,7 @@ dexcube_cli_test(solve_orthoglide JSON
   CHECKS task==largest_cube method==certified certified==ON dimension==3 termination==converged
          edge>0.64295 edge<0.64396 edge_upper>0.64395 edge_upper<0.64496
          center.0>0.08 center.0<0.093 exact_cylinder_check.inside==ON
-         reference.verdict=~bracket|above)
+         reference.verdict=~bracket|above reference.applicable==ON)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
@@ -163,7 +163,27 @@ dexcube_cli_test(solve_uranesx JSON
 dexcube_cli_test(solve_uranesx_sweep JSON
   ARGS solve ${SCN}/uranesx-sweep.toml
   CHECKS task==sweep rows.0.edge>0.51848 rows.0.edge_upper<0.52050 rows.0.paper_edge==0.51
+         rows.0.paper_applicable==ON
          rows.4.edge>0.32306 rows.4.edge_upper<0.32507 rows.4.value_literal==48/65)
+# A reference belongs to the problem it was given for (the file's own
+# mechanism, criteria and region); when an override changes that problem it
+# is reported as not applicable, with what differs (issue 10, item 2).
+dexcube_cli_test(solve_reference_other_machine JSON
+  STDOUT "paper: not applicable [(]mechanism[.]leg_length differs: 400 vs 1[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=400
+  CHECKS reference.applicable==OFF "reference.verdict==not applicable (mechanism.leg_length differs: 400 vs 1)"
+         "reference.differs.0==mechanism.leg_length differs: 400 vs 1")
+# The same values written differently are the same problem (2 vs 2.0).
+dexcube_cli_test(solve_reference_same_problem JSON
+  STDOUT "paper: edge 0[.]644 [(]within the certified bracket[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set criteria.psi=[0.5,2] --set mechanism.units=mm
+  CHECKS reference.applicable==ON reference.verdict=~bracket)
+dexcube_cli_test(sweep_reference_other_region JSON
+  STDOUT "paper: not applicable [(]task[.]region differs: .*vs unset[)]"
+  ARGS solve ${SCN}/uranesx-sweep.toml "--set" "task.region=[[-0.3,0.3],[-0.3,0.3]]" --set "sweep.offsets=[0,0.05]"
+       --set "sweep.paper=[0.51,0.47]" "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0179,-0.0022]]"
+  CHECKS rows.0.paper_applicable==OFF rows.1.paper_applicable==OFF rows.0.paper_edge==0.51
+         "rows.1.paper_differs.0=~^task[.]region differs")
 dexcube_cli_test(solve_empty_region JSON
   ARGS solve ${SCN}/orthoglide.toml --set "task.region=[[0.95,1],[0.95,1],[-0.05,0.05]]"
   CHECKS termination==empty edge==0)
@@ -225,3 +245,28 @@ dexcube_cli_test(error_unknown_option STATUS 2 STDERR "^dexcube: error: .*--frob
   ARGS pave ${SCN}/orthoglide.toml --frobnicate)
 dexcube_cli_test(error_unwritable_output STATUS 2 STDERR "cannot create the result file"
   ARGS pave ${SCN}/orthoglide.toml --json ${DEXCUBE_CLI_DIR}/no-such-dir/out.json)
+
+# ---- a sweep row is the solve with the corresponding --set (issue 10) ---------
+# One case per parameter a sweep accepts (sweep.parameter), each with rows
+# that must differ from each other; one thread, so both runs take the same
+# path.
+function(dexcube_sweep_equality_test name scenario)
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_COMMAND} -DDISTINCT=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_equals_set.cmake
+            -- $<TARGET_FILE:dexcube> ${scenario} --threads 1 ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300)
+endfunction()
+# The custom machine's default leg length, which its legs take (the bug:
+# every row was the unswept solve, 0.643826).
+dexcube_sweep_equality_test(sweep_equals_set_custom_leg_length ${DATA}/custom-sweep.toml)
+dexcube_sweep_equality_test(sweep_equals_set_orthoglide_leg_length ${SCN}/orthoglide.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [0.9, 1.1]}")
+dexcube_sweep_equality_test(sweep_equals_set_uranesx_base_radius ${SCN}/uranesx-sweep.toml
+  "--set" "sweep.offsets=[0,0.1]" "--set" "sweep.paper=[0.51,0.42]"
+  "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0225,-0.0031]]")
+dexcube_sweep_equality_test(sweep_equals_set_uranesx_platform_radius ${SCN}/uranesx.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.platform_radius', values = ['3/26', '1/10']}")
+dexcube_cli_test(sweep_custom_leg_length JSON
+  ARGS solve ${DATA}/custom-sweep.toml
+  CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160
+         rows.1.value_literal==1.2 rows.1.edge>0.7721 rows.1.edge<0.7735)

@@ -14,7 +14,8 @@ using figures::CubeFigure;
 using figures::FigureFormat;
 
 std::optional<CubeFigure> reference_cube(const Scenario& s) {
-  if (!s.reference || !s.reference->edge || s.reference->center.size() != static_cast<std::size_t>(s.dimension)) {
+  // A reference for another problem is not drawn as if it were this one's.
+  if (!s.reference || !s.reference->applies() || !s.reference->edge || s.reference->center.size() != static_cast<std::size_t>(s.dimension)) {
     return std::nullopt;
   }
   CubeFigure c;

@@ -132,6 +132,22 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
              r.stats.threads == 1 ? "" : "s");
 }
 
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+  return out;
+}
+
+// Where the paper's value stands against the certified bracket, or why it
+// does not apply to this problem.
+std::string reference_verdict(const Reference& ref, double edge, double edge_upper) {
+  if (!ref.applies()) return "not applicable (" + joined(ref.differs) + ")";
+  const double paper = nearest_double(*ref.edge);
+  return paper > edge_upper ? "above the proven upper bound"
+         : paper < edge     ? "below the certified edge"
+                            : "within the certified bracket";
+}
+
 void add_reference(nlohmann::json& out, const Scenario& s, double edge, double edge_upper) {
   if (!s.reference || !s.reference->edge) return;
   const double paper = nearest_double(*s.reference->edge);
@@ -141,10 +157,9 @@ void add_reference(nlohmann::json& out, const Scenario& s, double edge, double e
     for (const Real& x : s.reference->center) c.push_back(nearest_double(x));
     ref["center"] = c;
   }
-  // Where the paper's value stands against the certified bracket.
-  ref["verdict"] = paper > edge_upper ? "above the proven upper bound"
-                   : paper < edge ? "below the certified edge"
-                                  : "within the certified bracket";
+  ref["applicable"] = s.reference->applies();
+  ref["differs"] = s.reference->differs;
+  ref["verdict"] = reference_verdict(*s.reference, edge, edge_upper);
   out["reference"] = ref;
 }
 
@@ -199,8 +214,12 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   for (const auto& [k, v] : fields.items()) out[k] = v;
   add_reference(out, s, r.edge, r.edge_upper);
   if (out.contains("reference")) {
-    fmt::print(ctx.report, "  paper: edge {} ({})\n", s.reference->edge->literal,
-               out["reference"]["verdict"].get<std::string>());
+    if (s.reference->applies()) {
+      fmt::print(ctx.report, "  paper: edge {} ({})\n", s.reference->edge->literal,
+                 out["reference"]["verdict"].get<std::string>());
+    } else {
+      fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
+    }
   }
   draw_figures(ctx, nullptr, cube_figure(r));
   return out;
@@ -221,6 +240,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
              "center", "edge", "edge_upper", "paper", "time (s)");
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
+  std::vector<std::string> not_applicable;  // why the paper column does not apply
   std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
   for (std::size_t n = 0; n < points.size(); ++n) {
     const Scenario& p = points[n];
@@ -231,10 +251,17 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     row["value"] = nearest_double(sweep.values[n]);
     row["value_literal"] = sweep.values[n].literal;
     row[given_name] = nearest_double(sweep.given[n]);
+    // The paper's value at this point, when it belongs to this problem.
     std::optional<double> paper;
-    if (n < sweep.paper.size()) {
-      paper = nearest_double(sweep.paper[n]);
-      row["paper_edge"] = *paper;
+    if (p.reference && p.reference->edge && n < sweep.paper.size()) {
+      row["paper_edge"] = nearest_double(*p.reference->edge);
+      row["paper_applicable"] = p.reference->applies();
+      if (p.reference->applies()) {
+        paper = nearest_double(*p.reference->edge);
+      } else {
+        row["paper_differs"] = p.reference->differs;
+        not_applicable = p.reference->differs;
+      }
     }
     if (n < sweep.paper_centers.size()) {
       nlohmann::json c = nlohmann::json::array();
@@ -254,6 +281,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
+  }
+  if (!not_applicable.empty()) {
+    fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
   }
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;

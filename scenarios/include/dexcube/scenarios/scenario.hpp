@@ -101,9 +101,19 @@ struct SweepParams {
   std::vector<std::vector<Real>> paper_centers;  // one centre per point (optional)
 };
 
+// A published result, for the problem it was given for: the scenario file's
+// own mechanism, criteria and region (a sweep point's paper value: the
+// file's, with the swept parameter at that point). When the run's problem
+// differs from that one (an override changed a mechanism.*, criteria.* or
+// task.region value), the reference does not apply, and `differs` says how:
+// "criteria.psi differs: [0.5, 1.5] vs [0.5, 2]" (run's value vs the
+// reference's, as exact literals; "unset" for a missing key).
 struct Reference {
   std::optional<Real> edge;
   std::vector<Real> center;  // empty or `dimension` coordinates
+  std::vector<std::string> differs;  // empty: the reference applies
+
+  bool applies() const { return differs.empty(); }
 };
 
 // One KEY=VALUE replacement applied to the parsed file before validation.
@@ -122,6 +132,7 @@ const std::vector<std::string>& known_keys();
 
 struct Scenario {
   std::string file;
+  std::string source;  // the text parsed (sweep points are parsed from it again)
   std::string description;
   MechanismParams mechanism;
   CriteriaParams criteria;
@@ -154,8 +165,12 @@ Box task_region(const Scenario& scenario);
 // missing.
 Box task_cube(const Scenario& scenario);
 
-// One scenario per sweep point: the swept parameter replaced by that
-// point's value, the model rebuilt, `sweep` cleared and task.kind kept.
+// One scenario per sweep point, parsed from the scenario's text with its
+// overrides and then one more, the swept parameter set to that point's
+// value: exactly the scenario that `--set PARAMETER=VALUE` gives, so a
+// sweep row is the solve with that override. `sweep` is cleared, task.kind
+// "sweep" becomes "largest_cube", and the point's `paper` and
+// `paper_centers` become its reference.
 std::vector<Scenario> sweep_points(const Scenario& scenario);
 
 }  // namespace dexcube::scenarios

@@ -1,0 +1,72 @@
+# A sweep row is exactly the solve with the corresponding --set (issue 10):
+# runs `dexcube solve SCENARIO ARGS... --json` on a sweep, then for each row
+# `dexcube solve SCENARIO ARGS... --set task.kind=largest_cube --set
+# PARAMETER=VALUE`, and requires the same edge, edge_upper and center, to
+# the last digit. With -DDISTINCT=ON the rows must also differ from each
+# other (a sweep that changes nothing fails). Usage:
+#   cmake -DOUT=dir [-DDISTINCT=ON] -P sweep_equals_set.cmake -- dexcube SCENARIO ARGS...
+cmake_minimum_required(VERSION 3.20)
+
+set(command "")
+set(after_dashes FALSE)
+math(EXPR last "${CMAKE_ARGC} - 1")
+foreach(i RANGE 1 ${last})
+  if(after_dashes)
+    list(APPEND command "${CMAKE_ARGV${i}}")
+  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+    set(after_dashes TRUE)
+  endif()
+endforeach()
+list(POP_FRONT command exe scenario)
+
+function(solve_json out_var)
+  execute_process(COMMAND ${exe} solve ${scenario} ${command} ${ARGN} --json -
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 AND NOT status EQUAL 3)
+    list(JOIN ARGN " " shown)
+    message(FATAL_ERROR "dexcube solve ${scenario} ${command} ${shown}: status ${status}\n${err}")
+  endif()
+  set(${out_var} "${out}" PARENT_SCOPE)
+endfunction()
+
+# The fields compared, as JSON text (numbers exactly as written).
+function(fields json out_var)
+  set(text "")
+  foreach(key edge edge_upper termination)
+    string(JSON v GET "${json}" ${key})
+    string(APPEND text "${key}=${v} ")
+  endforeach()
+  string(JSON c GET "${json}" center)
+  string(APPEND text "center=${c}")
+  string(REGEX REPLACE "[ \n]+" " " text "${text}")
+  set(${out_var} "${text}" PARENT_SCOPE)
+endfunction()
+
+solve_json(sweep)
+string(JSON task GET "${sweep}" task)
+if(NOT task STREQUAL "sweep")
+  message(FATAL_ERROR "not a sweep: task ${task}")
+endif()
+string(JSON parameter GET "${sweep}" parameter)
+string(JSON n LENGTH "${sweep}" rows)
+set(failures "")
+set(seen "")
+math(EXPR last_row "${n} - 1")
+foreach(i RANGE ${last_row})
+  string(JSON row GET "${sweep}" rows ${i})
+  string(JSON value GET "${row}" value_literal)
+  fields("${row}" want)
+  solve_json(single --set task.kind=largest_cube --set "${parameter}=${value}")
+  fields("${single}" got)
+  message(STATUS "${parameter} = ${value}: sweep ${want}; --set ${got}")
+  if(NOT want STREQUAL got)
+    string(APPEND failures "\nrow ${i} (${parameter} = ${value}): sweep gives ${want}, --set gives ${got}")
+  endif()
+  if(DISTINCT AND want IN_LIST seen)
+    string(APPEND failures "\nrow ${i} (${parameter} = ${value}) equals an earlier row: ${want}")
+  endif()
+  list(APPEND seen "${want}")
+endforeach()
+if(failures)
+  message(FATAL_ERROR "${failures}")
+endif()
