@@ -1,7 +1,9 @@
 // The dexcube command: reads a scenario, runs one task, prints a summary
 // and optionally writes a JSON result. Exit status: 0 success, 1 a failure
 // while solving (or a task not implemented yet), 2 a usage or scenario
-// error, reported as one line "dexcube: error: FILE: KEY: message".
+// error, reported as one line "dexcube: error: FILE: KEY: message", 3 a
+// solve, sweep or pave stopped by task.time_limit or task.max_boxes (its
+// valid bounds written).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -109,6 +111,26 @@ std::vector<Override> overrides(const CommonOptions& o) {
   return out;
 }
 
+// 0 converged (or empty), 3 a limit struck: the bounds written are valid
+// but looser than task.accuracy asked (solve, sweep: any row, pave).
+constexpr int kLimitStatus = 3;
+
+bool stopped_by_limit(const nlohmann::json& result) {
+  const auto t = result.find("termination");
+  return t != result.end() && t->is_string() && (*t == "time_limit" || *t == "box_limit");
+}
+
+int exit_status(const nlohmann::json& result) {
+  const std::string task = result.value("task", "");
+  if (task == "largest_cube" || task == "pave") return stopped_by_limit(result) ? kLimitStatus : 0;
+  if (task == "sweep") {
+    for (const nlohmann::json& row : result["rows"]) {
+      if (stopped_by_limit(row)) return kLimitStatus;
+    }
+  }
+  return 0;
+}
+
 int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFunction task,
         const TaskFlags& flags, bool by_kind) {
   std::vector<Override> all = overrides(common);
@@ -159,7 +181,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   // any file appears.
   figure_files->commit();
   if (output) output->commit(result);
-  return 0;
+  return exit_status(result);
 }
 
 int check(const CommonOptions& common) {
@@ -190,7 +212,8 @@ int main_impl(int argc, char** argv) {
                "dexcube"};
   app.set_version_flag("--version", std::string("dexcube ") + version());
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 failure while solving, 2 usage or scenario error.\n"
+  app.footer("Exit status: 0 success (converged, or an empty region), 1 failure while solving, 2 usage or\n"
+             "scenario error, 3 solve, sweep or pave stopped by a time or box limit (valid bounds written).\n"
              "Scenario format: docs/scenarios.md");
 
   CommonOptions verify_common, pave_common, solve_common, check_common;

@@ -236,8 +236,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
              s.model->name(), sweep.parameter, points.size(), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
   const char* given_name = sweep.offsets ? "offset" : "value";
-  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}\n", given_name, "value",
-             "center", "edge", "edge_upper", "paper", "time (s)");
+  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_name, "value",
+             "center", "edge", "edge_upper", "paper", "time (s)", "termination");
+  std::size_t limited = 0;  // rows stopped by a time or box limit
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
   std::vector<std::string> not_applicable;  // why the paper column does not apply
@@ -269,10 +270,12 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       row["paper_center"] = c;
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}\n",
+    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
                sweep.given[n].literal, nearest_double(sweep.values[n]),
                found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
-               paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds);
+               paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
+               to_string(r.termination));
+    if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit) ++limited;
     csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
                        sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0]) : "",
                        found ? fmt::format("{:.17g}", r.center[1]) : "",
@@ -284,6 +287,12 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   }
   if (!not_applicable.empty()) {
     fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
+  }
+  if (limited > 0) {
+    fmt::print(ctx.report, "  {} of {} rows did not converge (stopped by task.time_limit or task.max_boxes): "
+               "their [edge, edge_upper] are valid but wider than the accuracy\n", limited, points.size());
+  } else {
+    fmt::print(ctx.report, "  every row converged or is empty\n");
   }
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
