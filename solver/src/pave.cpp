@@ -82,27 +82,27 @@ using BoxStore = std::vector<Box, HugePageAllocator<Box>>;
 
 // Where one thread writes the boxes it settles, in the order it settles them.
 struct Journal {
-  std::array<BoxStore, 3> boxes;  // by Kind
+  std::array<BoxStore, 4> boxes;  // by Kind
   // Starts at one huge page per kind rather than growing through small ones.
   Journal() {
     for (BoxStore& b : boxes) b.reserve(kHugePage / sizeof(Box));
   }
 };
 
-enum Kind { kInner, kBoundary, kOuter };
+enum Kind { kInner, kBoundary, kOuter, kUnfinished };
 
 // The boxes one part of the paving produced, in the order it produced them:
 // a range of its thread's journal for each kind.
 struct Pieces {
   Journal* journal = nullptr;
-  std::array<std::size_t, 3> begin{}, end{};
-  Interval inner_volume{0.0}, boundary_volume{0.0};  // filled by finish
+  std::array<std::size_t, 4> begin{}, end{};
+  Interval inner_volume{0.0}, boundary_volume{0.0}, unfinished_volume{0.0};  // filled by finish
   std::size_t verifications = 0;
   std::size_t centre_evaluations = 0;
   std::size_t gradient_evaluations = 0;
 
   explicit Pieces(Journal& j) : journal(&j) {
-    for (int k = 0; k < 3; ++k) begin[k] = end[k] = j.boxes[k].size();
+    for (int k = 0; k < 4; ++k) begin[k] = end[k] = j.boxes[k].size();
   }
 
   void count(const BoxKnowledge::Work& work) {
@@ -113,6 +113,7 @@ struct Pieces {
 
   void add(Verdict v, const Box& b) { journal->boxes[kind(v)].push_back(b); }
   void add_boundary(const Box& b) { journal->boxes[kBoundary].push_back(b); }
+  void add_unfinished(const Box& b) { journal->boxes[kUnfinished].push_back(b); }
   static Kind kind(Verdict v) { return v == Verdict::Inside ? kInner : v == Verdict::Outside ? kOuter : kBoundary; }
 
   std::size_t size(Kind k) const { return end[k] - begin[k]; }
@@ -121,8 +122,11 @@ struct Pieces {
   // Closes the ranges and sums the volumes (outward rounded, in the order
   // the boxes were produced).
   void finish(int dim) {
-    for (int k = 0; k < 3; ++k) end[k] = journal->boxes[k].size();
-    inner_volume = boundary_volume = Interval(0.0);
+    for (int k = 0; k < 4; ++k) end[k] = journal->boxes[k].size();
+    inner_volume = boundary_volume = unfinished_volume = Interval(0.0);
+    for (std::size_t i = 0; i < size(kUnfinished); ++i) {
+      unfinished_volume = unfinished_volume + measure_enclosure(data(kUnfinished)[i], dim);
+    }
     for (std::size_t i = 0; i < size(kInner); ++i) inner_volume = inner_volume + measure_enclosure(data(kInner)[i], dim);
     for (std::size_t i = 0; i < size(kBoundary); ++i) {
       boundary_volume = boundary_volume + measure_enclosure(data(kBoundary)[i], dim);
@@ -251,7 +255,8 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, cons
   std::size_t unspent = 0;
   while (!stack.empty()) {
     if (budget.stopped()) {
-      for (const Item& item : stack) out.add_boundary(item.box);  // undecided
+      // Not paved yet, so wider than epsilon in general: not boundary boxes.
+      for (const Item& item : stack) out.add_unfinished(item.box);
       break;
     }
     Item item = stack.back();
@@ -362,10 +367,11 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   head.finish(dim);
   std::vector<const Pieces*> all{&head};
   for (const Pieces& p : parts) all.push_back(&p);
-  Interval inner_volume(0.0), boundary_volume(0.0);
+  Interval inner_volume(0.0), boundary_volume(0.0), unfinished_volume(0.0);
   for (const Pieces* p : all) {
     inner_volume = inner_volume + p->inner_volume;
     boundary_volume = boundary_volume + p->boundary_volume;
+    unfinished_volume = unfinished_volume + p->unfinished_volume;
     result.verifications += p->verifications;
     result.centre_evaluations += p->centre_evaluations;
     result.gradient_evaluations += p->gradient_evaluations;
@@ -374,7 +380,9 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     gather(all, kInner, result.inner);
     gather(all, kBoundary, result.boundary);
     gather(all, kOuter, result.outer);
+    gather(all, kUnfinished, result.unfinished);
   });
+  result.unfinished_volume = unfinished_volume;
   result.inner_volume = inner_volume;
   result.boundary_volume = boundary_volume;
   result.termination = budget.stopped() ? budget.reason() : Termination::Converged;

@@ -138,9 +138,33 @@ dexcube_cli_test(pave_settings JSON
 dexcube_cli_test(pave_uranesx JSON
   ARGS pave ${SCN}/uranesx.toml --set task.accuracy=0.05
   CHECKS task==pave dimension==2 "inner_area>0" "boundary_area>0" "inner_volume>0")
-dexcube_cli_test(pave_time_limit JSON
-  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --time-limit 0.5
-  CHECKS "termination=~^(time_limit|converged)$" scenario.task.time_limit==0.5)
+# A limit that strikes is exit status 3, with the valid bounds written
+# (issue 10, item 4). At accuracy 0.0005 the paving takes far more than
+# 0.5 s.
+dexcube_cli_test(pave_time_limit JSON STATUS 3
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --time-limit 0.5
+  STDOUT "unfinished volume +[0-9.e-]+ +[(]enclosure"
+  CHECKS termination==time_limit scenario.task.time_limit==0.5 "inner_volume>0"
+         "boxes.unfinished>0" "unfinished_volume>0" "unfinished_max_width>0.0005"
+         "unfinished_volume_enclosure.1>0")
+# Converged: nothing unfinished.
+dexcube_cli_test(pave_converged_nothing_unfinished JSON
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
+  CHECKS termination==converged boxes.unfinished==0 unfinished_volume==0)
+dexcube_cli_test(pave_box_limit_status JSON STATUS 3
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.max_boxes=100
+  CHECKS termination==box_limit)
+dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: "
+  ARGS solve ${SCN}/orthoglide.toml --set task.max_boxes=100
+  CHECKS termination==box_limit "edge>0.5" "edge_upper>0.64395")
+dexcube_cli_test(sweep_box_limit_status JSON STATUS 3
+  STDOUT "0[.]20 +0[.]738462 .* box_limit\n.*5 of 5 rows did not converge"
+  ARGS solve ${SCN}/uranesx-sweep.toml --set task.max_boxes=50
+  CHECKS rows.4.termination==box_limit)
+dexcube_cli_test(sweep_converged_status JSON STATUS 0
+  STDOUT "0[.]20 +0[.]738462 .* converged\n.*every row converged or is empty"
+  ARGS solve ${SCN}/uranesx-sweep.toml
+  CHECKS rows.4.termination==converged)
 dexcube_cli_test(solve_pave JSON
   ARGS solve ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
   CHECKS task==pave termination==converged)

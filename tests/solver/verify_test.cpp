@@ -272,7 +272,20 @@ TEST_CASE("a time limit still returns a sound paving", "[pave]") {
   double sigma = 0;
   const double mc = monte_carlo_measure(*ortho, kPaper, opt.region, 100000, sigma);
   CHECK(r.inner_volume.sup() <= mc + 4 * sigma);
-  CHECK(mc - 4 * sigma <= (r.inner_volume + r.boundary_volume).sup());
+  CHECK(mc - 4 * sigma <= (r.inner_volume + r.boundary_volume + r.unfinished_volume).sup());
+  // Boundary boxes keep their promise, no wider than epsilon; what the
+  // limit left unpaved is reported apart (issue 10, item 5).
+  double widest_boundary = 0.0;
+  for (const Box& b : r.boundary) widest_boundary = std::max(widest_boundary, max_width(b, 3));
+  CHECK(widest_boundary <= opt.epsilon);
+  CHECK_FALSE(r.unfinished.empty());
+  double widest_unfinished = 0.0;
+  for (const Box& b : r.unfinished) widest_unfinished = std::max(widest_unfinished, max_width(b, 3));
+  CHECK(widest_unfinished > opt.epsilon);
+  // inner, boundary, outer and unfinished boxes tile the region.
+  Interval total = r.inner_volume + r.boundary_volume + r.unfinished_volume;
+  for (const Box& b : r.outer) total = total + measure_enclosure(b, 3);
+  CHECK(contains(total, 8.0));
 }
 
 TEST_CASE("Outside is proven where a determinant changes sign inside the box", "[verify]") {

@@ -2,11 +2,13 @@
 // (paper §4.2).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "dexcube/pave.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "../figures/figure_files.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
 #include "task.hpp"
@@ -31,6 +33,12 @@ std::string region_text(const Box& region, int dim) {
     out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
   }
   return out;
+}
+
+double max_unfinished_width(const std::vector<Box>& boxes, int dim) {
+  double w = 0.0;
+  for (const Box& b : boxes) w = std::max(w, max_width(b, dim));
+  return w;
 }
 
 }  // namespace
@@ -74,8 +82,15 @@ nlohmann::json run_pave(const TaskContext& ctx) {
              r.inner_volume.inf(), r.inner_volume.inf(), r.inner_volume.sup());
   fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
              r.boundary_volume.inf(), r.boundary_volume.inf(), r.boundary_volume.sup());
-  fmt::print(ctx.report, "  boxes: {} inner, {} boundary, {} outer\n", r.inner.size(),
-             r.boundary.size(), r.outer.size());
+  if (!r.unfinished.empty()) {
+    fmt::print(ctx.report, "  unfinished {:<4} {:.6g}  (enclosure [{:.17g}, {:.17g}]; boxes not paved when the limit "
+               "struck, up to {:.6g} wide)\n",
+               measure, r.unfinished_volume.inf(), r.unfinished_volume.inf(), r.unfinished_volume.sup(),
+               max_unfinished_width(r.unfinished, dim));
+  }
+  fmt::print(ctx.report, "  boxes: {} inner, {} boundary (no wider than {}), {} outer{}\n", r.inner.size(),
+             r.boundary.size(), s.task.accuracy->literal, r.outer.size(),
+             r.unfinished.empty() ? std::string() : fmt::format(", {} unfinished", r.unfinished.size()));
   fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}\n",
              to_string(r.termination), r.verifications, r.seconds, r.threads,
              r.threads == 1 ? "" : "s");
@@ -96,7 +111,17 @@ nlohmann::json run_pave(const TaskContext& ctx) {
     out["boundary_area"] = r.boundary_volume.inf();
     out["boundary_area_enclosure"] = to_json(r.boundary_volume);
   }
-  out["boxes"] = {{"inner", r.inner.size()}, {"boundary", r.boundary.size()}, {"outer", r.outer.size()}};
+  out["unfinished_volume"] = r.unfinished_volume.inf();
+  out["unfinished_volume_enclosure"] = to_json(r.unfinished_volume);
+  if (dim == 2) {
+    out["unfinished_area"] = r.unfinished_volume.inf();
+    out["unfinished_area_enclosure"] = to_json(r.unfinished_volume);
+  }
+  out["unfinished_max_width"] = max_unfinished_width(r.unfinished, dim);
+  out["boxes"] = {{"inner", r.inner.size()},
+                  {"boundary", r.boundary.size()},
+                  {"outer", r.outer.size()},
+                  {"unfinished", r.unfinished.size()}};
   out["termination"] = to_string(r.termination);
   out["settings"] = {{"peel", options.peel}, {"refresh_final", options.refresh_final}, {"forecast", options.forecast}};
   out["stats"] = {{"seconds", r.seconds},
@@ -108,8 +133,18 @@ nlohmann::json run_pave(const TaskContext& ctx) {
     out["inner_boxes"] = box_list(r.inner, dim);
     out["boundary_boxes"] = box_list(r.boundary, dim);
     out["outer_boxes"] = box_list(r.outer, dim);
+    out["unfinished_boxes"] = box_list(r.unfinished, dim);
   }
-  draw_figures(ctx, &r, std::nullopt);
+  if (r.unfinished.empty() || ctx.figures == nullptr || !ctx.figures->any()) {
+    draw_figures(ctx, &r, std::nullopt);
+  } else {
+    // The figures have three kinds of box; an unfinished box is drawn as
+    // a boundary box (undecided), and the summary says so.
+    PaveResult drawn = r;
+    drawn.boundary.insert(drawn.boundary.end(), r.unfinished.begin(), r.unfinished.end());
+    fmt::print(ctx.report, "  figures: the {} unfinished boxes are drawn as boundary boxes\n", r.unfinished.size());
+    draw_figures(ctx, &drawn, std::nullopt);
+  }
   return out;
 }
 

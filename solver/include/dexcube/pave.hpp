@@ -48,8 +48,13 @@ struct PaveResult {
   std::vector<Box> inner;
   std::vector<Box> boundary;
   std::vector<Box> outer;
-  Interval inner_volume;     // sum of inner boxes, outward rounded
-  Interval boundary_volume;  // sum of boundary boxes, outward rounded
+  // Boxes a time or box limit left unpaved (empty when Converged): any
+  // width, undecided, so neither boundary boxes (no wider than epsilon)
+  // nor decided. The dextrous set lies in inner + boundary + unfinished.
+  std::vector<Box> unfinished;
+  Interval inner_volume;       // sum of inner boxes, outward rounded
+  Interval boundary_volume;    // sum of boundary boxes, outward rounded
+  Interval unfinished_volume;  // sum of unfinished boxes, outward rounded
   std::size_t verifications = 0;         // boxes verified
   std::size_t centre_evaluations = 0;    // of which: rigorous centre values
   std::size_t gradient_evaluations = 0;  //   and gradient enclosures over the box
