@@ -70,27 +70,46 @@ endforeach()
 
 # ---- verify -------------------------------------------------------------------
 # The paper's Orthoglide cube (edge 0.644 at 0.086, 0.086, 0.086, §4.4),
-# slightly shrunk: proven inside by bisecting it.
+# slightly shrunk: proven inside by bisecting it (the default; --bisect is
+# its explicit name).
 dexcube_cli_test(verify_orthoglide_paper_cube JSON
   ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 --bisect
-  CHECKS task==verify verdict==inside method==certify_inside mechanism.name==orthoglide
+  CHECKS task==verify verdict==inside method==prove_cube mechanism.name==orthoglide
          mechanism.dimension==3 center_literal.0==0.086 edge_literal==0.64 edge==0.64
-         scenario.reference.edge==0.644 criteria.psi.0==0.5 "stats.verifications>0")
+         scenario.reference.edge==0.644 criteria.psi.0==0.5 "stats.verifications>0"
+         "stats.inside_pieces>0" stats.outside_pieces==0 termination==converged)
+dexcube_cli_test(verify_default_bisects JSON
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64
+  CHECKS verdict==inside method==prove_cube "stats.verifications>1")
 # One verification of the same cube may fail to decide, never say outside.
 dexcube_cli_test(verify_orthoglide_paper_cube_single JSON
-  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64
-  CHECKS method==verify "verdict=~^(inside|unknown)$")
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 --single
+  CHECKS method==verify "verdict=~^(inside|unknown)$" stats.verifications==1)
+dexcube_cli_test(error_single_and_bisect NO_OUTPUT STATUS 2 STDERR "--single"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single --bisect)
 # The same cube through preset = "custom" and `solve` (task.kind = verify).
 dexcube_cli_test(solve_custom_orthoglide_cube JSON
   ARGS solve ${DATA}/custom-orthoglide.toml
-  CHECKS task==verify mechanism.preset==custom "verdict=~^(inside|unknown)$")
-# Edge 1.2 at the origin reaches corners that are not dextrous: never inside.
+  CHECKS task==verify mechanism.preset==custom verdict==inside)
+# Edge 1.2 at the origin holds the dextrous origin and corners that are not
+# dextrous: not inside, and not outside either (issue 10: the bisection used
+# to call this outside).
 dexcube_cli_test(verify_orthoglide_big_cube JSON
-  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2
-  CHECKS "verdict=~^(outside|unknown)$")
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2 --single
+  CHECKS "verdict=~^(not_inside|unknown)$")
 dexcube_cli_test(verify_orthoglide_big_cube_bisect JSON
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 1.2 --bisect
-  CHECKS "verdict=~^(outside|unknown)$")
+  CHECKS verdict==not_inside "witness.point.0=~^-?[0-9]" termination==converged "stats.verifications<1000")
+# The issue's example: psi in [0.5, 1.5], a cube around the isotropic origin
+# that reaches past psi_max. The witness is a point of the cube whose thin
+# box is proven outside, and its psi are shown.
+dexcube_cli_test(verify_not_inside_witness JSON
+  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.e]+, [-0-9.e]+, [-0-9.e]+[)]: psi = "
+  ARGS verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]" --center 0.06965,0.06965,0.06965
+       --edge 0.4645
+  CHECKS verdict==not_inside witness.thin_box_verdict==outside witness.in_cylinders==ON
+         "witness.point.0>-0.163" "witness.point.0<0.303" "witness.point.2>-0.163"
+         "witness.point.2<0.303" "witness.psi.2>1.5" stats.center_dextrous==ON "stats.outside_pieces>0")
 # A cube wholly outside the workspace.
 dexcube_cli_test(verify_orthoglide_far_cube JSON
   ARGS verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5
@@ -119,9 +138,33 @@ dexcube_cli_test(pave_settings JSON
 dexcube_cli_test(pave_uranesx JSON
   ARGS pave ${SCN}/uranesx.toml --set task.accuracy=0.05
   CHECKS task==pave dimension==2 "inner_area>0" "boundary_area>0" "inner_volume>0")
-dexcube_cli_test(pave_time_limit JSON
-  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --time-limit 0.5
-  CHECKS "termination=~^(time_limit|converged)$" scenario.task.time_limit==0.5)
+# A limit that strikes is exit status 3, with the valid bounds written
+# (issue 10, item 4). At accuracy 0.0005 the paving takes far more than
+# 0.5 s.
+dexcube_cli_test(pave_time_limit JSON STATUS 3
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --time-limit 0.5
+  STDOUT "unfinished volume +[0-9.e-]+ +[(]enclosure"
+  CHECKS termination==time_limit scenario.task.time_limit==0.5 "inner_volume>0"
+         "boxes.unfinished>0" "unfinished_volume>0" "unfinished_max_width>0.0005"
+         "unfinished_volume_enclosure.1>0")
+# Converged: nothing unfinished.
+dexcube_cli_test(pave_converged_nothing_unfinished JSON
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
+  CHECKS termination==converged boxes.unfinished==0 unfinished_volume==0)
+dexcube_cli_test(pave_box_limit_status JSON STATUS 3
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.max_boxes=100
+  CHECKS termination==box_limit)
+dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: "
+  ARGS solve ${SCN}/orthoglide.toml --set task.max_boxes=100
+  CHECKS termination==box_limit "edge>0.5" "edge_upper>0.64395")
+dexcube_cli_test(sweep_box_limit_status JSON STATUS 3
+  STDOUT "0[.]20 +0[.]738462 .* box_limit\n.*5 of 5 rows did not converge"
+  ARGS solve ${SCN}/uranesx-sweep.toml --set task.max_boxes=50
+  CHECKS rows.4.termination==box_limit)
+dexcube_cli_test(sweep_converged_status JSON STATUS 0
+  STDOUT "0[.]20 +0[.]738462 .* converged\n.*every row converged or is empty"
+  ARGS solve ${SCN}/uranesx-sweep.toml
+  CHECKS rows.4.termination==converged)
 dexcube_cli_test(solve_pave JSON
   ARGS solve ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
   CHECKS task==pave termination==converged)
@@ -133,7 +176,7 @@ dexcube_cli_test(solve_orthoglide JSON
   CHECKS task==largest_cube method==certified certified==ON dimension==3 termination==converged
          edge>0.64295 edge<0.64396 edge_upper>0.64395 edge_upper<0.64496
          center.0>0.08 center.0<0.093 exact_cylinder_check.inside==ON
-         reference.verdict=~bracket|above)
+         reference.verdict=~bracket|above reference.applicable==ON)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
@@ -144,7 +187,27 @@ dexcube_cli_test(solve_uranesx JSON
 dexcube_cli_test(solve_uranesx_sweep JSON
   ARGS solve ${SCN}/uranesx-sweep.toml
   CHECKS task==sweep rows.0.edge>0.51848 rows.0.edge_upper<0.52050 rows.0.paper_edge==0.51
+         rows.0.paper_applicable==ON
          rows.4.edge>0.32306 rows.4.edge_upper<0.32507 rows.4.value_literal==48/65)
+# A reference belongs to the problem it was given for (the file's own
+# mechanism, criteria and region); when an override changes that problem it
+# is reported as not applicable, with what differs (issue 10, item 2).
+dexcube_cli_test(solve_reference_other_machine JSON
+  STDOUT "paper: not applicable [(]mechanism[.]leg_length differs: 400 vs 1[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=400
+  CHECKS reference.applicable==OFF "reference.verdict==not applicable (mechanism.leg_length differs: 400 vs 1)"
+         "reference.differs.0==mechanism.leg_length differs: 400 vs 1")
+# The same values written differently are the same problem (2 vs 2.0).
+dexcube_cli_test(solve_reference_same_problem JSON
+  STDOUT "paper: edge 0[.]644 [(]within the certified bracket[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set criteria.psi=[0.5,2] --set mechanism.units=mm
+  CHECKS reference.applicable==ON reference.verdict=~bracket)
+dexcube_cli_test(sweep_reference_other_region JSON
+  STDOUT "paper: not applicable [(]task[.]region differs: .*vs unset[)]"
+  ARGS solve ${SCN}/uranesx-sweep.toml "--set" "task.region=[[-0.3,0.3],[-0.3,0.3]]" --set "sweep.offsets=[0,0.05]"
+       --set "sweep.paper=[0.51,0.47]" "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0179,-0.0022]]"
+  CHECKS rows.0.paper_applicable==OFF rows.1.paper_applicable==OFF rows.0.paper_edge==0.51
+         "rows.1.paper_differs.0=~^task[.]region differs")
 dexcube_cli_test(solve_empty_region JSON
   ARGS solve ${SCN}/orthoglide.toml --set "task.region=[[0.95,1],[0.95,1],[-0.05,0.05]]"
   CHECKS termination==empty edge==0)
@@ -206,3 +269,28 @@ dexcube_cli_test(error_unknown_option STATUS 2 STDERR "^dexcube: error: .*--frob
   ARGS pave ${SCN}/orthoglide.toml --frobnicate)
 dexcube_cli_test(error_unwritable_output STATUS 2 STDERR "cannot create the result file"
   ARGS pave ${SCN}/orthoglide.toml --json ${DEXCUBE_CLI_DIR}/no-such-dir/out.json)
+
+# ---- a sweep row is the solve with the corresponding --set (issue 10) ---------
+# One case per parameter a sweep accepts (sweep.parameter), each with rows
+# that must differ from each other; one thread, so both runs take the same
+# path.
+function(dexcube_sweep_equality_test name scenario)
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_COMMAND} -DDISTINCT=ON -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_equals_set.cmake
+            -- $<TARGET_FILE:dexcube> ${scenario} --threads 1 ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300)
+endfunction()
+# The custom machine's default leg length, which its legs take (the bug:
+# every row was the unswept solve, 0.643826).
+dexcube_sweep_equality_test(sweep_equals_set_custom_leg_length ${DATA}/custom-sweep.toml)
+dexcube_sweep_equality_test(sweep_equals_set_orthoglide_leg_length ${SCN}/orthoglide.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [0.9, 1.1]}")
+dexcube_sweep_equality_test(sweep_equals_set_uranesx_base_radius ${SCN}/uranesx-sweep.toml
+  "--set" "sweep.offsets=[0,0.1]" "--set" "sweep.paper=[0.51,0.42]"
+  "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0225,-0.0031]]")
+dexcube_sweep_equality_test(sweep_equals_set_uranesx_platform_radius ${SCN}/uranesx.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.platform_radius', values = ['3/26', '1/10']}")
+dexcube_cli_test(sweep_custom_leg_length JSON
+  ARGS solve ${DATA}/custom-sweep.toml
+  CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160
+         rows.1.value_literal==1.2 rows.1.edge>0.7721 rows.1.edge<0.7735)

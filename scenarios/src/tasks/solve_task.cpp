@@ -132,6 +132,22 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
              r.stats.threads == 1 ? "" : "s");
 }
 
+std::string joined(const std::vector<std::string>& parts) {
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+  return out;
+}
+
+// Where the paper's value stands against the certified bracket, or why it
+// does not apply to this problem.
+std::string reference_verdict(const Reference& ref, double edge, double edge_upper) {
+  if (!ref.applies()) return "not applicable (" + joined(ref.differs) + ")";
+  const double paper = nearest_double(*ref.edge);
+  return paper > edge_upper ? "above the proven upper bound"
+         : paper < edge     ? "below the certified edge"
+                            : "within the certified bracket";
+}
+
 void add_reference(nlohmann::json& out, const Scenario& s, double edge, double edge_upper) {
   if (!s.reference || !s.reference->edge) return;
   const double paper = nearest_double(*s.reference->edge);
@@ -141,10 +157,9 @@ void add_reference(nlohmann::json& out, const Scenario& s, double edge, double e
     for (const Real& x : s.reference->center) c.push_back(nearest_double(x));
     ref["center"] = c;
   }
-  // Where the paper's value stands against the certified bracket.
-  ref["verdict"] = paper > edge_upper ? "above the proven upper bound"
-                   : paper < edge ? "below the certified edge"
-                                  : "within the certified bracket";
+  ref["applicable"] = s.reference->applies();
+  ref["differs"] = s.reference->differs;
+  ref["verdict"] = reference_verdict(*s.reference, edge, edge_upper);
   out["reference"] = ref;
 }
 
@@ -199,8 +214,12 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   for (const auto& [k, v] : fields.items()) out[k] = v;
   add_reference(out, s, r.edge, r.edge_upper);
   if (out.contains("reference")) {
-    fmt::print(ctx.report, "  paper: edge {} ({})\n", s.reference->edge->literal,
-               out["reference"]["verdict"].get<std::string>());
+    if (s.reference->applies()) {
+      fmt::print(ctx.report, "  paper: edge {} ({})\n", s.reference->edge->literal,
+                 out["reference"]["verdict"].get<std::string>());
+    } else {
+      fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
+    }
   }
   draw_figures(ctx, nullptr, cube_figure(r));
   return out;
@@ -217,10 +236,12 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
              s.model->name(), sweep.parameter, points.size(), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
   const char* given_name = sweep.offsets ? "offset" : "value";
-  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}\n", given_name, "value",
-             "center", "edge", "edge_upper", "paper", "time (s)");
+  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_name, "value",
+             "center", "edge", "edge_upper", "paper", "time (s)", "termination");
+  std::size_t limited = 0;  // rows stopped by a time or box limit
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
+  std::vector<std::string> not_applicable;  // why the paper column does not apply
   std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
   for (std::size_t n = 0; n < points.size(); ++n) {
     const Scenario& p = points[n];
@@ -231,10 +252,17 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     row["value"] = nearest_double(sweep.values[n]);
     row["value_literal"] = sweep.values[n].literal;
     row[given_name] = nearest_double(sweep.given[n]);
+    // The paper's value at this point, when it belongs to this problem.
     std::optional<double> paper;
-    if (n < sweep.paper.size()) {
-      paper = nearest_double(sweep.paper[n]);
-      row["paper_edge"] = *paper;
+    if (p.reference && p.reference->edge && n < sweep.paper.size()) {
+      row["paper_edge"] = nearest_double(*p.reference->edge);
+      row["paper_applicable"] = p.reference->applies();
+      if (p.reference->applies()) {
+        paper = nearest_double(*p.reference->edge);
+      } else {
+        row["paper_differs"] = p.reference->differs;
+        not_applicable = p.reference->differs;
+      }
     }
     if (n < sweep.paper_centers.size()) {
       nlohmann::json c = nlohmann::json::array();
@@ -242,10 +270,12 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       row["paper_center"] = c;
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}\n",
+    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
                sweep.given[n].literal, nearest_double(sweep.values[n]),
                found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
-               paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds);
+               paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
+               to_string(r.termination));
+    if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit) ++limited;
     csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
                        sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0]) : "",
                        found ? fmt::format("{:.17g}", r.center[1]) : "",
@@ -254,6 +284,15 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
+  }
+  if (!not_applicable.empty()) {
+    fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
+  }
+  if (limited > 0) {
+    fmt::print(ctx.report, "  {} of {} rows did not converge (stopped by task.time_limit or task.max_boxes): "
+               "their [edge, edge_upper] are valid but wider than the accuracy\n", limited, points.size());
+  } else {
+    fmt::print(ctx.report, "  every row converged or is empty\n");
   }
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
