@@ -142,6 +142,8 @@ double radius_inf(const Box& b, int dim) {
 
 // Distinct contact places kept for pair certificates.
 constexpr std::size_t kMaxContacts = 12;
+// Partners tried per box, the farthest from its own contact first.
+constexpr std::size_t kPairTries = kMaxContacts;
 
 // Largest open list kept: about 100 bytes a node, so under 200 MB.
 constexpr std::size_t kMaxOpen = 1'800'000;
@@ -501,8 +503,17 @@ class Search {
       if (out.has_contact && ub > drop_at && e.hi < drop_at && have_lower) {
         const double h_t = drop_at;
         const ContactForm own = contact_form(node.box, m, h_t, out.contact);
-        for (std::size_t j = 0; own.ok && j < contact_count; ++j) {
-          const ContactForm other = contact_form(node.box, m, h_t, contacts_[j]);
+        // The partner of a ridge lies across the cube: farthest places first.
+        std::array<std::pair<double, std::size_t>, kMaxContacts> order{};
+        for (std::size_t j = 0; j < contact_count; ++j) {
+          double d = 0.0;
+          for (int k = 0; k < dim_; ++k) d = std::max(d, std::fabs(contacts_[j][k] - out.contact[k]));
+          order[j] = {-d, j};
+        }
+        std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(contact_count));
+        const std::size_t tries = std::min<std::size_t>(contact_count, kPairTries);
+        for (std::size_t t = 0; own.ok && t < tries; ++t) {
+          const ContactForm other = contact_form(node.box, m, h_t, contacts_[order[t].second]);
           ++out.verifications;
           if (other.ok && pair_certificate(node.box, m, own, other)) {
             ub = h_t;
