@@ -2,7 +2,7 @@
 // the UraneSX rows of the paper's Table 1, the two local solvers, and the
 // evidence for docs/results.md (certified cubes, refuting witnesses).
 //
-//   largest_cube_bench [--runs N] [--quick]
+//   largest_cube_bench [--runs N] [--quick] [--only threads|local]
 //
 // Each timing is the median of N runs (default 5). Prints Markdown tables.
 #include <algorithm>
@@ -20,6 +20,7 @@
 #include "dexcube/local/local_search.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
+#include "robustness_problems.hpp"
 
 using namespace dexcube;
 
@@ -99,12 +100,17 @@ void paper_check(const Mechanism& mech, const Point& c, double edge) {
 int main(int argc, char** argv) {
   int runs = 5;
   bool quick = false;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--quick")) quick = true;
+    if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
   }
+  // One section alone (accuracy, threads, table1, local, evidence), or all.
+  auto want = [&](const char* section) { return only.empty() || only == section; };
   const auto orthoglide = make_mechanism(orthoglide_spec("1"));
 
+  if (want("accuracy")) {
   std::printf("## Orthoglide, psi in [0.5, 2]: accuracy and threads (median of %d runs)\n\n", runs);
   std::printf("| accuracy | threads | wall s | cpu s | boxes | verifications | witnesses | local solves | edge | edge_upper |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -120,6 +126,32 @@ int main(int argc, char** argv) {
     }
   }
 
+  }
+
+  // The problems of bench/robustness_problems.hpp that take the most centre
+  // boxes at accuracy 1e-5 (docs/performance.md, "Robustness"): where a
+  // second thread has work to share.
+  if (want("threads")) {
+  std::printf("\n## Hard cases, accuracy 1e-5: one thread against two (median of %d runs)\n\n", runs);
+  std::printf("| problem | boxes | s (1 thr) | s (2 thr) | speed-up | edge | edge_upper |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const char* name : {"og-psi0.3-5", "og-psi0.3-4", "rand-34"}) {
+    for (const bench::RobustnessProblem& p : bench::robustness_problems()) {
+      if (p.name != name) continue;
+      const auto mech = make_mechanism(p.spec());
+      LargestCubeOptions o{.accuracy = 1e-5, .region = p.region, .threads = 1};
+      const Timed t1 = timed(*mech, p.criteria(), o, runs);
+      o.threads = 2;
+      const Timed t2 = timed(*mech, p.criteria(), o, runs);
+      std::printf("| %s | %zu | %.3f | %.3f | %.2f | %.7f | %.7f |\n", name, t2.result.stats.boxes,
+                  t1.median_seconds, t2.median_seconds, t1.median_seconds / t2.median_seconds,
+                  t2.result.edge, t2.result.edge_upper);
+    }
+  }
+
+  }
+
+  if (want("table1")) {
   std::printf("\n## UraneSX, Table 1 rows (L = 1, r = 3/26, R' = 7/13 + lambda), accuracy 1e-4\n\n");
   std::printf("| lambda | paper edge | paper centre | dexcube [edge, edge_upper] | dexcube centre | s (1 thr) | s (2 thr) | boxes |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -140,6 +172,9 @@ int main(int argc, char** argv) {
   }
   std::printf("\nAll five rows: %.3f s with 1 thread, %.3f s with 2 threads.\n", total1, total2);
 
+  }
+
+  if (want("local")) {
   std::printf("\n## Local solver for the proposals (accuracy 1e-3, 1 thread, median of %d runs)\n\n", runs);
   std::printf("| machine | local | seconds | local solves | edge | edge_upper |\n|---|---|---|---|---|---|\n");
   {
@@ -161,6 +196,9 @@ int main(int argc, char** argv) {
     }
   }
 
+  }
+
+  if (!want("evidence")) return 0;
   std::printf("\n## Evidence for docs/results.md (accuracy 1e-5)\n\n");
   {
     const LargestCubeResult r = largest_cube(*orthoglide, kPsi, {.accuracy = 1e-5});
