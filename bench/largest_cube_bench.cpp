@@ -184,18 +184,49 @@ int main(int argc, char** argv) {
       std::printf("| uranesx λ=0 | %s | %.3f | %zu | %.6f | %.6f |\n", to_string(ls), t.median_seconds,
                   t.result.stats.local_solves, t.result.edge, t.result.edge_upper);
     }
-    // One local max-min solve each from the origin (the Orthoglide's
-    // proposal problem): Ipopt needs far more evaluations there.
-    for (local::Backend b : {local::Backend::Nlopt, local::Backend::Ipopt}) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const local::LocalCube lc = local::local_largest_cube(
-          *orthoglide, kPsi, {0.0, 0.0, 0.0}, {b, orthoglide->workspace_bounds()});
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("| orthoglide, one local solve from 0 | %s | %.4f | 1 | %.9f | (%zu evaluations) |\n",
-                  b == local::Backend::Ipopt ? "ipopt" : "nlopt", s, 2.0 * lc.half_edge, lc.evaluations);
+    // Local max-min solves alone, from the same 27 starts (a 3^dim grid of
+    // width 0.2 about the certified centre) with each backend: the median
+    // time of one solve and the median edge it proposes.
+    struct Machine {
+      const char* name;
+      const Mechanism* mech;
+      Point centre;
+    };
+    const Machine machines[] = {{"orthoglide", orthoglide.get(), {0.086, 0.086, 0.086}},
+                                {"uranesx", uranesx.get(), {-0.013, 0.0, 0.0}}};
+    std::printf("\n| machine | local | median ms per solve | median proposed edge | evaluations |\n|---|---|---|---|---|\n");
+    for (const Machine& m : machines) {
+      const int dim = m.mech->dimension();
+      std::vector<Point> starts;
+      for (int i = 0; i < (dim == 3 ? 27 : 9); ++i) {
+        Point p = m.centre;
+        int r = i;
+        for (int k = 0; k < dim; ++k, r /= 3) p[k] += 0.1 * (r % 3 - 1);
+        starts.push_back(p);
+      }
+      std::array<double, 2> ms_per{};
+      for (local::Backend b : {local::Backend::Nlopt, local::Backend::Ipopt}) {
+        std::vector<double> times, edges, evals;
+        for (const Point& p : starts) {
+          std::vector<double> each;
+          local::LocalCube lc;
+          for (int run = 0; run < std::max(1, runs / 2); ++run) {
+            const auto t0 = std::chrono::steady_clock::now();
+            lc = local::local_largest_cube(*m.mech, kPsi, p, {b, m.mech->workspace_bounds()});
+            each.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+          }
+          times.push_back(median(each));
+          edges.push_back(2.0 * lc.half_edge);
+          evals.push_back(static_cast<double>(lc.evaluations));
+        }
+        const bool ipopt = b == local::Backend::Ipopt;
+        ms_per[ipopt ? 1 : 0] = 1e3 * median(times);
+        std::printf("| %s | %s | %.3f | %.6f | %.0f |\n", m.name, ipopt ? "ipopt" : "nlopt", 1e3 * median(times),
+                    median(edges), median(evals));
+      }
+      std::printf("| %s | ipopt / nlopt | %.1f | | |\n", m.name, ms_per[1] / ms_per[0]);
     }
   }
-
   }
 
   if (!want("evidence")) return 0;

@@ -106,10 +106,16 @@ NlpSolution solve_with_ipopt(const NlpProblem& problem, std::vector<double> x0) 
   set_str(p, "sb", "yes");
   set_str(p, "hessian_approximation", "limited-memory");
   set_str(p, "mu_strategy", "adaptive");
-  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-10);
-  AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-11);
-  AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-8);
-  AddIpoptIntOption(p, const_cast<char*>("acceptable_iter"), 5);
+  AddIpoptNumOption(p, const_cast<char*>("tol"), 1e-9);
+  AddIpoptNumOption(p, const_cast<char*>("constr_viol_tol"), 1e-10);
+  AddIpoptNumOption(p, const_cast<char*>("acceptable_tol"), 1e-7);
+  AddIpoptIntOption(p, const_cast<char*>("acceptable_iter"), 3);
+  // Each exchange step starts at the previous solution, on the constraints'
+  // boundary: keep it there instead of pushing it into the interior.
+  AddIpoptNumOption(p, const_cast<char*>("bound_push"), 1e-6);
+  AddIpoptNumOption(p, const_cast<char*>("bound_frac"), 1e-6);
+  AddIpoptNumOption(p, const_cast<char*>("mu_init"), 1e-3);
+  set_str(p, "nlp_scaling_method", "none");
   AddIpoptIntOption(p, const_cast<char*>("max_iter"), std::max(10, problem.max_evaluations / 8));
   double f = 0.0;
   std::vector<double> g(static_cast<std::size_t>(problem.m));
