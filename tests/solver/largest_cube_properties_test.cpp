@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dexcube/largest_cube.hpp"
+#include "dexcube/local/local_search.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
 
@@ -124,5 +125,24 @@ TEST_CASE("a search that starts outside W still finds the square", "[largest_cub
     require_converged(r, 1e-3);
     CHECK(r.edge > 0.05);
     CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 2), criteria).verdict == Verdict::Inside);
+  }
+}
+
+TEST_CASE("the local max-min solve leaves a non-smooth start", "[largest_cube][local]") {
+  // From the origin of the Orthoglide every corner of the cube lies on a
+  // symmetry axis, where two singular values are equal: the eigenvalue
+  // margins are not differentiable there, and SLSQP on them used to stop
+  // where it started (edges 0.324 and 0.246). The pencil invariants are
+  // polynomials and carry it to the optimum's neighbourhood.
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  struct Case {
+    const char *lo, *hi;
+    double at_least;  // below the certified optimum, above the old stall
+  };
+  for (const Case& c : {Case{"0.5", "1.5", 0.45}, Case{"0.8", "2.5", 0.35}}) {
+    INFO("psi [" << c.lo << ", " << c.hi << "]");
+    const local::LocalCube lc = local::local_largest_cube(*mech, psi_between(c.lo, c.hi), {0.0, 0.0, 0.0},
+                                                          {local::Backend::Nlopt, mech->workspace_bounds()});
+    CHECK(2.0 * lc.half_edge > c.at_least);
   }
 }

@@ -125,6 +125,50 @@ double margin_value(const Mechanism& mech, const Criteria& criteria, const Point
   return std::min(std::log(l0) - log_lo, log_hi - std::log(l2));
 }
 
+PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  PencilInvariants out;
+  const Vec3<DualD> x{DualD::variable(p[0], 0), DualD::variable(p[1], 1), DualD::variable(p[2], 2)};
+  const LegGram<DualD> legs = mech.legs(x);
+  const auto lsq = mech.length_squared();
+  const int dim = mech.dimension();
+  int worst = 0;
+  for (int i = 1; i < 3; ++i) {
+    if (legs.clearance[i].v / mid(lsq[i]) < legs.clearance[worst].v / mid(lsq[worst])) worst = i;
+  }
+  if (!(legs.clearance[worst].v > 0.0)) {
+    // Outside a cylinder nothing is defined: a value below every feasible
+    // one that falls towards the cylinder.
+    for (int q = 0; q < 6; ++q) {
+      out.e[q] = -1.0 + legs.clearance[worst].v / mid(lsq[worst]);
+      for (int k = 0; k < dim; ++k) out.gradient[q][k] = legs.clearance[worst].d[k] / mid(lsq[worst]);
+    }
+    return out;
+  }
+  const double lo = 1.0 / (mid(criteria.psi_max) * mid(criteria.psi_max));
+  const double hi = 1.0 / (mid(criteria.psi_min) * mid(criteria.psi_min));
+  std::array<double, 3> lsq_d{mid(lsq[0]), mid(lsq[1]), mid(lsq[2])};
+  // D P D with D = diag(1 / L_i): entries of order one whatever the scale.
+  std::array<double, 3> scale{};
+  for (int i = 0; i < 3; ++i) scale[i] = 1.0 / std::sqrt(lsq_d[i]);
+  const Sym3<DualD> pencils[2] = {lower_pencil(legs, lsq_d, lo), upper_pencil(legs, lsq_d, hi)};
+  for (int j = 0; j < 2; ++j) {
+    const Sym3<DualD>& m = pencils[j];
+    const DualD s01(scale[0] * scale[1]), s02(scale[0] * scale[2]), s12(scale[1] * scale[2]);
+    const Sym3<DualD> n{m.a00 * DualD(scale[0] * scale[0]), m.a01 * s01, m.a02 * s02,
+                        m.a11 * DualD(scale[1] * scale[1]), m.a12 * s12, m.a22 * DualD(scale[2] * scale[2])};
+    // The coefficients of det(t I + P): all >= 0 iff P is semidefinite.
+    const DualD e1 = n.a00 + n.a11 + n.a22;
+    const DualD e2 = n.a00 * n.a11 - n.a01 * n.a01 + n.a00 * n.a22 - n.a02 * n.a02 + n.a11 * n.a22 - n.a12 * n.a12;
+    const DualD e3 = det(n);
+    const DualD* e[3] = {&e1, &e2, &e3};
+    for (int q = 0; q < 3; ++q) {
+      out.e[3 * j + q] = e[q]->v;
+      for (int k = 0; k < dim; ++k) out.gradient[3 * j + q][k] = e[q]->d[k];
+    }
+  }
+  return out;
+}
+
 WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Box& box,
                        Backend backend, bool fine, double good_enough, int descents) {
   const int dim = mech.dimension();
@@ -197,6 +241,106 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
   return best;
 }
 
+namespace {
+
+// Membership constraints of the exchange subproblem, written two ways: the
+// two log-eigenvalue margins (smooth where the extreme eigenvalues are
+// simple) or the six pencil invariants (smooth everywhere).
+enum class Formulation { Eigenvalues, Invariants };
+
+// The exchange method from (c, h) with the relative points `relative`;
+// returns the last cube and whether its worst point is dextrous.
+LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c, double h,
+                        std::vector<Point> relative, double h_max, const LocalCubeOptions& options,
+                        Formulation form) {
+  const int dim = mech.dimension();
+  const int per_point = form == Formulation::Eigenvalues ? 2 : 6;
+  LocalCube out;
+  for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
+    NlpProblem nlp;
+    nlp.n = dim + 1;
+    nlp.m = per_point * static_cast<int>(relative.size());
+    for (int k = 0; k < dim; ++k) {
+      nlp.lower.push_back(options.region[k].inf());
+      nlp.upper.push_back(options.region[k].sup());
+    }
+    nlp.lower.push_back(0.0);
+    nlp.upper.push_back(h_max);
+    nlp.max_evaluations = 200;
+    nlp.xtol_abs = 1e-13;
+    std::size_t evals = 0;
+    nlp.objective = [dim](const double* x, double* grad) {
+      if (grad != nullptr) {
+        for (int k = 0; k < dim; ++k) grad[k] = 0.0;
+        grad[dim] = -1.0;
+      }
+      return -x[dim];
+    };
+    nlp.constraints = [&](const double* x, double* g, double* jac) {
+      const int n = dim + 1;
+      std::array<double, 6> value{};
+      std::array<Point, 6> gradient{};
+      for (std::size_t q = 0; q < relative.size(); ++q) {
+        const Point& s = relative[q];
+        Point p = c;
+        for (int k = 0; k < dim; ++k) p[k] = x[k] + x[dim] * s[k];
+        if (form == Formulation::Eigenvalues) {
+          const SmoothMargins sm = smooth_margins(mech, criteria, p);
+          for (int j = 0; j < 2; ++j) {
+            value[j] = sm.g[j];
+            gradient[j] = sm.gradient[j];
+          }
+        } else {
+          const PencilInvariants pi = pencil_invariants(mech, criteria, p);
+          value = pi.e;
+          gradient = pi.gradient;
+        }
+        ++evals;
+        for (int j = 0; j < per_point; ++j) {
+          const std::size_t row = static_cast<std::size_t>(per_point) * q + static_cast<std::size_t>(j);
+          g[row] = -value[j];
+          if (jac != nullptr) {
+            double dh = 0.0;
+            for (int k = 0; k < dim; ++k) {
+              jac[row * n + k] = -gradient[j][k];
+              dh -= gradient[j][k] * s[k];
+            }
+            jac[row * n + dim] = dh;
+          }
+        }
+      }
+    };
+    std::vector<double> x0(c.begin(), c.begin() + dim);
+    x0.push_back(h);
+    const NlpSolution sol = solve(nlp, x0, options.backend);
+    out.evaluations += evals;
+    Point cn = c;
+    for (int k = 0; k < dim; ++k) cn[k] = sol.x[k];
+    const double hn = sol.x[dim];
+    // The inner problem is many tiny bound-constrained descents, where
+    // Ipopt's set-up cost per solve dominates: always SLSQP.
+    const WorstPoint worst =
+        worst_point(mech, criteria, cube_box(cn, hn, dim), Backend::Nlopt, exchange > 0);
+    out.evaluations += worst.evaluations;
+    if (worst.margin >= -kFeasible || hn <= 0.0) {
+      out.center = cn;
+      out.half_edge = hn;
+      out.converged = worst.margin >= -kFeasible;
+      return out;
+    }
+    c = cn;
+    h = hn;
+    Point s{0.0, 0.0, 0.0};
+    for (int k = 0; k < dim; ++k) s[k] = std::clamp((worst.point[k] - cn[k]) / hn, -1.0, 1.0);
+    relative.push_back(s);
+  }
+  out.center = c;
+  out.half_edge = h;
+  return out;
+}
+
+}  // namespace
+
 LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, const Point& start,
                              const LocalCubeOptions& options) {
   const int dim = mech.dimension();
@@ -236,78 +380,25 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
     }
     (ok ? h_ok : h_bad) = h;
   }
-  double h = h_ok;
 
-  for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
-    NlpProblem nlp;
-    nlp.n = dim + 1;
-    nlp.m = 2 * static_cast<int>(relative.size());
-    for (int k = 0; k < dim; ++k) {
-      nlp.lower.push_back(options.region[k].inf());
-      nlp.upper.push_back(options.region[k].sup());
-    }
-    nlp.lower.push_back(0.0);
-    nlp.upper.push_back(h_max);
-    nlp.max_evaluations = 200;
-    nlp.xtol_abs = 1e-13;
-    std::size_t evals = 0;
-    nlp.objective = [dim](const double* x, double* grad) {
-      if (grad != nullptr) {
-        for (int k = 0; k < dim; ++k) grad[k] = 0.0;
-        grad[dim] = -1.0;
-      }
-      return -x[dim];
-    };
-    nlp.constraints = [&](const double* x, double* g, double* jac) {
-      const int n = dim + 1;
-      for (std::size_t q = 0; q < relative.size(); ++q) {
-        const Point& s = relative[q];
-        Point p = c;
-        for (int k = 0; k < dim; ++k) p[k] = x[k] + x[dim] * s[k];
-        const SmoothMargins sm = smooth_margins(mech, criteria, p);
-        ++evals;
-        for (int j = 0; j < 2; ++j) {
-          const std::size_t row = 2 * q + static_cast<std::size_t>(j);
-          g[row] = -sm.g[j];
-          if (jac != nullptr) {
-            double dh = 0.0;
-            for (int k = 0; k < dim; ++k) {
-              jac[row * n + k] = -sm.gradient[j][k];
-              dh -= sm.gradient[j][k] * s[k];
-            }
-            jac[row * n + dim] = dh;
-          }
-        }
-      }
-    };
-    std::vector<double> x0(c.begin(), c.begin() + dim);
-    x0.push_back(h);
-    const NlpSolution sol = solve(nlp, x0, options.backend);
-    out.evaluations += evals;
-    Point cn = c;
-    for (int k = 0; k < dim; ++k) cn[k] = sol.x[k];
-    const double hn = sol.x[dim];
-    // The inner problem is many tiny bound-constrained descents, where
-    // Ipopt's set-up cost per solve dominates: always SLSQP.
-    const WorstPoint worst =
-        worst_point(mech, criteria, cube_box(cn, hn, dim), Backend::Nlopt, exchange > 0);
-    out.evaluations += worst.evaluations;
-    if (worst.margin >= -kFeasible || hn <= 0.0) {
-      out.center = cn;
-      out.half_edge = hn;
-      out.converged = worst.margin >= -kFeasible;
-      return out;
-    }
-    // Keep the last centre only if its cube is no worse than before.
-    c = cn;
-    h = hn;
-    Point s{0.0, 0.0, 0.0};
-    for (int k = 0; k < dim; ++k) s[k] = std::clamp((worst.point[k] - cn[k]) / hn, -1.0, 1.0);
-    relative.push_back(s);
+  // The eigenvalue margins first (fast where the optimum is smooth), then
+  // the invariants from where they stopped: at a non-smooth optimum, where
+  // SLSQP's linearisation of an eigenvalue at a multiple one is wrong and
+  // the first solve stalls, the polynomial form moves on.
+  LocalCube first = exchange_from(mech, criteria, c, h_ok, relative, h_max, options, Formulation::Eigenvalues);
+  first.evaluations += out.evaluations;
+  if (!(first.half_edge > 0.0)) return first;
+  LocalCube second =
+      exchange_from(mech, criteria, first.center, first.half_edge, relative, h_max, options, Formulation::Invariants);
+  second.evaluations += first.evaluations;
+  // The larger cube, even when the exchange ended before its worst point
+  // was dextrous (it is only a proposal: the certifier steps it down).
+  const bool better = second.half_edge > first.half_edge;
+  if (!better) {
+    first.evaluations = second.evaluations;
+    return first;
   }
-  out.center = c;
-  out.half_edge = h;
-  return out;
+  return second;
 }
 
 }  // namespace dexcube::local

@@ -31,6 +31,20 @@ struct SmoothMargins {
 
 SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
+// The criterion as six polynomials that stay smooth where eigenvalues
+// coincide (the non-smooth optima of the max-min problem, where psi_max is
+// active on two equal singular values): with D = diag(1 / L_i), D P_lo D
+// and D P_hi D are semidefinite iff the coefficients e1 (trace), e2 (sum of
+// the principal 2x2 minors) and e3 (determinant) of each are >= 0.
+// e[0..2] for P_lo, e[3..5] for P_hi. Outside a cylinder all six are
+// -1 + the most negative relative clearance.
+struct PencilInvariants {
+  std::array<double, 6> e{};
+  std::array<Point, 6> gradient{};
+};
+
+PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p);
+
 // min(g_lo, g_hi) alone, without derivatives.
 double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
@@ -64,7 +78,9 @@ struct LocalCube {
 };
 
 // The exchange method for the semi-infinite program
-//   max h  s.t.  g_j(c + h s) >= 0  for all s in [-1, 1]^dim, j = lo, hi,
+//   max h  s.t.  c + h s in W  for all s in [-1, 1]^dim,
+// each point's membership written as the six pencil invariants >= 0
+// (epigraph form, exact first derivatives by forward-mode AD),
 // started from `start`: solve the program over a finite set S of relative
 // points (corners, edge midpoints, face centres), add the worst point of
 // the cube found by worst_point(), repeat.
