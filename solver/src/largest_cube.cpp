@@ -239,12 +239,14 @@ class Search {
   // 16 tau that certify_inside() proves, or nothing; tau is accuracy / 16
   // (less for a cube smaller than the accuracy).
   Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications) const {
-    const double tau = std::min(options_.accuracy / 16.0, h / 64.0);
+    // Not closer to the guess than 1e-8 h: a cube that touches the boundary
+    // that closely costs the whole budget, whatever the accuracy asked.
+    const double tau = std::min(std::max(options_.accuracy / 16.0, 1e-8 * h), h / 64.0);
     double step = tau;
     Candidate out;
     for (int attempt = 0; attempt < 3; ++attempt, step *= 4.0) {
       const double try_h = h - step;
-      if (!(try_h > 0.0) || try_h <= floor) break;
+      if (!(try_h > 0.0) || try_h <= floor || out_of_time()) break;
       out.tried = true;
       const CertifyResult r =
           certify_split(cube_box(c, try_h, dim_), criteria_, options_.certify_budget);
@@ -478,7 +480,9 @@ class Search {
       e.w = m;
       e.hi = 0.0;
     } else {
-      const double tol = std::max(0.5 * r, options_.accuracy / 16.0);
+      // Never coarser than an eighth of the bound: an accuracy larger than
+      // the problem still brackets h* well enough to propose a cube.
+      const double tol = std::max(0.5 * r, std::min(options_.accuracy / 16.0, 0.125 * ub));
       double hint_lo = node.est_lo, hint_hi = node.est_hi;
       if (!(hint_lo >= 0.0)) hint_lo = kNaN;
       // A box that cannot be split is estimated once for all.
@@ -551,6 +555,10 @@ class Search {
   LargestCubeResult run();
 
  private:
+  bool out_of_time() const {
+    return options_.time_limit > 0.0 && seconds_since(t0_) > options_.time_limit;
+  }
+
   void finish_ranges(LargestCubeResult& result) const;
 
   const Mechanism& mech_;
@@ -563,6 +571,7 @@ class Search {
   int threads_;
   mutable tbb::task_arena arena_;
   double half_accuracy_;
+  Clock::time_point t0_ = Clock::now();
   std::array<Interval, 3> lsq_;
   Interval lambda_lo_, lambda_hi_;
   std::vector<Point> witnesses_;
@@ -573,6 +582,7 @@ class Search {
 
 LargestCubeResult Search::run() {
   const auto t0 = Clock::now();
+  t0_ = t0;
   LargestCubeResult result;
   result.dimension = dim_;
   result.center = {kNaN, kNaN, kNaN};
@@ -624,7 +634,7 @@ LargestCubeResult Search::run() {
   std::vector<Outcome> outcomes;
   while (!open.empty()) {
     if (h_lower > -kInf && upper_now() <= h_lower + half_accuracy_) break;
-    if (options_.time_limit > 0.0 && seconds_since(t0) > options_.time_limit) {
+    if (out_of_time()) {
       termination = Termination::TimeLimit;
       break;
     }
