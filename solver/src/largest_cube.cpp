@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
+#include <stdexcept>
 #include <vector>
 
 #include "dexcube/local/local_search.hpp"
@@ -22,6 +23,18 @@ const char* to_string(LocalSolver s) {
   switch (s) {
     case LocalSolver::Nlopt: return "nlopt";
     case LocalSolver::Ipopt: return "ipopt";
+  }
+  return "unknown";
+}
+
+const char* to_string(BoundProof p) {
+  switch (p) {
+    case BoundProof::None: return "none";
+    case BoundProof::Bounds: return "bounds";
+    case BoundProof::Witness: return "witness";
+    case BoundProof::MovingBox: return "moving_box";
+    case BoundProof::Pair: return "pair";
+    case BoundProof::NoDextrousCentre: return "no_dextrous_centre";
   }
   return "unknown";
 }
@@ -54,6 +67,9 @@ struct Node {
   double est_lo = kNaN;
   double est_hi = kNaN;
   int depth = 0;
+  // With record_evidence: the proof of ub (index into the evidence's
+  // proofs), the node's own or the ancestor's whose bound it carries.
+  std::uint32_t proof = 0;
   std::uint64_t seq = 0;
 };
 
@@ -121,6 +137,17 @@ struct Outcome {
   // Where the midpoint's cube first leaves W, relative (|s|_inf = 1).
   bool has_contact = false;
   Point contact{};
+  // With record_evidence: the proof of ub when this box lowered it.
+  bool new_proof = false;
+  BoundEvidence proof{};
+};
+
+// The result of a moving witness box: bound = h |s|_inf (rounded up), +inf
+// when none was proven.
+struct MovingBound {
+  double bound = kInf;
+  double h = 0.0;
+  Point s{};
 };
 
 // An estimate of h*(m) for a dextrous point m, in double precision: cube(m,
@@ -163,11 +190,13 @@ class Search {
         half_accuracy_(0.5 * options.accuracy * (1.0 - 1e-9)),
         lsq_(mech.length_squared()),
         lambda_lo_(criteria.lambda_lo()),
-        lambda_hi_(criteria.lambda_hi()) {}
+        lambda_hi_(criteria.lambda_hi()),
+        record_(options.record_evidence) {}
 
   // certify_inside() on the 2^dim halves-of-halves of a box in parallel: the
   // same proof, and the same verdict and count for any thread count.
-  CertifyResult certify_split(const Box& box, const Criteria& criteria, std::size_t budget) const {
+  CertifyResult certify_split(const Box& box, const Criteria& criteria, std::size_t budget,
+                              bool record = false) const {
     std::vector<Box> pieces{box};
     for (int k = 0; k < dim_; ++k) {
       std::vector<Box> next;
@@ -180,7 +209,7 @@ class Search {
     }
     std::vector<CertifyResult> parts(pieces.size());
     const std::size_t each = budget / pieces.size() + 1;
-    auto run = [&](std::size_t i) { parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12}); };
+    auto run = [&](std::size_t i) { parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12, record}); };
     if (threads_ > 1) {
       arena_.execute([&] { tbb::parallel_for(std::size_t(0), pieces.size(), run); });
     } else {
@@ -190,6 +219,7 @@ class Search {
     out.verdict = Verdict::Inside;
     for (const CertifyResult& r : parts) {
       out.boxes += r.boxes;
+      out.leaves.insert(out.leaves.end(), r.leaves.begin(), r.leaves.end());
       if (r.verdict == Verdict::Outside) out.verdict = Verdict::Outside;
       if (r.verdict == Verdict::Unknown && out.verdict == Verdict::Inside) out.verdict = Verdict::Unknown;
     }
@@ -223,6 +253,42 @@ class Search {
       }
     }
     return u;
+  }
+
+  // Which of the workspace bounds and the witnesses [0, count) gave the bound
+  // u < inherited that upper_bound() returned (for the evidence only; the
+  // same candidates, so one of them equals u).
+  BoundEvidence explain_bound(const Box& c, double u, std::size_t count) const {
+    BoundEvidence e;
+    double from_bounds = kInf;
+    for (int k = 0; k < dim_; ++k) {
+      from_bounds = std::min(from_bounds, rounding::sub_up(c[k].sup(), bounds_[k].inf()));
+      from_bounds = std::min(from_bounds, rounding::sub_up(bounds_[k].sup(), c[k].inf()));
+    }
+    if (from_bounds <= u) {
+      e.kind = BoundProof::Bounds;
+      return e;
+    }
+    std::array<int, 3> lo{0, 0, 0}, hi{0, 0, 0};
+    for (int k = 0; k < dim_; ++k) {
+      lo[k] = grid_.index(k, c[k].sup() - from_bounds);
+      hi[k] = grid_.index(k, c[k].inf() + from_bounds);
+    }
+    for (int i0 = lo[0]; i0 <= hi[0]; ++i0) {
+      for (int i1 = lo[1]; i1 <= hi[1]; ++i1) {
+        for (int i2 = lo[2]; i2 <= hi[2]; ++i2) {
+          for (const std::uint32_t i : grid_.cell(i0, i1, i2)) {
+            if (i >= count) break;
+            if (witness_bound(witnesses_[i], c) <= u) {
+              e.kind = BoundProof::Witness;
+              e.point = witnesses_[i];
+              return e;
+            }
+          }
+        }
+      }
+    }
+    return e;  // not reached: u came from one of these candidates
   }
 
   // A cube centred in c that holds the non-dextrous point w is not in W, so
@@ -344,12 +410,12 @@ class Search {
   // along the boundary as c moves (flat optima), this is tight to second
   // order in the box's radius, while a fixed point w costs the radius.
   // Returns the least such h found in [hi, hi + r], or +inf.
-  double moving_bound(const Box& box, const Point& m, const Point& w, double hi, double r,
-                      std::size_t& verifications) const {
+  MovingBound moving_bound(const Box& box, const Point& m, const Point& w, double hi, double r,
+                           std::size_t& verifications) const {
     Point s{0.0, 0.0, 0.0};
     double norm = 0.0;
     for (int k = 0; k < dim_; ++k) norm = std::max(norm, std::fabs(w[k] - m[k]));
-    if (!(norm > 0.0)) return kInf;
+    if (!(norm > 0.0)) return {};
     double s_max = 0.0;  // |s|_inf, about 1
     for (int k = 0; k < dim_; ++k) {
       s[k] = (w[k] - m[k]) / norm;
@@ -365,12 +431,12 @@ class Search {
       return verify(mech_, o, criteria_) == Verdict::Outside;
     };
     double bad = hi, good = hi + r;
-    if (!outside_at(good)) return kInf;
+    if (!outside_at(good)) return {};
     for (int i = 0; i < 4; ++i) {
       const double h = 0.5 * (bad + good);
       (outside_at(h) ? good : bad) = h;
     }
-    return rounding::mul_up(good, s_max);
+    return {rounding::mul_up(good, s_max), good, s};
   }
 
   // det of P_lo (which = 0) or P_hi (1): its value at the point y, and an
@@ -402,6 +468,7 @@ class Search {
   // over the centre box.
   struct ContactForm {
     bool ok = false;
+    int which = 0;  // det P_lo (0) or det P_hi (1)
     Linearised lin;
     std::array<Interval, 3> offset{};  // (m + h s) - y, enclosed: y is m + h s rounded
   };
@@ -417,7 +484,8 @@ class Search {
       if (!contains(x[k], y[k])) return f;
     }
     const local::SmoothMargins sm = local::smooth_margins(mech_, criteria_, y);
-    f.lin = linearise(x, y, sm.g[0] < sm.g[1] ? 0 : 1);
+    f.which = sm.g[0] < sm.g[1] ? 0 : 1;
+    f.lin = linearise(x, y, f.which);
     f.ok = f.lin.ok;
     return f;
   }
@@ -428,7 +496,9 @@ class Search {
   // over the box. At an optimum held by opposite contacts (a ridge of h*
   // whose slope no single contact can follow) the weights cancel the
   // gradients, and the enclosure is second order in the box's radius.
-  bool pair_certificate(const Box& box, const Point& m, const ContactForm& f1, const ContactForm& f2) const {
+  // Returns the weight a that worked (b = 1 - a), or nothing.
+  std::optional<double> pair_certificate(const Box& box, const Point& m, const ContactForm& f1,
+                                         const ContactForm& f2) const {
     std::array<Interval, 3> delta{};
     for (int k = 0; k < dim_; ++k) delta[k] = box[k] - Interval(m[k]);
     std::vector<double> weights{0.0, 1.0};
@@ -446,9 +516,9 @@ class Search {
         total = total + (a * f1.lin.grad[k] + b * f2.lin.grad[k]) * delta[k] +
                 a * f1.lin.grad[k] * f1.offset[k] + b * f2.lin.grad[k] * f2.offset[k];
       }
-      if (certainly_negative(total)) return true;
+      if (certainly_negative(total)) return t;
     }
-    return false;
+    return std::nullopt;
   }
 
   Outcome process(const Node& node, double h_lower, std::size_t witness_count,
@@ -457,12 +527,16 @@ class Search {
     const bool have_lower = h_lower > -kInf;
     const double drop_at = have_lower ? h_lower + half_accuracy_ : -kInf;
     double ub = upper_bound(node.box, node.ub, witness_count, drop_at);
+    if (record_ && ub < node.ub) set_proof(out, explain_bound(node.box, ub, witness_count));
     if (ub <= drop_at || ub < 0.0) {
       out.ub = ub < 0.0 ? -kInf : ub;
       return out;
     }
     ++out.verifications;
-    if (verify(mech_, node.box, criteria_) == Verdict::Outside) return out;  // no centre is dextrous
+    if (verify(mech_, node.box, criteria_) == Verdict::Outside) {  // no centre is dextrous
+      if (record_) set_proof(out, {BoundProof::NoDextrousCentre});
+      return out;
+    }
 
     // The box's own bound: a witness near the boundary point that the cube
     // about the midpoint first touches, so that ub falls to about h*(m) +
@@ -488,9 +562,22 @@ class Search {
     }
     if (e.has_w && prove_witness(m, e.w, out.verifications)) {
       out.witnesses.push_back(e.w);
-      ub = std::min(ub, witness_bound(e.w, node.box));
+      const double from_witness = witness_bound(e.w, node.box);
+      if (record_ && from_witness < ub) {
+        BoundEvidence why{BoundProof::Witness};
+        why.point = e.w;
+        set_proof(out, why);
+      }
+      ub = std::min(ub, from_witness);
       if (estimated && ub > drop_at) {
-        ub = std::min(ub, moving_bound(node.box, m, e.w, e.hi, r, out.verifications));
+        const MovingBound moving = moving_bound(node.box, m, e.w, e.hi, r, out.verifications);
+        if (record_ && moving.bound < ub) {
+          BoundEvidence why{BoundProof::MovingBox};
+          why.s = moving.s;
+          why.h = moving.h;
+          set_proof(out, why);
+        }
+        ub = std::min(ub, moving.bound);
       }
       if (estimated && e.hi > 0.0) {
         out.contact = relative_place(m, e.w);
@@ -504,7 +591,17 @@ class Search {
         for (std::size_t j = 0; own.ok && j < contact_count; ++j) {
           const ContactForm other = contact_form(node.box, m, h_t, contacts_[j]);
           ++out.verifications;
-          if (other.ok && pair_certificate(node.box, m, own, other)) {
+          const std::optional<double> a = other.ok ? pair_certificate(node.box, m, own, other) : std::nullopt;
+          if (a) {
+            if (record_) {
+              BoundEvidence why{BoundProof::Pair};
+              why.s = out.contact;
+              why.s2 = contacts_[j];
+              why.h = h_t;
+              why.pencils = {own.which, other.which};
+              why.weights = {*a, 1.0 - *a};
+              set_proof(out, why);
+            }
             ub = h_t;
             break;
           }
@@ -541,6 +638,10 @@ class Search {
 
  private:
   void finish_ranges(LargestCubeResult& result) const;
+  static void set_proof(Outcome& out, const BoundEvidence& why) {
+    out.new_proof = true;
+    out.proof = why;
+  }
 
   const Mechanism& mech_;
   const Criteria& criteria_;
@@ -558,6 +659,7 @@ class Search {
   // Distinct relative contact places s (|s|_inf = 1) seen so far.
   std::vector<Point> contacts_;
   WitnessGrid grid_;
+  bool record_ = false;
 };
 
 LargestCubeResult Search::run() {
@@ -587,6 +689,11 @@ LargestCubeResult Search::run() {
       ++stats.proposals_accepted;
     }
   };
+
+  // The evidence: proofs_[0] is None, the bound +inf of the root.
+  std::vector<BoundEvidence> proofs;
+  std::vector<CentreLeaf> leaves;
+  if (record_) proofs.push_back({});
 
   if (!is_empty(region_)) {
     Node root;
@@ -657,13 +764,20 @@ LargestCubeResult Search::run() {
         }
         if (!seen) contacts_.push_back(o.contact);
       }
+      std::uint32_t proof = batch[i].proof;
+      if (record_ && o.new_proof) {
+        proof = static_cast<std::uint32_t>(proofs.size());
+        proofs.push_back(o.proof);
+      }
       if (o.split) {
         for (Node& child : o.children) {
           child.seq = seq++;
+          child.proof = proof;
           open.push(child);
         }
       } else {
         dropped_max = std::max(dropped_max, o.ub);
+        if (record_) leaves.push_back({batch[i].box, o.ub, proof});
       }
       if (o.guess_half_edge > -kInf &&
           (best_guess < 0 || o.guess_half_edge > outcomes[static_cast<std::size_t>(best_guess)].guess_half_edge)) {
@@ -716,6 +830,25 @@ LargestCubeResult Search::run() {
   } else {
     result.edge = 0.0;
     result.edge_upper = upper == -kInf ? 0.0 : 2.0 * upper;
+  }
+  if (record_) {
+    LargestCubeEvidence& ev = result.evidence.emplace();
+    ev.region = region_;
+    ev.bounds = bounds_;
+    while (!open.empty()) {
+      leaves.push_back({open.top().box, open.top().ub, open.top().proof});
+      open.pop();
+    }
+    ev.proofs = std::move(proofs);
+    ev.leaves = std::move(leaves);
+    if (h_lower > -kInf) {
+      // The accepted certificate again, the same pieces and budget, now
+      // keeping its leaves: the same deterministic proof, so Inside again.
+      ev.cube = cube_box(best, h_lower, dim_);
+      CertifyResult again = certify_split(ev.cube, criteria_, options_.certify_budget, true);
+      if (again.verdict != Verdict::Inside) throw std::logic_error("largest_cube: the certified cube did not certify again");
+      ev.cube_leaves = std::move(again.leaves);
+    }
   }
   stats.seconds = seconds_since(t0);
   if (options_.progress) {

@@ -368,7 +368,10 @@ CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criter
     }
     ++result.boxes;
     const Verdict v = verifier(b, known);
-    if (v == Verdict::Inside) continue;
+    if (v == Verdict::Inside) {
+      if (options.record_leaves) result.leaves.push_back(b);
+      continue;
+    }
     if (v == Verdict::Outside) {
       result.verdict = Verdict::Outside;
       return result;

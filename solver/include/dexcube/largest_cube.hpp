@@ -16,8 +16,10 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
@@ -56,6 +58,53 @@ struct LargestCubeOptions {
   std::size_t certify_budget = 400'000;
   // Called from the calling thread about every 0.2 s; must be cheap.
   std::function<void(const CubeProgress&)> progress{};
+  // Keep the proof behind both bounds in LargestCubeResult::evidence (for a
+  // certificate that an independent checker replays). The search, its order
+  // and its result are the same either way; off, nothing is recorded.
+  bool record_evidence = false;
+};
+
+// Why h*(c) <= bound for every centre c of a centre box (docs/method.md §6).
+enum class BoundProof {
+  None,              // no bound yet (+inf): a box still open at a limit
+  Bounds,            // the workspace bounds: cube(c, h) in W lies in them
+  Witness,           // `point` is proven outside W: bound max |point - c|_inf
+  MovingBox,         // box + h s is proven outside W: bound h |s|_inf
+  Pair,              // a f_1 + b f_2 < 0 over the box: bound h (|s_j|_inf = 1)
+  NoDextrousCentre,  // verify(box) == Outside: no cube is centred in it
+};
+
+const char* to_string(BoundProof p);  // "none", "bounds", "witness", ...
+
+struct BoundEvidence {
+  BoundProof kind = BoundProof::None;
+  Point point{};  // Witness
+  Point s{};      // MovingBox: the relative place; Pair: s_1
+  Point s2{};     // Pair: s_2
+  double h = 0.0;  // MovingBox, Pair
+  // Pair: f_j(c) = det P(c + h s_j) of P_lo (0) or P_hi (1), weights a, b.
+  std::array<int, 2> pencils{0, 0};
+  std::array<double, 2> weights{0.0, 0.0};
+};
+
+// A leaf of the branch and bound's final partition of the region.
+struct CentreLeaf {
+  Box box;
+  double bound = 0.0;      // the search's proven bound on h* over box (-inf: no dextrous centre)
+  std::uint32_t proof = 0;  // index into LargestCubeEvidence::proofs
+};
+
+struct LargestCubeEvidence {
+  // Upper bound: the partition of `region` (the root box; every split at
+  // mid() of the widest coordinate) into leaves, each bounded by a proof.
+  Box region{};
+  Box bounds{};  // mech.workspace_bounds(), which Bounds proofs use
+  std::vector<BoundEvidence> proofs;
+  std::vector<CentreLeaf> leaves;
+  // Lower bound: cube_box(center, edge / 2) tiled by pieces proven Inside
+  // (empty when nothing was certified).
+  Box cube{};
+  std::vector<Box> cube_leaves;
 };
 
 struct LargestCubeStats {
@@ -98,6 +147,8 @@ struct LargestCubeResult {
   // inf psi_1); psi_2 gets [inf psi_1, sup psi_3].
   std::array<Interval, 3> psi_range{};
   LargestCubeStats stats;
+  // With LargestCubeOptions::record_evidence.
+  std::optional<LargestCubeEvidence> evidence;
 };
 
 LargestCubeResult largest_cube(const Mechanism& mech, const Criteria& criteria,

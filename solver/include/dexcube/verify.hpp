@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
@@ -123,11 +124,18 @@ class BoxVerifier {
 struct CertifyOptions {
   std::size_t max_boxes = 200000;  // verifications before giving up
   double min_width = 1e-9;         // pieces narrower than this are not split
+  // Keep the pieces proven Inside in CertifyResult::leaves (a proof that an
+  // independent checker can replay); off, nothing is stored.
+  bool record_leaves = false;
 };
 
 struct CertifyResult {
   Verdict verdict = Verdict::Unknown;  // Inside: every piece proven Inside
   std::size_t boxes = 0;               // verifications spent
+  // With record_leaves: the pieces proven Inside, in the order proven (a
+  // depth-first walk of the bisection: each box split at mid() of its
+  // widest coordinate). For an Inside verdict they tile the box exactly.
+  std::vector<Box> leaves;
 };
 
 // Proves a whole box Inside by bisecting it until every piece is Inside;
