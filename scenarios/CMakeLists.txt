@@ -31,6 +31,7 @@ add_executable(dexcube
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
   src/tasks/figures_task.cpp
+  src/tasks/certificate.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
 set_target_properties(dexcube PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

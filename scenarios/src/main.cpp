@@ -36,6 +36,7 @@ struct CommonOptions {
   std::string time_limit;
   figures::FigurePaths figures;           // --svg, --vtk, --obj
   std::optional<double> figure_accuracy;  // --figure-accuracy
+  std::string certificate;                // --certificate
 };
 
 struct VerifyOptions {
@@ -165,6 +166,15 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       throw UsageError(e.what());
     }
   }
+  std::optional<OutputFile> certificate_file;
+  if (!common.certificate.empty()) {
+    if (common.certificate == "-") throw UsageError("--certificate: needs a file name");
+    try {
+      certificate_file.emplace(common.certificate);
+    } catch (const std::runtime_error& e) {
+      throw UsageError(e.what());
+    }
+  }
   std::optional<figures::FigureFiles> figure_files;
   try {
     figure_files.emplace(common.figures);
@@ -173,13 +183,21 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   }
   TaskFlags task_flags = flags;
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
+  task_flags.certificate = certificate_file.has_value();
+  nlohmann::json certificate;
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout,
-                        ::isatty(STDERR_FILENO) == 1, task_flags, &*figure_files};
+                        ::isatty(STDERR_FILENO) == 1, task_flags, &*figure_files,
+                        certificate_file ? &certificate : nullptr};
   const nlohmann::json result = task(ctx);
   std::fflush(ctx.report);
   // Figures first: a figure the task could not draw fails the run before
   // any file appears.
   figure_files->commit();
+  if (certificate_file) {
+    if (certificate.is_null()) throw std::runtime_error("--certificate: this task wrote no certificate");
+    // Compact: a certificate may hold a million boxes.
+    certificate_file->commit_text(certificate.dump() + "\n");
+  }
   if (output) output->commit(result);
   return exit_status(result);
 }
@@ -239,6 +257,9 @@ int main_impl(int argc, char** argv) {
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind)");
   add_common(*solve_cmd, solve_common, true);
+  solve_cmd->add_option("--certificate", solve_common.certificate,
+                        "Write a proof certificate (JSON, docs/certificate.md) that dexcube-check replays")
+      ->type_name("FILE");
   std::string local_name = "nlopt", method_name = "certified", pattern_name = "sobol";
   TaskFlags solve_flags;
   solve_cmd->add_option("--local", local_name, "Local solver proposing cubes: nlopt or ipopt (default nlopt)")

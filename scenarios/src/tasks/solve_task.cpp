@@ -11,6 +11,7 @@
 #include "dexcube/models/exact_check.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "certificate.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
 #include "task.hpp"
@@ -45,6 +46,7 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   options.threads = s.task.threads;
   options.time_limit = s.task.time_limit;
   options.local = ctx.flags.local;
+  options.record_evidence = ctx.flags.certificate;
   if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
@@ -202,6 +204,9 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
 }  // namespace
 
 nlohmann::json run_largest_cube(const TaskContext& ctx) {
+  if (ctx.flags.sampling && ctx.flags.certificate) {
+    throw ScenarioError(ctx.scenario.file, "--certificate", "--method sampling proves nothing to certify");
+  }
   if (ctx.flags.sampling) return run_sampling(ctx);
   const Scenario& s = ctx.scenario;
   const LargestCubeResult r = solve_certified(ctx, s, "solve: ");
@@ -222,6 +227,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
     }
   }
   draw_figures(ctx, nullptr, cube_figure(r));
+  if (ctx.certificate != nullptr) *ctx.certificate = largest_cube_certificate(s, r);
   return out;
 }
 
@@ -229,6 +235,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   if (ctx.flags.sampling) {
     throw ScenarioError(s.file, "task.kind", "sweep runs the certified solver only; drop --method sampling");
+  }
+  if (ctx.flags.certificate) {
+    throw ScenarioError(s.file, "--certificate", "a sweep writes no certificate; certify one point with --set");
   }
   const std::vector<Scenario> points = sweep_points(s);
   const SweepParams& sweep = *s.sweep;

@@ -29,6 +29,7 @@ struct TaskFlags {
   std::size_t samples = 100'000;           // solve: --samples N
   SamplePattern pattern = SamplePattern::Sobol;  // solve: --pattern grid|sobol
   std::string csv;                         // sweep: --csv FILE
+  bool certificate = false;                // --certificate: record the evidence
 };
 
 struct TaskContext {
@@ -39,6 +40,9 @@ struct TaskContext {
   // Where --svg/--vtk/--obj go (tasks/figures_task.hpp draws them); null
   // when the command asked for none.
   figures::FigureFiles* figures = nullptr;
+  // Where the task puts its certificate when flags.certificate is set
+  // (tasks/certificate.hpp); written by the command only on success.
+  nlohmann::json* certificate = nullptr;
 };
 
 // Throws ScenarioError for a scenario the task cannot use, and any other
