@@ -15,3 +15,4 @@ target_link_libraries(dexcube_solver
   PUBLIC dexcube::flags Eigen3::Eigen
   PRIVATE dexcube_warnings TBB::tbb Threads::Threads)
 add_subdirectory(local)
+add_subdirectory(check)

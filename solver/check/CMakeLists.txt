@@ -1,0 +1,19 @@
+# dexcube-check: the independent checker of dexcube's certificates
+# (docs/certificate.md). It shares no code with solver/ or models/: its own
+# intervals (MPFI, correctly rounded), its own model of the machines, its
+# own pencil test and mean-value form. tests/check/ fails if it links any
+# dexcube library.
+find_package(nlohmann_json 3 REQUIRED)
+find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
+find_library(MPFI_LIBRARY mpfi REQUIRED)
+pkg_check_modules(CHECK_MPFR REQUIRED IMPORTED_TARGET mpfr)
+
+add_executable(dexcube-check
+  src/main.cpp
+  src/machine.cpp
+  src/tiling.cpp
+)
+target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})
+target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json)
+target_compile_options(dexcube-check PRIVATE -Wall -Wextra -Wpedantic)
+set_target_properties(dexcube-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,363 @@
+#include "machine.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace check {
+
+bool operator==(const Box& a, const Box& b) { return a.lo == b.lo && a.hi == b.hi; }
+
+bool I::from_literal(const std::string& text, I& out) {
+  std::string t = text;
+  if (!t.empty() && t[0] == '+') t.erase(0, 1);
+  if (t.empty() || t.find_first_not_of("0123456789+-./eE") != std::string::npos) return false;
+  const auto slash = t.find('/');
+  if (slash == std::string::npos) return mpfi_set_str(out.x_, t.c_str(), 10) == 0;
+  I p, q;
+  if (mpfi_set_str(p.x_, t.substr(0, slash).c_str(), 10) != 0) return false;
+  if (mpfi_set_str(q.x_, t.substr(slash + 1).c_str(), 10) != 0) return false;
+  if (!q.certainly_positive()) return false;
+  out = p / q;
+  return true;
+}
+
+bool finish_machine(Machine& m, std::string& why) {
+  bool all_z = true;
+  for (int i = 0; i < 3; ++i) {
+    Leg& leg = m.legs[static_cast<std::size_t>(i)];
+    const I norm = sqr(leg.e[0]) + sqr(leg.e[1]) + sqr(leg.e[2]);
+    if (!(norm.inf_down() <= 1.0 && 1.0 <= norm.sup_up())) {
+      why = "leg " + std::to_string(i + 1) + ": the direction is not a unit vector";
+      return false;
+    }
+    if (!leg.length.certainly_positive()) {
+      why = "leg " + std::to_string(i + 1) + ": the length is not > 0";
+      return false;
+    }
+    leg.axis = -1;
+    for (int k = 0; k < 3; ++k) {
+      const I& a = leg.e[static_cast<std::size_t>(k)];
+      const I& b = leg.e[static_cast<std::size_t>((k + 1) % 3)];
+      const I& c = leg.e[static_cast<std::size_t>((k + 2) % 3)];
+      const bool unit = a.inf_down() == a.sup_up() && std::fabs(a.inf_down()) == 1.0;
+      const bool zero = b.inf_down() == 0.0 && b.sup_up() == 0.0 && c.inf_down() == 0.0 && c.sup_up() == 0.0;
+      if (unit && zero) {
+        leg.axis = k;
+        leg.axis_sign = a.inf_down();
+      }
+    }
+    all_z = all_z && leg.axis == 2;
+  }
+  m.dim = all_z ? 2 : 3;
+  return true;
+}
+
+namespace {
+
+using Sym = std::array<std::array<D, 3>, 3>;
+
+I box_interval(const Box& x, int k) { return I(x.lo[static_cast<std::size_t>(k)], x.hi[static_cast<std::size_t>(k)]); }
+
+I times(const I& a, const I& b) { return a * b; }
+D times(const D& a, const I& b) { return b * a; }
+
+// q_i perp as three components (two coordinates for an axis-aligned leg).
+template <class T>
+std::array<T, 3> perp(const Leg& leg, const std::array<T, 3>& q) {
+  if (leg.axis >= 0) {
+    std::array<T, 3> r = q;
+    r[static_cast<std::size_t>(leg.axis)] = T{};
+    return r;
+  }
+  // q - (q . e) e, e a unit vector
+  T t = times(q[0], leg.e[0]) + times(q[1], leg.e[1]);
+  t = t + times(q[2], leg.e[2]);
+  return {q[0] - times(t, leg.e[0]), q[1] - times(t, leg.e[1]), q[2] - times(t, leg.e[2])};
+}
+
+I plus_constant(const I& a, const I& c) { return a + c; }
+D plus_constant(const D& a, const I& c) { return {a.v + c, a.d}; }
+D minus_from_constant(const I& c, const D& a) { return {c - a.v, {-a.d[0], -a.d[1], -a.d[2]}}; }
+I minus_from_constant(const I& c, const I& a) { return c - a; }
+
+// The clearances c_i over p.
+template <class T>
+std::array<T, 3> clearances(const Machine& m, const std::array<T, 3>& p) {
+  std::array<T, 3> c;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Leg& leg = m.legs[i];
+    std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
+                       plus_constant(p[2], leg.offset[2])};
+    const std::array<T, 3> w = perp(leg, q);
+    T n2 = w[0] * w[0] + w[1] * w[1];
+    n2 = n2 + w[2] * w[2];
+    c[i] = minus_from_constant(sqr(leg.length), n2);
+  }
+  return c;
+}
+
+// P_lo (which 0) or P_hi (1); every c_i must be > 0 on p.
+template <class T>
+std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>& p, int which) {
+  std::array<std::array<T, 3>, 3> u;
+  std::array<T, 3> c;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Leg& leg = m.legs[i];
+    std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
+                       plus_constant(p[2], leg.offset[2])};
+    const std::array<T, 3> w = perp(leg, q);
+    T n2 = w[0] * w[0] + w[1] * w[1];
+    n2 = n2 + w[2] * w[2];
+    c[i] = minus_from_constant(sqr(leg.length), n2);
+    T eta = sqrt(c[i]);
+    if (leg.branch < 0) eta = -eta;
+    for (std::size_t k = 0; k < 3; ++k) u[i][k] = w[k] + times(eta, leg.e[k]);  // u_i = q_i perp + eta_i e_i
+  }
+  std::array<std::array<T, 3>, 3> P;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const I L2 = sqr(m.legs[i].length);
+    // diagonal: |u_i|^2 = L_i^2 exactly
+    P[i][i] = which == 0 ? minus_from_constant(L2, times(c[i], m.lo)) : plus_constant(times(c[i], m.hi), -L2);
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      T g = u[i][0] * u[j][0] + u[i][1] * u[j][1];
+      g = g + u[i][2] * u[j][2];
+      P[i][j] = which == 0 ? g : -g;
+      P[j][i] = P[i][j];
+    }
+  }
+  return P;
+}
+
+template <class T>
+T det3(const std::array<std::array<T, 3>, 3>& a) {
+  return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[1][2]) - a[0][1] * (a[0][1] * a[2][2] - a[1][2] * a[0][2]) +
+         a[0][2] * (a[0][1] * a[1][2] - a[1][1] * a[0][2]);
+}
+
+std::array<I, 3> interval_point(const Box& x) {
+  return {box_interval(x, 0), box_interval(x, 1), box_interval(x, 2)};
+}
+std::array<D, 3> dual_point(const Box& x) {
+  return {variable(box_interval(x, 0), 0), variable(box_interval(x, 1), 1), variable(box_interval(x, 2), 2)};
+}
+std::array<double, 3> midpoint(const Box& x) {
+  return {0.5 * (x.lo[0] + x.hi[0]), 0.5 * (x.lo[1] + x.hi[1]), 0.5 * (x.lo[2] + x.hi[2])};
+}
+Box thin(const std::array<double, 3>& p) { return {p, p}; }
+
+bool all_clear(const std::array<I, 3>& c) {
+  return c[0].certainly_positive() && c[1].certainly_positive() && c[2].certainly_positive();
+}
+
+// det P over the box: natural extension intersected with the mean-value
+// form f(mid) + grad f(X) . (X - mid).
+I det_enclosure(const Machine& m, const Box& x, int which) {
+  const D d = det3(pencil(m, dual_point(x), which));
+  const std::array<double, 3> c = midpoint(x);
+  I mv = det3(pencil(m, interval_point(thin(c)), which));
+  for (int k = 0; k < 3; ++k) {
+    mv = mv + d.d[static_cast<std::size_t>(k)] * (box_interval(x, k) - I(c[static_cast<std::size_t>(k)]));
+  }
+  return intersect(d.v, mv);
+}
+
+bool positive_definite(const std::array<std::array<I, 3>, 3>& a) {
+  // Sylvester: every leading principal minor positive.
+  return a[0][0].certainly_positive() && (a[0][0] * a[1][1] - a[0][1] * a[0][1]).certainly_positive() &&
+         det3(a).certainly_positive();
+}
+
+// A unit eigenvector of the least eigenvalue of the symmetric matrix a
+// (double precision, cyclic Jacobi rotations). Any vector would do for
+// the test below; a good one makes it succeed.
+std::array<double, 3> least_eigenvector(std::array<std::array<double, 3>, 3> a) {
+  std::array<std::array<double, 3>, 3> v{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    for (std::size_t p = 0; p < 2; ++p) {
+      for (std::size_t q = p + 1; q < 3; ++q) {
+        if (std::fabs(a[p][q]) < 1e-300) continue;
+        const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (std::size_t k = 0; k < 3; ++k) {  // a = J^T a J
+          const double akp = a[k][p], akq = a[k][q];
+          a[k][p] = c * akp - s * akq;
+          a[k][q] = s * akp + c * akq;
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double apk = a[p][k], aqk = a[q][k];
+          a[p][k] = c * apk - s * aqk;
+          a[q][k] = s * apk + c * aqk;
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double vkp = v[k][p], vkq = v[k][q];
+          v[k][p] = c * vkp - s * vkq;
+          v[k][q] = s * vkp + c * vkq;
+        }
+      }
+    }
+  }
+  std::size_t least = 0;
+  for (std::size_t k = 1; k < 3; ++k) {
+    if (a[k][k] < a[least][least]) least = k;
+  }
+  return {v[0][least], v[1][least], v[2][least]};
+}
+
+// v^T P v over the box for a fixed v, natural extension intersected with
+// the mean-value form: certainly negative means P is not semidefinite
+// anywhere in the box.
+bool quadratic_form_negative(const Machine& m, const Box& x, int which) {
+  const std::array<double, 3> c = midpoint(x);
+  const auto Pc = pencil(m, interval_point(thin(c)), which);
+  std::array<std::array<double, 3>, 3> a;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) a[i][j] = 0.5 * (Pc[i][j].inf_down() + Pc[i][j].sup_up());
+  }
+  const std::array<double, 3> v = least_eigenvector(a);
+  const auto P = pencil(m, dual_point(x), which);
+  D q = constant(I(0.0));
+  I qc(0.0);
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const I w = I(v[i]) * I(v[j]);
+      q = q + w * P[i][j];
+      qc = qc + w * Pc[i][j];
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    qc = qc + q.d[static_cast<std::size_t>(k)] * (box_interval(x, k) - I(c[static_cast<std::size_t>(k)]));
+  }
+  return intersect(q.v, qc).certainly_negative();
+}
+
+}  // namespace
+
+bool inside(const Machine& m, const Box& x) {
+  if (!all_clear(clearances(m, interval_point(x)))) return false;
+  for (int which = 0; which < 2; ++which) {
+    if (!det_enclosure(m, x, which).certainly_positive()) return false;
+  }
+  const Box c = thin(midpoint(x));
+  return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1));
+}
+
+bool outside(const Machine& m, const Box& x) {
+  const std::array<I, 3> c = clearances(m, interval_point(x));
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (c[i].certainly_negative()) return true;  // outside cylinder i
+    // P_hi's diagonal entry: negative means P_hi is not semidefinite (and
+    // holds outside the cylinder as well)
+    if ((c[i] * m.hi - sqr(m.legs[i].length)).certainly_negative()) return true;
+  }
+  if (!all_clear(c)) return false;
+  // A symmetric matrix with a negative principal minor is not semidefinite.
+  for (int which = 0; which < 2; ++which) {
+    const auto P = pencil(m, interval_point(x), which);
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (P[i][i].certainly_negative()) return true;
+      for (std::size_t j = i + 1; j < 3; ++j) {
+        if ((P[i][i] * P[j][j] - P[i][j] * P[i][j]).certainly_negative()) return true;
+      }
+    }
+    if (det_enclosure(m, x, which).certainly_negative()) return true;
+    if (quadratic_form_negative(m, x, which)) return true;
+  }
+  return false;
+}
+
+int widest(const Box& x, int dim) {
+  int best = 0;
+  for (int k = 1; k < dim; ++k) {
+    if (x.hi[static_cast<std::size_t>(k)] - x.lo[static_cast<std::size_t>(k)] >
+        x.hi[static_cast<std::size_t>(best)] - x.lo[static_cast<std::size_t>(best)]) {
+      best = k;
+    }
+  }
+  return best;
+}
+
+std::array<Box, 2> bisect(const Box& x, int k) {
+  const auto kk = static_cast<std::size_t>(k);
+  const double mid = 0.5 * (x.lo[kk] + x.hi[kk]);
+  Box a = x, b = x;
+  a.hi[kk] = mid;
+  b.lo[kk] = mid;
+  return {a, b};
+}
+
+bool inside_by_bisection(const Machine& m, const Box& x, int depth) {
+  if (inside(m, x)) return true;
+  if (depth == 0) return false;
+  const auto halves = bisect(x, widest(x, m.dim));
+  return inside_by_bisection(m, halves[0], depth - 1) && inside_by_bisection(m, halves[1], depth - 1);
+}
+
+bool outside_by_bisection(const Machine& m, const Box& x, int depth) {
+  if (outside(m, x)) return true;
+  if (depth == 0) return false;
+  const auto halves = bisect(x, widest(x, m.dim));
+  return outside_by_bisection(m, halves[0], depth - 1) && outside_by_bisection(m, halves[1], depth - 1);
+}
+
+Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim) {
+  Box o = c;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    const I hs = I(h) * I(s[k]);
+    o.lo[k] = (I(c.lo[k]) + hs).inf_down();
+    o.hi[k] = (I(c.hi[k]) + hs).sup_up();
+  }
+  return o;
+}
+
+bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<double, 3>, 2>& s, double h,
+                const std::array<int, 2>& pencils, const std::array<double, 2>& weights, int depth) {
+  const std::array<double, 3> mid = midpoint(c);
+  I total = I(0.0);
+  bool ok = true;
+  std::array<I, 3> slope{I(0.0), I(0.0), I(0.0)};
+  for (std::size_t j = 0; j < 2 && ok; ++j) {
+    const Box x = shifted(c, h, s[j], m.dim);  // where c + h s_j lies
+    if (!all_clear(clearances(m, interval_point(x)))) {
+      ok = false;
+      break;
+    }
+    // f_j at the midpoint centre: det P_j(mid + h s_j), mid + h s_j enclosed
+    std::array<I, 3> y;
+    for (std::size_t k = 0; k < 3; ++k) y[k] = k < static_cast<std::size_t>(m.dim) ? I(mid[k]) + I(h) * I(s[j][k]) : I(mid[k]);
+    const I w(weights[j]);
+    total = total + w * det3(pencil(m, y, pencils[j]));
+    // d f_j / d c = grad det P_j at c + h s_j, enclosed over x
+    const D d = det3(pencil(m, dual_point(x), pencils[j]));
+    for (std::size_t k = 0; k < 3; ++k) slope[k] = slope[k] + w * d.d[k];
+  }
+  if (ok) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(m.dim); ++k) {
+      total = total + slope[k] * (box_interval(c, static_cast<int>(k)) - I(mid[k]));
+    }
+    if (total.certainly_negative()) return true;
+  }
+  if (depth == 0) return false;
+  const auto halves = bisect(c, widest(c, m.dim));
+  return pair_holds(m, halves[0], s, h, pencils, weights, depth - 1) &&
+         pair_holds(m, halves[1], s, h, pencils, weights, depth - 1);
+}
+
+Box workspace_bounds(const Machine& m) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Box b{{-inf, -inf, -inf}, {inf, inf, inf}};
+  for (const Leg& leg : m.legs) {
+    if (leg.axis < 0) continue;
+    // cylinder: |q_k| <= L for the two coordinates k other than the axis,
+    // q = p + offset
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (static_cast<int>(k) == leg.axis) continue;
+      b.lo[k] = std::max(b.lo[k], (-leg.length - leg.offset[k]).inf_down());
+      b.hi[k] = std::min(b.hi[k], (leg.length - leg.offset[k]).sup_up());
+    }
+  }
+  if (m.dim == 2) b.lo[2] = b.hi[2] = 0.0;
+  return b;
+}
+
+}  // namespace check

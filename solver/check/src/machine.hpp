@@ -1,0 +1,81 @@
+// The machines and the criterion, written for the checker from
+// docs/method.md §1-§2 (not from dexcube's models/ or solver/).
+//
+// Leg i: unit actuator direction e_i, offset o_i - a0_i, length L_i, branch
+// +-1. With q_i = p + offset_i, q_i perp its part perpendicular to e_i,
+//   c_i   = L_i^2 - |q_i perp|^2                (clearance; cylinder i: c_i >= 0)
+//   u_i   = q_i perp + branch_i sqrt(c_i) e_i
+//   G_ij  = u_i . u_j  (G_ii = L_i^2)
+//   P_lo  = G - lo diag(c),   P_hi = hi diag(c) - G,
+//   lo = 1 / psi_max^2, hi = 1 / psi_min^2,
+// and p is dextrous iff every c_i > 0... precisely: p in W iff p is inside
+// the cylinders and P_lo, P_hi are positive semidefinite.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "interval.hpp"
+
+namespace check {
+
+struct Leg {
+  std::array<I, 3> e;
+  std::array<I, 3> offset;
+  I length;
+  int branch = 1;
+  int axis = -1;       // k when e = +-(unit vector k) exactly, else -1
+  double axis_sign = 1.0;
+};
+
+struct Machine {
+  std::array<Leg, 3> legs;
+  int dim = 3;  // 2 when every e_i = +-z: nothing depends on z
+  I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
+};
+
+// An axis-aligned box; for dim 2 only x and y are used (z is 0).
+struct Box {
+  std::array<double, 3> lo{0.0, 0.0, 0.0};
+  std::array<double, 3> hi{0.0, 0.0, 0.0};
+};
+
+bool operator==(const Box& a, const Box& b);
+
+// Sets each leg's axis and the dimension; false with a reason when a
+// direction is not a unit vector or parallel legs are not along z.
+bool finish_machine(Machine& m, std::string& why);
+
+// Proven: every point of the box is in W (the cylinders strictly, det P_lo
+// and det P_hi certainly positive on the box, both pencils positive
+// definite at the box's midpoint, so by continuity everywhere).
+bool inside(const Machine& m, const Box& x);
+
+// Proven: no point of the box is in W (outside a cylinder, or a principal
+// minor of P_lo or P_hi certainly negative on the whole box).
+bool outside(const Machine& m, const Box& x);
+
+// The same, bisecting the box up to `depth` times when undecided.
+bool inside_by_bisection(const Machine& m, const Box& x, int depth);
+bool outside_by_bisection(const Machine& m, const Box& x, int depth);
+
+// Proven: for every centre c in the box, a f_1(c) + b f_2(c) < 0, where
+// f_j(c) = det P_j(c + h s_j) (P_j = P_lo for pencil 0, P_hi for 1), so at
+// each centre one of the points c + h s_j is not in W. Bisects up to
+// `depth` times.
+bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<double, 3>, 2>& s, double h,
+                const std::array<int, 2>& pencils, const std::array<double, 2>& weights, int depth);
+
+// The box c + h s, outward rounded.
+Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim);
+
+// Bounds of the cylinders' intersection from the axis-aligned legs: every
+// point of W has lo_k <= p_k <= hi_k (infinite when no leg bounds p_k).
+Box workspace_bounds(const Machine& m);
+
+// Bisects x at the midpoint 0.5 * (lo + hi) (rounded to nearest, as the
+// solver's mid()) of coordinate k.
+std::array<Box, 2> bisect(const Box& x, int k);
+int widest(const Box& x, int dim);
+
+}  // namespace check

@@ -1,0 +1,372 @@
+// dexcube-check FILE: replays a dexcube certificate (docs/certificate.md)
+// with its own arithmetic and model, and says whether the claims follow.
+// Exit status: 0 valid, 1 invalid (the first item that failed is named),
+// 2 unreadable (not a certificate this checker reads).
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "machine.hpp"
+#include "tiling.hpp"
+
+namespace check {
+namespace {
+
+using nlohmann::json;
+
+// The certificate does not prove its claims (exit 1).
+struct Invalid : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The file is not a certificate this checker can read (exit 2).
+struct Unreadable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// How often an undecided box may be bisected by the checker's own method.
+constexpr int kInsideDepth = 6;
+constexpr int kOutsideDepth = 6;
+constexpr int kPairDepth = 6;
+
+I literal(const json& j, const std::string& where) {
+  I x;
+  if (!j.is_string() || !I::from_literal(j.get<std::string>(), x)) {
+    throw Unreadable(where + ": not a decimal or rational literal");
+  }
+  return x;
+}
+
+// problem.mechanism and problem.criteria, from the literals (docs/method.md §1).
+Machine machine_of(const json& problem) {
+  const json& mech = problem.at("mechanism");
+  const std::string preset = mech.at("preset").get<std::string>();
+  Machine m;
+  const I zero(0.0), one(1.0);
+  if (preset == "orthoglide") {
+    // e_i the coordinate axes, o_i - a0_i = 0, branch +1
+    const I L = literal(mech.at("leg_length"), "problem.mechanism.leg_length");
+    for (std::size_t i = 0; i < 3; ++i) {
+      Leg& leg = m.legs[i];
+      leg.e = {zero, zero, zero};
+      leg.e[i] = one;
+      leg.offset = {zero, zero, zero};
+      leg.length = L;
+    }
+  } else if (preset == "uranesx") {
+    // e_i = z; o_i - a0_i = (r - R)(cos t_i, sin t_i, 0), t_i = 0, 120, 240 degrees
+    const I L = literal(mech.at("leg_length"), "problem.mechanism.leg_length");
+    const I R = literal(mech.at("base_radius"), "problem.mechanism.base_radius");
+    const I r = literal(mech.at("platform_radius"), "problem.mechanism.platform_radius");
+    const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
+    const std::array<I, 3> cos_t{one, I(-0.5), I(-0.5)};
+    const std::array<I, 3> sin_t{zero, half_sqrt3, -half_sqrt3};
+    for (std::size_t i = 0; i < 3; ++i) {
+      Leg& leg = m.legs[i];
+      leg.e = {zero, zero, one};
+      leg.offset = {(r - R) * cos_t[i], (r - R) * sin_t[i], zero};
+      leg.length = L;
+    }
+  } else if (preset == "custom") {
+    const json& legs = mech.at("leg");
+    if (legs.size() != 3) throw Unreadable("problem.mechanism.leg: expected three legs");
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string where = "problem.mechanism.leg[" + std::to_string(i) + "]";
+      Leg& leg = m.legs[i];
+      for (std::size_t k = 0; k < 3; ++k) {
+        leg.e[k] = literal(legs[i].at("direction").at(k), where + ".direction");
+        leg.offset[k] = literal(legs[i].at("offset").at(k), where + ".offset");
+      }
+      leg.length = literal(legs[i].at("length"), where + ".length");
+      leg.branch = legs[i].at("branch").get<int>();
+      if (leg.branch != 1 && leg.branch != -1) throw Invalid(where + ".branch: not +1 or -1");
+    }
+  } else {
+    throw Unreadable("problem.mechanism.preset: unknown preset '" + preset + "'");
+  }
+  std::string why;
+  if (!finish_machine(m, why)) throw Invalid("problem.mechanism: " + why);
+
+  const json& psi = problem.at("criteria").at("psi");
+  const I psi_min = literal(psi.at(0), "problem.criteria.psi[0]");
+  const I psi_max = literal(psi.at(1), "problem.criteria.psi[1]");
+  if (!psi_min.certainly_positive() || !(psi_max - psi_min).certainly_positive()) {
+    throw Invalid("problem.criteria.psi: expected 0 < psi_min < psi_max");
+  }
+  m.lo = I(1.0) / sqr(psi_max);
+  m.hi = I(1.0) / sqr(psi_min);
+  return m;
+}
+
+Box box_of(const json& j, int dim, const std::string& where) {
+  if (!j.is_array() || j.size() < static_cast<std::size_t>(2 * dim)) throw Unreadable(where + ": not a box");
+  Box b;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    b.lo[k] = j.at(2 * k).get<double>();
+    b.hi[k] = j.at(2 * k + 1).get<double>();
+    if (!(b.lo[k] <= b.hi[k])) throw Invalid(where + ": empty box");
+  }
+  return b;
+}
+
+std::array<double, 3> point_of(const json& j, int dim, const std::string& where) {
+  if (!j.is_array() || j.size() != static_cast<std::size_t>(dim)) throw Unreadable(where + ": not a point");
+  std::array<double, 3> p{0.0, 0.0, 0.0};
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) p[k] = j.at(k).get<double>();
+  return p;
+}
+
+std::string box_text(const Box& b, int dim) {
+  std::string out;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s[%.17g, %.17g]", k ? " x " : "", b.lo[k], b.hi[k]);
+    out += buf;
+  }
+  return out;
+}
+
+// The region of centres the upper bound is about: task.region's literals,
+// or (without one) a box holding W, since a cube in W has its centre in W.
+void check_region(const Machine& m, const json& task, const Box& root) {
+  const int dim = m.dim;
+  if (task.contains("region")) {
+    const json& rows = task.at("region");
+    if (rows.size() != static_cast<std::size_t>(dim)) throw Unreadable("problem.task.region: expected one row a coordinate");
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+      const I lo = literal(rows[k].at(0), "problem.task.region");
+      const I hi = literal(rows[k].at(1), "problem.task.region");
+      if (!(root.lo[k] <= lo.inf_down() && hi.sup_up() <= root.hi[k])) {
+        throw Invalid("evidence.upper.region: does not contain problem.task.region");
+      }
+    }
+    return;
+  }
+  const Box w = workspace_bounds(m);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    if (!(root.lo[k] <= w.lo[k] && w.hi[k] <= root.hi[k])) {
+      throw Invalid("evidence.upper.region: does not contain the workspace (no task.region given), " +
+                    box_text(w, dim));
+    }
+  }
+}
+
+// max over c in [lo, hi] of |w - c|, rounded up.
+double farthest(double w, double lo, double hi) {
+  return std::max(abs(I(w) - I(lo)).sup_up(), abs(I(w) - I(hi)).sup_up());
+}
+
+double norm_inf_up(const std::array<double, 3>& s, int dim) {
+  double n = 0.0;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) n = std::max(n, std::fabs(s[k]));
+  return n;
+}
+
+struct Counts {
+  std::map<std::string, std::size_t> proofs;
+  std::size_t inside = 0;
+  std::size_t leaves = 0;
+};
+
+// The upper bound: every leaf's proof holds, and gives h*(c) <= u for all
+// centres c of the leaf with u <= edge_upper / 2.
+void check_upper(const Machine& m, const json& problem, const json& upper, double half_upper, Counts& counts) {
+  const int dim = m.dim;
+  const Box root = box_of(upper.at("region"), dim, "evidence.upper.region");
+  check_region(m, problem.at("task"), root);
+  const json& proofs = upper.at("proofs");
+  const json& rows = upper.at("leaves");
+  std::vector<Box> leaves;
+  std::vector<std::size_t> proof_of;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string where = "evidence.upper.leaves[" + std::to_string(i) + "]";
+    leaves.push_back(box_of(rows[i], dim, where));
+    if (rows[i].size() != static_cast<std::size_t>(2 * dim + 1)) throw Unreadable(where + ": expected a box and a proof index");
+    proof_of.push_back(rows[i].back().get<std::size_t>());
+    if (proof_of.back() >= proofs.size()) throw Unreadable(where + ": no such proof");
+  }
+  const std::string tiling = tiling_error(root, leaves, dim);
+  if (!tiling.empty()) throw Invalid("evidence.upper.leaves: do not tile the region: " + tiling);
+
+  const Box bounds = workspace_bounds(m);
+  std::map<std::size_t, bool> witness_outside;  // a witness is proven once
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const Box& c = leaves[i];
+    const std::size_t pi = proof_of[i];
+    const json& p = proofs.at(pi);
+    const std::string where = "evidence.upper.leaves[" + std::to_string(i) + "] (proof " + std::to_string(pi) + ")";
+    const std::string kind = p.at("kind").get<std::string>();
+    double bound = std::numeric_limits<double>::infinity();
+    if (kind == "none") {
+      // no bound: only an unbounded claim follows
+    } else if (kind == "bounds") {
+      // cube(c, h) in W lies in the bounds: h <= c_k - lo_k and hi_k - c_k
+      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+        bound = std::min(bound, (I(c.hi[k]) - I(bounds.lo[k])).sup_up());
+        bound = std::min(bound, (I(bounds.hi[k]) - I(c.lo[k])).sup_up());
+      }
+    } else if (kind == "witness") {
+      const auto w = point_of(p.at("point"), dim, where + ".point");
+      auto known = witness_outside.find(pi);
+      if (known == witness_outside.end()) known = witness_outside.emplace(pi, outside(m, Box{w, w})).first;
+      if (!known->second) throw Invalid(where + ": the witness is not proven outside W");
+      bound = 0.0;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) bound = std::max(bound, farthest(w[k], c.lo[k], c.hi[k]));
+    } else if (kind == "moving_box") {
+      const auto s = point_of(p.at("s"), dim, where + ".s");
+      const double h = p.at("h").get<double>();
+      if (!outside_by_bisection(m, shifted(c, h, s, dim), kOutsideDepth)) {
+        throw Invalid(where + ": the moving box is not proven outside W");
+      }
+      bound = (I(h) * I(norm_inf_up(s, dim))).sup_up();
+    } else if (kind == "pair") {
+      const std::array<std::array<double, 3>, 2> s{point_of(p.at("s").at(0), dim, where + ".s"),
+                                                   point_of(p.at("s").at(1), dim, where + ".s")};
+      const double h = p.at("h").get<double>();
+      std::array<int, 2> pencils{0, 0};
+      std::array<double, 2> weights{0.0, 0.0};
+      for (std::size_t j = 0; j < 2; ++j) {
+        const std::string name = p.at("pencils").at(j).get<std::string>();
+        if (name != "lo" && name != "hi") throw Unreadable(where + ".pencils: expected lo or hi");
+        pencils[j] = name == "lo" ? 0 : 1;
+        weights[j] = p.at("weights").at(j).get<double>();
+      }
+      if (!(weights[0] >= 0.0 && weights[1] >= 0.0 && weights[0] + weights[1] > 0.0)) {
+        throw Invalid(where + ": pair weights must be >= 0 and not both 0");
+      }
+      if (!pair_holds(m, c, s, h, pencils, weights, kPairDepth)) throw Invalid(where + ": the pair certificate does not hold");
+      bound = (I(h) * I(std::max(norm_inf_up(s[0], dim), norm_inf_up(s[1], dim)))).sup_up();
+    } else if (kind == "no_dextrous_centre") {
+      if (!outside_by_bisection(m, c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
+      bound = -std::numeric_limits<double>::infinity();
+    } else {
+      throw Unreadable(where + ": unknown proof kind '" + kind + "'");
+    }
+    if (!(bound <= half_upper)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, ": its bound %.17g on the half-edge exceeds claims.edge_upper / 2 = %.17g", bound,
+                    half_upper);
+      throw Invalid(where + buf);
+    }
+    ++counts.proofs[kind];
+  }
+  counts.leaves = leaves.size();
+}
+
+// The lower bound: the cube(center, edge / 2) lies in evidence.lower.cube,
+// which the leaves tile, each proven inside W.
+void check_lower(const Machine& m, const json& claims, const json& lower, Counts& counts) {
+  const int dim = m.dim;
+  const auto c = point_of(claims.at("center"), dim, "claims.center");
+  const double edge = claims.at("edge").get<double>();
+  if (!(edge > 0.0)) throw Invalid("claims.edge: a certified cube needs an edge > 0");
+  const I h = I(edge) * I(0.5);
+  const Box root = box_of(lower.at("cube"), dim, "evidence.lower.cube");
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    if (!(root.lo[k] <= (I(c[k]) - h).inf_down() && (I(c[k]) + h).sup_up() <= root.hi[k])) {
+      throw Invalid("evidence.lower.cube: does not contain the claimed cube (claims.center, claims.edge)");
+    }
+  }
+  const json& rows = lower.at("inside");
+  std::vector<Box> leaves;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    leaves.push_back(box_of(rows[i], dim, "evidence.lower.inside[" + std::to_string(i) + "]"));
+  }
+  const std::string tiling = tiling_error(root, leaves, dim);
+  if (!tiling.empty()) throw Invalid("evidence.lower.inside: do not tile the cube: " + tiling);
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    if (!inside_by_bisection(m, leaves[i], kInsideDepth)) {
+      throw Invalid("evidence.lower.inside[" + std::to_string(i) + "]: not proven inside W, " + box_text(leaves[i], dim));
+    }
+  }
+  counts.inside = leaves.size();
+}
+
+std::string check_largest_cube(const Machine& m, const json& cert) {
+  const json& claims = cert.at("claims");
+  const json& evidence = cert.at("evidence");
+  if (claims.at("dimension").get<int>() != m.dim) {
+    throw Invalid("claims.dimension: the machine of problem.mechanism has dimension " + std::to_string(m.dim));
+  }
+  Counts counts;
+  const double edge_upper = claims.at("edge_upper").get<double>();
+  const bool has_cube = !claims.at("center").is_null();
+  if (has_cube) {
+    check_lower(m, claims, evidence.at("lower"), counts);
+    if (!(claims.at("edge").get<double>() <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
+  } else if (claims.at("edge").get<double>() != 0.0) {
+    throw Invalid("claims.edge: an edge without a centre");
+  }
+  check_upper(m, cert.at("problem"), evidence.at("upper"), edge_upper * 0.5, counts);
+  std::string out = "largest cube: edge " + std::to_string(claims.at("edge").get<double>()) + " proven inside W by " +
+                    std::to_string(counts.inside) + " pieces; edge_upper " + std::to_string(edge_upper) + " by " +
+                    std::to_string(counts.leaves) + " centre boxes (";
+  bool first = true;
+  for (const auto& [kind, n] : counts.proofs) {
+    out += (first ? "" : ", ") + kind + " " + std::to_string(n);
+    first = false;
+  }
+  return out + ")";
+}
+
+int run(const std::string& path) {
+  const auto t0 = std::chrono::steady_clock::now();
+  json cert;
+  try {
+    std::ifstream in(path);
+    if (!in) throw Unreadable("cannot open the file");
+    cert = json::parse(in);
+    const json& format = cert.at("format");
+    if (format.at("name").get<std::string>() != "dexcube-certificate" || format.at("version").get<int>() != 1) {
+      throw Unreadable("format: not a dexcube-certificate of version 1");
+    }
+  } catch (const json::exception& e) {
+    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
+    return 2;
+  } catch (const Unreadable& e) {
+    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
+    return 2;
+  }
+  try {
+    const Machine m = machine_of(cert.at("problem"));
+    const std::string task = cert.at("claims").at("task").get<std::string>();
+    std::string summary;
+    if (task == "largest_cube") {
+      summary = check_largest_cube(m, cert);
+    } else {
+      throw Unreadable("claims.task: '" + task + "' is not a task this checker knows");
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("dexcube-check: %s: valid: %s; %.3g s\n", path.c_str(), summary.c_str(), seconds);
+    return 0;
+  } catch (const Invalid& e) {
+    std::fprintf(stderr, "dexcube-check: %s: invalid: %s\n", path.c_str(), e.what());
+    return 1;
+  } catch (const json::exception& e) {
+    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
+    return 2;
+  } catch (const Unreadable& e) {
+    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
+    return 2;
+  }
+}
+
+}  // namespace
+}  // namespace check
+
+int main(int argc, char** argv) {
+  if (argc != 2 || std::string(argv[1]) == "--help") {
+    std::fprintf(stderr, "usage: dexcube-check CERTIFICATE.json\n"
+                         "Replays a dexcube certificate (docs/certificate.md).\n"
+                         "Exit status: 0 valid, 1 invalid, 2 unreadable.\n");
+    return 2;
+  }
+  return check::run(argv[1]);
+}
