@@ -77,3 +77,6 @@ dexcube_sampling_cli_test(solve_sampling_orthoglide_sobol
 dexcube_sampling_cli_test(solve_sampling_uranesx_grid
   "method==sampling;certified=~^(OFF|false)$;dimension==2;samples.evaluated==19881;samples.pattern==grid;edge>0.5195;edge<0.56"
   solve ${PROJECT_SOURCE_DIR}/scenarios/uranesx.toml --method sampling --samples 20000 --pattern grid --json -)
+
+# Proof certificates and the independent checker (issue 11).
+add_subdirectory(check)

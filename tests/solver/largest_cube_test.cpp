@@ -281,3 +281,50 @@ TEST_CASE("UraneSX sweep rows of Table 1 to 1e-4", "[largest_cube][.slow]") {
     CHECK(r.edge > paper[row]);
   }
 }
+
+TEST_CASE("recording the evidence leaves the result bit-identical", "[largest_cube][certificate]") {
+  struct Case {
+    PkmSpec spec;
+    Criteria criteria;
+    double accuracy;
+  };
+  const std::vector<Case> cases{{orthoglide_spec("1"), psi_between("0.5", "2"), 1e-3},
+                                {orthoglide_spec("1"), psi_between("0.6", "2"), 1e-3},
+                                {uranesx_spec("1", "7/13", "3/26"), psi_between("0.5", "2"), 1e-3}};
+  for (const Case& c : cases) {
+    const auto mech = make_mechanism(c.spec);
+    const LargestCubeResult off = largest_cube(*mech, c.criteria, {.accuracy = c.accuracy, .threads = 2});
+    const LargestCubeResult on =
+        largest_cube(*mech, c.criteria, {.accuracy = c.accuracy, .threads = 2, .record_evidence = true});
+    CHECK_FALSE(off.evidence.has_value());
+    REQUIRE(on.evidence.has_value());
+    CHECK(on.center == off.center);
+    CHECK(on.edge == off.edge);
+    CHECK(on.edge_upper == off.edge_upper);
+    CHECK(on.termination == off.termination);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(on.psi_range[i].inf() == off.psi_range[i].inf());
+      CHECK(on.psi_range[i].sup() == off.psi_range[i].sup());
+      CHECK(on.joint_ranges[i].inf() == off.joint_ranges[i].inf());
+      CHECK(on.joint_ranges[i].sup() == off.joint_ranges[i].sup());
+      CHECK(on.strokes[i] == off.strokes[i]);
+    }
+    CHECK(on.stats.boxes == off.stats.boxes);
+    CHECK(on.stats.verifications == off.stats.verifications);
+    CHECK(on.stats.witnesses == off.stats.witnesses);
+    CHECK(on.stats.proposals_accepted == off.stats.proposals_accepted);
+    // The evidence: every leaf's bound is at most edge_upper / 2 and has a
+    // proof; the certified cube's pieces are each Inside.
+    const LargestCubeEvidence& ev = *on.evidence;
+    CHECK(ev.cube_leaves.size() > 0);
+    CHECK(ev.leaves.size() > 0);
+    for (const CentreLeaf& leaf : ev.leaves) {
+      REQUIRE(leaf.proof < ev.proofs.size());
+      CHECK(ev.proofs[leaf.proof].kind != BoundProof::None);
+      CHECK(leaf.bound <= on.edge_upper / 2);
+    }
+    for (std::size_t i = 0; i < ev.cube_leaves.size(); i += 97) {
+      CHECK(verify(*mech, ev.cube_leaves[i], c.criteria) == Verdict::Inside);
+    }
+  }
+}

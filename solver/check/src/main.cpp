@@ -300,11 +300,13 @@ std::string check_largest_cube(const Machine& m, const json& cert) {
   const bool has_cube = !claims.at("center").is_null();
   if (has_cube) {
     check_lower(m, claims, evidence.at("lower"), counts);
-    if (!(claims.at("edge").get<double>() <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
   } else if (claims.at("edge").get<double>() != 0.0) {
     throw Invalid("claims.edge: an edge without a centre");
   }
   check_upper(m, cert.at("problem"), evidence.at("upper"), edge_upper * 0.5, counts);
+  // Implied by the two checks above (the certified cube's centre lies in
+  // some leaf or outside the region); kept as a plain statement.
+  if (!(claims.at("edge").get<double>() <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
   std::string out = "largest cube: edge " + std::to_string(claims.at("edge").get<double>()) + " proven inside W by " +
                     std::to_string(counts.inside) + " pieces; edge_upper " + std::to_string(edge_upper) + " by " +
                     std::to_string(counts.leaves) + " centre boxes (";

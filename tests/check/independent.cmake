@@ -1,0 +1,20 @@
+# cmake -DLIBS=... -DBIN=dexcube-check -P independent.cmake
+# The checker must share no code with solver/ or models/: it links none of
+# dexcube's libraries, and its binary defines no symbol of namespace dexcube.
+foreach(lib IN LISTS LIBS)
+  if(lib MATCHES "dexcube")
+    message(FATAL_ERROR "dexcube-check links ${lib}")
+  endif()
+endforeach()
+execute_process(COMMAND nm -C ${BIN} RESULT_VARIABLE rc OUTPUT_VARIABLE syms)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "nm failed on ${BIN}")
+endif()
+if(syms MATCHES "dexcube::")
+  string(REGEX MATCH "[^\n]*dexcube::[^\n]*" first "${syms}")
+  message(FATAL_ERROR "dexcube-check holds a symbol of the solver's namespace: ${first}")
+endif()
+if(NOT syms MATCHES "check::")
+  message(FATAL_ERROR "no checker symbols found in ${BIN} (stripped?)")
+endif()
+message(STATUS "dexcube-check links: ${LIBS}; no dexcube:: symbols")
