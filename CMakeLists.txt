@@ -51,3 +51,11 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+
+# The cost of certificates (issue 11, docs/certificate.md): defined here so
+# that bench/CMakeLists.txt, which another change is editing, stays as is.
+add_executable(certificate_bench bench/certificate_bench.cpp)
+target_compile_definitions(certificate_bench PRIVATE
+  DEXCUBE_EXE="$<TARGET_FILE:dexcube>" DEXCUBE_CHECK_EXE="$<TARGET_FILE:dexcube-check>"
+  DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+add_dependencies(certificate_bench dexcube dexcube-check)
