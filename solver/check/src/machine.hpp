@@ -8,8 +8,8 @@
 //   G_ij  = u_i . u_j  (G_ii = L_i^2)
 //   P_lo  = G - lo diag(c),   P_hi = hi diag(c) - G,
 //   lo = 1 / psi_max^2, hi = 1 / psi_min^2,
-// and p is dextrous iff every c_i > 0... precisely: p in W iff p is inside
-// the cylinders and P_lo, P_hi are positive semidefinite.
+// and p is in W iff p is inside every cylinder and P_lo, P_hi are
+// positive semidefinite.
 #pragma once
 
 #include <array>
