@@ -152,6 +152,10 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)");
   }
+  if (!common.certificate.empty() && !(by_kind && scenario.task.kind == TaskKind::LargestCube && !flags.sampling)) {
+    throw UsageError("--certificate: only a certified largest_cube solve writes a certificate so far "
+                     "(docs/certificate.md)");
+  }
   const figures::FigurePaths& fp = common.figures;
   if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty())) {
     throw UsageError(std::string(!fp.svg.empty() ? "--svg" : !fp.vtk.empty() ? "--vtk" : "--obj") +

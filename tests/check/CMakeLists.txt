@@ -50,6 +50,13 @@ tamper_case(leg_length_shortened orthoglide leg_length_shortened 1 "invalid: evi
 tamper_case(uranesx_edge_upper_lowered uranesx edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(unreadable orthoglide not_json 2 "unreadable")
 
+# Only a certified largest-cube solve writes a certificate; the others are
+# refused before they run (exit 2), and write no file.
+add_test(NAME check/write/refused_for_sweep
+  COMMAND $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --certificate ${CERT_DIR}/sweep.json)
+set_tests_properties(check/write/refused_for_sweep PROPERTIES
+  PASS_REGULAR_EXPRESSION "--certificate: only a certified largest_cube solve writes a certificate")
+
 # The checker shares no code with solver/ or models/.
 add_test(NAME check/independent
   COMMAND ${CMAKE_COMMAND} "-DLIBS=$<TARGET_PROPERTY:dexcube-check,LINK_LIBRARIES>"
