@@ -611,7 +611,7 @@ class Search {
             if (record_) {
               BoundEvidence why{BoundProof::Pair};
               why.s = out.contact;
-              why.s2 = contacts_[j];
+              why.s2 = contacts_[order[t].second];
               why.h = h_t;
               why.pencils = {own.which, other.which};
               why.weights = {*a, 1.0 - *a};
