@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace dexcube {
 namespace {
@@ -323,11 +325,68 @@ class LinearPkm final : public Mechanism {
         b[k] = intersect(b[k], range);
       }
     }
+    if (dimension_ == 3) b = intersect(b, dual_basis_bounds());
     for (int k = 0; k < 3; ++k) {
-      if (!is_bounded(b[k])) b[k] = Interval(-reach, reach);
+      if (is_bounded(b[k]) || dimension_ == 2) continue;
+      throw std::invalid_argument("the three cylinders do not bound coordinate " + std::string(1, "xyz"[k]) +
+                                  ": the rails are too close to coplanar to enclose the workspace");
     }
+    (void)reach;
     if (dimension_ == 2) b[2] = Interval(0.0);
     bounds_ = b;
+  }
+
+  // A box that provably holds the intersection of the cylinders, whatever
+  // the rails' directions. For any vector f perpendicular to e_i, a point p
+  // of cylinder i has |f . (p + offset_i)| <= |f| L_i. Take a basis b_m
+  // (the three directions, or two of them and their cross product) and its
+  // dual basis f_m (f_m . b_n = delta_mn): each f_m is perpendicular to the
+  // directions among the b_n, n != m, so its range over the workspace is
+  // bounded by those cylinders, and coordinate k is p_k = sum_m (b_m)_k
+  // (f_m . p). Every step is interval arithmetic on the enclosed
+  // directions, so the box encloses the workspace of the true machine; the
+  // bases are intersected. For the Orthoglide this is the axis-aligned
+  // bound |p_k + offset_i,k| <= L_i exactly.
+  Box dual_basis_bounds() const {
+    const double inf = rounding::kInf;
+    Box out{Interval(-inf, inf), Interval(-inf, inf), Interval(-inf, inf)};
+    struct Basis {
+      std::array<Vec3<Interval>, 3> b;
+      // the legs whose direction b_m is (-1 for the cross product)
+      std::array<int, 3> leg;
+    };
+    std::vector<Basis> bases;
+    bases.push_back({{ci_[0].e, ci_[1].e, ci_[2].e}, {0, 1, 2}});
+    for (int i = 0; i < 3; ++i) {
+      for (int j = i + 1; j < 3; ++j) bases.push_back({{ci_[i].e, ci_[j].e, cross(ci_[i].e, ci_[j].e)}, {i, j, -1}});
+    }
+    for (const Basis& basis : bases) {
+      const auto& b = basis.b;
+      // Rows of the inverse of the matrix with columns b_m are the f_m.
+      const Vec3<Interval> c0 = cross(b[1], b[2]), c1 = cross(b[2], b[0]), c2 = cross(b[0], b[1]);
+      const Interval det = dot(b[0], c0);
+      if (!(det.inf() > 0.0 || det.sup() < 0.0)) continue;  // not certainly a basis
+      const std::array<Vec3<Interval>, 3> f{{{c0[0] / det, c0[1] / det, c0[2] / det},
+                                             {c1[0] / det, c1[1] / det, c1[2] / det},
+                                             {c2[0] / det, c2[1] / det, c2[2] / det}}};
+      std::array<Interval, 3> range{Interval(-inf, inf), Interval(-inf, inf), Interval(-inf, inf)};
+      for (int m = 0; m < 3; ++m) {
+        const Interval norm = sqrt(dot(f[m], f[m]));
+        for (int n = 0; n < 3; ++n) {
+          const int leg = basis.leg[static_cast<std::size_t>(n)];
+          if (n == m || leg < 0) continue;  // f_m is perpendicular to b_n, n != m
+          const Interval L = sqrt(ci_[leg].length_sq);
+          const Interval reach = Interval(norm.sup()) * Interval(L.sup());
+          const Interval r = Interval(-reach.sup(), reach.sup()) - dot(f[m], ci_[leg].offset);
+          range[m] = intersect(range[m], r);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        const Interval coordinate = b[0][k] * range[0] + b[1][k] * range[1] + b[2][k] * range[2];
+        out[k] = intersect(out[k], coordinate);
+      }
+    }
+    return out;
   }
 
   std::string name_;

@@ -244,3 +244,58 @@ TEST_CASE("bad geometry is rejected with a message", "[model]") {
   spec.legs[0].branch = 0;
   CHECK_THROWS_WITH(make_mechanism(spec), Catch::Contains("branch"));
 }
+
+TEST_CASE("the workspace bounds hold every point of the cylinders, whatever the rails' tilt", "[model]") {
+  // Rails tilted towards each other: three cylinders of radius L about
+  // them meet in a region that reaches past L along the axes, where the
+  // old bound (L plus the offsets) cut it off. Every sampled point inside
+  // all three cylinders must lie in workspace_bounds(), and the Orthoglide's
+  // bounds stay exactly [-L, L]^3.
+  const auto orthoglide = make_mechanism(orthoglide_spec("1"));
+  for (int k = 0; k < 3; ++k) {
+    CHECK(orthoglide->workspace_bounds()[k].inf() == -1.0);
+    CHECK(orthoglide->workspace_bounds()[k].sup() == 1.0);
+  }
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> tilt(-0.7, 0.7), offset(-0.1, 0.1), u(-2.5, 2.5);
+  int beyond_one = 0;
+  for (int machine = 0; machine < 20; ++machine) {
+    PkmSpec spec = orthoglide_spec("1");
+    spec.name = "tilted";
+    spec.has_exact = false;
+    for (int i = 0; i < 3; ++i) {
+      std::array<double, 3> e{0.0, 0.0, 0.0};
+      e[i] = 1.0;
+      e[(i + 1) % 3] = tilt(rng);
+      e[(i + 2) % 3] = tilt(rng);
+      const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      for (int k = 0; k < 3; ++k) {
+        spec.legs[i].direction[k] = Interval(e[k] / n);
+        spec.legs[i].offset[k] = Interval(offset(rng));
+      }
+    }
+    const auto mech = make_mechanism(spec);
+    const Box b = mech->workspace_bounds();
+    double old_reach = 0.0;  // the former bound: L + |offset|_1 over the legs
+    for (int i = 0; i < 3; ++i) {
+      old_reach = std::max(old_reach, 1.0 + std::fabs(spec.legs[i].offset[0].inf()) +
+                                          std::fabs(spec.legs[i].offset[1].inf()) +
+                                          std::fabs(spec.legs[i].offset[2].inf()));
+    }
+    for (int s = 0; s < 40000; ++s) {
+      const Point p{u(rng), u(rng), u(rng)};
+      const LegGram<double> g = mech->legs(p);
+      if (!(g.clearance[0] >= 0.0 && g.clearance[1] >= 0.0 && g.clearance[2] >= 0.0)) continue;
+      bool far = false;
+      for (int k = 0; k < 3; ++k) {
+        INFO("machine " << machine << " p = " << p[0] << " " << p[1] << " " << p[2]);
+        REQUIRE(contains(b[k], p[k]));
+        far = far || std::fabs(p[k]) > old_reach;
+      }
+      beyond_one += far ? 1 : 0;
+    }
+  }
+  // The tilts are large enough that the workspace does reach past L plus
+  // the offsets, so the test would catch the old bound.
+  CHECK(beyond_one > 0);
+}
