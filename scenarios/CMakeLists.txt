@@ -9,6 +9,7 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)  # exact sums of literals (s
 add_library(dexcube_scenarios
   src/scenario.cpp
   src/literal.cpp
+  src/spelling.cpp
   src/output.cpp
   src/figures/svg.cpp
   src/figures/paving_svg.cpp

@@ -8,8 +8,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,14 +19,75 @@
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures/figure_files.hpp"
+#include "spelling.hpp"
 #include "tasks/task.hpp"
 
 namespace dexcube::scenarios {
 namespace {
 
-// A command line that cannot be run (exit status 2).
+// A command line that cannot be run (exit status 2); the message ends by
+// naming the subcommand's help.
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+const std::vector<std::string>& command_names() {
+  static const std::vector<std::string> names = {"verify", "pave", "solve", "check", "help"};
+  return names;
+}
+
+// " (see 'dexcube help solve')", or the top-level help without a command.
+std::string see_help(const std::string& command) {
+  return " (see 'dexcube help" + (command.empty() ? std::string() : " " + command) + "')";
+}
+
+// Help in the shape git's and cargo's take: usage, what the command does,
+// one line per option, and the exit statuses (the footer).
+class HelpFormatter : public CLI::Formatter {
+ public:
+  std::string make_help(const CLI::App* app, std::string, CLI::AppFormatMode) const override {
+    std::string out;
+    if (app->get_parent() == nullptr) {
+      out += "usage: dexcube COMMAND SCENARIO [OPTIONS]\n       dexcube help COMMAND\n       "
+             "dexcube --version\n\n" + app->get_description() + "\n\nCommands:\n";
+      for (const CLI::App* cmd : app->get_subcommands({})) {
+        out += row(cmd->get_name(), cmd->get_description());
+      }
+      out += row("help COMMAND", "Print a command's options and exit statuses");
+      out += "\nOptions:\n" + row("-h, --help", "Print this help") + row("--version", "Print the version");
+    } else {
+      std::string positionals;
+      for (const CLI::Option* opt : app->get_options()) {
+        if (opt->get_positional()) positionals += " " + type_name(*opt);
+      }
+      out += "usage: dexcube " + app->get_name() + positionals + " [OPTIONS]\n\n" + app->get_description() +
+             "\n\nOptions:\n";
+      for (const CLI::Option* opt : app->get_options()) {
+        if (opt->get_positional()) continue;
+        std::string name = opt->get_name(false, true);
+        std::replace(name.begin(), name.end(), ',', ' ');
+        if (name == "-h --help") name = "-h, --help";
+        const std::string type = opt->get_type_size() > 0 ? " " + type_name(*opt) : "";
+        out += row(name + type, opt->get_description());
+      }
+    }
+    const std::string footer = app->get_footer();
+    if (!footer.empty()) out += "\n" + footer + "\n";
+    return out;
+  }
+
+ private:
+  // The type name without the validators' descriptions CLI11 appends.
+  static std::string type_name(const CLI::Option& opt) {
+    const std::string t = opt.get_type_name();
+    return t.substr(0, t.find(':'));
+  }
+  static std::string row(const std::string& left, const std::string& right) {
+    constexpr std::size_t kWidth = 26;
+    std::string out = "  " + left;
+    out += out.size() < kWidth ? std::string(kWidth - out.size(), ' ') : "\n" + std::string(kWidth, ' ');
+    return out + right + "\n";
+  }
 };
 
 // What every subcommand accepts.
@@ -33,7 +96,7 @@ struct CommonOptions {
   std::string json;
   std::vector<std::string> sets;
   std::optional<int> threads;
-  std::string time_limit;
+  std::optional<std::string> time_limit;
   figures::FigurePaths figures;           // --svg, --vtk, --obj
   std::optional<double> figure_accuracy;  // --figure-accuracy
 };
@@ -45,34 +108,41 @@ struct VerifyOptions {
   bool single = false;
 };
 
+// A value > 0 ("--samples: expected an integer > 0, got -3").
+CLI::Validator positive(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& v) {
+        double x = 0.0;
+        const bool ok = CLI::detail::lexical_cast(v, x) && x > 0.0 &&
+                        (what != "an integer" || v.find_first_not_of("0123456789+") == std::string::npos);
+        return ok ? std::string() : "expected " + what + " > 0, got " + v;
+      },
+      "");
+}
+
 void add_figure_options(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--svg", o.figures.svg,
-                 "Draw the paving and the cube (x-y for a planar machine, three sections "
-                 "through the cube centre otherwise), or the sweep, as SVG to FILE")
+  cmd.add_option("--svg", o.figures.svg, "Draw the paving and the cube (or the sweep) as SVG")
       ->type_name("FILE");
-  cmd.add_option("--vtk", o.figures.vtk,
-                 "Write the inner and boundary boxes and the cube as a VTK unstructured grid "
-                 "(cell field kind: 1 inner, 2 boundary, 3 cube) to FILE, for ParaView")
+  cmd.add_option("--vtk", o.figures.vtk, "Write the boxes and the cube as a VTK grid, for ParaView")
       ->type_name("FILE");
-  cmd.add_option("--obj", o.figures.obj,
-                 "Write the cube and the surface of the union of the inner boxes as a "
-                 "Wavefront OBJ mesh to FILE")
+  cmd.add_option("--obj", o.figures.obj, "Write the cube and the inner boxes' surface as Wavefront OBJ")
       ->type_name("FILE");
+}
+
+void add_figure_accuracy(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--figure-accuracy", o.figure_accuracy,
-                 "Epsilon of the paving drawn around the cube by solve (default 0.02)")
+                 "Epsilon of the paving drawn around the cube (default 0.02)")
       ->type_name("EPS")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("a number"));
 }
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
   cmd.add_option("scenario", o.scenario, "Scenario file (TOML), see docs/scenarios.md")
       ->required()
-      ->type_name("FILE");
-  cmd.add_option("--json", o.json, "Write the result as JSON to FILE, or to standard output for -")
+      ->type_name("SCENARIO");
+  cmd.add_option("--json", o.json, "Write the result as JSON to FILE (- for standard output)")
       ->type_name("FILE|-");
-  cmd.add_option("--set", o.sets,
-                 "Override a scenario key with a TOML value before validation, e.g. "
-                 "--set criteria.psi=[0.5,1.5]; repeatable")
+  cmd.add_option("--set", o.sets, "Replace a scenario key by a TOML value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
@@ -94,7 +164,7 @@ std::string coordinate_list(const std::string& text) {
     const auto comma = text.find(',', start);
     const std::string part = text.substr(start, comma == std::string::npos ? comma : comma - start);
     if (part.find_first_of("\"\\") != std::string::npos) {
-      throw UsageError("--center: '" + text + "' is not a list X,Y[,Z] of numbers");
+      throw UsageError("--center: '" + text + "' is not a list X,Y[,Z] of numbers" + see_help("verify"));
     }
     out += (start ? ", \"" : "\"") + part + "\"";
     if (comma == std::string::npos) break;
@@ -107,7 +177,7 @@ std::vector<Override> overrides(const CommonOptions& o) {
   std::vector<Override> out;
   for (const std::string& s : o.sets) out.push_back(parse_override(s));
   if (o.threads) out.push_back({"task.threads", std::to_string(*o.threads), "--threads"});
-  if (!o.time_limit.empty()) out.push_back({"task.time_limit", o.time_limit, "--time-limit"});
+  if (o.time_limit) out.push_back({"task.time_limit", *o.time_limit, "--time-limit"});
   return out;
 }
 
@@ -131,11 +201,35 @@ int exit_status(const nlohmann::json& result) {
   return 0;
 }
 
+// The solve options that only some task kinds read, refused for the others
+// before anything runs.
+void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFlags& flags,
+                         const figures::FigurePaths& fp) {
+  const std::string kind = std::string("this scenario's task.kind is \"") + to_string(s.task.kind) + "\"";
+  if (solve.count("--csv") > 0 && s.task.kind != TaskKind::Sweep) {
+    throw UsageError("--csv: only a sweep (task.kind = \"sweep\") writes a table; " + kind + see_help("solve"));
+  }
+  if (solve.count("--local") > 0 && s.task.kind != TaskKind::LargestCube && s.task.kind != TaskKind::Sweep) {
+    throw UsageError("--local: only the largest-cube search uses a local solver; " + kind + see_help("solve"));
+  }
+  if (solve.count("--figure-accuracy") > 0) {
+    if (s.task.kind != TaskKind::LargestCube || flags.sampling) {
+      throw UsageError("--figure-accuracy: only a certified largest-cube solve paves for its figure; " + kind +
+                       see_help("solve"));
+    }
+    if (fp.svg.empty() && fp.vtk.empty() && fp.obj.empty()) {
+      throw UsageError("--figure-accuracy: no figure asked for (--svg, --vtk or --obj)" + see_help("solve"));
+    }
+  }
+}
+
 int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFunction task,
-        const TaskFlags& flags, bool by_kind) {
+        const TaskFlags& flags, const CLI::App* solve) {
+  const bool by_kind = solve != nullptr;
   std::vector<Override> all = overrides(common);
   all.insert(all.end(), extra.begin(), extra.end());
   const Scenario scenario = load_scenario(common.scenario, all);
+  if (solve != nullptr) check_solve_options(*solve, scenario, flags, common.figures);
 
   if (by_kind) {
     task = find_task(scenario.task.kind);
@@ -149,12 +243,13 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   if (by_kind && scenario.task.kind == TaskKind::Sweep &&
       (!common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
-                     ": a sweep draws no 3D figure (only --svg, the edge against the parameter)");
+                     ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
   }
   const figures::FigurePaths& fp = common.figures;
   if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty())) {
     throw UsageError(std::string(!fp.svg.empty() ? "--svg" : !fp.vtk.empty() ? "--vtk" : "--obj") +
-                     ": --method sampling proves no cube to draw; figures need the certified solver");
+                     ": --method sampling proves no cube to draw; figures need the certified solver" +
+                     see_help("solve"));
   }
 
   std::optional<OutputFile> output;
@@ -206,15 +301,66 @@ std::string one_line(std::string text) {
   return text;
 }
 
+// Options that would do nothing are refused, each by name: an empty
+// value, and --samples or --pattern without --method sampling.
+void check_values(const CLI::App& cmd) {
+  for (const CLI::Option* opt : cmd.get_options()) {
+    if (opt->count() == 0 || opt->get_type_size() == 0) continue;
+    for (const std::string& v : opt->results()) {
+      if (v.find_first_not_of(" \t") == std::string::npos) {
+        const std::string t = opt->get_type_name();
+        throw UsageError(opt->get_name() + ": empty value; expected " + t.substr(0, t.find(':')) +
+                         see_help(cmd.get_name()));
+      }
+    }
+  }
+}
+
+// A choice among fixed words, with the closest one suggested.
+std::string choice(const CLI::App& cmd, const std::string& option, const std::string& value,
+                   const std::vector<std::string>& words) {
+  if (std::find(words.begin(), words.end(), value) != words.end()) return value;
+  const std::string near = closest(value, words);
+  std::string expected;
+  for (std::size_t i = 0; i < words.size(); ++i) expected += (i ? " or " : "") + words[i];
+  throw UsageError(option + ": unknown value '" + value + "'; expected " + expected +
+                   (near.empty() ? "" : " (did you mean '" + near + "'?)") + see_help(cmd.get_name()));
+}
+
+// What CLI11 left over: an option this command does not have, or an
+// extra argument.
+[[noreturn]] void unknown_argument(const CLI::App& cmd, const std::string& arg) {
+  const std::string name = arg.substr(0, arg.find('='));
+  if (name.size() < 2 || name[0] != '-') {
+    throw UsageError("unexpected argument '" + arg + "'; " + cmd.get_name() + " takes one SCENARIO" +
+                     see_help(cmd.get_name()));
+  }
+  if (name == "--figure-accuracy") {
+    throw UsageError("--figure-accuracy: " + cmd.get_name() + " draws the boxes it proves (task.accuracy); "
+                     "only solve paves again for a figure" + see_help(cmd.get_name()));
+  }
+  std::vector<std::string> names;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    for (const std::string& l : opt->get_lnames()) names.push_back("--" + l);
+  }
+  const std::string near = closest(name, names);
+  throw UsageError("unknown option '" + name + "' for " + cmd.get_name() +
+                   (near.empty() ? "" : "; did you mean '" + near + "'?") + see_help(cmd.get_name()));
+}
+
 int main_impl(int argc, char** argv) {
-  CLI::App app{"dexcube: certified dextrous workspace and largest cube of parallel kinematic "
-               "machines (interval analysis)",
+  CLI::App app{"Certified dextrous workspace and largest cube of three-axis parallel kinematic "
+               "machines (interval analysis).",
                "dexcube"};
+  app.formatter(std::make_shared<HelpFormatter>());
   app.set_version_flag("--version", std::string("dexcube ") + version());
-  app.require_subcommand(1);
-  app.footer("Exit status: 0 success (converged, or an empty region), 1 failure while solving, 2 usage or\n"
-             "scenario error, 3 solve, sweep or pave stopped by a time or box limit (valid bounds written).\n"
-             "Scenario format: docs/scenarios.md");
+  app.set_help_flag("-h,--help", "Print this help");
+  app.require_subcommand(0, 1);
+  const std::string statuses =
+      "Exit status: 0 success (converged, or an empty region), 1 a failure while solving,\n"
+      "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes or an\n"
+      "interrupt (the valid bounds proven so far are written).";
+  app.footer(statuses + "\nScenario format: docs/scenarios.md; a command's options: dexcube help COMMAND");
 
   CommonOptions verify_common, pave_common, solve_common, check_common;
   VerifyOptions verify_options;
@@ -222,60 +368,94 @@ int main_impl(int argc, char** argv) {
 
   CLI::App* verify_cmd = app.add_subcommand("verify", "Prove a cube inside or outside the dextrous workspace");
   add_common(*verify_cmd, verify_common, false);
-  verify_cmd->add_option("--center", verify_options.center, "Cube centre X,Y,Z (X,Y for a planar machine)")
+  verify_cmd->add_option("--center", verify_options.center, "Cube centre (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]");
   verify_cmd->add_option("--edge", verify_options.edge, "Cube edge length")->type_name("E");
   CLI::Option* bisect_flag = verify_cmd->add_flag(
-      "--bisect", verify_options.bisect,
-      "Bisect the cube until every piece is proven (the default); task.max_boxes bounds the work");
-  verify_cmd->add_flag("--single", verify_options.single,
-                       "One verification of the whole cube instead of the bisection")
+      "--bisect", verify_options.bisect, "Bisect until every piece is proven (the default; task.max_boxes)");
+  verify_cmd->add_flag("--single", verify_options.single, "One verification of the whole cube instead")
       ->excludes(bisect_flag);
+  verify_cmd->footer("Exit status: 0 a verdict (inside, outside, not_inside or unknown), 1 a failure,\n"
+                     "2 a usage or scenario error.");
 
   CLI::App* pave_cmd = app.add_subcommand(
-      "pave", "Pave the dextrous workspace with boxes (task.accuracy is epsilon), whatever task.kind says");
+      "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
   add_common(*pave_cmd, pave_common, true);
   pave_cmd->add_flag("--boxes", write_boxes, "List every inner, boundary and outer box in the JSON");
+  pave_cmd->footer("Exit status: 0 converged (or empty), 1 a failure, 2 a usage or scenario error,\n"
+                   "3 stopped by task.time_limit, task.max_boxes or an interrupt (what was paved is written).");
 
-  CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind)");
+  CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind): largest cube, sweep, ...");
   add_common(*solve_cmd, solve_common, true);
+  add_figure_accuracy(*solve_cmd, solve_common);
   std::string local_name = "nlopt", method_name = "certified", pattern_name = "sobol";
   TaskFlags solve_flags;
-  solve_cmd->add_option("--local", local_name, "Local solver proposing cubes: nlopt or ipopt (default nlopt)")
-      ->check(CLI::IsMember({"nlopt", "ipopt"}))
+  solve_cmd->add_option("--local", local_name, "Local solver proposing cubes: nlopt (default) or ipopt")
       ->type_name("nlopt|ipopt");
-  solve_cmd->add_option("--method", method_name,
-                        "certified (interval proof, default) or sampling (the uncertified baseline)")
-      ->check(CLI::IsMember({"certified", "sampling"}))
+  solve_cmd->add_option("--method", method_name, "certified (interval proof, default) or sampling (no proof)")
       ->type_name("certified|sampling");
-  solve_cmd->add_option("--samples", solve_flags.samples, "Sample count for --method sampling")
-      ->check(CLI::PositiveNumber)
+  solve_cmd->add_option("--samples", solve_flags.samples, "Sample count for --method sampling (default 100000)")
+      ->check(positive("an integer"))
       ->type_name("N");
-  solve_cmd->add_option("--pattern", pattern_name, "Sample pattern for --method sampling: grid or sobol")
-      ->check(CLI::IsMember({"grid", "sobol"}))
+  solve_cmd->add_option("--pattern", pattern_name, "Sample pattern for --method sampling (default sobol)")
       ->type_name("grid|sobol");
-  solve_cmd->add_option("--csv", solve_flags.csv, "Sweep: also write the table as CSV to FILE")
-      ->type_name("FILE");
+  solve_cmd->add_option("--csv", solve_flags.csv, "Sweep: also write the table as CSV")->type_name("FILE");
+  solve_cmd->footer("Exit status: 0 converged (or an empty region), 1 a failure, 2 a usage or scenario\n"
+                    "error, 3 stopped by task.time_limit, task.max_boxes or an interrupt (any sweep row):\n"
+                    "the valid bounds proven so far are written.");
 
-  CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and echo it (JSON with --json)");
+  CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and print it as parsed");
   add_common(*check_cmd, check_common, false);
+  check_cmd->footer("Exit status: 0 valid, 2 a usage or scenario error.");
 
-  // CLI11 would call a misspelt command a missing one.
+  std::vector<CLI::App*> commands = {verify_cmd, pave_cmd, solve_cmd, check_cmd};
+  for (CLI::App* cmd : commands) cmd->allow_extras();
+
+  // A command word that is none of them: CLI11 would call it a missing one.
   const std::string first = argc > 1 ? argv[1] : "";
-  if (!first.empty() && first[0] != '-' && first != "verify" && first != "pave" &&
-      first != "solve" && first != "check") {
-    std::fprintf(stderr,
-                 "dexcube: error: unknown command '%s'; expected verify, pave, solve or check "
-                 "(see dexcube --help)\n",
-                 argv[1]);
+  if (!first.empty() && first[0] != '-' &&
+      std::find(command_names().begin(), command_names().end(), first) == command_names().end()) {
+    const std::string near = closest(first, command_names());
+    std::fprintf(stderr, "dexcube: error: unknown command '%s'; %sexpected verify, pave, solve or check%s\n",
+                 first.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str(),
+                 see_help("").c_str());
+    return 2;
+  }
+  if (first == "help") {
+    if (argc == 2) {
+      std::fputs(app.help().c_str(), stdout);
+      return 0;
+    }
+    const std::string topic = argv[2];
+    for (CLI::App* cmd : commands) {
+      if (cmd->get_name() == topic && argc == 3) {
+        std::fputs(cmd->help().c_str(), stdout);
+        return 0;
+      }
+    }
+    const std::string near = closest(topic, command_names());
+    std::fprintf(stderr, "dexcube: error: help: no command '%s'; %sexpected verify, pave, solve or check\n",
+                 topic.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str());
     return 2;
   }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    std::fprintf(stderr, "dexcube: error: %s (see dexcube --help)\n", one_line(e.what()).c_str());
+    std::string command;
+    for (CLI::App* cmd : commands) {
+      if (cmd->parsed()) command = cmd->get_name();
+    }
+    std::fprintf(stderr, "dexcube: error: %s%s\n", one_line(e.what()).c_str(), see_help(command).c_str());
     return 2;
+  }
+  if (std::none_of(commands.begin(), commands.end(), [](const CLI::App* c) { return c->parsed(); })) {
+    throw UsageError("no command; expected verify, pave, solve or check" + see_help(""));
+  }
+  for (CLI::App* cmd : commands) {
+    if (!cmd->parsed()) continue;
+    if (!cmd->remaining().empty()) unknown_argument(*cmd, cmd->remaining().front());
+    check_values(*cmd);
   }
 
   if (verify_cmd->parsed()) {
@@ -285,24 +465,35 @@ int main_impl(int argc, char** argv) {
     }
     if (!verify_options.edge.empty()) {
       if (verify_options.edge.find_first_of("\"\\") != std::string::npos) {
-        throw UsageError("--edge: '" + verify_options.edge + "' is not a number");
+        throw UsageError("--edge: '" + verify_options.edge + "' is not a number" + see_help("verify"));
       }
       extra.push_back({"task.edge", "\"" + verify_options.edge + "\"", "--edge"});
     }
     TaskFlags flags;
     flags.single = verify_options.single;
-    return run(verify_common, extra, run_verify, flags, false);
+    return run(verify_common, extra, run_verify, flags, nullptr);
   }
   if (pave_cmd->parsed()) {
     TaskFlags flags;
     flags.write_boxes = write_boxes;
-    return run(pave_common, {}, run_pave, flags, false);
+    return run(pave_common, {}, run_pave, flags, nullptr);
   }
   if (solve_cmd->parsed()) {
+    local_name = choice(*solve_cmd, "--local", local_name, {"nlopt", "ipopt"});
+    method_name = choice(*solve_cmd, "--method", method_name, {"certified", "sampling"});
+    pattern_name = choice(*solve_cmd, "--pattern", pattern_name, {"grid", "sobol"});
     solve_flags.local = local_name == "ipopt" ? LocalSolver::Ipopt : LocalSolver::Nlopt;
     solve_flags.sampling = method_name == "sampling";
     solve_flags.pattern = pattern_name == "grid" ? SamplePattern::Grid : SamplePattern::Sobol;
-    return run(solve_common, {}, nullptr, solve_flags, true);
+    for (const char* name : {"--samples", "--pattern"}) {
+      if (!solve_flags.sampling && solve_cmd->count(name) > 0) {
+        throw UsageError(std::string(name) + ": only --method sampling draws samples" + see_help("solve"));
+      }
+    }
+    if (solve_flags.sampling && solve_cmd->count("--local") > 0) {
+      throw UsageError("--local: --method sampling runs no local solver" + see_help("solve"));
+    }
+    return run(solve_common, {}, nullptr, solve_flags, solve_cmd);
   }
   return check(check_common);
 }

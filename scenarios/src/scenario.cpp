@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "literal.hpp"
+#include "spelling.hpp"
 
 namespace dexcube::scenarios {
 
@@ -66,22 +67,6 @@ const std::vector<std::string>& table_keys(const std::string& table) {
   }
   static const std::vector<std::string> none;
   return none;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({up + 1, row[j - 1] + 1, substitute});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string join(const std::string& prefix, std::string_view key) {
@@ -231,15 +216,8 @@ void check_keys(const Reader& r, const toml::table& table, const std::string& sc
   for (const auto& [k, node] : table) {
     const std::string key(k.str());
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string hint;
-    std::size_t best = std::string::npos;
-    for (const auto& candidate : known) {
-      const std::size_t d = edit_distance(key, candidate);
-      if (d < best && d <= std::max<std::size_t>(2, candidate.size() / 3)) {
-        best = d;
-        hint = "; did you mean '" + join(prefix, candidate) + "'?";
-      }
-    }
+    const std::string near = closest(key, known);
+    std::string hint = near.empty() ? "" : "; did you mean '" + join(prefix, near) + "'?";
     if (hint.empty()) {
       for (const auto& [other, keys] : schema()) {
         if (other != schema_name && std::find(keys.begin(), keys.end(), key) != keys.end()) {
@@ -362,19 +340,6 @@ std::string quoted_list(const std::vector<std::string>& names) {
     out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("\"" + names[i] + "\"");
   }
   return out;
-}
-
-std::string closest(std::string_view word, const std::vector<std::string>& names) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& name : names) {
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_d && d <= std::max<std::size_t>(2, name.size() / 3)) {
-      best_d = d;
-      best = name;
-    }
-  }
-  return best;
 }
 
 std::string choose(const Reader& r, const toml::node& n, const std::string& key,

@@ -270,6 +270,61 @@ dexcube_cli_test(error_unknown_option STATUS 2 STDERR "^dexcube: error: .*--frob
 dexcube_cli_test(error_unwritable_output STATUS 2 STDERR "cannot create the result file"
   ARGS pave ${SCN}/orthoglide.toml --json ${DEXCUBE_CLI_DIR}/no-such-dir/out.json)
 
+# ---- the command line: help, version, suggestions (issue 10) ----------------------
+dexcube_cli_test(cli_version STDOUT "^dexcube [0-9]+[.][0-9]+[.][0-9]+\n$" ARGS --version)
+# Per-command help: usage, one line per option, exit statuses, and no
+# validator artefacts such as "nlopt|ipopt:{nlopt,ipopt}".
+dexcube_cli_test(cli_help_solve
+  STDOUT "^usage: dexcube solve SCENARIO [[]OPTIONS[]]\n[^{]*\n  --local nlopt[|]ipopt +Local solver[^{]*\n  --samples N +[^{]*Exit status: 0 [^{]*3 stopped by[^{]*$"
+  ARGS help solve)
+dexcube_cli_test(cli_solve_dash_help STDOUT "^usage: dexcube solve SCENARIO.*--csv FILE +Sweep"
+  ARGS solve --help)
+dexcube_cli_test(cli_help_pave_has_no_figure_accuracy STDOUT "^usage: dexcube pave ([^-]|-[^-]|--[^f])*--boxes([^-]|-[^-]|--[^f])*$"
+  ARGS help pave)
+dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
+  ARGS --help)
+dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)
+dexcube_cli_test(error_command_did_you_mean STATUS 2
+  STDERR "unknown command 'solv'; did you mean 'solve'[?] .*see 'dexcube help'"
+  ARGS solv ${SCN}/orthoglide.toml)
+dexcube_cli_test(error_help_unknown_command STATUS 2 STDERR "help: no command 'sovle'; did you mean 'solve'"
+  ARGS help sovle)
+dexcube_cli_test(error_option_did_you_mean NO_OUTPUT STATUS 2
+  STDERR "unknown option '--thread' for solve; did you mean '--threads'[?] [(]see 'dexcube help solve'[)]"
+  ARGS solve ${SCN}/orthoglide.toml --thread 2)
+dexcube_cli_test(error_value_did_you_mean NO_OUTPUT STATUS 2
+  STDERR "--method: unknown value 'sampl'; expected certified or sampling [(]did you mean 'sampling'[?][)] [(]see 'dexcube help solve'"
+  ARGS solve ${SCN}/orthoglide.toml --method sampl)
+dexcube_cli_test(error_cli11_names_help NO_OUTPUT STATUS 2 STDERR "--single.*[(]see 'dexcube help verify'[)]"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single --bisect)
+dexcube_cli_test(error_extra_argument NO_OUTPUT STATUS 2 STDERR "unexpected argument 'again[.]toml'"
+  ARGS solve ${SCN}/orthoglide.toml again.toml)
+# Options that would do nothing are errors naming the option.
+dexcube_cli_test(error_samples_without_sampling NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --samples: only --method sampling"
+  ARGS solve ${SCN}/orthoglide.toml --samples 1000)
+dexcube_cli_test(error_pattern_without_sampling NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --pattern: only --method sampling"
+  ARGS solve ${SCN}/orthoglide.toml --pattern grid)
+dexcube_cli_test(error_samples_not_positive NO_OUTPUT STATUS 2
+  STDERR "--samples: expected an integer > 0, got -3 [(]"
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples -3)
+dexcube_cli_test(error_figure_accuracy_on_pave NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --figure-accuracy: pave draws the boxes it proves"
+  ARGS pave ${SCN}/orthoglide.toml --figure-accuracy 0.1)
+dexcube_cli_test(error_figure_accuracy_without_figure NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --figure-accuracy: no figure asked for"
+  ARGS solve ${SCN}/orthoglide.toml --figure-accuracy 0.1)
+dexcube_cli_test(error_csv_not_sweep NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --csv: only a sweep .*task[.]kind is \"largest_cube\""
+  ARGS solve ${SCN}/orthoglide.toml --csv ${DEXCUBE_CLI_DIR}/not-a-sweep.csv)
+dexcube_cli_test(error_local_with_sampling NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --local: "
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --local ipopt)
+dexcube_cli_test(error_empty_json STATUS 2 STDERR "^dexcube: error: --json: empty value"
+  ARGS solve ${SCN}/orthoglide.toml --json @EMPTY@)
+dexcube_cli_test(error_empty_time_limit NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --time-limit: empty value"
+  ARGS solve ${SCN}/orthoglide.toml --time-limit @EMPTY@)
+
 # ---- a sweep row is the solve with the corresponding --set (issue 10) ---------
 # One case per parameter a sweep accepts (sweep.parameter), each with rows
 # that must differ from each other; one thread, so both runs take the same

@@ -7,6 +7,7 @@
 # before the run. A check is KEY==VALUE (equal as text or as numbers),
 # KEY=~REGEX, KEY>NUMBER or KEY<NUMBER, where KEY is a dotted path
 # (center.0 is an array element).
+# An argument @EMPTY@ is passed as an empty string.
 # NO_OUTPUT is a path that must not exist afterwards, nor any temporary
 # file beside it. A status 2 run must explain itself in exactly one line.
 cmake_minimum_required(VERSION 3.20)
@@ -34,8 +35,23 @@ foreach(path IN ITEMS "${JSON}" "${NO_OUTPUT}")
   endif()
 endforeach()
 
-execute_process(COMMAND ${command}
-  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# One argument written @EMPTY@ is passed as an empty string (a CMake list
+# cannot hold one): `--json ''` as a shell user would type it.
+list(FIND command "@EMPTY@" empty_at)
+if(empty_at LESS 0)
+  execute_process(COMMAND ${command}
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  list(SUBLIST command 0 ${empty_at} before)
+  math(EXPR after_at "${empty_at} + 1")
+  set(after "")
+  list(LENGTH command count)
+  if(after_at LESS count)
+    list(SUBLIST command ${after_at} -1 after)
+  endif()
+  execute_process(COMMAND ${before} "" ${after}
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 list(JOIN command " " shown)
 set(context "\ncommand: ${shown}\nstatus: ${status}\nstdout:\n${out}\nstderr:\n${err}")
 
