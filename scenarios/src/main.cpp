@@ -2,8 +2,8 @@
 // and optionally writes a JSON result. Exit status: 0 success, 1 a failure
 // while solving (or a task not implemented yet), 2 a usage or scenario
 // error, reported as one line "dexcube: error: FILE: KEY: message", 3 a
-// solve, sweep or pave stopped by task.time_limit or task.max_boxes (its
-// valid bounds written).
+// solve, sweep or pave stopped by task.time_limit, task.max_boxes or the
+// first Ctrl-C (its valid bounds written; a second Ctrl-C kills it).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -99,6 +99,7 @@ struct CommonOptions {
   std::optional<std::string> time_limit;
   figures::FigurePaths figures;           // --svg, --vtk, --obj
   std::optional<double> figure_accuracy;  // --figure-accuracy
+  bool quiet = false;                     // --quiet: no progress line
 };
 
 struct VerifyOptions {
@@ -151,6 +152,7 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
         ->type_name("N");
     cmd.add_option("--time-limit", o.time_limit, "Stop after S seconds, 0 for none (task.time_limit)")
         ->type_name("S");
+    cmd.add_flag("--quiet", o.quiet, "No progress line on standard error");
     add_figure_options(cmd, o);
   }
 }
@@ -181,13 +183,15 @@ std::vector<Override> overrides(const CommonOptions& o) {
   return out;
 }
 
-// 0 converged (or empty), 3 a limit struck: the bounds written are valid
-// but looser than task.accuracy asked (solve, sweep: any row, pave).
+// 0 converged (or empty), 3 a limit or an interrupt struck: the bounds
+// written are valid but looser than task.accuracy asked (solve, sweep: any
+// row, pave).
 constexpr int kLimitStatus = 3;
 
 bool stopped_by_limit(const nlohmann::json& result) {
   const auto t = result.find("termination");
-  return t != result.end() && t->is_string() && (*t == "time_limit" || *t == "box_limit");
+  return t != result.end() && t->is_string() &&
+         (*t == "time_limit" || *t == "box_limit" || *t == "interrupted");
 }
 
 int exit_status(const nlohmann::json& result) {
@@ -268,8 +272,11 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   }
   TaskFlags task_flags = flags;
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
-  const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout,
-                        ::isatty(STDERR_FILENO) == 1, task_flags, &*figure_files};
+  const bool progress = ::isatty(STDERR_FILENO) == 1 && !common.quiet;
+  // A long search stops at the first Ctrl-C and writes what it proved.
+  if (task != run_verify && !flags.sampling) catch_interrupts(progress);
+  const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout, progress, task_flags,
+                        &*figure_files};
   const nlohmann::json result = task(ctx);
   std::fflush(ctx.report);
   // Figures first: a figure the task could not draw fails the run before

@@ -108,12 +108,30 @@ json reference_json(const Reference& r) {
 constexpr int kTempSlots = 8;
 char g_temp_path[kTempSlots][4096] = {};
 
-extern "C" void remove_temp_and_reraise(int sig) {
+// Lock-free, so the handler may set it (async-signal-safe).
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+volatile std::sig_atomic_t g_catching = 0;       // catch_interrupts() was called
+volatile std::sig_atomic_t g_clear_progress = 0;  // stderr shows a progress line
+
+extern "C" void on_signal(int sig) {
+  if (g_catching != 0 && !g_interrupted.load()) {
+    g_interrupted.store(true);
+    return;
+  }
   for (auto& path : g_temp_path) {
     if (path[0] != '\0') ::unlink(path);
   }
+  if (g_clear_progress != 0) {
+    const char clear[] = "\r\033[K";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, clear, sizeof clear - 1);
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
+}
+
+void install_handlers() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
 }
 
 [[noreturn]] void io_error(const std::string& path, const std::string& what) {
@@ -121,6 +139,14 @@ extern "C" void remove_temp_and_reraise(int sig) {
 }
 
 }  // namespace
+
+void catch_interrupts(bool progress_line) {
+  g_clear_progress = progress_line ? 1 : 0;
+  g_catching = 1;
+  install_handlers();
+}
+
+const std::atomic<bool>& interrupt_flag() { return g_interrupted; }
 
 json scenario_json(const Scenario& s) {
   json overrides = json::array();
@@ -161,8 +187,7 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   fd_ = ::mkstemp(temp_.data());
   if (fd_ < 0) io_error(path_, "cannot create the result file");
   std::strcpy(g_temp_path[slot_], temp_.c_str());
-  std::signal(SIGINT, remove_temp_and_reraise);
-  std::signal(SIGTERM, remove_temp_and_reraise);
+  install_handlers();
 }
 
 OutputFile::~OutputFile() {

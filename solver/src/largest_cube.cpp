@@ -617,6 +617,7 @@ LargestCubeResult Search::run() {
       termination = Termination::TimeLimit;
       break;
     }
+    if (options_.stop != nullptr && options_.stop->load()) { termination = Termination::Interrupted; break; }
     if (stats.boxes >= options_.max_boxes || open.size() >= kMaxOpen) {
       termination = Termination::BoxLimit;
       break;

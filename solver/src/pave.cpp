@@ -173,6 +173,9 @@ class Budget {
     if (options_.time_limit > 0.0 && seconds_since(t0_) > options_.time_limit) {
       return stop(Termination::TimeLimit);
     }
+    if (options_.stop != nullptr && options_.stop->load(std::memory_order_relaxed)) {
+      return stop(Termination::Interrupted);
+    }
     return true;
   }
 

@@ -325,6 +325,35 @@ dexcube_cli_test(error_empty_json STATUS 2 STDERR "^dexcube: error: --json: empt
 dexcube_cli_test(error_empty_time_limit NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --time-limit: empty value"
   ARGS solve ${SCN}/orthoglide.toml --time-limit @EMPTY@)
 
+# ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
+function(dexcube_interrupt_test name signal count)
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${signal} ${count} 1.5 ${DEXCUBE_CLI_DIR}/${name}.json
+            -- $<TARGET_FILE:dexcube> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+# Each run takes far longer than 1.5 s without the signal (pave: minutes at
+# accuracy 0.0005; solve: accuracy 1e-8 is not reached in 3 s).
+dexcube_interrupt_test(interrupt_pave INT 1 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005)
+dexcube_interrupt_test(interrupt_solve TERM 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8)
+dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [1, 1.1]}")
+# --boxes makes writing the result take seconds: the second signal comes
+# while the first is being honoured.
+dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)
+
+# On a terminal the progress line is drawn and cleared; --quiet silences it.
+foreach(mode loud quiet)
+  set(quiet_flag "")
+  if(mode STREQUAL quiet)
+    set(quiet_flag --quiet)
+  endif()
+  add_test(NAME cli/progress_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh ${mode} -- $<TARGET_FILE:dexcube>
+            pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.008 --threads 1 ${quiet_flag})
+  set_tests_properties(cli/progress_${mode} PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+endforeach()
+
 # ---- a sweep row is the solve with the corresponding --set (issue 10) ---------
 # One case per parameter a sweep accepts (sweep.parameter), each with rows
 # that must differ from each other; one thread, so both runs take the same

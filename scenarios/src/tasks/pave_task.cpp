@@ -62,6 +62,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   if (s.task.peel) options.peel = *s.task.peel;
   if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
   if (s.task.forecast) options.forecast = *s.task.forecast;
+  options.stop = &interrupt_flag();
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, measure](const PaveProgress& p) {
@@ -83,8 +84,8 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
              r.boundary_volume.inf(), r.boundary_volume.inf(), r.boundary_volume.sup());
   if (!r.unfinished.empty()) {
-    fmt::print(ctx.report, "  unfinished {:<4} {:.6g}  (enclosure [{:.17g}, {:.17g}]; boxes not paved when the limit "
-               "struck, up to {:.6g} wide)\n",
+    fmt::print(ctx.report, "  unfinished {:<4} {:.6g}  (enclosure [{:.17g}, {:.17g}]; boxes not paved when the run "
+               "stopped, up to {:.6g} wide)\n",
                measure, r.unfinished_volume.inf(), r.unfinished_volume.inf(), r.unfinished_volume.sup(),
                max_unfinished_width(r.unfinished, dim));
   }

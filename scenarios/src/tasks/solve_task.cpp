@@ -46,6 +46,7 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   options.time_limit = s.task.time_limit;
   options.local = ctx.flags.local;
   if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+  options.stop = &interrupt_flag();
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, &label](const CubeProgress& p) {
@@ -275,7 +276,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
                paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
                to_string(r.termination));
-    if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit) ++limited;
+    if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit ||
+        r.termination == Termination::Interrupted) {
+      ++limited;
+    }
     csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
                        sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0]) : "",
                        found ? fmt::format("{:.17g}", r.center[1]) : "",
@@ -284,13 +288,17 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
+    if (interrupt_flag().load()) {
+      fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", n + 1, points.size());
+      break;
+    }
   }
   if (!not_applicable.empty()) {
     fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
   }
   if (limited > 0) {
-    fmt::print(ctx.report, "  {} of {} rows did not converge (stopped by task.time_limit or task.max_boxes): "
-               "their [edge, edge_upper] are valid but wider than the accuracy\n", limited, points.size());
+    fmt::print(ctx.report, "  {} of {} rows did not converge (stopped by task.time_limit, task.max_boxes or an "
+               "interrupt): their [edge, edge_upper] are valid but wider than the accuracy\n", limited, rows.size());
   } else {
     fmt::print(ctx.report, "  every row converged or is empty\n");
   }

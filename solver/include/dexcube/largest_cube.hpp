@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <optional>
@@ -56,6 +57,9 @@ struct LargestCubeOptions {
   std::size_t certify_budget = 400'000;
   // Called from the calling thread about every 0.2 s; must be cheap.
   std::function<void(const CubeProgress&)> progress{};
+  // When it becomes true the search stops between batches, as at the time
+  // limit, with Termination::Interrupted (a signal handler may set it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct LargestCubeStats {

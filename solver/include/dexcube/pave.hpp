@@ -3,6 +3,7 @@
 // narrower than epsilon.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -42,6 +43,9 @@ struct PaveOptions {
   bool forecast = true;
   // Called from one thread about every 0.2 s; must be cheap.
   std::function<void(const PaveProgress&)> progress;
+  // When it becomes true the paving stops as at the time limit, with
+  // Termination::Interrupted (a signal handler may set it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct PaveResult {

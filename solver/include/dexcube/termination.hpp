@@ -7,6 +7,7 @@ enum class Termination {
   Converged,  // the requested accuracy was reached
   TimeLimit,  // stopped by the time limit; results are valid but looser
   BoxLimit,   // stopped by the box budget; results are valid but looser
+  Interrupted,  // stopped by the caller's stop flag; results are valid but looser
   Empty,      // the search region holds no dextrous point
 };
 
@@ -15,6 +16,7 @@ inline const char* to_string(Termination t) {
     case Termination::Converged: return "converged";
     case Termination::TimeLimit: return "time_limit";
     case Termination::BoxLimit: return "box_limit";
+    case Termination::Interrupted: return "interrupted";
     case Termination::Empty: return "empty";
   }
   return "unknown";

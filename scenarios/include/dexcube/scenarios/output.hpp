@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <atomic>
 #include <string>
 #include <string_view>
 
@@ -31,11 +32,21 @@ nlohmann::json scenario_json(const Scenario& scenario);
 // its own results to this object.
 nlohmann::json result_header(const Scenario& scenario, std::string_view task);
 
+// Ctrl-C for long runs. After catch_interrupts(), the first SIGINT, SIGTERM
+// or SIGHUP only sets interrupt_flag(): a solve, sweep or pave stops as at
+// a time limit (Termination::Interrupted) and writes what it proved. A
+// second one removes the temporary output files, clears the progress line
+// (when `progress_line`) and kills the process with that signal, as the
+// first does when catch_interrupts() was not called.
+void catch_interrupts(bool progress_line);
+const std::atomic<bool>& interrupt_flag();
+
 // Where --json writes. The path "-" is standard output; any other path
 // gets a temporary file beside it at construction (so an unwritable
 // directory fails before a long run), and commit() renames it into place.
-// Destroyed without commit(), it removes the temporary file, and SIGINT or
-// SIGTERM remove it too: a failed run leaves no result file behind.
+// Destroyed without commit(), it removes the temporary file, and a signal
+// that kills the process (SIGINT, SIGTERM, SIGHUP; see catch_interrupts)
+// removes it too: a failed run leaves no result file behind.
 class OutputFile {
  public:
   explicit OutputFile(std::string path);  // throws std::runtime_error
