@@ -29,6 +29,7 @@ add_executable(dexcube
   src/tasks/tasks.cpp
   src/tasks/progress.cpp
   src/tasks/verify_task.cpp
+  src/tasks/eval_task.cpp
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
   src/tasks/figures_task.cpp

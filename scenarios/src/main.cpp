@@ -32,7 +32,7 @@ struct UsageError : std::runtime_error {
 };
 
 const std::vector<std::string>& command_names() {
-  static const std::vector<std::string> names = {"verify", "pave", "solve", "check", "help"};
+  static const std::vector<std::string> names = {"verify", "eval", "pave", "solve", "check", "help"};
   return names;
 }
 
@@ -274,7 +274,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
   const bool progress = ::isatty(STDERR_FILENO) == 1 && !common.quiet;
   // A long search stops at the first Ctrl-C and writes what it proved.
-  if (task != run_verify && !flags.sampling) catch_interrupts(progress);
+  if (task != run_verify && task != run_eval && !flags.sampling) catch_interrupts(progress);
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout, progress, task_flags,
                         &*figure_files};
   const nlohmann::json result = task(ctx);
@@ -385,6 +385,15 @@ int main_impl(int argc, char** argv) {
   verify_cmd->footer("Exit status: 0 a verdict (inside, outside, not_inside or unknown), 1 a failure,\n"
                      "2 a usage or scenario error.");
 
+  CommonOptions eval_common;
+  std::string eval_at;
+  CLI::App* eval_cmd = app.add_subcommand("eval", "Evaluate psi, rho, det A, det B and the verdict at one point");
+  add_common(*eval_cmd, eval_common, false);
+  eval_cmd->add_option("--at", eval_at, "The platform position (X,Y for a planar machine)")
+      ->type_name("X,Y[,Z]")
+      ->required();
+  eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 2 a usage or scenario error.");
+
   CLI::App* pave_cmd = app.add_subcommand(
       "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
   add_common(*pave_cmd, pave_common, true);
@@ -415,7 +424,7 @@ int main_impl(int argc, char** argv) {
   add_common(*check_cmd, check_common, false);
   check_cmd->footer("Exit status: 0 valid, 2 a usage or scenario error.");
 
-  std::vector<CLI::App*> commands = {verify_cmd, pave_cmd, solve_cmd, check_cmd};
+  std::vector<CLI::App*> commands = {verify_cmd, eval_cmd, pave_cmd, solve_cmd, check_cmd};
   for (CLI::App* cmd : commands) cmd->allow_extras();
 
   // A command word that is none of them: CLI11 would call it a missing one.
@@ -423,7 +432,7 @@ int main_impl(int argc, char** argv) {
   if (!first.empty() && first[0] != '-' &&
       std::find(command_names().begin(), command_names().end(), first) == command_names().end()) {
     const std::string near = closest(first, command_names());
-    std::fprintf(stderr, "dexcube: error: unknown command '%s'; %sexpected verify, pave, solve or check%s\n",
+    std::fprintf(stderr, "dexcube: error: unknown command '%s'; %sexpected verify, eval, pave, solve or check%s\n",
                  first.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str(),
                  see_help("").c_str());
     return 2;
@@ -441,7 +450,7 @@ int main_impl(int argc, char** argv) {
       }
     }
     const std::string near = closest(topic, command_names());
-    std::fprintf(stderr, "dexcube: error: help: no command '%s'; %sexpected verify, pave, solve or check\n",
+    std::fprintf(stderr, "dexcube: error: help: no command '%s'; %sexpected verify, eval, pave, solve or check\n",
                  topic.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str());
     return 2;
   }
@@ -457,7 +466,7 @@ int main_impl(int argc, char** argv) {
     return 2;
   }
   if (std::none_of(commands.begin(), commands.end(), [](const CLI::App* c) { return c->parsed(); })) {
-    throw UsageError("no command; expected verify, pave, solve or check" + see_help(""));
+    throw UsageError("no command; expected verify, eval, pave, solve or check" + see_help(""));
   }
   for (CLI::App* cmd : commands) {
     if (!cmd->parsed()) continue;
@@ -479,6 +488,17 @@ int main_impl(int argc, char** argv) {
     TaskFlags flags;
     flags.single = verify_options.single;
     return run(verify_common, extra, run_verify, flags, nullptr);
+  }
+  if (eval_cmd->parsed()) {
+    TaskFlags flags;
+    std::size_t start = 0;
+    while (true) {
+      const auto comma = eval_at.find(',', start);
+      flags.at.push_back(eval_at.substr(start, comma == std::string::npos ? comma : comma - start));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    return run(eval_common, {}, run_eval, flags, nullptr);
   }
   if (pave_cmd->parsed()) {
     TaskFlags flags;

@@ -123,6 +123,35 @@ dexcube_cli_test(verify_json_stdout STDOUT_JSON STDERR "verdict: "
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --json -
   CHECKS task==verify verdict==inside)
 
+# ---- eval: one point (issue 10) ----------------------------------------------------
+# The Orthoglide's isotropic point: A = B = L I, psi = (1, 1, 1), rho = -L.
+dexcube_cli_test(eval_orthoglide_origin JSON
+  STDOUT "thin box at the point: inside [(]proven.*ψ₁ ≤ ψ₂ ≤ ψ₃: 1[.]000000 ≤ 1[.]000000 ≤ 1[.]000000\n.*condition number ψ₃/ψ₁: 1[.]000000"
+  ARGS eval ${SCN}/orthoglide.toml --at 0,0,0
+  CHECKS task==eval verdict==inside in_cylinders==ON psi.0>0.999999 psi.2<1.000001 condition_number<1.000001
+         det_a>0.999999 det_a<1.000001 det_b>0.999999 det_b<1.000001 rho.0<-0.999999 rho.0>-1.000001
+         margin_psi_min>0.499999 margin_psi_max>0.999999 point_literal.0==0)
+# The corner of the paper's cube that refutes it (docs/results.md): psi_3 > 2.
+dexcube_cli_test(eval_paper_corner JSON
+  ARGS eval ${SCN}/orthoglide.toml --at -0.236,-0.236,-0.236
+  CHECKS verdict==outside in_cylinders==ON psi.2>2.0028 psi.2<2.0029 margin_psi_max<0 margin_psi_min>0.29
+         condition_number>2.5)
+# psi and det_a are null (CMake reads null as empty).
+dexcube_cli_test(eval_outside_cylinders JSON STDOUT "in every leg cylinder: no"
+  ARGS eval ${SCN}/orthoglide.toml --at 3,3,3
+  CHECKS verdict==outside in_cylinders==OFF psi== det_a==)
+dexcube_cli_test(eval_uranesx JSON
+  ARGS eval ${SCN}/uranesx.toml --at 0.1,1/5
+  CHECKS verdict==inside point_literal.1==1/5 psi.0>0.5508 psi.0<0.5509 "det_a>0" "det_b>0")
+dexcube_cli_test(error_eval_planar_point NO_OUTPUT STATUS 2
+  STDERR "uranesx[.]toml: --at: expected 2 coordinates X,Y for the planar uranesx, got 3"
+  ARGS eval ${SCN}/uranesx.toml --at 0.1,0.2,0)
+dexcube_cli_test(error_eval_bad_literal NO_OUTPUT STATUS 2
+  STDERR "--at: expected a decimal or rational literal"
+  ARGS eval ${SCN}/orthoglide.toml --at 0.1,x,0)
+dexcube_cli_test(error_eval_no_point NO_OUTPUT STATUS 2 STDERR "--at.*(see 'dexcube help eval')"
+  ARGS eval ${SCN}/orthoglide.toml)
+
 # ---- pave ---------------------------------------------------------------------
 dexcube_cli_test(pave_orthoglide JSON STDOUT "inner volume"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 --threads 2

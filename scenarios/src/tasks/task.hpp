@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include <string>
+#include <vector>
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/sampling.hpp"
@@ -29,6 +30,7 @@ struct TaskFlags {
   std::size_t samples = 100'000;           // solve: --samples N
   SamplePattern pattern = SamplePattern::Sobol;  // solve: --pattern grid|sobol
   std::string csv;                         // sweep: --csv FILE
+  std::vector<std::string> at;             // eval: --at X,Y[,Z], the coordinates as written
 };
 
 struct TaskContext {
@@ -46,6 +48,7 @@ struct TaskContext {
 using TaskFunction = nlohmann::json (*)(const TaskContext&);
 
 nlohmann::json run_verify(const TaskContext& ctx);
+nlohmann::json run_eval(const TaskContext& ctx);  // dexcube eval --at: one point
 nlohmann::json run_pave(const TaskContext& ctx);
 nlohmann::json run_largest_cube(const TaskContext& ctx);
 nlohmann::json run_sweep(const TaskContext& ctx);

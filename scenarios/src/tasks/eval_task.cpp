@@ -1,0 +1,148 @@
+// dexcube eval: everything about one platform position that a designer
+// asks first: the transmission factors psi_i and the condition number, the
+// actuator coordinates rho_i, det A and det B of eq. (2), the margins to
+// the criterion, the leg cylinders, and the certified verdict of the thin
+// box at the point.
+#include <fmt/core.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dexcube/scenarios/output.hpp"
+#include "dexcube/verify.hpp"
+#include "task.hpp"
+
+namespace dexcube::scenarios {
+namespace {
+
+// The double nearest each literal, and a box holding the real point.
+struct EvalPoint {
+  std::vector<Real> literals;
+  Point at{0.0, 0.0, 0.0};
+  Box box{Interval(0.0), Interval(0.0), Interval(0.0)};
+};
+
+EvalPoint read_point(const Scenario& s, const std::vector<std::string>& coordinates) {
+  EvalPoint p;
+  if (coordinates.size() != static_cast<std::size_t>(s.dimension)) {
+    throw ScenarioError(s.file, "--at",
+                        fmt::format("expected {} coordinates {}{}, got {}", s.dimension,
+                                    s.dimension == 2 ? "X,Y" : "X,Y,Z",
+                                    s.dimension == 2 ? " for the planar " + s.model->name() : "",
+                                    coordinates.size()));
+  }
+  for (std::size_t k = 0; k < coordinates.size(); ++k) {
+    p.literals.push_back(parse_real(coordinates[k], "--at"));
+    p.at[k] = nearest_double(p.literals[k]);
+    p.box[k] = p.literals[k].value;
+  }
+  return p;
+}
+
+// eq. (2)-(3): A has rows u_i = q_i perp + eta_i e_i, B = diag(eta_i), with
+// q_i = p + offset_i and eta_i = branch_i sqrt(L_i^2 - |q_i perp|^2)
+// (models/include/dexcube/models/linear_pkm.hpp), in double precision;
+// nothing when p is outside a cylinder (eta_i is not real).
+struct Jacobians {
+  double det_a = 0.0;
+  double det_b = 0.0;
+};
+
+std::optional<Jacobians> jacobians(const PkmSpec& spec, const Point& p) {
+  Eigen::Matrix3d a;
+  double det_b = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    const LegSpec& leg = spec.legs[static_cast<std::size_t>(i)];
+    Eigen::Vector3d e, q;
+    for (int k = 0; k < 3; ++k) {
+      e[k] = mid(leg.direction[static_cast<std::size_t>(k)]);
+      q[k] = p[static_cast<std::size_t>(k)] + mid(leg.offset[static_cast<std::size_t>(k)]);
+    }
+    const Eigen::Vector3d perp = q - q.dot(e) * e;
+    const double clearance = mid(leg.length) * mid(leg.length) - perp.squaredNorm();
+    if (!(clearance > 0.0)) return std::nullopt;
+    const double eta = leg.branch * std::sqrt(clearance);
+    a.row(i) = (perp + eta * e).transpose();
+    det_b *= eta;
+  }
+  return Jacobians{a.determinant(), det_b};
+}
+
+const char* verdict_meaning(Verdict v) {
+  switch (v) {
+    case Verdict::Inside: return "proven: the point is dextrous";
+    case Verdict::Outside: return "proven: the point is not dextrous";
+    case Verdict::Unknown: return "not decided: the point is on or very near the boundary of W";
+  }
+  return "";
+}
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+nlohmann::json run_eval(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const EvalPoint p = read_point(s, ctx.flags.at);
+  const Criteria criteria = solver_criteria(s);
+  const PointMargins m = point_margins(*s.model, p.at, criteria);
+  const Vec3<double> rho = s.model->joints(p.at);
+  const std::optional<Jacobians> jac = m.in_cylinders ? jacobians(s.spec, p.at) : std::nullopt;
+  const Verdict verdict = verify(*s.model, p.box, criteria);
+  const std::string psi_min = s.criteria.psi_min.literal, psi_max = s.criteria.psi_max.literal;
+
+  std::string at;
+  for (const Real& x : p.literals) at += (at.empty() ? "" : ", ") + x.literal;
+  std::FILE* out = ctx.report;
+  fmt::print(out, "dexcube eval: {} ({}D), psi in [{}, {}], at ({})\n", s.model->name(), s.dimension, psi_min,
+             psi_max, at);
+  fmt::print(out, "  thin box at the point: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
+  fmt::print(out, "  in every leg cylinder: {} (clearances L_i^2 - |q_i perp|^2: {:.6g}, {:.6g}, {:.6g})\n",
+             m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
+  if (m.in_cylinders) {
+    fmt::print(out, "  in double precision (not proven):\n");
+    fmt::print(out, "    ψ₁ ≤ ψ₂ ≤ ψ₃: {:.6f} ≤ {:.6f} ≤ {:.6f}\n", m.psi[0], m.psi[1], m.psi[2]);
+    fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
+    fmt::print(out, "    margins: ψ₁ − ψmin = {:.6f}, ψmax − ψ₃ = {:.6f} ({})\n", m.lower, m.upper,
+               m.lower >= 0.0 && m.upper >= 0.0 ? "both >= 0: dextrous" : "one < 0: not dextrous");
+    fmt::print(out, "    actuators: ρ = ({:.6f}, {:.6f}, {:.6f})\n", rho[0], rho[1], rho[2]);
+    if (jac) fmt::print(out, "    det A = {:.6g}, det B = {:.6g}\n", jac->det_a, jac->det_b);
+  } else {
+    fmt::print(out, "  outside a leg cylinder: no ψ, ρ, det A or det B (the legs cannot reach)\n");
+  }
+
+  nlohmann::json result = result_header(s, "eval");
+  nlohmann::json point = nlohmann::json::array(), literals = nlohmann::json::array();
+  for (int k = 0; k < s.dimension; ++k) {
+    point.push_back(p.at[static_cast<std::size_t>(k)]);
+    literals.push_back(p.literals[static_cast<std::size_t>(k)].literal);
+  }
+  result["point"] = point;
+  result["point_literal"] = literals;
+  result["verdict"] = to_string(verdict);
+  result["in_cylinders"] = m.in_cylinders;
+  result["clearance"] = {m.clearance[0], m.clearance[1], m.clearance[2]};
+  result["precision"] = "double";  // everything below; only `verdict` is proven
+  if (m.in_cylinders) {
+    result["psi"] = {m.psi[0], m.psi[1], m.psi[2]};
+    result["condition_number"] = m.psi[2] / m.psi[0];
+    result["margin_psi_min"] = m.lower;
+    result["margin_psi_max"] = m.upper;
+    result["rho"] = {number_or_null(rho[0]), number_or_null(rho[1]), number_or_null(rho[2])};
+    if (jac) {
+      result["det_a"] = jac->det_a;
+      result["det_b"] = jac->det_b;
+    }
+  } else {
+    for (const char* key : {"psi", "condition_number", "margin_psi_min", "margin_psi_max", "rho", "det_a", "det_b"}) {
+      result[key] = nullptr;
+    }
+  }
+  return result;
+}
+
+}  // namespace dexcube::scenarios
