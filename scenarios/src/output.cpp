@@ -33,6 +33,25 @@ double nearest_double(const Real& x) {
   return mid(x.value);
 }
 
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string out = buf;
+  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
+  return out;
+}
+
+std::string length_unit(const Scenario& s) {
+  const std::string& u = s.mechanism.units;
+  return u.empty() || u == "normalized" ? std::string() : " " + u;
+}
+
+std::string machine_text(const Scenario& s) {
+  std::string out = s.model->name() + " (" + std::to_string(s.dimension) + "D";
+  if (!s.mechanism.units.empty()) out += ", units: " + s.mechanism.units;
+  return out + ")";
+}
+
 namespace {
 
 using nlohmann::json;
@@ -50,6 +69,7 @@ json mechanism_literals(const MechanismParams& m) {
   if (m.leg_length) out["leg_length"] = m.leg_length->literal;
   if (m.base_radius) out["base_radius"] = m.base_radius->literal;
   if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
+  if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
   if (!m.legs.empty()) {
     json legs = json::array();

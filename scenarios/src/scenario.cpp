@@ -50,7 +50,7 @@ constexpr double kUnitTolerance = 1e-12;
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
       {"", {"description", "mechanism", "criteria", "task", "sweep", "reference"}},
-      {"mechanism", {"preset", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
+      {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
@@ -266,6 +266,22 @@ std::int64_t read_integer(const Reader& r, const toml::node& n, const std::strin
     }
   }
   r.fail(key, std::string("expected an integer, got ") + type_name(n));
+}
+
+// A name printed in summaries and figures: one line of 1 to 40 printable
+// characters.
+std::string read_label(const Reader& r, const toml::node& n, const std::string& key) {
+  const std::string s = read_string(r, n, key);
+  constexpr std::size_t kMax = 40;
+  const bool printable = std::all_of(s.begin(), s.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  });
+  if (trim(s).empty() || s.size() > kMax || !printable || trim(s) != s) {
+    r.fail(key, "expected 1 to " + std::to_string(kMax) +
+                    " printable characters on one line, without leading or trailing spaces, got \"" +
+                    one_line(s) + "\"");
+  }
+  return s;
 }
 
 bool read_bool(const Reader& r, const toml::node& n, const std::string& key) {
@@ -508,7 +524,10 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   const toml::node* preset = t.get("preset");
   if (preset == nullptr) r.fail("mechanism.preset", "missing; expected " + quoted_list(kPresets));
   m.preset = choose(r, *preset, "mechanism.preset", kPresets);
-  if (const toml::node* v = t.get("units")) m.units = read_string(r, *v, "mechanism.units");
+  if (const toml::node* v = t.get("units")) {
+    m.units = read_label(r, *v, "mechanism.units");
+  }
+  if (const toml::node* v = t.get("name")) m.name = read_label(r, *v, "mechanism.name");
 
   auto optional_real = [&](const char* name) -> std::optional<Real> {
     if (const toml::node* v = t.get(name)) return read_real(r, *v, join("mechanism", name));
@@ -767,6 +786,7 @@ PkmSpec build_spec(const MechanismParams& m) {
 void build_model(const Reader& r, Scenario& s, const std::string& key) {
   try {
     s.spec = build_spec(s.mechanism);
+    if (!s.mechanism.name.empty()) s.spec.name = s.mechanism.name;
     s.model = std::shared_ptr<const Mechanism>(make_mechanism(s.spec));
   } catch (const std::invalid_argument& e) {
     r.fail(key, one_line(e.what()));
@@ -849,7 +869,8 @@ void flatten(const Reader& r, const toml::node& n, const std::string& key,
              std::map<std::string, std::string>& out) {
   if (const auto* t = n.as_table()) {
     for (const auto& [k, v] : *t) {
-      if (key == "mechanism" && k.str() == "units") continue;  // echoed, never interpreted
+      // Echoed, never interpreted: the same machine under another label.
+      if (key == "mechanism" && (k.str() == "units" || k.str() == "name")) continue;
       flatten(r, v, join(key, k.str()), out);
     }
     return;

@@ -13,7 +13,7 @@ target_compile_definitions(scenarios_tests PRIVATE
 catch_discover_tests(scenarios_tests TEST_PREFIX "scenarios/")
 
 # One CTest case per command line (as nlopt does), checked by run_cli.cmake.
-#   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex]
+#   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex] [NOT_STDOUT regex]
 #                    [JSON] [STDOUT_JSON] [NO_OUTPUT] [CHECKS check...]
 #                    ARGS arg...)
 # JSON adds --json FILE and reads FILE back; STDOUT_JSON reads the JSON
@@ -25,7 +25,7 @@ set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(dexcube_cli_test name)
-  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;NOT_STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
   set(defs "")
   set(args ${T_ARGS})
   set(out ${DEXCUBE_CLI_DIR}/${name}.json)
@@ -37,6 +37,9 @@ function(dexcube_cli_test name)
   endif()
   if(DEFINED T_STDOUT)
     list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+  endif()
+  if(DEFINED T_NOT_STDOUT)
+    list(APPEND defs "-DREJECT_STDOUT=${T_NOT_STDOUT}")
   endif()
   if(T_JSON)
     list(APPEND defs "-DJSON=${out}")
@@ -180,10 +183,10 @@ dexcube_cli_test(pave_time_limit JSON STATUS 3
 dexcube_cli_test(pave_converged_nothing_unfinished JSON
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
   CHECKS termination==converged boxes.unfinished==0 unfinished_volume==0)
-dexcube_cli_test(pave_box_limit_status JSON STATUS 3
+dexcube_cli_test(pave_box_limit_status JSON STATUS 3 STDOUT "box_limit: .*[(]the budget task[.]max_boxes = 100 is spent[)]"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.max_boxes=100
   CHECKS termination==box_limit)
-dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: "
+dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: .*[(]the budget task[.]max_boxes = 100 is spent[)]"
   ARGS solve ${SCN}/orthoglide.toml --set task.max_boxes=100
   CHECKS termination==box_limit "edge>0.5" "edge_upper>0.64395")
 dexcube_cli_test(sweep_box_limit_status JSON STATUS 3
@@ -245,6 +248,39 @@ dexcube_cli_test(solve_sampling JSON
   CHECKS method==sampling certified==OFF edge>0.5)
 dexcube_cli_test(solve_bad_method NO_OUTPUT STATUS 2 STDERR "--method"
   ARGS solve ${SCN}/orthoglide.toml --method guess)
+
+# ---- what the summaries say (issue 10, output details) ----------------------------
+# A planar machine: "square" throughout ("[^x]cube": not in "dexcube"), psi ranges labelled, the planar
+# strokes explained, the region the upper bound covers named, no -0.000000
+# (the UraneSX's centre has y = -1e-17 or so).
+dexcube_cli_test(summary_planar JSON
+  STDOUT "certified square: centre [(]-0[.]013[0-9]+, 0[.]000000[)].*no square centred in [[]-0[.]576923, 0[.]788462[]] x [[]-0[.]633605, 0[.]633605[]] [(]the workspace bounds[)] has an edge above.*a planar stroke is the edge plus.*ψ over the square: ψ₁ ∈ [[]0[.]5000, [0-9.]+[]], ψ₂ ∈ [[][0-9.]+, [0-9.]+[]], ψ₃ ∈ "
+  NOT_STDOUT "[^x]cube|-0[.]000000"
+  ARGS solve ${SCN}/uranesx.toml
+  CHECKS accuracy==0.001 accuracy_literal==0.001)
+dexcube_cli_test(summary_sweep_no_negative_zero NOT_STDOUT "-0[.]000000"
+  STDOUT "0[.]05 +0[.]588462 +[(]-0[.]016009, 0[.]000000[)]"
+  ARGS solve ${SCN}/uranesx-sweep.toml)
+dexcube_cli_test(summary_region NOT_STDOUT "workspace bounds"
+  STDOUT "no cube centred in [[]0, 0[.]2[]] x [[]0, 0[.]2[]] x [[]0, 0[.]2[]] [(]task[.]region[)] has an edge above"
+  ARGS solve ${SCN}/orthoglide.toml "--set" "task.region=[[0,0.2],[0,0.2],[0,0.2]]")
+dexcube_cli_test(verify_planar_says_square STDOUT "every point of the square is dextrous" NOT_STDOUT "[^x]cube"
+  ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.1)
+# mechanism.name names a machine (a label: the reference still applies),
+# mechanism.units follows every length.
+dexcube_cli_test(summary_name_and_units JSON
+  STDOUT "largest cube of Orthoglide v2 [(]3D, units: mm[)].*edge 0[.]6[0-9]+ mm\n.*has an edge above 0[.]6[0-9]+ mm .*paper: edge 0[.]644"
+  ARGS solve ${SCN}/orthoglide.toml --set "mechanism.name='Orthoglide v2'" --set mechanism.units=mm
+  CHECKS "mechanism.name==Orthoglide v2" "scenario.mechanism.name==Orthoglide v2" reference.applicable==ON)
+dexcube_cli_test(custom_name JSON STDOUT "dexcube verify: my-machine [(]3D[)]"
+  ARGS solve ${DATA}/custom-orthoglide.toml --set mechanism.name=my-machine
+  CHECKS mechanism.name==my-machine mechanism.preset==custom)
+dexcube_cli_test(error_name_empty NO_OUTPUT STATUS 2
+  STDERR "custom-orthoglide[.]toml: --set mechanism[.]name: expected 1 to 40 printable characters"
+  ARGS check ${DATA}/custom-orthoglide.toml "--set" "mechanism.name=''")
+dexcube_cli_test(error_name_not_string NO_OUTPUT STATUS 2
+  STDERR "--set mechanism[.]name: expected a string, got an integer"
+  ARGS check ${DATA}/custom-orthoglide.toml --set mechanism.name=3)
 
 # ---- bad input: status 2, one line naming file and key, no result file ------------
 dexcube_cli_test(error_missing_file NO_OUTPUT STATUS 2

@@ -1,6 +1,6 @@
 # Runs one dexcube command line and checks what it did; one CTest case per
 # argument set. Usage:
-#   cmake [-DEXPECT_STATUS=N] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
+#   cmake [-DEXPECT_STATUS=N] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex] [-DREJECT_STDOUT=regex]
 #         [-DJSON=path|-] [-DCHECKS=check&&check...] [-DNO_OUTPUT=path]
 #         -P run_cli.cmake -- dexcube ARGS...
 # JSON is the --json target to read back ("-": standard output), removed
@@ -64,6 +64,9 @@ if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
   string(APPEND failures "\nstdout does not match: ${EXPECT_STDOUT}")
+endif()
+if(DEFINED REJECT_STDOUT AND out MATCHES "${REJECT_STDOUT}")
+  string(APPEND failures "\nstdout matches what it must not: ${REJECT_STDOUT}")
 endif()
 if(EXPECT_STATUS EQUAL 2 AND NOT err MATCHES "^dexcube: error: [^\n]+\n$")
   string(APPEND failures "\nstderr is not one line 'dexcube: error: ...'")

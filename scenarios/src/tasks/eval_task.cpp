@@ -98,8 +98,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   std::string at;
   for (const Real& x : p.literals) at += (at.empty() ? "" : ", ") + x.literal;
   std::FILE* out = ctx.report;
-  fmt::print(out, "dexcube eval: {} ({}D), psi in [{}, {}], at ({})\n", s.model->name(), s.dimension, psi_min,
-             psi_max, at);
+  fmt::print(out, "dexcube eval: {}, psi in [{}, {}], at ({})\n", machine_text(s), psi_min, psi_max, at);
   fmt::print(out, "  thin box at the point: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
   fmt::print(out, "  in every leg cylinder: {} (clearances L_i^2 - |q_i perp|^2: {:.6g}, {:.6g}, {:.6g})\n",
              m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);

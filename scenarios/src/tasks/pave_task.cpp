@@ -75,8 +75,8 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   const PaveResult r = pave(*s.model, solver_criteria(s), options);
   progress.clear();
 
-  fmt::print(ctx.report, "dexcube pave: {} ({}D), psi in [{}, {}], epsilon {}\n", s.model->name(),
-             dim, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], epsilon {}\n", machine_text(s),
+             s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
   fmt::print(ctx.report, "  region {}\n", region_text(options.region, dim));
   fmt::print(ctx.report, "  inner {:<9} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
@@ -92,9 +92,12 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   fmt::print(ctx.report, "  boxes: {} inner, {} boundary (no wider than {}), {} outer{}\n", r.inner.size(),
              r.boundary.size(), s.task.accuracy->literal, r.outer.size(),
              r.unfinished.empty() ? std::string() : fmt::format(", {} unfinished", r.unfinished.size()));
-  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}\n",
+  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}{}\n",
              to_string(r.termination), r.verifications, r.seconds, r.threads,
-             r.threads == 1 ? "" : "s");
+             r.threads == 1 ? "" : "s",
+             r.termination == Termination::BoxLimit
+                 ? fmt::format(" (the budget task.max_boxes = {} is spent)", options.max_boxes)
+                 : std::string());
 
   nlohmann::json out = result_header(s, "pave");
   out["dimension"] = dim;

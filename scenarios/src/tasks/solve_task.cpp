@@ -20,13 +20,14 @@ namespace {
 
 nlohmann::json point_json(const Point& p, int dim) {
   nlohmann::json out = nlohmann::json::array();
-  for (int k = 0; k < dim; ++k) out.push_back(p[static_cast<std::size_t>(k)]);
+  // + 0.0: a centre coordinate -0.0 is written 0.
+  for (int k = 0; k < dim; ++k) out.push_back(p[static_cast<std::size_t>(k)] + 0.0);
   return out;
 }
 
 std::string point_text(const Point& p, int dim) {
   std::string out = "(";
-  for (int k = 0; k < dim; ++k) out += fmt::format("{}{:.6f}", k ? ", " : "", p[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + fixed(p[static_cast<std::size_t>(k)], 6);
   return out + ")";
 }
 
@@ -72,7 +73,8 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
   out["edge"] = r.edge;
   out["edge_upper"] = r.edge_upper;
   out["gap"] = r.edge_upper - r.edge;
-  out["accuracy"] = accuracy_of(s);
+  out["accuracy"] = nearest_double(*s.task.accuracy);  // the literal's value; the run stops at its enclosure's inf
+  out["accuracy_literal"] = s.task.accuracy->literal;
   if (found) {
     nlohmann::json joints = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();
@@ -106,31 +108,54 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
   return out;
 }
 
+std::string region_text(const Scenario& s) {
+  const Box region = task_region(s);
+  std::string out;
+  for (int k = 0; k < s.dimension; ++k) {
+    const Interval& x = region[static_cast<std::size_t>(k)];
+    out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
+  }
+  return out + (s.task.region.empty() ? " (the workspace bounds)" : " (task.region)");
+}
+
+std::size_t max_boxes_of(const Scenario& s) {
+  return s.task.max_boxes ? *s.task.max_boxes : LargestCubeOptions{}.max_boxes;
+}
+
 void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r) {
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
+  const std::string units = length_unit(s);
   if (!std::isfinite(r.center[0])) {
     fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
   } else {
-    fmt::print(report, "  certified {}: centre {}, edge {:.6f}\n", shape, point_text(r.center, dim), r.edge);
+    fmt::print(report, "  certified {}: centre {}, edge {:.6f}{}\n", shape, point_text(r.center, dim), r.edge,
+               units);
   }
-  fmt::print(report, "  proven: no enclosed {} has an edge above {:.6f} (gap {:.2g}, accuracy {})\n", shape,
-             r.edge_upper, r.edge_upper - r.edge, s.task.accuracy->literal);
+  fmt::print(report, "  proven: no {} centred in {} has an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
+             shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, s.task.accuracy->literal);
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval& j = r.joint_ranges[static_cast<std::size_t>(i)];
-      fmt::print(report, "  actuator {}: rho in [{:.6f}, {:.6f}], stroke {:.6f}\n", i + 1, j.inf(), j.sup(),
-                 r.strokes[static_cast<std::size_t>(i)]);
+      fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed(j.inf(), 6),
+                 fixed(j.sup(), 6), fixed(r.strokes[static_cast<std::size_t>(i)], 6));
     }
-    fmt::print(report, "  psi over the {}: [{:.4f}, {:.4f}] [{:.4f}, {:.4f}] [{:.4f}, {:.4f}]\n", shape,
-               r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
+    if (dim == 2) {
+      fmt::print(report, "  (a planar stroke is the edge plus ρ's travel over the square: the travel that "
+                 "sweeps the square at every height from 0 to the edge, paper §4.4)\n");
+    }
+    fmt::print(report, "  ψ over the {}: ψ₁ ∈ [{:.4f}, {:.4f}], ψ₂ ∈ [{:.4f}, {:.4f}], ψ₃ ∈ [{:.4f}, {:.4f}]\n",
+               shape, r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
                r.psi_range[2].inf(), r.psi_range[2].sup());
   }
+  const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
-             "{:.3g} s on {} thread{}\n",
+             "{:.3g} s on {} thread{}{}\n",
              to_string(r.termination), r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
              r.stats.proposals_tried, r.stats.witnesses, r.stats.seconds, r.stats.threads,
-             r.stats.threads == 1 ? "" : "s");
+             r.stats.threads == 1 ? "" : "s",
+             budget_spent ? fmt::format(" (the budget task.max_boxes = {} is spent)", max_boxes_of(s))
+                          : std::string());
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -173,8 +198,8 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   options.threads = s.task.threads;
   const SamplingResult r = largest_cube_sampling(*s.model, solver_criteria(s), options);
   const int dim = r.dimension;
-  fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {} ({}D), psi in [{}, {}]\n",
-             s.model->name(), dim, s.criteria.psi_min.literal, s.criteria.psi_max.literal);
+  fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {}, psi in [{}, {}]\n",
+             machine_text(s), s.criteria.psi_min.literal, s.criteria.psi_max.literal);
   fmt::print(ctx.report, "  {} {} samples ({} dextrous), spacing {:.3g}\n", r.samples_evaluated,
              to_string(ctx.flags.pattern), r.dextrous_samples, r.spacing);
   if (std::isfinite(r.center[0])) {
@@ -206,8 +231,8 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   if (ctx.flags.sampling) return run_sampling(ctx);
   const Scenario& s = ctx.scenario;
   const LargestCubeResult r = solve_certified(ctx, s, "solve: ");
-  fmt::print(ctx.report, "dexcube solve: largest {} of {} ({}D), psi in [{}, {}], local solver {}\n",
-             r.dimension == 2 ? "square" : "cube", s.model->name(), r.dimension, s.criteria.psi_min.literal,
+  fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
+             r.dimension == 2 ? "square" : "cube", machine_text(s), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, to_string(ctx.flags.local));
   print_cube(ctx.report, s, r);
   nlohmann::json out = result_header(s, "largest_cube");
@@ -234,7 +259,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   const std::vector<Scenario> points = sweep_points(s);
   const SweepParams& sweep = *s.sweep;
   fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
-             s.model->name(), sweep.parameter, points.size(), s.criteria.psi_min.literal,
+             machine_text(s), sweep.parameter, points.size(), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
   const char* given_name = sweep.offsets ? "offset" : "value";
   fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_name, "value",
@@ -281,9 +306,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       ++limited;
     }
     csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
-                       sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0]) : "",
-                       found ? fmt::format("{:.17g}", r.center[1]) : "",
-                       found && r.dimension == 3 ? fmt::format("{:.17g}", r.center[2]) : "", r.edge,
+                       sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0] + 0.0) : "",
+                       found ? fmt::format("{:.17g}", r.center[1] + 0.0) : "",
+                       found && r.dimension == 3 ? fmt::format("{:.17g}", r.center[2] + 0.0) : "", r.edge,
                        r.edge_upper, paper ? fmt::format("{}", *paper) : "", to_string(r.termination),
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});

@@ -16,11 +16,11 @@
 namespace dexcube::scenarios {
 namespace {
 
-const char* verdict_meaning(BoxVerdict v) {
+std::string verdict_meaning(BoxVerdict v, const std::string& shape) {
   switch (v) {
-    case BoxVerdict::Inside: return "proven: every point of the cube is dextrous";
-    case BoxVerdict::Outside: return "proven: no point of the cube is dextrous";
-    case BoxVerdict::NotInside: return "proven: a point of the cube is not dextrous";
+    case BoxVerdict::Inside: return "proven: every point of the " + shape + " is dextrous";
+    case BoxVerdict::Outside: return "proven: no point of the " + shape + " is dextrous";
+    case BoxVerdict::NotInside: return "proven: a point of the " + shape + " is not dextrous";
     case BoxVerdict::Unknown: return "neither could be proven";
   }
   return "";
@@ -81,11 +81,11 @@ nlohmann::json run_verify(const TaskContext& ctx) {
     r.witness.reset();
   }
 
-  fmt::print(ctx.report, "dexcube verify: {} ({}D), psi in [{}, {}]\n", s.model->name(),
-             s.dimension, s.criteria.psi_min.literal, s.criteria.psi_max.literal);
+  fmt::print(ctx.report, "dexcube verify: {}, psi in [{}, {}]\n", machine_text(s),
+             s.criteria.psi_min.literal, s.criteria.psi_max.literal);
   fmt::print(ctx.report, "  {} centred at ({}), edge {}\n", shape, literal_list(s.task.center),
              s.task.edge->literal);
-  fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(r.verdict), verdict_meaning(r.verdict));
+  fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(r.verdict), verdict_meaning(r.verdict, shape));
 
   std::optional<PointMargins> margins;
   if (r.witness) {
@@ -110,7 +110,10 @@ nlohmann::json run_verify(const TaskContext& ctx) {
     fmt::print(ctx.report, "  {} verifications in {:.3g} s (bisecting: center {}, {} pieces inside, {} outside){}\n",
                r.verifications, seconds, r.center_dextrous ? "dextrous" : "undecided", r.inside_pieces,
                r.outside_pieces,
-               r.termination == Termination::BoxLimit ? "; the budget task.max_boxes is spent" : "");
+               r.termination == Termination::BoxLimit
+                   ? fmt::format("; the budget task.max_boxes = {} is spent", s.task.max_boxes ? *s.task.max_boxes
+                                                                                            : ProveOptions{}.max_boxes)
+                   : std::string());
   }
 
   nlohmann::json out = result_header(s, "verify");

@@ -23,6 +23,18 @@ nlohmann::json to_json(const Interval& x);
 // correctly rounded for decimals, the enclosure's midpoint for "p/q".
 double nearest_double(const Real& x);
 
+// x with `decimals` digits after the point, for summaries; a value that
+// rounds to zero is printed without a sign ("0.000000", never "-0.000000").
+std::string fixed(double x, int decimals);
+
+// "orthoglide (3D)", or "orthoglide (3D, units: mm)" when the scenario
+// gives mechanism.units.
+std::string machine_text(const Scenario& scenario);
+
+// " mm", to print after a length: mechanism.units, except "normalized"
+// (lengths in units of the legs, said once by machine_text) and none.
+std::string length_unit(const Scenario& scenario);
+
 // The scenario as it was run: file, overrides, and every parameter as the
 // literal it was written as.
 nlohmann::json scenario_json(const Scenario& scenario);

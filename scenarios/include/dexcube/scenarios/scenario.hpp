@@ -68,7 +68,8 @@ struct MechanismParams {
   std::optional<Real> leg_length;       // L; required by both presets
   std::optional<Real> base_radius;      // uranesx: R
   std::optional<Real> platform_radius;  // uranesx: r
-  std::string units;                    // echoed, never interpreted
+  std::string name;                     // printed instead of the preset's (optional)
+  std::string units;                    // printed and echoed, never interpreted
   std::vector<LegParams> legs;          // custom: exactly three
 };
 
