@@ -29,7 +29,8 @@ test:
 
 # The paving and cube figures in docs/figures/, regenerated from the shipped
 # scenarios by the dexcube command (README.md, "Figures", says what each
-# one shows).
+# one shows). docs/figures/certifier_vs_sampling.svg is the bench's:
+# build/bench/certifier_vs_sampling writes it with its page.
 FIGURES_DIR ?= docs/figures
 .PHONY: figures
 figures:

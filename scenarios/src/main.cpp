@@ -286,6 +286,26 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   return exit_status(result);
 }
 
+// The scenario's echo as "key = value" lines, every real as its literal
+// ("mechanism.base_radius = 7/13", "criteria.psi = [0.5, 2.0]").
+std::string echo_value(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (!v.is_array()) return v.dump();
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + echo_value(v[i]);
+  return out + "]";
+}
+
+void echo(std::FILE* out, const nlohmann::json& v, const std::string& key) {
+  if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) echo(out, x, key.empty() ? k : key + "." + k);
+  } else if (v.is_array() && !v.empty() && v[0].is_object()) {
+    for (std::size_t i = 0; i < v.size(); ++i) echo(out, v[i], key + "[" + std::to_string(i) + "]");
+  } else {
+    std::fprintf(out, "  %s = %s\n", key.c_str(), echo_value(v).c_str());
+  }
+}
+
 int check(const CommonOptions& common) {
   const Scenario s = load_scenario(common.scenario, overrides(common));
   nlohmann::json out = result_header(s, "check");
@@ -293,10 +313,11 @@ int check(const CommonOptions& common) {
     OutputFile file(common.json);
     file.commit(out);
   }
-  if (common.json != "-") {
-    std::printf("%s: %s (%dD), task %s: ok\n", s.file.c_str(), s.model->name().c_str(),
-                s.dimension, to_string(s.task.kind));
-  }
+  std::FILE* report = common.json == "-" ? stderr : stdout;
+  std::fprintf(report, "%s: %s, task %s: ok\n", s.file.c_str(), machine_text(s).c_str(), to_string(s.task.kind));
+  nlohmann::json parsed = scenario_json(s);
+  parsed.erase("file");
+  echo(report, parsed, "");
   return 0;
 }
 

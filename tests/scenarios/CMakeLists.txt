@@ -71,6 +71,11 @@ foreach(s orthoglide uranesx orthoglide-pave uranesx-sweep)
     CHECKS task==check "dexcube_version=~^[0-9]+[.][0-9]+" scenario.file=~${s}[.]toml$)
 endforeach()
 
+# check echoes the scenario as parsed: every key with its literal.
+dexcube_cli_test(check_echo
+  STDOUT "uranesx-sweep[.]toml: uranesx [(]2D, units: normalized[)], task sweep: ok\n.*  mechanism[.]base_radius = 7/13\n.*  sweep[.]points = [[]7/13, 153/260, 83/130, 179/260, 48/65[]]\n.*  task[.]accuracy = 1e-4\n"
+  ARGS check ${SCN}/uranesx-sweep.toml --set task.accuracy=1e-4)
+
 # ---- verify -------------------------------------------------------------------
 # The paper's Orthoglide cube (edge 0.644 at 0.086, 0.086, 0.086, §4.4),
 # slightly shrunk: proven inside by bisecting it (the default; --bisect is
