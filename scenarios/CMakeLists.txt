@@ -9,6 +9,7 @@ pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)  # exact sums of literals (s
 add_library(dexcube_scenarios
   src/scenario.cpp
   src/literal.cpp
+  src/spelling.cpp
   src/output.cpp
   src/figures/svg.cpp
   src/figures/paving_svg.cpp
@@ -28,6 +29,7 @@ add_executable(dexcube
   src/tasks/tasks.cpp
   src/tasks/progress.cpp
   src/tasks/verify_task.cpp
+  src/tasks/eval_task.cpp
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
   src/tasks/figures_task.cpp

@@ -33,6 +33,25 @@ double nearest_double(const Real& x) {
   return mid(x.value);
 }
 
+std::string fixed(double x, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+  std::string out = buf;
+  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
+  return out;
+}
+
+std::string length_unit(const Scenario& s) {
+  const std::string& u = s.mechanism.units;
+  return u.empty() || u == "normalized" ? std::string() : " " + u;
+}
+
+std::string machine_text(const Scenario& s) {
+  std::string out = s.model->name() + " (" + std::to_string(s.dimension) + "D";
+  if (!s.mechanism.units.empty()) out += ", units: " + s.mechanism.units;
+  return out + ")";
+}
+
 namespace {
 
 using nlohmann::json;
@@ -50,6 +69,7 @@ json mechanism_literals(const MechanismParams& m) {
   if (m.leg_length) out["leg_length"] = m.leg_length->literal;
   if (m.base_radius) out["base_radius"] = m.base_radius->literal;
   if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
+  if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
   if (!m.legs.empty()) {
     json legs = json::array();
@@ -108,12 +128,30 @@ json reference_json(const Reference& r) {
 constexpr int kTempSlots = 8;
 char g_temp_path[kTempSlots][4096] = {};
 
-extern "C" void remove_temp_and_reraise(int sig) {
+// Lock-free, so the handler may set it (async-signal-safe).
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+volatile std::sig_atomic_t g_catching = 0;       // catch_interrupts() was called
+volatile std::sig_atomic_t g_clear_progress = 0;  // stderr shows a progress line
+
+extern "C" void on_signal(int sig) {
+  if (g_catching != 0 && !g_interrupted.load()) {
+    g_interrupted.store(true);
+    return;
+  }
   for (auto& path : g_temp_path) {
     if (path[0] != '\0') ::unlink(path);
   }
+  if (g_clear_progress != 0) {
+    const char clear[] = "\r\033[K";
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, clear, sizeof clear - 1);
+  }
   std::signal(sig, SIG_DFL);
   std::raise(sig);
+}
+
+void install_handlers() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, on_signal);
 }
 
 [[noreturn]] void io_error(const std::string& path, const std::string& what) {
@@ -121,6 +159,14 @@ extern "C" void remove_temp_and_reraise(int sig) {
 }
 
 }  // namespace
+
+void catch_interrupts(bool progress_line) {
+  g_clear_progress = progress_line ? 1 : 0;
+  g_catching = 1;
+  install_handlers();
+}
+
+const std::atomic<bool>& interrupt_flag() { return g_interrupted; }
 
 json scenario_json(const Scenario& s) {
   json overrides = json::array();
@@ -161,8 +207,7 @@ OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
   fd_ = ::mkstemp(temp_.data());
   if (fd_ < 0) io_error(path_, "cannot create the result file");
   std::strcpy(g_temp_path[slot_], temp_.c_str());
-  std::signal(SIGINT, remove_temp_and_reraise);
-  std::signal(SIGTERM, remove_temp_and_reraise);
+  install_handlers();
 }
 
 OutputFile::~OutputFile() {

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "literal.hpp"
+#include "spelling.hpp"
 
 namespace dexcube::scenarios {
 
@@ -49,7 +50,7 @@ constexpr double kUnitTolerance = 1e-12;
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
       {"", {"description", "mechanism", "criteria", "task", "sweep", "reference"}},
-      {"mechanism", {"preset", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
+      {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
@@ -66,22 +67,6 @@ const std::vector<std::string>& table_keys(const std::string& table) {
   }
   static const std::vector<std::string> none;
   return none;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const std::size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({up + 1, row[j - 1] + 1, substitute});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
 }
 
 std::string join(const std::string& prefix, std::string_view key) {
@@ -231,15 +216,8 @@ void check_keys(const Reader& r, const toml::table& table, const std::string& sc
   for (const auto& [k, node] : table) {
     const std::string key(k.str());
     if (std::find(known.begin(), known.end(), key) != known.end()) continue;
-    std::string hint;
-    std::size_t best = std::string::npos;
-    for (const auto& candidate : known) {
-      const std::size_t d = edit_distance(key, candidate);
-      if (d < best && d <= std::max<std::size_t>(2, candidate.size() / 3)) {
-        best = d;
-        hint = "; did you mean '" + join(prefix, candidate) + "'?";
-      }
-    }
+    const std::string near = closest(key, known);
+    std::string hint = near.empty() ? "" : "; did you mean '" + join(prefix, near) + "'?";
     if (hint.empty()) {
       for (const auto& [other, keys] : schema()) {
         if (other != schema_name && std::find(keys.begin(), keys.end(), key) != keys.end()) {
@@ -288,6 +266,22 @@ std::int64_t read_integer(const Reader& r, const toml::node& n, const std::strin
     }
   }
   r.fail(key, std::string("expected an integer, got ") + type_name(n));
+}
+
+// A name printed in summaries and figures: one line of 1 to 40 printable
+// characters.
+std::string read_label(const Reader& r, const toml::node& n, const std::string& key) {
+  const std::string s = read_string(r, n, key);
+  constexpr std::size_t kMax = 40;
+  const bool printable = std::all_of(s.begin(), s.end(), [](char c) {
+    return static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  });
+  if (trim(s).empty() || s.size() > kMax || !printable || trim(s) != s) {
+    r.fail(key, "expected 1 to " + std::to_string(kMax) +
+                    " printable characters on one line, without leading or trailing spaces, got \"" +
+                    one_line(s) + "\"");
+  }
+  return s;
 }
 
 bool read_bool(const Reader& r, const toml::node& n, const std::string& key) {
@@ -362,19 +356,6 @@ std::string quoted_list(const std::vector<std::string>& names) {
     out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + ("\"" + names[i] + "\"");
   }
   return out;
-}
-
-std::string closest(std::string_view word, const std::vector<std::string>& names) {
-  std::string best;
-  std::size_t best_d = std::string::npos;
-  for (const auto& name : names) {
-    const std::size_t d = edit_distance(word, name);
-    if (d < best_d && d <= std::max<std::size_t>(2, name.size() / 3)) {
-      best_d = d;
-      best = name;
-    }
-  }
-  return best;
 }
 
 std::string choose(const Reader& r, const toml::node& n, const std::string& key,
@@ -543,7 +524,10 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   const toml::node* preset = t.get("preset");
   if (preset == nullptr) r.fail("mechanism.preset", "missing; expected " + quoted_list(kPresets));
   m.preset = choose(r, *preset, "mechanism.preset", kPresets);
-  if (const toml::node* v = t.get("units")) m.units = read_string(r, *v, "mechanism.units");
+  if (const toml::node* v = t.get("units")) {
+    m.units = read_label(r, *v, "mechanism.units");
+  }
+  if (const toml::node* v = t.get("name")) m.name = read_label(r, *v, "mechanism.name");
 
   auto optional_real = [&](const char* name) -> std::optional<Real> {
     if (const toml::node* v = t.get(name)) return read_real(r, *v, join("mechanism", name));
@@ -802,6 +786,7 @@ PkmSpec build_spec(const MechanismParams& m) {
 void build_model(const Reader& r, Scenario& s, const std::string& key) {
   try {
     s.spec = build_spec(s.mechanism);
+    if (!s.mechanism.name.empty()) s.spec.name = s.mechanism.name;
     s.model = std::shared_ptr<const Mechanism>(make_mechanism(s.spec));
   } catch (const std::invalid_argument& e) {
     r.fail(key, one_line(e.what()));
@@ -884,7 +869,8 @@ void flatten(const Reader& r, const toml::node& n, const std::string& key,
              std::map<std::string, std::string>& out) {
   if (const auto* t = n.as_table()) {
     for (const auto& [k, v] : *t) {
-      if (key == "mechanism" && k.str() == "units") continue;  // echoed, never interpreted
+      // Echoed, never interpreted: the same machine under another label.
+      if (key == "mechanism" && (k.str() == "units" || k.str() == "name")) continue;
       flatten(r, v, join(key, k.str()), out);
     }
     return;

@@ -13,7 +13,7 @@ target_compile_definitions(scenarios_tests PRIVATE
 catch_discover_tests(scenarios_tests TEST_PREFIX "scenarios/")
 
 # One CTest case per command line (as nlopt does), checked by run_cli.cmake.
-#   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex]
+#   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex] [NOT_STDOUT regex]
 #                    [JSON] [STDOUT_JSON] [NO_OUTPUT] [CHECKS check...]
 #                    ARGS arg...)
 # JSON adds --json FILE and reads FILE back; STDOUT_JSON reads the JSON
@@ -25,7 +25,7 @@ set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(dexcube_cli_test name)
-  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;NOT_STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
   set(defs "")
   set(args ${T_ARGS})
   set(out ${DEXCUBE_CLI_DIR}/${name}.json)
@@ -37,6 +37,9 @@ function(dexcube_cli_test name)
   endif()
   if(DEFINED T_STDOUT)
     list(APPEND defs "-DEXPECT_STDOUT=${T_STDOUT}")
+  endif()
+  if(DEFINED T_NOT_STDOUT)
+    list(APPEND defs "-DREJECT_STDOUT=${T_NOT_STDOUT}")
   endif()
   if(T_JSON)
     list(APPEND defs "-DJSON=${out}")
@@ -67,6 +70,11 @@ foreach(s orthoglide uranesx orthoglide-pave uranesx-sweep)
     ARGS check ${SCN}/${s}.toml
     CHECKS task==check "dexcube_version=~^[0-9]+[.][0-9]+" scenario.file=~${s}[.]toml$)
 endforeach()
+
+# check echoes the scenario as parsed: every key with its literal.
+dexcube_cli_test(check_echo
+  STDOUT "uranesx-sweep[.]toml: uranesx [(]2D, units: normalized[)], task sweep: ok\n.*  mechanism[.]base_radius = 7/13\n.*  sweep[.]points = [[]7/13, 153/260, 83/130, 179/260, 48/65[]]\n.*  task[.]accuracy = 1e-4\n"
+  ARGS check ${SCN}/uranesx-sweep.toml --set task.accuracy=1e-4)
 
 # ---- verify -------------------------------------------------------------------
 # The paper's Orthoglide cube (edge 0.644 at 0.086, 0.086, 0.086, §4.4),
@@ -123,6 +131,35 @@ dexcube_cli_test(verify_json_stdout STDOUT_JSON STDERR "verdict: "
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --json -
   CHECKS task==verify verdict==inside)
 
+# ---- eval: one point (issue 10) ----------------------------------------------------
+# The Orthoglide's isotropic point: A = B = L I, psi = (1, 1, 1), rho = -L.
+dexcube_cli_test(eval_orthoglide_origin JSON
+  STDOUT "thin box at the point: inside [(]proven.*ψ₁ ≤ ψ₂ ≤ ψ₃: 1[.]000000 ≤ 1[.]000000 ≤ 1[.]000000\n.*condition number ψ₃/ψ₁: 1[.]000000"
+  ARGS eval ${SCN}/orthoglide.toml --at 0,0,0
+  CHECKS task==eval verdict==inside in_cylinders==ON psi.0>0.999999 psi.2<1.000001 condition_number<1.000001
+         det_a>0.999999 det_a<1.000001 det_b>0.999999 det_b<1.000001 rho.0<-0.999999 rho.0>-1.000001
+         margin_psi_min>0.499999 margin_psi_max>0.999999 point_literal.0==0)
+# The corner of the paper's cube that refutes it (docs/results.md): psi_3 > 2.
+dexcube_cli_test(eval_paper_corner JSON
+  ARGS eval ${SCN}/orthoglide.toml --at -0.236,-0.236,-0.236
+  CHECKS verdict==outside in_cylinders==ON psi.2>2.0028 psi.2<2.0029 margin_psi_max<0 margin_psi_min>0.29
+         condition_number>2.5)
+# psi and det_a are null (CMake reads null as empty).
+dexcube_cli_test(eval_outside_cylinders JSON STDOUT "in every leg cylinder: no"
+  ARGS eval ${SCN}/orthoglide.toml --at 3,3,3
+  CHECKS verdict==outside in_cylinders==OFF psi== det_a==)
+dexcube_cli_test(eval_uranesx JSON
+  ARGS eval ${SCN}/uranesx.toml --at 0.1,1/5
+  CHECKS verdict==inside point_literal.1==1/5 psi.0>0.5508 psi.0<0.5509 "det_a>0" "det_b>0")
+dexcube_cli_test(error_eval_planar_point NO_OUTPUT STATUS 2
+  STDERR "uranesx[.]toml: --at: expected 2 coordinates X,Y for the planar uranesx, got 3"
+  ARGS eval ${SCN}/uranesx.toml --at 0.1,0.2,0)
+dexcube_cli_test(error_eval_bad_literal NO_OUTPUT STATUS 2
+  STDERR "--at: expected a decimal or rational literal"
+  ARGS eval ${SCN}/orthoglide.toml --at 0.1,x,0)
+dexcube_cli_test(error_eval_no_point NO_OUTPUT STATUS 2 STDERR "--at.*(see 'dexcube help eval')"
+  ARGS eval ${SCN}/orthoglide.toml)
+
 # ---- pave ---------------------------------------------------------------------
 dexcube_cli_test(pave_orthoglide JSON STDOUT "inner volume"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 --threads 2
@@ -151,10 +188,10 @@ dexcube_cli_test(pave_time_limit JSON STATUS 3
 dexcube_cli_test(pave_converged_nothing_unfinished JSON
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.1
   CHECKS termination==converged boxes.unfinished==0 unfinished_volume==0)
-dexcube_cli_test(pave_box_limit_status JSON STATUS 3
+dexcube_cli_test(pave_box_limit_status JSON STATUS 3 STDOUT "box_limit: .*[(]the budget task[.]max_boxes = 100 is spent[)]"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.max_boxes=100
   CHECKS termination==box_limit)
-dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: "
+dexcube_cli_test(solve_box_limit_status JSON STATUS 3 STDOUT "box_limit: .*[(]the budget task[.]max_boxes = 100 is spent[)]"
   ARGS solve ${SCN}/orthoglide.toml --set task.max_boxes=100
   CHECKS termination==box_limit "edge>0.5" "edge_upper>0.64395")
 dexcube_cli_test(sweep_box_limit_status JSON STATUS 3
@@ -217,6 +254,39 @@ dexcube_cli_test(solve_sampling JSON
 dexcube_cli_test(solve_bad_method NO_OUTPUT STATUS 2 STDERR "--method"
   ARGS solve ${SCN}/orthoglide.toml --method guess)
 
+# ---- what the summaries say (issue 10, output details) ----------------------------
+# A planar machine: "square" throughout ("[^x]cube": not in "dexcube"), psi ranges labelled, the planar
+# strokes explained, the region the upper bound covers named, no -0.000000
+# (the UraneSX's centre has y = -1e-17 or so).
+dexcube_cli_test(summary_planar JSON
+  STDOUT "certified square: centre [(]-0[.]013[0-9]+, 0[.]000000[)].*no square centred in [[]-0[.]576923, 0[.]788462[]] x [[]-0[.]633605, 0[.]633605[]] [(]the workspace bounds[)] has an edge above.*a planar stroke is the edge plus.*ψ over the square: ψ₁ ∈ [[]0[.]5000, [0-9.]+[]], ψ₂ ∈ [[][0-9.]+, [0-9.]+[]], ψ₃ ∈ "
+  NOT_STDOUT "[^x]cube|-0[.]000000"
+  ARGS solve ${SCN}/uranesx.toml
+  CHECKS accuracy==0.001 accuracy_literal==0.001)
+dexcube_cli_test(summary_sweep_no_negative_zero NOT_STDOUT "-0[.]000000"
+  STDOUT "0[.]05 +0[.]588462 +[(]-0[.]016009, 0[.]000000[)]"
+  ARGS solve ${SCN}/uranesx-sweep.toml)
+dexcube_cli_test(summary_region NOT_STDOUT "workspace bounds"
+  STDOUT "no cube centred in [[]0, 0[.]2[]] x [[]0, 0[.]2[]] x [[]0, 0[.]2[]] [(]task[.]region[)] has an edge above"
+  ARGS solve ${SCN}/orthoglide.toml "--set" "task.region=[[0,0.2],[0,0.2],[0,0.2]]")
+dexcube_cli_test(verify_planar_says_square STDOUT "every point of the square is dextrous" NOT_STDOUT "[^x]cube"
+  ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.1)
+# mechanism.name names a machine (a label: the reference still applies),
+# mechanism.units follows every length.
+dexcube_cli_test(summary_name_and_units JSON
+  STDOUT "largest cube of Orthoglide v2 [(]3D, units: mm[)].*edge 0[.]6[0-9]+ mm\n.*has an edge above 0[.]6[0-9]+ mm .*paper: edge 0[.]644"
+  ARGS solve ${SCN}/orthoglide.toml --set "mechanism.name='Orthoglide v2'" --set mechanism.units=mm
+  CHECKS "mechanism.name==Orthoglide v2" "scenario.mechanism.name==Orthoglide v2" reference.applicable==ON)
+dexcube_cli_test(custom_name JSON STDOUT "dexcube verify: my-machine [(]3D[)]"
+  ARGS solve ${DATA}/custom-orthoglide.toml --set mechanism.name=my-machine
+  CHECKS mechanism.name==my-machine mechanism.preset==custom)
+dexcube_cli_test(error_name_empty NO_OUTPUT STATUS 2
+  STDERR "custom-orthoglide[.]toml: --set mechanism[.]name: expected 1 to 40 printable characters"
+  ARGS check ${DATA}/custom-orthoglide.toml "--set" "mechanism.name=''")
+dexcube_cli_test(error_name_not_string NO_OUTPUT STATUS 2
+  STDERR "--set mechanism[.]name: expected a string, got an integer"
+  ARGS check ${DATA}/custom-orthoglide.toml --set mechanism.name=3)
+
 # ---- bad input: status 2, one line naming file and key, no result file ------------
 dexcube_cli_test(error_missing_file NO_OUTPUT STATUS 2
   STDERR "^dexcube: error: [^:]*no-such[.]toml: cannot read the scenario: no such file"
@@ -269,6 +339,90 @@ dexcube_cli_test(error_unknown_option STATUS 2 STDERR "^dexcube: error: .*--frob
   ARGS pave ${SCN}/orthoglide.toml --frobnicate)
 dexcube_cli_test(error_unwritable_output STATUS 2 STDERR "cannot create the result file"
   ARGS pave ${SCN}/orthoglide.toml --json ${DEXCUBE_CLI_DIR}/no-such-dir/out.json)
+
+# ---- the command line: help, version, suggestions (issue 10) ----------------------
+dexcube_cli_test(cli_version STDOUT "^dexcube [0-9]+[.][0-9]+[.][0-9]+\n$" ARGS --version)
+# Per-command help: usage, one line per option, exit statuses, and no
+# validator artefacts such as "nlopt|ipopt:{nlopt,ipopt}".
+dexcube_cli_test(cli_help_solve
+  STDOUT "^usage: dexcube solve SCENARIO [[]OPTIONS[]]\n[^{]*\n  --local nlopt[|]ipopt +Local solver[^{]*\n  --samples N +[^{]*Exit status: 0 [^{]*3 stopped by[^{]*$"
+  ARGS help solve)
+dexcube_cli_test(cli_solve_dash_help STDOUT "^usage: dexcube solve SCENARIO.*--csv FILE +Sweep"
+  ARGS solve --help)
+dexcube_cli_test(cli_help_pave_has_no_figure_accuracy STDOUT "^usage: dexcube pave ([^-]|-[^-]|--[^f])*--boxes([^-]|-[^-]|--[^f])*$"
+  ARGS help pave)
+dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
+  ARGS --help)
+dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)
+dexcube_cli_test(error_command_did_you_mean STATUS 2
+  STDERR "unknown command 'solv'; did you mean 'solve'[?] .*see 'dexcube help'"
+  ARGS solv ${SCN}/orthoglide.toml)
+dexcube_cli_test(error_help_unknown_command STATUS 2 STDERR "help: no command 'sovle'; did you mean 'solve'"
+  ARGS help sovle)
+dexcube_cli_test(error_option_did_you_mean NO_OUTPUT STATUS 2
+  STDERR "unknown option '--thread' for solve; did you mean '--threads'[?] [(]see 'dexcube help solve'[)]"
+  ARGS solve ${SCN}/orthoglide.toml --thread 2)
+dexcube_cli_test(error_value_did_you_mean NO_OUTPUT STATUS 2
+  STDERR "--method: unknown value 'sampl'; expected certified or sampling [(]did you mean 'sampling'[?][)] [(]see 'dexcube help solve'"
+  ARGS solve ${SCN}/orthoglide.toml --method sampl)
+dexcube_cli_test(error_cli11_names_help NO_OUTPUT STATUS 2 STDERR "--single.*[(]see 'dexcube help verify'[)]"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single --bisect)
+dexcube_cli_test(error_extra_argument NO_OUTPUT STATUS 2 STDERR "unexpected argument 'again[.]toml'"
+  ARGS solve ${SCN}/orthoglide.toml again.toml)
+# Options that would do nothing are errors naming the option.
+dexcube_cli_test(error_samples_without_sampling NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --samples: only --method sampling"
+  ARGS solve ${SCN}/orthoglide.toml --samples 1000)
+dexcube_cli_test(error_pattern_without_sampling NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --pattern: only --method sampling"
+  ARGS solve ${SCN}/orthoglide.toml --pattern grid)
+dexcube_cli_test(error_samples_not_positive NO_OUTPUT STATUS 2
+  STDERR "--samples: expected an integer > 0, got -3 [(]"
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples -3)
+dexcube_cli_test(error_figure_accuracy_on_pave NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --figure-accuracy: pave draws the boxes it proves"
+  ARGS pave ${SCN}/orthoglide.toml --figure-accuracy 0.1)
+dexcube_cli_test(error_figure_accuracy_without_figure NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --figure-accuracy: no figure asked for"
+  ARGS solve ${SCN}/orthoglide.toml --figure-accuracy 0.1)
+dexcube_cli_test(error_csv_not_sweep NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --csv: only a sweep .*task[.]kind is \"largest_cube\""
+  ARGS solve ${SCN}/orthoglide.toml --csv ${DEXCUBE_CLI_DIR}/not-a-sweep.csv)
+dexcube_cli_test(error_local_with_sampling NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --local: "
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --local ipopt)
+dexcube_cli_test(error_empty_json STATUS 2 STDERR "^dexcube: error: --json: empty value"
+  ARGS solve ${SCN}/orthoglide.toml --json @EMPTY@)
+dexcube_cli_test(error_empty_time_limit NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --time-limit: empty value"
+  ARGS solve ${SCN}/orthoglide.toml --time-limit @EMPTY@)
+
+# ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
+function(dexcube_interrupt_test name signal count)
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${signal} ${count} 1.5 ${DEXCUBE_CLI_DIR}/${name}.json
+            -- $<TARGET_FILE:dexcube> ${ARGN})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 120)
+endfunction()
+# Each run takes far longer than 1.5 s without the signal (pave: minutes at
+# accuracy 0.0005; solve: accuracy 1e-8 is not reached in 3 s).
+dexcube_interrupt_test(interrupt_pave INT 1 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005)
+dexcube_interrupt_test(interrupt_solve TERM 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8)
+dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [1, 1.1]}")
+# --boxes makes writing the result take seconds: the second signal comes
+# while the first is being honoured.
+dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)
+
+# On a terminal the progress line is drawn and cleared; --quiet silences it.
+foreach(mode loud quiet)
+  set(quiet_flag "")
+  if(mode STREQUAL quiet)
+    set(quiet_flag --quiet)
+  endif()
+  add_test(NAME cli/progress_${mode}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/progress.sh ${mode} -- $<TARGET_FILE:dexcube>
+            pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.008 --threads 1 ${quiet_flag})
+  set_tests_properties(cli/progress_${mode} PROPERTIES LABELS cli TIMEOUT 120 SKIP_RETURN_CODE 77)
+endforeach()
 
 # ---- a sweep row is the solve with the corresponding --set (issue 10) ---------
 # One case per parameter a sweep accepts (sweep.parameter), each with rows

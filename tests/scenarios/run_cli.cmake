@@ -1,12 +1,13 @@
 # Runs one dexcube command line and checks what it did; one CTest case per
 # argument set. Usage:
-#   cmake [-DEXPECT_STATUS=N] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex]
+#   cmake [-DEXPECT_STATUS=N] [-DEXPECT_STDERR=regex] [-DEXPECT_STDOUT=regex] [-DREJECT_STDOUT=regex]
 #         [-DJSON=path|-] [-DCHECKS=check&&check...] [-DNO_OUTPUT=path]
 #         -P run_cli.cmake -- dexcube ARGS...
 # JSON is the --json target to read back ("-": standard output), removed
 # before the run. A check is KEY==VALUE (equal as text or as numbers),
 # KEY=~REGEX, KEY>NUMBER or KEY<NUMBER, where KEY is a dotted path
 # (center.0 is an array element).
+# An argument @EMPTY@ is passed as an empty string.
 # NO_OUTPUT is a path that must not exist afterwards, nor any temporary
 # file beside it. A status 2 run must explain itself in exactly one line.
 cmake_minimum_required(VERSION 3.20)
@@ -34,8 +35,23 @@ foreach(path IN ITEMS "${JSON}" "${NO_OUTPUT}")
   endif()
 endforeach()
 
-execute_process(COMMAND ${command}
-  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# One argument written @EMPTY@ is passed as an empty string (a CMake list
+# cannot hold one): `--json ''` as a shell user would type it.
+list(FIND command "@EMPTY@" empty_at)
+if(empty_at LESS 0)
+  execute_process(COMMAND ${command}
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+else()
+  list(SUBLIST command 0 ${empty_at} before)
+  math(EXPR after_at "${empty_at} + 1")
+  set(after "")
+  list(LENGTH command count)
+  if(after_at LESS count)
+    list(SUBLIST command ${after_at} -1 after)
+  endif()
+  execute_process(COMMAND ${before} "" ${after}
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+endif()
 list(JOIN command " " shown)
 set(context "\ncommand: ${shown}\nstatus: ${status}\nstdout:\n${out}\nstderr:\n${err}")
 
@@ -48,6 +64,9 @@ if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
 endif()
 if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
   string(APPEND failures "\nstdout does not match: ${EXPECT_STDOUT}")
+endif()
+if(DEFINED REJECT_STDOUT AND out MATCHES "${REJECT_STDOUT}")
+  string(APPEND failures "\nstdout matches what it must not: ${REJECT_STDOUT}")
 endif()
 if(EXPECT_STATUS EQUAL 2 AND NOT err MATCHES "^dexcube: error: [^\n]+\n$")
   string(APPEND failures "\nstderr is not one line 'dexcube: error: ...'")

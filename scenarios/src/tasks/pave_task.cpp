@@ -62,6 +62,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   if (s.task.peel) options.peel = *s.task.peel;
   if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
   if (s.task.forecast) options.forecast = *s.task.forecast;
+  options.stop = &interrupt_flag();
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, measure](const PaveProgress& p) {
@@ -74,8 +75,8 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   const PaveResult r = pave(*s.model, solver_criteria(s), options);
   progress.clear();
 
-  fmt::print(ctx.report, "dexcube pave: {} ({}D), psi in [{}, {}], epsilon {}\n", s.model->name(),
-             dim, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], epsilon {}\n", machine_text(s),
+             s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
   fmt::print(ctx.report, "  region {}\n", region_text(options.region, dim));
   fmt::print(ctx.report, "  inner {:<9} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
@@ -83,17 +84,20 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
              r.boundary_volume.inf(), r.boundary_volume.inf(), r.boundary_volume.sup());
   if (!r.unfinished.empty()) {
-    fmt::print(ctx.report, "  unfinished {:<4} {:.6g}  (enclosure [{:.17g}, {:.17g}]; boxes not paved when the limit "
-               "struck, up to {:.6g} wide)\n",
+    fmt::print(ctx.report, "  unfinished {:<4} {:.6g}  (enclosure [{:.17g}, {:.17g}]; boxes not paved when the run "
+               "stopped, up to {:.6g} wide)\n",
                measure, r.unfinished_volume.inf(), r.unfinished_volume.inf(), r.unfinished_volume.sup(),
                max_unfinished_width(r.unfinished, dim));
   }
   fmt::print(ctx.report, "  boxes: {} inner, {} boundary (no wider than {}), {} outer{}\n", r.inner.size(),
              r.boundary.size(), s.task.accuracy->literal, r.outer.size(),
              r.unfinished.empty() ? std::string() : fmt::format(", {} unfinished", r.unfinished.size()));
-  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}\n",
+  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}{}\n",
              to_string(r.termination), r.verifications, r.seconds, r.threads,
-             r.threads == 1 ? "" : "s");
+             r.threads == 1 ? "" : "s",
+             r.termination == Termination::BoxLimit
+                 ? fmt::format(" (the budget task.max_boxes = {} is spent)", options.max_boxes)
+                 : std::string());
 
   nlohmann::json out = result_header(s, "pave");
   out["dimension"] = dim;

@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include <string>
+#include <vector>
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/sampling.hpp"
@@ -30,6 +31,7 @@ struct TaskFlags {
   SamplePattern pattern = SamplePattern::Sobol;  // solve: --pattern grid|sobol
   std::string csv;                         // sweep: --csv FILE
   bool certificate = false;                // --certificate: record the evidence
+  std::vector<std::string> at;             // eval: --at X,Y[,Z], the coordinates as written
 };
 
 struct TaskContext {
@@ -50,6 +52,7 @@ struct TaskContext {
 using TaskFunction = nlohmann::json (*)(const TaskContext&);
 
 nlohmann::json run_verify(const TaskContext& ctx);
+nlohmann::json run_eval(const TaskContext& ctx);  // dexcube eval --at: one point
 nlohmann::json run_pave(const TaskContext& ctx);
 nlohmann::json run_largest_cube(const TaskContext& ctx);
 nlohmann::json run_sweep(const TaskContext& ctx);

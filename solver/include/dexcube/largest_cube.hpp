@@ -15,6 +15,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -62,6 +63,9 @@ struct LargestCubeOptions {
   // certificate that an independent checker replays). The search, its order
   // and its result are the same either way; off, nothing is recorded.
   bool record_evidence = false;
+  // When it becomes true the search stops between batches, as at the time
+  // limit, with Termination::Interrupted (a signal handler may set it).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Why h*(c) <= bound for every centre c of a centre box (docs/method.md §6).
