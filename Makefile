@@ -16,10 +16,12 @@ build:
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 # The default scenario: the Orthoglide's largest certified cube, with the
-# result also written as JSON.
+# result also written as JSON. Only the dexcube command is built, so that a
+# fresh machine gives its first answer without compiling the tests.
 run:
 	scripts/install-deps
-	$(MAKE) --no-print-directory build
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
+	cmake --build $(BUILD_DIR) -j$(JOBS) --target dexcube
 	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide.toml --json $(BUILD_DIR)/orthoglide.json
 
 test:
