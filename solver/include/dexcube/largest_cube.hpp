@@ -7,11 +7,16 @@
 //   edge       = 2 h_lower: the cube of this edge at `center` is proven
 //                inside W by certify_inside() (a constructive proof);
 //   edge_upper = 2 h_upper: no cube of a larger edge centred in the region
-//                lies in W. Each centre box C of a branch and bound is
-//                bounded by points proven outside W (verify() on a thin box
-//                says Outside): a cube centred in C holding no such point w
-//                has half-edge below max over c in C of |w - c|_inf.
-// and stops when edge_upper - edge <= accuracy or at a limit.
+//                lies in W. Each centre box C of a best-first branch and
+//                bound is bounded, on its own, by what is proven outside W
+//                near the cube about its midpoint: a point w (a cube
+//                centred in C holding no such point has half-edge below max
+//                over c in C of |w - c|_inf), a box C + h s that moves with
+//                the centre, or two such places at once (a pair
+//                certificate); docs/method.md §6.
+// and stops when edge_upper - edge <= accuracy or at a limit. Candidates
+// for the lower bound come from the same boxes (the cube grown about a
+// midpoint, refined by a local max-min solve), never from an outside point.
 #pragma once
 
 #include <array>
