@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dexcube/local/local_search.hpp"
+#include "dexcube/prove_cube.hpp"
 #include "dexcube/verify.hpp"
 
 namespace dexcube {
@@ -167,6 +168,9 @@ double radius_inf(const Box& b, int dim) {
   return r;
 }
 
+// Verifications of the quick refutation before a certificate.
+constexpr std::size_t kRefuteBudget = 3000;
+
 // Distinct contact places kept for pair certificates.
 constexpr std::size_t kMaxContacts = 12;
 // Partners tried per box, the farthest from its own contact first.
@@ -304,7 +308,8 @@ class Search {
   // Certifies a cube near a guess: the largest of h - tau, h - 4 tau, h -
   // 16 tau that certify_inside() proves, or nothing; tau is accuracy / 16
   // (less for a cube smaller than the accuracy).
-  Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications) const {
+  Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications,
+                             std::vector<Point>& found) const {
     // Not closer to the guess than 1e-8 h: a cube that touches the boundary
     // that closely costs the whole budget, whatever the accuracy asked.
     const double tau = std::min(std::max(options_.accuracy / 16.0, 1e-8 * h), h / 64.0);
@@ -314,8 +319,30 @@ class Search {
       const double try_h = h - step;
       if (!(try_h > 0.0) || try_h <= floor || out_of_time()) break;
       out.tried = true;
-      const CertifyResult r =
-          certify_split(cube_box(c, try_h, dim_), criteria_, options_.certify_budget);
+      const Box cube = cube_box(c, try_h, dim_);
+      // Cheap refutations first: a denser worst-point search (5 points per
+      // axis, four descents), then a short bisection. certify_inside stops at the first piece
+      // it cannot split (where the cube crosses the boundary of W), and a
+      // cube across a thin wall of non-dextrous points (near singularities)
+      // would spend its whole budget there; a short bisection that goes on
+      // past such pieces often finds a piece proven outside instead. Its
+      // centre is then a witness that bounds the boxes near it, so that
+      // their guesses stop crossing the wall.
+      const local::WorstPoint worst = local::worst_point(mech_, criteria_, cube, local::Backend::Nlopt, true, 0.0, 4);
+      if (worst.margin < 0.0) {
+        Point w = worst.point;
+        if (prove_witness(c, w, verifications)) {
+          found.push_back(w);
+          break;
+        }
+      }
+      const ProveResult quick = prove_cube(mech_, cube, criteria_, {kRefuteBudget, 1e-9});
+      verifications += quick.verifications;
+      if (quick.witness && quick.witness_verdict == Verdict::Outside) {
+        found.push_back(*quick.witness);
+        break;
+      }
+      const CertifyResult r = certify_split(cube, criteria_, options_.certify_budget);
       verifications += r.boxes;
       if (r.verdict == Verdict::Inside) return {c, try_h, true};
     }
@@ -702,6 +729,10 @@ LargestCubeResult Search::run() {
   std::uint64_t seq = 0;
   LargestCubeStats& stats = result.stats;
 
+  auto add_witness = [&](const Point& w) {
+    grid_.add(w, static_cast<std::uint32_t>(witnesses_.size()));
+    witnesses_.push_back(w);
+  };
   auto accept = [&](const Candidate& c) {
     stats.proposals_tried += c.tried ? 1 : 0;
     if (c.half_edge > h_lower) {
@@ -776,10 +807,7 @@ LargestCubeResult Search::run() {
       Outcome& o = outcomes[i];
       ++stats.boxes;
       stats.verifications += o.verifications;
-      for (const Point& w : o.witnesses) {
-        grid_.add(w, static_cast<std::uint32_t>(witnesses_.size()));
-        witnesses_.push_back(w);
-      }
+      for (const Point& w : o.witnesses) add_witness(w);
       if (o.has_contact && contacts_.size() < kMaxContacts) {
         bool seen = false;
         for (const Point& q : contacts_) {
@@ -819,11 +847,16 @@ LargestCubeResult Search::run() {
         ++stats.local_solves;
         const local::LocalCube cube = local_solve(o.guess_center);
         Candidate c;
+        std::vector<Point> found;
         if (cube.half_edge > o.guess_half_edge && worth(cube.half_edge)) {
-          c = certify_proposal(cube.center, cube.half_edge, h_lower, stats.verifications);
+          c = certify_proposal(cube.center, cube.half_edge, h_lower, stats.verifications, found);
           accept(c);
         }
-        if (c.half_edge == -kInf) accept(certify_proposal(o.guess_center, o.guess_half_edge, h_lower, stats.verifications));
+        if (c.half_edge == -kInf) {
+          c = certify_proposal(o.guess_center, o.guess_half_edge, h_lower, stats.verifications, found);
+          accept(c);
+        }
+        for (const Point& w : found) add_witness(w);
       }
     }
     if (options_.progress && seconds_since(last_report) > 0.2) {
