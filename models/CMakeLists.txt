@@ -1,6 +1,7 @@
 # dexcube::models - mechanisms implementing the solver's Mechanism concept.
 add_library(dexcube_models
   src/linear_pkm.cpp
+  src/delta.cpp
 )
 add_library(dexcube::models ALIAS dexcube_models)
 target_include_directories(dexcube_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

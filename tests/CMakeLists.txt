@@ -21,6 +21,7 @@ catch_discover_tests(solver_tests TEST_PREFIX "solver/")
 add_executable(models_tests
   main.cpp
   models/linear_pkm_test.cpp
+  models/delta_test.cpp
 )
 target_link_libraries(models_tests PRIVATE dexcube::models Catch2::Catch2 Eigen3::Eigen dexcube_warnings)
 catch_discover_tests(models_tests TEST_PREFIX "models/")

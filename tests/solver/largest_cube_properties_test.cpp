@@ -5,10 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <random>
 #include <string>
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/local/local_search.hpp"
+#include "dexcube/models/delta.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
 
@@ -145,4 +147,34 @@ TEST_CASE("the local max-min solve leaves a non-smooth start", "[largest_cube][l
                                                           {local::Backend::Nlopt, mech->workspace_bounds()});
     CHECK(2.0 * lc.half_edge > c.at_least);
   }
+}
+
+TEST_CASE("the largest cube of a Delta robot is certified", "[largest_cube][delta]") {
+  // Revolute actuators (models/delta.hpp): the same pencil criterion, psi in
+  // metres per radian. Region: below the base plane.
+  const auto mech = make_delta({"delta", Interval::enclose("0.2"), Interval::enclose("0.05"),
+                                Interval::enclose("0.35"), Interval::enclose("0.8")});
+  const Criteria criteria = psi_between("0.15", "0.6");
+  Box region = mech->workspace_bounds();
+  region[2] = Interval(region[2].inf(), 0.0);
+  LargestCubeOptions options;
+  options.accuracy = 1e-4;
+  options.region = region;
+  options.threads = 2;
+  options.time_limit = 60.0;
+  const LargestCubeResult r = largest_cube(*mech, criteria, options);
+  require_converged(r, 1e-4);
+  CHECK(r.edge > 0.3);  // 0.3539 m, centred on the axis at z = -0.713 m
+  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), criteria).verdict == Verdict::Inside);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int s = 0; s < 2000; ++s) {
+    const Point p{r.center[0] + 0.5 * r.edge * unit(rng), r.center[1] + 0.5 * r.edge * unit(rng),
+                  r.center[2] + 0.5 * r.edge * unit(rng)};
+    REQUIRE(point_margins(*mech, p, criteria).margin() >= 0.0);
+  }
+  // A cube a little larger about the same centre holds a non-dextrous point.
+  CHECK(local::worst_point(*mech, criteria, cube_box(r.center, 0.5 * r.edge_upper + 2e-3, 3),
+                           local::Backend::Nlopt, true)
+            .margin < 0.0);
 }
