@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dexcube/criterion.hpp"
+#include "dexcube/pave.hpp"
 #include "dexcube/verify.hpp"
 
 using namespace dexcube;
@@ -132,4 +133,43 @@ TEST_CASE("Delta: points no leg can reach are proven outside", "[model][delta]")
   }
   // And a dextrous point is proven inside.
   CHECK(verify(*m, thin_box({0.0, 0.0, -0.7}), criteria) == Verdict::Inside);
+}
+
+TEST_CASE("Delta: the paving brackets a Monte Carlo estimate of the dextrous volume", "[model][delta]") {
+  const auto m = delta();
+  const Criteria criteria{Interval::enclose("0.15"), Interval::enclose("0.6")};
+  Box region = m->workspace_bounds();
+  region[2] = Interval(region[2].inf(), 0.0);  // below the base
+  PaveOptions options;
+  options.epsilon = 0.02;
+  options.region = region;
+  options.threads = 2;
+  const PaveResult r = pave(*m, criteria, options);
+  REQUIRE(r.termination == Termination::Converged);
+  REQUIRE(!r.inner.empty());
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Every sampled point of an inner box is dextrous.
+  for (std::size_t i = 0; i < r.inner.size(); i += 1 + r.inner.size() / 2000) {
+    const Box& b = r.inner[i];
+    const Point p{b[0].inf() + unit(rng) * width(b[0]), b[1].inf() + unit(rng) * width(b[1]),
+                  b[2].inf() + unit(rng) * width(b[2])};
+    REQUIRE(point_margins(*m, p, criteria).margin() >= 0.0);
+  }
+  double volume = 1.0;
+  for (int k = 0; k < 3; ++k) volume *= width(region[k]);
+  const long n = 400000;
+  long hits = 0;
+  for (long i = 0; i < n; ++i) {
+    const Point p{region[0].inf() + unit(rng) * width(region[0]), region[1].inf() + unit(rng) * width(region[1]),
+                  region[2].inf() + unit(rng) * width(region[2])};
+    if (point_margins(*m, p, criteria).margin() >= 0.0) ++hits;
+  }
+  const double estimate = volume * static_cast<double>(hits) / n;
+  const double sigma = volume * std::sqrt(static_cast<double>(hits) * (n - hits) / n) / n;
+  INFO("inner " << r.inner_volume.inf() << ", boundary " << r.boundary_volume.sup() << ", Monte Carlo "
+                << estimate << " +- " << sigma);
+  CHECK(estimate > r.inner_volume.inf() - 4.0 * sigma);
+  CHECK(estimate < r.inner_volume.sup() + r.boundary_volume.sup() + 4.0 * sigma);
+  CHECK(r.inner_volume.inf() > 0.15);  // about 0.38 m^3 is dextrous
 }
