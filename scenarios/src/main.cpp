@@ -250,6 +250,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
   }
+  if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
+    throw UsageError("--certificate: dexcube-check has no model of the Delta robot yet (docs/certificate.md)");
+  }
   if (!common.certificate.empty() && !(by_kind && scenario.task.kind == TaskKind::LargestCube && !flags.sampling)) {
     throw UsageError("--certificate: only a certified largest_cube solve writes a certificate so far "
                      "(docs/certificate.md)");

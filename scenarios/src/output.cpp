@@ -69,6 +69,8 @@ json mechanism_literals(const MechanismParams& m) {
   if (m.leg_length) out["leg_length"] = m.leg_length->literal;
   if (m.base_radius) out["base_radius"] = m.base_radius->literal;
   if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
+  if (m.arm_length) out["arm_length"] = m.arm_length->literal;
+  if (m.forearm_length) out["forearm_length"] = m.forearm_length->literal;
   if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
   if (!m.legs.empty()) {

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <utility>
 
+#include "dexcube/models/delta.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
 
@@ -50,7 +51,8 @@ constexpr double kUnitTolerance = 1e-12;
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
       {"", {"description", "mechanism", "criteria", "task", "sweep", "reference"}},
-      {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
+      {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
+                     "forearm_length", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
@@ -470,11 +472,12 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
 
 // ---- sections ----------------------------------------------------------------
 
-const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom"};
+const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta"};
 const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep"};
 // Parameters a sweep may vary, and the presets that have them.
 const std::vector<std::string> kSweepable = {"mechanism.leg_length", "mechanism.base_radius",
-                                             "mechanism.platform_radius"};
+                                             "mechanism.platform_radius", "mechanism.arm_length",
+                                             "mechanism.forearm_length"};
 
 LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
                    const std::optional<Real>& default_length) {
@@ -536,22 +539,39 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   m.leg_length = optional_real("leg_length");
   m.base_radius = optional_real("base_radius");
   m.platform_radius = optional_real("platform_radius");
+  m.arm_length = optional_real("arm_length");
+  m.forearm_length = optional_real("forearm_length");
+  if (m.arm_length) require_positive(r, *m.arm_length, "mechanism.arm_length");
+  if (m.forearm_length) require_positive(r, *m.forearm_length, "mechanism.forearm_length");
   if (m.leg_length) require_positive(r, *m.leg_length, "mechanism.leg_length");
   if (m.base_radius) require_positive(r, *m.base_radius, "mechanism.base_radius");
   if (m.platform_radius) require_nonnegative(r, *m.platform_radius, "mechanism.platform_radius");
 
   const std::string only_for = "only used by preset ";
-  if (m.preset != "custom" && !m.leg_length) {
+  const bool delta = m.preset == "delta";
+  if (m.preset != "custom" && !delta && !m.leg_length) {
     r.fail("mechanism.leg_length", "missing; preset \"" + m.preset + "\" needs the leg length L");
   }
-  if (m.preset == "uranesx") {
-    if (!m.base_radius) r.fail("mechanism.base_radius", "missing; preset \"uranesx\" needs R");
+  if (delta && m.leg_length) {
+    r.fail("mechanism.leg_length", "not used by preset \"delta\" (its legs are arm_length and forearm_length)");
+  }
+  if (m.preset == "uranesx" || delta) {
+    if (!m.base_radius) r.fail("mechanism.base_radius", "missing; preset \"" + m.preset + "\" needs R");
     if (!m.platform_radius) {
-      r.fail("mechanism.platform_radius", "missing; preset \"uranesx\" needs r");
+      r.fail("mechanism.platform_radius", "missing; preset \"" + m.preset + "\" needs r");
     }
   } else {
-    if (m.base_radius) r.fail("mechanism.base_radius", only_for + "\"uranesx\"");
-    if (m.platform_radius) r.fail("mechanism.platform_radius", only_for + "\"uranesx\"");
+    if (m.base_radius) r.fail("mechanism.base_radius", "only used by presets \"uranesx\" and \"delta\"");
+    if (m.platform_radius) r.fail("mechanism.platform_radius", "only used by presets \"uranesx\" and \"delta\"");
+  }
+  if (delta) {
+    if (!m.arm_length) r.fail("mechanism.arm_length", "missing; preset \"delta\" needs the arm length a");
+    if (!m.forearm_length) {
+      r.fail("mechanism.forearm_length", "missing; preset \"delta\" needs the forearm length f");
+    }
+  } else {
+    if (m.arm_length) r.fail("mechanism.arm_length", only_for + "\"delta\"");
+    if (m.forearm_length) r.fail("mechanism.forearm_length", only_for + "\"delta\"");
   }
   const toml::node* legs = t.get("leg");
   if (m.preset == "custom") {
@@ -654,6 +674,8 @@ std::optional<Real> base_value(const MechanismParams& m, const std::string& para
   if (parameter == "mechanism.leg_length") return m.leg_length;
   if (parameter == "mechanism.base_radius") return m.base_radius;
   if (parameter == "mechanism.platform_radius") return m.platform_radius;
+  if (parameter == "mechanism.arm_length") return m.arm_length;
+  if (parameter == "mechanism.forearm_length") return m.forearm_length;
   return std::nullopt;
 }
 
@@ -785,6 +807,17 @@ PkmSpec build_spec(const MechanismParams& m) {
 
 void build_model(const Reader& r, Scenario& s, const std::string& key) {
   try {
+    if (s.mechanism.preset == "delta") {
+      // Revolute actuators (models/delta.hpp): no linear legs, no cylinders.
+      const MechanismParams& m = s.mechanism;
+      s.spec = PkmSpec{};
+      s.spec.name = m.name.empty() ? "delta" : m.name;
+      s.spec.has_exact = false;
+      s.model = std::shared_ptr<const Mechanism>(make_delta(
+          {s.spec.name, m.base_radius->value, m.platform_radius->value, m.arm_length->value, m.forearm_length->value}));
+      s.dimension = s.model->dimension();
+      return;
+    }
     s.spec = build_spec(s.mechanism);
     if (!s.mechanism.name.empty()) s.spec.name = s.mechanism.name;
     s.model = std::shared_ptr<const Mechanism>(make_mechanism(s.spec));
@@ -1055,7 +1088,13 @@ Criteria solver_criteria(const Scenario& scenario) {
 }
 
 Box task_region(const Scenario& scenario) {
-  if (scenario.task.region.empty()) return scenario.model->workspace_bounds();
+  if (scenario.task.region.empty()) {
+    Box bounds = scenario.model->workspace_bounds();
+    // The Delta's working mode is the elbow-out one below the base plane;
+    // above it the same formulas describe the other mode.
+    if (scenario.mechanism.preset == "delta") bounds[2] = Interval(bounds[2].inf(), 0.0);
+    return bounds;
+  }
   Box box{Interval(0.0), Interval(0.0), Interval(0.0)};
   for (std::size_t k = 0; k < scenario.task.region.size(); ++k) {
     const auto& row = scenario.task.region[k];

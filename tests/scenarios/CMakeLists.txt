@@ -448,3 +448,37 @@ dexcube_cli_test(sweep_custom_leg_length JSON
   ARGS solve ${DATA}/custom-sweep.toml
   CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160
          rows.1.value_literal==1.2 rows.1.edge>0.7721 rows.1.edge<0.7735)
+
+# The Delta robot (preset "delta", models/delta.hpp): revolute actuators, psi
+# in m/rad. The cube is 0.3539 m centred on the axis at z = -0.713 m.
+dexcube_cli_test(solve_delta JSON
+  ARGS solve ${SCN}/delta.toml
+  CHECKS task==largest_cube dimension==3 termination==converged edge>0.3529 edge<0.3540
+         edge_upper>0.3539 edge_upper<0.3549 center.2<-0.70 center.2>-0.72 mechanism.preset==delta)
+dexcube_cli_test(verify_delta_inside JSON
+  ARGS verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3
+  CHECKS verdict==inside)
+dexcube_cli_test(verify_delta_not_inside JSON
+  ARGS verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.4
+  CHECKS verdict==not_inside)
+dexcube_cli_test(pave_delta JSON
+  ARGS pave ${SCN}/delta.toml --set task.kind=pave --set task.accuracy=0.04
+  CHECKS termination==converged)
+dexcube_cli_test(eval_delta
+  ARGS eval ${SCN}/delta.toml --at 0,0,-0.7
+  STDOUT "reachable by every leg: yes")
+dexcube_cli_test(error_delta_leg_length
+  ARGS check ${SCN}/delta.toml --set mechanism.leg_length=1
+  STATUS 2 STDERR "mechanism.leg_length: not used by preset")
+dexcube_cli_test(error_delta_missing_arm
+  ARGS check ${SCN}/delta.toml --set mechanism.preset=orthoglide --set mechanism.leg_length=1
+  STATUS 2 STDERR "mechanism.base_radius: only used by presets")
+dexcube_cli_test(error_delta_certificate
+  ARGS solve ${SCN}/delta.toml --certificate ${DEXCUBE_CLI_DIR}/delta.cert.json
+  STATUS 2 STDERR "no model of the Delta robot")
+dexcube_sweep_equality_test(sweep_equals_set_delta_arm_length ${SCN}/delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.arm_length', values = [0.33, 0.37]}")
+dexcube_sweep_equality_test(sweep_equals_set_delta_forearm_length ${SCN}/delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.forearm_length', values = [0.75, 0.85]}")
+dexcube_sweep_equality_test(sweep_equals_set_delta_base_radius ${SCN}/delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.base_radius', values = [0.18, 0.22]}")

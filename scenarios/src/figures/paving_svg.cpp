@@ -36,7 +36,8 @@ FigureInfo figure_info(const Scenario& s) {
                   s.mechanism.platform_radius->literal;
   }
   if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal;
-  info.cylinders = cylinders(s.spec);
+  // The Delta has no leg cylinders to draw.
+  if (s.mechanism.preset != "delta") info.cylinders = cylinders(s.spec);
   return info;
 }
 

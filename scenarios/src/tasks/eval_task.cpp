@@ -91,7 +91,9 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   const Criteria criteria = solver_criteria(s);
   const PointMargins m = point_margins(*s.model, p.at, criteria);
   const Vec3<double> rho = s.model->joints(p.at);
-  const std::optional<Jacobians> jac = m.in_cylinders ? jacobians(s.spec, p.at) : std::nullopt;
+  // A and B of the linear machines' legs; the Delta has no linear legs.
+  const std::optional<Jacobians> jac =
+      m.in_cylinders && s.mechanism.preset != "delta" ? jacobians(s.spec, p.at) : std::nullopt;
   const Verdict verdict = verify(*s.model, p.box, criteria);
   const std::string psi_min = s.criteria.psi_min.literal, psi_max = s.criteria.psi_max.literal;
 
@@ -100,15 +102,26 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   std::FILE* out = ctx.report;
   fmt::print(out, "dexcube eval: {}, psi in [{}, {}], at ({})\n", machine_text(s), psi_min, psi_max, at);
   fmt::print(out, "  thin box at the point: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
-  fmt::print(out, "  in every leg cylinder: {} (clearances L_i^2 - |q_i perp|^2: {:.6g}, {:.6g}, {:.6g})\n",
-             m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
+  if (s.mechanism.preset == "delta") {
+    fmt::print(out, "  reachable by every leg: {} (B_ii^2 = a^2 rho^2 - Q^2: {:.6g}, {:.6g}, {:.6g})\n",
+               m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
+  } else {
+    fmt::print(out, "  in every leg cylinder: {} (clearances L_i^2 - |q_i perp|^2: {:.6g}, {:.6g}, {:.6g})\n",
+               m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
+  }
   if (m.in_cylinders) {
     fmt::print(out, "  in double precision (not proven):\n");
     fmt::print(out, "    ψ₁ ≤ ψ₂ ≤ ψ₃: {:.6f} ≤ {:.6f} ≤ {:.6f}\n", m.psi[0], m.psi[1], m.psi[2]);
     fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
     fmt::print(out, "    margins: ψ₁ − ψmin = {:.6f}, ψmax − ψ₃ = {:.6f} ({})\n", m.lower, m.upper,
                m.lower >= 0.0 && m.upper >= 0.0 ? "both >= 0: dextrous" : "one < 0: not dextrous");
-    fmt::print(out, "    actuators: ρ = ({:.6f}, {:.6f}, {:.6f})\n", rho[0], rho[1], rho[2]);
+    if (s.mechanism.preset == "delta") {
+      fmt::print(out, "    actuators: θ = ({:.4f}°, {:.4f}°, {:.4f}°) (t = tan(θ/2) = {:.6f}, {:.6f}, {:.6f})\n",
+                 360.0 / M_PI * std::atan(rho[0]), 360.0 / M_PI * std::atan(rho[1]), 360.0 / M_PI * std::atan(rho[2]),
+                 rho[0], rho[1], rho[2]);
+    } else {
+      fmt::print(out, "    actuators: ρ = ({:.6f}, {:.6f}, {:.6f})\n", rho[0], rho[1], rho[2]);
+    }
     if (jac) fmt::print(out, "    det A = {:.6g}, det B = {:.6g}\n", jac->det_a, jac->det_b);
   } else {
     fmt::print(out, "  outside a leg cylinder: no ψ, ρ, det A or det B (the legs cannot reach)\n");

@@ -117,7 +117,8 @@ std::string region_text(const Scenario& s) {
     const Interval& x = region[static_cast<std::size_t>(k)];
     out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
   }
-  return out + (s.task.region.empty() ? " (the workspace bounds)" : " (task.region)");
+  if (!s.task.region.empty()) return out + " (task.region)";
+  return out + (s.mechanism.preset == "delta" ? " (the workspace bounds below the base)" : " (the workspace bounds)");
 }
 
 std::size_t max_boxes_of(const Scenario& s) {
@@ -139,6 +140,15 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval& j = r.joint_ranges[static_cast<std::size_t>(i)];
+      if (s.mechanism.preset == "delta") {
+        // The proven enclosure is of t = tan(theta / 2) (models/delta.hpp);
+        // theta = 2 atan t is increasing, its ends shown in double precision.
+        const double to_degrees = 360.0 / M_PI;
+        fmt::print(report, "  actuator {}: t{} = tan(θ{}/2) ∈ [{}, {}], so θ{} ∈ [{:.3f}°, {:.3f}°]\n", i + 1, i + 1,
+                   i + 1, fixed(j.inf(), 6), fixed(j.sup(), 6), i + 1, to_degrees * std::atan(j.inf()),
+                   to_degrees * std::atan(j.sup()));
+        continue;
+      }
       fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed(j.inf(), 6),
                  fixed(j.sup(), 6), fixed(r.strokes[static_cast<std::size_t>(i)], 6));
     }

@@ -64,10 +64,12 @@ struct LegParams {
 };
 
 struct MechanismParams {
-  std::string preset;                   // "orthoglide", "uranesx" or "custom"
+  std::string preset;                   // "orthoglide", "uranesx", "custom" or "delta"
   std::optional<Real> leg_length;       // L; required by both presets
-  std::optional<Real> base_radius;      // uranesx: R
-  std::optional<Real> platform_radius;  // uranesx: r
+  std::optional<Real> base_radius;      // uranesx, delta: R
+  std::optional<Real> platform_radius;  // uranesx, delta: r
+  std::optional<Real> arm_length;       // delta: the actuated link a
+  std::optional<Real> forearm_length;   // delta: the parallelogram f
   std::string name;                     // printed instead of the preset's (optional)
   std::string units;                    // printed and echoed, never interpreted
   std::vector<LegParams> legs;          // custom: exactly three
