@@ -885,6 +885,16 @@ LargestCubeResult Search::run() {
     result.edge = 2.0 * h_lower;
     result.edge_upper = 2.0 * std::max(upper, h_lower);
     finish_ranges(result);
+    double nearest = kInf;
+    for (const Point& w : witnesses_) {
+      double d = 0.0;
+      for (int k = 0; k < dim_; ++k) d = std::max(d, rounding::sub_up(std::max(w[k], best[k]), std::min(w[k], best[k])));
+      if (d < nearest) {
+        nearest = d;
+        result.binding_point = w;
+      }
+    }
+    result.binding_distance = nearest;
   } else {
     result.edge = 0.0;
     result.edge_upper = upper == -kInf ? 0.0 : 2.0 * upper;

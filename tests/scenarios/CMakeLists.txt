@@ -482,3 +482,16 @@ dexcube_sweep_equality_test(sweep_equals_set_delta_forearm_length ${SCN}/delta.t
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.forearm_length', values = [0.75, 0.85]}")
 dexcube_sweep_equality_test(sweep_equals_set_delta_base_radius ${SCN}/delta.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.base_radius', values = [0.18, 0.22]}")
+
+# What limits the cube: the nearest witness to the centre and the bound it
+# violates (Orthoglide: psi_3 > psi_max near the (+, +, +) corner; UraneSX:
+# psi_1 < psi_min; psi in [0.6, 2]: psi_min at the same diagonal).
+dexcube_cli_test(solve_binding_orthoglide JSON
+  ARGS solve ${SCN}/orthoglide.toml
+  CHECKS binding.constraint==psi_max binding.distance>0.3219 binding.distance<0.3229 binding.point.0>0.4)
+dexcube_cli_test(solve_binding_uranesx JSON
+  ARGS solve ${SCN}/uranesx.toml
+  CHECKS binding.constraint==psi_min binding.distance>0.2596 binding.distance<0.2630)
+dexcube_cli_test(solve_binding_summary
+  ARGS solve ${SCN}/orthoglide.toml --set "criteria.psi=[0.6,2]"
+  STDOUT "limited by: ψ₁ = ")

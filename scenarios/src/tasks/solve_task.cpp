@@ -63,6 +63,36 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 }
 
 // Every field a certified result carries, shared by solve and sweep rows.
+// Which constraint the point that limits the cube violates, in double
+// precision (the point itself is proven outside W).
+struct Binding {
+  std::string constraint;  // "psi_min", "psi_max" or "reach"
+  std::string text;        // for the summary
+  PointMargins margins;
+};
+
+Binding classify_binding(const Scenario& s, const Point& w) {
+  Binding b;
+  b.margins = point_margins(*s.model, w, solver_criteria(s));
+  const PointMargins& m = b.margins;
+  if (!m.in_cylinders) {
+    int leg = 0;
+    for (int i = 1; i < 3; ++i) {
+      if (m.clearance[i] < m.clearance[leg]) leg = i;
+    }
+    b.constraint = "reach";
+    b.text = s.mechanism.preset == "delta" ? fmt::format("leg {} cannot reach it", leg + 1)
+                                           : fmt::format("it is outside leg {}'s cylinder", leg + 1);
+  } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
+    b.constraint = "psi_min";
+    b.text = fmt::format("ψ₁ = {:.6f} < ψmin = {}", m.psi[0], s.criteria.psi_min.literal);
+  } else {
+    b.constraint = "psi_max";
+    b.text = fmt::format("ψ₃ = {:.6f} > ψmax = {}", m.psi[2], s.criteria.psi_max.literal);
+  }
+  return b;
+}
+
 nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
   const int dim = r.dimension;
   nlohmann::json out;
@@ -89,6 +119,15 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
     nlohmann::json psi = nlohmann::json::array();
     for (const Interval& p : r.psi_range) psi.push_back(to_json(p));
     out["psi_range"] = psi;
+    if (r.binding_point) {
+      const Binding b = classify_binding(s, *r.binding_point);
+      nlohmann::json point = nlohmann::json::array();
+      for (int k = 0; k < dim; ++k) point.push_back((*r.binding_point)[static_cast<std::size_t>(k)]);
+      out["binding"] = {{"constraint", b.constraint},
+                        {"point", point},
+                        {"distance", r.binding_distance},
+                        {"psi", b.margins.in_cylinders ? nlohmann::json(b.margins.psi) : nlohmann::json(nullptr)}};
+    }
     // The second, exact check of the geometric workspace (CGAL).
     if (s.spec.has_exact) {
       const ExactCheckResult ex = exact_box_in_cylinders(s.spec, cube_box(r.center, r.edge / 2, dim), dim);
@@ -159,6 +198,11 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
     fmt::print(report, "  ψ over the {}: ψ₁ ∈ [{:.4f}, {:.4f}], ψ₂ ∈ [{:.4f}, {:.4f}], ψ₃ ∈ [{:.4f}, {:.4f}]\n",
                shape, r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
                r.psi_range[2].inf(), r.psi_range[2].sup());
+    if (r.binding_point) {
+      const Binding b = classify_binding(s, *r.binding_point);
+      fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
+                 b.text, point_text(*r.binding_point, dim), r.binding_distance, units);
+    }
   }
   const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "

@@ -155,6 +155,12 @@ struct LargestCubeResult {
   // bound (psi_1's upper end falls back to sup psi_3, psi_3's lower end to
   // inf psi_1); psi_2 gets [inf psi_1, sup psi_3].
   std::array<Interval, 3> psi_range{};
+  // What limits the cube: the witness (a point proven outside W) nearest to
+  // `center` in the max norm, and that distance, rounded up: no cube of
+  // half-edge >= binding_distance about `center` lies in W. Absent without a
+  // certified cube or a witness.
+  std::optional<Point> binding_point;
+  double binding_distance = 0.0;
   LargestCubeStats stats;
   // With LargestCubeOptions::record_evidence.
   std::optional<LargestCubeEvidence> evidence;
