@@ -250,6 +250,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
   }
+  if (!common.certificate.empty() && scenario.limits) {
+    throw UsageError("--certificate: dexcube-check does not know actuator limits yet (docs/certificate.md)");
+  }
   if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
     throw UsageError("--certificate: dexcube-check has no model of the Delta robot yet (docs/certificate.md)");
   }

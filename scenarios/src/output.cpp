@@ -181,6 +181,11 @@ json scenario_json(const Scenario& s) {
   if (!s.description.empty()) out["description"] = s.description;
   if (s.sweep) out["sweep"] = sweep_json(*s.sweep);
   if (s.reference) out["reference"] = reference_json(*s.reference);
+  if (s.limits) {
+    json rho = json::array();
+    for (const auto& row : s.limits->rho) rho.push_back(json::array({row[0].literal, row[1].literal}));
+    out["limits"] = {{"rho", rho}};
+  }
   return out;
 }
 
@@ -190,6 +195,11 @@ json result_header(const Scenario& s, std::string_view task) {
   mechanism["dimension"] = s.dimension;
   json criteria = criteria_json(s.criteria);
   criteria["psi_enclosure"] = {to_json(s.criteria.psi_min.value), to_json(s.criteria.psi_max.value)};
+  if (s.limits) {
+    json rho = json::array();
+    for (const auto& row : s.limits->rho) rho.push_back(json::array({row[0].literal, row[1].literal}));
+    criteria["rho_limits"] = rho;
+  }
   return {{"task", std::string(task)},
           {"dexcube_version", version()},
           {"mechanism", mechanism},

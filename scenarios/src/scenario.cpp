@@ -50,7 +50,8 @@ constexpr double kUnitTolerance = 1e-12;
 // Keys per table, in the order docs/scenarios.md lists them.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
-      {"", {"description", "mechanism", "criteria", "task", "sweep", "reference"}},
+      {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "reference"}},
+      {"limits", {"rho"}},
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
                      "forearm_length", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
@@ -608,6 +609,31 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
   return c;
 }
 
+std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root, const MechanismParams& m) {
+  const toml::table* t = optional_table(r, root, "", "limits");
+  if (t == nullptr) return std::nullopt;
+  check_keys(r, *t, "limits", "limits");
+  if (m.preset == "delta") {
+    r.fail("limits", "not supported for preset \"delta\" yet (its arm angles are not enclosed as angles)");
+  }
+  const toml::node* rho = t->get("rho");
+  const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
+  if (rho == nullptr) r.fail("limits.rho", "missing; expected " + what);
+  const toml::array& a = read_array(r, *rho, "limits.rho", what);
+  const bool one_row = !a.empty() && !a[0].is_array();
+  if (!one_row && a.size() != 3) r.fail("limits.rho", "expected " + what + ", got " + std::to_string(a.size()) + " rows");
+  LimitsParams limits;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string key = one_row ? std::string("limits.rho") : indexed("limits.rho", i);
+    const std::vector<Real> row = read_reals(r, one_row ? *rho : a[i], key, 2, "a row [min, max]");
+    if (!certainly_less(row[0].value, row[1].value)) {
+      r.fail(key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+    }
+    limits.rho[i] = {row[0], row[1]};
+  }
+  return limits;
+}
+
 TaskParams read_task(const Reader& r, const toml::table& root) {
   const toml::table& t = required_table(r, root, "", "task");
   check_keys(r, t, "task", "task");
@@ -922,6 +948,7 @@ std::map<std::string, std::string> problem_values(const Reader& r, const toml::t
   std::map<std::string, std::string> out;
   if (const toml::node* m = root.get("mechanism")) flatten(r, *m, "mechanism", out);
   if (const toml::node* c = root.get("criteria")) flatten(r, *c, "criteria", out);
+  if (const toml::node* l = root.get("limits")) flatten(r, *l, "limits", out);
   if (const toml::table* t = root.get_as<toml::table>("task")) {
     if (const toml::node* region = t->get("region")) flatten(r, *region, "task.region", out);
   }
@@ -1044,6 +1071,7 @@ Scenario parse(std::string_view text, const std::string& file, const std::vector
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
   s.mechanism = read_mechanism(r, root);
   s.criteria = read_criteria(r, root);
+  s.limits = read_limits(r, root, s.mechanism);
   s.task = read_task(r, root);
   s.sweep = read_sweep(r, root, s.mechanism, s.task.kind);
   s.reference = read_reference(r, root);
@@ -1084,7 +1112,17 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 }
 
 Criteria solver_criteria(const Scenario& scenario) {
-  return Criteria{scenario.criteria.psi_min.value, scenario.criteria.psi_max.value};
+  Criteria c{scenario.criteria.psi_min.value, scenario.criteria.psi_max.value};
+  if (scenario.limits) {
+    std::array<Interval, 3> lo, hi;
+    for (std::size_t i = 0; i < 3; ++i) {
+      lo[i] = scenario.limits->rho[i][0].value;
+      hi[i] = scenario.limits->rho[i][1].value;
+    }
+    c.joint_lo = lo;
+    c.joint_hi = hi;
+  }
+  return c;
 }
 
 Box task_region(const Scenario& scenario) {

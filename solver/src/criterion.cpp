@@ -9,7 +9,18 @@ namespace dexcube {
 
 double PointMargins::margin() const {
   if (!in_cylinders) return std::min({clearance[0], clearance[1], clearance[2]});
-  return std::min(lower, upper);
+  return std::min({lower, upper, joints});
+}
+
+double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria) {
+  double m = std::numeric_limits<double>::infinity();
+  if (!criteria.joint_lo && !criteria.joint_hi) return m;
+  const Vec3<double> q = mech.joints(p);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (criteria.joint_lo) m = std::min(m, q[i] - mid((*criteria.joint_lo)[i]));
+    if (criteria.joint_hi) m = std::min(m, mid((*criteria.joint_hi)[i]) - q[i]);
+  }
+  return m;
 }
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria) {
@@ -36,6 +47,7 @@ PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria
   for (int i = 0; i < 3; ++i) m.psi[i] = 1.0 / std::sqrt(std::max(lambda[2 - i], 0.0));
   m.lower = m.psi[0] - mid(criteria.psi_min);
   m.upper = mid(criteria.psi_max) - m.psi[2];
+  m.joints = joint_margin(mech, p, criteria);
   return m;
 }
 

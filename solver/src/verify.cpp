@@ -38,6 +38,7 @@ int negative_eigenvalues(const Interval& m1, const Interval& m2, const Interval&
 
 BoxVerifier::BoxVerifier(const Mechanism& mech, const Criteria& criteria)
     : mech_(mech),
+      criteria_(criteria),
       lo_(criteria.lambda_lo()),
       hi_(criteria.lambda_hi()),
       lsq_(mech.length_squared()),
@@ -59,7 +60,31 @@ BoxVerifier::Constants<Ball> BoxVerifier::constants<Ball>() const {
 
 Verdict BoxVerifier::operator()(const Box& box) const {
   BoxKnowledge scratch;
-  return full(box, scratch, nullptr, Mode::Decide);
+  return apply_joint_limits(mech_, box, criteria_, full(box, scratch, nullptr, Mode::Decide));
+}
+
+Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
+  return apply_joint_limits(mech_, box, criteria_, pencils(box, known, max_age, final));
+}
+
+Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict v) {
+  if (v == Verdict::Outside || (!criteria.joint_lo && !criteria.joint_hi)) return v;
+  const Vec3<Interval> q = mech.joints(box);
+  bool within = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (is_empty(q[i])) return v;  // no point of the box inside the cylinders: the pencils decide
+    if (criteria.joint_lo) {
+      const Interval& lo = (*criteria.joint_lo)[i];
+      if (q[i].sup() < lo.inf()) return Verdict::Outside;
+      within = within && q[i].inf() >= lo.sup();
+    }
+    if (criteria.joint_hi) {
+      const Interval& hi = (*criteria.joint_hi)[i];
+      if (q[i].inf() > hi.sup()) return Verdict::Outside;
+      within = within && q[i].sup() <= hi.inf();
+    }
+  }
+  return v == Verdict::Inside && !within ? Verdict::Unknown : v;
 }
 
 
@@ -240,7 +265,7 @@ BoxVerifier::Forecast BoxVerifier::forecast(const Point& c) const {
   return {det(plo), det(phi), plo, phi};
 }
 
-Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
+Verdict BoxVerifier::pencils(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
   known.work = {};
   if (!known.has_gradient || !known.in_cylinders) return full(box, known, nullptr, Mode::Decide);
   // The inherited gradients enclose those over this sub-box.

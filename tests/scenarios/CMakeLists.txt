@@ -495,3 +495,22 @@ dexcube_cli_test(solve_binding_uranesx JSON
 dexcube_cli_test(solve_binding_summary
   ARGS solve ${SCN}/orthoglide.toml --set "criteria.psi=[0.6,2]"
   STDOUT "limited by: ψ₁ = ")
+
+# [limits]: actuator ranges (a stroke of 0.65 instead of the 0.827 the
+# unlimited cube needs): the cube shrinks and a limit binds.
+dexcube_cli_test(solve_limits JSON
+  ARGS solve ${DATA}/orthoglide-limits.toml
+  CHECKS termination==converged edge>0.48 edge<0.49 binding.constraint==rho_limit
+         joint_ranges.0.0>-1.1 joint_ranges.0.1<-0.45 criteria.rho_limits.0.1==-0.45)
+dexcube_cli_test(verify_limits_not_inside JSON
+  ARGS verify ${DATA}/orthoglide-limits.toml --center 0.086273,0.086273,0.086273 --edge 0.64
+  CHECKS verdict==not_inside)
+dexcube_cli_test(error_limits_row
+  ARGS check ${DATA}/orthoglide-limits.toml "--set" "limits.rho=[-0.4,-1.1]"
+  STATUS 2 STDERR "limits.rho: expected min < max")
+dexcube_cli_test(error_limits_delta
+  ARGS check ${SCN}/delta.toml "--set" "limits.rho=[-1,1]"
+  STATUS 2 STDERR "limits: not supported for preset")
+dexcube_cli_test(error_limits_certificate
+  ARGS solve ${DATA}/orthoglide-limits.toml --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
+  STATUS 2 STDERR "does not know actuator limits")

@@ -178,3 +178,52 @@ TEST_CASE("the largest cube of a Delta robot is certified", "[largest_cube][delt
                            local::Backend::Nlopt, true)
             .margin < 0.0);
 }
+
+TEST_CASE("actuator limits: the cube under a stroke limit is smaller and certified", "[largest_cube][limits]") {
+  // Today's Orthoglide cube needs rho_i in [-1.2356, -0.4084] (stroke
+  // 0.827); with every rho_i in [-1.1, -0.45] it must shrink.
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  Criteria limited = psi_between("0.5", "2");
+  limited.joint_lo = std::array<Interval, 3>{Interval::enclose("-1.1"), Interval::enclose("-1.1"), Interval::enclose("-1.1")};
+  limited.joint_hi =
+      std::array<Interval, 3>{Interval::enclose("-0.45"), Interval::enclose("-0.45"), Interval::enclose("-0.45")};
+  const LargestCubeResult r = solve(*mech, limited, 1e-3);
+  require_converged(r, 1e-3);
+  CHECK(r.edge < 0.6438 - 0.1);
+  CHECK(r.edge > 0.45);
+  const Box cube = cube_box(r.center, 0.5 * r.edge, 3);
+  CHECK(certify_inside(*mech, cube, limited).verdict == Verdict::Inside);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(r.joint_ranges[i].inf() >= -1.1);
+    CHECK(r.joint_ranges[i].sup() <= -0.45);
+  }
+  // The unlimited optimum's cube is refuted under the limits.
+  CHECK(certify_inside(*mech, cube_box({0.086273, 0.086273, 0.086273}, 0.3219, 3), limited).verdict != Verdict::Inside);
+}
+
+TEST_CASE("actuator limits: verdicts hold at sampled points", "[verify][limits]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  Criteria c = psi_between("0.5", "2");
+  c.joint_lo = std::array<Interval, 3>{Interval::enclose("-1.1"), Interval::enclose("-1.05"), Interval::enclose("-1.2")};
+  c.joint_hi = std::array<Interval, 3>{Interval::enclose("-0.45"), Interval::enclose("-0.5"), Interval::enclose("-0.4")};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> centre(-0.6, 0.6), half(0.0, 0.05), unit(-1.0, 1.0);
+  int inside = 0, outside = 0;
+  for (int b = 0; b < 4000; ++b) {
+    const Point m{centre(rng), centre(rng), centre(rng)};
+    const double h = half(rng);
+    const Box box = cube_box(m, h, 3);
+    const Verdict v = verify(*mech, box, c);
+    if (v == Verdict::Unknown) continue;
+    (v == Verdict::Inside ? inside : outside) += 1;
+    for (int s = 0; s < 20; ++s) {
+      const Point p{m[0] + h * unit(rng), m[1] + h * unit(rng), m[2] + h * unit(rng)};
+      const double margin = point_margins(*mech, p, c).margin();
+      INFO("box about " << m[0] << " " << m[1] << " " << m[2] << " half " << h);
+      if (v == Verdict::Inside) REQUIRE(margin >= 0.0);
+      if (v == Verdict::Outside) REQUIRE(margin <= 0.0);
+    }
+  }
+  CHECK(inside > 100);
+  CHECK(outside > 100);
+}

@@ -66,7 +66,7 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).
 struct Binding {
-  std::string constraint;  // "psi_min", "psi_max" or "reach"
+  std::string constraint;  // "psi_min", "psi_max", "rho_limit" or "reach"
   std::string text;        // for the summary
   PointMargins margins;
 };
@@ -83,6 +83,23 @@ Binding classify_binding(const Scenario& s, const Point& w) {
     b.constraint = "reach";
     b.text = s.mechanism.preset == "delta" ? fmt::format("leg {} cannot reach it", leg + 1)
                                            : fmt::format("it is outside leg {}'s cylinder", leg + 1);
+  } else if (s.limits && m.joints < 0.0 && m.lower >= 0.0 && m.upper >= 0.0) {
+    const Vec3<double> q = s.model->joints(w);
+    int worst = 0;
+    double most = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const auto& row = s.limits->rho[static_cast<std::size_t>(i)];
+      const double over = std::max(nearest_double(row[0]) - q[static_cast<std::size_t>(i)],
+                                   q[static_cast<std::size_t>(i)] - nearest_double(row[1]));
+      if (over > most) {
+        most = over;
+        worst = i;
+      }
+    }
+    const auto& row = s.limits->rho[static_cast<std::size_t>(worst)];
+    b.constraint = "rho_limit";
+    b.text = fmt::format("ρ{} = {:.6f} outside its limits [{}, {}]", worst + 1, q[static_cast<std::size_t>(worst)],
+                         row[0].literal, row[1].literal);
   } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
     b.constraint = "psi_min";
     b.text = fmt::format("ψ₁ = {:.6f} < ψmin = {}", m.psi[0], s.criteria.psi_min.literal);

@@ -18,6 +18,8 @@
 #pragma once
 
 #include <array>
+#include <limits>
+#include <optional>
 
 #include "dexcube/interval.hpp"
 #include "dexcube/mechanism.hpp"
@@ -27,6 +29,11 @@ namespace dexcube {
 struct Criteria {
   Interval psi_min;  // enclosure of the scenario's lower bound
   Interval psi_max;  // enclosure of the scenario's upper bound
+  // Actuator limits: W also requires joint_lo[i] <= q_i <= joint_hi[i] for
+  // the mechanism's joints() coordinates q_i (rho_i for linear actuators),
+  // each bound an enclosure of the scenario's literal. Absent: no limits.
+  std::optional<std::array<Interval, 3>> joint_lo{};
+  std::optional<std::array<Interval, 3>> joint_hi{};
 
   // Bounds on the eigenvalues of M = (J J^T)^{-1}, enclosed.
   Interval lambda_lo() const { return Interval(1.0) / sqr(psi_max); }
@@ -99,11 +106,17 @@ struct PointMargins {
   std::array<double, 3> psi{};       // ascending; NaN outside the cylinders
   double lower = 0.0;                // min psi - psi_min  (>= 0 required)
   double upper = 0.0;                // psi_max - max psi  (>= 0 required)
+  // With joint limits: min over i of q_i - joint_lo_i and joint_hi_i - q_i
+  // (>= 0 required); +inf without limits.
+  double joints = std::numeric_limits<double>::infinity();
   // min(lower, upper), or the most negative clearance (negated
   // distance-like) outside the cylinders: >= 0 iff the point is dextrous.
   double margin() const;
 };
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
+
+// The joint-limit part alone, in double precision: +inf without limits.
+double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria);
 
 }  // namespace dexcube

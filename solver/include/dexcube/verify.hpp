@@ -36,6 +36,14 @@ const char* to_string(Verdict v);
 // mean-value form f(c) + grad f(X) (X - c), gradients by forward-mode AD.
 Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria);
 
+// Applies the joint limits of `criteria` to a verdict of the pencil test
+// over `box`: Outside when some q_i is certainly beyond a limit on the box,
+// Unknown instead of Inside when some q_i is not certainly within both.
+// Interval arithmetic on joints() over the box, which encloses q over the
+// part of the box inside the cylinders (the other points are not dextrous
+// anyway), so both answers are sound. Without limits: `pencils` as is.
+Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict pencils);
+
 // What a verification learnt about a box that stays true on its sub-boxes:
 // that it lies inside the cylinders, and enclosures of the gradients of
 // det P_lo and det P_hi over it. A sub-box can be verified with these
@@ -96,6 +104,9 @@ class BoxVerifier {
   // Boxes at most this wide get their gradients in ball arithmetic.
   static constexpr double kBallWidth = 0.125;
 
+  // The pencil test alone; operator() adds the joint limits.
+  Verdict pencils(const Box& box, BoxKnowledge& known, int max_age, bool final) const;
+
   enum class Mode { Decide, GradientsOnly };
   Verdict full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
   template <class S>
@@ -112,6 +123,7 @@ class BoxVerifier {
   Constants<S> constants() const;
 
   const Mechanism& mech_;
+  Criteria criteria_;
   Interval lo_, hi_;
   std::array<Interval, 3> lsq_;
   double lo_d_, hi_d_;

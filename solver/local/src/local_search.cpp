@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "nlp.hpp"
@@ -104,6 +105,29 @@ SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, co
   return out;
 }
 
+JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  JointMargins out;
+  if (!criteria.joint_lo && !criteria.joint_hi) return out;
+  // Derivatives by the dual arithmetic over a thin box: the midpoints are
+  // the double-precision values (nothing here is trusted).
+  const Vec3<DualI> x{DualI::variable(Interval(p[0]), 0), DualI::variable(Interval(p[1]), 1),
+                      DualI::variable(Interval(p[2]), 2)};
+  const Vec3<DualI> q = mech.joints(x);
+  const double scale = 1.0 / std::sqrt(mid(mech.length_squared()[0]));
+  const int dim = mech.dimension();
+  auto add = [&](double value, const DualI& d, double sign) {
+    const int n = out.count++;
+    out.g[n] = std::isfinite(value) ? value * scale : -1.0;
+    for (int k = 0; k < dim; ++k) out.gradient[n][k] = std::isfinite(value) ? sign * mid(d.d[k]) * scale : 0.0;
+  };
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double qi = is_empty(q[i].v) ? std::numeric_limits<double>::quiet_NaN() : mid(q[i].v);
+    if (criteria.joint_lo) add(qi - mid((*criteria.joint_lo)[i]), q[i], 1.0);
+    if (criteria.joint_hi) add(mid((*criteria.joint_hi)[i]) - qi, q[i], -1.0);
+  }
+  return out;
+}
+
 double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p) {
   const LegGram<double> legs = mech.legs(p);
   const double c_min = std::min({legs.clearance[0], legs.clearance[1], legs.clearance[2]});
@@ -122,7 +146,11 @@ double margin_value(const Mechanism& mech, const Criteria& criteria, const Point
   if (!(l0 > 0.0)) return kOutside;
   const double log_lo = -2.0 * std::log(mid(criteria.psi_max));
   const double log_hi = -2.0 * std::log(mid(criteria.psi_min));
-  return std::min(std::log(l0) - log_lo, log_hi - std::log(l2));
+  const double psi_margin = std::min(std::log(l0) - log_lo, log_hi - std::log(l2));
+  // Joint limits, relative to the first leg's length (only the sign and a
+  // rough scale matter to the worst-point searches).
+  const double joints = joint_margin(mech, p, criteria);
+  return std::isfinite(joints) ? std::min(psi_margin, joints / std::sqrt(mid(lsq[0]))) : psi_margin;
 }
 
 PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p) {
@@ -206,6 +234,13 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
     const SmoothMargins at = smooth_margins(mech, criteria, starts[t].p);
     ++best.evaluations;
     const int j = at.g[0] < at.g[1] ? 0 : 1;
+    // A joint limit that is closer to failing than the pencils is descended
+    // instead (joint index >= 0).
+    int joint = -1;
+    const JointMargins jm = joint_margins(mech, criteria, starts[t].p);
+    for (int n = 0; n < jm.count; ++n) {
+      if (jm.g[n] < (joint < 0 ? at.g[j] : jm.g[joint])) joint = n;
+    }
     NlpProblem nlp;
     nlp.n = dim;
     for (int k = 0; k < dim; ++k) {
@@ -219,8 +254,15 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
     nlp.objective = [&](const double* x, double* grad) {
       Point p = base;
       for (int k = 0; k < dim; ++k) p[k] = x[k];
-      const SmoothMargins g = smooth_margins(mech, criteria, p);
       ++evals;
+      if (joint >= 0) {
+        const JointMargins g = joint_margins(mech, criteria, p);
+        if (grad != nullptr) {
+          for (int k = 0; k < dim; ++k) grad[k] = g.gradient[joint][k];
+        }
+        return g.g[joint];
+      }
+      const SmoothMargins g = smooth_margins(mech, criteria, p);
       if (grad != nullptr) {
         for (int k = 0; k < dim; ++k) grad[k] = g.gradient[j][k];
       }
@@ -254,7 +296,9 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
                         std::vector<Point> relative, double h_max, const LocalCubeOptions& options,
                         Formulation form) {
   const int dim = mech.dimension();
-  const int per_point = form == Formulation::Eigenvalues ? 2 : 6;
+  const int pencil_rows = form == Formulation::Eigenvalues ? 2 : 6;
+  const int joint_rows = joint_margins(mech, criteria, c).count;
+  const int per_point = pencil_rows + joint_rows;
   LocalCube out;
   for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
     NlpProblem nlp;
@@ -278,8 +322,8 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
     };
     nlp.constraints = [&](const double* x, double* g, double* jac) {
       const int n = dim + 1;
-      std::array<double, 6> value{};
-      std::array<Point, 6> gradient{};
+      std::array<double, 12> value{};
+      std::array<Point, 12> gradient{};
       for (std::size_t q = 0; q < relative.size(); ++q) {
         const Point& s = relative[q];
         Point p = c;
@@ -292,8 +336,17 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
           }
         } else {
           const PencilInvariants pi = pencil_invariants(mech, criteria, p);
-          value = pi.e;
-          gradient = pi.gradient;
+          for (int j = 0; j < 6; ++j) {
+            value[j] = pi.e[j];
+            gradient[j] = pi.gradient[j];
+          }
+        }
+        if (joint_rows > 0) {
+          const JointMargins jm = joint_margins(mech, criteria, p);
+          for (int j = 0; j < joint_rows; ++j) {
+            value[pencil_rows + j] = jm.g[j];
+            gradient[pencil_rows + j] = jm.gradient[j];
+          }
         }
         ++evals;
         for (int j = 0; j < per_point; ++j) {

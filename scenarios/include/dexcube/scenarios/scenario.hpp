@@ -111,6 +111,12 @@ struct SweepParams {
 // task.region value), the reference does not apply, and `differs` says how:
 // "criteria.psi differs: [0.5, 1.5] vs [0.5, 2]" (run's value vs the
 // reference's, as exact literals; "unset" for a missing key).
+// [limits]: actuator ranges; W becomes the dextrous set where every
+// actuator coordinate is within its range (docs/method.md §3).
+struct LimitsParams {
+  std::array<std::array<Real, 2>, 3> rho;  // linear actuators: rho_i in [min, max]
+};
+
 struct Reference {
   std::optional<Real> edge;
   std::vector<Real> center;  // empty or `dimension` coordinates
@@ -142,6 +148,7 @@ struct Scenario {
   TaskParams task;
   std::optional<SweepParams> sweep;
   std::optional<Reference> reference;
+  std::optional<LimitsParams> limits;
   std::vector<Override> overrides;  // as applied, in order
 
   PkmSpec spec;                             // what `model` was built from

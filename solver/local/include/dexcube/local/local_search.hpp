@@ -45,6 +45,18 @@ struct PencilInvariants {
 
 PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
+// The actuator limits of `criteria` as smooth functions >= 0 at p:
+// (q_i - lo_i) / L and (hi_i - q_i) / L for the joints() coordinates q_i,
+// L the first leg's length; count = 0 without limits. Outside a cylinder
+// the values are -1 (and the pencil margins say more).
+struct JointMargins {
+  int count = 0;
+  std::array<double, 6> g{};
+  std::array<Point, 6> gradient{};
+};
+
+JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
+
 // min(g_lo, g_hi) alone, without derivatives.
 double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
