@@ -253,8 +253,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   if (!common.certificate.empty() && scenario.limits) {
     throw UsageError("--certificate: dexcube-check does not know actuator limits yet (docs/certificate.md)");
   }
-  if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
-    throw UsageError("--certificate: dexcube-check has no model of the Delta robot yet (docs/certificate.md)");
+  if (!common.certificate.empty() && (scenario.mechanism.preset == "delta" || scenario.mechanism.preset == "linear_delta")) {
+    throw UsageError("--certificate: dexcube-check has no model of preset \"" + scenario.mechanism.preset +
+                     "\" yet (docs/certificate.md)");
   }
   if (!common.certificate.empty() && !(by_kind && scenario.task.kind == TaskKind::LargestCube && !flags.sampling)) {
     throw UsageError("--certificate: only a certified largest_cube solve writes a certificate so far "

@@ -71,6 +71,9 @@ json mechanism_literals(const MechanismParams& m) {
   if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
   if (m.arm_length) out["arm_length"] = m.arm_length->literal;
   if (m.forearm_length) out["forearm_length"] = m.forearm_length->literal;
+  if (m.rail_radius) out["rail_radius"] = m.rail_radius->literal;
+  if (m.effector_offset) out["effector_offset"] = m.effector_offset->literal;
+  if (m.rod_length) out["rod_length"] = m.rod_length->literal;
   if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
   if (!m.legs.empty()) {

@@ -53,7 +53,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "reference"}},
       {"limits", {"rho"}},
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
-                     "forearm_length", "units", "leg"}},
+                     "forearm_length", "rail_radius", "effector_offset", "rod_length", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
@@ -473,12 +473,13 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
 
 // ---- sections ----------------------------------------------------------------
 
-const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta"};
+const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta", "linear_delta"};
 const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep"};
 // Parameters a sweep may vary, and the presets that have them.
 const std::vector<std::string> kSweepable = {"mechanism.leg_length", "mechanism.base_radius",
                                              "mechanism.platform_radius", "mechanism.arm_length",
-                                             "mechanism.forearm_length"};
+                                             "mechanism.forearm_length", "mechanism.rail_radius",
+                                             "mechanism.effector_offset", "mechanism.rod_length"};
 
 LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
                    const std::optional<Real>& default_length) {
@@ -542,6 +543,31 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   m.platform_radius = optional_real("platform_radius");
   m.arm_length = optional_real("arm_length");
   m.forearm_length = optional_real("forearm_length");
+  m.rail_radius = optional_real("rail_radius");
+  m.effector_offset = optional_real("effector_offset");
+  m.rod_length = optional_real("rod_length");
+  // A linear Delta printer is the UraneSX in a printer's terms (three
+  // vertical rails at 0, 120 and 240 degrees): its keys or the UraneSX's.
+  const bool printer = m.preset == "linear_delta";
+  if (printer) {
+    if (!m.rail_radius) r.fail("mechanism.rail_radius", "missing; preset \"linear_delta\" needs the rail radius");
+    if (!m.effector_offset) {
+      r.fail("mechanism.effector_offset", "missing; preset \"linear_delta\" needs the effector offset");
+    }
+    if (!m.rod_length) r.fail("mechanism.rod_length", "missing; preset \"linear_delta\" needs the rod length");
+    require_positive(r, *m.rail_radius, "mechanism.rail_radius");
+    require_nonnegative(r, *m.effector_offset, "mechanism.effector_offset");
+    require_positive(r, *m.rod_length, "mechanism.rod_length");
+    for (const char* k : {"leg_length", "base_radius", "platform_radius"}) {
+      if (t.get(k) != nullptr) {
+        r.fail(join("mechanism", k), "not used by preset \"linear_delta\" (rod_length, rail_radius, effector_offset)");
+      }
+    }
+  } else {
+    for (const char* k : {"rail_radius", "effector_offset", "rod_length"}) {
+      if (t.get(k) != nullptr) r.fail(join("mechanism", k), "only used by preset \"linear_delta\"");
+    }
+  }
   if (m.arm_length) require_positive(r, *m.arm_length, "mechanism.arm_length");
   if (m.forearm_length) require_positive(r, *m.forearm_length, "mechanism.forearm_length");
   if (m.leg_length) require_positive(r, *m.leg_length, "mechanism.leg_length");
@@ -550,13 +576,15 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
 
   const std::string only_for = "only used by preset ";
   const bool delta = m.preset == "delta";
-  if (m.preset != "custom" && !delta && !m.leg_length) {
+  if (m.preset != "custom" && !delta && !printer && !m.leg_length) {
     r.fail("mechanism.leg_length", "missing; preset \"" + m.preset + "\" needs the leg length L");
   }
   if (delta && m.leg_length) {
     r.fail("mechanism.leg_length", "not used by preset \"delta\" (its legs are arm_length and forearm_length)");
   }
-  if (m.preset == "uranesx" || delta) {
+  if (printer) {
+    // checked above
+  } else if (m.preset == "uranesx" || delta) {
     if (!m.base_radius) r.fail("mechanism.base_radius", "missing; preset \"" + m.preset + "\" needs R");
     if (!m.platform_radius) {
       r.fail("mechanism.platform_radius", "missing; preset \"" + m.preset + "\" needs r");
@@ -702,6 +730,9 @@ std::optional<Real> base_value(const MechanismParams& m, const std::string& para
   if (parameter == "mechanism.platform_radius") return m.platform_radius;
   if (parameter == "mechanism.arm_length") return m.arm_length;
   if (parameter == "mechanism.forearm_length") return m.forearm_length;
+  if (parameter == "mechanism.rail_radius") return m.rail_radius;
+  if (parameter == "mechanism.effector_offset") return m.effector_offset;
+  if (parameter == "mechanism.rod_length") return m.rod_length;
   return std::nullopt;
 }
 
@@ -747,7 +778,7 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
       x = enclose_literal(r, sum, indexed(key, i));
       x.value = intersect(x.value, base->value + s.given[i].value);
     }
-    if (s.parameter == "mechanism.platform_radius") {
+    if (s.parameter == "mechanism.platform_radius" || s.parameter == "mechanism.effector_offset") {
       require_nonnegative(r, x, indexed(key, i));
     } else {
       require_positive(r, x, indexed(key, i));
@@ -793,6 +824,11 @@ std::optional<Reference> read_reference(const Reader& r, const toml::table& root
 
 PkmSpec build_spec(const MechanismParams& m) {
   if (m.preset == "orthoglide") return orthoglide_spec(m.leg_length->literal);
+  if (m.preset == "linear_delta") {
+    PkmSpec spec = uranesx_spec(m.rod_length->literal, m.rail_radius->literal, m.effector_offset->literal);
+    spec.name = "linear_delta";
+    return spec;
+  }
   if (m.preset == "uranesx") {
     return uranesx_spec(m.leg_length->literal, m.base_radius->literal, m.platform_radius->literal);
   }

@@ -475,7 +475,7 @@ dexcube_cli_test(error_delta_missing_arm
   STATUS 2 STDERR "mechanism.base_radius: only used by presets")
 dexcube_cli_test(error_delta_certificate
   ARGS solve ${SCN}/delta.toml --certificate ${DEXCUBE_CLI_DIR}/delta.cert.json
-  STATUS 2 STDERR "no model of the Delta robot")
+  STATUS 2 STDERR "no model of preset")
 dexcube_sweep_equality_test(sweep_equals_set_delta_arm_length ${SCN}/delta.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.arm_length', values = [0.33, 0.37]}")
 dexcube_sweep_equality_test(sweep_equals_set_delta_forearm_length ${SCN}/delta.toml
@@ -514,3 +514,27 @@ dexcube_cli_test(error_limits_delta
 dexcube_cli_test(error_limits_certificate
   ARGS solve ${DATA}/orthoglide-limits.toml --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
   STATUS 2 STDERR "does not know actuator limits")
+
+# The linear Delta printer is the UraneSX in a printer's terms: the same
+# square as preset "uranesx" with R = rail_radius, r = effector_offset,
+# L = rod_length.
+dexcube_cli_test(solve_linear_delta JSON
+  ARGS solve ${SCN}/linear-delta.toml
+  CHECKS dimension==2 termination==converged edge>98.70 edge<98.73 mechanism.preset==linear_delta
+         exact_cylinder_check.inside==ON)
+dexcube_cli_test(solve_linear_delta_as_uranesx JSON
+  ARGS solve ${SCN}/uranesx.toml --set mechanism.leg_length=215 --set mechanism.base_radius=125.5
+       --set mechanism.platform_radius=19.9 --set task.accuracy=0.01
+  CHECKS edge>98.70 edge<98.73)
+dexcube_cli_test(error_linear_delta_leg_length
+  ARGS check ${SCN}/linear-delta.toml --set mechanism.leg_length=200
+  STATUS 2 STDERR "mechanism.leg_length: not used by preset \"linear_delta\"")
+dexcube_cli_test(error_rod_length_elsewhere
+  ARGS check ${SCN}/orthoglide.toml --set mechanism.rod_length=200
+  STATUS 2 STDERR "mechanism.rod_length: only used by preset \"linear_delta\"")
+dexcube_sweep_equality_test(sweep_equals_set_linear_delta_rod_length ${SCN}/linear-delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.rod_length', values = [205, 225]}")
+dexcube_sweep_equality_test(sweep_equals_set_linear_delta_rail_radius ${SCN}/linear-delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.rail_radius', values = [120, 130]}")
+dexcube_sweep_equality_test(sweep_equals_set_linear_delta_effector_offset ${SCN}/linear-delta.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.effector_offset', values = [15, 25]}")

@@ -70,6 +70,9 @@ struct MechanismParams {
   std::optional<Real> platform_radius;  // uranesx, delta: r
   std::optional<Real> arm_length;       // delta: the actuated link a
   std::optional<Real> forearm_length;   // delta: the parallelogram f
+  std::optional<Real> rail_radius;      // linear_delta: radius of the carriages' joints (R)
+  std::optional<Real> effector_offset;  // linear_delta: radius of the effector's joints (r)
+  std::optional<Real> rod_length;       // linear_delta: the diagonal rods (L)
   std::string name;                     // printed instead of the preset's (optional)
   std::string units;                    // printed and echoed, never interpreted
   std::vector<LegParams> legs;          // custom: exactly three
