@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
+
+#include "dexcube/model_adapter.hpp"
 
 namespace dexcube {
 namespace {
@@ -60,7 +63,8 @@ Leg<S> leg(const Constants<S>& k, int i, const Vec3<S>& p) {
   return l;
 }
 
-class Delta final : public Mechanism {
+// The model (model_adapter.hpp): equations written once over the scalar.
+class Delta {
  public:
   explicit Delta(const DeltaSpec& spec) : name_(spec.name) {
     const Interval* lengths[4] = {&spec.base_radius, &spec.platform_radius, &spec.arm_length,
@@ -75,12 +79,7 @@ class Delta final : public Mechanism {
     const std::array<Interval, 3> cu{Interval(1.0), Interval(-0.5), Interval(-0.5)};
     const std::array<Interval, 3> su{Interval(0.0), half_sqrt3, -half_sqrt3};
     const Interval rr = spec.platform_radius - spec.base_radius;
-    fill(cd_, cu, su, rr, spec);
-    fill(ci_, cu, su, rr, spec);
-    fill(cdd_, cu, su, rr, spec);
-    fill(cdi_, cu, su, rr, spec);
-    fill(cb_, cu, su, rr, spec);
-    fill(cdb_, cu, su, rr, spec);
+    std::apply([&](auto&... k) { (fill(k, cu, su, rr, spec), ...); }, constants_);
     f_sq_ = sqr(spec.forearm_length);
     // Leg i reaches only points with |d_i| <= a + f: the intersection of
     // three balls about (R - r) u_i, boxed.
@@ -94,21 +93,19 @@ class Delta final : public Mechanism {
     }
   }
 
-  std::string name() const override { return name_; }
-  int dimension() const override { return 3; }
-  Box workspace_bounds() const override { return bounds_; }
-  std::array<Interval, 3> length_squared() const override { return {f_sq_, f_sq_, f_sq_}; }
+  std::string name() const { return name_; }
+  int dimension() const { return 3; }
+  Box workspace_bounds() const { return bounds_; }
+  std::array<Interval, 3> length_squared() const { return {f_sq_, f_sq_, f_sq_}; }
 
-  LegGram<double> legs(const Vec3<double>& p) const override { return eval(cd_, p); }
-  LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
-  LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
-  LegGram<DualI> legs(const Vec3<DualI>& p) const override { return eval(cdi_, p); }
-  LegGram<Ball> legs(const Vec3<Ball>& p) const override { return eval(cb_, p); }
-  LegGram<DualB> legs(const Vec3<DualB>& p) const override { return eval(cdb_, p); }
-
-  Vec3<double> joints(const Vec3<double>& p) const override { return half_angles(cd_, p); }
-  Vec3<Interval> joints(const Vec3<Interval>& p) const override { return half_angles(ci_, p); }
-  Vec3<DualI> joints(const Vec3<DualI>& p) const override { return half_angles(cdi_, p); }
+  template <class S>
+  LegGram<S> legs(const Vec3<S>& p) const {
+    return eval(std::get<Constants<S>>(constants_), p);
+  }
+  template <class S>
+  Vec3<S> joints(const Vec3<S>& p) const {
+    return half_angles(std::get<Constants<S>>(constants_), p);
+  }
 
  private:
   template <class S>
@@ -159,18 +156,15 @@ class Delta final : public Mechanism {
   }
 
   std::string name_;
-  Constants<double> cd_;
-  Constants<Interval> ci_;
-  Constants<DualD> cdd_;
-  Constants<DualI> cdi_;
-  Constants<Ball> cb_;
-  Constants<DualB> cdb_;
+  std::tuple<Constants<double>, Constants<Interval>, Constants<DualD>, Constants<DualI>, Constants<Ball>,
+             Constants<DualB>>
+      constants_;
   Interval f_sq_;
   Box bounds_{};
 };
 
 }  // namespace
 
-std::unique_ptr<Mechanism> make_delta(const DeltaSpec& spec) { return std::make_unique<Delta>(spec); }
+std::unique_ptr<Mechanism> make_delta(const DeltaSpec& spec) { return std::make_unique<ModelAdapter<Delta>>(spec); }
 
 }  // namespace dexcube

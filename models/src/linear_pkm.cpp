@@ -3,7 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
+
+#include "dexcube/model_adapter.hpp"
 
 namespace dexcube {
 namespace {
@@ -66,7 +69,9 @@ S sqrt_of(const S& x) {
   return sqrt(x);
 }
 
-class LinearPkm final : public Mechanism {
+// The model (model_adapter.hpp): equations written once over the scalar,
+// with fast paths chosen by type for axis-aligned actuators.
+class LinearPkm {
  public:
   explicit LinearPkm(const PkmSpec& spec) : name_(spec.name) {
     for (int i = 0; i < 3; ++i) {
@@ -110,33 +115,29 @@ class LinearPkm final : public Mechanism {
     classify();
   }
 
-  std::string name() const override { return name_; }
-  int dimension() const override { return dimension_; }
-  Box workspace_bounds() const override { return bounds_; }
-  std::array<Interval, 3> length_squared() const override {
+  std::string name() const { return name_; }
+  int dimension() const { return dimension_; }
+  Box workspace_bounds() const { return bounds_; }
+  std::array<Interval, 3> length_squared() const {
     return {ci_[0].length_sq, ci_[1].length_sq, ci_[2].length_sq};
   }
 
-  LegGram<double> legs(const Vec3<double>& p) const override {
-    return all_axes_ ? eval_axes(cd_, p) : eval(cd_, p);
+  template <class S>
+  LegGram<S> legs(const Vec3<S>& p) const {
+    if constexpr (std::is_same_v<S, DualI> || std::is_same_v<S, DualB>) {
+      // Gradients with coordinate seeding over axis-aligned legs: the sparse form.
+      if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(constants<typename DualScalar<S>::type>(), p);
+      return eval(constants<S>(), p);
+    } else if constexpr (std::is_same_v<S, double> || std::is_same_v<S, Ball>) {
+      return all_axes_ ? eval_axes(constants<S>(), p) : eval(constants<S>(), p);
+    } else {
+      return eval(constants<S>(), p);
+    }
   }
-  LegGram<Interval> legs(const Vec3<Interval>& p) const override { return eval(ci_, p); }
-  LegGram<DualD> legs(const Vec3<DualD>& p) const override { return eval(cdd_, p); }
-  LegGram<DualI> legs(const Vec3<DualI>& p) const override {
-    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(ci_, p);
-    return eval(cdi_, p);
+  template <class S>
+  Vec3<S> joints(const Vec3<S>& p) const {
+    return rho(constants<S>(), p);
   }
-  LegGram<Ball> legs(const Vec3<Ball>& p) const override {
-    return all_axes_ ? eval_axes(cb_, p) : eval(cb_, p);
-  }
-  LegGram<DualB> legs(const Vec3<DualB>& p) const override {
-    if (all_axes_ && seeded_by_coordinates(p)) return eval_axes_gradient(cb_, p);
-    return eval(cdb_, p);
-  }
-
-  Vec3<double> joints(const Vec3<double>& p) const override { return rho(cd_, p); }
-  Vec3<Interval> joints(const Vec3<Interval>& p) const override { return rho(ci_, p); }
-  Vec3<DualI> joints(const Vec3<DualI>& p) const override { return rho(cdi_, p); }
 
  private:
   template <class S>
@@ -292,6 +293,16 @@ class LinearPkm final : public Mechanism {
       }
     }
     return g;
+  }
+
+  template <class S>
+  const std::array<LegConstants<S>, 3>& constants() const {
+    if constexpr (std::is_same_v<S, double>) return cd_;
+    else if constexpr (std::is_same_v<S, Interval>) return ci_;
+    else if constexpr (std::is_same_v<S, DualD>) return cdd_;
+    else if constexpr (std::is_same_v<S, DualI>) return cdi_;
+    else if constexpr (std::is_same_v<S, Ball>) return cb_;
+    else return cdb_;
   }
 
   // Planar when all actuators are along z (the criterion then ignores z);
@@ -454,7 +465,7 @@ PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
 }
 
 std::unique_ptr<Mechanism> make_mechanism(const PkmSpec& spec) {
-  return std::make_unique<LinearPkm>(spec);
+  return std::make_unique<ModelAdapter<LinearPkm>>(spec);
 }
 
 }  // namespace dexcube

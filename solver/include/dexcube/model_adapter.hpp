@@ -1,0 +1,61 @@
+// One adapter from a model to the Mechanism interface, so that a machine is
+// written once, templated on the scalar type (as Ceres' AutoDiffCostFunction
+// fills its interface from one templated functor).
+//
+// A Model provides
+//   std::string name() const;
+//   int dimension() const;
+//   Box workspace_bounds() const;
+//   std::array<Interval, 3> length_squared() const;
+//   template <class S> LegGram<S> legs(const Vec3<S>& p) const;
+//   template <class S> Vec3<S> joints(const Vec3<S>& p) const;
+// with legs<S> for every scalar the solver evaluates in (double, Interval,
+// Ball and the duals over double, Interval and Ball) and joints<S> for
+// double, Interval and Dual<Interval, 3>. ModelAdapter<Model> is then a
+// Mechanism (mechanism.hpp).
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "dexcube/mechanism.hpp"
+
+namespace dexcube {
+
+// The scalar of a dual number, for models that pick a fast path by type.
+template <class S>
+struct DualScalar;
+template <class T, int N>
+struct DualScalar<Dual<T, N>> {
+  using type = T;
+};
+
+template <class Model>
+class ModelAdapter final : public Mechanism {
+ public:
+  template <class... Args>
+  explicit ModelAdapter(Args&&... args) : model_(std::forward<Args>(args)...) {}
+
+  std::string name() const override { return model_.name(); }
+  int dimension() const override { return model_.dimension(); }
+  Box workspace_bounds() const override { return model_.workspace_bounds(); }
+  std::array<Interval, 3> length_squared() const override { return model_.length_squared(); }
+
+  LegGram<double> legs(const Vec3<double>& p) const override { return model_.template legs<double>(p); }
+  LegGram<Interval> legs(const Vec3<Interval>& p) const override { return model_.template legs<Interval>(p); }
+  LegGram<DualD> legs(const Vec3<DualD>& p) const override { return model_.template legs<DualD>(p); }
+  LegGram<DualI> legs(const Vec3<DualI>& p) const override { return model_.template legs<DualI>(p); }
+  LegGram<Ball> legs(const Vec3<Ball>& p) const override { return model_.template legs<Ball>(p); }
+  LegGram<DualB> legs(const Vec3<DualB>& p) const override { return model_.template legs<DualB>(p); }
+
+  Vec3<double> joints(const Vec3<double>& p) const override { return model_.template joints<double>(p); }
+  Vec3<Interval> joints(const Vec3<Interval>& p) const override { return model_.template joints<Interval>(p); }
+  Vec3<DualI> joints(const Vec3<DualI>& p) const override { return model_.template joints<DualI>(p); }
+
+  const Model& model() const { return model_; }
+
+ private:
+  Model model_;
+};
+
+}  // namespace dexcube
