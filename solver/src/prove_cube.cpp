@@ -41,10 +41,13 @@ ProveResult prove_cube(const Mechanism& mech, const Box& box, const Criteria& cr
     const Verdict v = verifier(b, known);
     if (v == Verdict::Inside) {
       ++result.inside_pieces;
+      if (options.record_leaves) result.inside_leaves.push_back(b);
       continue;
     }
     if (v == Verdict::Outside) {
+      if (options.record_leaves) result.outside_leaves.push_back(b);
       if (result.outside_pieces++ == 0) {
+        result.witness_piece = b;
         // The piece is a subset of the box, so its center is a point of
         // the box, and no point of the piece is dextrous.
         result.witness = mid(b);

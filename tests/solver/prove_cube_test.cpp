@@ -62,3 +62,41 @@ TEST_CASE("prove_cube: a spent budget proves nothing it has not seen", "[prove_c
   CHECK(r.termination == Termination::BoxLimit);
   CHECK(r.verifications == 3);  // the center and two pieces
 }
+
+TEST_CASE("prove_cube: record_leaves keeps the pieces and changes nothing else", "[prove_cube][certificate]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  struct Case {
+    Box cube;
+    Criteria criteria;
+  };
+  const Case cases[] = {{cube_box({0.086, 0.086, 0.086}, 0.32, 3), kPaper},
+                        {cube_box({3.0, 3.0, 3.0}, 0.25, 3), kPaper},
+                        {cube_box({0.06965, 0.06965, 0.06965}, 0.4645 / 2, 3), kNarrow}};
+  for (const Case& c : cases) {
+    const ProveResult plain = prove_cube(*mech, c.cube, c.criteria);
+    ProveOptions options;
+    options.record_leaves = true;
+    const ProveResult kept = prove_cube(*mech, c.cube, c.criteria, options);
+    CHECK(kept.verdict == plain.verdict);
+    CHECK(kept.verifications == plain.verifications);
+    CHECK(kept.inside_pieces == plain.inside_pieces);
+    CHECK(kept.outside_pieces == plain.outside_pieces);
+    CHECK(kept.witness == plain.witness);
+    CHECK(plain.inside_leaves.empty());
+    CHECK(plain.outside_leaves.empty());
+    CHECK(kept.inside_leaves.size() == kept.inside_pieces);
+    CHECK(kept.outside_leaves.size() == kept.outside_pieces);
+    if (kept.witness) {
+      REQUIRE(kept.witness_piece);
+      for (int k = 0; k < 3; ++k) CHECK(contains((*kept.witness_piece)[k], (*kept.witness)[k]));
+    }
+    // Inside and Outside: the pieces' volumes add up to the cube's.
+    if (kept.verdict == BoxVerdict::Inside || kept.verdict == BoxVerdict::Outside) {
+      double total = 0.0;
+      for (const Box& b : kept.verdict == BoxVerdict::Inside ? kept.inside_leaves : kept.outside_leaves) {
+        total += measure(b, 3);
+      }
+      CHECK(total == Approx(measure(c.cube, 3)).epsilon(1e-12));
+    }
+  }
+}

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
@@ -31,6 +32,10 @@ const char* to_string(BoxVerdict v);  // "inside", "outside", "not_inside", "unk
 struct ProveOptions {
   std::size_t max_boxes = 200000;  // verifications before giving up
   double min_width = 1e-9;         // pieces narrower than this are not split
+  // Keep the pieces proven Inside and Outside (ProveResult::inside_leaves,
+  // outside_leaves) for a certificate; the search and its result are
+  // otherwise the same.
+  bool record_leaves = false;
 };
 
 struct ProveResult {
@@ -47,6 +52,13 @@ struct ProveResult {
   std::size_t verifications = 0;  // the center's, the pieces' and the witness's
   // BoxLimit when the budget ran out first, else Converged; never Empty.
   Termination termination = Termination::Converged;
+  // The piece proven Outside whose center is the witness (with a witness).
+  std::optional<Box> witness_piece;
+  // With record_leaves: the pieces proven Inside and Outside, in the order
+  // proven. For an Inside or Outside verdict they are the leaves of a
+  // bisection of the box (midpoint splits) that tile it.
+  std::vector<Box> inside_leaves;
+  std::vector<Box> outside_leaves;
 };
 
 // Verifies the thin box at the center of `box`, then bisects `box`
