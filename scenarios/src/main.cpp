@@ -20,6 +20,7 @@
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures/figure_files.hpp"
 #include "spelling.hpp"
+#include "tasks/certificate.hpp"
 #include "tasks/task.hpp"
 
 namespace dexcube::scenarios {
@@ -120,6 +121,13 @@ CLI::Validator positive(const std::string& what) {
         return ok ? std::string() : "expected " + what + " > 0, got " + v;
       },
       "");
+}
+
+void add_certificate_option(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--certificate", o.certificate,
+                 "Write a proof certificate (JSON, or CBOR for a FILE ending in .cbor; docs/certificate.md) "
+                 "that dexcube-check replays")
+      ->type_name("FILE");
 }
 
 void add_figure_options(CLI::App& cmd, CommonOptions& o) {
@@ -250,8 +258,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
   }
-  if (!common.certificate.empty() && !(by_kind && scenario.task.kind == TaskKind::LargestCube && !flags.sampling)) {
-    throw UsageError("--certificate: only a certified largest_cube solve writes a certificate so far "
+  if (!common.certificate.empty() && !(task == run_verify || task == run_pave ||
+                                       (task == run_largest_cube && !flags.sampling))) {
+    throw UsageError("--certificate: only verify, pave and a certified largest_cube solve write a certificate "
                      "(docs/certificate.md)");
   }
   const figures::FigurePaths& fp = common.figures;
@@ -300,8 +309,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   figure_files->commit();
   if (certificate_file) {
     if (certificate.is_null()) throw std::runtime_error("--certificate: this task wrote no certificate");
-    // Compact: a certificate may hold a million boxes.
-    certificate_file->commit_text(certificate.dump() + "\n");
+    certificate_file->commit_text(certificate_bytes(certificate, common.certificate));
   }
   if (output) output->commit(result);
   return exit_status(result);
@@ -420,6 +428,7 @@ int main_impl(int argc, char** argv) {
   verify_cmd->add_option("--center", verify_options.center, "Cube centre (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]");
   verify_cmd->add_option("--edge", verify_options.edge, "Cube edge length")->type_name("E");
+  add_certificate_option(*verify_cmd, verify_common);
   CLI::Option* bisect_flag = verify_cmd->add_flag(
       "--bisect", verify_options.bisect, "Bisect until every piece is proven (the default; task.max_boxes)");
   verify_cmd->add_flag("--single", verify_options.single, "One verification of the whole cube instead")
@@ -440,14 +449,13 @@ int main_impl(int argc, char** argv) {
       "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
   add_common(*pave_cmd, pave_common, true);
   pave_cmd->add_flag("--boxes", write_boxes, "List every inner, boundary and outer box in the JSON");
+  add_certificate_option(*pave_cmd, pave_common);
   pave_cmd->footer("Exit status: 0 converged (or empty), 1 a failure, 2 a usage or scenario error,\n"
                    "3 stopped by task.time_limit, task.max_boxes or an interrupt (what was paved is written).");
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind): largest cube, sweep, ...");
   add_common(*solve_cmd, solve_common, true);
-  solve_cmd->add_option("--certificate", solve_common.certificate,
-                        "Write a proof certificate (JSON, docs/certificate.md) that dexcube-check replays")
-      ->type_name("FILE");
+  add_certificate_option(*solve_cmd, solve_common);
   add_figure_accuracy(*solve_cmd, solve_common);
   std::string local_name = "nlopt", method_name = "certified", pattern_name = "sobol";
   TaskFlags solve_flags;

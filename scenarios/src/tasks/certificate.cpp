@@ -1,7 +1,11 @@
 #include "certificate.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "dexcube/scenarios/output.hpp"
 
@@ -50,6 +54,14 @@ json proof_json(const BoundEvidence& e, int dim) {
   return out;
 }
 
+json box_list(const std::vector<Box>& boxes, int dim) {
+  json out = json::array();
+  for (const Box& b : boxes) out.push_back(box_json(b, dim));
+  return out;
+}
+
+json format_json() { return {{"name", kCertificateFormat}, {"version", kCertificateVersion}}; }
+
 }  // namespace
 
 json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
@@ -82,10 +94,73 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
                 {"proofs", proofs},
                 {"leaves", leaves}};
 
-  return {{"format", {{"name", kCertificateFormat}, {"version", kCertificateVersion}}},
+  return {{"format", format_json()},
           {"problem", scenario_json(s)},
           {"claims", claims},
           {"evidence", {{"lower", lower}, {"upper", upper}}}};
+}
+
+json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r) {
+  const int dim = s.dimension;
+  json center = json::array();
+  for (const Real& c : s.task.center) center.push_back(c.literal);
+  const json claims = {{"task", "verify"},
+                       {"dimension", dim},
+                       {"center", center},
+                       {"edge", s.task.edge->literal},
+                       {"verdict", to_string(r.verdict)}};
+  json evidence = {{"cube", box_json(cube, dim)}, {"inside", json::array()}, {"outside", json::array()},
+                   {"witness", nullptr}};
+  switch (r.verdict) {
+    case BoxVerdict::Inside:
+      if (r.inside_leaves.empty()) throw std::logic_error("verify_certificate: no leaves recorded");
+      evidence["inside"] = box_list(r.inside_leaves, dim);
+      break;
+    case BoxVerdict::Outside:
+      if (r.outside_leaves.empty()) throw std::logic_error("verify_certificate: no leaves recorded");
+      evidence["outside"] = box_list(r.outside_leaves, dim);
+      break;
+    case BoxVerdict::NotInside:
+      if (!r.witness) throw std::logic_error("verify_certificate: not_inside without a witness");
+      evidence["witness"] = {{"point", point_json(*r.witness, dim)},
+                             {"piece", r.witness_piece ? box_json(*r.witness_piece, dim) : json(nullptr)}};
+      break;
+    case BoxVerdict::Unknown: break;  // claims nothing, proves nothing
+  }
+  json out = {{"format", format_json()}, {"problem", scenario_json(s)}, {"claims", claims}};
+  out["evidence"] = std::move(evidence);
+  return out;
+}
+
+json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r) {
+  const int dim = r.dimension;
+  // The outer volume is not in PaveResult; summed here with outward rounding.
+  Interval outer_volume(0.0);
+  for (const Box& b : r.outer) outer_volume = outer_volume + measure_enclosure(b, dim);
+  const json claims = {{"task", "pave"},
+                       {"dimension", dim},
+                       {"inner_volume", to_json(r.inner_volume)},
+                       {"outer_volume", to_json(outer_volume)},
+                       {"termination", to_string(r.termination)}};
+  json out = {{"format", format_json()}, {"problem", scenario_json(s)}, {"claims", claims}};
+  // Assigned in place, not copied: the lists may hold a million boxes.
+  json& evidence = out["evidence"];
+  evidence["region"] = box_json(region, dim);
+  evidence["inner"] = box_list(r.inner, dim);
+  evidence["outer"] = box_list(r.outer, dim);
+  evidence["boundary"] = box_list(r.boundary, dim);
+  evidence["unfinished"] = box_list(r.unfinished, dim);
+  return out;
+}
+
+std::string certificate_bytes(const json& certificate, const std::string& path) {
+  constexpr std::string_view kCbor = ".cbor";
+  if (path.size() >= kCbor.size() && path.compare(path.size() - kCbor.size(), kCbor.size(), kCbor) == 0) {
+    const std::vector<std::uint8_t> bytes = json::to_cbor(certificate);
+    return std::string(bytes.begin(), bytes.end());
+  }
+  // Compact: a certificate may hold a million boxes.
+  return certificate.dump() + "\n";
 }
 
 }  // namespace dexcube::scenarios

@@ -5,7 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <string>
+
 #include "dexcube/largest_cube.hpp"
+#include "dexcube/pave.hpp"
+#include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 
 namespace dexcube::scenarios {
@@ -16,5 +20,17 @@ inline constexpr int kCertificateVersion = 1;
 
 // A largest-cube certificate; `r` must carry evidence (record_evidence).
 nlohmann::json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r);
+
+// A verify certificate of the cube `cube` (task_cube: the real cube of the
+// literals, outward rounded); `r` must carry its leaves (record_leaves)
+// for an inside or outside verdict, and a witness for not_inside.
+nlohmann::json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r);
+
+// A pave certificate of the paving `r` of `region`.
+nlohmann::json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r);
+
+// The file's contents: CBOR (nlohmann-json's to_cbor) when `path` ends in
+// ".cbor", else compact JSON with a final newline.
+std::string certificate_bytes(const nlohmann::json& certificate, const std::string& path);
 
 }  // namespace dexcube::scenarios

@@ -9,6 +9,7 @@
 #include "dexcube/pave.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "../figures/figure_files.hpp"
+#include "certificate.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
 #include "task.hpp"
@@ -74,6 +75,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   }
   const PaveResult r = pave(*s.model, solver_criteria(s), options);
   progress.clear();
+  if (ctx.certificate != nullptr) *ctx.certificate = pave_certificate(s, options.region, r);
 
   fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], epsilon {}\n", machine_text(s),
              s.criteria.psi_min.literal, s.criteria.psi_max.literal,

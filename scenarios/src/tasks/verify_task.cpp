@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "certificate.hpp"
 #include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
@@ -66,9 +67,13 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   if (ctx.flags.single) {
     r.verdict = from_single(verify(*s.model, box, criteria));
     r.verifications = 1;
+    // One verification: the box is its own single leaf.
+    if (r.verdict == BoxVerdict::Inside) r.inside_leaves = {box};
+    if (r.verdict == BoxVerdict::Outside) r.outside_leaves = {box};
   } else {
     ProveOptions options;
     if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+    options.record_leaves = ctx.certificate != nullptr;
     r = prove_cube(*s.model, box, criteria, options);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -79,7 +84,9 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   if (r.verdict == BoxVerdict::NotInside && !(r.witness && certainly_in_cube(s, *r.witness))) {
     r.verdict = BoxVerdict::Unknown;
     r.witness.reset();
+    r.witness_piece.reset();
   }
+  if (ctx.certificate != nullptr) *ctx.certificate = verify_certificate(s, box, r);
 
   fmt::print(ctx.report, "dexcube verify: {}, psi in [{}, {}]\n", machine_text(s),
              s.criteria.psi_min.literal, s.criteria.psi_max.literal);
