@@ -4,6 +4,7 @@
 # own pencil test and mean-value form. tests/check/ fails if it links any
 # dexcube library.
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 pkg_check_modules(CHECK_MPFR REQUIRED IMPORTED_TARGET mpfr)
@@ -14,6 +15,7 @@ add_executable(dexcube-check
   src/tiling.cpp
 )
 target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})
-target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json)
+target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json
+                      Threads::Threads)
 target_compile_options(dexcube-check PRIVATE -Wall -Wextra -Wpedantic)
 set_target_properties(dexcube-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

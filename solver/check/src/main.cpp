@@ -4,14 +4,18 @@
 // 2 unreadable (not a certificate this checker reads).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "machine.hpp"
@@ -135,7 +139,7 @@ std::string box_text(const Box& b, int dim) {
 
 // The region of centres the upper bound is about: task.region's literals,
 // or (without one) a box holding W, since a cube in W has its centre in W.
-void check_region(const Machine& m, const json& task, const Box& root) {
+void check_region(const Machine& m, const json& task, const Box& root, const std::string& name) {
   const int dim = m.dim;
   if (task.contains("region")) {
     const json& rows = task.at("region");
@@ -144,7 +148,7 @@ void check_region(const Machine& m, const json& task, const Box& root) {
       const I lo = literal(rows[k].at(0), "problem.task.region");
       const I hi = literal(rows[k].at(1), "problem.task.region");
       if (!(root.lo[k] <= lo.inf_down() && hi.sup_up() <= root.hi[k])) {
-        throw Invalid("evidence.upper.region: does not contain problem.task.region");
+        throw Invalid(name + ": does not contain problem.task.region");
       }
     }
     return;
@@ -152,7 +156,7 @@ void check_region(const Machine& m, const json& task, const Box& root) {
   const Box w = workspace_bounds(m);
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
     if (!(root.lo[k] <= w.lo[k] && w.hi[k] <= root.hi[k])) {
-      throw Invalid("evidence.upper.region: does not contain the workspace (no task.region given), " +
+      throw Invalid(name + ": does not contain the workspace (no task.region given), " +
                     box_text(w, dim));
     }
   }
@@ -180,7 +184,7 @@ struct Counts {
 void check_upper(const Machine& m, const json& problem, const json& upper, double half_upper, Counts& counts) {
   const int dim = m.dim;
   const Box root = box_of(upper.at("region"), dim, "evidence.upper.region");
-  check_region(m, problem.at("task"), root);
+  check_region(m, problem.at("task"), root, "evidence.upper.region");
   const json& proofs = upper.at("proofs");
   const json& rows = upper.at("leaves");
   std::vector<Box> leaves;
@@ -318,13 +322,229 @@ std::string check_largest_cube(const Machine& m, const json& cert) {
   return out + ")";
 }
 
+// The first index i < n with !ok(i), or n. `ok` runs on all cores; indices
+// are taken in increasing order, so every index below a failure is checked
+// and the answer does not depend on the threads.
+template <class F>
+std::size_t first_failure(std::size_t n, const F& ok) {
+  std::atomic<std::size_t> next{0}, failed{n};
+  auto work = [&] {
+    for (std::size_t i = next++; i < n && i < failed.load(); i = next++) {
+      if (ok(i)) continue;
+      std::size_t f = failed.load();
+      while (i < f && !failed.compare_exchange_weak(f, i)) {
+      }
+    }
+  };
+  const unsigned threads = std::clamp(std::thread::hardware_concurrency(), 1u, 16u);
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads && n > 64; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  return failed.load();
+}
+
+std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where) {
+  if (!rows.is_array()) throw Unreadable(where + ": not a list of boxes");
+  std::vector<Box> out;
+  out.reserve(rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    if (rows[i].size() != static_cast<std::size_t>(2 * dim)) throw Unreadable(at + ": not a box");
+    out.push_back(box_of(rows[i], dim, at));
+  }
+  return out;
+}
+
+// Every box of `boxes` is proven inside W (or, with want_inside false,
+// outside), by the checker's own tests, bisecting when undecided.
+void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside, const std::string& where) {
+  const std::size_t bad = first_failure(boxes.size(), [&](std::size_t i) {
+    return want_inside ? inside_by_bisection(m, boxes[i], kInsideDepth)
+                       : outside_by_bisection(m, boxes[i], kOutsideDepth);
+  });
+  if (bad < boxes.size()) {
+    throw Invalid(where + "[" + std::to_string(bad) + "]: not proven " + (want_inside ? "inside" : "outside") +
+                  " W, " + box_text(boxes[bad], m.dim));
+  }
+}
+
+void check_dimension(const Machine& m, const json& claims) {
+  if (claims.at("dimension").get<int>() != m.dim) {
+    throw Invalid("claims.dimension: the machine of problem.mechanism has dimension " + std::to_string(m.dim));
+  }
+}
+
+// verify: the real cube of the literals claims.center and claims.edge
+// (which must be problem.task's) is inside W, outside W, or holds a point
+// outside W; an unknown verdict claims nothing.
+std::string check_verify(const Machine& m, const json& cert) {
+  const int dim = m.dim;
+  const json& claims = cert.at("claims");
+  const json& task = cert.at("problem").at("task");
+  const json& evidence = cert.at("evidence");
+  check_dimension(m, claims);
+  if (claims.at("center") != task.at("center") || claims.at("edge") != task.at("edge")) {
+    throw Invalid("claims: the cube is not problem.task's center and edge");
+  }
+  const json& centre = claims.at("center");
+  if (centre.size() != static_cast<std::size_t>(dim)) throw Unreadable("claims.center: expected one literal a coordinate");
+  const I edge = literal(claims.at("edge"), "claims.edge");
+  if (!edge.certainly_positive()) throw Invalid("claims.edge: not > 0");
+  const I h = edge * I(0.5);
+  std::array<I, 3> lo, hi;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    const I c = literal(centre.at(k), "claims.center");
+    lo[k] = c - h;
+    hi[k] = c + h;
+  }
+  const std::string verdict = claims.at("verdict").get<std::string>();
+  if (verdict == "unknown") return "verify: the verdict is unknown; the certificate claims nothing";
+
+  if (verdict == "not_inside") {
+    const json& w = evidence.at("witness");
+    const auto p = point_of(w.at("point"), dim, "evidence.witness.point");
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+      if (!(lo[k].sup_up() <= p[k] && p[k] <= hi[k].inf_down())) {
+        throw Invalid("evidence.witness.point: not certainly in the cube of claims.center and claims.edge");
+      }
+    }
+    bool proven = outside(m, Box{p, p});
+    if (!proven && !w.at("piece").is_null()) {
+      // The point lies in a piece proven outside as a whole.
+      const Box piece = box_of(w.at("piece"), dim, "evidence.witness.piece");
+      bool holds = true;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+        holds = holds && piece.lo[k] <= p[k] && p[k] <= piece.hi[k];
+      }
+      proven = holds && outside_by_bisection(m, piece, kOutsideDepth);
+    }
+    if (!proven) throw Invalid("evidence.witness: the witness is not proven outside W");
+    return "verify: not_inside, the witness is proven outside W";
+  }
+  if (verdict != "inside" && verdict != "outside") {
+    throw Unreadable("claims.verdict: '" + verdict + "' is not inside, outside, not_inside or unknown");
+  }
+  const bool in = verdict == "inside";
+  const Box root = box_of(evidence.at("cube"), dim, "evidence.cube");
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    if (!(root.lo[k] <= lo[k].inf_down() && hi[k].sup_up() <= root.hi[k])) {
+      throw Invalid("evidence.cube: does not contain the claimed cube (claims.center, claims.edge)");
+    }
+  }
+  const std::string key = in ? "inside" : "outside", other = in ? "outside" : "inside";
+  const std::string name = "evidence." + key;
+  if (!evidence.at(other).empty()) throw Invalid("evidence." + other + ": an " + verdict + " verdict has no such leaves");
+  const std::vector<Box> leaves = boxes_of(evidence.at(key), dim, name);
+  const std::string tiling = tiling_error(root, leaves, dim);
+  if (!tiling.empty()) throw Invalid(name + ": do not tile the cube: " + tiling);
+  check_all(m, leaves, in, name);
+  return "verify: " + verdict + ", " + std::to_string(leaves.size()) + (leaves.size() == 1 ? " piece" : " pieces") +
+         " proven " + verdict + " W";
+}
+
+// The sum of the boxes' volumes (areas for dim 2), enclosed at 256 bits
+// with outward rounding: exact for the dyadic boxes of a bisection of a
+// region with short endpoints, and far tighter than the solver's double
+// sums otherwise.
+struct VolumeSum {
+  mpfr_t lo, hi;
+  VolumeSum() {
+    mpfr_inits2(256, lo, hi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_zero(lo, 1);
+    mpfr_set_zero(hi, 1);
+  }
+  ~VolumeSum() { mpfr_clears(lo, hi, static_cast<mpfr_ptr>(nullptr)); }
+  VolumeSum(const VolumeSum&) = delete;
+  VolumeSum& operator=(const VolumeSum&) = delete;
+
+  void add(const Box& b, int dim) {
+    mpfr_t w, plo, phi;
+    mpfr_inits2(256, w, plo, phi, static_cast<mpfr_ptr>(nullptr));
+    mpfr_set_ui(plo, 1, MPFR_RNDN);
+    mpfr_set_ui(phi, 1, MPFR_RNDN);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+      // widths are >= 0 (box_of refuses an empty box)
+      mpfr_set_d(w, b.hi[k], MPFR_RNDN);
+      mpfr_sub_d(w, w, b.lo[k], MPFR_RNDD);
+      mpfr_mul(plo, plo, w, MPFR_RNDD);
+      mpfr_set_d(w, b.hi[k], MPFR_RNDN);
+      mpfr_sub_d(w, w, b.lo[k], MPFR_RNDU);
+      mpfr_mul(phi, phi, w, MPFR_RNDU);
+    }
+    mpfr_add(lo, lo, plo, MPFR_RNDD);
+    mpfr_add(hi, hi, phi, MPFR_RNDU);
+    mpfr_clears(w, plo, phi, static_cast<mpfr_ptr>(nullptr));
+  }
+};
+
+// The claim [a, b] encloses the checker's own sum of the boxes' volumes.
+void check_volume(const json& claim, const std::vector<Box>& boxes, int dim, const std::string& where) {
+  if (!claim.is_array() || claim.size() != 2) throw Unreadable(where + ": expected [inf, sup]");
+  const double a = claim.at(0).get<double>(), b = claim.at(1).get<double>();
+  if (!(a <= b)) throw Invalid(where + ": not an interval");  // NaN, a CBOR file may hold one
+  VolumeSum sum;
+  for (const Box& box : boxes) sum.add(box, dim);
+  if (!(mpfr_cmp_d(sum.lo, a) >= 0 && mpfr_cmp_d(sum.hi, b) <= 0)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, ": [%.17g, %.17g] does not enclose the boxes' total, in [%.17g, %.17g]", a, b,
+                  mpfr_get_d(sum.lo, MPFR_RNDD), mpfr_get_d(sum.hi, MPFR_RNDU));
+    throw Invalid(where + buf);
+  }
+}
+
+// pave: the inner, outer, boundary and unfinished boxes tile the region,
+// which holds problem.task.region (or, without one, the workspace); every
+// inner box is inside W, every outer box outside, and the claimed volumes
+// enclose the sums of the inner and of the outer boxes.
+std::string check_pave(const Machine& m, const json& cert) {
+  const int dim = m.dim;
+  const json& claims = cert.at("claims");
+  const json& evidence = cert.at("evidence");
+  check_dimension(m, claims);
+  const Box root = box_of(evidence.at("region"), dim, "evidence.region");
+  check_region(m, cert.at("problem").at("task"), root, "evidence.region");
+  const char* kinds[] = {"inner", "outer", "boundary", "unfinished"};
+  std::array<std::vector<Box>, 4> boxes;
+  std::vector<Box> all;
+  std::string legend;
+  for (std::size_t j = 0; j < 4; ++j) {
+    const std::string name = std::string("evidence.") + kinds[j];
+    boxes[j] = boxes_of(evidence.at(kinds[j]), dim, name);
+    legend += (j ? ", " : "") + std::string(kinds[j]) + " from " + std::to_string(all.size());
+    all.insert(all.end(), boxes[j].begin(), boxes[j].end());
+  }
+  const std::string tiling = tiling_error(root, all, dim);
+  if (!tiling.empty()) {
+    throw Invalid("evidence: the boxes do not tile the region: " + tiling + " (leaves numbered " + legend + ")");
+  }
+  check_all(m, boxes[0], true, "evidence.inner");
+  check_all(m, boxes[1], false, "evidence.outer");
+  check_volume(claims.at("inner_volume"), boxes[0], dim, "claims.inner_volume");
+  check_volume(claims.at("outer_volume"), boxes[1], dim, "claims.outer_volume");
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "pave: inner volume >= %.9g (%zu boxes inside W), outer volume >= %.9g (%zu boxes "
+                "outside W), tiling the region with %zu boundary and %zu unfinished boxes",
+                claims.at("inner_volume").at(0).get<double>(), boxes[0].size(),
+                claims.at("outer_volume").at(0).get<double>(), boxes[1].size(), boxes[2].size(), boxes[3].size());
+  return buf;
+}
+
+// JSON, or CBOR (the compact twin) when the file does not start with '{'.
+json read_certificate(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Unreadable("cannot open the file");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
+  if (first != std::string::npos && bytes[first] == '{') return json::parse(bytes);
+  return json::from_cbor(bytes);
+}
+
 int run(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
   json cert;
   try {
-    std::ifstream in(path);
-    if (!in) throw Unreadable("cannot open the file");
-    cert = json::parse(in);
+    cert = read_certificate(path);
     const json& format = cert.at("format");
     if (format.at("name").get<std::string>() != "dexcube-certificate" || format.at("version").get<int>() != 1) {
       throw Unreadable("format: not a dexcube-certificate of version 1");
@@ -342,6 +562,10 @@ int run(const std::string& path) {
     std::string summary;
     if (task == "largest_cube") {
       summary = check_largest_cube(m, cert);
+    } else if (task == "verify") {
+      summary = check_verify(m, cert);
+    } else if (task == "pave") {
+      summary = check_pave(m, cert);
     } else {
       throw Unreadable("claims.task: '" + task + "' is not a task this checker knows");
     }
@@ -365,7 +589,7 @@ int run(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::fprintf(stderr, "usage: dexcube-check CERTIFICATE.json\n"
+    std::fprintf(stderr, "usage: dexcube-check CERTIFICATE (.json, or its CBOR twin)\n"
                          "Replays a dexcube certificate (docs/certificate.md).\n"
                          "Exit status: 0 valid, 1 invalid, 2 unreadable.\n");
     return 2;
