@@ -50,12 +50,75 @@ tamper_case(leg_length_shortened orthoglide leg_length_shortened 1 "invalid: evi
 tamper_case(uranesx_edge_upper_lowered uranesx edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(unreadable orthoglide not_json 2 "unreadable")
 
-# Only a certified largest-cube solve writes a certificate; the others are
-# refused before they run (exit 2), and write no file.
+# ---- verify certificates: the bisection's leaves, or the witness ------------
+set(PAPER_CUBE --center 0.086,0.086,0.086 --edge 0.64)
+certificate_case(verify_inside verify ${SCN}/orthoglide.toml ${PAPER_CUBE})
+certificate_case(verify_not_inside verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]"
+                 --center 0.06965,0.06965,0.06965 --edge 0.4645)
+certificate_case(verify_outside verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5)
+certificate_case(verify_single verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single)
+certificate_case(verify_uranesx verify ${SCN}/uranesx.toml --center -0.0178,-0.0045 --edge 0.4)
+# A spent budget: verdict unknown, a certificate that claims nothing.
+add_test(NAME check/write/verify_unknown
+  COMMAND $<TARGET_FILE:dexcube> verify ${SCN}/orthoglide.toml ${PAPER_CUBE} --set task.max_boxes=3
+          --certificate ${CERT_DIR}/verify_unknown.json)
+set_tests_properties(check/write/verify_unknown PROPERTIES FIXTURES_SETUP cert_verify_unknown)
+add_test(NAME check/valid/verify_unknown
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/verify_unknown.json -DSTATUS=0
+          "-DMESSAGE=valid: verify: the verdict is unknown; the certificate claims nothing"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/valid/verify_unknown PROPERTIES FIXTURES_REQUIRED cert_verify_unknown)
+
+tamper_case(verify_leaf_moved verify_inside verify_leaf_moved 1 "evidence.inside: do not tile the cube")
+tamper_case(verify_leaf_removed verify_inside verify_leaf_removed 1 "evidence.inside: do not tile the cube")
+tamper_case(verify_edge_raised verify_inside edge_literal_raised 1 "evidence.cube: does not contain the claimed cube")
+tamper_case(verify_psi_narrowed verify_inside psi_narrowed 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(verify_leg_length_shortened verify_inside leg_length_0.95 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(verify_witness_to_centre verify_not_inside witness_to_centre 1 "the witness is not proven outside W")
+
+# ---- pave certificates: every box with its kind --------------------------------
+certificate_case(pave_uranesx pave ${SCN}/uranesx.toml)
+certificate_case(pave_orthoglide_coarse pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05)
+# The CBOR twin of the same paving.
+add_test(NAME check/write/pave_uranesx_cbor
+  COMMAND $<TARGET_FILE:dexcube> pave ${SCN}/uranesx.toml --certificate ${CERT_DIR}/pave_uranesx.cbor)
+set_tests_properties(check/write/pave_uranesx_cbor PROPERTIES FIXTURES_SETUP cert_pave_uranesx_cbor)
+add_test(NAME check/valid/pave_uranesx_cbor
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/pave_uranesx.cbor -DSTATUS=0
+          "-DMESSAGE=valid: pave: inner volume" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/valid/pave_uranesx_cbor PROPERTIES FIXTURES_REQUIRED cert_pave_uranesx_cbor)
+
+tamper_case(pave_box_moved pave_orthoglide_coarse pave_box_moved 1 "evidence: the boxes do not tile the region")
+tamper_case(pave_box_removed pave_orthoglide_coarse pave_box_removed 1 "evidence: the boxes do not tile the region")
+tamper_case(pave_outer_box_in_w pave_orthoglide_coarse inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(pave_inner_volume_raised pave_orthoglide_coarse inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
+tamper_case(pave_outer_volume_raised pave_uranesx outer_volume_raised 1 "claims.outer_volume: .* does not enclose")
+tamper_case(pave_psi_narrowed pave_orthoglide_coarse psi_narrowed 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(pave_leg_length_shortened pave_uranesx leg_length_0.95 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(pave_unreadable pave_uranesx not_json 2 "unreadable")
+
+# The same tamperings in CBOR (tamper_case's OUT keeps the .json suffix).
+foreach(m inner_volume_raised not_json)
+  if(m STREQUAL "not_json")
+    set(status 2)
+    set(msg "unreadable")
+  else()
+    set(status 1)
+    set(msg "claims.inner_volume")
+  endif()
+  add_test(NAME check/tamper/pave_cbor_${m}
+    COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DTAMPER=$<TARGET_FILE:certificate_tamper>
+            -DCERT=${CERT_DIR}/pave_uranesx.cbor -DOUT=${CERT_DIR}/pave_uranesx-${m}.cbor -DMUTATION=${m}
+            -DSTATUS=${status} "-DMESSAGE=${msg}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+  set_tests_properties(check/tamper/pave_cbor_${m} PROPERTIES FIXTURES_REQUIRED cert_pave_uranesx_cbor)
+endforeach()
+
+# verify, pave and a certified largest-cube solve write certificates; the
+# others are refused before they run (exit 2), and write no file.
 add_test(NAME check/write/refused_for_sweep
   COMMAND $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --certificate ${CERT_DIR}/sweep.json)
 set_tests_properties(check/write/refused_for_sweep PROPERTIES
-  PASS_REGULAR_EXPRESSION "--certificate: only a certified largest_cube solve writes a certificate")
+  PASS_REGULAR_EXPRESSION "--certificate: only verify, pave and a certified largest_cube solve write a certificate")
 
 # The checker shares no code with solver/ or models/.
 add_test(NAME check/independent

@@ -2,9 +2,11 @@
 // the tests that dexcube-check catches it (tests/check/CMakeLists.txt).
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using nlohmann::json;
 
@@ -19,7 +21,75 @@ std::size_t first_witness_leaf_proof(const json& upper) {
   throw std::runtime_error("no leaf is proven by a witness");
 }
 
+// [inf, sup] pairs of the box shifted by a quarter of the first width.
+void shift_box(json& box) {
+  const double shift = 0.25 * (box.at(1).get<double>() - box.at(0).get<double>());
+  box[0] = box.at(0).get<double>() + shift;
+  box[1] = box.at(1).get<double>() + shift;
+}
+
+// Mutations of a verify or pave certificate; false when `what` is none.
+bool mutate_verify_or_pave(json& c, const std::string& what) {
+  json& claims = c.at("claims");
+  json& evidence = c.at("evidence");
+  if (what == "verify_leaf_moved") {
+    json& leaves = evidence.at("inside");
+    shift_box(leaves.at(leaves.size() / 2));
+  } else if (what == "verify_leaf_removed") {
+    json& leaves = evidence.at("inside");
+    leaves.erase(leaves.size() / 2);
+  } else if (what == "witness_to_centre") {
+    // The cube's centre, dextrous in the tests' not_inside case.
+    json point = json::array();
+    for (const json& x : claims.at("center")) point.push_back(std::stod(x.get<std::string>()));
+    evidence.at("witness")["point"] = point;
+  } else if (what == "edge_literal_raised") {
+    // The problem and the claim agree, on a bigger cube than the evidence's.
+    c.at("problem").at("task")["edge"] = "0.66";
+    claims["edge"] = "0.66";
+  } else if (what == "pave_box_moved") {
+    json& boxes = evidence.at("inner");
+    shift_box(boxes.at(boxes.size() / 2));
+  } else if (what == "pave_box_removed") {
+    json& boxes = evidence.at("outer");
+    boxes.erase(boxes.size() / 2);
+  } else if (what == "inner_box_called_outer") {
+    // An outer box that lies in W: an inner box moved to the outer list,
+    // so the boxes still tile the region.
+    json& inner = evidence.at("inner");
+    evidence.at("outer").push_back(inner.at(inner.size() / 2));
+    inner.erase(inner.size() / 2);
+  } else if (what == "inner_volume_raised" || what == "outer_volume_raised") {
+    json& v = claims.at(what == "inner_volume_raised" ? "inner_volume" : "outer_volume");
+    v[0] = v.at(0).get<double>() * 1.01;
+    v[1] = v.at(1).get<double>() * 1.01;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void mutate(json& c, const std::string& what) {
+  if (what == "psi_narrowed") {
+    c.at("problem").at("criteria").at("psi")[0] = "0.52";
+    return;
+  }
+  if (what == "leg_length_changed") {
+    c.at("problem").at("mechanism")["leg_length"] = "1.01";
+    return;
+  }
+  if (what == "leg_length_shortened" || what == "leg_length_0.95") {
+    c.at("problem").at("mechanism")["leg_length"] = what == "leg_length_shortened" ? "0.999" : "0.95";
+    return;
+  }
+  if (what == "not_json") {
+    c = json();  // written truncated
+    return;
+  }
+  if (c.at("claims").at("task") != "largest_cube") {
+    if (mutate_verify_or_pave(c, what)) return;
+    throw std::runtime_error("unknown mutation " + what);
+  }
   json& claims = c.at("claims");
   json& upper = c.at("evidence").at("upper");
   json& lower = c.at("evidence").at("lower");
@@ -29,28 +99,19 @@ void mutate(json& c, const std::string& what) {
     claims["edge_upper"] = claims.at("edge_upper").get<double>() * 0.99;
   } else if (what == "centre_leaf_moved" || what == "cube_leaf_moved") {
     json& leaves = what == "centre_leaf_moved" ? upper.at("leaves") : lower.at("inside");
-    json& box = leaves.at(leaves.size() / 2);
-    const double shift = 0.25 * (box.at(1).get<double>() - box.at(0).get<double>());
-    box[0] = box.at(0).get<double>() + shift;
-    box[1] = box.at(1).get<double>() + shift;
+    shift_box(leaves.at(leaves.size() / 2));
   } else if (what == "witness_into_w") {
     json& proof = upper.at("proofs").at(first_witness_leaf_proof(upper));
     proof["point"] = claims.at("center");  // the certified cube's centre is dextrous
   } else if (what == "centre_leaf_removed" || what == "cube_leaf_removed") {
     json& leaves = what == "centre_leaf_removed" ? upper.at("leaves") : lower.at("inside");
     leaves.erase(leaves.size() / 2);
-  } else if (what == "psi_narrowed") {
-    c.at("problem").at("criteria").at("psi")[0] = "0.52";
-  } else if (what == "leg_length_changed") {
-    c.at("problem").at("mechanism")["leg_length"] = "1.01";
-  } else if (what == "leg_length_shortened") {
-    c.at("problem").at("mechanism")["leg_length"] = "0.999";
-  } else if (what == "not_json") {
-    c = json();  // written as "null"
   } else {
     throw std::runtime_error("unknown mutation " + what);
   }
 }
+
+bool is_cbor(const std::string& path) { return path.size() > 5 && path.substr(path.size() - 5) == ".cbor"; }
 
 }  // namespace
 
@@ -60,12 +121,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    std::ifstream in(argv[1]);
-    json c = json::parse(in);
+    // The same format in and out: JSON, or CBOR for a name ending in .cbor.
+    std::ifstream in(argv[1], std::ios::binary);
+    json c = is_cbor(argv[1]) ? json::from_cbor(in) : json::parse(in);
     mutate(c, argv[3]);
-    std::ofstream out(argv[2]);
+    std::ofstream out(argv[2], std::ios::binary);
     if (std::string(argv[3]) == "not_json") {
-      out << "{\"format\": ";  // truncated
+      out << (is_cbor(argv[2]) ? "\xa4\x66" : "{\"format\": ");  // truncated
+    } else if (is_cbor(argv[2])) {
+      const std::vector<std::uint8_t> bytes = json::to_cbor(c);
+      out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     } else {
       out << c.dump();
     }
