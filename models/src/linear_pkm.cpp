@@ -408,17 +408,23 @@ Vec3<Interval> thin_vec(double x, double y, double z) { return {Interval(x), Int
 
 }  // namespace
 
-PkmSpec orthoglide_spec(const std::string& leg_length) {
+PkmSpec orthoglide_spec(const Interval& leg_length) {
   PkmSpec spec;
   spec.name = "orthoglide";
-  const Interval L = Interval::enclose(leg_length);
   for (int i = 0; i < 3; ++i) {
     Vec3<Interval> e = thin_vec(0, 0, 0);
     e[i] = Interval(1.0);
     // Actuator i along axis i through the origin; the platform point is the
     // tool centre point, so o_i - a0_i = 0. At p = 0 each leg lies along its
     // actuator (rho_i = -L): the isotropic configuration of §2.
-    spec.legs[i] = LegSpec{e, thin_vec(0, 0, 0), L, +1};
+    spec.legs[i] = LegSpec{e, thin_vec(0, 0, 0), leg_length, +1};
+  }
+  return spec;
+}
+
+PkmSpec orthoglide_spec(const std::string& leg_length) {
+  PkmSpec spec = orthoglide_spec(Interval::enclose(leg_length));
+  for (int i = 0; i < 3; ++i) {
     spec.exact[i].axis = i;
     spec.exact[i].length = leg_length;
   }
@@ -426,22 +432,29 @@ PkmSpec orthoglide_spec(const std::string& leg_length) {
   return spec;
 }
 
-PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
-                     const std::string& small_r) {
+PkmSpec uranesx_spec(const Interval& leg_length, const Interval& big_r, const Interval& small_r) {
   PkmSpec spec;
   spec.name = "uranesx";
-  const Interval L = Interval::enclose(leg_length);
-  const Interval d = Interval::enclose(big_r) - Interval::enclose(small_r);  // R - r
+  const Interval d = big_r - small_r;  // R - r
   const Interval half_sqrt3 = sqrt(Interval(3.0)) / Interval(2.0);
   // Base point A_i at radius R and platform point B_i at radius r, both at
   // angle 0, 120, 240 degrees: o_i - a0_i = (r - R)(cos, sin, 0).
   const std::array<Interval, 3> cos_t{Interval(1.0), Interval(-0.5), Interval(-0.5)};
   const std::array<Interval, 3> sin_t{Interval(0.0), half_sqrt3, -half_sqrt3};
+  for (int i = 0; i < 3; ++i) {
+    spec.legs[i] = LegSpec{thin_vec(0, 0, 1), {-d * cos_t[i], -d * sin_t[i], Interval(0.0)}, leg_length, +1};
+  }
+  return spec;
+}
+
+PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
+                     const std::string& small_r) {
+  PkmSpec spec =
+      uranesx_spec(Interval::enclose(leg_length), Interval::enclose(big_r), Interval::enclose(small_r));
   // The cylinder centres (R - r)(cos, sin): rational part and sqrt(3) part.
   const std::array<const char*, 3> cos_q{"1", "-1/2", "-1/2"};
   const std::array<const char*, 3> sin_s{"0", "1/2", "-1/2"};
   for (int i = 0; i < 3; ++i) {
-    spec.legs[i] = LegSpec{thin_vec(0, 0, 1), {-d * cos_t[i], -d * sin_t[i], Interval(0.0)}, L, +1};
     ExactCylinder& ex = spec.exact[i];
     ex.axis = 2;
     ex.factor = {{+1, big_r}, {-1, small_r}};

@@ -171,4 +171,52 @@ std::string negate_literal(std::string_view a) {
   return out;
 }
 
+std::optional<ToleranceLiteral> split_tolerance(std::string_view text) {
+  static constexpr std::string_view kPlusMinus = "\u00b1";
+  static constexpr std::string_view kAscii = "+-";
+  // Every sign, so that "1 ± ± 2" and "1 +- 2 +- 3" are refused, not read
+  // as a value with a strange tolerance.
+  std::size_t signs = 0, at = std::string_view::npos, width = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.substr(i, kPlusMinus.size()) == kPlusMinus) {
+      ++signs;
+      if (at == std::string_view::npos) at = i, width = kPlusMinus.size();
+      i += kPlusMinus.size();
+    } else if (text.substr(i, kAscii.size()) == kAscii) {
+      ++signs;
+      if (at == std::string_view::npos) at = i, width = kAscii.size();
+      i += kAscii.size();
+    } else {
+      ++i;
+    }
+  }
+  if (signs == 0) return std::nullopt;
+  if (signs > 1) throw std::invalid_argument("expected one tolerance sign ('±' or '+-'), got " + std::to_string(signs));
+  ToleranceLiteral out;
+  out.value = std::string(trim(text.substr(0, at)));
+  out.tolerance = std::string(trim(text.substr(at + width)));
+  if (out.value.empty()) throw std::invalid_argument("missing the value before the tolerance sign");
+  if (out.tolerance.empty()) throw std::invalid_argument("missing the tolerance after the tolerance sign");
+  Rational value, tolerance;
+  try {
+    parse_literal(out.value, value);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("the value '" + out.value + "' is not a decimal or rational literal");
+  }
+  try {
+    parse_literal(out.tolerance, tolerance);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument("the tolerance '" + out.tolerance + "' is not a decimal or rational literal");
+  }
+  if (mpq_sgn(tolerance.get()) < 0) {
+    throw std::invalid_argument("expected a tolerance >= 0, got " + out.tolerance);
+  }
+  Rational bound;
+  mpq_sub(bound.get(), value.get(), tolerance.get());
+  out.lower = to_literal(bound);
+  mpq_add(bound.get(), value.get(), tolerance.get());
+  out.upper = to_literal(bound);
+  return out;
+}
+
 }  // namespace dexcube::scenarios

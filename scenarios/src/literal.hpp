@@ -3,6 +3,7 @@
 // that the certifier can enclose and the exact predicates can read.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,5 +16,20 @@ std::string add_literals(std::string_view a, std::string_view b);
 
 // -a, written without a double sign.
 std::string negate_literal(std::string_view a);
+
+// A literal with a tolerance, "7/13 ± 0.001" or "7/13 +- 0.001": the
+// closed interval [value - tolerance, value + tolerance].
+struct ToleranceLiteral {
+  std::string value;      // "7/13", trimmed
+  std::string tolerance;  // "0.001", trimmed; a literal >= 0
+  std::string lower;      // value - tolerance, exact ("6987/13000")
+  std::string upper;      // value + tolerance, exact ("7013/13000")
+};
+
+// Splits a literal at its tolerance sign (U+00B1 '±', or ASCII "+-");
+// nullopt when there is none. Throws std::invalid_argument saying what is
+// wrong: a missing value or tolerance, more than one sign, a part that is
+// not a decimal or rational literal, a negative tolerance.
+std::optional<ToleranceLiteral> split_tolerance(std::string_view text);
 
 }  // namespace dexcube::scenarios

@@ -23,8 +23,10 @@ const char* version() { return DEXCUBE_VERSION; }
 nlohmann::json to_json(const Interval& x) { return nlohmann::json::array({x.inf(), x.sup()}); }
 
 double nearest_double(const Real& x) {
-  if (x.literal.find('/') == std::string::npos) {
-    std::string_view text = x.literal;
+  // A toleranced parameter is reported by its nominal value.
+  const std::string& literal = x.nominal.empty() ? x.literal : x.nominal;
+  if (literal.find('/') == std::string::npos) {
+    std::string_view text = literal;
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     double d = 0.0;
     const auto r = std::from_chars(text.data(), text.data() + text.size(), d);

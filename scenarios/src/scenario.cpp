@@ -295,7 +295,12 @@ const toml::array& read_array(const Reader& r, const toml::node& n, const std::s
   r.fail(key, "expected " + what + ", got " + type_name(n));
 }
 
-Real enclose_literal(const Reader& r, std::string literal, const std::string& key) {
+// Whether a value may carry a tolerance ("7/13 ± 0.001"): mechanism
+// lengths, radii and offsets may; a criterion, an accuracy, a region, a
+// direction (held to unit length) or a result to compare with may not.
+enum class Tolerance { Refused, Allowed };
+
+Real enclose_exact(const Reader& r, std::string literal, const std::string& key) {
   Real out;
   try {
     out.value = Interval::enclose(literal);
@@ -306,11 +311,40 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
   if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup())) {
     r.fail(key, "expected a finite number, got " + literal);
   }
+  out.nominal = literal;
   out.literal = std::move(literal);
   return out;
 }
 
-Real read_real(const Reader& r, const toml::node& n, const std::string& key) {
+Real enclose_literal(const Reader& r, std::string literal, const std::string& key,
+                     Tolerance tolerance = Tolerance::Refused) {
+  std::optional<ToleranceLiteral> parts;
+  try {
+    parts = split_tolerance(literal);
+  } catch (const std::invalid_argument& e) {
+    r.fail(key, std::string("expected VALUE ± TOLERANCE (a decimal or rational literal each, the tolerance >= 0): ") +
+                    e.what() + ", in \"" + literal + "\"");
+  }
+  if (!parts) return enclose_exact(r, std::move(literal), key);
+  if (tolerance == Tolerance::Refused) {
+    r.fail(key, "expected a number without a tolerance (only mechanism lengths, radii and leg offsets may carry "
+                "one), got \"" + literal + "\"");
+  }
+  // Enclosed from the exact ends value -+ tolerance, never from rounded
+  // doubles: one outward rounding per end.
+  (void)enclose_exact(r, parts->value, key);  // the value itself must be finite
+  const Real lower = enclose_exact(r, parts->lower, key);
+  const Real upper = enclose_exact(r, parts->upper, key);
+  Real out;
+  out.literal = std::move(literal);
+  out.value = Interval(lower.value.inf(), upper.value.sup());
+  out.nominal = parts->value;
+  out.tolerance = parts->tolerance;
+  return out;
+}
+
+Real read_real(const Reader& r, const toml::node& n, const std::string& key,
+               Tolerance tolerance = Tolerance::Refused) {
   if (const auto* i = n.as_integer()) return enclose_literal(r, std::to_string(i->get()), key);
   if (const auto* f = n.as_floating_point()) {
     if (!std::isfinite(f->get())) {
@@ -318,28 +352,30 @@ Real read_real(const Reader& r, const toml::node& n, const std::string& key) {
     }
     return enclose_literal(r, r.float_literal(*f), key);
   }
-  if (const auto* s = n.as_string()) return enclose_literal(r, std::string(trim(s->get())), key);
+  if (const auto* s = n.as_string()) return enclose_literal(r, std::string(trim(s->get())), key, tolerance);
   r.fail(key, std::string("expected a number or a string holding a decimal or rational "
                           "literal (\"3/26\"), got ") +
                   type_name(n));
 }
 
-std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key) {
+std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
+                             Tolerance tolerance = Tolerance::Refused) {
   const toml::array& a = read_array(r, n, key, "an array of numbers");
   std::vector<Real> out;
-  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_real(r, a[i], indexed(key, i)));
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_real(r, a[i], indexed(key, i), tolerance));
   return out;
 }
 
 // A fixed number of reals (a vector or a [min, max] pair).
 std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
-                             std::size_t count, const std::string& what) {
+                             std::size_t count, const std::string& what,
+                             Tolerance tolerance = Tolerance::Refused) {
   const toml::array& a = read_array(r, n, key, what);
   if (a.size() != count) {
     r.fail(key, "expected " + what + ", got " + std::to_string(a.size()) +
                     (a.size() == 1 ? " element" : " elements"));
   }
-  return read_reals(r, n, key);
+  return read_reals(r, n, key, tolerance);
 }
 
 void require_positive(const Reader& r, const Real& x, const std::string& key) {
@@ -375,6 +411,22 @@ bool bare_word(std::string_view v) {
   return std::all_of(v.begin(), v.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_+-./", c) != nullptr;
   });
+}
+
+// A literal with a tolerance, typed without quotes: 7/13 ± 0.001,
+// "7/13 +- 0.001" (the shell strips the quotes, the spaces stay).
+bool tolerance_word(std::string_view v) {
+  const bool sign = v.find("\u00b1") != std::string_view::npos || v.find("+-") != std::string_view::npos;
+  if (!sign) return false;
+  std::string rest;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v.substr(i, 2) == "\u00b1") {
+      ++i;
+    } else if (v[i] != ' ') {
+      rest += v[i];
+    }
+  }
+  return bare_word(rest);
 }
 
 struct Segment {
@@ -454,7 +506,7 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
   try {
     parsed = toml::parse(std::string_view(text), std::string_view(source));
   } catch (const toml::parse_error& e) {
-    if (!bare_word(ov.value)) {
+    if (!bare_word(ov.value) && !tolerance_word(ov.value)) {
       r.fail(ov.key, "cannot read '" + ov.value + "' as a TOML value (" +
                          one_line(e.description()) + "); quote strings: KEY='\"text\"'");
     }
@@ -486,7 +538,9 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
     const std::string k = join(key, name);
     const toml::node* v = t.get(name);
     if (v == nullptr) r.fail(k, std::string("missing; every leg needs a ") + name + " " + vec);
-    const std::vector<Real> xyz = read_reals(r, *v, k, 3, vec);
+    const std::vector<Real> xyz = read_reals(r, *v, k, 3, vec,
+                                             std::string_view(name) == "offset" ? Tolerance::Allowed
+                                                                                : Tolerance::Refused);
     Vec3<Real>& dst = std::string_view(name) == "direction" ? leg.direction : leg.offset;
     for (int i = 0; i < 3; ++i) dst[static_cast<std::size_t>(i)] = xyz[static_cast<std::size_t>(i)];
   }
@@ -502,7 +556,7 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
                "values such as \"3/5\"");
   }
   if (const toml::node* v = t.get("length")) {
-    leg.length = read_real(r, *v, join(key, "length"));
+    leg.length = read_real(r, *v, join(key, "length"), Tolerance::Allowed);
   } else if (default_length) {
     leg.length = *default_length;
   } else {
@@ -530,7 +584,9 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   if (const toml::node* v = t.get("name")) m.name = read_label(r, *v, "mechanism.name");
 
   auto optional_real = [&](const char* name) -> std::optional<Real> {
-    if (const toml::node* v = t.get(name)) return read_real(r, *v, join("mechanism", name));
+    if (const toml::node* v = t.get(name)) {
+      return read_real(r, *v, join("mechanism", name), Tolerance::Allowed);
+    }
     return std::nullopt;
   };
   m.leg_length = optional_real("leg_length");
@@ -684,19 +740,24 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
   }
   s.offsets = offsets != nullptr;
   const std::string key = s.offsets ? "sweep.offsets" : "sweep.values";
-  s.given = read_reals(r, s.offsets ? *offsets : *values, key);
+  // Values are the parameter itself, so they may carry a tolerance; offsets
+  // are exact.
+  s.given = read_reals(r, s.offsets ? *offsets : *values, key,
+                       s.offsets ? Tolerance::Refused : Tolerance::Allowed);
   if (s.given.empty()) r.fail(key, "expected at least one value");
   for (std::size_t i = 0; i < s.given.size(); ++i) {
     Real x = s.given[i];
     if (s.offsets) {
       // R' = R + lambda, kept exact so the point is still a literal.
+      // A toleranced parameter keeps its tolerance: R' = (R + lambda) ± t.
       std::string sum;
       try {
-        sum = add_literals(base->literal, s.given[i].literal);
+        sum = add_literals(base->nominal, s.given[i].literal);
       } catch (const std::invalid_argument& e) {
         r.fail(indexed(key, i), e.what());
       }
-      x = enclose_literal(r, sum, indexed(key, i));
+      if (base->has_tolerance()) sum += " \u00b1 " + base->tolerance;
+      x = enclose_literal(r, sum, indexed(key, i), Tolerance::Allowed);
       x.value = intersect(x.value, base->value + s.given[i].value);
     }
     if (s.parameter == "mechanism.platform_radius") {
@@ -743,14 +804,40 @@ std::optional<Reference> read_reference(const Reader& r, const toml::table& root
 
 // ---- the model ---------------------------------------------------------------
 
+bool any_tolerance(const MechanismParams& m) {
+  for (const auto* x : {&m.leg_length, &m.base_radius, &m.platform_radius}) {
+    if (*x && (*x)->has_tolerance()) return true;
+  }
+  for (const LegParams& leg : m.legs) {
+    if (leg.length.has_tolerance()) return true;
+    for (const Real& x : leg.offset) {
+      if (x.has_tolerance()) return true;
+    }
+  }
+  return false;
+}
+
+// The legs from the enclosures (a toleranced parameter is a wide interval),
+// the exact cylinders from the nominal literals: with a tolerance they
+// describe the nominal machine only (PkmSpec::exact_is_nominal).
 PkmSpec build_spec(const MechanismParams& m) {
-  if (m.preset == "orthoglide") return orthoglide_spec(m.leg_length->literal);
+  const bool nominal_only = any_tolerance(m);
+  if (m.preset == "orthoglide") {
+    PkmSpec spec = orthoglide_spec(m.leg_length->nominal);
+    spec.legs = orthoglide_spec(m.leg_length->value).legs;
+    spec.exact_is_nominal = nominal_only;
+    return spec;
+  }
   if (m.preset == "uranesx") {
-    return uranesx_spec(m.leg_length->literal, m.base_radius->literal, m.platform_radius->literal);
+    PkmSpec spec = uranesx_spec(m.leg_length->nominal, m.base_radius->nominal, m.platform_radius->nominal);
+    spec.legs = uranesx_spec(m.leg_length->value, m.base_radius->value, m.platform_radius->value).legs;
+    spec.exact_is_nominal = nominal_only;
+    return spec;
   }
   PkmSpec spec;
   spec.name = "custom";
   spec.has_exact = true;
+  spec.exact_is_nominal = nominal_only;
   for (std::size_t i = 0; i < 3; ++i) {
     const LegParams& leg = m.legs[i];
     LegSpec& out = spec.legs[i];
@@ -773,10 +860,10 @@ PkmSpec build_spec(const MechanismParams& m) {
     }
     ExactCylinder& cyl = spec.exact[i];
     cyl.axis = axis;
-    cyl.length = leg.length.literal;
+    cyl.length = leg.length.nominal;
     for (std::size_t k = 0; k < 3; ++k) {
       cyl.rational[k] =
-          static_cast<int>(k) == axis ? "0" : negate_literal(leg.offset[k].literal);
+          static_cast<int>(k) == axis ? "0" : negate_literal(leg.offset[k].nominal);
       cyl.sqrt3[k] = "0";
     }
   }
@@ -841,6 +928,9 @@ std::string canonical(const Reader& r, const toml::node& n) {
   } else if (const auto* str = n.as_string()) {
     literal = std::string(trim(str->get()));
     try {
+      if (const auto parts = split_tolerance(literal)) {
+        return add_literals(parts->value, "0") + " \u00b1 " + add_literals(parts->tolerance, "0");
+      }
       return add_literals(literal, "0");
     } catch (const std::invalid_argument&) {
       return "\"" + str->get() + "\"";
@@ -1048,6 +1138,49 @@ Scenario parse_scenario(std::string_view text, const std::string& file,
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   return parse_scenario(read_file(path), path, overrides);
+}
+
+std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& scenario) {
+  std::vector<std::pair<std::string, Real>> out;
+  const MechanismParams& m = scenario.mechanism;
+  const std::pair<const char*, const std::optional<Real>*> named[] = {
+      {"mechanism.leg_length", &m.leg_length},
+      {"mechanism.base_radius", &m.base_radius},
+      {"mechanism.platform_radius", &m.platform_radius}};
+  for (const auto& [key, x] : named) {
+    if (*x && (*x)->has_tolerance()) out.emplace_back(key, **x);
+  }
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const std::string leg = indexed("mechanism.leg", i);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (m.legs[i].offset[k].has_tolerance()) out.emplace_back(indexed(leg + ".offset", k), m.legs[i].offset[k]);
+    }
+    // A leg without its own length takes mechanism.leg_length, listed above.
+    if (m.legs[i].length.has_tolerance() && !(m.leg_length && m.leg_length->literal == m.legs[i].length.literal)) {
+      out.emplace_back(leg + ".length", m.legs[i].length);
+    }
+  }
+  return out;
+}
+
+Scenario nominal_scenario(const Scenario& scenario) {
+  if (toleranced_parameters(scenario).empty()) return scenario;
+  Scenario out = scenario;
+  const Reader r(scenario.file);
+  const auto nominal = [&r](Real& x, const std::string& key) {
+    if (x.has_tolerance()) x = enclose_exact(r, x.nominal, key);
+  };
+  MechanismParams& m = out.mechanism;
+  if (m.leg_length) nominal(*m.leg_length, "mechanism.leg_length");
+  if (m.base_radius) nominal(*m.base_radius, "mechanism.base_radius");
+  if (m.platform_radius) nominal(*m.platform_radius, "mechanism.platform_radius");
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const std::string leg = indexed("mechanism.leg", i);
+    nominal(m.legs[i].length, leg + ".length");
+    for (std::size_t k = 0; k < 3; ++k) nominal(m.legs[i].offset[k], indexed(leg + ".offset", k));
+  }
+  build_model(r, out, "mechanism");
+  return out;
 }
 
 Criteria solver_criteria(const Scenario& scenario) {

@@ -47,6 +47,9 @@ struct PkmSpec {
   // Present when every direction is a coordinate axis and every parameter
   // came from a decimal or rational literal.
   bool has_exact = false;
+  // The legs carry toleranced parameters (intervals wider than a literal's
+  // enclosure) and `exact` describes the nominal machine only.
+  bool exact_is_nominal = false;
   std::array<ExactCylinder, 3> exact;
 };
 
@@ -55,10 +58,19 @@ struct PkmSpec {
 // decimal or rational literal.
 PkmSpec orthoglide_spec(const std::string& leg_length);
 
+// The same from an enclosure, which may be a whole interval of leg
+// lengths (a tolerance): the legs only, has_exact false.
+PkmSpec orthoglide_spec(const Interval& leg_length);
+
 // The UraneSX: all e_i = z, base points at radius R and platform points at
 // radius r, at 0, 120 and 240 degrees with the first on +x (paper §2, §4.2).
 PkmSpec uranesx_spec(const std::string& leg_length, const std::string& big_r,
                      const std::string& small_r);
+
+// The same from enclosures, which may be whole intervals (tolerances): the
+// legs only, has_exact false. Each leg's offset encloses (r - R)(cos, sin)
+// for every R and r in theirs.
+PkmSpec uranesx_spec(const Interval& leg_length, const Interval& big_r, const Interval& small_r);
 
 // Builds the mechanism; throws std::invalid_argument naming the leg and
 // what is wrong (non-unit direction, L <= 0, branch not +-1, ...).

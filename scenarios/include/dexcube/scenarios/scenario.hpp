@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dexcube/box.hpp"
@@ -43,9 +44,17 @@ class ScenarioError : public std::runtime_error {
 
 // A real parameter: the literal as written (decimal or "p/q"; integers and
 // TOML floats are turned back into their decimal text) and its enclosure.
+// A mechanism length, radius or offset may carry a tolerance,
+// "7/13 ± 0.001" (or "7/13 +- 0.001"): then `value` encloses the whole
+// interval [7/13 - 0.001, 7/13 + 0.001], from its exact ends, `nominal` is
+// "7/13" and `tolerance` is "0.001".
 struct Real {
-  std::string literal;
-  Interval value;
+  std::string literal;    // as written, tolerance included
+  Interval value;         // encloses every value the literal stands for
+  std::string nominal;    // the value without its tolerance; == literal when there is none
+  std::string tolerance;  // empty: an exact parameter
+
+  bool has_tolerance() const { return !tolerance.empty(); }
 };
 
 // Encloses a literal the way the loader does; throws ScenarioError naming
@@ -153,6 +162,16 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 // The same from text already in memory; `file` names it in errors.
 Scenario parse_scenario(std::string_view text, const std::string& file,
                         const std::vector<Override>& overrides = {});
+
+// The parameters that carry a tolerance, as (key, value) in the order
+// docs/scenarios.md lists them: ("mechanism.base_radius", 7/13 ± 0.001),
+// ("mechanism.leg[1].offset[0]", ...). Empty for an exact machine.
+std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& scenario);
+
+// The nominal design: the same scenario with every tolerance set to 0
+// (each toleranced parameter replaced by its nominal literal) and the
+// model rebuilt. A scenario without tolerances is returned as it is.
+Scenario nominal_scenario(const Scenario& scenario);
 
 // The criterion as the solver takes it.
 Criteria solver_criteria(const Scenario& scenario);
