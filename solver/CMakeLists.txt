@@ -7,6 +7,7 @@ add_library(dexcube_solver
   src/pave.cpp
   src/prove_cube.cpp
   src/largest_cube.cpp
+  src/robust_cube.cpp
   src/sampling.cpp
 )
 add_library(dexcube::solver ALIAS dexcube_solver)

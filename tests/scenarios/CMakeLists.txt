@@ -3,6 +3,8 @@
 add_executable(scenarios_tests
   ${PROJECT_SOURCE_DIR}/tests/main.cpp
   scenario_test.cpp
+  tolerance_test.cpp
+  robust_cube_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
@@ -448,3 +450,57 @@ dexcube_cli_test(sweep_custom_leg_length JSON
   ARGS solve ${DATA}/custom-sweep.toml
   CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160
          rows.1.value_literal==1.2 rows.1.edge>0.7721 rows.1.edge<0.7735)
+
+# ---- tolerances (issue 13) ------------------------------------------------------
+# The echo keeps each literal as written, both spellings of the sign.
+dexcube_cli_test(check_tolerance_echo
+  STDOUT "  mechanism[.]base_radius = 7/13 ± 0[.]001\n  mechanism[.]leg_length = 1 [+]- 0[.]001\n"
+  ARGS check ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.001"
+       "--set" "mechanism.leg_length=1 +- 0.001")
+# The robust square of the UraneSX with 1e-4 on R, r and L: below the
+# nominal one (0.51848 < nominal edge < 0.51950), bounded by the nominal
+# machine's edge_upper, with the exact check run at the nominal machine.
+dexcube_cli_test(solve_uranesx_tolerance JSON
+  STDOUT "robust square: edge 0[.]5[0-9]+ certified for every machine within tolerance.*the tolerance costs 0[.]00"
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.0001"
+       "--set" "mechanism.platform_radius=3/26+-0.0001" "--set" "mechanism.leg_length=1 +- 0.0001"
+  CHECKS termination==converged "scenario.mechanism.base_radius==7/13 ± 0.0001"
+         tolerances.0.key==mechanism.leg_length tolerances.1.nominal==7/13 tolerances.2.tolerance==0.0001
+         nominal_edge>0.51848 nominal_edge<0.51950 nominal_edge_upper<0.52050
+         edge>0.5170 edge<0.5185 edge_upper<0.52050 tolerance_cost>0.0005 tolerance_cost_upper>0.0015
+         exact_cylinder_check.machine==nominal exact_cylinder_check.inside==ON nominal.termination==converged
+         robust.search_accuracy>0.001 robust.searched==ON)
+# 1e-3 on all three is too wide for the interval enclosures: no robust
+# square is claimed, and the summary says why.
+dexcube_cli_test(solve_uranesx_tolerance_too_wide JSON
+  STDOUT "robust: no square proven for every machine.*too wide for the interval enclosures"
+  ARGS solve ${SCN}/uranesx.toml --set mechanism.base_radius=7/13+-0.001
+       --set mechanism.platform_radius=3/26+-0.001 --set mechanism.leg_length=1+-0.001
+  CHECKS edge==0 robust.searched==OFF robust.termination==not_run nominal_edge>0.51848)
+# A verify cube proven for every machine within tolerance.
+dexcube_cli_test(verify_tolerance_inside JSON
+  ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.01"
+  CHECKS verdict==inside)
+# Where a tolerance means nothing, and bad forms: one line, exit 2, no result.
+dexcube_cli_test(tolerance_on_psi STATUS 2 NO_OUTPUT
+  STDERR "--set criteria[.]psi [(]criteria[.]psi[[]0[]][)]: expected a number without a tolerance"
+  ARGS solve ${SCN}/uranesx.toml "--set" "criteria.psi=['0.5 +- 0.01', 2]")
+dexcube_cli_test(tolerance_on_accuracy STATUS 2 NO_OUTPUT
+  STDERR "--set task[.]accuracy: expected a number without a tolerance"
+  ARGS solve ${SCN}/uranesx.toml "--set" "task.accuracy=1e-3+-1e-4")
+dexcube_cli_test(tolerance_negative STATUS 2 NO_OUTPUT
+  STDERR "--set mechanism[.]leg_length: expected VALUE ± TOLERANCE.*expected a tolerance >= 0, got -0[.]001"
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.leg_length=1 +- -0.001")
+dexcube_cli_test(tolerance_missing STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]base_radius: expected VALUE ± TOLERANCE.*missing the tolerance"
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ±")
+dexcube_cli_test(tolerance_two_signs STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]base_radius: expected VALUE ± TOLERANCE.*one tolerance sign"
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± +- 0.001")
+dexcube_cli_test(tolerance_certificate STATUS 2 NO_OUTPUT
+  STDERR "--certificate: a machine with tolerances [(]mechanism[.]leg_length = 1[+]-0[.]001[)] has no certificate"
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json)
+dexcube_cli_test(tolerance_sweep STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]base_radius: a sweep does not take tolerances yet"
+  ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001)

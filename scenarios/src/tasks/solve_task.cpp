@@ -9,6 +9,7 @@
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/models/exact_check.hpp"
+#include "dexcube/robust_cube.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "certificate.hpp"
@@ -40,7 +41,7 @@ double accuracy_of(const Scenario& s) {
   return s.task.accuracy->value.inf();
 }
 
-LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s) {
   LargestCubeOptions options;
   options.accuracy = accuracy_of(s);
   options.region = task_region(s);
@@ -50,6 +51,11 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   options.record_evidence = ctx.flags.certificate;
   if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
   options.stop = &interrupt_flag();
+  return options;
+}
+
+LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+  LargestCubeOptions options = search_options(ctx, s);
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, &label](const CubeProgress& p) {
@@ -89,12 +95,14 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
     nlohmann::json psi = nlohmann::json::array();
     for (const Interval& p : r.psi_range) psi.push_back(to_json(p));
     out["psi_range"] = psi;
-    // The second, exact check of the geometric workspace (CGAL).
+    // The second, exact check of the geometric workspace (CGAL). It reads
+    // the literals, so with a tolerance it checks the nominal machine.
     if (s.spec.has_exact) {
       const ExactCheckResult ex = exact_box_in_cylinders(s.spec, cube_box(r.center, r.edge / 2, dim), dim);
       out["exact_cylinder_check"] = {{"inside", ex.inside},
                                      {"min_clearance", ex.min_clearance},
-                                     {"corners_checked", ex.corners_checked}};
+                                     {"corners_checked", ex.corners_checked},
+                                     {"machine", s.spec.exact_is_nominal ? "nominal" : "this"}};
       if (!ex.inside) throw std::runtime_error("CGAL exact check: the certified cube leaves cylinder " +
                                                std::to_string(ex.failing_cylinder + 1));
     }
@@ -227,6 +235,114 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   return out;
 }
 
+std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& params) {
+  std::string out;
+  for (const auto& [key, x] : params) out += (out.empty() ? "" : ", ") + key + " = " + x.literal;
+  return out;
+}
+
+// A machine with tolerances: the largest cube inside W for every machine
+// within them (the search on the interval model), and the nominal design's
+// search, whose edge_upper bounds the robust cube too (docs/method.md §7).
+nlohmann::json run_robust_cube(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const auto params = toleranced_parameters(s);
+  if (ctx.flags.certificate) {
+    throw ScenarioError(s.file, "--certificate",
+                        "a machine with tolerances (" + tolerance_list(params) +
+                            ") has no certificate: dexcube-check replays one machine from its literals");
+  }
+  const Scenario nominal = nominal_scenario(s);
+  RobustCubeOptions options;
+  options.search = search_options(ctx, s);
+  // Without task.region each search takes its own machine's workspace
+  // bounds, so the nominal search is exactly the solve without tolerances.
+  if (s.task.region.empty()) options.search.region.reset();
+  ProgressLine progress(ctx.show_progress);
+  if (ctx.show_progress) {
+    options.progress = [&progress](RobustPhase phase, const CubeProgress& p) {
+      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]",
+                                to_string(phase), p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+    };
+  }
+  const RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
+  progress.clear();
+  const LargestCubeResult& r = rr.robust;
+  const LargestCubeResult& n = rr.nominal;
+  const char* shape = r.dimension == 2 ? "square" : "cube";
+  const std::string units = length_unit(s);
+  fmt::print(ctx.report, "dexcube solve: largest {} of {} for every machine within tolerance ({}), psi in [{}, {}], "
+             "local solver {}\n",
+             shape, machine_text(s), tolerance_list(params), s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+             to_string(ctx.flags.local));
+  if (rr.robust_searched) {
+    fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
+               rr.search_accuracy);
+    print_cube(ctx.report, s, r);
+  } else {
+    fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
+               "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
+               "its own); the robust search was skipped\n",
+               shape, accuracy_of(s) / 4);
+  }
+  fmt::print(ctx.report, "nominal (every tolerance 0):\n");
+  print_cube(ctx.report, nominal, n);
+  const bool robust_found = std::isfinite(r.center[0]);
+  const bool nominal_found = std::isfinite(n.center[0]);
+  fmt::print(ctx.report, "  robust {}: edge {:.6f}{} certified for every machine within tolerance; no {} with an "
+             "edge above {:.6f}{} is inside W for all of them ({})\n",
+             shape, r.edge, units, shape, rr.edge_upper, units,
+             rr.edge_upper == n.edge_upper ? "the nominal machine's bound" : "the robust search's own bound");
+  if (nominal_found) {
+    fmt::print(ctx.report, "  nominal edge {:.6f}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
+               "at most {:.6f}, nominal edge_upper - robust edge)\n",
+               n.edge, units, n.edge - r.edge, units, n.edge_upper - r.edge);
+    fmt::print(ctx.report, "  at the nominal centre the robust edge is {:.6f}{}\n", rr.center_edge, units);
+  }
+  if (s.spec.has_exact) {
+    fmt::print(ctx.report, "  exact cylinder check (CGAL): run at the nominal machine (the literals without their "
+               "tolerances)\n");
+  }
+
+  nlohmann::json out = result_header(s, "largest_cube");
+  const nlohmann::json fields = cube_json(s, r, ctx.flags.local);
+  for (const auto& [k, v] : fields.items()) out[k] = v;
+  // The best proven bound on the robust cube: the nominal machine's is one.
+  out["edge_upper"] = rr.edge_upper;
+  out["gap"] = rr.edge_upper - r.edge;
+  // The nominal search decides the bound's accuracy; the robust one has a
+  // budget of its own (robust.termination), and only a time limit or an
+  // interrupt that stopped it makes the run stop early.
+  out["termination"] = to_string(r.termination == Termination::TimeLimit || r.termination == Termination::Interrupted
+                                     ? r.termination
+                                     : n.termination);
+  nlohmann::json tolerances = nlohmann::json::array();
+  for (const auto& [key, x] : params) {
+    tolerances.push_back({{"key", key},
+                          {"literal", x.literal},
+                          {"nominal", x.nominal},
+                          {"tolerance", x.tolerance},
+                          {"enclosure", to_json(x.value)}});
+  }
+  out["tolerances"] = tolerances;
+  out["robust"] = {{"edge", r.edge},
+                   {"edge_upper", r.edge_upper},
+                   {"search_accuracy", rr.search_accuracy},
+                   {"center_edge", rr.center_edge},
+                   {"searched", rr.robust_searched},
+                   {"box_budget", rr.robust_budget},
+                   {"termination", rr.robust_searched ? to_string(r.termination) : "not_run"}};
+  out["nominal"] = cube_json(nominal, n, ctx.flags.local);
+  out["nominal_edge"] = n.edge;
+  out["nominal_edge_upper"] = n.edge_upper;
+  out["tolerance_cost"] = nominal_found && robust_found ? nlohmann::json(n.edge - r.edge) : nlohmann::json(nullptr);
+  out["tolerance_cost_upper"] = robust_found ? nlohmann::json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
+  add_reference(out, s, r.edge, rr.edge_upper);
+  if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
+  draw_figures(ctx, nullptr, cube_figure(r));
+  return out;
+}
+
 }  // namespace
 
 nlohmann::json run_largest_cube(const TaskContext& ctx) {
@@ -234,6 +350,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
     throw ScenarioError(ctx.scenario.file, "--certificate", "--method sampling proves nothing to certify");
   }
   if (ctx.flags.sampling) return run_sampling(ctx);
+  if (!toleranced_parameters(ctx.scenario).empty()) return run_robust_cube(ctx);
   const Scenario& s = ctx.scenario;
   const LargestCubeResult r = solve_certified(ctx, s, "solve: ");
   fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
@@ -266,6 +383,14 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     throw ScenarioError(s.file, "--certificate", "a sweep writes no certificate; certify one point with --set");
   }
   const std::vector<Scenario> points = sweep_points(s);
+  for (const Scenario& p : points) {
+    const auto params = toleranced_parameters(p);
+    if (!params.empty()) {
+      throw ScenarioError(s.file, params.front().first,
+                          "a sweep does not take tolerances yet (got " + params.front().second.literal +
+                              "); solve each point with --set " + s.sweep->parameter + "=VALUE");
+    }
+  }
   const SweepParams& sweep = *s.sweep;
   fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
              machine_text(s), sweep.parameter, points.size(), s.criteria.psi_min.literal,
