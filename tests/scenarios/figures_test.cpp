@@ -404,6 +404,7 @@ TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures
   CHECK(count(xs, "circle", "edges") == 3);
   CHECK(count(xs, "circle", "paper") == 2);
   CHECK(count(xs, "text", "legend") == 3);
+  CHECK(count(xs, "line", "legend") == 3);  // the bracket's symbol as drawn: a bar and two caps
 }
 
 TEST_CASE("VTK: one hexahedron per inner and boundary box plus the cube, shared corners once",

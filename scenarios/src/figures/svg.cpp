@@ -192,7 +192,10 @@ void Svg::legend(double x, double y, const std::vector<LegendEntry>& entries) {
         circle(x + 17, cy, 6, "fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.8\"");
         break;
       case LegendEntry::Symbol::Bar:
-        line(x + 17, cy - 7, x + 17, cy + 7, "stroke=\"" + c + "\" stroke-width=\"3\"");
+        // As the sweep draws its brackets: a bar with a cap at each end.
+        line(x + 17, cy - 7, x + 17, cy + 7, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 12, cy - 7, x + 22, cy - 7, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 12, cy + 7, x + 22, cy + 7, "stroke=\"" + c + "\" stroke-width=\"2\"");
         break;
     }
     text(x + 34, cy + 4, e.label);

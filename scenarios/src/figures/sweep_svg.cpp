@@ -32,8 +32,8 @@ std::string sweep_svg(const std::vector<SweepPointFigure>& points, const std::st
   if (!(y1 > y0)) y0 -= 0.5, y1 += 0.5;
   const double px = 0.08 * (x1 - x0), py = 0.1 * (y1 - y0);
   using S = LegendEntry::Symbol;
-  std::vector<LegendEntry> legend{{S::Marker, kEdgeColour, "certified edge (proven inside)"},
-                                  {S::Bar, kBarColour, "[edge, edge_upper] proven"}};
+  std::vector<LegendEntry> legend{{S::Marker, kEdgeColour, "edge (cube proven inside)"},
+                                  {S::Bar, kBarColour, "bracket [edge, edge_upper] (proven)"}};
   if (any_paper) legend.push_back({S::Ring, kPaperColour, "paper (Chablat et al. 2003)"});
   Frame f{90, 70, 560, 380, x0 - px, x1 + px, y0 - py, y1 + py};
   Svg svg(f.left + f.width + 50 + Svg::legend_width(legend), f.top + f.height + 70);
