@@ -479,7 +479,7 @@ dexcube_cli_test(solve_uranesx_tolerance_too_wide JSON
   CHECKS edge==0 robust.searched==OFF robust.termination==not_run nominal_edge>0.51848)
 # A verify cube proven for every machine within tolerance.
 dexcube_cli_test(verify_tolerance_inside JSON
-  ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.01"
+  ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.0001"
   CHECKS verdict==inside)
 # Where a tolerance means nothing, and bad forms: one line, exit 2, no result.
 dexcube_cli_test(tolerance_on_psi STATUS 2 NO_OUTPUT

@@ -163,7 +163,7 @@ TEST_CASE("a toleranced parameter is the interval between its exact ends", "[sce
   CHECK(encloses_closely(s.mechanism.leg_length->value, "0.5", "1.5", 1));
 }
 
-TEST_CASE("--set takes a tolerance, with or without quotes", "[scenario][tolerance][override]") {
+TEST_CASE("an override takes a tolerance, with or without quotes", "[scenario][tolerance][override]") {
   for (const char* value : {"7/13 \u00b1 0.001", "7/13 +- 0.001", "7/13+-0.001", "\"7/13 \u00b1 0.001\""}) {
     INFO(value);
     const Scenario s = parse_scenario(kUranesx, "test.toml",
