@@ -32,7 +32,7 @@ std::string sweep_svg(const std::vector<SweepPointFigure>& points, const std::st
   if (!(y1 > y0)) y0 -= 0.5, y1 += 0.5;
   const double px = 0.08 * (x1 - x0), py = 0.1 * (y1 - y0);
   using S = LegendEntry::Symbol;
-  std::vector<LegendEntry> legend{{S::Marker, kEdgeColour, "edge (cube proven inside)"},
+  std::vector<LegendEntry> legend{{S::Marker, kEdgeColour, "edge (proven inside)"},
                                   {S::Bar, kBarColour, "bracket [edge, edge_upper] (proven)"}};
   if (any_paper) legend.push_back({S::Ring, kPaperColour, "paper (Chablat et al. 2003)"});
   Frame f{90, 70, 560, 380, x0 - px, x1 + px, y0 - py, y1 + py};

@@ -343,6 +343,20 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   return out;
 }
 
+// The swept parameter in the paper's symbols: "λ (R′ = 7/13 + λ)" for
+// offsets, "R" for values; with the units when they are not normalized.
+std::string sweep_axis_label(const Scenario& s, const SweepParams& sweep) {
+  const MechanismParams& m = s.mechanism;
+  const bool leg = sweep.parameter == "mechanism.leg_length";
+  const bool base = sweep.parameter == "mechanism.base_radius";
+  const std::string symbol = leg ? "L" : base ? "R" : "r";
+  const std::optional<Real>& value = leg ? m.leg_length : base ? m.base_radius : m.platform_radius;
+  std::string label = symbol;
+  if (sweep.offsets && value) label = "\u03bb (" + symbol + "\u2032 = " + value->nominal + " + \u03bb)";
+  const std::string unit = length_unit(s);
+  return unit.empty() ? label : label + " [" + unit.substr(1) + "]";
+}
+
 }  // namespace
 
 nlohmann::json run_largest_cube(const TaskContext& ctx) {
@@ -468,7 +482,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     OutputFile file(ctx.flags.csv);
     file.commit_text(csv);
   }
-  draw_sweep_figure(ctx, plot, sweep.offsets ? sweep.parameter + " offset" : sweep.parameter);
+  draw_sweep_figure(ctx, plot, sweep_axis_label(s, sweep));
   return out;
 }
 
