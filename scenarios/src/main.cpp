@@ -228,9 +228,36 @@ void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFla
   }
 }
 
+// Refused before any work: an output that is the scenario file, and two
+// outputs that name the same file (through links, "a/../b" or a hard link).
+void check_distinct_outputs(const CommonOptions& common, const std::string& csv) {
+  const std::vector<std::pair<const char*, const std::string*>> named = {
+      {"--json", &common.json},       {"--certificate", &common.certificate}, {"--csv", &csv},
+      {"--svg", &common.figures.svg}, {"--vtk", &common.figures.vtk},        {"--obj", &common.figures.obj}};
+  const std::string input = file_identity(common.scenario);
+  std::vector<std::pair<const char*, std::string>> seen;
+  for (const auto& [flag, path] : named) {
+    if (path->empty() || *path == "-") continue;
+    const std::string id = file_identity(*path);
+    if (id.empty()) continue;
+    if (id == input) {
+      throw UsageError(std::string(flag) + " " + *path + ": is the scenario file " + common.scenario +
+                       "; refusing to overwrite the input");
+    }
+    for (const auto& [other, other_id] : seen) {
+      if (other_id == id) {
+        throw UsageError(std::string(flag) + " " + *path + ": names the same file as " + other +
+                         "; give each output its own file");
+      }
+    }
+    seen.emplace_back(flag, id);
+  }
+}
+
 int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFunction task,
         const TaskFlags& flags, const CLI::App* solve) {
   const bool by_kind = solve != nullptr;
+  check_distinct_outputs(common, flags.csv);
   std::vector<Override> all = overrides(common);
   all.insert(all.end(), extra.begin(), extra.end());
   const Scenario scenario = load_scenario(common.scenario, all);
@@ -261,25 +288,17 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                      see_help("solve"));
   }
 
-  std::optional<OutputFile> output;
-  if (!common.json.empty()) {
-    try {
-      output.emplace(common.json);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
-  }
-  std::optional<OutputFile> certificate_file;
-  if (!common.certificate.empty()) {
-    if (common.certificate == "-") throw UsageError("--certificate: needs a file name");
-    try {
-      certificate_file.emplace(common.certificate);
-    } catch (const std::runtime_error& e) {
-      throw UsageError(e.what());
-    }
-  }
+  std::optional<OutputFile> output, certificate_file, csv_file;
   std::optional<figures::FigureFiles> figure_files;
+  if (!common.certificate.empty() && common.certificate == "-") {
+    throw UsageError("--certificate: needs a file name");
+  }
+  if (!flags.csv.empty() && flags.csv == "-") throw UsageError("--csv: needs a file name");
+  // Every output is checked (and its temporary file made) before the run.
   try {
+    if (!common.json.empty()) output.emplace(common.json, "--json");
+    if (!common.certificate.empty()) certificate_file.emplace(common.certificate, "--certificate");
+    if (!flags.csv.empty()) csv_file.emplace(flags.csv, "--csv");
     figure_files.emplace(common.figures);
   } catch (const std::runtime_error& e) {
     throw UsageError(e.what());
@@ -288,22 +307,37 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
   task_flags.certificate = certificate_file.has_value();
   nlohmann::json certificate;
+  std::string csv;
   const bool progress = ::isatty(STDERR_FILENO) == 1 && !common.quiet;
   // A long search stops at the first Ctrl-C and writes what it proved.
   if (task != run_verify && task != run_eval && !flags.sampling) catch_interrupts(progress);
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout, progress, task_flags,
-                        &*figure_files, certificate_file ? &certificate : nullptr};
+                        &*figure_files, certificate_file ? &certificate : nullptr, csv_file ? &csv : nullptr};
   const nlohmann::json result = task(ctx);
   std::fflush(ctx.report);
-  // Figures first: a figure the task could not draw fails the run before
-  // any file appears.
-  figure_files->commit();
+  // Every output is written to its temporary file first (a figure the task
+  // could not draw fails the run before any file appears), then the
+  // devices and standard output are written, then the files renamed into
+  // place: a failure leaves none of them behind.
+  figure_files->stage();
+  std::vector<OutputFile*> outputs = figure_files->outputs();
   if (certificate_file) {
     if (certificate.is_null()) throw std::runtime_error("--certificate: this task wrote no certificate");
     // Compact: a certificate may hold a million boxes.
-    certificate_file->commit_text(certificate.dump() + "\n");
+    certificate_file->stage(certificate.dump() + "\n");
+    outputs.push_back(&*certificate_file);
   }
-  if (output) output->commit(result);
+  if (csv_file) {
+    csv_file->stage(csv);
+    outputs.push_back(&*csv_file);
+  }
+  if (output) {
+    output->stage(result.dump(2) + "\n");
+    outputs.push_back(&*output);
+  }
+  std::stable_sort(outputs.begin(), outputs.end(),
+                   [](const OutputFile* a, const OutputFile* b) { return a->publish_order() < b->publish_order(); });
+  for (OutputFile* f : outputs) f->publish();
   return exit_status(result);
 }
 
@@ -328,12 +362,16 @@ void echo(std::FILE* out, const nlohmann::json& v, const std::string& key) {
 }
 
 int check(const CommonOptions& common) {
+  check_distinct_outputs(common, "");
+  std::optional<OutputFile> file;
+  try {
+    if (!common.json.empty()) file.emplace(common.json, "--json");
+  } catch (const std::runtime_error& e) {
+    throw UsageError(e.what());
+  }
   const Scenario s = load_scenario(common.scenario, overrides(common));
   nlohmann::json out = result_header(s, "check");
-  if (!common.json.empty()) {
-    OutputFile file(common.json);
-    file.commit(out);
-  }
+  if (file) file->commit(out);
   std::FILE* report = common.json == "-" ? stderr : stdout;
   std::fprintf(report, "%s: %s, task %s: ok\n", s.file.c_str(), machine_text(s).c_str(), to_string(s.task.kind));
   nlohmann::json parsed = scenario_json(s);

@@ -1,16 +1,20 @@
 #include "dexcube/scenarios/output.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <utility>
 
 #ifndef DEXCUBE_VERSION
 #define DEXCUBE_VERSION "unknown"
@@ -195,17 +199,119 @@ json result_header(const Scenario& s, std::string_view task) {
           {"scenario", scenario_json(s)}};
 }
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
-  if (path_.empty()) throw std::runtime_error("--json: empty file name");
+namespace {
+
+namespace fs = std::filesystem;
+
+// The path a symbolic link at `path` leads to (relative targets resolved
+// against the link's directory), or `path` when it is none; a chain is
+// followed up to 40 links, as the kernel does.
+fs::path through_links(fs::path path) {
+  std::error_code ec;
+  for (int i = 0; i < 40 && fs::is_symlink(fs::symlink_status(path, ec)); ++i) {
+    const fs::path to = fs::read_symlink(path, ec);
+    if (ec) break;
+    path = to.is_absolute() ? to : path.parent_path() / to;
+  }
+  return path;
+}
+
+fs::path resolved(const std::string& path) {
+  std::error_code ec;
+  fs::path p = fs::absolute(fs::path(path), ec);
+  if (ec) p = fs::path(path);
+  p = through_links(p);
+  const fs::path w = fs::weakly_canonical(p, ec);
+  return ec ? p.lexically_normal() : w;
+}
+
+// A ".NAME.dexcube-tmp.PID" file whose process is gone: a run killed by
+// SIGKILL left it.
+void remove_stale_temps(const fs::path& dir, const std::string& prefix) {
+  std::error_code ec;
+  fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec);
+  if (ec) return;
+  for (const fs::directory_entry& e : it) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    long pid = 0;
+    const char* first = name.data() + prefix.size();
+    const char* last = name.data() + name.size();
+    const auto r = std::from_chars(first, last, pid);
+    if (r.ec != std::errc() || r.ptr != last || pid <= 0) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) ::unlink(e.path().c_str());
+  }
+}
+
+}  // namespace
+
+std::string file_identity(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    // Two writes to one terminal or pipe destroy nothing.
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return "";
+    return "dev:" + std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino);
+  }
+  return "path:" + resolved(path).string();
+}
+
+OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(path)), flag_(std::move(flag)) {
+  if (path_.empty()) throw std::runtime_error(flag_ + ": empty file name");
   if (to_stdout()) return;
-  temp_ = path_ + ".tmp.XXXXXX";
-  if (temp_.size() >= sizeof g_temp_path[0]) throw std::runtime_error(path_ + ": path too long");
+  const std::string named = flag_ + " " + path_;
+  // The process's own standard output or error, whatever it is (a file
+  // the shell opened, a pipe, a terminal): written through its descriptor,
+  // after what is already there, never replaced or reopened at offset 0.
+  static const std::pair<const char*, int> kOwn[] = {{"/dev/stdout", 1}, {"/dev/fd/1", 1}, {"/proc/self/fd/1", 1},
+                                                     {"/dev/stderr", 2}, {"/dev/fd/2", 2}, {"/proc/self/fd/2", 2}};
+  for (const auto& [name, fd] : kOwn) {
+    if (path_ == name) {
+      direct_ = true;
+      direct_fd_ = fd;
+      return;
+    }
+  }
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw std::runtime_error(named + ": is a directory; expected a file name");
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) {
+      // Written directly at commit (opening a FIFO now could block).
+      if (::access(path_.c_str(), W_OK) != 0) io_error(named, "cannot write");
+      direct_ = true;
+      return;
+    }
+    if (!S_ISREG(st.st_mode)) {
+      throw std::runtime_error(named + ": not a regular file, character device or FIFO; refused");
+    }
+  } else if (errno != ENOENT) {
+    io_error(named, "cannot write");
+  }
+  const fs::path target = resolved(path_);
+  target_ = target.string();
+  const fs::path dir = target.parent_path();
+  const std::string prefix = "." + target.filename().string() + ".dexcube-tmp.";
+  remove_stale_temps(dir, prefix);
+  temp_ = (dir / (prefix + std::to_string(::getpid()))).string();
+  if (temp_.size() >= sizeof g_temp_path[0]) throw std::runtime_error(named + ": path too long");
   for (int i = 0; i < kTempSlots && slot_ < 0; ++i) {
     if (g_temp_path[i][0] == '\0') slot_ = i;
   }
-  if (slot_ < 0) throw std::runtime_error(path_ + ": too many output files");
-  fd_ = ::mkstemp(temp_.data());
-  if (fd_ < 0) io_error(path_, "cannot create the result file");
+  if (slot_ < 0) throw std::runtime_error(named + ": too many output files");
+  // The mode a new file gets from the umask, as the shell's > would.
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd_ < 0 && errno == EEXIST) {
+    // Left by an earlier process with this process's id (this one never
+    // has two outputs of one name): stale.
+    ::unlink(temp_.c_str());
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  }
+  if (fd_ < 0) {
+    const int err = errno;
+    const std::string where = dir.empty() ? std::string(".") : dir.string();
+    temp_.clear();
+    errno = err;
+    io_error(named, "cannot create the result file in " + where);
+  }
   std::strcpy(g_temp_path[slot_], temp_.c_str());
   install_handlers();
 }
@@ -221,27 +327,64 @@ OutputFile::~OutputFile() {
 void OutputFile::commit(const nlohmann::json& result) { commit_text(result.dump(2) + "\n"); }
 
 void OutputFile::commit_text(std::string_view text) {
-  if (to_stdout()) {
-    std::cout << text << std::flush;
-    if (!std::cout) throw std::runtime_error("--json -: cannot write to standard output");
-    return;
-  }
+  stage(text);
+  publish();
+}
+
+namespace {
+
+void write_all(int fd, std::string_view text, const std::string& named) {
   std::size_t done = 0;
   while (done < text.size()) {
-    const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) io_error(temp_, "cannot write");
+    if (n <= 0) io_error(named, "cannot write");
     done += static_cast<std::size_t>(n);
   }
-  // mkstemp makes the file 0600; a result is an ordinary file.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd_, 0666 & ~mask);
-  if (::fsync(fd_) != 0) io_error(temp_, "cannot write");
+}
+
+}  // namespace
+
+void OutputFile::stage(std::string_view text) {
+  staged_ = true;
+  if (to_stdout() || direct_) {
+    pending_ = std::string(text);
+    return;
+  }
+  const std::string named = flag_ + " " + path_;
+  write_all(fd_, text, named);
+  if (::fsync(fd_) != 0) io_error(named, "cannot write");
   const int fd = fd_;
   fd_ = -1;
-  if (::close(fd) != 0) io_error(temp_, "cannot write");
-  if (std::rename(temp_.c_str(), path_.c_str()) != 0) io_error(path_, "cannot rename the result into place");
+  if (::close(fd) != 0) io_error(named, "cannot write");
+}
+
+void OutputFile::publish() {
+  if (!staged_) throw std::logic_error("OutputFile::publish before stage");
+  const std::string named = flag_ + " " + path_;
+  if (to_stdout()) {
+    std::cout << pending_ << std::flush;
+    if (!std::cout) throw std::runtime_error(flag_ + " -: cannot write to standard output");
+    return;
+  }
+  if (direct_ && direct_fd_ >= 0) {
+    std::fflush(direct_fd_ == 1 ? stdout : stderr);
+    write_all(direct_fd_, pending_, named);
+    return;
+  }
+  if (direct_) {
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) io_error(named, "cannot open");
+    try {
+      write_all(fd, pending_, named);
+    } catch (...) {
+      ::close(fd);
+      throw;
+    }
+    if (::close(fd) != 0) io_error(named, "cannot write");
+    return;
+  }
+  if (std::rename(temp_.c_str(), target_.c_str()) != 0) io_error(named, "cannot rename the result into place");
   temp_.clear();
   g_temp_path[slot_][0] = '\0';
 }

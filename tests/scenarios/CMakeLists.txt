@@ -412,6 +412,12 @@ dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set 
 # while the first is being honoured.
 dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)
 
+# Outputs never destroy what a path names, and are checked before the run
+# (issue 14): links, devices, one file named twice, the input, directories.
+add_test(NAME cli/outputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${DEXCUBE_CLI_DIR}/outputs ${SCN} -- $<TARGET_FILE:dexcube>)
+set_tests_properties(cli/outputs PROPERTIES LABELS cli TIMEOUT 120)
+
 # On a terminal the progress line is drawn and cleared; --quiet silences it.
 foreach(mode loud quiet)
   set(quiet_flag "")

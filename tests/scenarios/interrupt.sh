@@ -11,7 +11,8 @@ set -u
 signal=$1 count=$2 delay=$3 json=$4
 shift 5
 command="$*"
-rm -f "$json" "$json".tmp.*
+temps() { ls "$(dirname "$json")/.$(basename "$json").dexcube-tmp."* "$json".tmp.* 2>/dev/null; }
+rm -f "$json" $(temps)
 # Job control: a background job of a script ignores SIGINT otherwise.
 set -m
 "$@" --json "$json" >"$json.out" 2>"$json.err" &
@@ -39,7 +40,7 @@ else
   number=$(kill -l "$signal")
   [ "$status" -eq $((128 + number)) ] || fail "expected death by $signal after two"
   [ ! -e "$json" ] || fail "a killed run left $json"
-  ! ls "$json".tmp.* >/dev/null 2>&1 || fail "a killed run left a temporary file"
+  [ -z "$(temps)" ] || fail "a killed run left a temporary file: $(temps)"
 fi
 rm -f "$json" "$json.out" "$json.err"
 echo "interrupt.sh: ok ($signal x$count, status $status)"

@@ -19,11 +19,7 @@ FigureFiles::FigureFiles(const FigurePaths& paths) {
     if (p[i]->empty()) continue;
     const char* flag = flag_name(static_cast<FigureFormat>(i));
     if (*p[i] == "-") throw std::runtime_error(std::string(flag) + ": a figure needs a file name, not -");
-    try {
-      files_[i].emplace(*p[i]);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(std::string(flag) + " " + e.what());
-    }
+    files_[i].emplace(*p[i], flag);
   }
 }
 
@@ -38,7 +34,7 @@ void FigureFiles::set(FigureFormat f, std::string text) {
   if (wants(f)) texts_[index(f)] = std::move(text);
 }
 
-void FigureFiles::commit() {
+void FigureFiles::stage() {
   for (std::size_t i = 0; i < 3; ++i) {
     if (files_[i] && !texts_[i]) {
       throw std::runtime_error(std::string(flag_name(static_cast<FigureFormat>(i))) +
@@ -46,8 +42,16 @@ void FigureFiles::commit() {
     }
   }
   for (std::size_t i = 0; i < 3; ++i) {
-    if (files_[i]) files_[i]->commit_text(*texts_[i]);
+    if (files_[i]) files_[i]->stage(*texts_[i]);
   }
+}
+
+std::vector<OutputFile*> FigureFiles::outputs() {
+  std::vector<OutputFile*> out;
+  for (auto& f : files_) {
+    if (f) out.push_back(&*f);
+  }
+  return out;
 }
 
 }  // namespace dexcube::scenarios::figures

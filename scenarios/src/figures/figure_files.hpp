@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dexcube/scenarios/output.hpp"
 
@@ -29,9 +30,12 @@ class FigureFiles {
   bool wants(FigureFormat f) const { return files_[index(f)].has_value(); }
   bool any() const;
   void set(FigureFormat f, std::string text);
-  // Renames every figure into place; throws std::runtime_error, before
-  // writing any, when one that was asked for was not drawn.
-  void commit();
+  // Writes every figure's temporary file (OutputFile::stage); throws
+  // std::runtime_error, before writing any, when one that was asked for
+  // was not drawn.
+  void stage();
+  // The figures' files, to publish once every output is staged.
+  std::vector<OutputFile*> outputs();
 
  private:
   static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }

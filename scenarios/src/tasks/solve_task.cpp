@@ -339,10 +339,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
   out["rows"] = rows;
-  if (!ctx.flags.csv.empty()) {
-    OutputFile file(ctx.flags.csv);
-    file.commit_text(csv);
-  }
+  if (ctx.csv != nullptr) *ctx.csv = csv;
   draw_sweep_figure(ctx, plot, sweep.offsets ? sweep.parameter + " offset" : sweep.parameter);
   return out;
 }

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cstdio>
 
 #include <string>
@@ -45,6 +46,12 @@ struct TaskContext {
   // Where the task puts its certificate when flags.certificate is set
   // (tasks/certificate.hpp); written by the command only on success.
   nlohmann::json* certificate = nullptr;
+  // Where a sweep puts its --csv table; written by the command only on
+  // success (null without --csv).
+  std::string* csv = nullptr;
+  // When the task started: what task.time_limit counts from for the work
+  // after the main search (the figure paving).
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 };
 
 // Throws ScenarioError for a scenario the task cannot use, and any other

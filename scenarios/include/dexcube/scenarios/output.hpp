@@ -53,31 +53,63 @@ nlohmann::json result_header(const Scenario& scenario, std::string_view task);
 void catch_interrupts(bool progress_line);
 const std::atomic<bool>& interrupt_flag();
 
-// Where --json writes. The path "-" is standard output; any other path
-// gets a temporary file beside it at construction (so an unwritable
-// directory fails before a long run), and commit() renames it into place.
-// Destroyed without commit(), it removes the temporary file, and a signal
+// Where --json (and --certificate, --csv, --svg, --vtk, --obj) write. The
+// path "-" is standard output. Any other path is checked at construction,
+// before the run: a directory, a missing or unwritable directory, a block
+// device or a socket is refused (std::runtime_error naming the flag). A
+// regular file (or a path not there yet) gets a temporary file beside it,
+// ".NAME.dexcube-tmp.PID" in the same directory, that commit renames into
+// place; a symbolic link is followed, so the result replaces its target
+// and the link stays. A character device or a FIFO (/dev/stdout, /dev/null,
+// a pipe) is written directly at commit, never replaced; /dev/stdout and
+// /dev/stderr (and /dev/fd/1, /proc/self/fd/1, ...) are written through
+// the process's own descriptor, after what it already holds.
+// Destroyed without commit, it removes the temporary file, and a signal
 // that kills the process (SIGINT, SIGTERM, SIGHUP; see catch_interrupts)
-// removes it too: a failed run leaves no result file behind.
+// removes it too: a failed run leaves no result file behind. A run killed
+// with SIGKILL may leave a ".NAME.dexcube-tmp.PID" file, which any later run
+// writing NAME removes when process PID is gone.
 class OutputFile {
  public:
-  explicit OutputFile(std::string path);  // throws std::runtime_error
+  explicit OutputFile(std::string path, std::string flag = "--json");  // throws std::runtime_error
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
 
   bool to_stdout() const { return path_ == "-"; }
+  const std::string& path() const { return path_; }
+  const std::string& flag() const { return flag_; }
   // Writes the JSON (indented, full double precision) and renames the file
   // into place; throws std::runtime_error on any I/O failure.
   void commit(const nlohmann::json& result);
   // The same for any text (the figures), written as it is.
   void commit_text(std::string_view text);
+  // commit_text in two steps, so that several outputs appear together or
+  // not at all: stage writes the temporary file (and syncs it), or keeps
+  // the text for a device; publish renames it into place, or writes the
+  // device. publish_order() is 0 for a device or standard output (written
+  // first: the writes that can still fail), 1 for a rename.
+  void stage(std::string_view text);
+  void publish();
+  int publish_order() const { return direct_ || to_stdout() ? 0 : 1; }
 
  private:
   std::string path_;
+  std::string flag_;
+  std::string target_;   // the regular file the rename replaces (a link's target)
   std::string temp_;
+  std::string pending_;  // staged text for a device or standard output
+  bool direct_ = false;  // a character device or FIFO: written directly
+  int direct_fd_ = -1;   // /dev/stdout or /dev/stderr: through descriptor 1 or 2
+  bool staged_ = false;
   int fd_ = -1;
   int slot_ = -1;  // which signal-cleanup slot holds temp_
 };
+
+// What names the same file as `path` for any other path: "dev:inode" of
+// the file it reaches (through symbolic links) when there is one, else
+// its absolute path with the symbolic links of its directories resolved;
+// "" for a character device or FIFO, which any number of outputs may share.
+std::string file_identity(const std::string& path);
 
 }  // namespace dexcube::scenarios
