@@ -192,12 +192,16 @@ constexpr int kLimitStatus = 3;
 bool stopped_by_limit(const nlohmann::json& result) {
   const auto t = result.find("termination");
   return t != result.end() && t->is_string() &&
-         (*t == "time_limit" || *t == "box_limit" || *t == "interrupted");
+         (*t == "time_limit" || *t == "box_limit" || *t == "memory_limit" || *t == "interrupted");
 }
 
 int exit_status(const nlohmann::json& result) {
   const std::string task = result.value("task", "");
-  if (task == "largest_cube" || task == "pave") return stopped_by_limit(result) ? kLimitStatus : 0;
+  if (task == "largest_cube" || task == "pave") {
+    const auto figure = result.find("figure_paving");
+    if (figure != result.end() && stopped_by_limit(*figure)) return kLimitStatus;
+    return stopped_by_limit(result) ? kLimitStatus : 0;
+  }
   if (task == "sweep") {
     for (const nlohmann::json& row : result["rows"]) {
       if (stopped_by_limit(row)) return kLimitStatus;

@@ -101,6 +101,7 @@ json task_json(const TaskParams& t) {
     out["region"] = rows;
   }
   if (t.max_boxes) out["max_boxes"] = *t.max_boxes;
+  if (t.max_memory) out["max_memory"] = *t.max_memory;
   if (!t.center.empty()) out["center"] = literals(t.center);
   if (t.edge) out["edge"] = t.edge->literal;
   return out;

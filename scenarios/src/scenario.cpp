@@ -1,5 +1,9 @@
 #include "dexcube/scenarios/scenario.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -53,7 +57,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
-      {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "center", "edge", "peel",
+      {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
                 "refresh_final", "forecast"}},
       {"sweep", {"parameter", "values", "offsets", "paper", "paper_centers"}},
       {"reference", {"edge", "center"}},
@@ -635,6 +639,14 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
     if (n <= 0) r.fail("task.max_boxes", "expected an integer > 0, got " + std::to_string(n));
     task.max_boxes = static_cast<std::size_t>(n);
   }
+  if (const toml::node* v = t.get("max_memory")) {
+    const std::int64_t n = read_integer(r, *v, "task.max_memory");
+    constexpr std::int64_t kMin = std::int64_t{1} << 20;
+    if (n < kMin) {
+      r.fail("task.max_memory", "expected a number of bytes >= 1048576 (1 MiB), got " + std::to_string(n));
+    }
+    task.max_memory = static_cast<std::size_t>(n);
+  }
   if (const toml::node* v = t.get("peel")) {
     const std::int64_t n = read_integer(r, *v, "task.peel");
     if (n < 0 || n > 8) r.fail("task.peel", "expected an integer from 0 to 8, got " + std::to_string(n));
@@ -1052,6 +1064,13 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
 
 Criteria solver_criteria(const Scenario& scenario) {
   return Criteria{scenario.criteria.psi_min.value, scenario.criteria.psi_max.value};
+}
+
+std::size_t max_memory_of(const Scenario& scenario) {
+  if (scenario.task.max_memory) return *scenario.task.max_memory;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page <= 0) return std::size_t{4} << 30;
+  return static_cast<std::size_t>(pages) / 2 * static_cast<std::size_t>(page);
 }
 
 Box task_region(const Scenario& scenario) {

@@ -117,6 +117,20 @@ struct Pieces {
   static Kind kind(Verdict v) { return v == Verdict::Inside ? kInner : v == Verdict::Outside ? kOuter : kBoundary; }
 
   std::size_t size(Kind k) const { return end[k] - begin[k]; }
+  // Boxes written so far (the ranges may still be open).
+  std::size_t stored() const {
+    std::size_t n = 0;
+    for (int k = 0; k < 4; ++k) n += journal->boxes[k].size() - begin[k];
+    return n;
+  }
+  // Forgets what this part wrote (it is the last writer of its journal).
+  void discard() {
+    for (int k = 0; k < 4; ++k) {
+      BoxStore& b = journal->boxes[k];
+      b.erase(b.begin() + static_cast<std::ptrdiff_t>(begin[k]), b.end());
+    }
+    *this = Pieces(*journal);
+  }
   const Box* data(Kind k) const { return journal->boxes[k].data() + begin[k]; }
 
   // Closes the ranges and sums the volumes (outward rounded, in the order
@@ -160,16 +174,16 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
   out.add_boundary(rest);
 }
 
-// Shared by the workers: limits and progress.
+// Shared by the workers: the time limit, the stop flag and progress. (The
+// box and memory limits are PartLimits', decided per frontier part.)
 class Budget {
  public:
   Budget(const PaveOptions& options, Clock::time_point t0) : options_(options), t0_(t0) {}
 
-  // Counts n verifications; false once a limit is reached (then for good).
+  // Counts n verifications; false once stopped (then for good).
   bool spend(std::size_t n) {
-    const std::size_t total = spent_.fetch_add(n, std::memory_order_relaxed) + n;
+    spent_.fetch_add(n, std::memory_order_relaxed);
     if (stopped_.load(std::memory_order_relaxed)) return false;
-    if (total >= options_.max_boxes) return stop(Termination::BoxLimit);
     if (options_.time_limit > 0.0 && seconds_since(t0_) > options_.time_limit) {
       return stop(Termination::TimeLimit);
     }
@@ -177,6 +191,15 @@ class Budget {
       return stop(Termination::Interrupted);
     }
     return true;
+  }
+
+  bool stop(Termination why) {
+    std::lock_guard lock(stop_mutex_);
+    if (!stopped_.load()) {
+      reason_ = why;
+      stopped_.store(true);
+    }
+    return false;
   }
 
   bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
@@ -201,15 +224,6 @@ class Budget {
   }
 
  private:
-  bool stop(Termination why) {
-    std::lock_guard lock(stop_mutex_);
-    if (!stopped_.load()) {
-      reason_ = why;
-      stopped_.store(true);
-    }
-    return false;
-  }
-
   const PaveOptions& options_;
   Clock::time_point t0_;
   std::atomic<std::size_t> spent_{0};
@@ -220,6 +234,79 @@ class Budget {
   std::atomic<double> inner_{0.0}, boundary_{0.0};
   std::mutex report_mutex_;
 };
+
+// Which limit `verifications` and `stored` boxes exceed: MemoryLimit,
+// BoxLimit, or Converged for none.
+Termination over_limit(const PaveOptions& options, std::size_t verifications, std::size_t stored) {
+  if (options.max_memory > 0 && stored > options.max_memory / kPaveBytesPerBox) return Termination::MemoryLimit;
+  if (verifications > options.max_boxes) return Termination::BoxLimit;
+  return Termination::Converged;
+}
+
+// The box and memory limits after the breadth-first head, decided so that
+// the boxes do not depend on the thread count: the frontier parts are kept
+// whole, in the frontier's order, while the head and the parts so far fit
+// both limits; the first part that does not fit (the cut) and every later
+// one are left as one unfinished box each. Which part is the cut depends
+// only on each part's own counts, never on which thread ran it when: a
+// part stops early when its counts alone (with the head's) exceed a limit,
+// checked every kCheckEvery of its verifications, or when it lies past a
+// cut already found (its work is thrown away then).
+class PartLimits {
+ public:
+  PartLimits(const PaveOptions& options, std::size_t parts, std::size_t head_verifications,
+             std::size_t head_stored)
+      : options_(options), head_v_(head_verifications), head_s_(head_stored), v_(parts), s_(parts),
+        why_(parts, Termination::Converged), done_(parts, 0), cut_(parts), cut_at_(parts) {}
+
+  // Whether part i may go on with these counts so far; `why` says which
+  // limit its own counts exceed.
+  bool keep_going(std::size_t i, std::size_t verifications, std::size_t stored, Termination& why) const {
+    why = over_limit(options_, head_v_ + verifications, head_s_ + stored);
+    return why == Termination::Converged && i < cut_.load(std::memory_order_relaxed);
+  }
+
+  // Part i is done: whole (why Converged), or stopped by its own counts.
+  void finished(std::size_t i, std::size_t verifications, std::size_t stored, Termination why) {
+    std::lock_guard lock(mutex_);
+    v_[i] = verifications;
+    s_[i] = stored;
+    why_[i] = why;
+    done_[i] = 1;
+    while (prefix_ < cut_at_ && done_[prefix_]) {
+      const std::size_t j = prefix_;
+      total_v_ += v_[j];
+      total_s_ += s_[j];
+      Termination over = why_[j];
+      if (over == Termination::Converged) over = over_limit(options_, head_v_ + total_v_, head_s_ + total_s_);
+      if (over != Termination::Converged) {
+        cut_at_ = j;
+        reason_ = over;
+        cut_.store(j, std::memory_order_relaxed);
+        break;
+      }
+      ++prefix_;
+    }
+  }
+
+  // The first part not kept (the part count when all are), and why.
+  std::size_t cut() const { return cut_at_; }
+  Termination reason() const { return reason_; }
+
+ private:
+  const PaveOptions& options_;
+  std::size_t head_v_, head_s_;
+  std::vector<std::size_t> v_, s_;
+  std::vector<Termination> why_;
+  std::vector<char> done_;
+  std::atomic<std::size_t> cut_;
+  std::mutex mutex_;
+  std::size_t prefix_ = 0, cut_at_;
+  std::size_t total_v_ = 0, total_s_ = 0;
+  Termination reason_ = Termination::Converged;
+};
+
+constexpr std::size_t kCheckEvery = 256;
 
 // Verifies one box and either settles it into `out` or returns its halves.
 // Returns the number of children pushed (0 or 2).
@@ -249,13 +336,16 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
   return 2;
 }
 
-// The whole subtree below `root`, depth first, in one thread.
-Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, const PaveOptions& options,
-                    Budget& budget, Journal& journal) {
+// The whole subtree below `root` (frontier part `index`), depth first, in
+// one thread.
+Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, std::size_t index, int dim,
+                    const PaveOptions& options, Budget& budget, PartLimits& limits, Journal& journal) {
   Pieces out(journal);
   std::vector<Item> stack{root};
   std::array<Item, 2> children;
   std::size_t unspent = 0;
+  Termination over = Termination::Converged;
+  bool cut = false;
   while (!stack.empty()) {
     if (budget.stopped()) {
       // Not paved yet, so wider than epsilon in general: not boundary boxes.
@@ -270,13 +360,26 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, int dim, cons
       stack.push_back(children[0]);
     }
     unspent += out.verifications - before;
-    if (unspent >= 256) {
+    if (unspent >= kCheckEvery) {
       budget.spend(unspent);
       unspent = 0;
+      if (!limits.keep_going(index, out.verifications, out.stored(), over)) {
+        cut = true;
+        break;
+      }
     }
   }
   budget.spend(unspent);
+  if (cut) {
+    // Past the cut, or the cut itself: left whole as one unfinished box.
+    out.discard();
+    out.add_unfinished(root.box);
+    out.finish(dim);
+    limits.finished(index, 0, 0, over);
+    return out;
+  }
   out.finish(dim);
+  limits.finished(index, out.verifications, out.stored(), Termination::Converged);
   if (options.progress) budget.add_volumes(mid(out.inner_volume), mid(out.boundary_volume));
   return out;
 }
@@ -347,10 +450,14 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
         next.push_back(children[1]);
       }
       budget.spend(head.verifications - before);
+      // Serial, so deterministic; a part's limits are PartLimits'.
+      const Termination over = over_limit(options, head.verifications, head.stored());
+      if (over != Termination::Converged) budget.stop(over);
     }
     frontier = std::move(next);
   }
 
+  PartLimits limits(options, frontier.size(), head.verifications, head.stored());
   tbb::enumerable_thread_specific<Journal> journals;
   std::vector<Pieces> parts(frontier.size(), Pieces(head_journal));
   std::atomic<std::size_t> finished{0};
@@ -359,11 +466,21 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frontier.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          parts[i] = pave_subtree(verifier, frontier[i], dim, options, budget, journals.local());
+                          parts[i] = pave_subtree(verifier, frontier[i], i, dim, options, budget, limits,
+                                                  journals.local());
                           budget.report(++finished, frontier.size());
                         }
                       });
   });
+
+  // The parts from the cut on, whatever they did, are one unfinished box
+  // each.
+  Journal cut_journal;
+  for (std::size_t i = limits.cut(); i < parts.size(); ++i) {
+    parts[i] = Pieces(cut_journal);
+    parts[i].add_unfinished(frontier[i].box);
+    parts[i].finish(dim);
+  }
 
   // Each part's volumes were summed in its own thread; the parts are added
   // in a fixed order, so the enclosures do not depend on the thread count.
@@ -388,7 +505,9 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   result.unfinished_volume = unfinished_volume;
   result.inner_volume = inner_volume;
   result.boundary_volume = boundary_volume;
-  result.termination = budget.stopped() ? budget.reason() : Termination::Converged;
+  result.termination = budget.stopped()                ? budget.reason()
+                       : limits.cut() < frontier.size() ? limits.reason()
+                                                        : Termination::Converged;
   if (result.termination == Termination::Converged && result.inner.empty() && result.boundary.empty()) {
     result.termination = Termination::Empty;
   }

@@ -211,7 +211,7 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
   result.threads = threads;
   tbb::task_arena arena(threads);
 
-  const std::vector<Point> pts = sample_points(region, dim, options.samples, options.pattern);
+  std::vector<Point> pts = sample_points(region, dim, options.samples, options.pattern);
   result.samples_evaluated = pts.size();
   if (options.pattern == SamplePattern::Grid) {
     result.spacing = max_width(region, dim) / static_cast<double>(grid_side(options.samples, dim) - 1);
@@ -220,16 +220,34 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
   }
 
   // The criterion at every sample, exactly as a NumPy script would do it:
-  // double precision eigenvalues, no enclosure.
+  // double precision eigenvalues, no enclosure. In chunks, so that the
+  // time limit is checked between them.
+  const auto out_of_time = [&] {
+    return options.time_limit > 0.0 &&
+           std::chrono::duration<double>(Clock::now() - t0).count() > options.time_limit;
+  };
+  constexpr std::size_t kChunk = std::size_t{1} << 16;
   std::vector<char> dextrous(pts.size(), 0);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pts.size(), 1024),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          dextrous[i] = point_margins(mech, pts[i], criteria).margin() >= 0.0;
-                        }
-                      });
-  });
+  std::size_t evaluated = 0;
+  while (evaluated < pts.size()) {
+    if (out_of_time()) {
+      result.termination = Termination::TimeLimit;
+      break;
+    }
+    const std::size_t end = std::min(pts.size(), evaluated + kChunk);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(evaluated, end, 1024),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                            dextrous[i] = point_margins(mech, pts[i], criteria).margin() >= 0.0;
+                          }
+                        });
+    });
+    evaluated = end;
+  }
+  pts.resize(evaluated);
+  dextrous.resize(evaluated);
+  result.samples_evaluated = evaluated;
   std::vector<Point> failing;
   std::vector<std::size_t> good;
   for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -243,22 +261,34 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (good.empty()) {
     result.center = {nan, nan, nan};
-    result.termination = Termination::Empty;
+    if (result.termination == Termination::Converged) result.termination = Termination::Empty;
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
   }
   const LinfTree tree(std::move(failing), dim);
 
   // h_N at every dextrous sample; the best few seed the pattern search.
+  // In chunks as well: past the time limit, only the samples done count.
   std::vector<double> h(good.size());
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, good.size(), 256),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        for (std::size_t i = r.begin(); i != r.end(); ++i) {
-                          h[i] = half_edge(tree, region, dim, pts[good[i]]);
-                        }
-                      });
-  });
+  std::size_t measured = 0;
+  while (measured < good.size()) {
+    if (measured > 0 && out_of_time()) {
+      result.termination = Termination::TimeLimit;
+      break;
+    }
+    const std::size_t end = std::min(good.size(), measured + kChunk);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(measured, end, 256),
+                        [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) {
+                            h[i] = half_edge(tree, region, dim, pts[good[i]]);
+                          }
+                        });
+    });
+    measured = end;
+  }
+  good.resize(measured);
+  h.resize(measured);
   std::vector<std::size_t> order(good.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   const std::size_t k = std::min(std::max<std::size_t>(options.refine, 1), order.size());

@@ -395,6 +395,26 @@ dexcube_cli_test(error_empty_json STATUS 2 STDERR "^dexcube: error: --json: empt
 dexcube_cli_test(error_empty_time_limit NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --time-limit: empty value"
   ARGS solve ${SCN}/orthoglide.toml --time-limit @EMPTY@)
 
+# ---- every limit holds everywhere (issue 14) ------------------------------------
+# The figure paving after a solve obeys the time limit (at 0.001 it takes
+# minutes; the solve itself about a second): exit 3, said in the JSON.
+dexcube_cli_test(solve_figure_paving_time_limit JSON STATUS 3 TIMEOUT 40
+  STDOUT "figures: the paving stopped [(]time_limit[)]"
+  ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_time_limit.svg --figure-accuracy 0.001
+       --time-limit 4
+  CHECKS figure_paving.termination==time_limit "stats.seconds<4.5")
+# Sampling checks the clock between chunks (20 million samples take far
+# longer than 2 s here).
+dexcube_cli_test(solve_sampling_time_limit JSON STATUS 3 TIMEOUT 40
+  STDOUT "time_limit: stopped by task[.]time_limit = 2 s after [0-9]+ of 20000000 samples"
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples 20000000 --time-limit 2
+  CHECKS termination==time_limit "samples.evaluated<20000000" "samples.evaluated>0" "stats.seconds<6")
+# Memory has its own limit, a termination of its own.
+dexcube_cli_test(pave_memory_limit JSON STATUS 3 TIMEOUT 60
+  STDOUT "memory_limit: .*[(]the budget task[.]max_memory = 2097152 bytes is spent"
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --set task.max_memory=2097152
+  CHECKS termination==memory_limit "boxes.unfinished>0" scenario.task.max_memory==2097152)
+
 # ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
 function(dexcube_interrupt_test name signal count)
   add_test(NAME cli/${name}

@@ -288,6 +288,56 @@ TEST_CASE("a time limit still returns a sound paving", "[pave]") {
   CHECK(contains(total, 8.0));
 }
 
+namespace {
+
+void require_same_boxes(const std::vector<Box>& a, const std::vector<Box>& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (std::size_t k = 0; k < 3; ++k) REQUIRE(is_equal(a[i][k], b[i][k]));
+  }
+}
+
+}  // namespace
+
+// issue 14: a limit used to stop each thread wherever it was, so the boxes
+// (and the inner volume) changed with the thread count.
+TEST_CASE("a paving stopped by the box or memory limit does not depend on the thread count", "[pave]") {
+  const auto ortho = make_mechanism(orthoglide_spec("1"));
+  for (const bool by_memory : {false, true}) {
+    INFO((by_memory ? "max_memory" : "max_boxes"));
+    PaveOptions opt;
+    opt.epsilon = 0.002;
+    opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+    if (by_memory) {
+      opt.max_memory = 30000 * kPaveBytesPerBox;
+    } else {
+      opt.max_boxes = 60000;
+    }
+    opt.threads = 1;
+    const PaveResult one = pave(*ortho, kPaper, opt);
+    opt.threads = 2;
+    const PaveResult two = pave(*ortho, kPaper, opt);
+    CHECK(one.termination == (by_memory ? Termination::MemoryLimit : Termination::BoxLimit));
+    CHECK(two.termination == one.termination);
+    require_same_boxes(one.inner, two.inner);
+    require_same_boxes(one.boundary, two.boundary);
+    require_same_boxes(one.outer, two.outer);
+    require_same_boxes(one.unfinished, two.unfinished);
+    CHECK(is_equal(one.inner_volume, two.inner_volume));
+    CHECK(one.verifications == two.verifications);
+    // The limit holds for what is kept.
+    if (by_memory) {
+      CHECK((one.inner.size() + one.boundary.size() + one.outer.size()) * kPaveBytesPerBox <= opt.max_memory);
+    } else {
+      CHECK(one.verifications <= opt.max_boxes);
+    }
+    CHECK_FALSE(one.unfinished.empty());
+    Interval total = one.inner_volume + one.boundary_volume + one.unfinished_volume;
+    for (const Box& b : one.outer) total = total + measure_enclosure(b, 3);
+    CHECK(contains(total, 8.0));
+  }
+}
+
 TEST_CASE("Outside is proven where a determinant changes sign inside the box", "[verify]") {
   // Boxes where, by sampling, neither determinant is negative throughout,
   // one changes sign, and no diagonal entry of P_hi is negative throughout:

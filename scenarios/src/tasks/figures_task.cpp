@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "../figures/figure_files.hpp"
@@ -48,6 +50,13 @@ PaveResult figure_paving(const TaskContext& ctx) {
   options.epsilon = ctx.flags.figure_accuracy;
   options.region = task_region(s);
   options.threads = s.task.threads;
+  options.max_memory = max_memory_of(s);
+  options.stop = &interrupt_flag();
+  if (s.task.time_limit > 0.0) {
+    const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.start).count();
+    // Already spent: stop at once (a time limit of 0 would mean none).
+    options.time_limit = std::max(s.task.time_limit - spent, 1e-9);
+  }
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress](const PaveProgress& p) {
@@ -59,14 +68,20 @@ PaveResult figure_paving(const TaskContext& ctx) {
   progress.clear();
   fmt::print(ctx.report, "  figures: paved at epsilon {} ({} inner, {} boundary, {} outer boxes, {:.3g} s)\n",
              options.epsilon, r.inner.size(), r.boundary.size(), r.outer.size(), r.seconds);
+  if (!r.unfinished.empty()) {
+    fmt::print(ctx.report, "  figures: the paving stopped ({}): its {} unfinished boxes are drawn as boundary boxes\n",
+               to_string(r.termination), r.unfinished.size());
+    r.boundary.insert(r.boundary.end(), r.unfinished.begin(), r.unfinished.end());
+    r.unfinished.clear();
+  }
   return r;
 }
 
 }  // namespace
 
-void draw_figures(const TaskContext& ctx, const PaveResult* paving,
-                  const std::optional<CubeFigure>& cube) {
-  if (ctx.figures == nullptr || !ctx.figures->any()) return;
+std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                                        const std::optional<CubeFigure>& cube) {
+  if (ctx.figures == nullptr || !ctx.figures->any()) return std::nullopt;
   const Scenario& s = ctx.scenario;
   std::optional<PaveResult> own;
   if (paving == nullptr) {
@@ -106,6 +121,8 @@ void draw_figures(const TaskContext& ctx, const PaveResult* paving,
   if (ctx.figures->wants(FigureFormat::Obj)) {
     ctx.figures->set(FigureFormat::Obj, figures::paving_obj(*paving, cube, title));
   }
+  if (own) return own->termination;
+  return std::nullopt;
 }
 
 void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,

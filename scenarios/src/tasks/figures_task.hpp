@@ -15,8 +15,11 @@ namespace dexcube::scenarios {
 // the x-y paving (planar) or three sections through the cube centre, or
 // through the region's centre without a cube (spatial), the VTK grid and
 // the OBJ surface. Without a paving, and only when a figure is asked for,
-// paves task_region() at ctx.flags.figure_accuracy first.
-void draw_figures(const TaskContext& ctx, const PaveResult* paving,
+// paves task_region() at ctx.flags.figure_accuracy first, within what is
+// left of task.time_limit and within task.max_memory, and returns how that
+// paving ended (nullopt when it did not pave); a paving stopped by a limit
+// is drawn with its unfinished boxes as boundary boxes.
+std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
                   const std::optional<figures::CubeFigure>& cube);
 
 // The sweep plot for --svg (the sweep draws no 3D figure).

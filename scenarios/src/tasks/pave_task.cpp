@@ -59,6 +59,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   options.threads = s.task.threads;
   options.time_limit = s.task.time_limit;
   if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
+  options.max_memory = max_memory_of(s);
   if (s.task.peel) options.peel = *s.task.peel;
   if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
   if (s.task.forecast) options.forecast = *s.task.forecast;
@@ -97,6 +98,9 @@ nlohmann::json run_pave(const TaskContext& ctx) {
              r.threads == 1 ? "" : "s",
              r.termination == Termination::BoxLimit
                  ? fmt::format(" (the budget task.max_boxes = {} is spent)", options.max_boxes)
+             : r.termination == Termination::MemoryLimit
+                 ? fmt::format(" (the budget task.max_memory = {} bytes is spent: {} bytes per box)",
+                               options.max_memory, kPaveBytesPerBox)
                  : std::string());
 
   nlohmann::json out = result_header(s, "pave");

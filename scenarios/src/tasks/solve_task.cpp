@@ -198,6 +198,18 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   options.pattern = ctx.flags.pattern;
   options.region = task_region(s);
   options.threads = s.task.threads;
+  options.time_limit = s.task.time_limit;
+  // Refused before any work rather than ending in std::bad_alloc.
+  const std::size_t budget = max_memory_of(s);
+  if (options.samples > budget / kSamplingBytesPerSample) {
+    throw ScenarioError(s.file, "--samples",
+                        fmt::format("{} samples need about {:.3g} GB (about {} bytes each), more than "
+                                    "task.max_memory = {:.3g} GB; at most {}",
+                                    options.samples,
+                                    static_cast<double>(options.samples) * kSamplingBytesPerSample / 1e9,
+                                    kSamplingBytesPerSample, static_cast<double>(budget) / 1e9,
+                                    budget / kSamplingBytesPerSample));
+  }
   const SamplingResult r = largest_cube_sampling(*s.model, solver_criteria(s), options);
   const int dim = r.dimension;
   fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {}, psi in [{}, {}]\n",
@@ -209,6 +221,10 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
                dim == 2 ? "square" : "cube", point_text(r.center, dim), r.edge);
   } else {
     fmt::print(ctx.report, "  no dextrous sample\n");
+  }
+  if (r.termination == Termination::TimeLimit) {
+    fmt::print(ctx.report, "  time_limit: stopped by task.time_limit = {} s after {} of {} samples\n",
+               s.task.time_limit, r.samples_evaluated, ctx.flags.samples);
   }
   fmt::print(ctx.report, "  {:.3g} s on {} thread{}\n", r.seconds, r.threads, r.threads == 1 ? "" : "s");
   nlohmann::json out = result_header(s, "largest_cube");
@@ -252,7 +268,10 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
       fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
     }
   }
-  draw_figures(ctx, nullptr, cube_figure(r));
+  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_figure(r))) {
+    // The figure's own paving: a limit that stopped it is exit status 3.
+    out["figure_paving"] = {{"termination", to_string(*t)}, {"epsilon", ctx.flags.figure_accuracy}};
+  }
   if (ctx.certificate != nullptr) *ctx.certificate = largest_cube_certificate(s, r);
   return out;
 }

@@ -27,7 +27,15 @@ struct PaveOptions {
   double epsilon = 0.01;        // boundary boxes are no wider than this
   Box region{};                 // where to pave
   int threads = 0;              // 0: all cores
+  // Verifications. A paving stopped by it is deterministic: the frontier
+  // parts (see pave.cpp) are kept whole in their fixed order while their
+  // running total fits, and each later one is left as one unfinished box,
+  // whatever the thread count.
   std::size_t max_boxes = 50'000'000;
+  // Bytes for the boxes kept (kBytesPerBox each, the journals and the
+  // result's copy), stopped like max_boxes with Termination::MemoryLimit;
+  // 0: none. It bounds the boxes, not the caller's later use of them.
+  std::size_t max_memory = 0;
   double time_limit = 0.0;      // seconds; 0: none
   // A box that is still undecided at width epsilon is halved up to this
   // many times, keeping only the undecided half as the boundary box; the
@@ -47,6 +55,10 @@ struct PaveOptions {
   // Termination::Interrupted (a signal handler may set it).
   const std::atomic<bool>* stop = nullptr;
 };
+
+// What one kept box costs against PaveOptions::max_memory: the box in its
+// thread's journal and again in the result.
+inline constexpr std::size_t kPaveBytesPerBox = 2 * sizeof(Box);
 
 struct PaveResult {
   std::vector<Box> inner;

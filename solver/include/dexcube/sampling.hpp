@@ -43,14 +43,22 @@ struct SamplingOptions {
   std::optional<Box> region{};
   int threads = 0;            // 0: all cores; the result does not depend on it
   std::size_t refine = 16;    // best candidate centres refined by pattern search
+  // Seconds; 0: none. The clock is read between chunks of samples; when it
+  // strikes, the estimate uses the samples evaluated so far (a prefix of
+  // the pattern) and says Termination::TimeLimit.
+  double time_limit = 0.0;
 };
+
+// About the bytes largest_cube_sampling() needs per requested sample (the
+// point, its verdict, and its place among the failing or dextrous ones).
+inline constexpr std::size_t kSamplingBytesPerSample = 2 * sizeof(Point) + 3 * sizeof(double);
 
 struct SamplingResult {
   int dimension = 3;
   Point center{};        // NaN when no sample is dextrous (Empty)
   double edge = 0.0;     // an ESTIMATE: 2 h_N(center), nothing is proven
   bool certified = false;
-  Termination termination = Termination::Converged;  // or Empty
+  Termination termination = Termination::Converged;  // or Empty, TimeLimit
   std::size_t samples_evaluated = 0;
   std::size_t dextrous_samples = 0;
   double spacing = 0.0;  // grid step, or (measure / samples)^(1/dim) for Sobol

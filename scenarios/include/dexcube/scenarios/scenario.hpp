@@ -85,6 +85,7 @@ struct TaskParams {
   int threads = 0;                           // 0: all cores
   double time_limit = 0.0;                   // seconds; 0: none
   std::optional<std::size_t> max_boxes;
+  std::optional<std::size_t> max_memory;     // bytes; default: max_memory_of()
   // pave: PaveOptions::peel, refresh_final and forecast (defaults: theirs)
   std::optional<int> peel;
   std::optional<bool> refresh_final;
@@ -159,6 +160,10 @@ Criteria solver_criteria(const Scenario& scenario);
 
 // task.region as a box containing every row's real interval (outward
 // rounded), or the model's workspace bounds when no region is given.
+// task.max_memory, or half the machine's physical memory without it
+// (sysconf; 4 GiB where it cannot be read).
+std::size_t max_memory_of(const Scenario& scenario);
+
 Box task_region(const Scenario& scenario);
 
 // The verify cube [c - e/2, c + e/2] from task.center and task.edge, as a
