@@ -80,3 +80,6 @@ dexcube_sampling_cli_test(solve_sampling_uranesx_grid
 
 # Proof certificates and the independent checker (issue 11).
 add_subdirectory(check)
+
+# The fuzzing table: malformed files, values and command lines (issue 14).
+add_subdirectory(fuzz)

@@ -3,6 +3,8 @@
 #include <gmp.h>
 
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -169,6 +171,33 @@ std::string negate_literal(std::string_view a) {
   std::string out(1, '-');
   out.append(s.front() == '+' ? s.substr(1) : s);
   return out;
+}
+
+std::optional<std::array<double, 2>> exact_enclosure(std::string_view text) {
+  Rational q;
+  try {
+    parse_literal(text, q);
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+  Rational d;
+  const auto cmp = [&](double x) {
+    mpq_set_d(d.get(), x);
+    return mpq_cmp(q.get(), d.get());
+  };
+  constexpr double kMax = std::numeric_limits<double>::max();
+  if (cmp(kMax) > 0 || cmp(-kMax) < 0) return std::nullopt;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // lo: the largest double <= q, a step or two from the guess (mpq_get_d
+  // truncates toward zero, and may give 0 for a subnormal).
+  double lo = mpq_get_d(q.get());
+  if (!std::isfinite(lo)) return std::nullopt;
+  while (cmp(lo) < 0) lo = std::nextafter(lo, -kInf);
+  while (std::isfinite(std::nextafter(lo, kInf)) && cmp(std::nextafter(lo, kInf)) >= 0) lo = std::nextafter(lo, kInf);
+  if (cmp(lo) == 0) return std::array<double, 2>{lo, lo};
+  const double hi = std::nextafter(lo, kInf);
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return std::nullopt;
+  return std::array<double, 2>{lo, hi};
 }
 
 }  // namespace dexcube::scenarios

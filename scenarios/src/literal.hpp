@@ -3,6 +3,8 @@
 // that the certifier can enclose and the exact predicates can read.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,5 +17,11 @@ std::string add_literals(std::string_view a, std::string_view b);
 
 // -a, written without a double sign.
 std::string negate_literal(std::string_view a);
+
+// The tightest double interval around the literal's exact value (GMP),
+// for values the quick enclosure through doubles loses: a subnormal such
+// as 5e-324, DBL_MAX, a ratio of integers beyond DBL_MAX. nullopt when the
+// text is not a literal or its value is beyond the doubles.
+std::optional<std::array<double, 2>> exact_enclosure(std::string_view text);
 
 }  // namespace dexcube::scenarios

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <memory>
@@ -115,9 +116,11 @@ CLI::Validator positive(const std::string& what) {
   return CLI::Validator(
       [what](std::string& v) {
         double x = 0.0;
-        const bool ok = CLI::detail::lexical_cast(v, x) && x > 0.0 &&
+        const bool ok = CLI::detail::lexical_cast(v, x) && x > 0.0 && std::isfinite(x) &&
                         (what != "an integer" || v.find_first_not_of("0123456789+") == std::string::npos);
-        return ok ? std::string() : "expected " + what + " > 0, got " + v;
+        const std::string shown = v.size() <= 40 ? v : v.substr(0, 37) + "...";
+        return ok ? std::string() : "expected " + what + " > 0" + (what == "a number" ? " and finite" : "") +
+                                        ", got " + shown;
       },
       "");
 }

@@ -26,6 +26,12 @@ const char* version() { return DEXCUBE_VERSION; }
 
 nlohmann::json to_json(const Interval& x) { return nlohmann::json::array({x.inf(), x.sup()}); }
 
+nlohmann::json bound_json(double x) {
+  if (std::isnan(x)) return nullptr;
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  return x;
+}
+
 double nearest_double(const Real& x) {
   if (x.literal.find('/') == std::string::npos) {
     std::string_view text = x.literal;
@@ -39,6 +45,12 @@ double nearest_double(const Real& x) {
 
 std::string fixed(double x, int decimals) {
   char buf[64];
+  // Beyond 1e15 "%f" would print every digit of the integer part (309 of
+  // them for DBL_MAX): %g keeps it short.
+  if (!(std::fabs(x) < 1e15)) {
+    std::snprintf(buf, sizeof buf, "%.*g", decimals + 1, x);
+    return buf;
+  }
   std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
   std::string out = buf;
   if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);

@@ -10,12 +10,14 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <system_error>
+#include <thread>
 #include <utility>
 
 #include "literal.hpp"
@@ -147,6 +149,10 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
   void add_buffer(std::string source_path, std::string text) {
+    buffers_[std::move(source_path)] = std::make_shared<const std::string>(std::move(text));
+  }
+  // Shared, not copied: a Reader is copied for every sweep point.
+  void add_buffer(std::string source_path, std::shared_ptr<const std::string> text) {
     buffers_[std::move(source_path)] = std::move(text);
   }
   void add_origin(std::string key, std::string origin) {
@@ -180,18 +186,15 @@ class Reader {
     if (src.path && src.begin.line == src.end.line) {
       const auto buffer = buffers_.find(*src.path);
       if (buffer != buffers_.end()) {
-        std::string_view text = buffer->second;
-        for (toml::source_index line = 1; line < src.begin.line; ++line) {
-          const auto nl = text.find('\n');
-          if (nl == std::string_view::npos) {
-            text = {};
-            break;
-          }
-          text.remove_prefix(nl + 1);
-        }
-        text = text.substr(0, text.find('\n'));
+        bool ascii = false;
+        const std::string_view text = line_of(*buffer->second, src.begin.line, ascii);
+        // On an ASCII line a column is a byte: no walk along the line.
+        const std::string_view piece =
+            ascii && src.begin.column >= 1 && src.end.column >= src.begin.column && src.end.column - 1 <= text.size()
+                ? text.substr(src.begin.column - 1, src.end.column - src.begin.column)
+                : columns(text, src.begin.column, src.end.column);
         std::string token;
-        for (char c : columns(text, src.begin.column, src.end.column)) {
+        for (char c : piece) {
           if (c != '_') token += c;
         }
         if (!token.empty() && token.front() == '+') token.erase(0, 1);
@@ -208,7 +211,39 @@ class Reader {
 
  private:
   std::string file_;
-  std::map<std::string, std::string> buffers_;
+  // Line `line` (1-based) of `text`, found through an index of the line
+  // starts built once per buffer, so that reading every float of a file
+  // costs linear time (a sweep may hold 10,000 values).
+  // `ascii` says whether the line is pure ASCII.
+  std::string_view line_of(const std::string& text, toml::source_index line, bool& ascii) const {
+    Lines& lines = lines_[&text];
+    if (lines.starts.empty()) {
+      lines.starts.push_back(0);
+      lines.ascii.push_back(1);
+      for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] == '\n') {
+          lines.starts.push_back(i + 1);
+          lines.ascii.push_back(1);
+        } else if ((static_cast<unsigned char>(text[i]) & 0x80) != 0) {
+          lines.ascii.back() = 0;
+        }
+      }
+    }
+    if (line == 0 || line > lines.starts.size()) return {};
+    ascii = lines.ascii[line - 1] != 0;
+    const std::size_t begin = lines.starts[line - 1];
+    const std::size_t end = line < lines.starts.size() ? lines.starts[line] - 1 : text.size();
+    return std::string_view(text).substr(begin, end - begin);
+  }
+
+  struct Lines {
+    std::vector<std::size_t> starts;
+    std::vector<char> ascii;
+  };
+
+  std::map<std::string, std::shared_ptr<const std::string>> buffers_;
+  // Keyed by the buffer's address: the buffers are shared and immutable.
+  mutable std::map<const std::string*, Lines> lines_;
   std::vector<std::pair<std::string, std::string>> origins_;
 };
 
@@ -299,16 +334,32 @@ const toml::array& read_array(const Reader& r, const toml::node& n, const std::s
   r.fail(key, "expected " + what + ", got " + type_name(n));
 }
 
+// A literal as an error message shows it: at most 40 characters, the
+// middle elided.
+std::string short_text(const std::string& literal) {
+  constexpr std::size_t kMax = 40;
+  if (literal.size() <= kMax) return literal;
+  return literal.substr(0, 18) + "..." + literal.substr(literal.size() - 18) + " (" +
+         std::to_string(literal.size()) + " characters)";
+}
+
 Real enclose_literal(const Reader& r, std::string literal, const std::string& key) {
   Real out;
   try {
     out.value = Interval::enclose(literal);
   } catch (const std::invalid_argument&) {
     r.fail(key, "expected a decimal or rational literal such as \"0.086\" or \"3/26\", got \"" +
-                    literal + "\"");
+                    short_text(literal) + "\"");
+  }
+  // The quick enclosure goes through doubles: a numerator or denominator
+  // beyond DBL_MAX, DBL_MAX itself, or a subnormal such as 5e-324 gets an
+  // infinite bound or one at 0. The exact value decides then.
+  if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup()) ||
+      (out.value.inf() <= 0.0 && out.value.sup() >= 0.0)) {
+    if (const auto exact = exact_enclosure(literal)) out.value = Interval((*exact)[0], (*exact)[1]);
   }
   if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup())) {
-    r.fail(key, "expected a finite number, got " + literal);
+    r.fail(key, "expected a number of magnitude at most 1.8e308 (a double), got " + short_text(literal));
   }
   out.literal = std::move(literal);
   return out;
@@ -318,7 +369,7 @@ Real read_real(const Reader& r, const toml::node& n, const std::string& key) {
   if (const auto* i = n.as_integer()) return enclose_literal(r, std::to_string(i->get()), key);
   if (const auto* f = n.as_floating_point()) {
     if (!std::isfinite(f->get())) {
-      r.fail(key, "expected a finite number, got " + shortest_decimal(f->get()));
+      r.fail(key, "expected a finite number, got " + shortest_decimal(f->get()));  // inf or nan
     }
     return enclose_literal(r, r.float_literal(*f), key);
   }
@@ -347,11 +398,16 @@ std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::st
 }
 
 void require_positive(const Reader& r, const Real& x, const std::string& key) {
-  if (!certainly_positive(x.value)) r.fail(key, "expected a number > 0, got " + x.literal);
+  if (certainly_positive(x.value)) return;
+  if (x.value.sup() > 0.0 && x.value.inf() >= 0.0) {
+    r.fail(key, "expected a number > 0 that a double can tell from 0 (at least 4.9e-324, the smallest), got " +
+                    short_text(x.literal));
+  }
+  r.fail(key, "expected a number > 0, got " + short_text(x.literal));
 }
 
 void require_nonnegative(const Reader& r, const Real& x, const std::string& key) {
-  if (!certainly_nonnegative(x.value)) r.fail(key, "expected a number >= 0, got " + x.literal);
+  if (!certainly_nonnegative(x.value)) r.fail(key, "expected a number >= 0, got " + short_text(x.literal));
 }
 
 std::string quoted_list(const std::vector<std::string>& names) {
@@ -401,6 +457,9 @@ std::vector<Segment> split_key(const Reader& r, const std::string& key) {
       const auto res = std::from_chars(first, last, index);
       if (close == std::string::npos || first == last || res.ptr != last) {
         r.fail(key, "malformed key: expected an element index such as leg[0]");
+      }
+      if (res.ec != std::errc()) {
+        r.fail(key, "malformed key: element index " + std::string(first, last) + " is too large");
       }
       seg.indices.push_back(index);
       i = close + 1;
@@ -613,6 +672,10 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   if (const toml::node* v = t.get("region")) {
     const std::string what = "rows [min, max], one per coordinate";
     const toml::array& rows = read_array(r, *v, "task.region", "an array of " + what);
+    if (rows.empty()) {
+      r.fail("task.region", "expected an array of " + what +
+                                ", got an empty array (leave task.region out for the workspace bounds)");
+    }
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const std::string key = indexed("task.region", i);
       const std::vector<Real> row = read_reals(r, rows[i], key, 2, "a row [min, max]");
@@ -624,8 +687,11 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   }
   if (const toml::node* v = t.get("threads")) {
     const std::int64_t n = read_integer(r, *v, "task.threads");
-    if (n < 0 || n > 4096) {
-      r.fail("task.threads", "expected 0 (all cores) to 4096, got " + std::to_string(n));
+    // More would exceed what oneTBB gives one process (it warns and
+    // ignores the request).
+    const std::int64_t most = std::max<std::int64_t>(256, 4 * std::int64_t{std::thread::hardware_concurrency()});
+    if (n < 0 || n > most) {
+      r.fail("task.threads", "expected 0 (all cores) to " + std::to_string(most) + ", got " + std::to_string(n));
     }
     task.threads = static_cast<int>(n);
   }
@@ -923,19 +989,41 @@ std::vector<std::string> problem_differences(const Reader& r, const toml::table&
   return out;
 }
 
+// Only a regular file is read: a FIFO with no writer would block forever
+// and a device may never end. Read errors are reported as such.
 std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw ScenarioError(path, "", "cannot read the scenario: no such file");
+  const auto fail = [&](const std::string& why) -> std::string {
+    throw ScenarioError(path, "", "cannot read the scenario: " + why);
+  };
+  // O_NONBLOCK: opening a FIFO must not wait for a writer (it is then
+  // refused below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return fail(errno == ENOENT ? std::string("no such file") : std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return fail(std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) return fail("it is a directory");
+  if (!S_ISREG(st.st_mode)) {
+    return fail(std::string("not a regular file (") +
+                (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device" : "a socket") +
+                ")");
   }
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ScenarioError(path, "", "cannot read the scenario: it is a directory");
+  // Scenarios are a few kilobytes; this bounds what a wrong path costs.
+  constexpr std::size_t kMaxBytes = std::size_t{64} << 20;
+  std::string text;
+  char buf[65536];
+  while (true) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
+    if (n < 0) return fail(std::strerror(errno));
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxBytes) return fail("larger than 64 MiB; not a scenario");
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  if (in) text << in.rdbuf();
-  if (!in) throw ScenarioError(path, "", std::string("cannot read the scenario: ") + std::strerror(errno));
-  return text.str();
+  return text;
 }
 
 }  // namespace
@@ -981,23 +1069,36 @@ struct SweepPoint {
   std::vector<Real> paper_center;
 };
 
-Scenario parse(std::string_view text, const std::string& file, const std::vector<Override>& overrides,
-               const SweepPoint* point) {
-  Reader r(file);
+// The file parsed and the overrides applied: done once, then read as the
+// scenario or copied for each sweep point (without the sweep table, so a
+// point costs the same whatever the number of points).
+struct Prepared {
+  Reader reader;
+  toml::table root;            // the file with the overrides
+  toml::table reference_root;  // the problem the file's [reference] was given for: the file's own
+};
+
+Prepared prepare(const std::shared_ptr<const std::string>& text, const std::string& file,
+                 const std::vector<Override>& overrides) {
+  Prepared p{Reader(file), {}, {}};
   const std::string source = "\x1f file";
-  r.add_buffer(source, std::string(text));
-  toml::table root;
+  p.reader.add_buffer(source, text);
   try {
-    root = toml::parse(text, std::string_view(source));
+    p.root = toml::parse(std::string_view(*text), std::string_view(source));
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
     throw ScenarioError(file,
                         "line " + std::to_string(at.line) + ", column " + std::to_string(at.column),
                         "invalid TOML: " + one_line(e.description()));
   }
-  // The problem the file's [reference] was given for: the file's own.
-  toml::table reference_root = root;
-  for (std::size_t i = 0; i < overrides.size(); ++i) apply_override(r, root, overrides[i], i);
+  p.reference_root = p.root;
+  for (std::size_t i = 0; i < overrides.size(); ++i) apply_override(p.reader, p.root, overrides[i], i);
+  return p;
+}
+
+Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
+                       const std::shared_ptr<const std::string>& text, const std::string& file,
+                       const std::vector<Override>& overrides, const SweepPoint* point) {
   if (point != nullptr) {
     const Override set{point->parameter, "\"" + point->value.literal + "\"", point->origin};
     apply_override(r, root, set, overrides.size());
@@ -1018,7 +1119,7 @@ Scenario parse(std::string_view text, const std::string& file, const std::vector
   check_keys(r, root, "", "");
   Scenario s;
   s.file = file;
-  s.source = std::string(text);
+  s.source = text;
   s.overrides = overrides;
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
   s.mechanism = read_mechanism(r, root);
@@ -1052,7 +1153,10 @@ SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
 
 Scenario parse_scenario(std::string_view text, const std::string& file,
                         const std::vector<Override>& overrides) {
-  Scenario s = parse(text, file, overrides, nullptr);
+  const auto shared = std::make_shared<const std::string>(text);
+  Prepared p = prepare(shared, file, overrides);
+  Scenario s = read_scenario(std::move(p.reader), std::move(p.root), std::move(p.reference_root), shared, file,
+                             overrides, nullptr);
   // Every point is checked now, not when the sweep reaches it.
   (void)sweep_points(s);
   return s;
@@ -1105,9 +1209,13 @@ Box task_cube(const Scenario& scenario) {
 std::vector<Scenario> sweep_points(const Scenario& scenario) {
   std::vector<Scenario> points;
   if (!scenario.sweep) return points;
+  Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
+  p.root.erase("sweep");
+  p.reference_root.erase("sweep");
   for (std::size_t i = 0; i < scenario.sweep->values.size(); ++i) {
     const SweepPoint point = sweep_point(*scenario.sweep, i);
-    points.push_back(parse(scenario.source, scenario.file, scenario.overrides, &point));
+    points.push_back(
+        read_scenario(p.reader, p.root, p.reference_root, scenario.source, scenario.file, scenario.overrides, &point));
   }
   return points;
 }

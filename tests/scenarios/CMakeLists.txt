@@ -331,7 +331,7 @@ dexcube_cli_test(error_missing_edge NO_OUTPUT STATUS 2
   STDERR "orthoglide[.]toml: task[.]edge: missing"
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0)
 dexcube_cli_test(error_threads NO_OUTPUT STATUS 2
-  STDERR "--threads: expected 0 [(]all cores[)] to 4096, got -3"
+  STDERR "--threads: expected 0 [(]all cores[)] to [0-9]+, got -3"
   ARGS pave ${SCN}/orthoglide.toml --threads -3)
 dexcube_cli_test(error_unknown_command STATUS 2 STDERR "unknown command 'pavee'"
   ARGS pavee ${SCN}/orthoglide.toml)
@@ -414,6 +414,12 @@ dexcube_cli_test(pave_memory_limit JSON STATUS 3 TIMEOUT 60
   STDOUT "memory_limit: .*[(]the budget task[.]max_memory = 2097152 bytes is spent"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --set task.max_memory=2097152
   CHECKS termination==memory_limit "boxes.unfinished>0" scenario.task.max_memory==2097152)
+
+# No upper bound proven yet (stopped at once): edge_upper is the string
+# "inf", never null (issue 14).
+dexcube_cli_test(solve_edge_upper_infinite JSON STATUS 3
+  ARGS solve ${SCN}/uranesx.toml --time-limit 0.000001
+  CHECKS termination==time_limit edge_upper==inf gap==inf)
 
 # ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
 function(dexcube_interrupt_test name signal count)

@@ -73,8 +73,8 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
   const bool found = std::isfinite(r.center[0]);
   out["center"] = found ? point_json(r.center, dim) : nlohmann::json(nullptr);
   out["edge"] = r.edge;
-  out["edge_upper"] = r.edge_upper;
-  out["gap"] = r.edge_upper - r.edge;
+  out["edge_upper"] = bound_json(r.edge_upper);  // "inf" before any bound is proven
+  out["gap"] = bound_json(r.edge_upper - r.edge);
   out["accuracy"] = nearest_double(*s.task.accuracy);  // the literal's value; the run stops at its enclosure's inf
   out["accuracy_literal"] = s.task.accuracy->literal;
   if (found) {

@@ -19,6 +19,11 @@ const char* version();
 // [inf, sup]
 nlohmann::json to_json(const Interval& x);
 
+// A bound that may be infinite: a JSON number when finite, else the string
+// "inf" or "-inf" (JSON has no infinity; nlohmann would write null), and
+// null for NaN. README.md, "Command line", documents it.
+nlohmann::json bound_json(double x);
+
 // The double nearest a literal's value, for reports (never for solving):
 // correctly rounded for decimals, the enclosure's midpoint for "p/q".
 double nearest_double(const Real& x);

@@ -134,7 +134,7 @@ const std::vector<std::string>& known_keys();
 
 struct Scenario {
   std::string file;
-  std::string source;  // the text parsed (sweep points are parsed from it again)
+  std::shared_ptr<const std::string> source;  // the text parsed (sweep points are read from it again)
   std::string description;
   MechanismParams mechanism;
   CriteriaParams criteria;
