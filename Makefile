@@ -4,7 +4,7 @@
 BUILD_DIR ?= build
 JOBS ?= 2
 
-.PHONY: all deps build run test clean
+.PHONY: all deps build run test test-asan clean
 
 all: build
 
@@ -28,6 +28,20 @@ test:
 	scripts/install-deps
 	$(MAKE) --no-print-directory build
 	ctest --test-dir $(BUILD_DIR) --output-on-failure -j$(JOBS)
+
+# The whole suite under AddressSanitizer and UndefinedBehaviorSanitizer
+# (with float-cast-overflow, which -fsanitize=undefined leaves out), in its
+# own build directory; any report fails the test that caused it.
+ASAN_BUILD_DIR ?= build-asan
+SANITIZE = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
+test-asan:
+	scripts/install-deps
+	cmake -S . -B $(ASAN_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$(SANITIZE)" \
+	    "-DCMAKE_EXE_LINKER_FLAGS=$(SANITIZE)" "-DCMAKE_SHARED_LINKER_FLAGS=$(SANITIZE)"
+	cmake --build $(ASAN_BUILD_DIR) -j$(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	    ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS)
 
 # The paving and cube figures in docs/figures/, regenerated from the shipped
 # scenarios by the dexcube command (README.md, "Figures", says what each

@@ -2,8 +2,9 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 
-# Where the IEEE 1788 test vectors live when the shared folder is beside us.
-get_filename_component(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/../shared/itf1788" ABSOLUTE)
+# The IEEE 1788 test vectors (ITF1788, Apache-2.0: tests/data/itf1788 keeps
+# their LICENSE and NOTICE); a missing file fails the test.
+set(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/tests/data/itf1788")
 
 add_executable(solver_tests
   main.cpp

@@ -447,17 +447,16 @@ std::string summary(const std::map<std::string, OpStats>& stats, const char* wha
 }  // namespace
 
 TEST_CASE("IEEE 1788 test vectors: every result contains the tightest one", "[interval][itf1788]") {
+  // tests/data/itf1788 (issue 14): a missing file is a failure, not a skip.
   const std::filesystem::path dir = DEXCUBE_ITF1788_DIR;
-  if (!std::filesystem::is_directory(dir)) {
-    WARN("ITF1788 vectors not found at " << dir.string() << "; skipped");
-    SUCCEED();
-    return;
-  }
+  INFO("ITF1788 vectors expected in " << dir.string());
+  REQUIRE(std::filesystem::is_directory(dir));
   std::vector<ItlCase> cases;
   for (const char* f : {"libieeep1788_tests_elem.itl", "libieeep1788_tests_num.itl", "libieeep1788_tests_bool.itl",
                         "libieeep1788_tests_set.itl"}) {
-    const auto part = read_itl(dir / f);
     INFO(f);
+    REQUIRE(std::filesystem::is_regular_file(dir / f));
+    const auto part = read_itl(dir / f);
     REQUIRE(!part.empty());
     cases.insert(cases.end(), part.begin(), part.end());
   }
