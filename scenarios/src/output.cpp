@@ -302,7 +302,9 @@ OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(pat
   const fs::path target = resolved(path_);
   target_ = target.string();
   const fs::path dir = target.parent_path();
-  const std::string prefix = "." + target.filename().string() + ".dexcube-tmp.";
+  // (built by append: GCC 12 warns falsely about "." + std::string)
+  std::string prefix(1, '.');
+  prefix.append(target.filename().string()).append(".dexcube-tmp.");
   remove_stale_temps(dir, prefix);
   temp_ = (dir / (prefix + std::to_string(::getpid()))).string();
   if (temp_.size() >= sizeof g_temp_path[0]) throw std::runtime_error(named + ": path too long");
