@@ -230,7 +230,9 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
   std::vector<char> dextrous(pts.size(), 0);
   std::size_t evaluated = 0;
   while (evaluated < pts.size()) {
-    if (out_of_time()) {
+    // At least one chunk: generating the points may itself have used the
+    // time (sample_points is not chunked), and an estimate needs samples.
+    if (evaluated > 0 && out_of_time()) {
       result.termination = Termination::TimeLimit;
       break;
     }

@@ -43,9 +43,10 @@ struct SamplingOptions {
   std::optional<Box> region{};
   int threads = 0;            // 0: all cores; the result does not depend on it
   std::size_t refine = 16;    // best candidate centres refined by pattern search
-  // Seconds; 0: none. The clock is read between chunks of samples; when it
-  // strikes, the estimate uses the samples evaluated so far (a prefix of
-  // the pattern) and says Termination::TimeLimit.
+  // Seconds; 0: none. The clock is read between chunks of samples (after
+  // the first); when it strikes, the estimate uses the samples evaluated
+  // so far (a prefix of the pattern) and says Termination::TimeLimit. The
+  // points themselves are generated before, all at once.
   double time_limit = 0.0;
 };
 
