@@ -3,6 +3,7 @@
 // that the certifier can enclose and the exact predicates can read.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -31,5 +32,10 @@ struct ToleranceLiteral {
 // wrong: a missing value or tolerance, more than one sign, a part that is
 // not a decimal or rational literal, a negative tolerance.
 std::optional<ToleranceLiteral> split_tolerance(std::string_view text);
+// The tightest double interval around the literal's exact value (GMP),
+// for values the quick enclosure through doubles loses: a subnormal such
+// as 5e-324, DBL_MAX, a ratio of integers beyond DBL_MAX. nullopt when the
+// text is not a literal or its value is beyond the doubles.
+std::optional<std::array<double, 2>> exact_enclosure(std::string_view text);
 
 }  // namespace dexcube::scenarios

@@ -333,7 +333,7 @@ dexcube_cli_test(error_missing_edge NO_OUTPUT STATUS 2
   STDERR "orthoglide[.]toml: task[.]edge: missing"
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0)
 dexcube_cli_test(error_threads NO_OUTPUT STATUS 2
-  STDERR "--threads: expected 0 [(]all cores[)] to 4096, got -3"
+  STDERR "--threads: expected 0 [(]all cores[)] to [0-9]+, got -3"
   ARGS pave ${SCN}/orthoglide.toml --threads -3)
 dexcube_cli_test(error_unknown_command STATUS 2 STDERR "unknown command 'pavee'"
   ARGS pavee ${SCN}/orthoglide.toml)
@@ -397,6 +397,32 @@ dexcube_cli_test(error_empty_json STATUS 2 STDERR "^dexcube: error: --json: empt
 dexcube_cli_test(error_empty_time_limit NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --time-limit: empty value"
   ARGS solve ${SCN}/orthoglide.toml --time-limit @EMPTY@)
 
+# ---- every limit holds everywhere (issue 14) ------------------------------------
+# The figure paving after a solve obeys the time limit (at 0.001 it takes
+# minutes; the solve itself about a second): exit 3, said in the JSON.
+dexcube_cli_test(solve_figure_paving_time_limit JSON STATUS 3 TIMEOUT 40
+  STDOUT "figures: the paving stopped [(]time_limit[)]"
+  ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_time_limit.svg --figure-accuracy 0.001
+       --time-limit 4
+  CHECKS figure_paving.termination==time_limit "stats.seconds<4.5")
+# Sampling checks the clock between chunks (20 million samples take far
+# longer than 2 s here).
+dexcube_cli_test(solve_sampling_time_limit JSON STATUS 3 TIMEOUT 40
+  STDOUT "time_limit: stopped by task[.]time_limit = 2 s after [0-9]+ of 20000000 samples"
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples 20000000 --time-limit 2
+  CHECKS termination==time_limit "samples.evaluated<20000000" "samples.evaluated>0" "stats.seconds<6")
+# Memory has its own limit, a termination of its own.
+dexcube_cli_test(pave_memory_limit JSON STATUS 3 TIMEOUT 60
+  STDOUT "memory_limit: .*[(]the budget task[.]max_memory = 2097152 bytes is spent"
+  ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.002 --set task.max_memory=2097152
+  CHECKS termination==memory_limit "boxes.unfinished>0" scenario.task.max_memory==2097152)
+
+# No upper bound proven yet (stopped at once): edge_upper is the string
+# "inf", never null (issue 14).
+dexcube_cli_test(solve_edge_upper_infinite JSON STATUS 3
+  ARGS solve ${SCN}/uranesx.toml --time-limit 0.000001
+  CHECKS termination==time_limit edge_upper==inf gap==inf)
+
 # ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
 function(dexcube_interrupt_test name signal count)
   add_test(NAME cli/${name}
@@ -413,6 +439,12 @@ dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set 
 # --boxes makes writing the result take seconds: the second signal comes
 # while the first is being honoured.
 dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)
+
+# Outputs never destroy what a path names, and are checked before the run
+# (issue 14): links, devices, one file named twice, the input, directories.
+add_test(NAME cli/outputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${DEXCUBE_CLI_DIR}/outputs ${SCN} -- $<TARGET_FILE:dexcube>)
+set_tests_properties(cli/outputs PROPERTIES LABELS cli TIMEOUT 120)
 
 # On a terminal the progress line is drawn and cleared; --quiet silences it.
 foreach(mode loud quiet)

@@ -111,7 +111,7 @@ void check_certified_within(const Robust& r, int samples) {
     for (std::size_t k = 0; k < params.size(); ++k) {
       set.push_back({params[k].first, "\"" + values[k][(corner >> k) & 1] + "\"", ""});
     }
-    const Scenario machine = parse_scenario(r.scenario.source, "sample.toml", set);
+    const Scenario machine = parse_scenario(*r.scenario.source, "sample.toml", set);
     INFO("corner " << corner);
     CHECK(certify_inside(*machine.model, box, criteria).verdict == Verdict::Inside);
   }
@@ -123,7 +123,7 @@ void check_certified_within(const Robust& r, int samples) {
       set.push_back({params[k].first, "\"" + v + "\"", ""});
       which += params[k].first + "=" + v + " ";
     }
-    const Scenario machine = parse_scenario(r.scenario.source, "sample.toml", set);
+    const Scenario machine = parse_scenario(*r.scenario.source, "sample.toml", set);
     INFO(which);
     CHECK(certify_inside(*machine.model, box, criteria).verdict == Verdict::Inside);
   }
