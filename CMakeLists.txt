@@ -52,6 +52,14 @@ if(BUILD_TESTING)
 endif()
 add_subdirectory(bench)
 
+# A libFuzzer harness for the scenario loader (make fuzz; clang only).
+option(DEXCUBE_FUZZ "Build the libFuzzer harness tests/fuzz/scenario_fuzz.cpp (needs clang)" OFF)
+if(DEXCUBE_FUZZ)
+  add_executable(scenario_fuzz tests/fuzz/scenario_fuzz.cpp)
+  target_link_libraries(scenario_fuzz PRIVATE dexcube::scenarios)
+  target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
+
 # The cost of certificates (issue 11, docs/certificate.md): defined here so
 # that bench/CMakeLists.txt, which another change is editing, stays as is.
 add_executable(certificate_bench bench/certificate_bench.cpp)

@@ -4,7 +4,7 @@
 BUILD_DIR ?= build
 JOBS ?= 2
 
-.PHONY: all deps build run test test-asan clean
+.PHONY: all deps build run test test-asan fuzz clean
 
 all: build
 
@@ -42,6 +42,24 @@ test-asan:
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
 	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	    ctest --test-dir $(ASAN_BUILD_DIR) --output-on-failure -j$(JOBS)
+
+# The scenario loader under libFuzzer with ASan and UBSan (clang; not part
+# of make test): FUZZ_SECONDS of fuzzing from the shipped and test
+# scenarios; findings are written to $(FUZZ_BUILD_DIR)/findings/.
+FUZZ_BUILD_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 120
+FUZZ_FLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g -O1
+.PHONY: fuzz
+fuzz:
+	scripts/install-deps --fuzz
+	cmake -S . -B $(FUZZ_BUILD_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	    -DBUILD_TESTING=OFF -DDEXCUBE_FUZZ=ON "-DCMAKE_CXX_FLAGS=$(FUZZ_FLAGS)" \
+	    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+	cmake --build $(FUZZ_BUILD_DIR) -j$(JOBS) --target scenario_fuzz
+	rm -rf $(FUZZ_BUILD_DIR)/corpus && mkdir -p $(FUZZ_BUILD_DIR)/corpus $(FUZZ_BUILD_DIR)/findings
+	cp scenarios/*.toml tests/scenarios/data/*.toml $(FUZZ_BUILD_DIR)/corpus/
+	cd $(FUZZ_BUILD_DIR) && ./scenario_fuzz -max_total_time=$(FUZZ_SECONDS) -artifact_prefix=findings/ \
+	    -max_len=4096 corpus
 
 # The paving and cube figures in docs/figures/, regenerated from the shipped
 # scenarios by the dexcube command (README.md, "Figures", says what each
