@@ -336,6 +336,12 @@ class LinearPkm {
         b[k] = intersect(b[k], range);
       }
     }
+    for (int i = 0; i < 3; ++i) {
+      if (!is_bounded(ci_[i].length_sq)) {
+        throw std::invalid_argument("leg " + std::to_string(i + 1) +
+                                    ": length too large (its square overflows a double)");
+      }
+    }
     if (dimension_ == 3) b = intersect(b, dual_basis_bounds());
     for (int k = 0; k < 3; ++k) {
       if (is_bounded(b[k]) || dimension_ == 2) continue;
