@@ -10,26 +10,7 @@
 namespace dexcube {
 namespace {
 
-template <class S>
-S constant(const Interval& x);
-template <>
-double constant<double>(const Interval& x) { return mid(x); }
-template <>
-Interval constant<Interval>(const Interval& x) { return x; }
-template <>
-DualD constant<DualD>(const Interval& x) { return DualD(mid(x)); }
-template <>
-DualI constant<DualI>(const Interval& x) { return DualI(x); }
-template <>
-Ball constant<Ball>(const Interval& x) { return Ball::enclose(x); }
-template <>
-DualB constant<DualB>(const Interval& x) { return DualB(Ball::enclose(x)); }
 
-template <class S>
-S sqrt_of(const S& x) {
-  using std::sqrt;
-  return sqrt(x);
-}
 
 template <class S>
 struct Constants {
@@ -59,7 +40,7 @@ Leg<S> leg(const Constants<S>& k, int i, const Vec3<S>& p) {
   // straddles the reachable set the Interval sqrt keeps the part where it
   // is defined, as for the linear machines' eta.
   l.clearance = k.a_sq * l.rho_sq - sqr_of(l.q);
-  l.s = sqrt_of(l.clearance);
+  l.s = model_sqrt(l.clearance);
   return l;
 }
 
@@ -112,14 +93,14 @@ class Delta {
   static void fill(Constants<S>& k, const std::array<Interval, 3>& cu, const std::array<Interval, 3>& su,
                    const Interval& rr, const DeltaSpec& spec) {
     for (int i = 0; i < 3; ++i) {
-      k.cu[i] = constant<S>(cu[i]);
-      k.su[i] = constant<S>(su[i]);
+      k.cu[i] = model_constant<S>(cu[i]);
+      k.su[i] = model_constant<S>(su[i]);
     }
-    k.r_minus_r = constant<S>(rr);
-    k.a = constant<S>(spec.arm_length);
-    k.a_sq = constant<S>(sqr(spec.arm_length));
-    k.f_sq = constant<S>(sqr(spec.forearm_length));
-    k.half = constant<S>(Interval(0.5));
+    k.r_minus_r = model_constant<S>(rr);
+    k.a = model_constant<S>(spec.arm_length);
+    k.a_sq = model_constant<S>(sqr(spec.arm_length));
+    k.f_sq = model_constant<S>(sqr(spec.forearm_length));
+    k.half = model_constant<S>(Interval(0.5));
   }
 
   // sigma = -1, the elbow-out mode: e_i - b_i has radial part

@@ -44,19 +44,9 @@ Vec3<Interval> cross(const Vec3<Interval>& a, const Vec3<Interval>& b) {
 // The scalar types the model is instantiated for, and how a constant
 // enclosed as an Interval becomes one of them.
 template <class S>
-S constant(const Interval& x);
-template <>
-double constant<double>(const Interval& x) { return mid(x); }
-template <>
-Interval constant<Interval>(const Interval& x) { return x; }
-template <>
-DualD constant<DualD>(const Interval& x) { return DualD(mid(x)); }
-template <>
-DualI constant<DualI>(const Interval& x) { return DualI(x); }
-template <>
-Ball constant<Ball>(const Interval& x) { return Ball::enclose(x); }
-template <>
-DualB constant<DualB>(const Interval& x) { return DualB(Ball::enclose(x)); }
+S constant(const Interval& x) {
+  return model_constant<S>(x);
+}
 
 template <class S>
 Vec3<S> constant(const Vec3<Interval>& v) {
@@ -65,8 +55,7 @@ Vec3<S> constant(const Vec3<Interval>& v) {
 
 template <class S>
 S sqrt_of(const S& x) {
-  using std::sqrt;
-  return sqrt(x);
+  return model_sqrt(x);
 }
 
 // The model (model_adapter.hpp): equations written once over the scalar,

@@ -15,12 +15,38 @@
 // Mechanism (mechanism.hpp).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <utility>
 
 #include "dexcube/mechanism.hpp"
 
 namespace dexcube {
+
+// A constant enclosed as an Interval (a parameter from its literal) in the
+// scalar a model is evaluated in: its midpoint for the double-precision
+// types (local searches, nothing trusted), the enclosure itself otherwise.
+template <class S>
+S model_constant(const Interval& x);
+template <>
+inline double model_constant<double>(const Interval& x) { return mid(x); }
+template <>
+inline Interval model_constant<Interval>(const Interval& x) { return x; }
+template <>
+inline DualD model_constant<DualD>(const Interval& x) { return DualD(mid(x)); }
+template <>
+inline DualI model_constant<DualI>(const Interval& x) { return DualI(x); }
+template <>
+inline Ball model_constant<Ball>(const Interval& x) { return Ball::enclose(x); }
+template <>
+inline DualB model_constant<DualB>(const Interval& x) { return DualB(Ball::enclose(x)); }
+
+// sqrt for every scalar: std::sqrt for double, the overloads otherwise.
+template <class S>
+S model_sqrt(const S& x) {
+  using std::sqrt;
+  return sqrt(x);
+}
 
 // The scalar of a dual number, for models that pick a fast path by type.
 template <class S>
