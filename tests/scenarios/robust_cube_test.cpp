@@ -13,39 +13,15 @@
 #include "dexcube/scenarios/scenario.hpp"
 #include "dexcube/verify.hpp"
 #include "literal.hpp"
+#include "tolerance_scenarios.hpp"
 
 using namespace dexcube;
 using namespace dexcube::scenarios;
 
 namespace {
 
-const std::string kUranesx = R"(
-[mechanism]
-preset = "uranesx"
-leg_length = 1
-base_radius = "7/13"
-platform_radius = "3/26"
-
-[criteria]
-psi = [0.5, 2]
-
-[task]
-kind = "largest_cube"
-accuracy = 0.001
-)";
-
-const std::string kOrthoglide = R"(
-[mechanism]
-preset = "orthoglide"
-leg_length = 1
-
-[criteria]
-psi = [0.5, 2]
-
-[task]
-kind = "largest_cube"
-accuracy = 0.002
-)";
+using testing::kOrthoglide;
+using testing::kUranesx;
 
 // a <= b, exactly (rational arithmetic on the literals).
 bool at_most(const std::string& a, const std::string& b) {
