@@ -2,6 +2,7 @@
 # No file or terminal I/O, no models/, no TOML or JSON.
 add_library(dexcube_solver
   src/interval.cpp
+  src/trig.cpp
   src/criterion.cpp
   src/verify.cpp
   src/pave.cpp

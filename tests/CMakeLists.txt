@@ -9,6 +9,7 @@ set(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/tests/data/itf1788")
 add_executable(solver_tests
   main.cpp
   solver/interval_test.cpp
+  solver/trig_test.cpp
   solver/ball_test.cpp
   solver/dual_test.cpp
   solver/verify_test.cpp
@@ -23,6 +24,7 @@ add_executable(models_tests
   main.cpp
   models/linear_pkm_test.cpp
   models/delta_test.cpp
+  models/passive_joints_test.cpp
 )
 target_link_libraries(models_tests PRIVATE dexcube::models Catch2::Catch2 Eigen3::Eigen dexcube_warnings)
 catch_discover_tests(models_tests TEST_PREFIX "models/")
@@ -57,6 +59,7 @@ add_executable(largest_cube_tests
   main.cpp
   solver/largest_cube_test.cpp
   solver/largest_cube_properties_test.cpp
+  solver/joint_limits_test.cpp
 )
 target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models dexcube::local Catch2::Catch2 dexcube_warnings)
 catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")

@@ -16,7 +16,7 @@ template <class S>
 struct Constants {
   std::array<S, 3> cu, su;  // cos phi_i, sin phi_i
   S r_minus_r;              // r - R
-  S a, a_sq, f_sq, half;
+  S a, a_sq, f, f_sq, half;
 };
 
 // One leg in its own frame: the radial, tangential and vertical parts of
@@ -42,6 +42,13 @@ Leg<S> leg(const Constants<S>& k, int i, const Vec3<S>& p) {
   l.clearance = k.a_sq * l.rho_sq - sqr_of(l.q);
   l.s = model_sqrt(l.clearance);
   return l;
+}
+
+// The vertical component of the forearm u_i = c_i - e_i: d_i's minus the
+// arm's, -a sin theta = (s x + Q z) / rho^2.
+template <class S>
+S forearm_z(const Leg<S>& l) {
+  return l.z - (l.s * l.x + l.q * l.z) / l.rho_sq;
 }
 
 // The model (model_adapter.hpp): equations written once over the scalar.
@@ -87,6 +94,19 @@ class Delta {
   Vec3<S> joints(const Vec3<S>& p) const {
     return half_angles(std::get<Constants<S>>(constants_), p);
   }
+  // The ball joints' cone angle gamma_i at the platform: between the
+  // forearm e_i - c_i and the platform normal +z (the platform stays
+  // horizontal), cos gamma_i = (e_i - c_i) . z / f = -u_i[2] / f.
+  template <class S>
+  Vec3<S> passive_cosines(const Vec3<S>& p) const {
+    const Constants<S>& k = std::get<Constants<S>>(constants_);
+    Vec3<S> c;
+    for (int i = 0; i < 3; ++i) {
+      const Leg<S> l = leg(k, i, p);
+      c[i] = -forearm_z(l) / k.f;
+    }
+    return c;
+  }
 
  private:
   template <class S>
@@ -99,6 +119,7 @@ class Delta {
     k.r_minus_r = model_constant<S>(rr);
     k.a = model_constant<S>(spec.arm_length);
     k.a_sq = model_constant<S>(sqr(spec.arm_length));
+    k.f = model_constant<S>(spec.forearm_length);
     k.f_sq = model_constant<S>(sqr(spec.forearm_length));
     k.half = model_constant<S>(Interval(0.5));
   }
@@ -114,7 +135,7 @@ class Delta {
       const Leg<S> l = leg(k, i, p);
       g.clearance[i] = l.clearance;
       const S radial = l.x - (l.q * l.x - l.s * l.z) / l.rho_sq;
-      const S vertical = l.z - (l.s * l.x + l.q * l.z) / l.rho_sq;
+      const S vertical = forearm_z(l);
       // u_i = c_i - e_i = d_i - (e_i - b_i), back in the world frame
       u[i] = {radial * k.cu[i] - l.y * k.su[i], radial * k.su[i] + l.y * k.cu[i], vertical};
     }

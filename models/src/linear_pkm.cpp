@@ -127,6 +127,17 @@ class LinearPkm {
   Vec3<S> joints(const Vec3<S>& p) const {
     return rho(constants<S>(), p);
   }
+  // The angle beta_i between leg i and its actuator axis, oriented by the
+  // branch (branch_i e_i): cos beta_i = |eta_i| / L_i = sqrt(clearance_i /
+  // L_i^2), in [0, 1].
+  template <class S>
+  Vec3<S> passive_cosines(const Vec3<S>& p) const {
+    const LegGram<S> g = eval(constants<S>(), p);
+    const auto& legs = constants<S>();
+    Vec3<S> c;
+    for (int i = 0; i < 3; ++i) c[i] = sqrt_of(g.clearance[i] / legs[i].length_sq);
+    return c;
+  }
 
  private:
   template <class S>

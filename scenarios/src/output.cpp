@@ -146,6 +146,22 @@ json reference_json(const Reference& r) {
   return out;
 }
 
+// [limits] as its literals: rho or theta rows, passive and (with an angle)
+// angle_units.
+json limits_json(const LimitsParams& limits) {
+  json out = json::object();
+  const auto rows = [](const LimitsParams::Rows& r) {
+    json a = json::array();
+    for (const auto& row : r) a.push_back(json::array({row[0].literal, row[1].literal}));
+    return a;
+  };
+  if (limits.rho) out["rho"] = rows(*limits.rho);
+  if (limits.theta) out["theta"] = rows(*limits.theta);
+  if (limits.passive) out["passive"] = limits.passive->literal;
+  if (limits.theta || limits.passive) out["angle_units"] = limits.angle_units;
+  return out;
+}
+
 // The temporary files a signal must remove, one slot per live OutputFile
 // (the JSON result and the --svg/--vtk/--obj figures); fixed buffers
 // because the handler may only make async-signal-safe calls.
@@ -203,11 +219,7 @@ json scenario_json(const Scenario& s) {
   if (!s.description.empty()) out["description"] = s.description;
   if (s.sweep) out["sweep"] = sweep_json(*s.sweep);
   if (s.reference) out["reference"] = reference_json(*s.reference);
-  if (s.limits) {
-    json rho = json::array();
-    for (const auto& row : s.limits->rho) rho.push_back(json::array({row[0].literal, row[1].literal}));
-    out["limits"] = {{"rho", rho}};
-  }
+  if (s.limits) out["limits"] = limits_json(*s.limits);
   return out;
 }
 
@@ -218,9 +230,11 @@ json result_header(const Scenario& s, std::string_view task) {
   json criteria = criteria_json(s.criteria);
   criteria["psi_enclosure"] = {to_json(s.criteria.psi_min.value), to_json(s.criteria.psi_max.value)};
   if (s.limits) {
-    json rho = json::array();
-    for (const auto& row : s.limits->rho) rho.push_back(json::array({row[0].literal, row[1].literal}));
-    criteria["rho_limits"] = rho;
+    const json limits = limits_json(*s.limits);
+    for (const char* key : {"rho", "theta", "passive"}) {
+      if (limits.contains(key)) criteria[std::string(key) + (key[0] == 'p' ? "_limit" : "_limits")] = limits[key];
+    }
+    if (s.limits->theta || s.limits->passive) criteria["angle_units"] = s.limits->angle_units;
   }
   return {{"task", std::string(task)},
           {"dexcube_version", version()},

@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "dexcube/models/delta.hpp"
+#include "dexcube/trig.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
 
@@ -57,7 +58,7 @@ constexpr double kUnitTolerance = 1e-12;
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
       {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "reference"}},
-      {"limits", {"rho"}},
+      {"limits", {"rho", "theta", "passive", "angle_units"}},
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
                      "forearm_length", "rail_radius", "effector_offset", "rod_length", "units", "leg"}},
       {"mechanism.leg", {"direction", "offset", "length", "branch"}},
@@ -756,27 +757,80 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
   return c;
 }
 
+// An angle literal in radians, enclosed: from degrees through an enclosure
+// of pi (trig.hpp).
+Interval radians(const Real& angle, const std::string& units) {
+  return units == "deg" ? radians_from_degrees(angle.value) : angle.value;
+}
+
+LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const std::string& key) {
+  const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
+  const toml::array& a = read_array(r, n, key, what);
+  const bool one_row = !a.empty() && !a[0].is_array();
+  if (!one_row && a.size() != 3) r.fail(key, "expected " + what + ", got " + std::to_string(a.size()) + " rows");
+  LimitsParams::Rows rows;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string row_key = one_row ? key : indexed(key, i);
+    const std::vector<Real> row = read_reals(r, one_row ? n : a[i], row_key, 2, "a row [min, max]");
+    if (!certainly_less(row[0].value, row[1].value)) {
+      r.fail(row_key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+    }
+    rows[i] = {row[0], row[1]};
+  }
+  return rows;
+}
+
 std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root, const MechanismParams& m) {
   const toml::table* t = optional_table(r, root, "", "limits");
   if (t == nullptr) return std::nullopt;
   check_keys(r, *t, "limits", "limits");
-  if (m.preset == "delta") {
-    r.fail("limits", "not supported for preset \"delta\" yet (its arm angles are not enclosed as angles)");
-  }
-  const toml::node* rho = t->get("rho");
-  const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
-  if (rho == nullptr) r.fail("limits.rho", "missing; expected " + what);
-  const toml::array& a = read_array(r, *rho, "limits.rho", what);
-  const bool one_row = !a.empty() && !a[0].is_array();
-  if (!one_row && a.size() != 3) r.fail("limits.rho", "expected " + what + ", got " + std::to_string(a.size()) + " rows");
+  const bool revolute = m.preset == "delta";
   LimitsParams limits;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const std::string key = one_row ? std::string("limits.rho") : indexed("limits.rho", i);
-    const std::vector<Real> row = read_reals(r, one_row ? *rho : a[i], key, 2, "a row [min, max]");
-    if (!certainly_less(row[0].value, row[1].value)) {
-      r.fail(key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+  if (const toml::node* units = t->get("angle_units")) {
+    limits.angle_units = choose(r, *units, "limits.angle_units", {"rad", "deg"});
+  }
+  const std::string half_turn = limits.angle_units == "deg" ? "180" : "pi";
+  if (const toml::node* rho = t->get("rho")) {
+    if (revolute) r.fail("limits.rho", "only for linear actuators; preset \"delta\" takes limits.theta (arm angles)");
+    limits.rho = read_limit_rows(r, *rho, "limits.rho");
+    std::array<std::array<Interval, 2>, 3> bounds;
+    for (std::size_t i = 0; i < 3; ++i) bounds[i] = {(*limits.rho)[i][0].value, (*limits.rho)[i][1].value};
+    limits.joint_bounds = bounds;
+  }
+  if (const toml::node* theta = t->get("theta")) {
+    if (!revolute) r.fail("limits.theta", "only for revolute actuators (preset \"delta\"); linear actuators take limits.rho");
+    limits.theta = read_limit_rows(r, *theta, "limits.theta");
+    // The Delta's joints are t = tan(theta / 2), increasing on (-pi, pi).
+    std::array<std::array<Interval, 2>, 3> bounds;
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        const Real& angle = (*limits.theta)[i][j];
+        try {
+          bounds[i][j] = tan_half_enclosure(radians(angle, limits.angle_units));
+        } catch (const std::domain_error&) {
+          r.fail(indexed(indexed("limits.theta", i), j),
+                 "expected an angle within (-" + half_turn + ", " + half_turn + ") (limits.angle_units = \"" +
+                     limits.angle_units + "\"), got " + short_text(angle.literal));
+        }
+      }
     }
-    limits.rho[i] = {row[0], row[1]};
+    limits.joint_bounds = bounds;
+  }
+  if (const toml::node* passive = t->get("passive")) {
+    limits.passive = read_real(r, *passive, "limits.passive");
+    const Interval angle = radians(*limits.passive, limits.angle_units);
+    const Interval right = pi_enclosure() / Interval(2.0);
+    // Every model's passive angle lies in [0, pi/2] or so; a limit of a
+    // right angle or more would be no limit for a linear machine.
+    if (!certainly_positive(angle) || !certainly_less(angle, right)) {
+      r.fail("limits.passive", "expected an angle > 0 and below a right angle (" +
+                                   std::string(limits.angle_units == "deg" ? "90" : "pi/2") + "), got " +
+                                   short_text(limits.passive->literal));
+    }
+    limits.passive_cos = cos_enclosure(angle);
+  }
+  if (!limits.rho && !limits.theta && !limits.passive) {
+    r.fail("limits", std::string("expected ") + (revolute ? "theta" : "rho") + " or passive");
   }
   return limits;
 }
@@ -1411,15 +1465,16 @@ Scenario nominal_scenario(const Scenario& scenario) {
 
 Criteria solver_criteria(const Scenario& scenario) {
   Criteria c{scenario.criteria.psi_min.value, scenario.criteria.psi_max.value};
-  if (scenario.limits) {
+  if (scenario.limits && scenario.limits->joint_bounds) {
     std::array<Interval, 3> lo, hi;
     for (std::size_t i = 0; i < 3; ++i) {
-      lo[i] = scenario.limits->rho[i][0].value;
-      hi[i] = scenario.limits->rho[i][1].value;
+      lo[i] = (*scenario.limits->joint_bounds)[i][0];
+      hi[i] = (*scenario.limits->joint_bounds)[i][1];
     }
     c.joint_lo = lo;
     c.joint_hi = hi;
   }
+  if (scenario.limits) c.passive_cos_min = scenario.limits->passive_cos;
   return c;
 }
 

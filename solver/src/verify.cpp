@@ -67,10 +67,50 @@ Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age
   return apply_joint_limits(mech_, box, criteria_, pencils(box, known, max_age, final));
 }
 
+namespace {
+
+// The passive cosines over a box: the natural extension, intersected with
+// the mean-value form c(m) + grad c(X) (X - m) where every leg reaches
+// the whole box (then c is smooth on the convex box and the form holds).
+// The Delta's cosine, a quotient of square roots, is enclosed far too
+// widely by the natural extension alone for a cube's faces to be proven.
+Vec3<Interval> passive_enclosure(const Mechanism& mech, const Box& box) {
+  Vec3<Interval> out = mech.passive_cosines(box);
+  const LegGram<Interval> legs = mech.legs(box);
+  for (const Interval& c : legs.clearance) {
+    if (!certainly_positive(c)) return out;
+  }
+  const Point m = mid(box);
+  const Vec3<Interval> at_m = mech.passive_cosines(thin_box(m));
+  const Vec3<DualI> d = mech.passive_cosines(
+      Vec3<DualI>{DualI::variable(box[0], 0), DualI::variable(box[1], 1), DualI::variable(box[2], 2)});
+  for (std::size_t i = 0; i < 3; ++i) {
+    Interval mv = at_m[i];
+    for (int k = 0; k < 3; ++k) mv = mv + d[i].d[k] * (box[k] - Interval(m[k]));
+    // an empty or disjoint form would mean an evaluation failed: keep the natural one
+    const Interval both = intersect(out[i], mv);
+    if (!is_empty(both)) out[i] = both;
+  }
+  return out;
+}
+
+}  // namespace
+
 Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict v) {
-  if (v == Verdict::Outside || (!criteria.joint_lo && !criteria.joint_hi)) return v;
-  const Vec3<Interval> q = mech.joints(box);
+  if (v == Verdict::Outside || !criteria.has_joint_limits()) return v;
   bool within = true;
+  if (criteria.passive_cos_min) {
+    // the same rule for cos of the passive angles, bounded below only
+    const Vec3<Interval> c = passive_enclosure(mech, box);
+    const Interval& lo = *criteria.passive_cos_min;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (is_empty(c[i])) return v;
+      if (c[i].sup() < lo.inf()) return Verdict::Outside;
+      within = within && c[i].inf() >= lo.sup();
+    }
+  }
+  if (!criteria.joint_lo && !criteria.joint_hi) return v == Verdict::Inside && !within ? Verdict::Unknown : v;
+  const Vec3<Interval> q = mech.joints(box);
   for (std::size_t i = 0; i < 3; ++i) {
     if (is_empty(q[i])) return v;  // no point of the box inside the cylinders: the pencils decide
     if (criteria.joint_lo) {

@@ -3,6 +3,7 @@
 // baseline, and sweeps over one parameter (Table 1).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -72,10 +73,63 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).
 struct Binding {
-  std::string constraint;  // "psi_min", "psi_max", "rho_limit" or "reach"
+  // "psi_min", "psi_max", "rho_limit", "theta_limit", "passive_limit" or "reach"
+  std::string constraint;
   std::string text;        // for the summary
   PointMargins margins;
 };
+
+// Which joint limit w violates most, in the units of the margins
+// (point_margins: joints() coordinates, passive cosines).
+void classify_limit(const Scenario& s, const Point& w, Binding& b) {
+  const LimitsParams& limits = *s.limits;
+  int worst = 0;
+  double most = 0.0;
+  bool passive = false;
+  if (limits.joint_bounds) {
+    const Vec3<double> q = s.model->joints(w);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const auto& row = (*limits.joint_bounds)[i];
+      const double over = std::max(mid(row[0]) - q[i], q[i] - mid(row[1]));
+      if (over > most) {
+        most = over;
+        worst = static_cast<int>(i);
+      }
+    }
+  }
+  if (limits.passive_cos) {
+    const Vec3<double> c = s.model->passive_cosines(w);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double over = mid(*limits.passive_cos) - c[i];
+      if (over > most) {
+        most = over;
+        worst = static_cast<int>(i);
+        passive = true;
+      }
+    }
+  }
+  const auto k = static_cast<std::size_t>(worst);
+  const bool deg = limits.angle_units == "deg";
+  const double per_radian = deg ? 180.0 / M_PI : 1.0;
+  const char* unit = deg ? "°" : " rad";
+  if (passive || !limits.joint_bounds) {
+    b.constraint = "passive_limit";
+    b.text = fmt::format("leg {}'s passive joint angle {:.6f}{} above its limit {}{}", worst + 1,
+                         per_radian * std::acos(std::clamp(s.model->passive_cosines(w)[k], -1.0, 1.0)), unit,
+                         limits.passive->literal, unit);
+  } else if (limits.theta) {
+    // theta = 2 atan t (models/delta.hpp), in double precision for the text
+    const auto& row = (*limits.theta)[k];
+    b.constraint = "theta_limit";
+    b.text = fmt::format("θ{} = {:.6f}{} outside its limits [{}, {}]", worst + 1,
+                         per_radian * 2.0 * std::atan(s.model->joints(w)[k]), unit, row[0].literal, row[1].literal);
+  } else {
+    const auto& row = (*limits.rho)[k];
+    b.constraint = "rho_limit";
+    b.text = fmt::format("ρ{} = {:.6f} outside its limits [{}, {}]", worst + 1, s.model->joints(w)[k],
+                         row[0].literal, row[1].literal);
+  }
+}
 
 Binding classify_binding(const Scenario& s, const Point& w) {
   Binding b;
@@ -90,22 +144,7 @@ Binding classify_binding(const Scenario& s, const Point& w) {
     b.text = s.mechanism.preset == "delta" ? fmt::format("leg {} cannot reach it", leg + 1)
                                            : fmt::format("it is outside leg {}'s cylinder", leg + 1);
   } else if (s.limits && m.joints < 0.0 && m.lower >= 0.0 && m.upper >= 0.0) {
-    const Vec3<double> q = s.model->joints(w);
-    int worst = 0;
-    double most = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const auto& row = s.limits->rho[static_cast<std::size_t>(i)];
-      const double over = std::max(nearest_double(row[0]) - q[static_cast<std::size_t>(i)],
-                                   q[static_cast<std::size_t>(i)] - nearest_double(row[1]));
-      if (over > most) {
-        most = over;
-        worst = i;
-      }
-    }
-    const auto& row = s.limits->rho[static_cast<std::size_t>(worst)];
-    b.constraint = "rho_limit";
-    b.text = fmt::format("ρ{} = {:.6f} outside its limits [{}, {}]", worst + 1, q[static_cast<std::size_t>(worst)],
-                         row[0].literal, row[1].literal);
+    classify_limit(s, w, b);
   } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
     b.constraint = "psi_min";
     b.text = fmt::format("ψ₁ = {:.6f} < ψmin = {}", m.psi[0], s.criteria.psi_min.literal);

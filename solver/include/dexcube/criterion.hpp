@@ -34,6 +34,12 @@ struct Criteria {
   // each bound an enclosure of the scenario's literal. Absent: no limits.
   std::optional<std::array<Interval, 3>> joint_lo{};
   std::optional<std::array<Interval, 3>> joint_hi{};
+  // Passive joint limits: W also requires passive_cosines(p)_i >= this for
+  // every leg (the passive angle at most the limit whose cosine this
+  // encloses). Absent: no limit.
+  std::optional<Interval> passive_cos_min{};
+
+  bool has_joint_limits() const { return joint_lo || joint_hi || passive_cos_min; }
 
   // Bounds on the eigenvalues of M = (J J^T)^{-1}, enclosed.
   Interval lambda_lo() const { return Interval(1.0) / sqr(psi_max); }
@@ -106,8 +112,9 @@ struct PointMargins {
   std::array<double, 3> psi{};       // ascending; NaN outside the cylinders
   double lower = 0.0;                // min psi - psi_min  (>= 0 required)
   double upper = 0.0;                // psi_max - max psi  (>= 0 required)
-  // With joint limits: min over i of q_i - joint_lo_i and joint_hi_i - q_i
-  // (>= 0 required); +inf without limits.
+  // With joint limits: min over i of q_i - joint_lo_i, joint_hi_i - q_i
+  // and passive cosine_i - passive_cos_min (>= 0 required); +inf without
+  // limits.
   double joints = std::numeric_limits<double>::infinity();
   // min(lower, upper), or the most negative clearance (negated
   // distance-like) outside the cylinders: >= 0 iff the point is dextrous.

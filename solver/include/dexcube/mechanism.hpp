@@ -59,6 +59,15 @@ class Mechanism {
   virtual Vec3<double> joints(const Vec3<double>& p) const = 0;
   virtual Vec3<Interval> joints(const Vec3<Interval>& p) const = 0;
   virtual Vec3<DualI> joints(const Vec3<DualI>& p) const = 0;
+
+  // cos of each leg's passive joint angle, which the model defines (the
+  // angle between a linear machine's leg and its actuator axis, the
+  // Delta's forearm and the platform normal), for passive joint limits:
+  // angle <= max iff cosine >= cos(max). NaN / empty where the leg cannot
+  // reach p.
+  virtual Vec3<double> passive_cosines(const Vec3<double>& p) const = 0;
+  virtual Vec3<Interval> passive_cosines(const Vec3<Interval>& p) const = 0;
+  virtual Vec3<DualI> passive_cosines(const Vec3<DualI>& p) const = 0;
 };
 
 }  // namespace dexcube

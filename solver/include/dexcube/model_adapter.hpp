@@ -9,10 +9,11 @@
 //   std::array<Interval, 3> length_squared() const;
 //   template <class S> LegGram<S> legs(const Vec3<S>& p) const;
 //   template <class S> Vec3<S> joints(const Vec3<S>& p) const;
+//   template <class S> Vec3<S> passive_cosines(const Vec3<S>& p) const;
 // with legs<S> for every scalar the solver evaluates in (double, Interval,
 // Ball and the duals over double, Interval and Ball) and joints<S> for
-// double, Interval and Dual<Interval, 3>. ModelAdapter<Model> is then a
-// Mechanism (mechanism.hpp).
+// double, Interval and Dual<Interval, 3>, and passive_cosines<S> for the
+// same. ModelAdapter<Model> is then a Mechanism (mechanism.hpp).
 #pragma once
 
 #include <cmath>
@@ -77,6 +78,16 @@ class ModelAdapter final : public Mechanism {
   Vec3<double> joints(const Vec3<double>& p) const override { return model_.template joints<double>(p); }
   Vec3<Interval> joints(const Vec3<Interval>& p) const override { return model_.template joints<Interval>(p); }
   Vec3<DualI> joints(const Vec3<DualI>& p) const override { return model_.template joints<DualI>(p); }
+
+  Vec3<double> passive_cosines(const Vec3<double>& p) const override {
+    return model_.template passive_cosines<double>(p);
+  }
+  Vec3<Interval> passive_cosines(const Vec3<Interval>& p) const override {
+    return model_.template passive_cosines<Interval>(p);
+  }
+  Vec3<DualI> passive_cosines(const Vec3<DualI>& p) const override {
+    return model_.template passive_cosines<DualI>(p);
+  }
 
   const Model& model() const { return model_; }
 

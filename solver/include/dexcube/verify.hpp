@@ -37,8 +37,10 @@ const char* to_string(Verdict v);
 Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria);
 
 // Applies the joint limits of `criteria` to a verdict of the pencil test
-// over `box`: Outside when some q_i is certainly beyond a limit on the box,
-// Unknown instead of Inside when some q_i is not certainly within both.
+// over `box`: Outside when some q_i (or passive cosine) is certainly beyond
+// a limit on the box, Unknown instead of Inside when some q_i is not
+// certainly within both (or some passive cosine not certainly above its
+// bound).
 // Interval arithmetic on joints() over the box, which encloses q over the
 // part of the box inside the cylinders (the other points are not dextrous
 // anyway), so both answers are sound. Without limits: `pencils` as is.

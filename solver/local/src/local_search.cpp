@@ -107,7 +107,7 @@ SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, co
 
 JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
   JointMargins out;
-  if (!criteria.joint_lo && !criteria.joint_hi) return out;
+  if (!criteria.has_joint_limits()) return out;
   // Derivatives by the dual arithmetic over a thin box: the midpoints are
   // the double-precision values (nothing here is trusted).
   const Vec3<DualI> x{DualI::variable(Interval(p[0]), 0), DualI::variable(Interval(p[1]), 1),
@@ -115,15 +115,23 @@ JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, cons
   const Vec3<DualI> q = mech.joints(x);
   const double scale = 1.0 / std::sqrt(mid(mech.length_squared()[0]));
   const int dim = mech.dimension();
-  auto add = [&](double value, const DualI& d, double sign) {
+  auto add = [&](double value, const DualI& d, double sign, double unit) {
     const int n = out.count++;
-    out.g[n] = std::isfinite(value) ? value * scale : -1.0;
-    for (int k = 0; k < dim; ++k) out.gradient[n][k] = std::isfinite(value) ? sign * mid(d.d[k]) * scale : 0.0;
+    out.g[n] = std::isfinite(value) ? value * unit : -1.0;
+    for (int k = 0; k < dim; ++k) out.gradient[n][k] = std::isfinite(value) ? sign * mid(d.d[k]) * unit : 0.0;
   };
   for (std::size_t i = 0; i < 3; ++i) {
     const double qi = is_empty(q[i].v) ? std::numeric_limits<double>::quiet_NaN() : mid(q[i].v);
-    if (criteria.joint_lo) add(qi - mid((*criteria.joint_lo)[i]), q[i], 1.0);
-    if (criteria.joint_hi) add(mid((*criteria.joint_hi)[i]) - qi, q[i], -1.0);
+    if (criteria.joint_lo) add(qi - mid((*criteria.joint_lo)[i]), q[i], 1.0, scale);
+    if (criteria.joint_hi) add(mid((*criteria.joint_hi)[i]) - qi, q[i], -1.0, scale);
+  }
+  if (criteria.passive_cos_min) {
+    // cosines are dimensionless already, like rho / L
+    const Vec3<DualI> c = mech.passive_cosines(x);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double ci = is_empty(c[i].v) ? std::numeric_limits<double>::quiet_NaN() : mid(c[i].v);
+      add(ci - mid(*criteria.passive_cos_min), c[i], 1.0, 1.0);
+    }
   }
   return out;
 }

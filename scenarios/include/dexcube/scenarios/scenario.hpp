@@ -124,10 +124,20 @@ struct SweepParams {
 // task.region value), the reference does not apply, and `differs` says how:
 // "criteria.psi differs: [0.5, 1.5] vs [0.5, 2]" (run's value vs the
 // reference's, as exact literals; "unset" for a missing key).
-// [limits]: actuator ranges; W becomes the dextrous set where every
-// actuator coordinate is within its range (docs/method.md §3).
+// [limits]: actuator ranges and a passive joint angle limit; W becomes the
+// dextrous set where every joint is within its limits (docs/method.md §3).
 struct LimitsParams {
-  std::array<std::array<Real, 2>, 3> rho;  // linear actuators: rho_i in [min, max]
+  using Rows = std::array<std::array<Real, 2>, 3>;
+  std::optional<Rows> rho;      // linear actuators: rho_i in [min, max]
+  std::optional<Rows> theta;    // revolute actuators (the Delta): theta_i in [min, max]
+  std::optional<Real> passive;  // every passive joint angle at most this
+  std::string angle_units = "rad";  // of theta and passive: "rad" or "deg"
+
+  // What the solver takes, enclosed from the literals: the actuator bounds
+  // in the model's joints() coordinates (rho_i, or t_i = tan(theta_i / 2)
+  // for the Delta), and cos(passive).
+  std::optional<std::array<std::array<Interval, 2>, 3>> joint_bounds;
+  std::optional<Interval> passive_cos;
 };
 
 struct Reference {

@@ -51,8 +51,9 @@ PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criter
 // the values are -1 (and the pencil margins say more).
 struct JointMargins {
   int count = 0;
-  std::array<double, 6> g{};
-  std::array<Point, 6> gradient{};
+  // two per actuator limit, one per passive joint
+  std::array<double, 9> g{};
+  std::array<Point, 9> gradient{};
 };
 
 JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
