@@ -544,7 +544,21 @@ dexcube_cli_test(error_limits_row
   STATUS 2 STDERR "limits.rho: expected min < max")
 dexcube_cli_test(error_limits_delta
   ARGS check ${SCN}/delta.toml "--set" "limits.rho=[-1,1]"
-  STATUS 2 STDERR "limits: not supported for preset")
+  STATUS 2 STDERR "limits.rho: only for linear actuators")
+# The Delta's arm angles in degrees (the unlimited cube's arms sweep about
+# [-62.6, 93.2] degrees): the cube shrinks to 0.2869 m, theta_3 binds, and
+# the proven ranges are within the limits. A passive limit (legs within 30
+# degrees of their axes) shrinks the Orthoglide's cube to 0.5891.
+dexcube_cli_test(solve_delta_theta_limits JSON
+  ARGS solve ${SCN}/delta.toml "--set" "limits.theta=[-20,60]" --set limits.angle_units=deg
+  CHECKS termination==converged edge>0.286 edge<0.288 binding.constraint==theta_limit
+         joint_ranges.1.0>-0.17633 joint_ranges.1.1<0.57736 criteria.angle_units==deg)
+dexcube_cli_test(verify_delta_theta_limits_not_inside JSON
+  ARGS verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3 "--set" "limits.theta=[-0.35,1.05]"
+  CHECKS verdict==not_inside)
+dexcube_cli_test(solve_orthoglide_passive_limit JSON
+  ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
+  CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
 dexcube_cli_test(error_limits_certificate
   ARGS solve ${DATA}/orthoglide-limits.toml --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
   STATUS 2 STDERR "does not know actuator limits")

@@ -155,6 +155,18 @@ Binding classify_binding(const Scenario& s, const Point& w) {
   return b;
 }
 
+// The enclosure of joint i over the cube. Under arm-angle limits it is
+// narrowed to them: the cube is proven inside W, where every t_i is within
+// its limits, so both enclosures hold (the search's own, over the whole
+// cube at once, is wider than the limits for the Delta's t).
+Interval joint_range(const Scenario& s, const LargestCubeResult& r, int i) {
+  const Interval& j = r.joint_ranges[static_cast<std::size_t>(i)];
+  if (!s.limits || !s.limits->theta) return j;
+  const auto& bounds = (*s.limits->joint_bounds)[static_cast<std::size_t>(i)];
+  const Interval narrowed = intersect(j, Interval(bounds[0].inf(), bounds[1].sup()));
+  return is_empty(narrowed) ? j : narrowed;
+}
+
 nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
   const int dim = r.dimension;
   nlohmann::json out;
@@ -173,7 +185,7 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
     nlohmann::json joints = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();
     for (int i = 0; i < 3; ++i) {
-      joints.push_back(to_json(r.joint_ranges[static_cast<std::size_t>(i)]));
+      joints.push_back(to_json(joint_range(s, r, i)));
       strokes.push_back(r.strokes[static_cast<std::size_t>(i)]);
     }
     out["joint_ranges"] = joints;
@@ -242,7 +254,7 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
              shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, s.task.accuracy->literal);
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
-      const Interval& j = r.joint_ranges[static_cast<std::size_t>(i)];
+      const Interval j = joint_range(s, r, i);
       if (s.mechanism.preset == "delta") {
         // The proven enclosure is of t = tan(theta / 2) (models/delta.hpp);
         // theta = 2 atan t is increasing, its ends shown in double precision.
