@@ -16,3 +16,7 @@ target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models
 # Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
 add_executable(robustness_bench robustness_bench.cpp)
 target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+
+# The Delta robot against issue 12's time goals (docs/performance.md).
+add_executable(delta_bench delta_bench.cpp)
+target_link_libraries(delta_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)

@@ -1,6 +1,7 @@
 # dexcube::models - mechanisms implementing the solver's Mechanism concept.
 add_library(dexcube_models
   src/linear_pkm.cpp
+  src/linear_pkm_machine.cpp
   src/delta.cpp
 )
 add_library(dexcube::models ALIAS dexcube_models)

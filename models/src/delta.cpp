@@ -169,4 +169,12 @@ class Delta {
 
 std::unique_ptr<Mechanism> make_delta(const DeltaSpec& spec) { return std::make_unique<ModelAdapter<Delta>>(spec); }
 
+Machine make_machine(const DeltaSpec& spec) {
+  Machine m;
+  m.mechanism = make_delta(spec);
+  m.description.actuation = Actuation::Revolute;
+  m.description.below_base = true;
+  return m;
+}
+
 }  // namespace dexcube

@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "dexcube/models/delta.hpp"
+#include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/trig.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
@@ -1091,20 +1092,19 @@ PkmSpec build_spec(const MechanismParams& m) {
 
 void build_model(const Reader& r, Scenario& s, const std::string& key) {
   try {
-    if (s.mechanism.preset == "delta") {
-      // Revolute actuators (models/delta.hpp): no linear legs, no cylinders.
-      const MechanismParams& m = s.mechanism;
-      s.spec = PkmSpec{};
-      s.spec.name = m.name.empty() ? "delta" : m.name;
-      s.spec.has_exact = false;
-      s.model = std::shared_ptr<const Mechanism>(make_delta(
-          {s.spec.name, m.base_radius->value, m.platform_radius->value, m.arm_length->value, m.forearm_length->value}));
-      s.dimension = s.model->dimension();
-      return;
+    Machine machine;
+    const MechanismParams& m = s.mechanism;
+    if (m.preset == "delta") {
+      // Revolute actuators (models/delta.hpp).
+      machine = make_machine(DeltaSpec{m.name.empty() ? "delta" : m.name, m.base_radius->value,
+                                       m.platform_radius->value, m.arm_length->value, m.forearm_length->value});
+    } else {
+      PkmSpec spec = build_spec(m);
+      if (!m.name.empty()) spec.name = m.name;
+      machine = make_machine(spec);
     }
-    s.spec = build_spec(s.mechanism);
-    if (!s.mechanism.name.empty()) s.spec.name = s.mechanism.name;
-    s.model = std::shared_ptr<const Mechanism>(make_mechanism(s.spec));
+    s.model = std::move(machine.mechanism);
+    s.machine = std::move(machine.description);
   } catch (const std::invalid_argument& e) {
     r.fail(key, one_line(e.what()));
   }
@@ -1490,7 +1490,7 @@ Box task_region(const Scenario& scenario) {
     Box bounds = scenario.model->workspace_bounds();
     // The Delta's working mode is the elbow-out one below the base plane;
     // above it the same formulas describe the other mode.
-    if (scenario.mechanism.preset == "delta") bounds[2] = Interval(bounds[2].inf(), 0.0);
+    if (scenario.machine.below_base) bounds[2] = Interval(bounds[2].inf(), 0.0);
     return bounds;
   }
   Box box{Interval(0.0), Interval(0.0), Interval(0.0)};

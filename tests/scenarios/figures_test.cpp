@@ -186,7 +186,7 @@ PaveResult planar(std::vector<Box> inner, std::vector<Box> boundary, std::vector
 fig::FigureInfo uranesx_info() {
   fig::FigureInfo info;
   info.title = "uranesx & <test>";
-  info.cylinders = fig::cylinders(dexcube::uranesx_spec("1", "7/13", "3/26"));
+  info.cylinders = dexcube::make_machine(dexcube::uranesx_spec("1", "7/13", "3/26")).description.cylinders;
   return info;
 }
 
@@ -376,7 +376,7 @@ TEST_CASE("sections SVG: three panels, half-open selection, traces", "[figures]"
   p.boundary = {box3(-0.5, 0, -0.5, 0, -0.5, 0)};
   fig::FigureInfo info;
   info.title = "orthoglide";
-  info.cylinders = fig::cylinders(dexcube::orthoglide_spec("1"));
+  info.cylinders = dexcube::make_machine(dexcube::orthoglide_spec("1")).description.cylinders;
   const fig::CubeFigure cube{{0.25, 0.25, 0.5}, 0.4, std::nullopt};
   const auto xs = parse_xml(fig::sections_svg(p, info, cube.center, cube));
   // The plane z = 0.5 meets both inner boxes, but only the one whose

@@ -125,7 +125,7 @@ TEST_CASE("the Orthoglide scenario loads as the paper states it", "[scenario]") 
   CHECK(s.reference->edge->literal == "0.644");
   REQUIRE(s.reference->center.size() == 3);
   CHECK(s.reference->center[2].literal == "0.086");
-  CHECK(s.spec.has_exact);
+  CHECK(s.machine.exact.has_value());
   const Box region = task_region(s);
   CHECK(region[0].inf() <= -1.0);
   CHECK(region[0].sup() >= 1.0);
@@ -400,7 +400,7 @@ kind = "verify"
   CHECK(s.mechanism.legs[1].length.literal == "1.5");
   CHECK(s.mechanism.legs[0].length.literal == "1");  // from mechanism.leg_length
   CHECK(s.mechanism.legs[2].branch == -1);
-  CHECK(!s.spec.has_exact);  // leg 1 is not along an axis
+  CHECK(!s.machine.exact.has_value());  // leg 1 is not along an axis
   CHECK(s.model->name() == "custom");
 
   auto replaced = [&](const std::string& from, const std::string& to) {
@@ -427,9 +427,9 @@ kind = "verify"
 
 TEST_CASE("custom legs along the axes keep exact cylinders", "[scenario][custom]") {
   const Scenario s = load_scenario(std::string(DEXCUBE_TEST_DATA_DIR) + "/custom-orthoglide.toml");
-  CHECK(s.spec.has_exact);
-  CHECK(s.spec.exact[1].axis == 1);
-  CHECK(s.spec.exact[1].length == "1");
+  CHECK(s.machine.exact.has_value());
+  CHECK((*s.machine.exact)[1].axis == 1);
+  CHECK((*s.machine.exact)[1].length == "1");
   CHECK(s.dimension == 3);
 }
 

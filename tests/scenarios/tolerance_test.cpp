@@ -127,15 +127,16 @@ TEST_CASE("a toleranced parameter is the interval between its exact ends", "[sce
     CHECK(r.tolerance == "0.001");
     CHECK(encloses_closely(r.value, "6987/13000", "7013/13000"));
     CHECK(!s.mechanism.platform_radius->has_tolerance());
-    CHECK(s.spec.exact_is_nominal);
-    CHECK(s.spec.exact[0].factor[0].second == "7/13");  // exact cylinders from the nominal literal
+    CHECK(s.machine.exact_is_nominal);
+    CHECK((*s.machine.exact)[0].factor[0].second == "7/13");  // exact cylinders from the nominal literal
   }
   // Exact ends that are binary numbers are the interval itself.
   const Scenario s = parse_scenario(replaced(kOrthoglide, "leg_length = 1", "leg_length = \"1 +- 0.5\""), "t");
   CHECK(s.mechanism.leg_length->value.inf() == 0.5);
   CHECK(s.mechanism.leg_length->value.sup() == 1.5);
-  CHECK(s.spec.legs[0].length.inf() == 0.5);
-  CHECK(s.spec.legs[2].length.sup() == 1.5);
+  // the model's squared lengths: [0.5^2, 1.5^2], exact
+  CHECK(s.model->length_squared()[0].inf() == 0.25);
+  CHECK(s.model->length_squared()[2].sup() == 2.25);
   CHECK(encloses_closely(s.mechanism.leg_length->value, "0.5", "1.5", 1));
 }
 
@@ -216,8 +217,8 @@ TEST_CASE("the nominal scenario drops every tolerance", "[scenario][tolerance]")
   const Scenario n = nominal_scenario(s);
   CHECK(toleranced_parameters(n).empty());
   CHECK(n.mechanism.base_radius->literal == "7/13");
-  CHECK(is_thin(n.spec.legs[0].length));
-  CHECK(!n.spec.exact_is_nominal);
+  CHECK(is_thin(n.model->length_squared()[0]));
+  CHECK(!n.machine.exact_is_nominal);
   // The model's squared lengths: [0.99^2, 1.01^2] for the robust one.
   CHECK(s.model->length_squared()[1].inf() < 0.981);
   CHECK(s.model->length_squared()[1].sup() > 1.02);
@@ -251,10 +252,10 @@ accuracy = 0.001
   CHECK(params[0].first == "mechanism.leg_length");
   CHECK(params[1].first == "mechanism.leg[0].offset[0]");
   CHECK(params[2].first == "mechanism.leg[1].length");
-  CHECK(encloses_closely(s.spec.legs[0].offset[0], "-0.002", "0.002"));
-  CHECK(s.spec.legs[1].length.sup() > 1.5);
-  CHECK(s.spec.exact[1].length == "1.5");
-  CHECK(s.spec.exact_is_nominal);
+  CHECK(encloses_closely(s.mechanism.legs[0].offset[0].value, "-0.002", "0.002"));
+  CHECK(s.model->length_squared()[1].sup() > 2.25);
+  CHECK((*s.machine.exact)[1].length == "1.5");
+  CHECK(s.machine.exact_is_nominal);
 }
 
 TEST_CASE("a reference applies to the problem the file gives, tolerance included", "[scenario][tolerance]") {

@@ -164,10 +164,14 @@ ExactCheckResult exact_box_in_cylinders(const PkmSpec& spec, const Box& box, int
     throw std::invalid_argument("exact check: '" + spec.name +
                                 "' has no exact description (PkmSpec::has_exact)");
   }
+  return exact_box_in_cylinders(spec.exact, box, dimension);
+}
+
+ExactCheckResult exact_box_in_cylinders(const std::array<ExactCylinder, 3>& exact, const Box& box, int dimension) {
   if (dimension != 2 && dimension != 3) throw std::invalid_argument("exact check: dimension must be 2 or 3");
   std::array<Cylinder, 3> cylinders;
   for (int i = 0; i < 3; ++i) {
-    cylinders[i] = read_cylinder(spec.exact[i], i);
+    cylinders[i] = read_cylinder(exact[i], i);
     for (int k = dimension; k < 3; ++k) {
       if (k != cylinders[i].axis) {
         throw std::invalid_argument("exact check: the cylinder of leg " + std::to_string(i + 1) +

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "dexcube/box.hpp"
-#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/models/machine.hpp"
 #include "dexcube/pave.hpp"
 
 namespace dexcube::scenarios {
@@ -19,16 +19,8 @@ struct Scenario;
 
 namespace dexcube::scenarios::figures {
 
-// Leg i's cylinder |(p - axis_point) perp direction| <= radius, the set
-// where the leg can reach (q_i perp = 0 on the axis, so axis_point is
-// -offset_i), at the nearest doubles: for drawing only.
-struct Cylinder {
-  Point axis_point{};
-  Point direction{0.0, 0.0, 1.0};  // unit
-  double radius = 1.0;
-};
-
-std::vector<Cylinder> cylinders(const PkmSpec& spec);
+// Leg i's cylinder (models/machine.hpp): for drawing only.
+using Cylinder = LegCylinder;
 
 // A cube (dimension 3) or square (dimension 2) to draw: the certified one,
 // with the proven upper bound on the edge, or a reference (the paper's).

@@ -13,20 +13,6 @@
 
 namespace dexcube::scenarios::figures {
 
-std::vector<Cylinder> cylinders(const PkmSpec& spec) {
-  std::vector<Cylinder> out;
-  for (const LegSpec& leg : spec.legs) {
-    Cylinder c;
-    for (std::size_t k = 0; k < 3; ++k) {
-      c.axis_point[k] = -mid(leg.offset[k]);
-      c.direction[k] = mid(leg.direction[k]);
-    }
-    c.radius = mid(leg.length);
-    out.push_back(c);
-  }
-  return out;
-}
-
 FigureInfo figure_info(const Scenario& s) {
   FigureInfo info;
   info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
@@ -36,8 +22,7 @@ FigureInfo figure_info(const Scenario& s) {
                   s.mechanism.platform_radius->literal;
   }
   if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal;
-  // The Delta has no leg cylinders to draw.
-  if (s.mechanism.preset != "delta") info.cylinders = cylinders(s.spec);
+  info.cylinders = s.machine.cylinders;  // none for the Delta
   return info;
 }
 

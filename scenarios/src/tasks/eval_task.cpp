@@ -5,7 +5,6 @@
 // box at the point.
 #include <fmt/core.h>
 
-#include <Eigen/Dense>
 
 #include <cmath>
 #include <optional>
@@ -43,35 +42,6 @@ EvalPoint read_point(const Scenario& s, const std::vector<std::string>& coordina
   return p;
 }
 
-// eq. (2)-(3): A has rows u_i = q_i perp + eta_i e_i, B = diag(eta_i), with
-// q_i = p + offset_i and eta_i = branch_i sqrt(L_i^2 - |q_i perp|^2)
-// (models/include/dexcube/models/linear_pkm.hpp), in double precision;
-// nothing when p is outside a cylinder (eta_i is not real).
-struct Jacobians {
-  double det_a = 0.0;
-  double det_b = 0.0;
-};
-
-std::optional<Jacobians> jacobians(const PkmSpec& spec, const Point& p) {
-  Eigen::Matrix3d a;
-  double det_b = 1.0;
-  for (int i = 0; i < 3; ++i) {
-    const LegSpec& leg = spec.legs[static_cast<std::size_t>(i)];
-    Eigen::Vector3d e, q;
-    for (int k = 0; k < 3; ++k) {
-      e[k] = mid(leg.direction[static_cast<std::size_t>(k)]);
-      q[k] = p[static_cast<std::size_t>(k)] + mid(leg.offset[static_cast<std::size_t>(k)]);
-    }
-    const Eigen::Vector3d perp = q - q.dot(e) * e;
-    const double clearance = mid(leg.length) * mid(leg.length) - perp.squaredNorm();
-    if (!(clearance > 0.0)) return std::nullopt;
-    const double eta = leg.branch * std::sqrt(clearance);
-    a.row(i) = (perp + eta * e).transpose();
-    det_b *= eta;
-  }
-  return Jacobians{a.determinant(), det_b};
-}
-
 const char* verdict_meaning(Verdict v) {
   switch (v) {
     case Verdict::Inside: return "proven: the point is dextrous";
@@ -91,9 +61,9 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   const Criteria criteria = solver_criteria(s);
   const PointMargins m = point_margins(*s.model, p.at, criteria);
   const Vec3<double> rho = s.model->joints(p.at);
-  // A and B of the linear machines' legs; the Delta has no linear legs.
-  const std::optional<Jacobians> jac =
-      m.in_cylinders && s.mechanism.preset != "delta" ? jacobians(s.spec, p.at) : std::nullopt;
+  // A and B where the model gives them (the linear machines' legs).
+  const std::optional<VelocityDeterminants> jac =
+      m.in_cylinders && s.machine.determinants ? s.machine.determinants(p.at) : std::nullopt;
   const Verdict verdict = verify(*s.model, p.box, criteria);
   const std::string psi_min = s.criteria.psi_min.literal, psi_max = s.criteria.psi_max.literal;
 
@@ -102,7 +72,8 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   std::FILE* out = ctx.report;
   fmt::print(out, "dexcube eval: {}, psi in [{}, {}], at ({})\n", machine_text(s), psi_min, psi_max, at);
   fmt::print(out, "  thin box at the point: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
-  if (s.mechanism.preset == "delta") {
+  const bool revolute = s.machine.actuation == Actuation::Revolute;
+  if (revolute) {
     fmt::print(out, "  reachable by every leg: {} (B_ii^2 = a^2 rho^2 - Q^2: {:.6g}, {:.6g}, {:.6g})\n",
                m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
   } else {
@@ -115,7 +86,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
     fmt::print(out, "    margins: ψ₁ − ψmin = {:.6f}, ψmax − ψ₃ = {:.6f} ({})\n", m.lower, m.upper,
                m.lower >= 0.0 && m.upper >= 0.0 ? "both >= 0: dextrous" : "one < 0: not dextrous");
-    if (s.mechanism.preset == "delta") {
+    if (revolute) {
       fmt::print(out, "    actuators: θ = ({:.4f}°, {:.4f}°, {:.4f}°) (t = tan(θ/2) = {:.6f}, {:.6f}, {:.6f})\n",
                  360.0 / M_PI * std::atan(rho[0]), 360.0 / M_PI * std::atan(rho[1]), 360.0 / M_PI * std::atan(rho[2]),
                  rho[0], rho[1], rho[2]);

@@ -141,7 +141,7 @@ Binding classify_binding(const Scenario& s, const Point& w) {
       if (m.clearance[i] < m.clearance[leg]) leg = i;
     }
     b.constraint = "reach";
-    b.text = s.mechanism.preset == "delta" ? fmt::format("leg {} cannot reach it", leg + 1)
+    b.text = s.machine.actuation == Actuation::Revolute ? fmt::format("leg {} cannot reach it", leg + 1)
                                            : fmt::format("it is outside leg {}'s cylinder", leg + 1);
   } else if (s.limits && m.joints < 0.0 && m.lower >= 0.0 && m.upper >= 0.0) {
     classify_limit(s, w, b);
@@ -204,12 +204,12 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
     }
     // The second, exact check of the geometric workspace (CGAL). It reads
     // the literals, so with a tolerance it checks the nominal machine.
-    if (s.spec.has_exact) {
-      const ExactCheckResult ex = exact_box_in_cylinders(s.spec, cube_box(r.center, r.edge / 2, dim), dim);
+    if (s.machine.exact) {
+      const ExactCheckResult ex = exact_box_in_cylinders(*s.machine.exact, cube_box(r.center, r.edge / 2, dim), dim);
       out["exact_cylinder_check"] = {{"inside", ex.inside},
                                      {"min_clearance", ex.min_clearance},
                                      {"corners_checked", ex.corners_checked},
-                                     {"machine", s.spec.exact_is_nominal ? "nominal" : "this"}};
+                                     {"machine", s.machine.exact_is_nominal ? "nominal" : "this"}};
       if (!ex.inside) throw std::runtime_error("CGAL exact check: the certified cube leaves cylinder " +
                                                std::to_string(ex.failing_cylinder + 1));
     }
@@ -233,7 +233,7 @@ std::string region_text(const Scenario& s) {
     out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
   }
   if (!s.task.region.empty()) return out + " (task.region)";
-  return out + (s.mechanism.preset == "delta" ? " (the workspace bounds below the base)" : " (the workspace bounds)");
+  return out + (s.machine.below_base ? " (the workspace bounds below the base)" : " (the workspace bounds)");
 }
 
 std::size_t max_boxes_of(const Scenario& s) {
@@ -255,7 +255,7 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
-      if (s.mechanism.preset == "delta") {
+      if (s.machine.actuation == Actuation::Revolute) {
         // The proven enclosure is of t = tan(theta / 2) (models/delta.hpp);
         // theta = 2 atan t is increasing, its ends shown in double precision.
         const double to_degrees = 360.0 / M_PI;
@@ -437,7 +437,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                n.edge, units, n.edge - r.edge, units, n.edge_upper - r.edge);
     fmt::print(ctx.report, "  at the nominal centre the robust edge is {:.6f}{}\n", rr.center_edge, units);
   }
-  if (s.spec.has_exact) {
+  if (s.machine.exact) {
     fmt::print(ctx.report, "  exact cylinder check (CGAL): run at the nominal machine (the literals without their "
                "tolerances)\n");
   }

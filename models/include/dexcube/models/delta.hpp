@@ -29,6 +29,7 @@
 
 #include "dexcube/interval.hpp"
 #include "dexcube/mechanism.hpp"
+#include "dexcube/models/machine.hpp"
 
 namespace dexcube {
 
@@ -46,5 +47,9 @@ struct DeltaSpec {
 // so that their enclosures need no trigonometric function: theta_i =
 // 2 atan(t_i).
 std::unique_ptr<Mechanism> make_delta(const DeltaSpec& spec);
+
+// The mechanism with its description (machine.hpp): revolute actuators,
+// the working mode below the base, no cylinders, no exact check.
+Machine make_machine(const DeltaSpec& spec);
 
 }  // namespace dexcube

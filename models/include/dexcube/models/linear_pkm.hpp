@@ -18,6 +18,7 @@
 #include "dexcube/box.hpp"
 #include "dexcube/interval.hpp"
 #include "dexcube/mechanism.hpp"
+#include "dexcube/models/machine.hpp"
 
 namespace dexcube {
 
@@ -26,19 +27,6 @@ struct LegSpec {
   Vec3<Interval> offset;     // o_i - a0_i
   Interval length;           // L_i > 0
   int branch = +1;           // sign of eta_i = u_i . e_i: +1, carriage behind b_i
-};
-
-// Exact description of one cylinder, for exact-arithmetic checks (CGAL):
-// the points p with sum over k != axis of (p_k - centre_k)^2 <= length^2,
-// where centre_k = factor * (rational[k] + sqrt3[k] * sqrt(3)) and factor is
-// the signed sum of the literals in `factor` (the UraneSX's R - r). Every
-// string is a decimal or "p/q" literal as written in the scenario file.
-struct ExactCylinder {
-  int axis = 2;  // the actuator direction is this coordinate axis
-  std::vector<std::pair<int, std::string>> factor{{+1, "1"}};
-  std::array<std::string, 3> rational{"0", "0", "0"};
-  std::array<std::string, 3> sqrt3{"0", "0", "0"};
-  std::string length = "1";
 };
 
 struct PkmSpec {
@@ -75,5 +63,9 @@ PkmSpec uranesx_spec(const Interval& leg_length, const Interval& big_r, const In
 // Builds the mechanism; throws std::invalid_argument naming the leg and
 // what is wrong (non-unit direction, L <= 0, branch not +-1, ...).
 std::unique_ptr<Mechanism> make_mechanism(const PkmSpec& spec);
+
+// The mechanism with its description (machine.hpp): linear actuators, the
+// legs' cylinders, spec.exact when spec.has_exact, det A and det B.
+Machine make_machine(const PkmSpec& spec);
 
 }  // namespace dexcube

@@ -21,7 +21,7 @@
 #include "dexcube/criterion.hpp"
 #include "dexcube/interval.hpp"
 #include "dexcube/mechanism.hpp"
-#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/models/machine.hpp"
 
 namespace dexcube::scenarios {
 
@@ -174,8 +174,8 @@ struct Scenario {
   std::optional<LimitsParams> limits;
   std::vector<Override> overrides;  // as applied, in order
 
-  PkmSpec spec;                             // what `model` was built from
   std::shared_ptr<const Mechanism> model;   // never null in a loaded scenario
+  MachineDescription machine;               // the model's description (machine.hpp)
   int dimension = 3;                        // model->dimension()
 };
 

@@ -45,4 +45,8 @@ struct ExactCheckResult {
 // (also: zero denominator, length <= 0, factor sign not +-1, axis not 0-2).
 ExactCheckResult exact_box_in_cylinders(const PkmSpec& spec, const Box& box, int dimension);
 
+// The same from the cylinders alone (a machine's description, machine.hpp).
+ExactCheckResult exact_box_in_cylinders(const std::array<ExactCylinder, 3>& cylinders, const Box& box,
+                                        int dimension);
+
 }  // namespace dexcube

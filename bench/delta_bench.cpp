@@ -1,0 +1,64 @@
+// The Delta robot against issue 12's goals: its largest certified cube at
+// accuracy 1e-3 in under 2 s, and its paving at epsilon 0.01 over the
+// bounding box of its workspace below the base in under 5 s, on two
+// threads. The machine and criterion are scenarios/delta.toml's.
+//
+//   build/bench/delta_bench [--runs N] [--threads T]
+//
+// Each time is the median wall time of N runs (default 5). Prints Markdown.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "dexcube/largest_cube.hpp"
+#include "dexcube/models/delta.hpp"
+#include "dexcube/pave.hpp"
+#include "median.hpp"
+
+using namespace dexcube;
+
+int main(int argc, char** argv) {
+  int runs = 5, threads = 2;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
+      runs = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      threads = std::atoi(argv[++i]);
+    } else {
+      std::fprintf(stderr, "usage: %s [--runs N] [--threads T]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (runs < 1 || threads < 1) {
+    std::fprintf(stderr, "%s: --runs and --threads must be at least 1\n", argv[0]);
+    return 2;
+  }
+  const auto mech = make_delta({"delta", Interval::enclose("0.2"), Interval::enclose("0.05"),
+                                Interval::enclose("0.35"), Interval::enclose("0.8")});
+  const Criteria criteria{Interval::enclose("0.15"), Interval::enclose("0.6")};
+  // The working mode lies below the base plane (scenario.cpp, task_region).
+  Box region = mech->workspace_bounds();
+  region[2] = Interval(region[2].inf(), 0.0);
+
+  LargestCubeOptions cube;
+  cube.accuracy = 1e-3;
+  cube.region = region;
+  cube.threads = threads;
+  LargestCubeResult r;
+  const double cube_s = bench::median_seconds(runs, [&] { r = largest_cube(*mech, criteria, cube); });
+
+  PaveOptions paving;
+  paving.epsilon = 0.01;
+  paving.region = region;
+  paving.threads = threads;
+  PaveResult p;
+  const double pave_s = bench::median_seconds(runs, [&] { p = pave(*mech, criteria, paving); });
+
+  std::printf("| Delta (scenarios/delta.toml), %d threads, median of %d | seconds | goal | result |\n", threads, runs);
+  std::printf("|---|---:|---:|---|\n");
+  std::printf("| largest cube, accuracy 1e-3 | %.3f | 2 | edge %.6f, upper %.6f, %s, %zu verifications |\n", cube_s,
+              r.edge, r.edge_upper, to_string(r.termination), r.stats.verifications);
+  std::printf("| paving, epsilon 0.01 | %.3f | 5 | inner %.6f, boundary %.6f, %zu verifications |\n", pave_s,
+              p.inner_volume.inf(), p.boundary_volume.inf(), p.verifications);
+  return 0;
+}
