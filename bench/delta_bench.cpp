@@ -5,10 +5,17 @@
 //
 //   build/bench/delta_bench [--runs N] [--threads T]
 //
-// Each time is the median wall time of N runs (default 5). Prints Markdown.
+// Each time is the median wall time of N runs (default 5), beside the
+// median CPU time (user + system, all threads), which says what the wall
+// time would be on idle cores when the machine is shared. Prints Markdown.
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <vector>
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/models/delta.hpp"
@@ -16,6 +23,34 @@
 #include "median.hpp"
 
 using namespace dexcube;
+
+namespace {
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Times {
+  double wall = 0.0, cpu = 0.0;
+};
+
+// Median wall time (bench::median_seconds) and median CPU time of `runs` calls.
+Times timed(int runs, const std::function<void()>& work) {
+  std::vector<double> cpu;
+  Times t;
+  t.wall = bench::median_seconds(runs, [&] {
+    const double c0 = cpu_seconds();
+    work();
+    cpu.push_back(cpu_seconds() - c0);
+  });
+  std::sort(cpu.begin(), cpu.end());
+  t.cpu = cpu[cpu.size() / 2];
+  return t;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   int runs = 5, threads = 2;
@@ -45,20 +80,21 @@ int main(int argc, char** argv) {
   cube.region = region;
   cube.threads = threads;
   LargestCubeResult r;
-  const double cube_s = bench::median_seconds(runs, [&] { r = largest_cube(*mech, criteria, cube); });
+  const Times cube_t = timed(runs, [&] { r = largest_cube(*mech, criteria, cube); });
 
   PaveOptions paving;
   paving.epsilon = 0.01;
   paving.region = region;
   paving.threads = threads;
   PaveResult p;
-  const double pave_s = bench::median_seconds(runs, [&] { p = pave(*mech, criteria, paving); });
+  const Times pave_t = timed(runs, [&] { p = pave(*mech, criteria, paving); });
 
-  std::printf("| Delta (scenarios/delta.toml), %d threads, median of %d | seconds | goal | result |\n", threads, runs);
-  std::printf("|---|---:|---:|---|\n");
-  std::printf("| largest cube, accuracy 1e-3 | %.3f | 2 | edge %.6f, upper %.6f, %s, %zu verifications |\n", cube_s,
-              r.edge, r.edge_upper, to_string(r.termination), r.stats.verifications);
-  std::printf("| paving, epsilon 0.01 | %.3f | 5 | inner %.6f, boundary %.6f, %zu verifications |\n", pave_s,
-              p.inner_volume.inf(), p.boundary_volume.inf(), p.verifications);
+  std::printf("| Delta (scenarios/delta.toml), %d threads, median of %d | wall s | CPU s | goal s | result |\n",
+              threads, runs);
+  std::printf("|---|---:|---:|---:|---|\n");
+  std::printf("| largest cube, accuracy 1e-3 | %.3f | %.3f | 2 | edge %.6f, upper %.6f, %s, %zu verifications |\n",
+              cube_t.wall, cube_t.cpu, r.edge, r.edge_upper, to_string(r.termination), r.stats.verifications);
+  std::printf("| paving, epsilon 0.01 | %.3f | %.3f | 5 | inner %.6f, boundary %.6f, %zu verifications |\n",
+              pave_t.wall, pave_t.cpu, p.inner_volume.inf(), p.boundary_volume.inf(), p.verifications);
   return 0;
 }
