@@ -801,6 +801,7 @@ std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root
   if (const toml::node* theta = t->get("theta")) {
     if (!revolute) r.fail("limits.theta", "only for revolute actuators (preset \"delta\"); linear actuators take limits.rho");
     limits.theta = read_limit_rows(r, *theta, "limits.theta");
+    const bool one_row = !theta->as_array()->empty() && !(*theta->as_array())[0].is_array();
     // The Delta's joints are t = tan(theta / 2), increasing on (-pi, pi).
     std::array<std::array<Interval, 2>, 3> bounds;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -809,7 +810,7 @@ std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root
         try {
           bounds[i][j] = tan_half_enclosure(radians(angle, limits.angle_units));
         } catch (const std::domain_error&) {
-          r.fail(indexed(indexed("limits.theta", i), j),
+          r.fail(indexed(one_row ? std::string("limits.theta") : indexed("limits.theta", i), j),
                  "expected an angle within (-" + half_turn + ", " + half_turn + ") (limits.angle_units = \"" +
                      limits.angle_units + "\"), got " + short_text(angle.literal));
         }
@@ -832,6 +833,9 @@ std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root
   }
   if (!limits.rho && !limits.theta && !limits.passive) {
     r.fail("limits", std::string("expected ") + (revolute ? "theta" : "rho") + " or passive");
+  }
+  if (t->get("angle_units") != nullptr && !limits.theta && !limits.passive) {
+    r.fail("limits.angle_units", "only used with limits.theta or limits.passive (limits.rho is a length)");
   }
   return limits;
 }
