@@ -31,6 +31,7 @@
 
 #include "dexcube/interval.hpp"
 #include "dexcube/rounding.hpp"
+#include "dexcube/trig.hpp"
 
 namespace {
 
@@ -445,6 +446,32 @@ std::string summary(const std::map<std::string, OpStats>& stats, const char* wha
 }
 
 }  // namespace
+
+// trig.hpp's sin and cos (for the angle limits) take arguments within
+// [-4, 4] only and are not tightest: every ITF1788 sin and cos case whose
+// argument lies there must be contained in them, and the thin ones within
+// 64 ulps of 1 (the series is summed with terms up to 10 in magnitude).
+TEST_CASE("IEEE 1788 sin and cos vectors within [-4, 4] are contained in the trig enclosures", "[trig][itf1788]") {
+  const std::filesystem::path file = std::filesystem::path(DEXCUBE_ITF1788_DIR) / "libieeep1788_tests_elem.itl";
+  REQUIRE(std::filesystem::is_regular_file(file));
+  int run = 0, thin = 0;
+  for (const ItlCase& c : read_itl(file)) {
+    if ((c.op != "sin" && c.op != "cos") || c.args.size() != 1 || c.results.size() != 1) continue;
+    const Interval x = itl_interval(c.args[0]);
+    if (is_empty(x) || !(mag(x) <= 4.0)) continue;
+    INFO(c.file << ":" << c.line << ": " << c.text);
+    const Interval expected = itl_interval(c.results[0]);
+    const Interval y = c.op == "sin" ? dexcube::sin_enclosure(x) : dexcube::cos_enclosure(x);
+    REQUIRE(is_subset(expected, y));
+    if (is_thin(x)) {
+      REQUIRE(width(y) <= width(expected) + 64 * 0x1p-52);  // absolute, as the MPFR test
+      ++thin;
+    }
+    ++run;
+  }
+  CHECK(run >= 20);
+  CHECK(thin >= 8);
+}
 
 TEST_CASE("IEEE 1788 test vectors: every result contains the tightest one", "[interval][itf1788]") {
   // tests/data/itf1788 (issue 14): a missing file is a failure, not a skip.
