@@ -556,6 +556,9 @@ dexcube_cli_test(solve_delta_theta_limits JSON
 dexcube_cli_test(verify_delta_theta_limits_not_inside JSON
   ARGS verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3 "--set" "limits.theta=[-0.35,1.05]"
   CHECKS verdict==not_inside)
+dexcube_cli_test(eval_delta_theta_limits JSON
+  ARGS eval ${SCN}/delta.toml --at 0.1,0.05,-0.7 "--set" "limits.theta=[-20,10]" --set limits.angle_units=deg
+  CHECKS verdict==outside margin_psi_min>0 margin_joint_limits<0)
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)

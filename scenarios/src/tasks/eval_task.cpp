@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -84,8 +85,22 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     fmt::print(out, "  in double precision (not proven):\n");
     fmt::print(out, "    ψ₁ ≤ ψ₂ ≤ ψ₃: {:.6f} ≤ {:.6f} ≤ {:.6f}\n", m.psi[0], m.psi[1], m.psi[2]);
     fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
+    // With [limits], W also needs every joint within them: said apart.
+    const bool psi_ok = m.lower >= 0.0 && m.upper >= 0.0;
     fmt::print(out, "    margins: ψ₁ − ψmin = {:.6f}, ψmax − ψ₃ = {:.6f} ({})\n", m.lower, m.upper,
-               m.lower >= 0.0 && m.upper >= 0.0 ? "both >= 0: dextrous" : "one < 0: not dextrous");
+               !s.limits ? (psi_ok ? "both >= 0: dextrous" : "one < 0: not dextrous")
+                         : (psi_ok ? "both >= 0: ψ within range" : "one < 0: not dextrous"));
+    if (s.limits) {
+      fmt::print(out, "    joint limits: margin {:.6g} ({})\n", m.joints,
+                 m.joints >= 0.0 ? ">= 0: every joint within its limits" : "< 0: a joint beyond its limits");
+    }
+    if (s.limits && s.limits->passive) {
+      const Vec3<double> c = s.model->passive_cosines(p.at);
+      const double unit = s.limits->angle_units == "deg" ? 180.0 / M_PI : 1.0;
+      fmt::print(out, "    passive joint angles: ({:.4f}, {:.4f}, {:.4f}) {}\n", unit * std::acos(std::min(c[0], 1.0)),
+                 unit * std::acos(std::min(c[1], 1.0)), unit * std::acos(std::min(c[2], 1.0)),
+                 s.limits->angle_units);
+    }
     if (revolute) {
       fmt::print(out, "    actuators: θ = ({:.4f}°, {:.4f}°, {:.4f}°) (t = tan(θ/2) = {:.6f}, {:.6f}, {:.6f})\n",
                  360.0 / M_PI * std::atan(rho[0]), 360.0 / M_PI * std::atan(rho[1]), 360.0 / M_PI * std::atan(rho[2]),
@@ -115,6 +130,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     result["condition_number"] = m.psi[2] / m.psi[0];
     result["margin_psi_min"] = m.lower;
     result["margin_psi_max"] = m.upper;
+    if (s.limits) result["margin_joint_limits"] = m.joints;
     result["rho"] = {number_or_null(rho[0]), number_or_null(rho[1]), number_or_null(rho[2])};
     if (jac) {
       result["det_a"] = jac->det_a;
