@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -589,4 +590,82 @@ TEST_CASE("a result file appears only on commit", "[scenario][json]") {
   CHECK(back["y"].get<double>() == 1.0 / 3.0);  // full precision
   CHECK_THROWS_AS(OutputFile((dir / "missing" / "x.json").string()), std::runtime_error);
   fs::remove_all(dir);
+}
+
+namespace {
+
+// f(x) of a rational or decimal literal at 256 bits: tan(x / 2) of an angle
+// (degrees when `deg`), or cos(x).
+bool angle_function_in(const std::string& literal, bool deg, bool tan_half, const Interval& y) {
+  mpfr_t x, pi, q;
+  mpfr_inits2(256, x, pi, q, static_cast<mpfr_ptr>(nullptr));
+  const auto slash = literal.find('/');
+  mpfr_set_str(x, literal.substr(0, slash).c_str(), 10, MPFR_RNDN);
+  if (slash != std::string::npos) {
+    mpfr_set_str(q, literal.substr(slash + 1).c_str(), 10, MPFR_RNDN);
+    mpfr_div(x, x, q, MPFR_RNDN);
+  }
+  if (deg) {
+    mpfr_const_pi(pi, MPFR_RNDN);
+    mpfr_mul(x, x, pi, MPFR_RNDN);
+    mpfr_div_ui(x, x, 180, MPFR_RNDN);
+  }
+  if (tan_half) {
+    mpfr_div_2ui(x, x, 1, MPFR_RNDN);
+    mpfr_tan(x, x, MPFR_RNDN);
+  } else {
+    mpfr_cos(x, x, MPFR_RNDN);
+  }
+  // relative width: near a half turn cos(theta / 2) is small (8e-4 at
+  // 3.14) and its absolute rounding error of about 1e-15 becomes relative
+  const double magnitude = std::max(1.0, std::fabs(mpfr_get_d(x, MPFR_RNDN)));
+  const bool in = mpfr_cmp_d(x, y.inf()) >= 0 && mpfr_cmp_d(x, y.sup()) <= 0 && width(y) < 1e-11 * magnitude;
+  mpfr_clears(x, pi, q, static_cast<mpfr_ptr>(nullptr));
+  return in;
+}
+
+const std::string kDelta = R"(
+[mechanism]
+preset = "delta"
+base_radius = 0.2
+platform_radius = 0.05
+arm_length = 0.35
+forearm_length = 0.8
+[criteria]
+psi = [0.15, 0.6]
+[task]
+kind = "largest_cube"
+accuracy = 0.001
+)";
+
+}  // namespace
+
+TEST_CASE("angle limits become enclosures of tan(theta/2) and cos(passive)", "[scenario][limits]") {
+  SECTION("radians, three rows") {
+    const Scenario s = parse_scenario(
+        kDelta + "[limits]\ntheta = [[\"-1/3\", 0.5], [-1, 1], [\"-0.25\", 3.14]]\npassive = \"3/4\"\n", "t.toml");
+    REQUIRE(s.limits);
+    REQUIRE(s.limits->joint_bounds);
+    const auto& b = *s.limits->joint_bounds;
+    CHECK(angle_function_in("-1/3", false, true, b[0][0]));
+    CHECK(angle_function_in("0.5", false, true, b[0][1]));
+    CHECK(angle_function_in("3.14", false, true, b[2][1]));  // near a half turn, tan(theta/2) = 1256
+    REQUIRE(s.limits->passive_cos);
+    CHECK(angle_function_in("3/4", false, false, *s.limits->passive_cos));
+    // the solver's criterion takes them as they are
+    const Criteria c = solver_criteria(s);
+    REQUIRE(c.joint_lo);
+    CHECK(is_equal((*c.joint_lo)[2], b[2][0]));
+    CHECK(is_equal(*c.passive_cos_min, *s.limits->passive_cos));
+  }
+  SECTION("degrees, one row") {
+    const Scenario s =
+        parse_scenario(kDelta + "[limits]\ntheta = [-20, 60]\npassive = 50\nangle_units = \"deg\"\n", "t.toml");
+    const auto& b = *s.limits->joint_bounds;
+    for (int i = 0; i < 3; ++i) {
+      CHECK(angle_function_in("-20", true, true, b[static_cast<std::size_t>(i)][0]));
+      CHECK(angle_function_in("60", true, true, b[static_cast<std::size_t>(i)][1]));
+    }
+    CHECK(angle_function_in("50", true, false, *s.limits->passive_cos));
+  }
 }
