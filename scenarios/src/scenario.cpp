@@ -822,8 +822,8 @@ std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root
     limits.passive = read_real(r, *passive, "limits.passive");
     const Interval angle = radians(*limits.passive, limits.angle_units);
     const Interval right = pi_enclosure() / Interval(2.0);
-    // Every model's passive angle lies in [0, pi/2] or so; a limit of a
-    // right angle or more would be no limit for a linear machine.
+    // A linear machine's passive angle lies in [0, pi/2] (cos = |eta| / L),
+    // so a right angle or more would limit nothing.
     if (!certainly_positive(angle) || !certainly_less(angle, right)) {
       r.fail("limits.passive", "expected an angle > 0 and below a right angle (" +
                                    std::string(limits.angle_units == "deg" ? "90" : "pi/2") + "), got " +

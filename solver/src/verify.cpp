@@ -104,7 +104,9 @@ Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria
     const Vec3<Interval> c = passive_enclosure(mech, box);
     const Interval& lo = *criteria.passive_cos_min;
     for (std::size_t i = 0; i < 3; ++i) {
-      if (is_empty(c[i])) return v;
+      // no point of the box reachable: the pencils decide (and cannot have
+      // said Inside, which needs every clearance certainly positive)
+      if (is_empty(c[i])) return v == Verdict::Inside ? Verdict::Unknown : v;
       if (c[i].sup() < lo.inf()) return Verdict::Outside;
       within = within && c[i].inf() >= lo.sup();
     }
