@@ -14,6 +14,7 @@ add_library(dexcube_scenarios
   src/figures/svg.cpp
   src/figures/paving_svg.cpp
   src/figures/sweep_svg.cpp
+  src/figures/map_svg.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
 )
@@ -34,6 +35,35 @@ add_executable(dexcube
   src/tasks/solve_task.cpp
   src/tasks/figures_task.cpp
   src/tasks/certificate.cpp
+  src/tasks/map_task.cpp
+  src/tasks/sweep_points_run.cpp
+  src/tasks/result_codec.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
+
+# MPI (OpenMPI from Debian) distributes a sweep's points over processes
+# (`mpirun -np N dexcube solve map.toml`); without it dexcube is the same
+# program with one process. Only mpi_session.cpp sees the MPI header.
+# DEXCUBE_MPI: AUTO (the default) uses MPI when CMake finds it, ON requires
+# it, OFF leaves it out.
+set(DEXCUBE_MPI AUTO CACHE STRING "Distribute sweep points over MPI processes: AUTO (if found), ON or OFF")
+set_property(CACHE DEXCUBE_MPI PROPERTY STRINGS AUTO ON OFF)
+set(DEXCUBE_WITH_MPI OFF)
+if(NOT DEXCUBE_MPI STREQUAL "OFF")
+  find_package(MPI COMPONENTS CXX QUIET)
+  if(MPI_CXX_FOUND)
+    set(DEXCUBE_WITH_MPI ON)
+  elseif(DEXCUBE_MPI STREQUAL "ON")
+    message(FATAL_ERROR "DEXCUBE_MPI is ON but CMake found no MPI (apt-get install libopenmpi-dev)")
+  endif()
+endif()
+message(STATUS "dexcube: MPI sweeps ${DEXCUBE_WITH_MPI}")
+if(DEXCUBE_WITH_MPI)
+  target_sources(dexcube PRIVATE src/tasks/mpi_session.cpp)
+  target_link_libraries(dexcube PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(dexcube PRIVATE src/tasks/mpi_session_none.cpp)
+endif()
+set(DEXCUBE_WITH_MPI ${DEXCUBE_WITH_MPI} PARENT_SCOPE)
+set(MPIEXEC_EXECUTABLE ${MPIEXEC_EXECUTABLE} PARENT_SCOPE)
 set_target_properties(dexcube PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

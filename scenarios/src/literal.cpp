@@ -163,6 +163,19 @@ std::string add_literals(std::string_view a, std::string_view b) {
   return to_literal(x);
 }
 
+std::string range_literal(std::string_view from, std::string_view to, unsigned long i, unsigned long n) {
+  Rational a, b, t;
+  parse_literal(from, a);
+  parse_literal(to, b);
+  // from + (to - from) * i / n, every step exact
+  mpq_sub(b.get(), b.get(), a.get());
+  mpq_set_ui(t.get(), i, n);
+  mpq_canonicalize(t.get());
+  mpq_mul(b.get(), b.get(), t.get());
+  mpq_add(a.get(), a.get(), b.get());
+  return to_literal(a);
+}
+
 std::string negate_literal(std::string_view a) {
   const std::string_view s = trim(a);
   if (s.empty()) not_a_literal(a);

@@ -15,6 +15,12 @@ namespace dexcube::scenarios {
 // Throws std::invalid_argument when either operand is not a literal.
 std::string add_literals(std::string_view a, std::string_view b);
 
+// The i-th of n + 1 evenly spaced points from `from` to `to` (i = 0 is
+// `from`, i = n is `to`), exact: from + (to - from) * i / n, so that a
+// range in a sweep (from, to, steps) gives literals like "0.55" or "1/3".
+// Throws std::invalid_argument as add_literals does; n must be > 0.
+std::string range_literal(std::string_view from, std::string_view to, unsigned long i, unsigned long n);
+
 // -a, written without a double sign.
 std::string negate_literal(std::string_view a);
 

@@ -22,6 +22,8 @@
 #include "figures/figure_files.hpp"
 #include "spelling.hpp"
 #include "tasks/certificate.hpp"
+#include "tasks/mpi_session.hpp"
+#include "tasks/sweep_points_run.hpp"
 #include "tasks/task.hpp"
 
 namespace dexcube::scenarios {
@@ -311,6 +313,22 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                      see_help("solve"));
   }
 
+  if (mpi::size() > 1) {
+    // Under mpirun every process loads and checks the scenario as above;
+    // rank 0 then runs the sweep and writes every output, the others only
+    // solve the points it hands them (tasks/sweep_points_run.hpp).
+    if (!by_kind || scenario.task.kind != TaskKind::Sweep) {
+      if (mpi::rank() != 0) return 2;
+      throw UsageError("mpirun: only a sweep (task.kind = \"sweep\") is shared among processes; run this without "
+                       "mpirun");
+    }
+    if (mpi::rank() != 0) {
+      catch_interrupts(false);
+      const TaskContext worker{scenario, stdout, false, flags};
+      serve_sweep_points(worker, sweep_points(scenario));
+      return 0;
+    }
+  }
   std::optional<OutputFile> output, certificate_file, csv_file;
   std::optional<figures::FigureFiles> figure_files;
   if (!common.certificate.empty() && common.certificate == "-") {
@@ -635,6 +653,7 @@ int main_impl(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace dexcube::scenarios;
+  const mpi::Session mpi_session(&argc, &argv);  // only under mpirun
   try {
     return main_impl(argc, argv);
   } catch (const ScenarioError& e) {

@@ -127,9 +127,20 @@ json task_json(const TaskParams& t) {
 }
 
 json sweep_json(const SweepParams& s) {
-  json out = {{"parameter", s.parameter},
-              {s.offsets ? "offsets" : "values", literals(s.given)},
-              {"points", literals(s.values)}};
+  json out;
+  if (s.is_map()) {
+    json axes = json::array();
+    for (const SweepAxis& a : s.axes) {
+      axes.push_back({{"parameter", a.parameter},
+                      {a.offsets ? "offsets" : "values", literals(a.given)},
+                      {"points", literals(a.values)}});
+    }
+    out["axes"] = axes;
+  } else {
+    out = {{"parameter", s.parameter},
+           {s.offsets ? "offsets" : "values", literals(s.given)},
+           {"points", literals(s.values)}};
+  }
   if (!s.paper.empty()) out["paper"] = literals(s.paper);
   if (!s.paper_centers.empty()) {
     json centers = json::array();

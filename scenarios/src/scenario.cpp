@@ -64,7 +64,9 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
                 "refresh_final", "forecast"}},
-      {"sweep", {"parameter", "values", "offsets", "paper", "paper_centers"}},
+      {"sweep", {"parameter", "values", "offsets", "axes", "paper", "paper_centers"}},
+      {"sweep.axes", {"parameter", "values", "offsets"}},
+      {"sweep.range", {"from", "to", "steps"}},
       {"reference", {"edge", "center"}},
   };
   return tables;
@@ -870,37 +872,68 @@ std::optional<Real> base_value(const MechanismParams& m, const std::string& para
   return std::nullopt;
 }
 
-std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
-                                      const MechanismParams& m, TaskKind kind) {
-  const toml::table* t = optional_table(r, root, "", "sweep");
-  if (t == nullptr) {
-    if (kind == TaskKind::Sweep) {
-      r.fail("sweep", "missing; task kind \"sweep\" needs a [sweep] table");
+// The given points of a sweep axis: an array (`values = [0.9, 1.1]`) or an
+// evenly spaced range (`values = {from = 0.9, to = 1.1, steps = 3}`),
+// whose points are exact literals (0.9, 1, 1.1), never rounded doubles.
+std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const std::string& key,
+                                   Tolerance tolerance) {
+  const toml::table* range = n.as_table();
+  if (range == nullptr) {
+    if (n.as_array() == nullptr) {
+      r.fail(key, std::string("expected an array of numbers or a range {from = A, to = B, steps = N}, got ") +
+                      type_name(n));
     }
-    return std::nullopt;
+    return read_reals(r, n, key, tolerance);
   }
-  check_keys(r, *t, "sweep", "sweep");
-  SweepParams s;
-  const toml::node* p = t->get("parameter");
-  if (p == nullptr) r.fail("sweep.parameter", "missing; expected " + quoted_list(kSweepable));
-  s.parameter = choose(r, *p, "sweep.parameter", kSweepable);
+  check_keys(r, *range, "sweep.range", key);
+  for (const char* part : {"from", "to", "steps"}) {
+    if (range->get(part) == nullptr) r.fail(join(key, part), "missing; a range needs from, to and steps");
+  }
+  const Real from = read_real(r, *range->get("from"), join(key, "from"));
+  const Real to = read_real(r, *range->get("to"), join(key, "to"));
+  const std::int64_t steps = read_integer(r, *range->get("steps"), join(key, "steps"));
+  constexpr std::int64_t kMaxSteps = 10000;
+  if (steps < 2 || steps > kMaxSteps) {
+    r.fail(join(key, "steps"), "expected an integer from 2 to " + std::to_string(kMaxSteps) +
+                                   " (the number of points, both ends included), got " + std::to_string(steps));
+  }
+  if (!certainly_positive(to.value - from.value)) {
+    r.fail(join(key, "to"), "expected to > from, got from = " + from.literal + ", to = " + to.literal);
+  }
+  std::vector<Real> out;
+  for (std::int64_t i = 0; i < steps; ++i) {
+    const std::string point = range_literal(from.literal, to.literal, static_cast<unsigned long>(i),
+                                            static_cast<unsigned long>(steps - 1));
+    out.push_back(enclose_literal(r, point, indexed(key, static_cast<std::size_t>(i))));
+  }
+  return out;
+}
+
+// One swept parameter, from the [sweep] table itself or one [[sweep.axes]]
+// entry (`prefix` names it in errors: "sweep" or "sweep.axes[1]").
+SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::string& prefix,
+                          const MechanismParams& m) {
+  SweepAxis s;
+  const toml::node* p = t.get("parameter");
+  if (p == nullptr) r.fail(join(prefix, "parameter"), "missing; expected " + quoted_list(kSweepable));
+  s.parameter = choose(r, *p, join(prefix, "parameter"), kSweepable);
   const std::optional<Real> base = base_value(m, s.parameter);
   if (!base) {
-    r.fail("sweep.parameter", "preset \"" + m.preset + "\" has no " + s.parameter);
+    r.fail(join(prefix, "parameter"), "preset \"" + m.preset + "\" has no " + s.parameter);
   }
-  const toml::node* values = t->get("values");
-  const toml::node* offsets = t->get("offsets");
+  const toml::node* values = t.get("values");
+  const toml::node* offsets = t.get("offsets");
   if ((values == nullptr) == (offsets == nullptr)) {
-    r.fail(values ? "sweep.offsets" : "sweep.values",
-           "give exactly one of sweep.values (the parameter itself) or sweep.offsets (added to "
-           "its scenario value)");
+    r.fail(join(prefix, values ? "offsets" : "values"),
+           "give exactly one of " + join(prefix, "values") + " (the parameter itself) or " +
+               join(prefix, "offsets") + " (added to its scenario value)");
   }
   s.offsets = offsets != nullptr;
-  const std::string key = s.offsets ? "sweep.offsets" : "sweep.values";
+  const std::string key = join(prefix, s.offsets ? "offsets" : "values");
   // Values are the parameter itself, so they may carry a tolerance; offsets
   // are exact.
-  s.given = read_reals(r, s.offsets ? *offsets : *values, key,
-                       s.offsets ? Tolerance::Refused : Tolerance::Allowed);
+  s.given = read_sweep_given(r, s.offsets ? *offsets : *values, key,
+                             s.offsets ? Tolerance::Refused : Tolerance::Allowed);
   if (s.given.empty()) r.fail(key, "expected at least one value");
   for (std::size_t i = 0; i < s.given.size(); ++i) {
     Real x = s.given[i];
@@ -924,19 +957,77 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
     }
     s.values.push_back(std::move(x));
   }
+  return s;
+}
+
+// A design map: the axes of [[sweep.axes]], two or more distinct parameters.
+std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, const MechanismParams& m) {
+  const toml::array& a = read_array(r, n, "sweep.axes", "an array of tables ([[sweep.axes]])");
+  if (a.size() < 2) {
+    r.fail("sweep.axes", "expected two or more axes, got " + std::to_string(a.size()) +
+                             "; a sweep of one parameter is written with sweep.parameter");
+  }
+  std::vector<SweepAxis> axes;
+  std::size_t points = 1;
+  // 100 x 100 designs is the largest map; beyond 1e5 the points
+  // alone (a scenario each, checked when loaded) take minutes.
+  constexpr std::size_t kMaxPoints = 100000;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string prefix = indexed("sweep.axes", i);
+    const toml::table& t = as_table(r, a[i], prefix);
+    check_keys(r, t, "sweep.axes", prefix);
+    axes.push_back(read_sweep_axis(r, t, prefix, m));
+    for (std::size_t k = 0; k < i; ++k) {
+      if (axes[k].parameter == axes[i].parameter) {
+        r.fail(join(prefix, "parameter"), axes[i].parameter + " is already swept by " + indexed("sweep.axes", k));
+      }
+    }
+    points *= axes[i].values.size();
+    if (points > kMaxPoints) {
+      r.fail("sweep.axes", "the grid has more than " + std::to_string(kMaxPoints) + " points");
+    }
+  }
+  return axes;
+}
+
+std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
+                                      const MechanismParams& m, TaskKind kind) {
+  const toml::table* t = optional_table(r, root, "", "sweep");
+  if (t == nullptr) {
+    if (kind == TaskKind::Sweep) {
+      r.fail("sweep", "missing; task kind \"sweep\" needs a [sweep] table");
+    }
+    return std::nullopt;
+  }
+  check_keys(r, *t, "sweep", "sweep");
+  SweepParams s;
+  if (const toml::node* axes = t->get("axes")) {
+    for (const char* single : {"parameter", "values", "offsets"}) {
+      if (t->get(single) != nullptr) {
+        r.fail(join("sweep", single), "a design map gives its parameters in [[sweep.axes]]; drop sweep." +
+                                          std::string(single) + " or sweep.axes");
+      }
+    }
+    s.axes = read_sweep_axes(r, *axes, m);
+  } else {
+    SweepAxis axis = read_sweep_axis(r, *t, "sweep", m);
+    s.parameter = std::move(axis.parameter);
+    s.offsets = axis.offsets;
+    s.given = std::move(axis.given);
+    s.values = std::move(axis.values);
+  }
+  const std::size_t n = s.point_count();
   if (const toml::node* v = t->get("paper")) {
     s.paper = read_reals(r, *v, "sweep.paper");
-    if (s.paper.size() != s.values.size()) {
-      r.fail("sweep.paper", "expected " + std::to_string(s.values.size()) +
-                                " values, one per sweep point, got " +
+    if (s.paper.size() != n) {
+      r.fail("sweep.paper", "expected " + std::to_string(n) + " values, one per sweep point, got " +
                                 std::to_string(s.paper.size()));
     }
   }
   if (const toml::node* v = t->get("paper_centers")) {
     const toml::array& a = read_array(r, *v, "sweep.paper_centers", "an array of centres");
-    if (a.size() != s.values.size()) {
-      r.fail("sweep.paper_centers", "expected " + std::to_string(s.values.size()) +
-                                        " centres, one per sweep point, got " +
+    if (a.size() != n) {
+      r.fail("sweep.paper_centers", "expected " + std::to_string(n) + " centres, one per sweep point, got " +
                                         std::to_string(a.size()));
     }
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -1248,12 +1339,16 @@ const std::vector<std::string>& known_keys() {
 
 namespace {
 
-// A sweep point: the parameter set to its value through the same path as
-// --set (an override), the point's paper values as its reference.
+// A sweep point: each swept parameter set to its value through the same
+// path as --set (an override, in axis order), the point's paper values as
+// its reference.
 struct SweepPoint {
-  std::string parameter;
-  Real value;
-  std::string origin;  // "sweep.offsets[2]": how errors name it
+  struct Setting {
+    std::string parameter;
+    Real value;
+    std::string origin;  // "sweep.offsets[2]", "sweep.axes[1].values[0]": how errors name it
+  };
+  std::vector<Setting> settings;
   std::optional<Real> paper;
   std::vector<Real> paper_center;
 };
@@ -1289,8 +1384,11 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
                        const std::shared_ptr<const std::string>& text, const std::string& file,
                        const std::vector<Override>& overrides, const SweepPoint* point) {
   if (point != nullptr) {
-    const Override set{point->parameter, "\"" + point->value.literal + "\"", point->origin};
-    apply_override(r, root, set, overrides.size());
+    std::vector<Override> sets;
+    for (const SweepPoint::Setting& p : point->settings) {
+      sets.push_back({p.parameter, "\"" + p.value.literal + "\"", p.origin});
+    }
+    for (std::size_t i = 0; i < sets.size(); ++i) apply_override(r, root, sets[i], overrides.size() + i);
     root.erase("sweep");
     if (toml::table* task = root.get_as<toml::table>("task")) {
       const toml::node* kind = task->get("kind");
@@ -1301,7 +1399,9 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
     // The paper's value at this point belongs to the file's problem with
     // the parameter at this value.
     if (point->paper || !point->paper_center.empty()) {
-      apply_override(r, reference_root, set, overrides.size());
+      for (std::size_t i = 0; i < sets.size(); ++i) {
+        apply_override(r, reference_root, sets[i], overrides.size() + i);
+      }
     }
   }
 
@@ -1324,16 +1424,34 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
     s.reference = ref;
   }
   if (s.reference) s.reference->differs = problem_differences(r, root, reference_root);
-  build_model(r, s, point != nullptr ? point->origin : "mechanism");
+  std::string model_key = "mechanism";
+  if (point != nullptr) {
+    model_key.clear();
+    for (const SweepPoint::Setting& p : point->settings) model_key += (model_key.empty() ? "" : ", ") + p.origin;
+  }
+  build_model(r, s, model_key);
   check_dimensions(r, s);
   return s;
 }
 
 SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
   SweepPoint p;
-  p.parameter = sweep.parameter;
-  p.value = sweep.values[i];
-  p.origin = indexed(sweep.offsets ? "sweep.offsets" : "sweep.values", i);
+  if (!sweep.is_map()) {
+    p.settings.push_back({sweep.parameter, sweep.values[i], indexed(sweep.offsets ? "sweep.offsets" : "sweep.values", i)});
+  } else {
+    // Grid order: the last axis fastest.
+    std::vector<std::size_t> at(sweep.axes.size());
+    std::size_t rest = i;
+    for (std::size_t k = sweep.axes.size(); k-- > 0;) {
+      at[k] = rest % sweep.axes[k].values.size();
+      rest /= sweep.axes[k].values.size();
+    }
+    for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
+      const SweepAxis& axis = sweep.axes[k];
+      p.settings.push_back({axis.parameter, axis.values[at[k]],
+                            indexed(indexed("sweep.axes", k) + (axis.offsets ? ".offsets" : ".values"), at[k])});
+    }
+  }
   if (i < sweep.paper.size()) p.paper = sweep.paper[i];
   if (i < sweep.paper_centers.size()) p.paper_center = sweep.paper_centers[i];
   return p;
@@ -1465,13 +1583,20 @@ Box task_cube(const Scenario& scenario) {
   return box;
 }
 
+std::size_t SweepParams::point_count() const {
+  if (axes.empty()) return values.size();
+  std::size_t n = 1;
+  for (const SweepAxis& a : axes) n *= a.values.size();
+  return n;
+}
+
 std::vector<Scenario> sweep_points(const Scenario& scenario) {
   std::vector<Scenario> points;
   if (!scenario.sweep) return points;
   Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
   p.root.erase("sweep");
   p.reference_root.erase("sweep");
-  for (std::size_t i = 0; i < scenario.sweep->values.size(); ++i) {
+  for (std::size_t i = 0; i < scenario.sweep->point_count(); ++i) {
     const SweepPoint point = sweep_point(*scenario.sweep, i);
     points.push_back(
         read_scenario(p.reader, p.root, p.reference_root, scenario.source, scenario.file, scenario.overrides, &point));

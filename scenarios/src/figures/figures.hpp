@@ -86,6 +86,26 @@ struct SweepPointFigure {
 std::string sweep_svg(const std::vector<SweepPointFigure>& points, const std::string& title,
                       const std::string& xlabel);
 
+// A 2-D design map: the grid of (x, y) designs, each cell coloured by its
+// certified edge.
+struct MapFigure {
+  std::string title;
+  std::string xlabel, ylabel, value_label;  // axes and colour bar, with their units
+  std::vector<double> xs, ys;               // the designs along each axis, ascending
+  // Per design, x slowest (cell ix * ys.size() + iy): the certified edge
+  // and proven bound, absent for a design not solved (an interrupted map).
+  std::vector<std::optional<double>> edge;
+  std::vector<double> edge_upper;
+  std::vector<bool> converged;              // false: drawn hatched, its bracket is wider than asked
+  std::optional<std::size_t> best;          // the cell marked as the optimum
+  std::string best_label;                   // what the figure says of it
+};
+
+// Cells bounded halfway between neighbouring designs, a colour bar with
+// ticks, the optimum ringed and labelled with its edge; designs not
+// solved are grey, designs whose search did not converge are hatched.
+std::string map_svg(const MapFigure& map);
+
 // VTK legacy ASCII unstructured grid: every inner and boundary box as a
 // hexahedron (shared corners written once), then the cube, with the cell
 // field "kind": 1 inner, 2 boundary, 3 cube. A planar paving (dimension 2)

@@ -15,11 +15,14 @@
 #include "certificate.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
+#include "map_task.hpp"
+#include "solve_parts.hpp"
+#include "sweep_points_run.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
-namespace {
 
+// Shared with the design maps (solve_parts.hpp).
 nlohmann::json point_json(const Point& p, int dim) {
   nlohmann::json out = nlohmann::json::array();
   // + 0.0: a centre coordinate -0.0 is written 0.
@@ -68,7 +71,8 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   return r;
 }
 
-// Every field a certified result carries, shared by solve and sweep rows.
+namespace {
+
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).
 struct Binding {
@@ -116,6 +120,9 @@ Binding classify_binding(const Scenario& s, const Point& w) {
   return b;
 }
 
+}  // namespace
+
+// Every field a certified result carries, shared by solve and sweep rows.
 nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
   const int dim = r.dimension;
   nlohmann::json out;
@@ -173,6 +180,8 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
                   {"local_solver", to_string(local)}};
   return out;
 }
+
+namespace {
 
 std::string region_text(const Scenario& s) {
   const Box region = task_region(s);
@@ -486,6 +495,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   if (ctx.flags.certificate) {
     throw ScenarioError(s.file, "--certificate", "a sweep writes no certificate; certify one point with --set");
   }
+  if (s.sweep->is_map()) return run_map(ctx);
   const std::vector<Scenario> points = sweep_points(s);
   for (const Scenario& p : points) {
     const auto params = toleranced_parameters(p);
@@ -507,10 +517,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   std::vector<figures::SweepPointFigure> plot;
   std::vector<std::string> not_applicable;  // why the paper column does not apply
   std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
-  for (std::size_t n = 0; n < points.size(); ++n) {
+  // Each row is printed as soon as it and the rows before it are done.
+  const auto print_row = [&](std::size_t n, const LargestCubeResult& r) {
     const Scenario& p = points[n];
-    const LargestCubeResult r =
-        solve_certified(ctx, p, fmt::format("sweep {}/{}: ", n + 1, points.size()));
     nlohmann::json row = cube_json(p, r, ctx.flags.local);
     row["parameter"] = sweep.parameter;
     row["value"] = nearest_double(sweep.values[n]);
@@ -551,10 +560,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
-    if (interrupt_flag().load()) {
-      fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", n + 1, points.size());
-      break;
-    }
+  };
+  const SweepRun run = run_sweep_points(ctx, points, print_row);
+  if (interrupt_flag().load()) {
+    fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", rows.size(), points.size());
   }
   if (!not_applicable.empty()) {
     fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
@@ -568,6 +577,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
   out["rows"] = rows;
+  out["stats"] = sweep_stats_json(run, points.size());
   if (ctx.csv != nullptr) *ctx.csv = csv;
   draw_sweep_figure(ctx, plot, sweep_axis_label(s, sweep));
   return out;

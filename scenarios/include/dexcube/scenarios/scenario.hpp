@@ -108,13 +108,30 @@ struct TaskParams {
   std::optional<Real> edge;                  // verify: cube edge
 };
 
+// One swept parameter and its points.
+struct SweepAxis {
+  std::string parameter;    // "mechanism.base_radius", ...
+  bool offsets = false;     // `given` are offsets added to the scenario's value
+  std::vector<Real> given;  // the values or offsets as written (or made by from/to/steps)
+  std::vector<Real> values; // the parameter at each point (exact sums for offsets)
+};
+
 struct SweepParams {
+  // A one-parameter sweep (sweep.parameter): its only axis.
   std::string parameter;    // "mechanism.base_radius", ...
   bool offsets = false;     // `given` are offsets added to the scenario's value
   std::vector<Real> given;  // the values or offsets as written
   std::vector<Real> values; // the parameter at each point (exact sums for offsets)
+  // A design map ([[sweep.axes]], two or more): the full grid of its axes,
+  // the first axis slowest (point index i0 * n1 + i1 for two axes); the
+  // fields above are then empty. docs/scenarios.md, "Design maps".
+  std::vector<SweepAxis> axes;
   std::vector<Real> paper;  // reference results, one per point (optional)
   std::vector<std::vector<Real>> paper_centers;  // one centre per point (optional)
+
+  bool is_map() const { return !axes.empty(); }
+  // The points solved: values.size(), or the product of the axes' sizes.
+  std::size_t point_count() const;
 };
 
 // A published result, for the problem it was given for: the scenario file's

@@ -1,0 +1,109 @@
+// MPI for the sweeps (mpi_session.hpp), with OpenMPI from Debian.
+#include <mpi.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "mpi_session.hpp"
+
+namespace dexcube::scenarios::mpi {
+namespace {
+
+constexpr int kIndexTag = 1;
+constexpr int kResultTag = 2;
+
+bool g_started = false;
+
+// The variables mpirun and mpiexec set (OpenMPI, PMIx, MPICH's PMI).
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE"}) {
+    if (std::getenv(v) != nullptr) return true;
+  }
+  return false;
+}
+
+void check(int status, const char* what) {
+  if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+}  // namespace
+
+Session::Session(int* argc, char*** argv) {
+  if (!launched_by_mpirun()) return;
+  // Only the main thread calls MPI; the solver's threads never do.
+  int provided = 0;
+  check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  g_started = true;
+}
+
+Session::~Session() {
+  if (g_started) MPI_Finalize();
+}
+
+bool built_with_mpi() { return true; }
+
+int rank() {
+  if (!g_started) return 0;
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int size() {
+  if (!g_started) return 1;
+  int n = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  return n;
+}
+
+int local_size() {
+  const char* v = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int n = v != nullptr ? std::atoi(v) : 0;
+  return n > 0 ? n : 1;
+}
+
+void abort(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);
+}
+
+void send_index(int worker, long index) {
+  check(MPI_Send(&index, 1, MPI_LONG, worker, kIndexTag, MPI_COMM_WORLD), "MPI_Send");
+}
+
+long receive_index() {
+  long index = -1;
+  check(MPI_Recv(&index, 1, MPI_LONG, 0, kIndexTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+  return index;
+}
+
+// The index travels as the first double (indices are far below 2^53).
+void send_result(long index, const std::vector<double>& data) {
+  std::vector<double> message;
+  message.reserve(data.size() + 1);
+  message.push_back(static_cast<double>(index));
+  message.insert(message.end(), data.begin(), data.end());
+  check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, 0, kResultTag, MPI_COMM_WORLD),
+        "MPI_Send");
+}
+
+std::optional<Message> poll_result() {
+  int arrived = 0;
+  MPI_Status status;
+  check(MPI_Iprobe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
+  if (!arrived) return std::nullopt;
+  int count = 0;
+  MPI_Get_count(&status, MPI_DOUBLE, &count);
+  std::vector<double> message(static_cast<std::size_t>(count));
+  check(MPI_Recv(message.data(), count, MPI_DOUBLE, status.MPI_SOURCE, kResultTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+        "MPI_Recv");
+  if (message.empty()) throw std::runtime_error("MPI: an empty message from a worker");
+  Message m;
+  m.source = status.MPI_SOURCE;
+  m.index = static_cast<long>(message.front());
+  m.data.assign(message.begin() + 1, message.end());
+  return m;
+}
+
+}  // namespace dexcube::scenarios::mpi
