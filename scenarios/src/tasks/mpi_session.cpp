@@ -1,4 +1,10 @@
 // MPI for the sweeps (mpi_session.hpp), with OpenMPI from Debian.
+//
+// Every call goes through the profiling names (PMPI_*), which OpenMPI
+// defines for each function: Ipopt brings in the sequential MUMPS, whose
+// libmpiseq defines dummy MPI_Comm_rank, MPI_Init and MPI_Finalize, and
+// the dynamic linker may bind those first (every rank then says it is
+// rank 0). libmpiseq defines no PMPI_ name.
 #include <mpi.h>
 
 #include <cstdlib>
@@ -33,12 +39,12 @@ Session::Session(int* argc, char*** argv) {
   if (!launched_by_mpirun()) return;
   // Only the main thread calls MPI; the solver's threads never do.
   int provided = 0;
-  check(MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  check(PMPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   g_started = true;
 }
 
 Session::~Session() {
-  if (g_started) MPI_Finalize();
+  if (g_started) PMPI_Finalize();
 }
 
 bool built_with_mpi() { return true; }
@@ -46,14 +52,14 @@ bool built_with_mpi() { return true; }
 int rank() {
   if (!g_started) return 0;
   int r = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  PMPI_Comm_rank(MPI_COMM_WORLD, &r);
   return r;
 }
 
 int size() {
   if (!g_started) return 1;
   int n = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &n);
+  PMPI_Comm_size(MPI_COMM_WORLD, &n);
   return n;
 }
 
@@ -64,17 +70,17 @@ int local_size() {
 }
 
 void abort(int code) {
-  MPI_Abort(MPI_COMM_WORLD, code);
+  PMPI_Abort(MPI_COMM_WORLD, code);
   std::_Exit(code);
 }
 
 void send_index(int worker, long index) {
-  check(MPI_Send(&index, 1, MPI_LONG, worker, kIndexTag, MPI_COMM_WORLD), "MPI_Send");
+  check(PMPI_Send(&index, 1, MPI_LONG, worker, kIndexTag, MPI_COMM_WORLD), "MPI_Send");
 }
 
 long receive_index() {
   long index = -1;
-  check(MPI_Recv(&index, 1, MPI_LONG, 0, kIndexTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+  check(PMPI_Recv(&index, 1, MPI_LONG, 0, kIndexTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
   return index;
 }
 
@@ -84,19 +90,19 @@ void send_result(long index, const std::vector<double>& data) {
   message.reserve(data.size() + 1);
   message.push_back(static_cast<double>(index));
   message.insert(message.end(), data.begin(), data.end());
-  check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, 0, kResultTag, MPI_COMM_WORLD),
+  check(PMPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, 0, kResultTag, MPI_COMM_WORLD),
         "MPI_Send");
 }
 
 std::optional<Message> poll_result() {
   int arrived = 0;
   MPI_Status status;
-  check(MPI_Iprobe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
+  check(PMPI_Iprobe(MPI_ANY_SOURCE, kResultTag, MPI_COMM_WORLD, &arrived, &status), "MPI_Iprobe");
   if (!arrived) return std::nullopt;
   int count = 0;
-  MPI_Get_count(&status, MPI_DOUBLE, &count);
+  PMPI_Get_count(&status, MPI_DOUBLE, &count);
   std::vector<double> message(static_cast<std::size_t>(count));
-  check(MPI_Recv(message.data(), count, MPI_DOUBLE, status.MPI_SOURCE, kResultTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+  check(PMPI_Recv(message.data(), count, MPI_DOUBLE, status.MPI_SOURCE, kResultTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
         "MPI_Recv");
   if (message.empty()) throw std::runtime_error("MPI: an empty message from a worker");
   Message m;
