@@ -478,6 +478,84 @@ dexcube_sweep_equality_test(sweep_equals_set_uranesx_base_radius ${SCN}/uranesx-
   "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0225,-0.0031]]")
 dexcube_sweep_equality_test(sweep_equals_set_uranesx_platform_radius ${SCN}/uranesx.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.platform_radius', values = ['3/26', '1/10']}")
+# ---- design maps: sweeps over several parameters (issue 13) -------------------
+# Each grid point is the solve with one --set per parameter (the shipped map
+# shrunk to 3 x 2 through --set on its axes; the Delta's arm and forearm).
+set(SMALL_MAP ${SCN}/uranesx-map.toml "--set" "sweep.axes[0].offsets={from = 0, to = 0.2, steps = 3}"
+    "--set" "sweep.axes[1].values=[0.9, 1.1]")
+dexcube_sweep_equality_test(map_equals_set_uranesx ${SMALL_MAP})
+dexcube_sweep_equality_test(map_equals_set_delta ${SCN}/delta.toml --set task.kind=sweep
+  "--set" "sweep={axes = [{parameter = 'mechanism.arm_length', values = [0.33, 0.37]}, {parameter = 'mechanism.forearm_length', values = [0.75, 0.85]}]}")
+# The table, JSON and exact range points: R = 7/13 + {0, 0.1, 0.2}, grid
+# order with the last axis fastest, the grid's optimum proven.
+dexcube_cli_test(map_uranesx JSON
+  ARGS solve ${SMALL_MAP}
+  STDOUT "base_radius leg_length.*every point converged or is empty"
+  CHECKS shape.0==3 shape.1==2 parameters.1==mechanism.leg_length stats.points==6 stats.points_run==6
+         rows.3.value_literals.0==83/130 rows.3.given_literals.0==0.1 rows.3.value_literals.1==1.1
+         rows.3.index.0==1 rows.3.index.1==1 rows.0.termination==converged not_converged==0
+         best.point==3 best.proven_optimum==ON best.edge>0.52 best.edge<0.522)
+# A budget that stops every point: exit status 3, each point's termination
+# shown and counted.
+dexcube_cli_test(map_box_limit JSON STATUS 3
+  ARGS solve ${SMALL_MAP} --set task.max_boxes=3
+  STDOUT "6 of 6 points did not converge"
+  CHECKS not_converged==6 rows.5.termination==box_limit)
+# The heat map: refused before the run for a map of three parameters.
+dexcube_cli_test(error_map_heat_map_three_axes STATUS 2
+  ARGS solve ${SMALL_MAP} --svg ${DEXCUBE_CLI_DIR}/map3.svg
+       "--set" "sweep.axes=[{parameter = 'mechanism.base_radius', values = [0.5, 0.6]}, {parameter = 'mechanism.leg_length', values = [0.9, 1]}, {parameter = 'mechanism.platform_radius', values = [0.1, 0.12]}]"
+  STDERR "--svg: a heat map shows a map of two parameters; this one has 3")
+dexcube_cli_test(error_map_one_axis STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.axes=[{parameter = 'mechanism.leg_length', values = [0.9, 1]}]"
+  STDERR "sweep.axes: expected two or more axes, got 1")
+dexcube_cli_test(error_map_repeated_parameter STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.axes[1].parameter=mechanism.base_radius"
+  STDERR "sweep.axes.1.[.]parameter: mechanism.base_radius is already swept by sweep.axes.0.")
+dexcube_cli_test(error_map_and_parameter STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.parameter=mechanism.leg_length"
+  STDERR "sweep.parameter: a design map gives its parameters in ..sweep.axes..; drop sweep.parameter or sweep.axes")
+dexcube_cli_test(error_sweep_range_steps STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.axes[1].values={from = 0.9, to = 1.1, steps = 1}"
+  STDERR "[(]sweep.axes.1.[.]values[.]steps[)]: expected an integer from 2 to 10000")
+dexcube_cli_test(error_sweep_range_order STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.axes[1].values={from = 1.1, to = 0.9, steps = 3}"
+  STDERR "[(]sweep.axes.1.[.]values[.]to[)]: expected to > from, got from = 1.1, to = 0.9")
+dexcube_cli_test(error_sweep_range_key STATUS 2
+  ARGS check ${SMALL_MAP} "--set" "sweep.axes[1].values={from = 0.9, to = 1.1, step = 3}"
+  STDERR "[(]sweep.axes.1.[.]values[.]step[)]: unknown key; did you mean 'sweep.axes.1.[.]values[.]steps'")
+# A one-parameter sweep takes a range too: exact points 7/13 + {0, 0.05, 0.1}.
+dexcube_cli_test(sweep_offsets_range JSON
+  ARGS solve ${SCN}/uranesx-sweep.toml "--set" "sweep.offsets={from = 0, to = 0.1, steps = 3}"
+       "--set" "sweep.paper=[0.51, 0.47, 0.42]" "--set" "sweep.paper_centers=[[-0.0178, -0.0045], [-0.0179, -0.0022], [-0.0225, -0.0031]]"
+  CHECKS rows.1.value_literal==153/260 rows.2.value_literal==83/130 stats.points==3)
+
+# Points solved across cores give the serial run's result, row for row
+# (--threads 2: two points at a time; --threads 1: one after the other).
+function(dexcube_sweep_agreement_test name)
+  cmake_parse_arguments(T "" "PROCESSES" "A;B" ${ARGN})
+  set(defs "")
+  if(DEFINED T_PROCESSES)
+    set(defs "-DPROCESSES=${T_PROCESSES}")
+  endif()
+  add_test(NAME cli/${name}
+    COMMAND ${CMAKE_COMMAND} ${defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_runs_agree.cmake -- ${T_A} --then ${T_B})
+  set_tests_properties(cli/${name} PROPERTIES LABELS cli TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endfunction()
+dexcube_sweep_agreement_test(map_parallel_equals_serial
+  A $<TARGET_FILE:dexcube> solve ${SMALL_MAP} --threads 2 --json -
+  B $<TARGET_FILE:dexcube> solve ${SMALL_MAP} --threads 1 --json -)
+dexcube_sweep_agreement_test(sweep_parallel_equals_serial
+  A $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --threads 2 --json -
+  B $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --threads 1 --json -)
+# With MPI (DEXCUBE_MPI): two processes under mpirun write the serial result.
+if(DEXCUBE_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  dexcube_sweep_agreement_test(map_mpi_equals_serial PROCESSES 2
+    A ${MPIEXEC_EXECUTABLE} -np 2 --oversubscribe $<TARGET_FILE:dexcube> solve ${SMALL_MAP} --json -
+    B $<TARGET_FILE:dexcube> solve ${SMALL_MAP} --json -)
+endif()
+
 dexcube_cli_test(sweep_custom_leg_length JSON
   ARGS solve ${DATA}/custom-sweep.toml
   CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160

@@ -1,8 +1,8 @@
 # A sweep row is exactly the solve with the corresponding --set (issue 10):
 # runs `dexcube solve SCENARIO ARGS... --json` on a sweep, then for each row
 # `dexcube solve SCENARIO ARGS... --set task.kind=largest_cube --set
-# PARAMETER=VALUE`, and requires the same edge, edge_upper and center, to
-# the last digit. With -DDISTINCT=ON the rows must also differ from each
+# PARAMETER=VALUE` (a design map's row: one --set per parameter), and
+# requires the same edge, edge_upper and center, to the last digit. With -DDISTINCT=ON the rows must also differ from each
 # other (a sweep that changes nothing fails). Usage:
 #   cmake -DOUT=dir [-DDISTINCT=ON] -P sweep_equals_set.cmake -- dexcube SCENARIO ARGS...
 cmake_minimum_required(VERSION 3.20)
@@ -47,23 +47,46 @@ string(JSON task GET "${sweep}" task)
 if(NOT task STREQUAL "sweep")
   message(FATAL_ERROR "not a sweep: task ${task}")
 endif()
-string(JSON parameter GET "${sweep}" parameter)
+# A design map names its parameters in "parameters", one value per row
+# and parameter in "value_literals"; a one-parameter sweep in "parameter"
+# and "value_literal".
+string(JSON parameters ERROR_VARIABLE no_map GET "${sweep}" parameters)
+if(no_map)
+  string(JSON parameter GET "${sweep}" parameter)
+  set(dims 0)
+else()
+  string(JSON dims LENGTH "${sweep}" parameters)
+endif()
 string(JSON n LENGTH "${sweep}" rows)
 set(failures "")
 set(seen "")
 math(EXPR last_row "${n} - 1")
 foreach(i RANGE ${last_row})
   string(JSON row GET "${sweep}" rows ${i})
-  string(JSON value GET "${row}" value_literal)
+  set(sets "")
+  if(dims EQUAL 0)
+    string(JSON value GET "${row}" value_literal)
+    set(sets --set "${parameter}=${value}")
+    set(point "${parameter} = ${value}")
+  else()
+    set(point "")
+    math(EXPR last_dim "${dims} - 1")
+    foreach(k RANGE ${last_dim})
+      string(JSON p GET "${sweep}" parameters ${k})
+      string(JSON value GET "${row}" value_literals ${k})
+      list(APPEND sets --set "${p}=${value}")
+      string(APPEND point "${p} = ${value} ")
+    endforeach()
+  endif()
   fields("${row}" want)
-  solve_json(single --set task.kind=largest_cube --set "${parameter}=${value}")
+  solve_json(single --set task.kind=largest_cube ${sets})
   fields("${single}" got)
-  message(STATUS "${parameter} = ${value}: sweep ${want}; --set ${got}")
+  message(STATUS "${point}: sweep ${want}; --set ${got}")
   if(NOT want STREQUAL got)
-    string(APPEND failures "\nrow ${i} (${parameter} = ${value}): sweep gives ${want}, --set gives ${got}")
+    string(APPEND failures "\nrow ${i} (${point}): sweep gives ${want}, --set gives ${got}")
   endif()
   if(DISTINCT AND want IN_LIST seen)
-    string(APPEND failures "\nrow ${i} (${parameter} = ${value}) equals an earlier row: ${want}")
+    string(APPEND failures "\nrow ${i} (${point}) equals an earlier row: ${want}")
   endif()
   list(APPEND seen "${want}")
 endforeach()
