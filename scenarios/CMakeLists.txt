@@ -17,6 +17,7 @@ add_library(dexcube_scenarios
   src/figures/map_svg.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
+  src/tasks/result_codec.cpp
 )
 add_library(dexcube::scenarios ALIAS dexcube_scenarios)
 target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -37,7 +38,6 @@ add_executable(dexcube
   src/tasks/certificate.cpp
   src/tasks/map_task.cpp
   src/tasks/sweep_points_run.cpp
-  src/tasks/result_codec.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
 

@@ -5,6 +5,7 @@ add_executable(scenarios_tests
   scenario_test.cpp
   tolerance_test.cpp
   robust_cube_test.cpp
+  result_codec_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)

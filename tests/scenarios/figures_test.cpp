@@ -407,6 +407,42 @@ TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures
   CHECK(count(xs, "line", "legend") == 3);  // the bracket's symbol as drawn: a bar and two caps
 }
 
+TEST_CASE("map SVG: a cell per design coloured by its edge, the optimum ringed, a colour bar", "[figures]") {
+  fig::MapFigure m;
+  m.title = "uranesx map";
+  m.xlabel = "R \u2212 r";
+  m.ylabel = "L";
+  m.value_label = "certified edge";
+  m.xs = {0.4, 0.5, 0.7};  // uneven: the last cell is wider
+  m.ys = {0.9, 1.1};
+  m.edge = {0.30, 0.50, 0.35, 0.60, std::nullopt, std::nullopt};  // the last column not solved
+  m.edge_upper = {0.31, 0.51, 0.36, 0.61, 0.0, 0.0};
+  m.converged = {true, false, true, true, true, true};
+  m.best = 3;
+  m.best_label = "best";
+  const auto xs = parse_xml(fig::map_svg(m));
+  std::vector<const Element*> cells;
+  for (const Element& e : xs) {
+    if (e.name == "rect" && !e.ancestors_class.empty() && e.ancestors_class.back() == "cells") cells.push_back(&e);
+  }
+  REQUIRE(cells.size() == 6);
+  // Viridis ends: the smallest edge darkest, the largest yellow; unsolved grey.
+  CHECK(cells[0]->attrs.at("fill") == "#440154");
+  CHECK(cells[3]->attrs.at("fill") == "#fde725");
+  CHECK(cells[4]->attrs.at("fill") == "#bdbdbd");
+  CHECK(cells[5]->attrs.at("fill") == "#bdbdbd");
+  // Cells end halfway between designs: the third column (0.6 to 0.8) is
+  // twice as wide as the first (0.35 to 0.45).
+  CHECK(std::stod(cells[4]->attrs.at("width")) == Approx(2 * std::stod(cells[0]->attrs.at("width"))).epsilon(0.01));
+  CHECK(count(xs, "line", "not-converged") == 2);  // one design crossed out
+  CHECK(count(xs, "circle", "optimum") == 2);      // a ring and its white halo
+  CHECK(count(xs, "rect", "colour-bar") == 64 + 1);
+  CHECK(count(xs, "text", "colour-bar-ticks") >= 3);
+  std::size_t labels = 0;
+  for (const Element& e : xs) labels += e.name == "text" && (e.text == "R \u2212 r" || e.text == "L" || e.text == "certified edge");
+  CHECK(labels == 3);
+}
+
 TEST_CASE("VTK: one hexahedron per inner and boundary box plus the cube, shared corners once",
           "[figures]") {
   PaveResult p;

@@ -193,6 +193,59 @@ TEST_CASE("sweep values are used as given", "[scenario][sweep]") {
   CHECK(s.sweep->values[1].literal == "1/8");
 }
 
+TEST_CASE("a design map: exact range points, the grid with the last axis fastest", "[scenario][sweep]") {
+  const Scenario s = load_scenario(shipped("uranesx-map.toml"));
+  REQUIRE(s.sweep);
+  REQUIRE(s.sweep->is_map());
+  REQUIRE(s.sweep->axes.size() == 2);
+  const SweepAxis& r = s.sweep->axes[0];
+  const SweepAxis& l = s.sweep->axes[1];
+  CHECK(r.parameter == "mechanism.base_radius");
+  CHECK(r.offsets);
+  REQUIRE(r.values.size() == 9);
+  // Offsets 0, 0.025, ..., 0.2 exactly, added to 7/13 exactly.
+  CHECK(r.given[1].literal == "0.025");
+  CHECK(r.given[8].literal == "0.2");
+  CHECK(r.values[2].literal == "153/260");
+  CHECK(contains_rational(r.values[2].value, 153, 260));
+  REQUIRE(l.values.size() == 9);
+  CHECK(l.values[0].literal == "0.8");
+  CHECK(l.values[3].literal == "0.95");
+  CHECK(l.values[8].literal == "1.2");
+  CHECK(contains_rational(l.values[3].value, 19, 20));
+  CHECK(s.sweep->point_count() == 81);
+
+  const std::vector<Scenario> points = sweep_points(s);
+  REQUIRE(points.size() == 81);
+  // Point 2 * 9 + 3: R = 153/260, L = 0.95, as --set would give them.
+  const Scenario& p = points[2 * 9 + 3];
+  CHECK(p.mechanism.base_radius->literal == "153/260");
+  CHECK(p.mechanism.leg_length->literal == "0.95");
+  CHECK(p.task.kind == TaskKind::LargestCube);
+  CHECK(!p.sweep);
+  const Scenario set = load_scenario(shipped("uranesx-map.toml"),
+                                     {parse_override("task.kind=largest_cube"),
+                                      parse_override("mechanism.base_radius=153/260"),
+                                      parse_override("mechanism.leg_length=0.95")});
+  CHECK(set.mechanism.base_radius->value.inf() == p.mechanism.base_radius->value.inf());
+  CHECK(set.mechanism.base_radius->value.sup() == p.mechanism.base_radius->value.sup());
+  CHECK(set.mechanism.leg_length->value.inf() == p.mechanism.leg_length->value.inf());
+  CHECK(set.mechanism.leg_length->value.sup() == p.mechanism.leg_length->value.sup());
+}
+
+TEST_CASE("a range gives exact rational points", "[scenario][sweep]") {
+  const Scenario s = parse_scenario(
+      with(kUranesx, "sweep", "parameter = \"mechanism.leg_length\"\nvalues = {from = 1, to = 2, steps = 4}"),
+      "test.toml");
+  REQUIRE(s.sweep);
+  REQUIRE(s.sweep->values.size() == 4);
+  CHECK(s.sweep->values[0].literal == "1");
+  CHECK(s.sweep->values[1].literal == "4/3");
+  CHECK(contains_rational(s.sweep->values[1].value, 4, 3));
+  CHECK(at_most_ulps(s.sweep->values[1].value, 2));
+  CHECK(s.sweep->values[3].literal == "2");
+}
+
 // ---- literals ------------------------------------------------------------------
 
 TEST_CASE("a TOML float is enclosed from its decimal text", "[scenario][literal]") {
