@@ -76,6 +76,8 @@ figures:
 	    --svg $(FIGURES_DIR)/orthoglide-sections.svg
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-sweep.toml \
 	    --svg $(FIGURES_DIR)/uranesx-sweep.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-map.toml \
+	    --svg $(FIGURES_DIR)/uranesx-map.svg
 
 clean:
 	rm -rf $(BUILD_DIR)

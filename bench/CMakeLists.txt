@@ -16,3 +16,14 @@ target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models
 # Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
 add_executable(robustness_bench robustness_bench.cpp)
 target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+
+# Sweeps and design maps across cores and MPI processes (docs/performance.md, "Design maps"):
+# whole dexcube runs, so it needs the command built.
+add_executable(sweep_bench sweep_bench.cpp)
+target_link_libraries(sweep_bench PRIVATE dexcube_warnings)
+target_compile_definitions(sweep_bench PRIVATE DEXCUBE_EXE="$<TARGET_FILE:dexcube>"
+  DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+if(DEXCUBE_WITH_MPI AND MPIEXEC_EXECUTABLE)
+  target_compile_definitions(sweep_bench PRIVATE DEXCUBE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
+add_dependencies(sweep_bench dexcube)

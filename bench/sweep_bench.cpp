@@ -1,0 +1,87 @@
+// Sweeps and design maps across cores and MPI processes (docs/performance.md,
+// "Design maps"): the wall time of whole `dexcube solve` runs, the median of
+// several, on the shipped map (9 x 9 designs) and the 20 x 20 map of
+// (R - r, L), one point at a time, two at a time in one process, and under
+// mpirun with one and two processes of one thread each. Usage:
+//   build/bench/sweep_bench [--runs N] [--goal-runs N]
+#include <sys/wait.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "median.hpp"
+
+namespace {
+
+std::string map_command(const std::string& extra) {
+  return std::string(DEXCUBE_EXE) + " solve " + DEXCUBE_SCENARIO_DIR + "/uranesx-map.toml --quiet --json /dev/null " +
+         extra + " > /dev/null";
+}
+
+// The 20 x 20 grid of the goal: lambda from 0 to 0.2 (R - r from
+// 11/26 to 11/26 + 0.2) and L from 0.8 to 1.2.
+const std::string kGoal =
+    "--set 'sweep.axes[0].offsets={from = 0, to = 0.2, steps = 20}' "
+    "--set 'sweep.axes[1].values={from = 0.8, to = 1.2, steps = 20}'";
+
+double median_run(int runs, const std::string& command) {
+  bool failed = false;
+  const double t = dexcube::bench::median_seconds(runs, [&] {
+    const int status = std::system(command.c_str());
+    if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) failed = true;
+  });
+  if (failed) {
+    std::fprintf(stderr, "sweep_bench: failed: %s\n", command.c_str());
+    std::exit(1);
+  }
+  return t;
+}
+
+struct Row {
+  std::string how;
+  std::string command;
+};
+
+void table(const std::string& title, int runs, const std::string& grid) {
+  std::vector<Row> rows = {{"one point at a time, 1 thread (--threads 1)", map_command("--threads 1 " + grid)},
+                           {"two points at a time in one process (--threads 2)", map_command("--threads 2 " + grid)}};
+#ifdef DEXCUBE_MPIEXEC
+  const std::string mpi = std::string(DEXCUBE_MPIEXEC) + " --oversubscribe -np ";
+  rows.push_back({"mpirun -np 1, 1 thread", mpi + "1 " + map_command("--threads 1 " + grid)});
+  rows.push_back({"mpirun -np 2, 1 thread each", mpi + "2 " + map_command("--threads 1 " + grid)});
+#endif
+  std::printf("#### %s (median of %d runs)\n\n| how | wall time (s) | speed-up over the first row |\n|---|---|---|\n",
+              title.c_str(), runs);
+  double first = 0.0;
+  for (const Row& r : rows) {
+    const double t = median_run(runs, r.command);
+    if (first == 0.0) first = t;
+    std::printf("| %s | %.2f | %.2f |\n", r.how.c_str(), t, first / t);
+    std::fflush(stdout);
+  }
+  std::printf("\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 5, goal_runs = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--runs") runs = std::atoi(argv[i + 1]);
+    else if (a == "--goal-runs") goal_runs = std::atoi(argv[i + 1]);
+  }
+  if (runs < 1 || goal_runs < 1) {
+    std::fprintf(stderr, "usage: sweep_bench [--runs N] [--goal-runs N]\n");
+    return 2;
+  }
+  // mpirun refuses root unless told; a CI container often is root.
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 0);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 0);
+  table("scenarios/uranesx-map.toml: 9 x 9 designs", runs, "");
+  table("the issue's goal: 20 x 20 designs of (R - r, L)", goal_runs, kGoal);
+  return 0;
+}
