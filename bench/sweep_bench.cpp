@@ -4,8 +4,10 @@
 // (R - r, L), one point at a time, two at a time in one process, and under
 // mpirun with one and two processes of one thread each. Usage:
 //   build/bench/sweep_bench [--runs N] [--goal-runs N]
+#include <sys/resource.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -27,17 +29,42 @@ const std::string kGoal =
     "--set 'sweep.axes[0].offsets={from = 0, to = 0.2, steps = 20}' "
     "--set 'sweep.axes[1].values={from = 0.8, to = 1.2, steps = 20}'";
 
-double median_run(int runs, const std::string& command) {
+double child_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Timing {
+  double wall = 0.0;  // median wall time
+  double cpu = 0.0;   // median CPU time of the run's processes (user + system)
+};
+
+// The CPU time shows the work done whatever the machine's load: on a
+// shared machine the wall time also holds the waits for a core.
+Timing median_run(int runs, const std::string& command) {
   bool failed = false;
-  const double t = dexcube::bench::median_seconds(runs, [&] {
+  std::vector<double> cpu;
+  Timing t;
+  t.wall = dexcube::bench::median_seconds(runs, [&] {
+    const double c0 = child_cpu_seconds();
     const int status = std::system(command.c_str());
+    cpu.push_back(child_cpu_seconds() - c0);
     if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) failed = true;
   });
   if (failed) {
     std::fprintf(stderr, "sweep_bench: failed: %s\n", command.c_str());
     std::exit(1);
   }
+  std::sort(cpu.begin(), cpu.end());
+  t.cpu = cpu[cpu.size() / 2];
   return t;
+}
+
+double load_average() {
+  double load[1] = {0.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
 struct Row {
@@ -53,13 +80,16 @@ void table(const std::string& title, int runs, const std::string& grid) {
   rows.push_back({"mpirun -np 1, 1 thread", mpi + "1 " + map_command("--threads 1 " + grid)});
   rows.push_back({"mpirun -np 2, 1 thread each", mpi + "2 " + map_command("--threads 1 " + grid)});
 #endif
-  std::printf("#### %s (median of %d runs)\n\n| how | wall time (s) | speed-up over the first row |\n|---|---|---|\n",
+  std::printf("#### %s (median of %d runs)\n\n"
+              "| how | wall time (s) | speed-up over the first row | CPU time (s) | load average before |\n"
+              "|---|---|---|---|---|\n",
               title.c_str(), runs);
   double first = 0.0;
   for (const Row& r : rows) {
-    const double t = median_run(runs, r.command);
-    if (first == 0.0) first = t;
-    std::printf("| %s | %.2f | %.2f |\n", r.how.c_str(), t, first / t);
+    const double load = load_average();
+    const Timing t = median_run(runs, r.command);
+    if (first == 0.0) first = t.wall;
+    std::printf("| %s | %.2f | %.2f | %.2f | %.1f |\n", r.how.c_str(), t.wall, first / t.wall, t.cpu, load);
     std::fflush(stdout);
   }
   std::printf("\n");
