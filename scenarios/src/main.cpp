@@ -318,7 +318,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     // rank 0 then runs the sweep and writes every output, the others only
     // solve the points it hands them (tasks/sweep_points_run.hpp).
     if (!by_kind || scenario.task.kind != TaskKind::Sweep) {
-      if (mpi::rank() != 0) return 2;
+      if (mpi::rank() != 0) return 2;  // rank 0 says why and ends the run
       throw UsageError("mpirun: only a sweep (task.kind = \"sweep\") is shared among processes; run this without "
                        "mpirun");
     }
@@ -654,16 +654,23 @@ int main_impl(int argc, char** argv) {
 int main(int argc, char** argv) {
   using namespace dexcube::scenarios;
   const mpi::Session mpi_session(&argc, &argv);  // only under mpirun
+  // Under mpirun a process that fails ends them all: the others may be
+  // waiting for it (rank 0's output checks come after the workers start).
+  const auto fail = [](const std::exception& e, int status) {
+    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
+    if (mpi::size() > 1) {
+      std::fflush(stderr);
+      mpi::abort(status);
+    }
+    return status;
+  };
   try {
     return main_impl(argc, argv);
   } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return fail(e, 2);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return fail(e, 2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 1;
+    return fail(e, 1);
   }
 }
