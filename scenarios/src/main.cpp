@@ -216,6 +216,9 @@ int exit_status(const nlohmann::json& result) {
     return stopped_by_limit(result) ? kLimitStatus : 0;
   }
   if (task == "sweep") {
+    // "interrupted": an interrupt stopped the handing out of points (the
+    // rows run may all have converged).
+    if (stopped_by_limit(result)) return kLimitStatus;
     for (const nlohmann::json& row : result["rows"]) {
       if (stopped_by_limit(row)) return kLimitStatus;
     }

@@ -550,6 +550,12 @@ dexcube_sweep_agreement_test(map_parallel_equals_serial
 dexcube_sweep_agreement_test(sweep_parallel_equals_serial
   A $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --threads 2 --json -
   B $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --threads 1 --json -)
+# Ctrl-C stops a map handed out across cores: exit status 3, the rows run
+# written (the first ones), "termination": "interrupted" (1600 designs take
+# about 17 s of CPU time, far beyond the signal at 1.5 s).
+dexcube_interrupt_test(interrupt_map INT 1 solve ${SCN}/uranesx-map.toml --threads 2
+  "--set" "sweep.axes[0].offsets={from = 0, to = 0.2, steps = 40}"
+  "--set" "sweep.axes[1].values={from = 0.8, to = 1.2, steps = 40}")
 # With MPI (DEXCUBE_MPI): two processes under mpirun write the serial result.
 if(DEXCUBE_WITH_MPI AND MPIEXEC_EXECUTABLE)
   dexcube_sweep_agreement_test(map_mpi_equals_serial PROCESSES 2

@@ -233,9 +233,9 @@ nlohmann::json run_map(const TaskContext& ctx) {
       where += fmt::format("{}{} = {}", k ? ", " : "", sweep.axes[k].parameter,
                            rows[*best]["value_literals"][k].get<std::string>());
     }
-    fmt::print(ctx.report, "  best design: {} with edge {:.6f}{} (certified); no design of the grid has a cube above "
+    fmt::print(ctx.report, "  best design: {} with edge {:.6f}{} (certified); no design {} has a cube above "
                "{:.6f} (proven){}\n",
-               where, b.edge, length_unit(s), max_upper,
+               where, b.edge, length_unit(s), run.results.size() == points.size() ? "of the grid" : "run", max_upper,
                decided ? "; this design is the grid's optimum (proven: every other design's bound is below its edge)"
                        : "");
     out["best"] = {{"point", *best},
@@ -270,6 +270,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     fmt::print(ctx.report, "  every point converged or is empty\n");
   }
   out["not_converged"] = not_converged;
+  out["termination"] = sweep_termination(run, points.size());
   out["stats"] = sweep_stats_json(run, points.size());
   if (ctx.csv != nullptr) *ctx.csv = csv;
 

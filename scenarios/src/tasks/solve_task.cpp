@@ -577,6 +577,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
   out["rows"] = rows;
+  out["termination"] = sweep_termination(run, points.size());
   out["stats"] = sweep_stats_json(run, points.size());
   if (ctx.csv != nullptr) *ctx.csv = csv;
   draw_sweep_figure(ctx, plot, sweep_axis_label(s, sweep));

@@ -198,6 +198,10 @@ SweepRun run_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& p
   return run;
 }
 
+const char* sweep_termination(const SweepRun& run, std::size_t points) {
+  return run.results.size() < points || interrupt_flag().load() ? "interrupted" : "complete";
+}
+
 nlohmann::json sweep_stats_json(const SweepRun& run, std::size_t points) {
   return {{"processes", run.processes},
           {"parallel", run.parallel},

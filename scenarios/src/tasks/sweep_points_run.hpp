@@ -48,6 +48,11 @@ SweepRun run_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& p
 // points_run, seconds.
 nlohmann::json sweep_stats_json(const SweepRun& run, std::size_t points);
 
+// The sweep's own "termination": "interrupted" when an interrupt stopped
+// it (some points may not have run), else "complete" (every point ran,
+// each with its own termination).
+const char* sweep_termination(const SweepRun& run, std::size_t points);
+
 // An MPI worker (rank > 0): solves the points rank 0 hands out until it
 // says there are no more. Prints nothing and writes no file.
 void serve_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& points);
