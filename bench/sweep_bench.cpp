@@ -70,6 +70,7 @@ double load_average() {
 struct Row {
   std::string how;
   std::string command;
+  std::size_t baseline = 0;  // the row its speed-up is over: one thread, or one MPI process
 };
 
 void table(const std::string& title, int runs, const std::string& grid) {
@@ -77,19 +78,20 @@ void table(const std::string& title, int runs, const std::string& grid) {
                            {"two points at a time in one process (--threads 2)", map_command("--threads 2 " + grid)}};
 #ifdef DEXCUBE_MPIEXEC
   const std::string mpi = std::string(DEXCUBE_MPIEXEC) + " --oversubscribe -np ";
-  rows.push_back({"mpirun -np 1, 1 thread", mpi + "1 " + map_command("--threads 1 " + grid)});
-  rows.push_back({"mpirun -np 2, 1 thread each", mpi + "2 " + map_command("--threads 1 " + grid)});
+  rows.push_back({"mpirun -np 1, 1 thread", mpi + "1 " + map_command("--threads 1 " + grid), 2});
+  rows.push_back({"mpirun -np 2, 1 thread each", mpi + "2 " + map_command("--threads 1 " + grid), 2});
 #endif
   std::printf("#### %s (median of %d runs)\n\n"
-              "| how | wall time (s) | speed-up over the first row | CPU time (s) | load average before |\n"
-              "|---|---|---|---|---|\n",
+              "| how | wall time (s) | speed-up over one thread (mpirun: over one process) | CPU time (s) | "
+              "load average before |\n|---|---|---|---|---|\n",
               title.c_str(), runs);
-  double first = 0.0;
+  std::vector<double> wall;
   for (const Row& r : rows) {
     const double load = load_average();
     const Timing t = median_run(runs, r.command);
-    if (first == 0.0) first = t.wall;
-    std::printf("| %s | %.2f | %.2f | %.2f | %.1f |\n", r.how.c_str(), t.wall, first / t.wall, t.cpu, load);
+    wall.push_back(t.wall);
+    std::printf("| %s | %.2f | %.2f | %.2f | %.1f |\n", r.how.c_str(), t.wall, wall[r.baseline] / t.wall, t.cpu,
+                load);
     std::fflush(stdout);
   }
   std::printf("\n");
