@@ -1,6 +1,8 @@
 // dexcube solve: the largest cube (square for a planar machine) in the
 // dextrous workspace with certified bounds (paper §4.3-4.4), its sampling
-// baseline, and sweeps over one parameter (Table 1).
+// baseline, and sweeps over one parameter (Table 1); sweeps over several
+// (design maps) are map_task.cpp's, and both solve their points through
+// sweep_points_run.cpp.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -14,8 +16,8 @@
 #include "dexcube/scenarios/output.hpp"
 #include "certificate.hpp"
 #include "figures_task.hpp"
-#include "progress.hpp"
 #include "map_task.hpp"
+#include "progress.hpp"
 #include "solve_parts.hpp"
 #include "sweep_points_run.hpp"
 #include "task.hpp"

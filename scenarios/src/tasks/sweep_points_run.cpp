@@ -113,15 +113,12 @@ void solving_thread(const TaskContext& ctx, const std::vector<Scenario>& points,
 // request) with the next index, or -1 once there is none; true while some
 // worker has not been told to stop.
 bool serve_workers(Board& board, int& stopped, int workers) {
-  bool any = false;
   while (const std::optional<mpi::Message> m = mpi::poll_result()) {
-    any = true;
     if (m->index >= 0) board.finish(static_cast<std::size_t>(m->index), decode_result(m->data));
     const std::optional<std::size_t> next = board.claim();
     mpi::send_index(m->source, next ? static_cast<long>(*next) : -1L);
     if (!next) ++stopped;
   }
-  (void)any;
   return stopped < workers;
 }
 
