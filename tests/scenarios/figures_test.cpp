@@ -602,6 +602,37 @@ TEST_CASE("dexcube solve --svg --obj draws the certified square on a coarse pavi
   CHECK(c.volume.at("cube") > 0.125);
 }
 
+TEST_CASE("dexcube solve on a design map: the heat map and the CSV hold every design", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
+  fs::create_directories(dir);
+  const std::string svg = (dir / "map.svg").string(), csv = (dir / "map.csv").string();
+  fs::remove(svg);
+  fs::remove(csv);
+  REQUIRE(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR +
+              "/uranesx-map.toml --set 'sweep.axes[0].offsets={from = 0, to = 0.2, steps = 3}' "
+              "--set 'sweep.axes[1].values=[0.9, 1.1]' --svg " + svg + " --csv " + csv) == 0);
+  const auto xs = parse_xml(slurp(svg));
+  std::size_t cells = 0, labels = 0;
+  for (const Element& e : xs) {
+    cells += e.name == "rect" && !e.ancestors_class.empty() && e.ancestors_class.back() == "cells";
+    labels += e.name == "text" && (e.text == "R \u2212 r (r = 3/26)" || e.text == "L");
+  }
+  CHECK(cells == 6);
+  CHECK(labels == 2);
+  CHECK(count(xs, "circle", "optimum") == 2);
+  const std::string table = slurp(csv);
+  CHECK(table.rfind("mechanism.base_radius,mechanism.base_radius offset,mechanism.leg_length,center_x,center_y,"
+                    "center_z,edge,edge_upper,paper,termination,seconds\n", 0) == 0);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 7);  // the header and one line per design
+  CHECK(table.find("\n83/130,0.1,1.1,") != std::string::npos);
+  std::size_t converged = 0;
+  for (std::size_t at = table.find(",converged,"); at != std::string::npos; at = table.find(",converged,", at + 1)) {
+    ++converged;
+  }
+  CHECK(converged == 6);  // every design's termination
+}
+
 TEST_CASE("dexcube solve on a sweep: --svg plots every point, --vtk is refused up front", "[figures][cli]") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
