@@ -60,6 +60,13 @@ class Board {
     cv_.notify_all();
   }
 
+  // A failure outside the solving threads (a row that cannot be written):
+  // nothing more is handed out.
+  void stop(std::exception_ptr e) {
+    std::lock_guard lock(m_);
+    if (!error_) error_ = e;
+  }
+
   void fail(std::exception_ptr e) {
     {
       std::lock_guard lock(m_);
@@ -185,6 +192,7 @@ SweepRun run_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& p
   } catch (...) {
     // The workers would wait for an index forever.
     if (workers > 0) mpi::abort(1);
+    board.stop(std::current_exception());
     for (std::thread& t : threads) t.join();
     throw;
   }
