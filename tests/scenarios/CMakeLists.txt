@@ -496,6 +496,10 @@ dexcube_cli_test(map_uranesx JSON
          rows.3.value_literals.0==83/130 rows.3.given_literals.0==0.1 rows.3.value_literals.1==1.1
          rows.3.index.0==1 rows.3.index.1==1 rows.0.termination==converged not_converged==0
          best.point==3 best.proven_optimum==ON best.edge>0.52 best.edge<0.522)
+# Paper values for a map, one per point in grid order: each point's own.
+dexcube_cli_test(map_paper JSON
+  ARGS solve ${SMALL_MAP} "--set" "sweep.paper=[0.4, 0.3, 0.3, 0.5, 0.2, 0.4]"
+  CHECKS rows.3.paper_edge==0.5 rows.3.paper_applicable==ON rows.4.paper_edge==0.2 termination==complete)
 # A budget that stops every point: exit status 3, each point's termination
 # shown and counted.
 dexcube_cli_test(map_box_limit JSON STATUS 3
