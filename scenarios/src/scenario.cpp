@@ -265,8 +265,11 @@ void check_keys(const Reader& r, const toml::table& table, const std::string& sc
     if (hint.empty()) {
       for (const auto& [other, keys] : schema()) {
         if (other != schema_name && std::find(keys.begin(), keys.end(), key) != keys.end()) {
+          // A range is an inline table, not a [table] of its own.
           hint = "; '" + key + "' belongs in " +
-                 (other.empty() ? std::string("the top level") : "[" + other + "]");
+                 (other.empty()              ? std::string("the top level")
+                  : other == "sweep.range" ? std::string("a range, values = {from = A, to = B, steps = N}")
+                                           : "[" + other + "]");
           break;
         }
       }
