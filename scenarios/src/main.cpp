@@ -22,6 +22,8 @@
 #include "figures/figure_files.hpp"
 #include "spelling.hpp"
 #include "tasks/certificate.hpp"
+#include "tasks/mpi_session.hpp"
+#include "tasks/sweep_points_run.hpp"
 #include "tasks/task.hpp"
 
 namespace dexcube::scenarios {
@@ -214,6 +216,9 @@ int exit_status(const nlohmann::json& result) {
     return stopped_by_limit(result) ? kLimitStatus : 0;
   }
   if (task == "sweep") {
+    // "interrupted": an interrupt stopped the handing out of points (the
+    // rows run may all have converged).
+    if (stopped_by_limit(result)) return kLimitStatus;
     for (const nlohmann::json& row : result["rows"]) {
       if (stopped_by_limit(row)) return kLimitStatus;
     }
@@ -311,6 +316,22 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                      see_help("solve"));
   }
 
+  if (mpi::size() > 1) {
+    // Under mpirun every process loads and checks the scenario as above;
+    // rank 0 then runs the sweep and writes every output, the others only
+    // solve the points it hands them (tasks/sweep_points_run.hpp).
+    if (!by_kind || scenario.task.kind != TaskKind::Sweep) {
+      if (mpi::rank() != 0) return 2;  // rank 0 says why and ends the run
+      throw UsageError("mpirun: only a sweep (task.kind = \"sweep\") is shared among processes; run this without "
+                       "mpirun");
+    }
+    if (mpi::rank() != 0) {
+      catch_interrupts(false);
+      const TaskContext worker{scenario, stdout, false, flags};
+      serve_sweep_points(worker, sweep_points(scenario));
+      return 0;
+    }
+  }
   std::optional<OutputFile> output, certificate_file, csv_file;
   std::optional<figures::FigureFiles> figure_files;
   if (!common.certificate.empty() && common.certificate == "-") {
@@ -635,16 +656,24 @@ int main_impl(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace dexcube::scenarios;
+  const mpi::Session mpi_session(&argc, &argv);  // only under mpirun
+  // Under mpirun a process that fails ends them all: the others may be
+  // waiting for it (rank 0's output checks come after the workers start).
+  const auto fail = [](const std::exception& e, int status) {
+    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
+    if (mpi::size() > 1) {
+      std::fflush(stderr);
+      mpi::abort(status);
+    }
+    return status;
+  };
   try {
     return main_impl(argc, argv);
   } catch (const ScenarioError& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return fail(e, 2);
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 2;
+    return fail(e, 2);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dexcube: error: %s\n", one_line(e.what()).c_str());
-    return 1;
+    return fail(e, 1);
   }
 }

@@ -407,6 +407,42 @@ TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures
   CHECK(count(xs, "line", "legend") == 3);  // the bracket's symbol as drawn: a bar and two caps
 }
 
+TEST_CASE("map SVG: a cell per design coloured by its edge, the optimum ringed, a colour bar", "[figures]") {
+  fig::MapFigure m;
+  m.title = "uranesx map";
+  m.xlabel = "R \u2212 r";
+  m.ylabel = "L";
+  m.value_label = "certified edge";
+  m.xs = {0.4, 0.5, 0.7};  // uneven: the last cell is wider
+  m.ys = {0.9, 1.1};
+  m.edge = {0.30, 0.50, 0.35, 0.60, std::nullopt, std::nullopt};  // the last column not solved
+  m.edge_upper = {0.31, 0.51, 0.36, 0.61, 0.0, 0.0};
+  m.converged = {true, false, true, true, true, true};
+  m.best = 3;
+  m.best_label = "best";
+  const auto xs = parse_xml(fig::map_svg(m));
+  std::vector<const Element*> cells;
+  for (const Element& e : xs) {
+    if (e.name == "rect" && !e.ancestors_class.empty() && e.ancestors_class.back() == "cells") cells.push_back(&e);
+  }
+  REQUIRE(cells.size() == 6);
+  // Viridis ends: the smallest edge darkest, the largest yellow; unsolved grey.
+  CHECK(cells[0]->attrs.at("fill") == "#440154");
+  CHECK(cells[3]->attrs.at("fill") == "#fde725");
+  CHECK(cells[4]->attrs.at("fill") == "#bdbdbd");
+  CHECK(cells[5]->attrs.at("fill") == "#bdbdbd");
+  // Cells end halfway between designs: the third column (0.6 to 0.8) is
+  // twice as wide as the first (0.35 to 0.45).
+  CHECK(std::stod(cells[4]->attrs.at("width")) == Approx(2 * std::stod(cells[0]->attrs.at("width"))).epsilon(0.01));
+  CHECK(count(xs, "line", "not-converged") == 2);  // one design crossed out
+  CHECK(count(xs, "circle", "optimum") == 2);      // a ring and its white halo
+  CHECK(count(xs, "rect", "colour-bar") == 64 + 1);
+  CHECK(count(xs, "text", "colour-bar-ticks") >= 3);
+  std::size_t labels = 0;
+  for (const Element& e : xs) labels += e.name == "text" && (e.text == "R \u2212 r" || e.text == "L" || e.text == "certified edge");
+  CHECK(labels == 3);
+}
+
 TEST_CASE("VTK: one hexahedron per inner and boundary box plus the cube, shared corners once",
           "[figures]") {
   PaveResult p;
@@ -564,6 +600,37 @@ TEST_CASE("dexcube solve --svg --obj draws the certified square on a coarse pavi
   CHECK(c.objects == std::vector<std::string>{"cube", "inner_union"});
   // The square of edge e extruded to height e: a cube of volume e^3 > 0.5^3.
   CHECK(c.volume.at("cube") > 0.125);
+}
+
+TEST_CASE("dexcube solve on a design map: the heat map and the CSV hold every design", "[figures][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-cli";
+  fs::create_directories(dir);
+  const std::string svg = (dir / "map.svg").string(), csv = (dir / "map.csv").string();
+  fs::remove(svg);
+  fs::remove(csv);
+  REQUIRE(run(std::string("solve ") + DEXCUBE_SCENARIO_DIR +
+              "/uranesx-map.toml --set 'sweep.axes[0].offsets={from = 0, to = 0.2, steps = 3}' "
+              "--set 'sweep.axes[1].values=[0.9, 1.1]' --svg " + svg + " --csv " + csv) == 0);
+  const auto xs = parse_xml(slurp(svg));
+  std::size_t cells = 0, labels = 0;
+  for (const Element& e : xs) {
+    cells += e.name == "rect" && !e.ancestors_class.empty() && e.ancestors_class.back() == "cells";
+    labels += e.name == "text" && (e.text == "R \u2212 r (r = 3/26)" || e.text == "L");
+  }
+  CHECK(cells == 6);
+  CHECK(labels == 2);
+  CHECK(count(xs, "circle", "optimum") == 2);
+  const std::string table = slurp(csv);
+  CHECK(table.rfind("mechanism.base_radius,mechanism.base_radius offset,mechanism.leg_length,center_x,center_y,"
+                    "center_z,edge,edge_upper,paper,termination,seconds\n", 0) == 0);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 7);  // the header and one line per design
+  CHECK(table.find("\n83/130,0.1,1.1,") != std::string::npos);
+  std::size_t converged = 0;
+  for (std::size_t at = table.find(",converged,"); at != std::string::npos; at = table.find(",converged,", at + 1)) {
+    ++converged;
+  }
+  CHECK(converged == 6);  // every design's termination
 }
 
 TEST_CASE("dexcube solve on a sweep: --svg plots every point, --vtk is refused up front", "[figures][cli]") {

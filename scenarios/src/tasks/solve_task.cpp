@@ -1,6 +1,8 @@
 // dexcube solve: the largest cube (square for a planar machine) in the
 // dextrous workspace with certified bounds (paper §4.3-4.4), its sampling
-// baseline, and sweeps over one parameter (Table 1).
+// baseline, and sweeps over one parameter (Table 1); sweeps over several
+// (design maps) are map_task.cpp's, and both solve their points through
+// sweep_points_run.cpp.
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -15,12 +17,15 @@
 #include "dexcube/scenarios/output.hpp"
 #include "certificate.hpp"
 #include "figures_task.hpp"
+#include "map_task.hpp"
 #include "progress.hpp"
+#include "solve_parts.hpp"
+#include "sweep_points_run.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
-namespace {
 
+// Shared with the design maps (solve_parts.hpp).
 nlohmann::json point_json(const Point& p, int dim) {
   nlohmann::json out = nlohmann::json::array();
   // + 0.0: a centre coordinate -0.0 is written 0.
@@ -69,7 +74,8 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   return r;
 }
 
-// Every field a certified result carries, shared by solve and sweep rows.
+namespace {
+
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).
 struct Binding {
@@ -167,6 +173,9 @@ Interval joint_range(const Scenario& s, const LargestCubeResult& r, int i) {
   return is_empty(narrowed) ? j : narrowed;
 }
 
+}  // namespace
+
+// Every field a certified result carries, shared by solve and sweep rows.
 nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
   const int dim = r.dimension;
   nlohmann::json out;
@@ -224,6 +233,8 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
                   {"local_solver", to_string(local)}};
   return out;
 }
+
+namespace {
 
 std::string region_text(const Scenario& s) {
   const Box region = task_region(s);
@@ -537,6 +548,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   if (ctx.flags.certificate) {
     throw ScenarioError(s.file, "--certificate", "a sweep writes no certificate; certify one point with --set");
   }
+  if (s.sweep->is_map()) return run_map(ctx);
   const std::vector<Scenario> points = sweep_points(s);
   for (const Scenario& p : points) {
     const auto params = toleranced_parameters(p);
@@ -558,10 +570,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   std::vector<figures::SweepPointFigure> plot;
   std::vector<std::string> not_applicable;  // why the paper column does not apply
   std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
-  for (std::size_t n = 0; n < points.size(); ++n) {
+  // Each row is printed as soon as it and the rows before it are done.
+  const auto print_row = [&](std::size_t n, const LargestCubeResult& r) {
     const Scenario& p = points[n];
-    const LargestCubeResult r =
-        solve_certified(ctx, p, fmt::format("sweep {}/{}: ", n + 1, points.size()));
     nlohmann::json row = cube_json(p, r, ctx.flags.local);
     row["parameter"] = sweep.parameter;
     row["value"] = nearest_double(sweep.values[n]);
@@ -602,10 +613,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
-    if (interrupt_flag().load()) {
-      fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", n + 1, points.size());
-      break;
-    }
+  };
+  const SweepRun run = run_sweep_points(ctx, points, print_row);
+  if (interrupt_flag().load()) {
+    fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", rows.size(), points.size());
   }
   if (!not_applicable.empty()) {
     fmt::print(ctx.report, "  paper: not applicable ({})\n", joined(not_applicable));
@@ -619,6 +630,8 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   nlohmann::json out = result_header(s, "sweep");
   out["parameter"] = sweep.parameter;
   out["rows"] = rows;
+  out["termination"] = sweep_termination(run, points.size());
+  out["stats"] = sweep_stats_json(run, points.size());
   if (ctx.csv != nullptr) *ctx.csv = csv;
   draw_sweep_figure(ctx, plot, sweep_axis_label(s, sweep));
   return out;
