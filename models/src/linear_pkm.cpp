@@ -1,6 +1,8 @@
 #include "dexcube/models/linear_pkm.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -102,6 +104,7 @@ class LinearPkm {
       set_leg(i, leg, f1, f2);
     }
     classify();
+    set_parameters(spec.parameters);
   }
 
   std::string name() const { return name_; }
@@ -126,6 +129,23 @@ class LinearPkm {
   template <class S>
   Vec3<S> joints(const Vec3<S>& p) const {
     return rho(constants<S>(), p);
+  }
+
+  // The legs at p over the family, differentiated in the parameters, and at
+  // the family's centre machine (mechanism.hpp).
+  std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const {
+    if (!family_) return std::nullopt;
+    ParameterSlopes s;
+    s.legs = eval(family_->slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    for (int i = 0; i < 3; ++i) {
+      // the legs are smooth in theta only where eta_i = sqrt(clearance) > 0
+      if (!certainly_positive(s.legs.clearance[i].v)) return std::nullopt;
+      s.length_sq[i] = family_->slopes[i].length_sq;
+      s.centre_length_sq[i] = family_->centre[i].length_sq;
+    }
+    s.centre_legs = eval(family_->centre, p);
+    s.deviation = family_->deviation;
+    return s;
   }
 
  private:
@@ -294,6 +314,50 @@ class LinearPkm {
     else return cdb_;
   }
 
+  // The constants differentiated in the parameters (the leg enclosures as
+  // values), and those of the machine at the box's midpoint theta_c. Only
+  // for a family wider than a literal's enclosure: on a single machine the
+  // natural enclosure is already a few ulps wide.
+  void set_parameters(const PkmParameters& par) {
+    if (par.count < 1 || par.count > 3) return;
+    bool wide = false;
+    for (int j = 0; j < par.count; ++j) {
+      if (!is_bounded(par.box[j]) || is_empty(par.box[j])) return;
+      wide = wide || width(par.box[j]) > 1e-12 * std::max(1.0, mag(par.box[j]));
+    }
+    if (!wide) return;
+    Family f;
+    std::array<double, 3> centre{};
+    for (int j = 0; j < par.count; ++j) {
+      centre[j] = mid(par.box[j]);
+      f.deviation[j] = par.box[j] - Interval(centre[j]);
+    }
+    for (int i = 0; i < 3; ++i) {
+      // theta -> (offset, length) is linear: offset = sum_j theta_j slope_j
+      DualI length(legs_[i].length);
+      Interval length_c(0.0);
+      Vec3<DualI> offset{DualI(legs_[i].offset[0]), DualI(legs_[i].offset[1]), DualI(legs_[i].offset[2])};
+      Vec3<Interval> offset_c{Interval(0.0), Interval(0.0), Interval(0.0)};
+      for (int j = 0; j < par.count; ++j) {
+        length.d[j] = par.length_slope[i][j];
+        length_c += Interval(centre[j]) * par.length_slope[i][j];
+        for (int k = 0; k < 3; ++k) {
+          offset[k].d[j] = par.offset_slope[i][j][k];
+          offset_c[k] += Interval(centre[j]) * par.offset_slope[i][j][k];
+        }
+      }
+      LegConstants<DualI>& d = f.slopes[i];
+      d = cdi_[i];
+      d.offset = offset;
+      d.length_sq = sqr(length);
+      LegConstants<Interval>& c = f.centre[i];
+      c = ci_[i];
+      c.offset = offset_c;
+      c.length_sq = sqr(length_c);
+    }
+    family_ = f;
+  }
+
   // Planar when all actuators are along z (the criterion then ignores z);
   // bounds from the axis-aligned cylinders, else from their radii.
   void classify() {
@@ -395,6 +459,13 @@ class LinearPkm {
     return out;
   }
 
+  struct Family {
+    std::array<LegConstants<DualI>, 3> slopes;   // derivatives in theta
+    std::array<LegConstants<Interval>, 3> centre;  // the machine theta_c
+    std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
+  };
+  std::optional<Family> family_;
+
   std::string name_;
   std::array<LegSpec, 3> legs_;
   std::array<int, 3> axis_{-1, -1, -1};
@@ -424,7 +495,11 @@ PkmSpec orthoglide_spec(const Interval& leg_length) {
     // tool centre point, so o_i - a0_i = 0. At p = 0 each leg lies along its
     // actuator (rho_i = -L): the isotropic configuration of §2.
     spec.legs[i] = LegSpec{e, thin_vec(0, 0, 0), leg_length, +1};
+    spec.parameters.offset_slope[i][0] = thin_vec(0, 0, 0);
+    spec.parameters.length_slope[i][0] = Interval(1.0);
   }
+  spec.parameters.count = 1;  // theta = (L)
+  spec.parameters.box[0] = leg_length;
   return spec;
 }
 
@@ -449,7 +524,14 @@ PkmSpec uranesx_spec(const Interval& leg_length, const Interval& big_r, const In
   const std::array<Interval, 3> sin_t{Interval(0.0), half_sqrt3, -half_sqrt3};
   for (int i = 0; i < 3; ++i) {
     spec.legs[i] = LegSpec{thin_vec(0, 0, 1), {-d * cos_t[i], -d * sin_t[i], Interval(0.0)}, leg_length, +1};
+    // theta = (L, R, r): offset_i = -R (cos, sin, 0) + r (cos, sin, 0)
+    spec.parameters.length_slope[i] = {Interval(1.0), Interval(0.0), Interval(0.0)};
+    spec.parameters.offset_slope[i][0] = thin_vec(0, 0, 0);
+    spec.parameters.offset_slope[i][1] = {-cos_t[i], -sin_t[i], Interval(0.0)};
+    spec.parameters.offset_slope[i][2] = {cos_t[i], sin_t[i], Interval(0.0)};
   }
+  spec.parameters.count = 3;
+  spec.parameters.box = {leg_length, big_r, small_r};
   return spec;
 }
 

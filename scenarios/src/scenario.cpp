@@ -982,20 +982,26 @@ PkmSpec build_spec(const MechanismParams& m) {
   const bool nominal_only = any_tolerance(m);
   if (m.preset == "linear_delta") {
     PkmSpec spec = uranesx_spec(m.rod_length->nominal, m.rail_radius->nominal, m.effector_offset->nominal);
-    spec.legs = uranesx_spec(m.rod_length->value, m.rail_radius->value, m.effector_offset->value).legs;
+    const PkmSpec over = uranesx_spec(m.rod_length->value, m.rail_radius->value, m.effector_offset->value);
+    spec.legs = over.legs;
+    spec.parameters = over.parameters;
     spec.exact_is_nominal = nominal_only;
     spec.name = "linear_delta";
     return spec;
   }
   if (m.preset == "orthoglide") {
     PkmSpec spec = orthoglide_spec(m.leg_length->nominal);
-    spec.legs = orthoglide_spec(m.leg_length->value).legs;
+    const PkmSpec over = orthoglide_spec(m.leg_length->value);
+    spec.legs = over.legs;
+    spec.parameters = over.parameters;
     spec.exact_is_nominal = nominal_only;
     return spec;
   }
   if (m.preset == "uranesx") {
     PkmSpec spec = uranesx_spec(m.leg_length->nominal, m.base_radius->nominal, m.platform_radius->nominal);
-    spec.legs = uranesx_spec(m.leg_length->value, m.base_radius->value, m.platform_radius->value).legs;
+    const PkmSpec over = uranesx_spec(m.leg_length->value, m.base_radius->value, m.platform_radius->value);
+    spec.legs = over.legs;
+    spec.parameters = over.parameters;  // how the legs depend on L, R, r
     spec.exact_is_nominal = nominal_only;
     return spec;
   }

@@ -117,16 +117,49 @@ Interval from_interval<Interval>(const Interval& x) { return x; }
 template <>
 Ball from_interval<Ball>(const Interval& x) { return Ball::enclose(x); }
 
+// f(theta_c) + sum_j f'_j (theta_j - theta_c_j), intersected with the
+// natural enclosure over the family (mechanism.hpp, ParameterSlopes).
+Interval parameter_mean_value(const Interval& natural, const Interval& at_centre, const DualI& slopes,
+                              const std::array<Interval, 3>& deviation) {
+  Interval r = at_centre;
+  for (int j = 0; j < 3; ++j) r += slopes.d[j] * deviation[j];
+  return intersect(natural, r);
+}
+
+// The leading minors m1, m2 and det of a pencil at the centre over a family
+// of machines, each by the mean-value form in the parameters.
+std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3<Interval>& at_centre,
+                                      const std::array<Interval, 3>& natural,
+                                      const std::array<Interval, 3>& deviation) {
+  return {parameter_mean_value(natural[0], minor1(at_centre), minor1(over_family), deviation),
+          parameter_mean_value(natural[1], minor2(at_centre), minor2(over_family), deviation),
+          parameter_mean_value(natural[2], det(at_centre), det(over_family), deviation)};
+}
+
 // At a point, in ball arithmetic: a few ulps wide like the thin Interval
-// evaluation, in a fraction of the time.
+// evaluation, in a fraction of the time. Over a family of machines
+// (tolerances) the natural enclosure of the minors and determinants loses
+// the correlation between the pencil's entries (at the UraneSX's centre
+// with 1e-3 on L, R and r, det P_lo is 0.059 wide for a true spread of
+// 0.0018), so they are then also enclosed by a mean-value form in the
+// parameters.
 CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Ball, 3>& lsq,
-                           const Ball& lo, const Ball& hi) {
+                           const Ball& lo, const Ball& hi, const Interval& lo_i, const Interval& hi_i) {
   const LegGram<Ball> gc = mech.legs(Vec3<Ball>{Ball(c[0]), Ball(c[1]), Ball(c[2])});
   CentreValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}, -1, -1};
-  v.det_lo = as_interval(det(v.plo));
-  v.det_hi = as_interval(det(v.phi));
-  v.neg_lo = negative_eigenvalues(as_interval(minor1(v.plo)), as_interval(minor2(v.plo)), v.det_lo);
-  v.neg_hi = negative_eigenvalues(as_interval(minor1(v.phi)), as_interval(minor2(v.phi)), v.det_hi);
+  std::array<Interval, 3> mlo{as_interval(minor1(v.plo)), as_interval(minor2(v.plo)), as_interval(det(v.plo))};
+  std::array<Interval, 3> mhi{as_interval(minor1(v.phi)), as_interval(minor2(v.phi)), as_interval(det(v.phi))};
+  if (const auto s = mech.parameter_slopes(Vec3<Interval>{Interval(c[0]), Interval(c[1]), Interval(c[2])})) {
+    const DualI lo_d(lo_i), hi_d(hi_i);
+    mlo = family_minors(lower_pencil(s->legs, s->length_sq, lo_d),
+                        lower_pencil(s->centre_legs, s->centre_length_sq, lo_i), mlo, s->deviation);
+    mhi = family_minors(upper_pencil(s->legs, s->length_sq, hi_d),
+                        upper_pencil(s->centre_legs, s->centre_length_sq, hi_i), mhi, s->deviation);
+  }
+  v.det_lo = mlo[2];
+  v.det_hi = mhi[2];
+  v.neg_lo = negative_eigenvalues(mlo[0], mlo[1], mlo[2]);
+  v.neg_hi = negative_eigenvalues(mhi[0], mhi[1], mhi[2]);
   return v;
 }
 
@@ -303,7 +336,7 @@ Verdict BoxVerifier::pencils(const Box& box, BoxKnowledge& known, int max_age, b
       }
     }
   }
-  const CentreValues cv = centre_values(mech_, c, lsq_b_, lo_b_, hi_b_);
+  const CentreValues cv = centre_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
   known.work.centre = true;
   const Interval dlo = mean_value(cv.det_lo, known.grad_lo, d);
   const Interval dhi = mean_value(cv.det_hi, known.grad_hi, d);
@@ -358,7 +391,7 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   if (mode == Mode::GradientsOnly) return Verdict::Unknown;
 
   const Point c = mid(box);
-  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_b_, lo_b_, hi_b_);
+  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
   known.work.centre = true;
   const std::array<double, 3> d = half_widths(box, c);
   const Interval dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);

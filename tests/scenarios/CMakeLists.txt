@@ -589,16 +589,21 @@ dexcube_cli_test(solve_uranesx_tolerance JSON
   CHECKS termination==converged "scenario.mechanism.base_radius==7/13 ± 0.0001"
          tolerances.0.key==mechanism.leg_length tolerances.1.nominal==7/13 tolerances.2.tolerance==0.0001
          nominal_edge>0.51848 nominal_edge<0.51950 nominal_edge_upper<0.52050
-         edge>0.5170 edge<0.5185 edge_upper<0.52050 tolerance_cost>0.0005 tolerance_cost_upper>0.0015
+         edge>0.5175 edge<0.5194 edge_upper<0.52050 tolerance_cost>0.0001 tolerance_cost_upper>0.0010
          exact_cylinder_check.machine==nominal exact_cylinder_check.inside==ON nominal.termination==converged
          robust.search_accuracy>0.001 robust.searched==ON)
 # 1e-3 on all three is too wide for the interval enclosures: no robust
 # square is claimed, and the summary says why.
 dexcube_cli_test(solve_uranesx_tolerance_too_wide JSON
   STDOUT "robust: no square proven for every machine.*too wide for the interval enclosures"
+  ARGS solve ${SCN}/uranesx.toml --set mechanism.base_radius=7/13+-0.01
+       --set mechanism.platform_radius=3/26+-0.01 --set mechanism.leg_length=1+-0.01
+  CHECKS edge==0 robust.searched==OFF robust.termination==not_run nominal_edge>0.51848)
+# 1e-3 on every length: decided by the mean-value form in the parameters.
+dexcube_cli_test(solve_uranesx_tolerance_1e-3 JSON
   ARGS solve ${SCN}/uranesx.toml --set mechanism.base_radius=7/13+-0.001
        --set mechanism.platform_radius=3/26+-0.001 --set mechanism.leg_length=1+-0.001
-  CHECKS edge==0 robust.searched==OFF robust.termination==not_run nominal_edge>0.51848)
+  CHECKS robust.searched==ON edge>0.51 nominal_edge>0.51848)
 # A verify cube proven for every machine within tolerance.
 dexcube_cli_test(verify_tolerance_inside JSON
   ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.0001"

@@ -150,10 +150,11 @@ void check_robust_family(const std::string& text, const std::vector<std::string>
 
 TEST_CASE("the UraneSX's robust square holds for every machine within tolerance on R, r and L",
           "[tolerance][robust]") {
-  // 1e-3 on all three is beyond what the enclosures prove (see the CLI
-  // test solve_uranesx_tolerance_too_wide).
+  // 1e-3 on all three is decided by the mean-value form in the parameters
+  // (docs/method.md §7); 1e-2 is beyond it (the CLI test
+  // solve_uranesx_tolerance_too_wide).
   check_robust_family(kUranesx, {"mechanism.leg_length", "mechanism.base_radius", "mechanism.platform_radius"},
-                      {"0", "0.0001", "0.0003"});
+                      {"0", "0.0003", "0.001"});
 }
 
 TEST_CASE("the Orthoglide's robust cube holds for every leg length within tolerance", "[tolerance][robust]") {

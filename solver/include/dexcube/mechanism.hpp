@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "dexcube/ball.hpp"
@@ -31,6 +32,21 @@ template <class T>
 struct LegGram {
   std::array<T, 3> clearance;  // L_i^2 - |q_i perp|^2
   std::array<T, 3> gram;       // u_0.u_1, u_0.u_2, u_1.u_2
+};
+
+// A family of machines over a box of design parameters theta (up to three;
+// a tolerance makes L, R or r an interval), at one platform position p:
+// what a mean-value form in theta needs (docs/method.md §7). A quantity f
+// of the pencils then satisfies, for every machine theta of the family,
+//   f(p, theta) in f(p, theta_c) + sum_j df/dtheta_j(p, Theta) (theta_j - theta_c_j),
+// which keeps the correlation between the entries that the natural
+// enclosure over the family loses (each occurrence of L varies on its own).
+struct ParameterSlopes {
+  LegGram<DualI> legs;                       // over the family; d[j] encloses d/dtheta_j
+  std::array<DualI, 3> length_sq;            // L_i^2 over the family, with d/dtheta_j
+  LegGram<Interval> centre_legs;             // the machine at theta_c, a point of the box
+  std::array<Interval, 3> centre_length_sq;  // its L_i^2
+  std::array<Interval, 3> deviation;         // theta_j - theta_c_j lies in deviation[j]
 };
 
 class Mechanism {
@@ -59,6 +75,15 @@ class Mechanism {
   virtual Vec3<double> joints(const Vec3<double>& p) const = 0;
   virtual Vec3<Interval> joints(const Vec3<Interval>& p) const = 0;
   virtual Vec3<DualI> joints(const Vec3<DualI>& p) const = 0;
+
+  // For a family whose parameters are wide intervals and whose legs the
+  // model can differentiate in them: the slopes at p (every clearance at p
+  // certainly positive for every machine, so that the legs are smooth in
+  // theta). Empty otherwise; the verifier then uses the natural enclosure.
+  virtual std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const {
+    (void)p;
+    return std::nullopt;
+  }
 };
 
 }  // namespace dexcube

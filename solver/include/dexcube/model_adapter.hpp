@@ -11,8 +11,9 @@
 //   template <class S> Vec3<S> joints(const Vec3<S>& p) const;
 // with legs<S> for every scalar the solver evaluates in (double, Interval,
 // Ball and the duals over double, Interval and Ball) and joints<S> for
-// double, Interval and Dual<Interval, 3>. ModelAdapter<Model> is then a
-// Mechanism (mechanism.hpp).
+// double, Interval and Dual<Interval, 3>, and optionally
+//   std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const;
+// ModelAdapter<Model> is then a Mechanism (mechanism.hpp).
 #pragma once
 
 #include <cmath>
@@ -77,6 +78,16 @@ class ModelAdapter final : public Mechanism {
   Vec3<double> joints(const Vec3<double>& p) const override { return model_.template joints<double>(p); }
   Vec3<Interval> joints(const Vec3<Interval>& p) const override { return model_.template joints<Interval>(p); }
   Vec3<DualI> joints(const Vec3<DualI>& p) const override { return model_.template joints<DualI>(p); }
+
+  // Models that describe how their legs depend on design parameters.
+  std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const override {
+    if constexpr (requires { model_.parameter_slopes(p); }) {
+      return model_.parameter_slopes(p);
+    } else {
+      (void)p;
+      return std::nullopt;
+    }
+  }
 
   const Model& model() const { return model_; }
 

@@ -41,9 +41,26 @@ struct ExactCylinder {
   std::string length = "1";
 };
 
+// How the legs depend on up to three design parameters theta_j (the
+// UraneSX's L, R and r; the Orthoglide's L): linearly, leg i's offset being
+// sum_j theta_j offset_slope[i][j] and its length sum_j theta_j
+// length_slope[i][j], for every theta in `box`. With a tolerance `box` is
+// wide and the verifier takes a mean-value form in theta (docs/method.md
+// §7); count 0 describes nothing (custom machines), and the verifier keeps
+// the natural enclosure over the family.
+struct PkmParameters {
+  int count = 0;
+  std::array<Interval, 3> box{};
+  std::array<std::array<Vec3<Interval>, 3>, 3> offset_slope{};  // [leg][j]
+  std::array<std::array<Interval, 3>, 3> length_slope{};        // [leg][j]
+};
+
 struct PkmSpec {
   std::string name;
   std::array<LegSpec, 3> legs;
+  // The legs' dependence on the design parameters (legs[i] encloses it
+  // over parameters.box).
+  PkmParameters parameters;
   // Present when every direction is a coordinate axis and every parameter
   // came from a decimal or rational literal.
   bool has_exact = false;
