@@ -8,6 +8,7 @@ add_library(dexcube_solver
   src/prove_cube.cpp
   src/largest_cube.cpp
   src/robust_cube.cpp
+  src/optimize_design.cpp
   src/sampling.cpp
 )
 add_library(dexcube::solver ALIAS dexcube_solver)

@@ -213,6 +213,10 @@ int exit_status(const nlohmann::json& result) {
     if (figure != result.end() && stopped_by_limit(*figure)) return kLimitStatus;
     return stopped_by_limit(result) ? kLimitStatus : 0;
   }
+  if (task == "optimize") return stopped_by_limit(result) || result.value("termination", "") == "piece_limit" ||
+                                        result.value("termination", "") == "width_limit"
+                                    ? kLimitStatus
+                                    : 0;
   if (task == "sweep") {
     for (const nlohmann::json& row : result["rows"]) {
       if (stopped_by_limit(row)) return kLimitStatus;
@@ -229,7 +233,8 @@ void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFla
   if (solve.count("--csv") > 0 && s.task.kind != TaskKind::Sweep) {
     throw UsageError("--csv: only a sweep (task.kind = \"sweep\") writes a table; " + kind + see_help("solve"));
   }
-  if (solve.count("--local") > 0 && s.task.kind != TaskKind::LargestCube && s.task.kind != TaskKind::Sweep) {
+  if (solve.count("--local") > 0 && s.task.kind != TaskKind::LargestCube && s.task.kind != TaskKind::Sweep &&
+      s.task.kind != TaskKind::Optimize) {
     throw UsageError("--local: only the largest-cube search uses a local solver; " + kind + see_help("solve"));
   }
   if (solve.count("--figure-accuracy") > 0) {
@@ -291,6 +296,10 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       (!common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
+  }
+  if (by_kind && scenario.task.kind == TaskKind::Optimize &&
+      (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
+    throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
   if (!common.certificate.empty() && scenario.limits) {
     throw UsageError("--certificate: dexcube-check does not know actuator limits yet (docs/certificate.md)");

@@ -139,6 +139,15 @@ json sweep_json(const SweepParams& s) {
   return out;
 }
 
+json optimize_json(const OptimizeParams& o) {
+  json out = {{"parameter", o.parameter},
+              {o.offsets ? "offsets" : "values", json::array({o.given[0].literal, o.given[1].literal})},
+              {"range", json::array({o.range[0].literal, o.range[1].literal})}};
+  if (o.min_width) out["min_width"] = o.min_width->literal;
+  if (o.max_pieces) out["max_pieces"] = *o.max_pieces;
+  return out;
+}
+
 json reference_json(const Reference& r) {
   json out = json::object();
   if (r.edge) out["edge"] = r.edge->literal;
@@ -202,6 +211,7 @@ json scenario_json(const Scenario& s) {
               {"task", task_json(s.task)}};
   if (!s.description.empty()) out["description"] = s.description;
   if (s.sweep) out["sweep"] = sweep_json(*s.sweep);
+  if (s.optimize) out["optimize"] = optimize_json(*s.optimize);
   if (s.reference) out["reference"] = reference_json(*s.reference);
   if (s.limits) {
     json rho = json::array();

@@ -43,6 +43,7 @@ const char* to_string(TaskKind kind) {
     case TaskKind::Pave: return "pave";
     case TaskKind::LargestCube: return "largest_cube";
     case TaskKind::Sweep: return "sweep";
+    case TaskKind::Optimize: return "optimize";
   }
   return "unknown";
 }
@@ -56,7 +57,7 @@ constexpr double kUnitTolerance = 1e-12;
 // Keys per table, in the order docs/scenarios.md lists them.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
-      {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "reference"}},
+      {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "optimize", "reference"}},
       {"limits", {"rho"}},
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
                      "forearm_length", "rail_radius", "effector_offset", "rod_length", "units", "leg"}},
@@ -65,6 +66,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
                 "refresh_final", "forecast"}},
       {"sweep", {"parameter", "values", "offsets", "paper", "paper_centers"}},
+      {"optimize", {"parameter", "values", "offsets", "min_width", "max_pieces"}},
       {"reference", {"edge", "center"}},
   };
   return tables;
@@ -589,7 +591,7 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
 // ---- sections ----------------------------------------------------------------
 
 const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta", "linear_delta"};
-const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep"};
+const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize"};
 // Parameters a sweep may vary, and the presets that have them.
 const std::vector<std::string> kSweepable = {"mechanism.leg_length", "mechanism.base_radius",
                                              "mechanism.platform_radius", "mechanism.arm_length",
@@ -791,6 +793,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   task.kind = k == "verify"         ? TaskKind::Verify
               : k == "pave"         ? TaskKind::Pave
               : k == "largest_cube" ? TaskKind::LargestCube
+              : k == "optimize"     ? TaskKind::Optimize
                                     : TaskKind::Sweep;
 
   if (const toml::node* v = t.get("accuracy")) {
@@ -944,6 +947,76 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
     }
   }
   return s;
+}
+
+// [optimize]: like [sweep], with the two ends of an interval.
+std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& root, const MechanismParams& m,
+                                            TaskKind kind) {
+  const toml::table* t = optional_table(r, root, "", "optimize");
+  if (t == nullptr) {
+    if (kind == TaskKind::Optimize) r.fail("optimize", "missing; task kind \"optimize\" needs an [optimize] table");
+    return std::nullopt;
+  }
+  check_keys(r, *t, "optimize", "optimize");
+  OptimizeParams o;
+  const toml::node* p = t->get("parameter");
+  if (p == nullptr) r.fail("optimize.parameter", "missing; expected " + quoted_list(kSweepable));
+  o.parameter = choose(r, *p, "optimize.parameter", kSweepable);
+  const std::optional<Real> base = base_value(m, o.parameter);
+  if (!base) r.fail("optimize.parameter", "preset \"" + m.preset + "\" has no " + o.parameter);
+  // A custom machine's legs copy leg_length when read, and the Delta's
+  // default region depends on its mode: neither is rebuilt per piece yet.
+  if (m.preset == "custom" || m.preset == "delta") {
+    r.fail("optimize.parameter", "preset \"" + m.preset + "\" cannot be optimized yet (orthoglide, uranesx or linear_delta)");
+  }
+  if (base->has_tolerance()) {
+    r.fail(o.parameter, "an optimized parameter takes no tolerance (got " + short_text(base->literal) + ")");
+  }
+  const toml::node* values = t->get("values");
+  const toml::node* offsets = t->get("offsets");
+  if ((values == nullptr) == (offsets == nullptr)) {
+    r.fail(values ? "optimize.offsets" : "optimize.values",
+           "give exactly one of optimize.values = [min, max] (the parameter itself) or optimize.offsets = "
+           "[min, max] (added to its scenario value)");
+  }
+  o.offsets = offsets != nullptr;
+  const std::string key = o.offsets ? "optimize.offsets" : "optimize.values";
+  const std::vector<Real> given = read_reals(r, o.offsets ? *offsets : *values, key);
+  if (given.size() != 2) {
+    r.fail(key, "expected [min, max], two numbers, got " + std::to_string(given.size()));
+  }
+  for (std::size_t i = 0; i < 2; ++i) {
+    o.given[i] = given[i];
+    Real x = given[i];
+    if (o.offsets) {
+      try {
+        x = enclose_exact(r, add_literals(base->nominal, given[i].literal), indexed(key, i));
+      } catch (const std::invalid_argument& e) {
+        r.fail(indexed(key, i), e.what());
+      }
+      x.value = intersect(x.value, base->value + given[i].value);
+    }
+    if (o.parameter == "mechanism.platform_radius" || o.parameter == "mechanism.effector_offset") {
+      require_nonnegative(r, x, indexed(key, i));
+    } else {
+      require_positive(r, x, indexed(key, i));
+    }
+    o.range[i] = std::move(x);
+  }
+  if (!(o.range[0].value.sup() < o.range[1].value.inf())) {
+    r.fail(key, "expected min < max, got [" + short_text(o.given[0].literal) + ", " +
+                    short_text(o.given[1].literal) + "]");
+  }
+  if (const toml::node* v = t->get("min_width")) {
+    o.min_width = read_real(r, *v, "optimize.min_width");
+    require_positive(r, *o.min_width, "optimize.min_width");
+  }
+  if (const toml::node* v = t->get("max_pieces")) {
+    const std::int64_t n = read_integer(r, *v, "optimize.max_pieces");
+    if (n <= 0) r.fail("optimize.max_pieces", "expected an integer > 0, got " + std::to_string(n));
+    o.max_pieces = static_cast<std::size_t>(n);
+  }
+  return o;
 }
 
 std::optional<Reference> read_reference(const Reader& r, const toml::table& root) {
@@ -1322,6 +1395,7 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   s.limits = read_limits(r, root, s.mechanism);
   s.task = read_task(r, root);
   s.sweep = read_sweep(r, root, s.mechanism, s.task.kind);
+  s.optimize = read_optimize(r, root, s.mechanism, s.task.kind);
   s.reference = read_reference(r, root);
   if (point != nullptr && (point->paper || !point->paper_center.empty())) {
     Reference ref;
@@ -1413,6 +1487,25 @@ Scenario nominal_scenario(const Scenario& scenario) {
   }
   build_model(r, out, "mechanism");
   return out;
+}
+
+std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
+                                            const Interval& value) {
+  Scenario out = scenario;
+  MechanismParams& m = out.mechanism;
+  std::optional<Real>* slot = parameter == "mechanism.leg_length"          ? &m.leg_length
+                              : parameter == "mechanism.base_radius"     ? &m.base_radius
+                              : parameter == "mechanism.platform_radius" ? &m.platform_radius
+                              : parameter == "mechanism.rail_radius"     ? &m.rail_radius
+                              : parameter == "mechanism.effector_offset" ? &m.effector_offset
+                              : parameter == "mechanism.rod_length"      ? &m.rod_length
+                                                                         : nullptr;
+  if (slot == nullptr || !*slot || m.preset == "custom" || m.preset == "delta") {
+    throw ScenarioError(scenario.file, parameter, "not a parameter of preset \"" + m.preset + "\" that can be varied");
+  }
+  (*slot)->value = value;
+  build_model(Reader(scenario.file), out, parameter);
+  return out.model;
 }
 
 Criteria solver_criteria(const Scenario& scenario) {

@@ -840,7 +840,7 @@ LargestCubeResult Search::run() {
     // The lower bound, fed by the search: the batch's best guess, improved
     // by a local max-min solve started there (a point proven dextrous), then
     // certified.
-    if (best_guess >= 0 && worth(outcomes[static_cast<std::size_t>(best_guess)].guess_half_edge)) {
+    if (options_.propose && best_guess >= 0 && worth(outcomes[static_cast<std::size_t>(best_guess)].guess_half_edge)) {
       const Outcome& o = outcomes[static_cast<std::size_t>(best_guess)];
       ++stats.verifications;
       if (verify(mech_, thin_box(o.guess_center), criteria_) == Verdict::Inside) {

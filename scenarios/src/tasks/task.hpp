@@ -63,6 +63,7 @@ nlohmann::json run_eval(const TaskContext& ctx);  // dexcube eval --at: one poin
 nlohmann::json run_pave(const TaskContext& ctx);
 nlohmann::json run_largest_cube(const TaskContext& ctx);
 nlohmann::json run_sweep(const TaskContext& ctx);
+nlohmann::json run_optimize(const TaskContext& ctx);  // tasks/optimize_task.cpp
 
 // The function for a task kind, or nullptr while it is not implemented.
 TaskFunction find_task(TaskKind kind);

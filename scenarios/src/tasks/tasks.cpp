@@ -8,6 +8,7 @@ TaskFunction find_task(TaskKind kind) {
     case TaskKind::Pave: return run_pave;
     case TaskKind::LargestCube: return run_largest_cube;
     case TaskKind::Sweep: return run_sweep;
+    case TaskKind::Optimize: return run_optimize;
   }
   return nullptr;
 }

@@ -62,6 +62,11 @@ struct LargestCubeOptions {
   LocalSolver local = LocalSolver::Nlopt;
   // Verifications one certify_inside() call of a proposal may spend.
   std::size_t certify_budget = 400'000;
+  // Off: no cube is proposed or certified, and only the upper bound is
+  // searched for (edge 0 with a NaN centre; the run ends at a limit). For
+  // a family of machines whose cubes another search certifies
+  // (optimize_design.hpp).
+  bool propose = true;
   // Called from the calling thread about every 0.2 s; must be cheap.
   std::function<void(const CubeProgress&)> progress{};
   // Keep the proof behind both bounds in LargestCubeResult::evidence (for a

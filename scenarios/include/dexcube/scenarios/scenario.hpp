@@ -61,9 +61,9 @@ struct Real {
 // `key` when it is not a finite decimal or rational literal.
 Real parse_real(std::string_view literal, const std::string& key);
 
-enum class TaskKind { Verify, Pave, LargestCube, Sweep };
+enum class TaskKind { Verify, Pave, LargestCube, Sweep, Optimize };
 
-const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep"
+const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep", "optimize"
 
 struct LegParams {
   Vec3<Real> direction;
@@ -117,6 +117,17 @@ struct SweepParams {
   std::vector<std::vector<Real>> paper_centers;  // one centre per point (optional)
 };
 
+// [optimize]: the interval of one design parameter over which
+// task.kind = "optimize" maximises the certified cube (docs/scenarios.md).
+struct OptimizeParams {
+  std::string parameter;          // "mechanism.base_radius", ...
+  bool offsets = false;           // `given` are offsets added to the scenario's value
+  std::array<Real, 2> given;      // the ends as written
+  std::array<Real, 2> range;      // the parameter's ends (exact sums for offsets), range[0] < range[1]
+  std::optional<Real> min_width;  // pieces narrower than this are not split
+  std::optional<std::size_t> max_pieces;
+};
+
 // A published result, for the problem it was given for: the scenario file's
 // own mechanism, criteria and region (a sweep point's paper value: the
 // file's, with the swept parameter at that point). When the run's problem
@@ -160,6 +171,7 @@ struct Scenario {
   CriteriaParams criteria;
   TaskParams task;
   std::optional<SweepParams> sweep;
+  std::optional<OptimizeParams> optimize;
   std::optional<Reference> reference;
   std::optional<LimitsParams> limits;
   std::vector<Override> overrides;  // as applied, in order
@@ -209,5 +221,11 @@ Box task_cube(const Scenario& scenario);
 // "sweep" becomes "largest_cube", and the point's `paper` and
 // `paper_centers` become its reference.
 std::vector<Scenario> sweep_points(const Scenario& scenario);
+
+// The scenario's model with one mechanism parameter (an [optimize]
+// parameter) replaced by `value`, an interval: the family of machines whose
+// parameter lies in it (a thin interval: one machine).
+std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
+                                            const Interval& value);
 
 }  // namespace dexcube::scenarios

@@ -1,0 +1,149 @@
+// dexcube solve, task.kind = "optimize": the value of one design parameter
+// that maximises the certified cube, with a certified bracket on it and on
+// the optimal edge (solver/optimize_design.hpp, docs/method.md §8). This
+// answers the paper's question of §4.4 (how large should R' = R + lambda
+// be?) over the whole interval instead of at five points.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <string>
+
+#include "dexcube/optimize_design.hpp"
+#include "dexcube/scenarios/output.hpp"
+#include "task.hpp"
+
+namespace dexcube::scenarios {
+namespace {
+
+nlohmann::json point_json(const Point& p, int dim) {
+  nlohmann::json out = nlohmann::json::array();
+  for (int k = 0; k < dim; ++k) out.push_back(p[static_cast<std::size_t>(k)] + 0.0);
+  return out;
+}
+
+// What the summary and the JSON call the parameter: lambda = value - base
+// for offsets (enclosed outward from the piece's ends), the value itself
+// otherwise.
+struct Axis {
+  const OptimizeParams& o;
+  Interval base;  // the scenario's value, subtracted for offsets
+
+  // Within the interval asked for: the pieces' ends are enclosed outward,
+  // and no parameter outside the interval was ever in question.
+  Interval shown(const Interval& piece) const {
+    const Interval given(o.given[0].value.inf(), o.given[1].value.sup());
+    if (!o.offsets) return intersect(piece, given);
+    return is_thin(piece) ? piece - base : intersect(piece - base, given);
+  }
+  std::string name() const { return o.offsets ? "λ" : o.parameter; }
+  std::string text(const Interval& piece) const {
+    const Interval x = shown(piece);
+    if (is_thin(piece)) return fmt::format("{} = {:.6g}", name(), mid(x));
+    return fmt::format("{} in [{:.6g}, {:.6g}]", name(), x.inf(), x.sup());
+  }
+  nlohmann::json json(const Interval& piece) const {
+    nlohmann::json out = {{"parameter", to_json(piece)}};
+    if (o.offsets) out["offset"] = to_json(shown(piece));
+    return out;
+  }
+};
+
+const Real& base_of(const Scenario& s, const std::string& parameter) {
+  const MechanismParams& m = s.mechanism;
+  const std::optional<Real>& x = parameter == "mechanism.leg_length"          ? m.leg_length
+                                 : parameter == "mechanism.base_radius"     ? m.base_radius
+                                 : parameter == "mechanism.platform_radius" ? m.platform_radius
+                                 : parameter == "mechanism.rail_radius"     ? m.rail_radius
+                                 : parameter == "mechanism.effector_offset" ? m.effector_offset
+                                                                            : m.rod_length;
+  return *x;
+}
+
+}  // namespace
+
+nlohmann::json run_optimize(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  if (ctx.flags.sampling) {
+    throw ScenarioError(s.file, "task.kind", "optimize runs the certified solver only; drop --method sampling");
+  }
+  if (!s.optimize) throw ScenarioError(s.file, "optimize", "missing; task kind \"optimize\" needs an [optimize] table");
+  if (const auto params = toleranced_parameters(s); !params.empty()) {
+    throw ScenarioError(s.file, params.front().first,
+                        "optimize does not take tolerances yet (got " + params.front().second.literal + ")");
+  }
+  const OptimizeParams& o = *s.optimize;
+  const Axis axis{o, base_of(s, o.parameter).value};
+  // Every end enclosed outward: the pieces cover the exact interval.
+  const Interval range(o.range[0].value.inf(), o.range[1].value.sup());
+
+  OptimizeDesignOptions options;
+  options.search.accuracy = s.task.accuracy->value.inf();
+  if (!s.task.region.empty()) options.search.region = task_region(s);
+  options.search.threads = s.task.threads;
+  options.search.time_limit = s.task.time_limit;
+  options.search.local = ctx.flags.local;
+  if (s.task.max_boxes) options.search.max_boxes = *s.task.max_boxes;
+  options.search.stop = &interrupt_flag();
+  if (o.min_width) options.min_width = o.min_width->value.inf();
+  if (o.max_pieces) options.max_pieces = *o.max_pieces;
+
+  const DesignFamily family = [&s, &o](const Interval& piece) { return model_with(s, o.parameter, piece); };
+
+  const std::string shape = s.dimension == 2 ? "square" : "cube";
+  const std::string range_text =
+      o.offsets ? fmt::format("{} = {} + λ, λ in [{}, {}]", o.parameter, base_of(s, o.parameter).literal,
+                              o.given[0].literal, o.given[1].literal)
+                : fmt::format("{} in [{}, {}]", o.parameter, o.given[0].literal, o.given[1].literal);
+  fmt::print(ctx.report, "dexcube optimize: largest {} of {} over {}, psi in [{}, {}], accuracy {}\n", shape,
+             machine_text(s), range_text, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+             s.task.accuracy->literal);
+  const OptimizeDesignResult r = optimize_design(family, range, solver_criteria(s), options);
+  const bool found = std::isfinite(r.center[0]);
+  const std::string unit = length_unit(s);
+
+  fmt::print(ctx.report, "  optimum: {} (the hull of the {} pieces left: every maximiser lies in it)\n",
+             axis.text(r.bracket), r.pieces.size());
+  if (found) {
+    std::string centre;
+    for (int k = 0; k < r.dimension; ++k) centre += (k ? ", " : "") + fixed(r.center[static_cast<std::size_t>(k)], 6);
+    fmt::print(ctx.report, "  certified {}: edge {:.6f}{} at centre ({}) for the machine with {}\n", shape, r.edge,
+               unit, centre, axis.text(r.edge_piece));
+    fmt::print(ctx.report, "  certified for every machine with {}: edge {:.6f}{} at the same centre\n",
+               axis.text(r.bracket), r.bracket_edge, unit);
+  } else {
+    fmt::print(ctx.report, "  no {} certified\n", shape);
+  }
+  fmt::print(ctx.report, "  proven: no {} in the interval has a {} with an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
+             axis.name(), shape, r.edge_upper, unit, r.edge_upper - r.edge, s.task.accuracy->literal);
+  fmt::print(ctx.report, "  {}: {} pieces searched, {} discarded, {} verifications, {:.3g} s\n",
+             to_string(r.termination), r.stats.pieces, r.stats.discarded, r.stats.verifications, r.stats.seconds);
+
+  nlohmann::json out = result_header(s, "optimize");
+  out["parameter"] = o.parameter;
+  out["form"] = o.offsets ? "offsets" : "values";
+  out["range"] = axis.json(range);
+  out["range_literals"] = {o.given[0].literal, o.given[1].literal};
+  out["bracket"] = axis.json(r.bracket);
+  out["edge"] = r.edge;
+  out["edge_upper"] = bound_json(r.edge_upper);
+  out["gap"] = bound_json(r.edge_upper - r.edge);
+  out["edge_piece"] = axis.json(r.edge_piece);
+  out["bracket_edge"] = r.bracket_edge;
+  out["center"] = found ? point_json(r.center, r.dimension) : nlohmann::json(nullptr);
+  out["termination"] = to_string(r.termination);
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const DesignPiece& p : r.pieces) {
+    nlohmann::json j = axis.json(p.parameter);
+    j["point_edge"] = p.point_edge;
+    j["upper"] = bound_json(p.upper);
+    pieces.push_back(std::move(j));
+  }
+  out["pieces"] = pieces;
+  out["stats"] = {{"seconds", r.stats.seconds},
+                  {"pieces", r.stats.pieces},
+                  {"discarded", r.stats.discarded},
+                  {"verifications", r.stats.verifications}};
+  return out;
+}
+
+}  // namespace dexcube::scenarios

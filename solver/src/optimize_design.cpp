@@ -1,0 +1,244 @@
+#include "dexcube/optimize_design.hpp"
+
+#include "dexcube/verify.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <queue>
+
+namespace dexcube {
+
+const char* to_string(DesignTermination t) {
+  switch (t) {
+    case DesignTermination::Converged: return "converged";
+    case DesignTermination::WidthLimit: return "width_limit";
+    case DesignTermination::PieceLimit: return "piece_limit";
+    case DesignTermination::TimeLimit: return "time_limit";
+    case DesignTermination::Interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Open {
+  DesignPiece piece;
+  std::size_t seq = 0;
+};
+
+struct LargestUpperFirst {
+  bool operator()(const Open& a, const Open& b) const {
+    if (a.piece.upper != b.piece.upper) return a.piece.upper < b.piece.upper;
+    return a.seq > b.seq;  // the older piece on ties, for determinism
+  }
+};
+
+bool stopped(Termination t) { return t == Termination::TimeLimit || t == Termination::Interrupted; }
+
+class DesignSearch {
+ public:
+  DesignSearch(const DesignFamily& family, const Criteria& criteria, const OptimizeDesignOptions& options)
+      : family_(family), criteria_(criteria), options_(options), start_(Clock::now()) {}
+
+  OptimizeDesignResult run(const Interval& range) {
+    OptimizeDesignResult out;
+    out.edge_piece = range;
+    out.center = {kNaN, kNaN, kNaN};
+    const double min_width = options_.min_width > 0.0 ? options_.min_width : width(range) / 1024;
+    std::priority_queue<Open, std::vector<Open>, LargestUpperFirst> open;
+    std::vector<DesignPiece> narrow;  // evaluated, too narrow to split
+    std::size_t seq = 0;
+    const auto consider = [&](const DesignPiece& p) {
+      out.dimension = dimension_;
+      if (p.point_edge > out.edge) {
+        out.edge = p.point_edge;
+        out.edge_piece = Interval(mid(p.parameter));
+        out.center = p.point_center;
+      }
+    };
+    const auto add = [&](const DesignPiece& p) {
+      consider(p);
+      open.push({p, seq++});
+    };
+
+    out.termination = DesignTermination::Converged;
+    if (auto p = evaluate(range, kInf)) {
+      add(*p);
+    } else {
+      out.termination = termination_;
+    }
+    while (termination_ == DesignTermination::Converged) {
+      // Discard what cannot hold a maximiser.
+      while (!open.empty() && open.top().piece.upper < out.edge) {
+        open.pop();
+        ++stats_.discarded;
+      }
+      double upper = open.empty() ? -kInf : open.top().piece.upper;
+      for (const DesignPiece& p : narrow) upper = std::max(upper, p.upper);
+      if (upper - out.edge <= options_.search.accuracy) break;
+      if (open.empty()) {
+        out.termination = DesignTermination::WidthLimit;
+        break;
+      }
+      DesignPiece p = open.top().piece;
+      open.pop();
+      if (!(width(p.parameter) > min_width)) {
+        narrow.push_back(p);
+        continue;
+      }
+      if (stats_.pieces + 2 > options_.max_pieces) {
+        open.push({p, seq++});
+        out.termination = DesignTermination::PieceLimit;
+        break;
+      }
+      const double m = mid(p.parameter);
+      bool complete = true;
+      for (const Interval& half : {Interval(p.parameter.inf(), m), Interval(m, p.parameter.sup())}) {
+        // The half's machines are among the piece's, so the piece's bound holds for them.
+        if (auto h = evaluate(half, p.upper)) {
+          add(*h);
+        } else {
+          complete = false;
+        }
+      }
+      if (!complete) {
+        // Stopped inside a half: keep the piece whole, with its own bound.
+        open.push({p, seq++});
+        out.termination = termination_;
+      }
+    }
+    if (termination_ != DesignTermination::Converged) out.termination = termination_;
+
+    // The pieces left: every piece whose bound reaches the best edge.
+    while (!open.empty()) {
+      narrow.push_back(open.top().piece);
+      open.pop();
+    }
+    for (const DesignPiece& p : narrow) {
+      if (p.upper >= out.edge) {
+        out.pieces.push_back(p);
+      } else {
+        ++stats_.discarded;
+      }
+    }
+    std::sort(out.pieces.begin(), out.pieces.end(),
+              [](const DesignPiece& a, const DesignPiece& b) { return a.parameter.inf() < b.parameter.inf(); });
+    out.edge_upper = out.edge;
+    if (!out.pieces.empty()) {
+      out.bracket = out.pieces.front().parameter;
+      for (const DesignPiece& p : out.pieces) {
+        out.bracket = hull(out.bracket, p.parameter);
+        out.edge_upper = std::max(out.edge_upper, p.upper);
+      }
+    } else {
+      out.bracket = out.edge_piece;  // every piece fell below the best edge: its own
+    }
+    if (std::isfinite(out.center[0]) && termination_ != DesignTermination::Interrupted) {
+      out.bracket_edge = bracket_edge(out.bracket, out.center, out.edge);
+    }
+    stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    out.stats = stats_;
+    return out;
+  }
+
+ private:
+  // The searches on one piece; nullopt when a time limit or an interrupt
+  // struck (termination_ says which).
+  std::optional<DesignPiece> evaluate(const Interval& piece, double inherited_upper) {
+    if (options_.search.stop && options_.search.stop->load()) {
+      termination_ = DesignTermination::Interrupted;
+      return std::nullopt;
+    }
+    LargestCubeOptions search = options_.search;
+    search.progress = nullptr;
+    // Tighter than the bracket asked for, so that the pieces' bounds can
+    // close it: each search's own gap is at most a quarter of it.
+    search.accuracy = options_.search.accuracy / 4;
+    if (options_.search.time_limit > 0.0) {
+      const double left = options_.search.time_limit - std::chrono::duration<double>(Clock::now() - start_).count();
+      if (left <= 0.0) {
+        termination_ = DesignTermination::TimeLimit;
+        return std::nullopt;
+      }
+      search.time_limit = left;
+    }
+    ++stats_.pieces;
+    DesignPiece p;
+    p.parameter = piece;
+    p.upper = inherited_upper;
+    // The one machine at the midpoint.
+    const LargestCubeResult point = largest_cube(*family_(Interval(mid(piece))), criteria_, search);
+    stats_.verifications += point.stats.verifications;
+    dimension_ = point.dimension;
+    if (stopped(point.termination)) return halt(point.termination);
+    p.point_edge = point.edge;
+    p.point_center = point.center;
+    if (is_thin(piece)) {
+      p.upper = std::min(p.upper, point.edge_upper);
+      return p;
+    }
+    // The family's bound comes from points outside W for every machine of
+    // the piece, so it bounds each machine's optimum. Its bracket cannot
+    // close below the spread of the machines' optima, so it proposes no
+    // cube (the machine at the midpoint gave the lower bound) and has a
+    // budget of its own.
+    LargestCubeOptions family = search;
+    family.propose = false;
+    family.max_boxes = std::min(options_.search.max_boxes, std::max<std::size_t>(500, 10 * point.stats.boxes));
+    const LargestCubeResult all = largest_cube(*family_(piece), criteria_, family);
+    stats_.verifications += all.stats.verifications;
+    if (stopped(all.termination)) return halt(all.termination);
+    p.upper = std::min(p.upper, all.edge_upper);
+    return p;
+  }
+
+  // The largest edge (to accuracy / 4, by bisection) of a cube at `center`
+  // certified for every machine of `bracket`; 0 when none is. A cube a
+  // little too large for some machine is rarely proven Outside (its corner
+  // is outside only for some machines), so each try has a small budget and
+  // counts as too large when it runs out.
+  double bracket_edge(const Interval& bracket, const Point& center, double edge) {
+    const std::shared_ptr<const Mechanism> machines = family_(bracket);
+    const auto certified = [&](double e) {
+      const CertifyResult r = certify_inside(*machines, cube_box(center, e / 2, dimension_), criteria_, {20'000});
+      stats_.verifications += r.boxes;
+      return r.verdict == Verdict::Inside;
+    };
+    if (certified(edge)) return edge;
+    double lo = 0.0, hi = edge;
+    while (hi - lo > options_.search.accuracy / 4) {
+      const double e = 0.5 * (lo + hi);
+      (certified(e) ? lo : hi) = e;
+    }
+    return lo;
+  }
+
+  std::optional<DesignPiece> halt(Termination t) {
+    termination_ = t == Termination::Interrupted ? DesignTermination::Interrupted : DesignTermination::TimeLimit;
+    return std::nullopt;
+  }
+
+  const DesignFamily& family_;
+  const Criteria& criteria_;
+  const OptimizeDesignOptions& options_;
+  Clock::time_point start_;
+  DesignTermination termination_ = DesignTermination::Converged;
+  OptimizeDesignStats stats_;
+  int dimension_ = 3;
+};
+
+}  // namespace
+
+OptimizeDesignResult optimize_design(const DesignFamily& family, const Interval& range, const Criteria& criteria,
+                                     const OptimizeDesignOptions& options) {
+  return DesignSearch(family, criteria, options).run(range);
+}
+
+}  // namespace dexcube
