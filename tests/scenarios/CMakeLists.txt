@@ -5,6 +5,7 @@ add_executable(scenarios_tests
   scenario_test.cpp
   tolerance_test.cpp
   robust_cube_test.cpp
+  optimize_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
@@ -631,3 +632,40 @@ dexcube_cli_test(tolerance_certificate STATUS 2 NO_OUTPUT
 dexcube_cli_test(tolerance_sweep STATUS 2 NO_OUTPUT
   STDERR "mechanism[.]base_radius: a sweep does not take tolerances yet"
   ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001)
+
+# task.kind = "optimize": the UraneSX's base radius R' = 7/13 + lambda over
+# lambda in [0, 0.2], with its certified bracket (docs/method.md §8).
+dexcube_cli_test(optimize_uranesx JSON
+  STDOUT "optimum: λ in [[]0, 0[.]00[0-9]+[]].*certified square: edge 0[.]51[0-9]+.*converged"
+  ARGS solve ${SCN}/uranesx-optimize.toml
+  CHECKS task==optimize termination==converged parameter==mechanism.base_radius form==offsets
+         bracket.offset.0==0 "bracket.offset.1<0.005" "edge>0.518" "edge_upper<0.5205" "gap<0.001"
+         "bracket_edge>0.5" "range.offset.1==0.2" "scenario.optimize.range.1==48/65" "stats.pieces>4")
+# Bad [optimize] tables: one line naming the key, exit 2, no result.
+dexcube_cli_test(optimize_reversed STATUS 2 NO_OUTPUT
+  STDERR "uranesx-optimize[.]toml: --set optimize[.]offsets: expected min < max, got [[]0[.]2, 0[]]"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.offsets=[0.2, 0]")
+dexcube_cli_test(optimize_one_end STATUS 2 NO_OUTPUT
+  STDERR "optimize[.]offsets: expected [[]min, max[]], two numbers, got 1"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.offsets=[0.1]")
+dexcube_cli_test(optimize_values_and_offsets STATUS 2 NO_OUTPUT
+  STDERR "give exactly one of optimize[.]values"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.values=[0.5, 0.6]")
+dexcube_cli_test(optimize_missing_table STATUS 2 NO_OUTPUT
+  STDERR "uranesx[.]toml: optimize: missing; task kind \"optimize\" needs an [[]optimize[]] table"
+  ARGS solve ${SCN}/uranesx.toml "--set" "task.kind=optimize")
+dexcube_cli_test(optimize_parameter_of_other_preset STATUS 2 NO_OUTPUT
+  STDERR "optimize[.]parameter: preset \"uranesx\" has no mechanism[.]arm_length"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.parameter=mechanism.arm_length")
+dexcube_cli_test(optimize_toleranced_parameter STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]base_radius: an optimized parameter takes no tolerance"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "mechanism.base_radius=7/13+-0.001")
+dexcube_cli_test(optimize_zero_width STATUS 2 NO_OUTPUT
+  STDERR "--set optimize[.]min_width: expected a number > 0, got 0"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.min_width=0")
+dexcube_cli_test(optimize_unknown_key STATUS 2 NO_OUTPUT
+  STDERR "--set optimize[.]rang: unknown key; known keys here: parameter values offsets min_width max_pieces"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.rang=1")
+dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
+  STDERR "--svg, --vtk, --obj: optimize draws no figure yet"
+  ARGS solve ${SCN}/uranesx-optimize.toml --svg ${DEXCUBE_CLI_DIR}/optimize.svg)
