@@ -16,3 +16,7 @@ target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models
 # Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
 add_executable(robustness_bench robustness_bench.cpp)
 target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+
+# The optimal design with its certified bracket, and robust cubes at 1e-3 (docs/method.md §7-8).
+add_executable(optimize_bench optimize_bench.cpp)
+target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
