@@ -346,6 +346,19 @@ class LinearPkm {
           offset_c[k] += Interval(centre[j]) * par.offset_slope[i][j][k];
         }
       }
+      // The legs must be the ones the parameters describe (a spec whose legs
+      // were edited afterwards keeps the natural enclosure): each enclosure
+      // within the one the slopes give over the box.
+      Interval length_box(0.0);
+      Vec3<Interval> offset_box{Interval(0.0), Interval(0.0), Interval(0.0)};
+      for (int j = 0; j < par.count; ++j) {
+        length_box += par.box[j] * par.length_slope[i][j];
+        for (int k = 0; k < 3; ++k) offset_box[k] += par.box[j] * par.offset_slope[i][j][k];
+      }
+      if (!is_subset(legs_[i].length, length_box)) return;
+      for (int k = 0; k < 3; ++k) {
+        if (!is_subset(legs_[i].offset[k], offset_box[k])) return;
+      }
       LegConstants<DualI>& d = f.slopes[i];
       d = cdi_[i];
       d.offset = offset;

@@ -71,6 +71,12 @@ TEST_CASE("parameter slopes enclose the legs of sampled machines and their deriv
     ++checked;
   }
   CHECK(checked == 200);
+  // Legs edited after the spec was made are not the parameters' any more:
+  // no slopes, the natural enclosure.
+  PkmSpec edited = uranesx_spec(Interval::enclose("1") + Interval(-t, t), Interval::enclose("7/13") + Interval(-t, t),
+                                Interval::enclose("3/26") + Interval(-t, t));
+  edited.legs[0].offset[0] += Interval(0.01);
+  CHECK_FALSE(make_mechanism(edited)->parameter_slopes(Box{Interval(0.0), Interval(0.0), Interval(0.0)}));
   // A single machine reports none: its natural enclosure is a few ulps wide.
   CHECK_FALSE(uranesx_machine(1.0, kR, kr)->parameter_slopes(Box{Interval(0.0), Interval(0.0), Interval(0.0)}));
 }
