@@ -140,7 +140,8 @@ class DesignSearch {
     } else {
       out.bracket = out.edge_piece;  // every piece fell below the best edge: its own
     }
-    if (std::isfinite(out.center[0]) && termination_ != DesignTermination::Interrupted) {
+    // Not after a time limit or an interrupt: the bisection is more work.
+    if (std::isfinite(out.center[0]) && termination_ == DesignTermination::Converged) {
       out.bracket_edge = bracket_edge(out.bracket, out.center, out.edge);
     }
     stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();

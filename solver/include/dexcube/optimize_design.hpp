@@ -86,7 +86,8 @@ struct OptimizeDesignResult {
   Point center{};
   // Certified: the cube of this edge at `center` lies in W for every
   // machine of `bracket` (the largest such edge to accuracy / 4; 0 when
-  // none was proven), so it holds whatever the optimal parameter is.
+  // none was proven, or not tried after a time limit or an interrupt), so
+  // it holds whatever the optimal parameter is.
   double bracket_edge = 0.0;
   // Proven: no parameter in the interval has a cube with a larger edge.
   double edge_upper = 0.0;
