@@ -531,7 +531,8 @@ int main_impl(int argc, char** argv) {
       ->type_name("grid|sobol");
   solve_cmd->add_option("--csv", solve_flags.csv, "Sweep: also write the table as CSV")->type_name("FILE");
   solve_cmd->footer("Exit status: 0 converged (or an empty region), 1 a failure, 2 a usage or scenario\n"
-                    "error, 3 stopped by task.time_limit, task.max_boxes or an interrupt (any sweep row):\n"
+                    "error, 3 stopped by task.time_limit, task.max_boxes or an interrupt (any sweep row;\n"
+                    "for optimize also optimize.min_width or optimize.max_pieces):\n"
                     "the valid bounds proven so far are written.");
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and print it as parsed");
