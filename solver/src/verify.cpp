@@ -123,7 +123,10 @@ Interval parameter_mean_value(const Interval& natural, const Interval& at_centre
                               const std::array<Interval, 3>& deviation) {
   Interval r = at_centre;
   for (int j = 0; j < 3; ++j) r += slopes.d[j] * deviation[j];
-  return intersect(natural, r);
+  // Both contain the true values, so they meet; an empty meet could only
+  // come from an empty operand, and the verdicts must not read it as a sign.
+  const Interval both = intersect(natural, r);
+  return is_empty(both) ? natural : both;
 }
 
 // The leading minors m1, m2 and det of a pencil at the centre over a family
