@@ -966,10 +966,12 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
   if (!base) r.fail("optimize.parameter", "preset \"" + m.preset + "\" has no " + o.parameter);
   // A custom machine's legs copy leg_length when read, and the Delta's
   // default region depends on its mode: neither is rebuilt per piece yet.
-  if (m.preset == "custom" || m.preset == "delta") {
+  // Checked only when optimizing: like [sweep], the table may sit in a
+  // scenario run as another kind.
+  if (kind == TaskKind::Optimize && (m.preset == "custom" || m.preset == "delta")) {
     r.fail("optimize.parameter", "preset \"" + m.preset + "\" cannot be optimized yet (orthoglide, uranesx or linear_delta)");
   }
-  if (base->has_tolerance()) {
+  if (kind == TaskKind::Optimize && base->has_tolerance()) {
     r.fail(o.parameter, "an optimized parameter takes no tolerance (got " + short_text(base->literal) + ")");
   }
   const toml::node* values = t->get("values");
