@@ -72,6 +72,11 @@ class DesignSearch {
     if (auto p = evaluate(range, kInf)) {
       add(*p);
     } else {
+      // Stopped before any bound: the whole interval is left, unbounded.
+      DesignPiece root;
+      root.parameter = range;
+      root.upper = kInf;
+      open.push({root, seq++});
       out.termination = termination_;
     }
     while (termination_ == DesignTermination::Converged) {
@@ -138,7 +143,9 @@ class DesignSearch {
         out.edge_upper = std::max(out.edge_upper, p.upper);
       }
     } else {
-      out.bracket = out.edge_piece;  // every piece fell below the best edge: its own
+      // Every piece fell below the best edge (each covers its machines,
+      // and the best edge's own piece reaches it, so this does not happen).
+      out.bracket = out.edge_piece;
     }
     // Not after a time limit or an interrupt: the bisection is more work.
     if (std::isfinite(out.center[0]) && termination_ == DesignTermination::Converged) {

@@ -669,3 +669,7 @@ dexcube_cli_test(optimize_unknown_key STATUS 2 NO_OUTPUT
 dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
   STDERR "--svg, --vtk, --obj: optimize draws no figure yet"
   ARGS solve ${SCN}/uranesx-optimize.toml --svg ${DEXCUBE_CLI_DIR}/optimize.svg)
+# Stopped before any piece was bounded: nothing claimed above the interval.
+dexcube_cli_test(optimize_time_limit JSON STATUS 3
+  ARGS solve ${SCN}/uranesx-optimize.toml --time-limit 0.01
+  CHECKS termination==time_limit edge_upper==inf bracket.offset.0==0 "bracket.offset.1==0.2")
