@@ -30,3 +30,6 @@ if(DEXCUBE_WITH_MPI AND MPIEXEC_EXECUTABLE)
   target_compile_definitions(sweep_bench PRIVATE DEXCUBE_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(sweep_bench dexcube)
+# The optimal design with its certified bracket, and robust cubes at 1e-3 (docs/method.md §7-8).
+add_executable(optimize_bench optimize_bench.cpp)
+target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)

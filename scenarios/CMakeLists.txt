@@ -34,6 +34,7 @@ add_executable(dexcube
   src/tasks/eval_task.cpp
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
+  src/tasks/optimize_task.cpp
   src/tasks/figures_task.cpp
   src/tasks/certificate.cpp
   src/tasks/map_task.cpp

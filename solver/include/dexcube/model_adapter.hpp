@@ -12,8 +12,10 @@
 //   template <class S> Vec3<S> passive_cosines(const Vec3<S>& p) const;
 // with legs<S> for every scalar the solver evaluates in (double, Interval,
 // Ball and the duals over double, Interval and Ball) and joints<S> for
-// double, Interval and Dual<Interval, 3>, and passive_cosines<S> for the
-// same. ModelAdapter<Model> is then a Mechanism (mechanism.hpp).
+// double, Interval and Dual<Interval, 3>, passive_cosines<S> for the
+// same, and optionally
+//   std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const;
+// ModelAdapter<Model> is then a Mechanism (mechanism.hpp).
 #pragma once
 
 #include <cmath>
@@ -87,6 +89,16 @@ class ModelAdapter final : public Mechanism {
   }
   Vec3<DualI> passive_cosines(const Vec3<DualI>& p) const override {
     return model_.template passive_cosines<DualI>(p);
+  }
+
+  // Models that describe how their legs depend on design parameters.
+  std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const override {
+    if constexpr (requires { model_.parameter_slopes(p); }) {
+      return model_.parameter_slopes(p);
+    } else {
+      (void)p;
+      return std::nullopt;
+    }
   }
 
   const Model& model() const { return model_; }
