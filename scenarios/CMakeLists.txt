@@ -4,7 +4,6 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
-pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)  # exact sums of literals (sweeps)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
@@ -22,7 +21,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus PkgConfig::GMP dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational dexcube_warnings)
 
 add_executable(dexcube
   src/main.cpp

@@ -1,6 +1,7 @@
 # dexcube::solver - pure mathematics: intervals, AD, verdicts, paving, search.
 # No file or terminal I/O, no models/, no TOML or JSON.
 add_library(dexcube_solver
+  src/literal.cpp
   src/interval.cpp
   src/criterion.cpp
   src/verify.cpp
@@ -16,4 +17,5 @@ target_link_libraries(dexcube_solver
   PUBLIC dexcube::flags Eigen3::Eigen
   PRIVATE dexcube_warnings TBB::tbb Threads::Threads)
 add_subdirectory(local)
+add_subdirectory(rational)
 add_subdirectory(check)

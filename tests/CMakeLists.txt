@@ -9,13 +9,14 @@ set(DEXCUBE_ITF1788_DIR "${PROJECT_SOURCE_DIR}/tests/data/itf1788")
 add_executable(solver_tests
   main.cpp
   solver/interval_test.cpp
+  solver/literal_test.cpp
   solver/ball_test.cpp
   solver/dual_test.cpp
   solver/verify_test.cpp
   solver/sampling_test.cpp
   solver/prove_cube_test.cpp
 )
-target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::rational dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_compile_definitions(solver_tests PRIVATE DEXCUBE_ITF1788_DIR="${DEXCUBE_ITF1788_DIR}")
 catch_discover_tests(solver_tests TEST_PREFIX "solver/")
 

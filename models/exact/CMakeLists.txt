@@ -10,4 +10,4 @@ add_library(dexcube::exact ALIAS dexcube_exact)
 target_include_directories(dexcube_exact PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dexcube_exact
   PUBLIC dexcube::models
-  PRIVATE CGAL::CGAL dexcube_warnings)
+  PRIVATE CGAL::CGAL dexcube::rational dexcube_warnings)

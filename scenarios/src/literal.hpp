@@ -1,6 +1,8 @@
 // Exact arithmetic on decimal and rational literals ("0.05", "-1.5e-3",
 // "7/13"), so that a swept parameter R + lambda is still an exact literal
-// that the certifier can enclose and the exact predicates can read.
+// that the certifier can enclose and the exact predicates can read. The
+// grammar is dexcube/literal.hpp's and the arithmetic dexcube/rational.hpp's;
+// these are the scenario's words for them, on texts.
 #pragma once
 
 #include <array>
@@ -8,11 +10,14 @@
 #include <string>
 #include <string_view>
 
+#include "dexcube/literal.hpp"
+
 namespace dexcube::scenarios {
 
 // The exact sum as a literal: a decimal when the reduced denominator
 // divides a power of ten ("0.55"), "p/q" otherwise ("153/260").
-// Throws std::invalid_argument when either operand is not a literal.
+// Throws LiteralError (a std::invalid_argument) when either operand is not
+// a literal.
 std::string add_literals(std::string_view a, std::string_view b);
 
 // -a, written without a double sign.
@@ -27,10 +32,14 @@ struct ToleranceLiteral {
   std::string upper;      // value + tolerance, exact ("7013/13000")
 };
 
+// The parts of a parsed literal (tolerance "0" and lower == upper when it
+// has none).
+ToleranceLiteral tolerance_parts(const Literal& literal);
+
 // Splits a literal at its tolerance sign (U+00B1 '±', or ASCII "+-");
-// nullopt when there is none. Throws std::invalid_argument saying what is
-// wrong: a missing value or tolerance, more than one sign, a part that is
-// not a decimal or rational literal, a negative tolerance.
+// nullopt when there is none. Throws LiteralError saying what is wrong: a
+// missing value or tolerance, more than one sign, a part that is not a
+// decimal or rational literal, a negative tolerance.
 std::optional<ToleranceLiteral> split_tolerance(std::string_view text);
 // The tightest double interval around the literal's exact value (GMP),
 // for values the quick enclosure through doubles loses: a subnormal such

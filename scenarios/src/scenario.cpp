@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "dexcube/models/delta.hpp"
+#include "dexcube/rational.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
 
@@ -351,53 +352,54 @@ std::string short_text(const std::string& literal) {
          std::to_string(literal.size()) + " characters)";
 }
 
-Real enclose_exact(const Reader& r, std::string literal, const std::string& key) {
-  Real out;
-  try {
-    out.value = Interval::enclose(literal);
-  } catch (const std::invalid_argument&) {
-    r.fail(key, "expected a decimal or rational literal such as \"0.086\" or \"3/26\", got \"" +
-                    short_text(literal) + "\"");
+// The enclosure of one number of a parsed literal, refused beyond the doubles.
+Interval enclose_number(const Reader& r, const NumberLiteral& number, const std::string& key) {
+  const Interval value = enclose_tightly(number);
+  if (!std::isfinite(value.inf()) || !std::isfinite(value.sup())) {
+    r.fail(key, "expected a number of magnitude at most 1.8e308 (a double), got " + short_text(number.text));
   }
-  // The quick enclosure goes through doubles: a numerator or denominator
-  // beyond DBL_MAX, DBL_MAX itself, or a subnormal such as 5e-324 gets an
-  // infinite bound or one at 0. The exact value decides then.
-  if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup()) ||
-      (out.value.inf() <= 0.0 && out.value.sup() >= 0.0)) {
-    if (const auto exact = exact_enclosure(literal)) out.value = Interval((*exact)[0], (*exact)[1]);
-  }
-  if (!std::isfinite(out.value.inf()) || !std::isfinite(out.value.sup())) {
-    r.fail(key, "expected a number of magnitude at most 1.8e308 (a double), got " + short_text(literal));
-  }
-  out.nominal = literal;
-  out.literal = std::move(literal);
-  return out;
+  return value;
 }
 
+// The literal parsed once (dexcube/literal.hpp); its enclosure from the
+// exact value, or from the exact ends value -+ tolerance, never from
+// rounded doubles: one outward rounding per end.
 Real enclose_literal(const Reader& r, std::string literal, const std::string& key,
                      Tolerance tolerance = Tolerance::Refused) {
-  std::optional<ToleranceLiteral> parts;
+  Literal parsed;
   try {
-    parts = split_tolerance(literal);
-  } catch (const std::invalid_argument& e) {
-    r.fail(key, std::string("expected VALUE ± TOLERANCE (a decimal or rational literal each, the tolerance >= 0): ") +
+    parsed = parse_literal(literal);
+  } catch (const LiteralError& e) {
+    if (!has_tolerance_sign(literal)) {
+      if (e.kind() == LiteralError::Kind::Exponent) {
+        r.fail(key, "expected a decimal or rational literal with a decimal exponent within \u00b1" +
+                        std::to_string(kMaxDecimalExponent) + ", got \"" + short_text(literal) + "\"");
+      }
+      r.fail(key, "expected a decimal or rational literal such as \"0.086\" or \"3/26\", got \"" +
+                      short_text(literal) + "\"");
+    }
+    r.fail(key, std::string("expected VALUE \u00b1 TOLERANCE (a decimal or rational literal each, the tolerance >= 0): ") +
                     e.what() + ", in \"" + literal + "\"");
   }
-  if (!parts) return enclose_exact(r, std::move(literal), key);
+  Real out;
+  if (!parsed.tolerance) {
+    out.value = enclose_number(r, parsed.value, key);
+    out.nominal = literal;
+    out.literal = std::move(literal);
+    return out;
+  }
   if (tolerance == Tolerance::Refused) {
     r.fail(key, "expected a number without a tolerance (only mechanism lengths, radii and leg offsets may carry "
                 "one), got \"" + literal + "\"");
   }
-  // Enclosed from the exact ends value -+ tolerance, never from rounded
-  // doubles: one outward rounding per end.
-  (void)enclose_exact(r, parts->value, key);  // the value itself must be finite
-  const Real lower = enclose_exact(r, parts->lower, key);
-  const Real upper = enclose_exact(r, parts->upper, key);
-  Real out;
+  (void)enclose_number(r, parsed.value, key);  // the value itself must be finite
+  const ToleranceLiteral parts = tolerance_parts(parsed);
+  const Interval lower = enclose_number(r, parse_number(parts.lower), key);
+  const Interval upper = enclose_number(r, parse_number(parts.upper), key);
   out.literal = std::move(literal);
-  out.value = Interval(lower.value.inf(), upper.value.sup());
-  out.nominal = parts->value;
-  out.tolerance = parts->tolerance;
+  out.value = Interval(lower.inf(), upper.sup());
+  out.nominal = parts.value;
+  out.tolerance = parts.tolerance;
   return out;
 }
 
@@ -1389,7 +1391,7 @@ Scenario nominal_scenario(const Scenario& scenario) {
   Scenario out = scenario;
   const Reader r(scenario.file);
   const auto nominal = [&r](Real& x, const std::string& key) {
-    if (x.has_tolerance()) x = enclose_exact(r, x.nominal, key);
+    if (x.has_tolerance()) x = enclose_literal(r, x.nominal, key);
   };
   MechanismParams& m = out.mechanism;
   if (m.leg_length) nominal(*m.leg_length, "mechanism.leg_length");

@@ -1,6 +1,5 @@
 #include "dexcube/interval.hpp"
 
-#include <cctype>
 #include <cstdlib>
 #include <ostream>
 #include <string>
@@ -70,67 +69,9 @@ double scale_down(double v, int k) {
   return back > v ? rounding::next_down(r) : r;
 }
 
-// A decimal literal [+-]digits[.digits][(e|E)[+-]digits], validated strictly.
-struct Decimal {
-  bool negative = false;
-  std::string digits;  // without leading zeros; empty means zero
-  long exponent = 0;   // value = digits * 10^exponent
-};
-
-bool parse_decimal(std::string_view s, Decimal& out) {
-  std::size_t i = 0;
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) out.negative = (s[i++] == '-');
-  std::size_t mantissa_digits = 0;
-  std::string digits;
-  long exponent = 0;
-  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-    digits += s[i++];
-    ++mantissa_digits;
-  }
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      digits += s[i++];
-      --exponent;
-      ++mantissa_digits;
-    }
-  }
-  if (mantissa_digits == 0) return false;
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    bool eneg = false;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) eneg = (s[i++] == '-');
-    if (i == s.size()) return false;
-    long e = 0;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      if (e < 100000) e = e * 10 + (s[i] - '0');
-      ++i;
-    }
-    exponent += eneg ? -e : e;
-  }
-  if (i != s.size()) return false;
-  const auto first = digits.find_first_not_of('0');
-  if (first == std::string::npos) {
-    digits.clear();
-  } else {
-    digits.erase(0, first);
-    // Trailing zeros move into the exponent so short values stay exact.
-    while (!digits.empty() && digits.back() == '0') {
-      digits.pop_back();
-      ++exponent;
-    }
-  }
-  out.digits = digits;
-  out.exponent = exponent;
-  return true;
-}
-
-Interval enclose_decimal(std::string_view text) {
-  Decimal dec;
-  if (!parse_decimal(text, dec)) {
-    throw std::invalid_argument("not a decimal or rational number: '" + std::string(text) + "'");
-  }
-  if (dec.digits.empty()) return Interval(0.0);
+// The decimal read exactly by parse_number (dexcube/literal.hpp).
+Interval enclose_decimal(const Decimal& dec) {
+  if (dec.is_zero()) return Interval(0.0);
   Interval value;
   if (dec.digits.size() <= 15 && dec.exponent >= -22 && dec.exponent <= 22) {
     // digits < 10^15 < 2^53 and 10^|e| <= 10^22 are exact doubles, so one
@@ -147,22 +88,21 @@ Interval enclose_decimal(std::string_view text) {
   return dec.negative ? -value : value;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 }  // namespace
 
-Interval Interval::enclose(std::string_view text) {
-  const std::string_view s = trim(text);
-  const auto slash = s.find('/');
-  if (slash == std::string_view::npos) return enclose_decimal(s);
-  const Interval num = enclose_decimal(trim(s.substr(0, slash)));
-  const Interval den = enclose_decimal(trim(s.substr(slash + 1)));
+Interval Interval::enclose(std::string_view text) { return enclose(parse_number(text)); }
+
+Interval Interval::enclose(const NumberLiteral& literal) {
+  const Interval num = enclose_decimal(literal.numerator);
+  // A zero numerator is exactly +0 ("0/7"; div_up(0, 7) would give -0).
+  if (!literal.denominator || literal.numerator.is_zero()) return num;
+  Interval den = enclose_decimal(*literal.denominator);
+  // The parser proved the denominator nonzero; an enclosure that still
+  // holds 0 (a denominator below the subnormals, "1/1e-400") is cut to the
+  // denominator's side of 0, and the quotient becomes a half-line, still
+  // an enclosure.
   if (possibly_zero(den)) {
-    throw std::invalid_argument("zero denominator in '" + std::string(text) + "'");
+    den = intersect(den, literal.denominator->negative ? Interval(-kInf, 0.0) : Interval(0.0, kInf));
   }
   return num / den;
 }

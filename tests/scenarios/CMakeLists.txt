@@ -5,8 +5,9 @@ add_executable(scenarios_tests
   scenario_test.cpp
   tolerance_test.cpp
   robust_cube_test.cpp
+  literal_agreement_test.cpp
 )
-target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios dexcube::exact dexcube::rational Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(scenarios_tests PRIVATE
   DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"

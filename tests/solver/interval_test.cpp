@@ -1094,6 +1094,41 @@ TEST_CASE("enclose holds the exact decimal or rational value", "[interval][enclo
   CHECK_FALSE(is_bounded(Interval::enclose("1e400")));
 }
 
+TEST_CASE("enclose at the exponent extremes, in the subnormals and on long digit strings", "[interval][enclose]") {
+  for (const char* t : {"1e308", "-1e308", "1e-308", "1e-320", "-1e-320", "5e-324", "2.4703282292062327e-324",
+                        "2.4703282292062328e-324", "1e-400", "1e-99999", "-0", "2.2250738585072011e-308"}) {
+    check_enclosure(t);
+  }
+  const std::string long_integer = "9" + std::string(299, '7');  // 300 digits, about 9.8e299
+  const std::string long_fraction = "0." + std::string(320, '0') + "123456789123456789123456789";
+  for (const std::string& t : {long_integer, long_fraction}) check_enclosure(t);
+  // A quotient of two enclosures: a few ulps, not two.
+  const std::string long_quotient = "1" + std::string(200, '3') + "/3" + std::string(200, '1');
+  for (const std::string& t : {std::string("7/13"), std::string("-7/13"), std::string("1/3e-300"),
+                               std::string("1e-300/3"), std::string("0/5"), long_quotient}) {
+    check_enclosure(t, false);
+    const Interval x = Interval::enclose(t);
+    CHECK(x.sup() <= ulps(x.inf(), 8));
+  }
+  for (const char* t : {"1e400", "1e100000", "-1e100000", "1e308/1e-308"}) check_enclosure(t, false);
+  CHECK(is_equal(Interval::enclose("1e100000"), Interval(kMax, kInf)));
+  CHECK(is_equal(Interval::enclose("1e-100000"), Interval(-kDenorm, kDenorm)));
+  // "-0" is zero: the thin interval at +0, so nothing prints -0.
+  CHECK(is_equal(Interval::enclose("-0"), Interval(0.0)));
+  CHECK_FALSE(std::signbit(Interval::enclose("-0").inf()));
+  CHECK_FALSE(std::signbit(Interval::enclose("-0/7").sup()));
+  // A denominator whose enclosure reaches 0 is still known nonzero, so the
+  // quotient is a half-line on the right side of 0, not an error.
+  CHECK(is_equal(Interval::enclose("1/1e-400"), Interval(kMax, kInf)));
+  CHECK(is_equal(Interval::enclose("-1/1e-400"), Interval(-kInf, -kMax)));
+  CHECK(is_equal(Interval::enclose("1/-1e-400"), Interval(-kInf, -kMax)));
+  CHECK(is_equal(Interval::enclose("0/1e-400"), Interval(0.0)));
+  // One exponent limit (dexcube/literal.hpp) for this and the exact layers.
+  CHECK_THROWS_AS(Interval::enclose("1e100001"), dexcube::LiteralError);
+  CHECK_THROWS_AS(Interval::enclose("1e-100001"), dexcube::LiteralError);
+  CHECK_THROWS_AS(Interval::enclose("1/0"), dexcube::LiteralError);
+}
+
 TEST_CASE("enclose rejects malformed literals", "[interval][enclose]") {
   for (const char* t : {"abc", "1/0", "", "1..2", "nan", "inf", "-inf", "infinity", " ", "+", "-", ".", "1e", "1e+",
                         "e5", "1/", "/2", "1/2/3", "0x10", "1,5", "1.5.", "--1", "1 2", "0/0", "1/0.0", "1/-0",

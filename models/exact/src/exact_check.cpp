@@ -1,102 +1,33 @@
 #include "dexcube/models/exact_check.hpp"
 
 #include <CGAL/Gmpq.h>
-#include <CGAL/Gmpz.h>
 #include <CGAL/Sqrt_extension.h>
-#include <gmp.h>
-
-#include <cctype>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "dexcube/rational.hpp"
+
 namespace dexcube {
 namespace {
 
-using Rational = CGAL::Gmpq;
+using CGAL::Gmpq;
 // a + b sqrt(3) with a, b rational: the cylinder centres of the UraneSX lie
 // in Q(sqrt 3). ACDE_TAG false: every number shares the root 3. FP_TAG false:
 // the sign is decided by rational arithmetic alone (sign(a), sign(b) and
 // a^2 - 3 b^2), without an interval filter that would switch the FPU
 // rounding mode; at 24 signs per box the filter would buy nothing.
-using Root3Number = CGAL::Sqrt_extension<Rational, Rational, CGAL::Tag_false, CGAL::Tag_false>;
+using Root3Number = CGAL::Sqrt_extension<Gmpq, Gmpq, CGAL::Tag_false, CGAL::Tag_false>;
 
-// Larger decimal exponents are certainly typos, and 10^k grows as k bits.
-constexpr long kMaxExponent = 100000;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
-[[noreturn]] void malformed(const std::string& what, std::string_view text, const char* why) {
-  throw std::invalid_argument(what + ": " + why + ": '" + std::string(text) + "'");
-}
-
-Rational power_of_ten(unsigned long k) {
-  CGAL::Gmpz p;
-  mpz_ui_pow_ui(p.mpz(), 10, k);
-  return Rational(p);
-}
-
-// [+-]digits[.digits][(e|E)[+-]digits], at least one mantissa digit: the
-// grammar of Interval::enclose, read exactly as digits * 10^exponent.
-Rational parse_decimal(std::string_view s, const std::string& what, std::string_view whole) {
-  std::size_t i = 0;
-  bool negative = false;
-  if (i < s.size() && (s[i] == '+' || s[i] == '-')) negative = (s[i++] == '-');
-  std::string digits;
-  long exponent = 0;
-  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) digits += s[i++];
-  if (i < s.size() && s[i] == '.') {
-    ++i;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      digits += s[i++];
-      --exponent;
-    }
+// A decimal or "p/q" literal, exactly: the project's one grammar
+// (dexcube/literal.hpp) and its exact value (dexcube/rational.hpp).
+Gmpq parse_literal(std::string_view text, const std::string& what) {
+  try {
+    return Gmpq(Rational(parse_number(text)).get());
+  } catch (const LiteralError& e) {
+    throw std::invalid_argument(what + ": " + e.what());
   }
-  if (digits.empty()) malformed(what, whole, "not a decimal or rational literal");
-  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-    ++i;
-    bool eneg = false;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) eneg = (s[i++] == '-');
-    if (i == s.size() || !std::isdigit(static_cast<unsigned char>(s[i]))) {
-      malformed(what, whole, "not a decimal or rational literal");
-    }
-    long e = 0;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) {
-      if (e <= kMaxExponent * 10) e = e * 10 + (s[i] - '0');
-      ++i;
-    }
-    exponent += eneg ? -e : e;
-  }
-  if (i != s.size()) malformed(what, whole, "not a decimal or rational literal");
-  const auto first = digits.find_first_not_of('0');
-  if (first == std::string::npos) return Rational(0);
-  digits.erase(0, first);
-  if (exponent > kMaxExponent || exponent < -kMaxExponent) {
-    malformed(what, whole, "decimal exponent out of range");
-  }
-  Rational value{CGAL::Gmpz(digits)};
-  if (exponent >= 0) {
-    value *= power_of_ten(static_cast<unsigned long>(exponent));
-  } else {
-    value /= power_of_ten(static_cast<unsigned long>(-exponent));
-  }
-  return negative ? -value : value;
-}
-
-// A decimal or "p/q" literal (either side a decimal), exactly.
-Rational parse_literal(std::string_view text, const std::string& what) {
-  const std::string_view s = trim(text);
-  const auto slash = s.find('/');
-  if (slash == std::string_view::npos) return parse_decimal(s, what, text);
-  const Rational num = parse_decimal(trim(s.substr(0, slash)), what, text);
-  const Rational den = parse_decimal(trim(s.substr(slash + 1)), what, text);
-  if (CGAL::is_zero(den)) malformed(what, text, "zero denominator");
-  return num / den;
 }
 
 // One cylinder with its literals read: the points p with
@@ -104,7 +35,7 @@ Rational parse_literal(std::string_view text, const std::string& what) {
 struct Cylinder {
   int axis = 2;
   std::array<Root3Number, 3> centre;
-  Rational length_sq;
+  Gmpq length_sq;
 };
 
 Cylinder read_cylinder(const ExactCylinder& ex, int leg) {
@@ -112,26 +43,26 @@ Cylinder read_cylinder(const ExactCylinder& ex, int leg) {
   if (ex.axis < 0 || ex.axis > 2) throw std::invalid_argument(where + ": axis must be 0, 1 or 2");
   Cylinder c;
   c.axis = ex.axis;
-  Rational factor(0);  // the UraneSX's R - r
+  Gmpq factor(0);  // the UraneSX's R - r
   for (const auto& [sign, literal] : ex.factor) {
     if (sign != 1 && sign != -1) throw std::invalid_argument(where + ": factor sign must be +1 or -1");
-    const Rational term = parse_literal(literal, where + ": factor");
+    const Gmpq term = parse_literal(literal, where + ": factor");
     factor += sign > 0 ? term : -term;
   }
   for (int k = 0; k < 3; ++k) {
-    const Rational a = parse_literal(ex.rational[k], where + ": rational[" + std::to_string(k) + "]");
-    const Rational b = parse_literal(ex.sqrt3[k], where + ": sqrt3[" + std::to_string(k) + "]");
+    const Gmpq a = parse_literal(ex.rational[k], where + ": rational[" + std::to_string(k) + "]");
+    const Gmpq b = parse_literal(ex.sqrt3[k], where + ": sqrt3[" + std::to_string(k) + "]");
     // centre_k = factor (a + b sqrt 3)
-    c.centre[k] = Root3Number(factor * a, factor * b, Rational(3));
+    c.centre[k] = Root3Number(factor * a, factor * b, Gmpq(3));
   }
-  const Rational length = parse_literal(ex.length, where + ": length");
+  const Gmpq length = parse_literal(ex.length, where + ": length");
   if (CGAL::sign(length) != CGAL::POSITIVE) throw std::invalid_argument(where + ": length must be > 0");
   c.length_sq = length * length;
   return c;
 }
 
 // length^2 - sum over k != axis of (p_k - centre_k)^2, exactly.
-Root3Number clearance(const Cylinder& c, const std::array<Rational, 3>& p) {
+Root3Number clearance(const Cylinder& c, const std::array<Gmpq, 3>& p) {
   Root3Number s(c.length_sq);
   for (int k = 0; k < 3; ++k) {
     if (k == c.axis) continue;
@@ -145,15 +76,15 @@ Root3Number clearance(const Cylinder& c, const std::array<Rational, 3>& p) {
 // opposite signs, a + b sqrt 3 = (a^2 - 3 b^2) / (a - b sqrt 3), whose
 // numerator is exact and whose denominator adds terms of one sign.
 double approximate(const Root3Number& x) {
-  const Rational& a = x.a0();
-  const Rational b = x.is_extended() ? x.a1() : Rational(0);
+  const Gmpq& a = x.a0();
+  const Gmpq b = x.is_extended() ? x.a1() : Gmpq(0);
   const double sqrt3 = std::sqrt(3.0);
   const CGAL::Sign sa = CGAL::sign(a);
   const CGAL::Sign sb = CGAL::sign(b);
   if (sa == CGAL::ZERO || sb == CGAL::ZERO || sa == sb) {
     return CGAL::to_double(a) + CGAL::to_double(b) * sqrt3;
   }
-  const Rational num = a * a - Rational(3) * b * b;
+  const Gmpq num = a * a - Gmpq(3) * b * b;
   return CGAL::to_double(num) / (CGAL::to_double(a) - CGAL::to_double(b) * sqrt3);
 }
 
@@ -176,14 +107,14 @@ ExactCheckResult exact_box_in_cylinders(const PkmSpec& spec, const Box& box, int
       }
     }
   }
-  std::array<std::array<Rational, 2>, 3> ends;  // a double is an exact rational
+  std::array<std::array<Gmpq, 2>, 3> ends;  // a double is an exact rational
   for (int k = 0; k < dimension; ++k) {
     const double lo = box[k].inf(), hi = box[k].sup();
     if (is_empty(box[k]) || !std::isfinite(lo) || !std::isfinite(hi)) {
       throw std::invalid_argument("exact check: the box must be nonempty and bounded in coordinate " +
                                   std::to_string(k));
     }
-    ends[k] = {Rational(lo), Rational(hi)};
+    ends[k] = {Gmpq(lo), Gmpq(hi)};
   }
 
   ExactCheckResult result;
@@ -192,7 +123,7 @@ ExactCheckResult exact_box_in_cylinders(const PkmSpec& spec, const Box& box, int
   bool have_worst = false;
   for (std::size_t mask = 0; mask < result.corners_checked; ++mask) {
     std::array<double, 3> corner{box[0].inf(), box[1].inf(), box[2].inf()};
-    std::array<Rational, 3> p;  // coordinates >= dimension stay 0, unused
+    std::array<Gmpq, 3> p;  // coordinates >= dimension stay 0, unused
     for (int k = 0; k < dimension; ++k) {
       const int end = static_cast<int>((mask >> k) & 1U);
       corner[k] = end ? box[k].sup() : box[k].inf();

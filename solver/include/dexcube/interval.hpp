@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "dexcube/literal.hpp"
 #include "dexcube/rounding.hpp"
 
 namespace dexcube {
@@ -42,12 +43,16 @@ class Interval {
   static constexpr Interval entire() { return Interval(Raw{}, -rounding::kInf, rounding::kInf); }
 
   // Encloses a decimal ("0.086", "-1.5e-3", "3") or rational ("3/26")
-  // literal: the exact rational value lies in the result, at most two ulps
-  // wide for a decimal, a few for a quotient. A value beyond the binary64
-  // range gives [max, +inf] or [-inf, -max], still an enclosure, so it does
-  // not throw; check is_bounded where a finite parameter is needed. Throws
-  // std::invalid_argument when the text is not such a literal.
+  // literal (the grammar of dexcube/literal.hpp): the exact rational value
+  // lies in the result, at most two ulps wide for a decimal, a few for a
+  // quotient. A value beyond the binary64 range gives [max, +inf] or
+  // [-inf, -max], still an enclosure, so it does not throw; check
+  // is_bounded where a finite parameter is needed. Near and below the
+  // subnormals the enclosure may reach 0; dexcube/rational.hpp has the
+  // tightest one. Throws LiteralError (a std::invalid_argument) when the
+  // text is not such a literal.
   static Interval enclose(std::string_view text);
+  static Interval enclose(const NumberLiteral& literal);
 
   constexpr double inf() const { return inf_; }
   constexpr double sup() const { return sup_; }
