@@ -31,6 +31,7 @@ add_executable(dexcube
   src/tasks/eval_task.cpp
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
+  src/tasks/exact_step.cpp
   src/tasks/figures_task.cpp
   src/tasks/certificate.cpp
 )

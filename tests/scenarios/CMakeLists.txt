@@ -217,6 +217,19 @@ dexcube_cli_test(solve_orthoglide JSON
          edge>0.64295 edge<0.64396 edge_upper>0.64395 edge_upper<0.64496
          center.0>0.08 center.0<0.093 exact_cylinder_check.inside==ON
          reference.verdict=~bracket|above reference.applicable==ON)
+# The exact check is a step of the solve, after the search: the summary and
+# the JSON report the one result (the smallest clearance L² - d², 0.666769
+# for the Orthoglide's cube, is in both).
+dexcube_cli_test(solve_exact_step_orthoglide JSON
+  ARGS solve ${SCN}/orthoglide.toml
+  STDOUT "exact cylinder check [(]CGAL[)]: all 8 corners inside every leg cylinder, smallest clearance L² - d² = 0[.]66676[0-9]"
+  CHECKS exact_cylinder_check.corners_checked==8 exact_cylinder_check.min_clearance>0.666765
+         exact_cylinder_check.min_clearance<0.666775 exact_cylinder_check.machine==this)
+dexcube_cli_test(solve_exact_step_uranesx_tolerance JSON
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.0001"
+  STDOUT "exact cylinder check [(]CGAL, at the nominal machine[)]: all 4 corners.*nominal.*exact cylinder check [(]CGAL[)]: all 4 corners"
+  CHECKS exact_cylinder_check.corners_checked==4 exact_cylinder_check.machine==nominal
+         nominal.exact_cylinder_check.machine==this)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "dexcube/largest_cube.hpp"
-#include "dexcube/models/exact_check.hpp"
 #include "dexcube/robust_cube.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "certificate.hpp"
+#include "exact_step.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
 #include "task.hpp"
@@ -116,7 +116,25 @@ Binding classify_binding(const Scenario& s, const Point& w) {
   return b;
 }
 
-nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
+// A certified search with the steps that follow it, each run once: the
+// constraint that limits the cube (double precision) and the exact
+// cylinder check (CGAL). The summary and the JSON result only read this.
+struct SolvedCube {
+  LargestCubeResult search;
+  std::optional<Binding> binding;
+  std::optional<ExactStep> exact;
+};
+
+SolvedCube finish_solve(const Scenario& s, LargestCubeResult r) {
+  SolvedCube out;
+  if (std::isfinite(r.center[0]) && r.binding_point) out.binding = classify_binding(s, *r.binding_point);
+  out.exact = exact_cylinder_step(s, r);
+  out.search = std::move(r);
+  return out;
+}
+
+nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolver local) {
+  const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   nlohmann::json out;
   out["method"] = "certified";
@@ -142,8 +160,8 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
     nlohmann::json psi = nlohmann::json::array();
     for (const Interval& p : r.psi_range) psi.push_back(to_json(p));
     out["psi_range"] = psi;
-    if (r.binding_point) {
-      const Binding b = classify_binding(s, *r.binding_point);
+    if (solved.binding) {
+      const Binding& b = *solved.binding;
       nlohmann::json point = nlohmann::json::array();
       for (int k = 0; k < dim; ++k) point.push_back((*r.binding_point)[static_cast<std::size_t>(k)]);
       out["binding"] = {{"constraint", b.constraint},
@@ -151,17 +169,7 @@ nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSol
                         {"distance", r.binding_distance},
                         {"psi", b.margins.in_cylinders ? nlohmann::json(b.margins.psi) : nlohmann::json(nullptr)}};
     }
-    // The second, exact check of the geometric workspace (CGAL). It reads
-    // the literals, so with a tolerance it checks the nominal machine.
-    if (s.spec.has_exact) {
-      const ExactCheckResult ex = exact_box_in_cylinders(s.spec, cube_box(r.center, r.edge / 2, dim), dim);
-      out["exact_cylinder_check"] = {{"inside", ex.inside},
-                                     {"min_clearance", ex.min_clearance},
-                                     {"corners_checked", ex.corners_checked},
-                                     {"machine", s.spec.exact_is_nominal ? "nominal" : "this"}};
-      if (!ex.inside) throw std::runtime_error("CGAL exact check: the certified cube leaves cylinder " +
-                                               std::to_string(ex.failing_cylinder + 1));
-    }
+    if (solved.exact) out["exact_cylinder_check"] = to_json(*solved.exact);
   }
   out["stats"] = {{"seconds", r.stats.seconds},
                   {"threads", r.stats.threads},
@@ -189,7 +197,8 @@ std::size_t max_boxes_of(const Scenario& s) {
   return s.task.max_boxes ? *s.task.max_boxes : LargestCubeOptions{}.max_boxes;
 }
 
-void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r) {
+void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) {
+  const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
   const std::string units = length_unit(s);
@@ -223,11 +232,11 @@ void print_cube(std::FILE* report, const Scenario& s, const LargestCubeResult& r
     fmt::print(report, "  ψ over the {}: ψ₁ ∈ [{:.4f}, {:.4f}], ψ₂ ∈ [{:.4f}, {:.4f}], ψ₃ ∈ [{:.4f}, {:.4f}]\n",
                shape, r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
                r.psi_range[2].inf(), r.psi_range[2].sup());
-    if (r.binding_point) {
-      const Binding b = classify_binding(s, *r.binding_point);
+    if (solved.binding) {
       fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
-                 b.text, point_text(*r.binding_point, dim), r.binding_distance, units);
+                 solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
     }
+    if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact));
   }
   const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
@@ -354,8 +363,10 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   }
   const RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
   progress.clear();
-  const LargestCubeResult& r = rr.robust;
-  const LargestCubeResult& n = rr.nominal;
+  const SolvedCube robust = finish_solve(s, rr.robust);
+  const SolvedCube nominal_cube = finish_solve(nominal, rr.nominal);
+  const LargestCubeResult& r = robust.search;
+  const LargestCubeResult& n = nominal_cube.search;
   const char* shape = r.dimension == 2 ? "square" : "cube";
   const std::string units = length_unit(s);
   fmt::print(ctx.report, "dexcube solve: largest {} of {} for every machine within tolerance ({}), psi in [{}, {}], "
@@ -365,7 +376,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   if (rr.robust_searched) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
-    print_cube(ctx.report, s, r);
+    print_cube(ctx.report, s, robust);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -373,7 +384,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                shape, accuracy_of(s) / 4);
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
-  print_cube(ctx.report, nominal, n);
+  print_cube(ctx.report, nominal, nominal_cube);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
   fmt::print(ctx.report, "  robust {}: edge {:.6f}{} certified for every machine within tolerance; no {} with an "
@@ -386,13 +397,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                n.edge, units, n.edge - r.edge, units, n.edge_upper - r.edge);
     fmt::print(ctx.report, "  at the nominal centre the robust edge is {:.6f}{}\n", rr.center_edge, units);
   }
-  if (s.spec.has_exact) {
-    fmt::print(ctx.report, "  exact cylinder check (CGAL): run at the nominal machine (the literals without their "
-               "tolerances)\n");
-  }
 
   nlohmann::json out = result_header(s, "largest_cube");
-  const nlohmann::json fields = cube_json(s, r, ctx.flags.local);
+  const nlohmann::json fields = cube_json(s, robust, ctx.flags.local);
   for (const auto& [k, v] : fields.items()) out[k] = v;
   // The best proven bound on the robust cube: the nominal machine's is one.
   out["edge_upper"] = rr.edge_upper;
@@ -419,7 +426,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                    {"searched", rr.robust_searched},
                    {"box_budget", rr.robust_budget},
                    {"termination", rr.robust_searched ? to_string(r.termination) : "not_run"}};
-  out["nominal"] = cube_json(nominal, n, ctx.flags.local);
+  out["nominal"] = cube_json(nominal, nominal_cube, ctx.flags.local);
   out["nominal_edge"] = n.edge;
   out["nominal_edge_upper"] = n.edge_upper;
   out["tolerance_cost"] = nominal_found && robust_found ? nlohmann::json(n.edge - r.edge) : nlohmann::json(nullptr);
@@ -453,13 +460,14 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   if (ctx.flags.sampling) return run_sampling(ctx);
   if (!toleranced_parameters(ctx.scenario).empty()) return run_robust_cube(ctx);
   const Scenario& s = ctx.scenario;
-  const LargestCubeResult r = solve_certified(ctx, s, "solve: ");
+  const SolvedCube solved = finish_solve(s, solve_certified(ctx, s, "solve: "));
+  const LargestCubeResult& r = solved.search;
   fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
              r.dimension == 2 ? "square" : "cube", machine_text(s), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, to_string(ctx.flags.local));
-  print_cube(ctx.report, s, r);
+  print_cube(ctx.report, s, solved);
   nlohmann::json out = result_header(s, "largest_cube");
-  const nlohmann::json fields = cube_json(s, r, ctx.flags.local);
+  const nlohmann::json fields = cube_json(s, solved, ctx.flags.local);
   for (const auto& [k, v] : fields.items()) out[k] = v;
   add_reference(out, s, r.edge, r.edge_upper);
   if (out.contains("reference")) {
@@ -509,9 +517,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
   for (std::size_t n = 0; n < points.size(); ++n) {
     const Scenario& p = points[n];
-    const LargestCubeResult r =
-        solve_certified(ctx, p, fmt::format("sweep {}/{}: ", n + 1, points.size()));
-    nlohmann::json row = cube_json(p, r, ctx.flags.local);
+    const SolvedCube solved = finish_solve(p, solve_certified(ctx, p, fmt::format("sweep {}/{}: ", n + 1, points.size())));
+    const LargestCubeResult& r = solved.search;
+    nlohmann::json row = cube_json(p, solved, ctx.flags.local);
     row["parameter"] = sweep.parameter;
     row["value"] = nearest_double(sweep.values[n]);
     row["value_literal"] = sweep.values[n].literal;
