@@ -467,8 +467,8 @@ int main_impl(int argc, char** argv) {
   app.require_subcommand(0, 1);
   const std::string statuses =
       "Exit status: 0 success (converged, or an empty region), 1 a failure while solving,\n"
-      "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes or an\n"
-      "interrupt (the valid bounds proven so far are written).";
+      "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes,\n"
+      "task.max_memory or an interrupt (the valid bounds proven so far are written).";
   app.footer(statuses + "\nScenario format: docs/scenarios.md; a command's options: dexcube help COMMAND");
 
   CommonOptions verify_common, pave_common, solve_common, check_common;
@@ -503,7 +503,8 @@ int main_impl(int argc, char** argv) {
   pave_cmd->add_flag("--boxes", write_boxes, "List every inner, boundary and outer box in the JSON");
   add_certificate_option(*pave_cmd, pave_common);
   pave_cmd->footer("Exit status: 0 converged (or empty), 1 a failure, 2 a usage or scenario error,\n"
-                   "3 stopped by task.time_limit, task.max_boxes or an interrupt (what was paved is written).");
+                   "3 stopped by task.time_limit, task.max_boxes, task.max_memory or an interrupt (what was\n"
+                   "paved is written).");
 
   CLI::App* solve_cmd = app.add_subcommand("solve", "Run the scenario's task (task.kind): largest cube, sweep, ...");
   add_common(*solve_cmd, solve_common, true);
@@ -522,8 +523,8 @@ int main_impl(int argc, char** argv) {
       ->type_name("grid|sobol");
   solve_cmd->add_option("--csv", solve_flags.csv, "Sweep: also write the table as CSV")->type_name("FILE");
   solve_cmd->footer("Exit status: 0 converged (or an empty region), 1 a failure, 2 a usage or scenario\n"
-                    "error, 3 stopped by task.time_limit, task.max_boxes or an interrupt (any sweep row):\n"
-                    "the valid bounds proven so far are written.");
+                    "error, 3 stopped by task.time_limit, task.max_boxes, task.max_memory (the figure's\n"
+                    "paving) or an interrupt (any sweep row): the valid bounds proven so far are written.");
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and print it as parsed");
   add_common(*check_cmd, check_common, false);

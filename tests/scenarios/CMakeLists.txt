@@ -230,6 +230,10 @@ dexcube_cli_test(solve_exact_step_uranesx_tolerance JSON
   STDOUT "exact cylinder check [(]CGAL, at the nominal machine[)]: all 4 corners.*nominal.*exact cylinder check [(]CGAL[)]: all 4 corners"
   CHECKS exact_cylinder_check.corners_checked==4 exact_cylinder_check.machine==nominal
          nominal.exact_cylinder_check.machine==this)
+dexcube_cli_test(solve_exact_step_units JSON
+  ARGS solve ${SCN}/linear-delta.toml
+  STDOUT "exact cylinder check [(]CGAL[)]: all 4 corners inside every leg cylinder, smallest clearance L² - d² = [0-9.]+ mm²\n"
+  CHECKS exact_cylinder_check.corners_checked==4 mechanism.units==mm)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
@@ -367,6 +371,17 @@ dexcube_cli_test(cli_solve_dash_help STDOUT "^usage: dexcube solve SCENARIO.*--c
   ARGS solve --help)
 dexcube_cli_test(cli_help_pave_has_no_figure_accuracy STDOUT "^usage: dexcube pave ([^-]|-[^-]|--[^f])*--boxes([^-]|-[^-]|--[^f])*$"
   ARGS help pave)
+# Exit status 3 names every limit that stops a run, task.max_memory too
+# (pave, and the figure paving of solve, stop at it with memory_limit).
+foreach(cmd pave solve)
+  dexcube_cli_test(cli_help_${cmd}_exit_3_names_max_memory
+    STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory"
+    ARGS help ${cmd})
+endforeach()
+dexcube_cli_test(cli_help_top_exit_3_names_max_memory
+  STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory" ARGS --help)
+dexcube_cli_test(pave_memory_limit_exit_3 STATUS 3 STDOUT "memory_limit: .*task[.]max_memory = 3000000 bytes is spent"
+  ARGS pave ${SCN}/orthoglide-pave.toml --quiet --set task.max_memory=3000000)
 dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
   ARGS --help)
 dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)

@@ -26,11 +26,11 @@ nlohmann::json to_json(const ExactStep& step) {
           {"machine", step.nominal ? "nominal" : "this"}};
 }
 
-std::string exact_step_text(const ExactStep& step) {
+std::string exact_step_text(const ExactStep& step, const std::string& unit) {
   return fmt::format("exact cylinder check (CGAL{}): all {} corners inside every leg cylinder, smallest clearance "
-                     "L² - d² = {:.6g}",
+                     "L² - d² = {:.6g}{}",
                      step.nominal ? ", at the nominal machine" : "", step.result.corners_checked,
-                     step.result.min_clearance);
+                     step.result.min_clearance, unit.empty() ? "" : unit + "²");
 }
 
 }  // namespace dexcube::scenarios

@@ -30,7 +30,8 @@ std::optional<ExactStep> exact_cylinder_step(const Scenario& s, const LargestCub
 // "exact_cylinder_check" of the JSON result.
 nlohmann::json to_json(const ExactStep& step);
 
-// The summary's line, without its indentation.
-std::string exact_step_text(const ExactStep& step);
+// The summary's line, without its indentation; `unit` is the length unit
+// with its leading space (" mm") or empty, squared for the clearance.
+std::string exact_step_text(const ExactStep& step, const std::string& unit);
 
 }  // namespace dexcube::scenarios

@@ -236,7 +236,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) 
       fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
                  solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
     }
-    if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact));
+    if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
   const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
