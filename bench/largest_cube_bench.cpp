@@ -245,6 +245,11 @@ int main(int argc, char** argv) {
     paper_check(*orthoglide, {0.086, 0.086, 0.086}, 0.644);
     std::printf("  the paper's edge at the certified centre:\n");
     print_witness(*orthoglide, r.center, 0.5 * 0.644);
+    // The paper's first step: the cube grown about the origin alone.
+    const LargestCubeResult origin =
+        largest_cube(*orthoglide, kPsi, {.accuracy = 1e-4, .region = thin_box({0.0, 0.0, 0.0})});
+    std::printf("  the largest cube centred at the origin (accuracy 1e-4): [%.6f, %.6f]\n", origin.edge,
+                origin.edge_upper);
   }
   for (const Row& row : kRows) {
     const auto mech = make_mechanism(uranesx_spec("1", row.big_r, "3/26"));
