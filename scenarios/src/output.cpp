@@ -40,9 +40,10 @@ double nearest_double(const Real& x) {
     if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     double d = 0.0;
     const auto r = std::from_chars(text.data(), text.data() + text.size(), d);
-    if (r.ec == std::errc() && r.ptr == text.data() + text.size() && contains(x.value, d)) return d;
+    // + 0.0: the literal "-0" is the real 0, reported as 0 (not -0.0).
+    if (r.ec == std::errc() && r.ptr == text.data() + text.size() && contains(x.value, d)) return d + 0.0;
   }
-  return mid(x.value);
+  return mid(x.value) + 0.0;
 }
 
 std::string fixed(double x, int decimals) {

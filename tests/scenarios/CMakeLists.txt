@@ -234,6 +234,11 @@ dexcube_cli_test(solve_exact_step_units JSON
   ARGS solve ${SCN}/linear-delta.toml
   STDOUT "exact cylinder check [(]CGAL[)]: all 4 corners inside every leg cylinder, smallest clearance L² - d² = [0-9.]+ mm²\n"
   CHECKS exact_cylinder_check.corners_checked==4 mechanism.units==mm)
+# A literal -0 is the real 0: the JSON echoes the literal as written and
+# reports the number as 0, never -0.0.
+dexcube_cli_test(eval_negative_zero_is_zero
+  STDOUT "\"point\": .\n +0[.]0,\n +0[.]0\n +.,\n +\"point_literal\": .\n +\"-0\",\n +\"-0[.]0\""
+  ARGS eval ${SCN}/uranesx.toml --at -0,-0.0 --json -)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
