@@ -393,6 +393,7 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
                 "one), got \"" + literal + "\"");
   }
   (void)enclose_number(r, parsed.value, key);  // the value itself must be finite
+  // The exact ends, written as literals, are enclosed like any literal.
   const ToleranceLiteral parts = tolerance_parts(parsed);
   const Interval lower = enclose_number(r, parse_number(parts.lower), key);
   const Interval upper = enclose_number(r, parse_number(parts.upper), key);
