@@ -495,7 +495,8 @@ int main_impl(int argc, char** argv) {
   eval_cmd->add_option("--at", eval_at, "The platform position (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]")
       ->required();
-  eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 2 a usage or scenario error.");
+  eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 1 a failure (writing the JSON),\n"
+                   "2 a usage or scenario error.");
 
   CLI::App* pave_cmd = app.add_subcommand(
       "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
@@ -528,7 +529,7 @@ int main_impl(int argc, char** argv) {
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and print it as parsed");
   add_common(*check_cmd, check_common, false);
-  check_cmd->footer("Exit status: 0 valid, 2 a usage or scenario error.");
+  check_cmd->footer("Exit status: 0 valid, 1 a failure (writing the JSON), 2 a usage or scenario error.");
 
   std::vector<CLI::App*> commands = {verify_cmd, eval_cmd, pave_cmd, solve_cmd, check_cmd};
   for (CLI::App* cmd : commands) cmd->allow_extras();

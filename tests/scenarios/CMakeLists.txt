@@ -387,6 +387,15 @@ dexcube_cli_test(cli_help_top_exit_3_names_max_memory
   STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory" ARGS --help)
 dexcube_cli_test(pave_memory_limit_exit_3 STATUS 3 STDOUT "memory_limit: .*task[.]max_memory = 3000000 bytes is spent"
   ARGS pave ${SCN}/orthoglide-pave.toml --quiet --set task.max_memory=3000000)
+# eval and check exit with 1 when their JSON cannot be written, and say so.
+foreach(cmd eval check)
+  dexcube_cli_test(cli_help_${cmd}_exit_1 STDOUT "Exit status: 0 [^\n]*, 1 a failure [(]writing the JSON[)]"
+    ARGS help ${cmd})
+endforeach()
+dexcube_cli_test(eval_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
+  ARGS eval ${SCN}/uranesx.toml --at 0,0 --json /dev/full)
+dexcube_cli_test(check_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
+  ARGS check ${SCN}/uranesx.toml --json /dev/full)
 dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
   ARGS --help)
 dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)
