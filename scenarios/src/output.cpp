@@ -33,15 +33,19 @@ nlohmann::json bound_json(double x) {
 }
 
 double nearest_double(const Real& x) {
-  // A toleranced parameter is reported by its nominal value.
+  // A toleranced parameter is reported by its nominal value: a decimal by
+  // its own nearest double, read by the one grammar (dexcube/literal.hpp),
+  // a quotient by its enclosure's midpoint. + 0.0: "-0" is the real 0,
+  // reported as 0 (not -0.0).
   const std::string& literal = x.nominal.empty() ? x.literal : x.nominal;
-  if (literal.find('/') == std::string::npos) {
-    std::string_view text = literal;
-    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-    double d = 0.0;
-    const auto r = std::from_chars(text.data(), text.data() + text.size(), d);
-    // + 0.0: the literal "-0" is the real 0, reported as 0 (not -0.0).
-    if (r.ec == std::errc() && r.ptr == text.data() + text.size() && contains(x.value, d)) return d + 0.0;
+  try {
+    const NumberLiteral n = parse_number(literal);
+    if (!n.denominator) {
+      const double d = dexcube::nearest_double(n.numerator) + 0.0;
+      if (contains(x.value, d)) return d;
+    }
+  } catch (const LiteralError&) {
+    // not a literal (cannot happen for a loaded Real): the midpoint below
   }
   return mid(x.value) + 0.0;
 }

@@ -1,6 +1,7 @@
 #include "dexcube/literal.hpp"
 
 #include <cctype>
+#include <cstdlib>
 
 namespace dexcube {
 namespace {
@@ -107,6 +108,14 @@ Signs find_signs(std::string_view text) {
 }
 
 }  // namespace
+
+double nearest_double(const Decimal& decimal) {
+  if (decimal.is_zero()) return 0.0;
+  // strtod rounds correctly (to nearest), the digits and exponent being
+  // the decimal's exact value.
+  const std::string text = (decimal.negative ? "-" : "") + decimal.digits + "e" + std::to_string(decimal.exponent);
+  return std::strtod(text.c_str(), nullptr);
+}
 
 int NumberLiteral::sign() const {
   if (numerator.is_zero()) return 0;

@@ -158,3 +158,15 @@ TEST_CASE("the tightest enclosure of a literal, subnormals and DBL_MAX included"
   CHECK(is_equal(enclose_tightly(parse_number("1e400/1e399")), Interval(10.0)));
   CHECK(is_equal(enclose_tightly(parse_number("1e400")), Interval(kMax, std::numeric_limits<double>::infinity())));
 }
+
+TEST_CASE("the nearest double of a decimal", "[literal]") {
+  const auto nearest = [](const char* t) { return nearest_double(parse_number(t).numerator); };
+  CHECK(nearest("0.1") == 0.1);
+  CHECK(nearest("-2.5e-3") == -2.5e-3);
+  CHECK(nearest("1e400") == std::numeric_limits<double>::infinity());
+  CHECK(nearest("5e-324") == kDenorm);
+  CHECK(nearest("1e-400") == 0.0);
+  CHECK(nearest("1.7976931348623157e308") == kMax);
+  CHECK(nearest("9007199254740993") == 9007199254740992.0);  // the tie goes to even
+  CHECK_FALSE(std::signbit(nearest("-0")));
+}

@@ -43,6 +43,10 @@ struct Decimal {
   bool is_zero() const { return digits.empty(); }
 };
 
+// The double nearest the decimal (ties to even): +-inf beyond the doubles,
+// +-0 below half the smallest subnormal.
+double nearest_double(const Decimal& decimal);
+
 // A decimal or a quotient of two decimals, as exact rational p/q.
 struct NumberLiteral {
   std::string text;  // as written, trimmed
