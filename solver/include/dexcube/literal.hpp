@@ -4,8 +4,9 @@
 //
 // This is the one grammar of the project. The interval enclosure
 // (Interval::enclose), the exact GMP rationals (dexcube/rational.hpp: the
-// scenario's exact sums and tolerance ends, and the CGAL cylinder check)
-// and the scenario loader all read a parsed Literal, so they accept the
+// scenario's exact sums and tolerance ends, and the CGAL cylinder check),
+// the scenario loader and the JSON's nearest doubles all read a parsed
+// Literal, so they accept the
 // same texts, refuse the same texts for the same reason, and mean the
 // same value:
 //
