@@ -6,9 +6,8 @@
 // (Interval::enclose), the exact GMP rationals (dexcube/rational.hpp: the
 // scenario's exact sums and tolerance ends, and the CGAL cylinder check),
 // the scenario loader and the JSON's nearest doubles all read a parsed
-// Literal, so they accept the
-// same texts, refuse the same texts for the same reason, and mean the
-// same value:
+// Literal, so they accept the same texts, refuse the same texts for the
+// same reason, and mean the same value:
 //
 //   literal  = number [ ("±" | "+-") number ]     the tolerance >= 0
 //   number   = decimal [ "/" decimal ]            the denominator != 0
