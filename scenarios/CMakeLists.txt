@@ -4,7 +4,6 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
-pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)  # exact sums of literals (sweeps)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
@@ -24,7 +23,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus PkgConfig::GMP dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational dexcube_warnings)
 
 add_executable(dexcube
   src/main.cpp
@@ -35,6 +34,7 @@ add_executable(dexcube
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
   src/tasks/optimize_task.cpp
+  src/tasks/exact_step.cpp
   src/tasks/figures_task.cpp
   src/tasks/certificate.cpp
   src/tasks/map_task.cpp

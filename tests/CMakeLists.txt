@@ -10,6 +10,7 @@ add_executable(solver_tests
   main.cpp
   solver/interval_test.cpp
   solver/trig_test.cpp
+  solver/literal_test.cpp
   solver/ball_test.cpp
   solver/dual_test.cpp
   solver/verify_test.cpp
@@ -17,7 +18,7 @@ add_executable(solver_tests
   solver/prove_cube_test.cpp
   solver/family_verify_test.cpp
 )
-target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::rational dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_compile_definitions(solver_tests PRIVATE DEXCUBE_ITF1788_DIR="${DEXCUBE_ITF1788_DIR}")
 catch_discover_tests(solver_tests TEST_PREFIX "solver/")
 

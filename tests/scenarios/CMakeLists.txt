@@ -7,8 +7,9 @@ add_executable(scenarios_tests
   robust_cube_test.cpp
   result_codec_test.cpp
   optimize_test.cpp
+  literal_agreement_test.cpp
 )
-target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
+target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios dexcube::exact dexcube::rational Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(scenarios_tests PRIVATE
   DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
@@ -218,6 +219,28 @@ dexcube_cli_test(solve_orthoglide JSON
          edge>0.64295 edge<0.64396 edge_upper>0.64395 edge_upper<0.64496
          center.0>0.08 center.0<0.093 exact_cylinder_check.inside==ON
          reference.verdict=~bracket|above reference.applicable==ON)
+# The exact check is a step of the solve, after the search: the summary and
+# the JSON report the one result (the smallest clearance L² - d², 0.666769
+# for the Orthoglide's cube, is in both).
+dexcube_cli_test(solve_exact_step_orthoglide JSON
+  ARGS solve ${SCN}/orthoglide.toml
+  STDOUT "exact cylinder check [(]CGAL[)]: all 8 corners inside every leg cylinder, smallest clearance L² - d² = 0[.]66676[0-9]"
+  CHECKS exact_cylinder_check.corners_checked==8 exact_cylinder_check.min_clearance>0.666765
+         exact_cylinder_check.min_clearance<0.666775 exact_cylinder_check.machine==this)
+dexcube_cli_test(solve_exact_step_uranesx_tolerance JSON
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.0001"
+  STDOUT "exact cylinder check [(]CGAL, at the nominal machine[)]: all 4 corners.*nominal.*exact cylinder check [(]CGAL[)]: all 4 corners"
+  CHECKS exact_cylinder_check.corners_checked==4 exact_cylinder_check.machine==nominal
+         nominal.exact_cylinder_check.machine==this)
+dexcube_cli_test(solve_exact_step_units JSON
+  ARGS solve ${SCN}/linear-delta.toml
+  STDOUT "exact cylinder check [(]CGAL[)]: all 4 corners inside every leg cylinder, smallest clearance L² - d² = [0-9.]+ mm²\n"
+  CHECKS exact_cylinder_check.corners_checked==4 mechanism.units==mm)
+# A literal -0 is the real 0: the JSON echoes the literal as written and
+# reports the number as 0, never -0.0.
+dexcube_cli_test(eval_negative_zero_is_zero
+  STDOUT "\"point\": .\n +0[.]0,\n +0[.]0\n +.,\n +\"point_literal\": .\n +\"-0\",\n +\"-0[.]0\""
+  ARGS eval ${SCN}/uranesx.toml --at -0,-0.0 --json -)
 dexcube_cli_test(solve_orthoglide_1e4 JSON
   ARGS solve ${SCN}/orthoglide.toml --set task.accuracy=1e-4 --threads 1
   CHECKS termination==converged edge>0.64385 edge_upper<0.64406 gap<0.0001)
@@ -355,6 +378,26 @@ dexcube_cli_test(cli_solve_dash_help STDOUT "^usage: dexcube solve SCENARIO.*--c
   ARGS solve --help)
 dexcube_cli_test(cli_help_pave_has_no_figure_accuracy STDOUT "^usage: dexcube pave ([^-]|-[^-]|--[^f])*--boxes([^-]|-[^-]|--[^f])*$"
   ARGS help pave)
+# Exit status 3 names every limit that stops a run, task.max_memory too
+# (pave, and the figure paving of solve, stop at it with memory_limit).
+foreach(cmd pave solve)
+  dexcube_cli_test(cli_help_${cmd}_exit_3_names_max_memory
+    STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory"
+    ARGS help ${cmd})
+endforeach()
+dexcube_cli_test(cli_help_top_exit_3_names_max_memory
+  STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory" ARGS --help)
+dexcube_cli_test(pave_memory_limit_exit_3 STATUS 3 STDOUT "memory_limit: .*task[.]max_memory = 3000000 bytes is spent"
+  ARGS pave ${SCN}/orthoglide-pave.toml --quiet --set task.max_memory=3000000)
+# eval and check exit with 1 when their JSON cannot be written, and say so.
+foreach(cmd eval check)
+  dexcube_cli_test(cli_help_${cmd}_exit_1 STDOUT "Exit status: 0 [^\n]*, 1 a failure [(]writing the JSON[)]"
+    ARGS help ${cmd})
+endforeach()
+dexcube_cli_test(eval_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
+  ARGS eval ${SCN}/uranesx.toml --at 0,0 --json /dev/full)
+dexcube_cli_test(check_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
+  ARGS check ${SCN}/uranesx.toml --json /dev/full)
 dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
   ARGS --help)
 dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)

@@ -154,7 +154,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
   const auto add_row = [&](std::size_t n, const LargestCubeResult& r) {
     const Scenario& p = points[n];
     const std::vector<std::size_t> at = grid_index(sweep, n);
-    nlohmann::json row = cube_json(p, r, ctx.flags.local);
+    nlohmann::json row = cube_json(p, finish_solve(p, r), ctx.flags.local);
     nlohmann::json index = nlohmann::json::array(), values = nlohmann::json::array(),
                    literals = nlohmann::json::array(), given = nlohmann::json::array();
     std::string line = " ";

@@ -4,9 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 
 #include "dexcube/largest_cube.hpp"
+#include "exact_step.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
@@ -21,7 +23,28 @@ LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s);
 // One certified search, with a progress line prefixed by `label`.
 LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label);
 
+// Which constraint the point that limits the cube violates, in double
+// precision (the point itself is proven outside W).
+struct Binding {
+  // "psi_min", "psi_max", "rho_limit", "theta_limit", "passive_limit" or "reach"
+  std::string constraint;
+  std::string text;        // for the summary
+  PointMargins margins;
+};
+
+// A certified search with the steps that follow it, each run once: the
+// constraint that limits the cube (double precision) and the exact
+// cylinder check (CGAL). The summary and the JSON result only read this.
+struct SolvedCube {
+  LargestCubeResult search;
+  std::optional<Binding> binding;
+  std::optional<ExactStep> exact;
+};
+
+// The steps after a search (throws when the exact check disagrees).
+SolvedCube finish_solve(const Scenario& s, LargestCubeResult r);
+
 // Every field a certified result carries (a solve's or a sweep row's).
-nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local);
+nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolver local);
 
 }  // namespace dexcube::scenarios
