@@ -14,6 +14,7 @@ add_library(dexcube_scenarios
   src/figures/svg.cpp
   src/figures/paving_svg.cpp
   src/figures/sweep_svg.cpp
+  src/figures/layout.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
 )

@@ -36,6 +36,11 @@ struct CubeFigure {
   Point center{};
   double edge = 0.0;
   std::optional<double> edge_upper{};
+  // What limits the cube: the witness nearest the centre, a point proven
+  // outside W (LargestCubeResult::binding_point), and the constraint it
+  // violates in the paper's symbols ("ψ₃ > ψmax"; empty when not known).
+  std::optional<Point> binding{};
+  std::string binding_constraint{};
 };
 
 // What every paving figure says about the machine.
@@ -43,6 +48,7 @@ struct FigureInfo {
   std::string title;                // e.g. "uranesx: dextrous workspace, psi in [0.5, 2]"
   std::string subtitle;             // e.g. "paving epsilon 0.02; square edge in [0.51, 0.511]"
   std::vector<Cylinder> cylinders;  // drawn as their traces
+  std::string unit;                 // of the axes: "mm", or empty for normalized lengths
 };
 
 // The title and cylinders of a loaded scenario.
@@ -65,8 +71,15 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
                        const std::optional<CubeFigure>& reference = std::nullopt,
                        const PavingSvgOptions& options = {});
 
-// Spatial machine: three sections through `center` side by side, x-y at
-// z = center z, y-z at x = center x and x-z at y = center y. A section holds
+// The coordinates of the three section planes (x, y, z) that show what
+// limits `cube`: through its binding point, moved onto the cube's nearest
+// face where the point lies beyond it (so every section cuts the cube and
+// holds the contact, the point at most the gap off the plane); without a
+// cube or a binding point, through `center`.
+Point section_planes(const Point& center, const std::optional<CubeFigure>& cube);
+
+// Spatial machine: three sections side by side, x-y at z = t_z, y-z at
+// x = t_x and x-z at y = t_y with t = section_planes(center, cube). A section holds
 // the boxes whose closed-open range [inf, sup) along the normal contains the
 // plane (so neighbours sharing the plane are not drawn twice), the cube's
 // and reference's squares, and the cylinder traces (circles, ellipses or

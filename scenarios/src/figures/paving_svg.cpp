@@ -43,12 +43,20 @@ FigureInfo figure_info(const Scenario& s) {
 
 namespace {
 
-const char* const kOuterColour = "#dcdfe3";
-const char* const kInnerColour = "#6fa8dc";
-const char* const kBoundaryColour = "#f6b26b";
-const char* const kCylinderColour = "#444444";
-const char* const kCubeColour = "#c0392b";
-const char* const kReferenceColour = "#1e8449";
+// Okabe and Ito's colour-blind-safe palette: light tints of sky blue and
+// orange for the areas, black for the certified cube, vermillion for the
+// paper's, reddish purple for the binding point. Lines differ in style as
+// well as colour (solid cube, dashed reference, dotted cylinders), so the
+// figure reads in grey too.
+const char* const kOuterColour = "#e4e4e4";
+const char* const kInnerColour = "#8dcbef";
+const char* const kBoundaryColour = "#e69f00";
+const char* const kCylinderColour = "#555555";
+const char* const kCubeColour = "#000000";
+const char* const kReferenceColour = "#d55e00";
+const char* const kBindingColour = "#cc79a7";
+const char* const kCylinderDash = "2 3";
+const char* const kReferenceDash = "7 4";
 
 enum Kind { Outer = 0, Inner = 1, Boundary = 2 };
 
@@ -201,7 +209,7 @@ void draw_cylinder(Svg& svg, const Frame& f, const Cylinder& c, int a, int b, in
   const double en = c.direction[N];
   const double ea = c.direction[A], eb = c.direction[B];
   const std::string style = std::string("fill=\"none\" stroke=\"") + kCylinderColour +
-                            "\" stroke-width=\"1.2\" stroke-dasharray=\"6 3\"";
+                            "\" stroke-width=\"1.2\" stroke-dasharray=\"" + kCylinderDash + "\"";
   if (std::abs(en) > 1e-12) {
     const double s = (t - c.axis_point[N]) / en;
     const double ca = c.axis_point[A] + s * ea, cb = c.axis_point[B] + s * eb;
@@ -234,14 +242,16 @@ void draw_square(Svg& svg, const Frame& f, const CubeFigure& c, int a, int b, bo
   const double h = c.edge / 2;
   const double ca = c.center[static_cast<std::size_t>(a)], cb = c.center[static_cast<std::size_t>(b)];
   if (reference) {
+    // Drawn over the cube: where the two coincide its dashes alternate with
+    // the cube's black line instead of hiding it.
     svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
              std::string("class=\"reference\" fill=\"none\" stroke=\"") + kReferenceColour +
-                 "\" stroke-width=\"1.8\" stroke-dasharray=\"3 3\"");
+                 "\" stroke-width=\"1.5\" stroke-dasharray=\"" + kReferenceDash + "\"");
     return;
   }
+  // No fill: a tint over the inner boxes would make a third colour.
   svg.rect(f.px(ca - h), f.py(cb + h), c.edge * f.sx(), c.edge * f.sy(),
-           std::string("class=\"cube\" fill=\"") + kCubeColour +
-               "\" fill-opacity=\"0.12\" stroke=\"" + kCubeColour + "\" stroke-width=\"2\"");
+           std::string("class=\"cube\" fill=\"none\" stroke=\"") + kCubeColour + "\" stroke-width=\"3\"");
   const double x = f.px(ca), y = f.py(cb);
   svg.open_group(std::string("class=\"cube-center\" stroke=\"") + kCubeColour + "\" stroke-width=\"2\"");
   svg.line(x - 6, y, x + 6, y);
@@ -249,19 +259,37 @@ void draw_square(Svg& svg, const Frame& f, const CubeFigure& c, int a, int b, bo
   svg.close_group();
 }
 
-std::vector<LegendEntry> legend_entries(bool has_cube, bool has_reference, bool spatial) {
+// The binding point (a witness proven outside W) at (a, b): a diamond
+// drawn last, so it stays visible on the cube's corner or edge.
+void draw_binding(Svg& svg, const Frame& f, const Point& w, int a, int b) {
+  svg.polygon(diamond_points(f.px(w[static_cast<std::size_t>(a)]), f.py(w[static_cast<std::size_t>(b)]), 6.5),
+              std::string("class=\"binding\" fill=\"") + kBindingColour + "\" stroke=\"#000\" stroke-width=\"1\"");
+}
+
+std::vector<LegendEntry> legend_entries(const std::optional<CubeFigure>& cube, bool has_reference,
+                                        bool spatial) {
   using S = LegendEntry::Symbol;
   std::vector<LegendEntry> out{
       {S::Fill, kInnerColour, "inner: proven dextrous"},
       {S::Fill, kBoundaryColour, "boundary: undecided, \u2264 \u03b5"},
       {S::Fill, kOuterColour, "outer: proven not dextrous"},
-      {S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L"},
+      {S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L", kCylinderDash, 1.2},
   };
-  if (has_cube) out.push_back({S::Line, kCubeColour, spatial ? "certified cube" : "certified square"});
+  if (cube) {
+    out.push_back({S::Outline, kCubeColour, spatial ? "certified cube" : "certified square", "", 3});
+    out.push_back({S::Cross, kCubeColour, "its centre"});
+    // The constraint it violates is in the subtitle, too long for here.
+    if (cube->binding) out.push_back({S::Diamond, kBindingColour, "binding point (proven outside W)"});
+  }
   if (has_reference) {
-    out.push_back({S::DashedLine, kReferenceColour, spatial ? "paper's cube" : "paper's square"});
+    out.push_back({S::Outline, kReferenceColour, spatial ? "paper's cube" : "paper's square", kReferenceDash, 1.5});
   }
   return out;
+}
+
+// "x [mm]", or "x (normalized)" for lengths in units of the leg.
+std::string axis_label(const char* name, const std::string& unit) {
+  return std::string(name) + (unit.empty() ? " (normalized)" : " [" + unit + "]");
 }
 
 // The data rectangle a panel shows: the hull of the boxes (and squares),
@@ -316,11 +344,27 @@ double top_along(const PaveResult& p, int n) {
 
 const char* axis_name(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
 
-void draw_titles(Svg& svg, const FigureInfo& info, double x) {
+// The subtitle's lines (split at '\n') under the title; returns the
+// baseline of the last line.
+double draw_titles(Svg& svg, const FigureInfo& info, double x) {
   svg.text(x, 26, info.title, R"(class="title" font-family="sans-serif" font-size="17" font-weight="bold")");
-  if (!info.subtitle.empty()) {
-    svg.text(x, 46, info.subtitle, R"(class="subtitle" font-family="sans-serif" font-size="13" fill="#333")");
+  double y = 26;
+  std::size_t start = 0;
+  while (start < info.subtitle.size()) {
+    std::size_t end = info.subtitle.find('\n', start);
+    if (end == std::string::npos) end = info.subtitle.size();
+    y += 19;
+    svg.text(x, y, info.subtitle.substr(start, end - start),
+             R"(class="subtitle" font-family="sans-serif" font-size="13" fill="#333")");
+    start = end + 1;
   }
+  return y;
+}
+
+// Lines of the subtitle: each adds one row above the panels.
+double subtitle_rows(const FigureInfo& info) {
+  if (info.subtitle.empty()) return 0;
+  return 1.0 + static_cast<double>(std::count(info.subtitle.begin(), info.subtitle.end(), '\n'));
 }
 
 struct Panel {
@@ -341,8 +385,9 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
   svg.close_group();
   if (cube) draw_square(svg, f, *cube, p.a, p.b, false);
   if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
+  if (cube && cube->binding) draw_binding(svg, f, *cube->binding, p.a, p.b);
   svg.close_group();
-  svg.axes(f, axis_name(p.a), axis_name(p.b));
+  svg.axes(f, axis_label(axis_name(p.a), info.unit), axis_label(axis_name(p.b), info.unit));
   if (!p.heading.empty()) {
     svg.text(f.left + f.width / 2, f.top - 8, p.heading,
              R"(class="panel-title" font-family="sans-serif" font-size="13" text-anchor="middle")");
@@ -358,15 +403,25 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
   const auto [x0, x1, y0, y1] = extent(layers, squares, 0, 1);
-  const double left = 80, top = 70;
+  const double left = 80, top = 51 + 19 * subtitle_rows(info);
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
-  const auto entries = legend_entries(cube.has_value(), reference.has_value(), false);
+  const auto entries = legend_entries(cube, reference.has_value(), false);
   Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, 760.0), f.top + f.height + 60);
   draw_titles(svg, info, left - 60);
   draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
   svg.legend(legend_x, f.top, entries);
   return svg.str();
+}
+
+Point section_planes(const Point& center, const std::optional<CubeFigure>& cube) {
+  if (!cube || !cube->binding) return center;
+  Point t{};
+  const double h = cube->edge / 2;
+  for (std::size_t k = 0; k < 3; ++k) {
+    t[k] = std::clamp((*cube->binding)[k], cube->center[k] - h, cube->center[k] + h);
+  }
+  return t;
 }
 
 std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const Point& center,
@@ -375,7 +430,8 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
   // (a, b, normal): x-y at z, y-z at x, x-z at y.
   const std::array<std::array<int, 3>, 3> planes{{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
   const double size = options.plot_size * 0.6;
-  const double gap = 85, left = 80, top = 90;
+  const double gap = 85, left = 80, top = 71 + 19 * subtitle_rows(info);
+  const Point planes_at = section_planes(center, cube);
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
   std::array<Layers, 3> layers;
@@ -383,7 +439,7 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
   double x = left, height = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b, n] = planes[i];
-    const double t = center[static_cast<std::size_t>(n)];
+    const double t = planes_at[static_cast<std::size_t>(n)];
     layers[i] = project(paving, a, b, n, t, top_along(paving, n));
     const auto [x0, x1, y0, y1] = extent(layers[i], squares, a, b);
     frames[i] = equal_aspect_frame(x, top, size, size, x0, x1, y0, y1);
@@ -391,14 +447,22 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     height = std::max(height, frames[i].height);
   }
   const double legend_x = x - gap + 30;
-  const auto entries = legend_entries(cube.has_value(), reference.has_value(), true);
+  const auto entries = legend_entries(cube, reference.has_value(), true);
   Svg svg(legend_x + Svg::legend_width(entries) + 20, top + height + 60);
   draw_titles(svg, info, left - 60);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b, n] = planes[i];
-    const double t = center[static_cast<std::size_t>(n)];
+    const std::size_t N = static_cast<std::size_t>(n);
+    const double t = planes_at[N];
+    // Which face of the cube the plane is, when the binding point lies beyond it.
+    static const char* const kFaces[3][2] = {{"\u2212x", "+x"}, {"\u2212y", "+y"}, {"bottom", "top"}};
+    std::string where = cube ? " (the centre)" : "";
+    if (cube && cube->binding) {
+      where = (*cube->binding)[N] == t ? " (through the binding point)"
+                                       : std::string(", the cube's ") + kFaces[N][t > cube->center[N]] + " face";
+    }
     const std::string heading = std::string(axis_name(a)) + "\u2013" + axis_name(b) + " section at " +
-                                axis_name(n) + " = " + num(t, 4);
+                                axis_name(n) + " = " + num(t, 4) + where;
     draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading}, cube, reference,
                options, std::string("section-") + axis_name(a) + axis_name(b));
   }

@@ -61,6 +61,11 @@ Frame equal_aspect_frame(double left, double top, double max_width, double max_h
   return Frame{left, top, (xmax - xmin) * scale, (ymax - ymin) * scale, xmin, xmax, ymin, ymax};
 }
 
+std::string diamond_points(double cx, double cy, double r) {
+  return num(cx) + "," + num(cy - r) + " " + num(cx + r) + "," + num(cy) + " " + num(cx) + "," +
+         num(cy + r) + " " + num(cx - r) + "," + num(cy);
+}
+
 Svg::Svg(double width, double height) : width_(width), height_(height) {}
 
 namespace {
@@ -101,6 +106,10 @@ void Svg::ellipse(double cx, double cy, double rx, double ry, double degrees,
 void Svg::text(double x, double y, std::string_view content, std::string_view attrs) {
   body_ += "<text x=\"" + num(x) + "\" y=\"" + num(y) + "\"" + with(attrs) + ">" +
            xml_escape(content) + "</text>\n";
+}
+
+void Svg::polygon(std::string_view points, std::string_view attrs) {
+  body_ += "<polygon points=\"" + std::string(points) + "\"" + with(attrs) + "/>\n";
 }
 
 void Svg::comment(std::string_view content) {
@@ -175,15 +184,30 @@ void Svg::legend(double x, double y, const std::vector<LegendEntry>& entries) {
     const LegendEntry& e = entries[i];
     const double cy = y + 15 + row * static_cast<double>(i);
     const std::string c = xml_escape(e.colour);
+    const auto stroke = [&e, &c](double default_width, std::string_view default_dash) {
+      const std::string dash = e.dash.empty() ? std::string(default_dash) : e.dash;
+      return "stroke=\"" + c + "\" stroke-width=\"" + num(e.stroke_width > 0 ? e.stroke_width : default_width) +
+             "\"" + (dash.empty() ? std::string() : " stroke-dasharray=\"" + xml_escape(dash) + "\"");
+    };
     switch (e.symbol) {
       case LegendEntry::Symbol::Fill:
         rect(x + 8, cy - 6, 18, 12, "fill=\"" + c + "\" stroke=\"#666\" stroke-width=\"0.5\"");
         break;
       case LegendEntry::Symbol::Line:
-        line(x + 8, cy, x + 26, cy, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 8, cy, x + 26, cy, stroke(2, ""));
         break;
       case LegendEntry::Symbol::DashedLine:
-        line(x + 8, cy, x + 26, cy, "stroke=\"" + c + "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"");
+        line(x + 8, cy, x + 26, cy, stroke(1.5, "4 3"));
+        break;
+      case LegendEntry::Symbol::Outline:
+        rect(x + 9, cy - 6, 16, 12, "fill=\"none\" " + stroke(2, ""));
+        break;
+      case LegendEntry::Symbol::Diamond:
+        polygon(diamond_points(x + 17, cy, 6), "fill=\"" + c + "\" stroke=\"#000\" stroke-width=\"1\"");
+        break;
+      case LegendEntry::Symbol::Cross:
+        line(x + 11, cy, x + 23, cy, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 17, cy - 6, x + 17, cy + 6, "stroke=\"" + c + "\" stroke-width=\"2\"");
         break;
       case LegendEntry::Symbol::Marker:
         circle(x + 17, cy, 4, "fill=\"" + c + "\"");

@@ -38,11 +38,21 @@ Frame equal_aspect_frame(double left, double top, double max_width, double max_h
                          double xmin, double xmax, double ymin, double ymax);
 
 struct LegendEntry {
-  enum class Symbol { Fill, Line, DashedLine, Marker, Ring, Bar };
+  // Outline: a hollow square (a cube's section); Diamond: a filled diamond
+  // with a black edge (a point); Cross: a plus sign (a centre).
+  enum class Symbol { Fill, Line, DashedLine, Marker, Ring, Bar, Outline, Diamond, Cross };
   Symbol symbol = Symbol::Fill;
   std::string colour;
   std::string label;
+  // For Line, DashedLine and Outline: the stroke-dasharray and width the
+  // figure draws with, so the sample matches the drawing (empty, 0: the
+  // defaults).
+  std::string dash{};
+  double stroke_width = 0.0;
 };
+
+// A diamond of half-diagonal r centred at (cx, cy), as a polygon's points.
+std::string diamond_points(double cx, double cy, double r);
 
 class Svg {
  public:
@@ -59,6 +69,8 @@ class Svg {
   void ellipse(double cx, double cy, double rx, double ry, double degrees,
                std::string_view attrs = {});
   void text(double x, double y, std::string_view content, std::string_view attrs = {});
+  // `points` as diamond_points() writes them: "x,y x,y ...".
+  void polygon(std::string_view points, std::string_view attrs = {});
   void comment(std::string_view content);
   // <g attrs> ... </g>
   void open_group(std::string_view attrs);

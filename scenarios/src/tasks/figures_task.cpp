@@ -30,7 +30,7 @@ std::optional<CubeFigure> reference_cube(const Scenario& s) {
 
 std::optional<CubeFigure> cube_figure(const LargestCubeResult& r) {
   if (!(r.edge > 0) || std::isnan(r.center[0])) return std::nullopt;
-  return CubeFigure{r.center, r.edge, r.edge_upper};
+  return CubeFigure{r.center, r.edge, r.edge_upper, r.binding_point, {}};
 }
 
 namespace {
@@ -42,6 +42,24 @@ std::string up4(double x) { return fmt::format("{:.4f}", std::ceil(x * 1e4) / 1e
 std::string coord4(double x) {
   const std::string s = fmt::format("{:.4f}", x);
   return s == "-0.0000" ? "0.0000" : s;
+}
+
+// The subtitle's second line: the point that limits the cube, what it
+// violates and, for the sections, where they cut.
+std::string binding_line(const CubeFigure& cube, int dimension) {
+  const Point& w = *cube.binding;
+  std::string line = "limited by the binding point (" + coord4(w[0]) + ", " + coord4(w[1]) +
+                     (dimension == 2 ? ")" : ", " + coord4(w[2]) + ")") + ", proven outside W";
+  if (!cube.binding_constraint.empty()) line += ": " + cube.binding_constraint;
+  if (dimension == 3) {
+    // How far the point lies beyond the cube's faces the sections are moved
+    // to (0 when it lies within the cube's span on every axis).
+    double beyond = 0.0;
+    for (std::size_t k = 0; k < 3; ++k) beyond = std::max(beyond, std::abs(w[k] - cube.center[k]) - cube.edge / 2);
+    line += "; sections through it";
+    if (beyond > 0) line += fmt::format(", moved onto the cube's faces ({:.2g} beyond them)", beyond);
+  }
+  return line;
 }
 
 PaveResult figure_paving(const TaskContext& ctx) {
@@ -102,7 +120,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
+  if (cube && cube->binding) sub += "\n" + binding_line(*cube, s.dimension);
   info.subtitle = sub;
+  info.unit = length_unit(s).empty() ? std::string() : length_unit(s).substr(1);
   const std::optional<CubeFigure> reference = reference_cube(s);
 
   if (ctx.figures->wants(FigureFormat::Svg)) {

@@ -116,6 +116,13 @@ Binding classify_binding(const Scenario& s, const Point& w) {
   return b;
 }
 
+// The cube to draw, with what its binding point violates.
+std::optional<figures::CubeFigure> cube_to_draw(const Scenario& s, const LargestCubeResult& r) {
+  std::optional<figures::CubeFigure> c = cube_figure(r);
+  if (c && r.binding_point) c->binding_constraint = classify_binding(s, *r.binding_point).text;
+  return c;
+}
+
 nlohmann::json cube_json(const Scenario& s, const LargestCubeResult& r, LocalSolver local) {
   const int dim = r.dimension;
   nlohmann::json out;
@@ -426,7 +433,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   out["tolerance_cost_upper"] = robust_found ? nlohmann::json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
   add_reference(out, s, r.edge, rr.edge_upper);
   if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
-  draw_figures(ctx, nullptr, cube_figure(r));
+  draw_figures(ctx, nullptr, cube_to_draw(s, r));
   return out;
 }
 
@@ -470,7 +477,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
       fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
     }
   }
-  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_figure(r))) {
+  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_to_draw(s, r))) {
     // The figure's own paving: a limit that stopped it is exit status 3.
     out["figure_paving"] = {{"termination", to_string(*t)}, {"epsilon", ctx.flags.figure_accuracy}};
   }
