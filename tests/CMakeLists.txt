@@ -41,6 +41,7 @@ add_subdirectory(scenarios)
 add_executable(figures_tests
   main.cpp
   scenarios/figures_test.cpp
+  scenarios/figure_layout_test.cpp
 )
 target_link_libraries(figures_tests PRIVATE dexcube::scenarios Catch2::Catch2 dexcube_warnings)
 target_include_directories(figures_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)

@@ -20,6 +20,7 @@
 #include "dexcube/pave.hpp"
 #include "figures/figures.hpp"
 #include "figures/svg.hpp"
+#include "svg_reader.hpp"
 
 namespace fig = dexcube::scenarios::figures;
 using dexcube::Box;
@@ -28,143 +29,7 @@ using dexcube::PaveResult;
 
 namespace {
 
-// ---- a tiny XML reader: enough to prove well-formedness and to find elements ----
-
-struct Element {
-  std::string name;
-  std::map<std::string, std::string> attrs;
-  std::vector<std::string> ancestors_class;  // the class of every enclosing element, outermost first
-  std::string text;                          // character data directly inside
-};
-
-bool name_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.';
-}
-
-// Throws std::runtime_error at the first violation: unbalanced or crossed
-// tags, unquoted or repeated attributes, a raw '<' or '&' in text, more
-// than one root, text outside the root.
-std::vector<Element> parse_xml(const std::string& s) {
-  std::vector<Element> out;
-  std::vector<std::size_t> open;  // indices into out
-  std::size_t i = 0, roots = 0;
-  const auto fail = [&](const std::string& what) {
-    throw std::runtime_error("XML at offset " + std::to_string(i) + ": " + what);
-  };
-  const auto check_text = [&](const std::string& t) {
-    for (std::size_t k = 0; k < t.size(); ++k) {
-      if (t[k] == '<') fail("raw < in text");
-      if (t[k] == '&') {
-        const auto semi = t.find(';', k);
-        if (semi == std::string::npos) fail("unterminated entity");
-        const std::string e = t.substr(k + 1, semi - k - 1);
-        if (e != "amp" && e != "lt" && e != "gt" && e != "quot" && e != "apos" && e.rfind('#', 0) != 0) {
-          fail("unknown entity &" + e + ";");
-        }
-      }
-    }
-  };
-  while (i < s.size()) {
-    if (s[i] != '<') {
-      const auto next = s.find('<', i);
-      const std::string t = s.substr(i, next == std::string::npos ? std::string::npos : next - i);
-      check_text(t);
-      if (open.empty() && t.find_first_not_of(" \n\r\t") != std::string::npos) fail("text outside the root");
-      if (!open.empty()) out[open.back()].text += t;
-      i = next == std::string::npos ? s.size() : next;
-      continue;
-    }
-    if (s.compare(i, 4, "<!--") == 0) {
-      const auto end = s.find("-->", i + 4);
-      if (end == std::string::npos) fail("unterminated comment");
-      if (s.substr(i + 4, end - i - 4).find("--") != std::string::npos) fail("-- inside a comment");
-      i = end + 3;
-      continue;
-    }
-    if (s.compare(i, 2, "<?") == 0) {
-      if (i != 0) fail("processing instruction not at the start");
-      const auto end = s.find("?>", i);
-      if (end == std::string::npos) fail("unterminated declaration");
-      i = end + 2;
-      continue;
-    }
-    if (s.compare(i, 2, "</") == 0) {
-      std::size_t k = i + 2;
-      while (k < s.size() && name_char(s[k])) ++k;
-      const std::string name = s.substr(i + 2, k - i - 2);
-      if (k >= s.size() || s[k] != '>') fail("bad end tag");
-      if (open.empty() || out[open.back()].name != name) fail("end tag </" + name + "> does not match");
-      open.pop_back();
-      i = k + 1;
-      continue;
-    }
-    std::size_t k = i + 1;
-    while (k < s.size() && name_char(s[k])) ++k;
-    Element e;
-    e.name = s.substr(i + 1, k - i - 1);
-    if (e.name.empty()) fail("empty tag name");
-    for (std::size_t p : open) {
-      const auto c = out[p].attrs.find("class");
-      e.ancestors_class.push_back(c == out[p].attrs.end() ? "" : c->second);
-    }
-    bool self_closing = false;
-    while (true) {
-      while (k < s.size() && std::isspace(static_cast<unsigned char>(s[k]))) ++k;
-      if (k >= s.size()) fail("unterminated tag");
-      if (s[k] == '>') {
-        ++k;
-        break;
-      }
-      if (s.compare(k, 2, "/>") == 0) {
-        self_closing = true;
-        k += 2;
-        break;
-      }
-      const std::size_t a = k;
-      while (k < s.size() && name_char(s[k])) ++k;
-      const std::string attr = s.substr(a, k - a);
-      if (attr.empty() || k >= s.size() || s[k] != '=') fail("bad attribute in <" + e.name + ">");
-      ++k;
-      if (k >= s.size() || (s[k] != '"' && s[k] != '\'')) fail("unquoted attribute " + attr);
-      const char q = s[k];
-      const auto end = s.find(q, k + 1);
-      if (end == std::string::npos) fail("unterminated attribute");
-      const std::string value = s.substr(k + 1, end - k - 1);
-      check_text(value);
-      if (!e.attrs.emplace(attr, value).second) fail("repeated attribute " + attr);
-      k = end + 1;
-    }
-    if (open.empty()) {
-      if (++roots > 1) fail("more than one root element");
-    }
-    out.push_back(std::move(e));
-    if (!self_closing) open.push_back(out.size() - 1);
-    i = k;
-  }
-  if (!open.empty()) throw std::runtime_error("XML: <" + out[open.back()].name + "> is never closed");
-  if (roots != 1) throw std::runtime_error("XML: no root element");
-  return out;
-}
-
-bool inside_class(const Element& e, const std::string& cls) {
-  return std::find(e.ancestors_class.begin(), e.ancestors_class.end(), cls) != e.ancestors_class.end();
-}
-
-std::size_t count(const std::vector<Element>& xs, const std::string& name, const std::string& cls) {
-  return static_cast<std::size_t>(std::count_if(xs.begin(), xs.end(), [&](const Element& e) {
-    return e.name == name && inside_class(e, cls);
-  }));
-}
-
-const Element* find_class(const std::vector<Element>& xs, const std::string& cls) {
-  for (const Element& e : xs) {
-    const auto c = e.attrs.find("class");
-    if (c != e.attrs.end() && c->second == cls) return &e;
-  }
-  return nullptr;
-}
-
-double attr(const Element& e, const std::string& name) { return std::stod(e.attrs.at(name)); }
+using namespace svg_reader;
 
 Box box2(double x0, double x1, double y0, double y1) {
   return {Interval(x0, x1), Interval(y0, y1), Interval(0.0)};
@@ -296,7 +161,8 @@ TEST_CASE("planar paving SVG: one rect per box, cylinders, legend, square", "[fi
     CHECK(count(xs, "rect", "outer") == 1);
     // The UraneSX's three cylinders are normal to the x-y plane: circles.
     CHECK(count(xs, "circle", "cylinders") == 3);
-    CHECK(count(xs, "text", "legend") == 6);
+    // Inner, boundary, outer, cylinders, the square, its centre, the paper's.
+    CHECK(count(xs, "text", "legend") == 7);
     REQUIRE(find_class(xs, "title") != nullptr);
     CHECK(find_class(xs, "title")->text == "uranesx &amp; &lt;test&gt;");
 
@@ -395,16 +261,27 @@ TEST_CASE("sections SVG: three panels, half-open selection, traces", "[figures]"
   CHECK(headings == 3);
 }
 
-TEST_CASE("sweep SVG: a bar and a dot per point, rings for the paper", "[figures]") {
+TEST_CASE("sweep SVG: a dot per point, rings for the paper, the bracket widths as bars", "[figures]") {
   const std::vector<fig::SweepPointFigure> pts{{0.0, 0.51, 0.511, 0.510}, {0.05, 0.47, 0.4712, 0.470},
                                                {0.1, 0.42, 0.421, std::nullopt}};
   const auto xs = parse_xml(fig::sweep_svg(pts, "uranesx sweep", "lambda"));
-  CHECK(count(xs, "line", "brackets") == 3 * 3);  // a bar and two caps per point
   CHECK(count(xs, "text", "bracket-labels") == 3);
   CHECK(count(xs, "circle", "edges") == 3);
   CHECK(count(xs, "circle", "paper") == 2);
+  // The widths 0.001, 0.0012, 0.001 as bars from one baseline, in proportion.
+  std::vector<const Element*> bars;
+  for (const Element& e : xs) {
+    if (e.name == "rect" && inside_class(e, "gaps")) bars.push_back(&e);
+  }
+  REQUIRE(bars.size() == 3);
+  CHECK(attr(*bars[1], "height") / attr(*bars[0], "height") == Approx(1.2).margin(0.01));
+  CHECK(attr(*bars[0], "y") + attr(*bars[0], "height") == Approx(attr(*bars[1], "y") + attr(*bars[1], "height")));
+  // Two legends: the dot and the ring above, the bar below, each drawn as
+  // the figure draws it (a filled dot, a ring, a filled rectangle).
   CHECK(count(xs, "text", "legend") == 3);
-  CHECK(count(xs, "line", "legend") == 3);  // the bracket's symbol as drawn: a bar and two caps
+  CHECK(count(xs, "circle", "legend") == 2);
+  CHECK(count(xs, "rect", "legend") == 2 + 1);  // two backgrounds and the bar's sample
+  CHECK(count(xs, "line", "legend") == 0);      // no error-bar symbol: none is drawn
 }
 
 TEST_CASE("VTK: one hexahedron per inner and boundary box plus the cube, shared corners once",

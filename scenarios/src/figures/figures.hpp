@@ -96,8 +96,11 @@ struct SweepPointFigure {
   std::optional<double> paper{};    // the paper's edge at this point
 };
 
+// Two panels over the swept value: the certified edges (dots, each labelled
+// with its bracket) against the paper's (rings), and below it the proven
+// bracket width edge_upper - edge (bars), each with its own y axis.
 std::string sweep_svg(const std::vector<SweepPointFigure>& points, const std::string& title,
-                      const std::string& xlabel);
+                      const std::string& xlabel, const std::string& ylabel = "edge");
 
 // VTK legacy ASCII unstructured grid: every inner and boundary box as a
 // hexahedron (shared corners written once), then the cube, with the cell

@@ -1,7 +1,6 @@
 #include "layout.hpp"
 
 #include <algorithm>
-#include <array>
 #include <limits>
 
 namespace dexcube::scenarios::figures {
@@ -45,14 +44,23 @@ std::vector<PlacedLabel> place_labels(const std::vector<std::pair<double, double
     // Baseline starts: right (centred vertically), above right, below right,
     // left, above left, below left, above, below.
     const double mid_y = py + (up - down) / 2;
-    const std::array<std::pair<double, double>, 8> tries{{{px + gap, mid_y},
-                                                          {px + gap / 2, py - gap},
-                                                          {px + gap / 2, py + gap + up},
-                                                          {px - gap - w, mid_y},
-                                                          {px - gap / 2 - w, py - gap},
-                                                          {px - gap / 2 - w, py + gap + up},
-                                                          {px - w / 2, py - gap - 2},
-                                                          {px - w / 2, py + gap + up + 2}}};
+    std::vector<std::pair<double, double>> tries{{px + gap, mid_y},
+                                                 {px + gap / 2, py - gap},
+                                                 {px + gap / 2, py + gap + up},
+                                                 {px - gap - w, mid_y},
+                                                 {px - gap / 2 - w, py - gap},
+                                                 {px - gap / 2 - w, py + gap + up},
+                                                 {px - w / 2, py - gap - 2},
+                                                 {px - w / 2, py + gap + up + 2}};
+    // Then the same sides a line or more farther out, for crowded points.
+    const double line = up + down + 2;
+    for (int k = 1; k <= 4; ++k) {
+      for (double sign : {-1.0, 1.0}) {
+        tries.push_back({px + gap, mid_y + sign * k * line});
+        tries.push_back({px - gap - w, mid_y + sign * k * line});
+        tries.push_back({px - w / 2, (sign < 0 ? py - gap - 2 : py + gap + up + 2) + sign * k * line});
+      }
+    }
     double best_cost = std::numeric_limits<double>::infinity();
     PlacedLabel best;
     for (const auto& [x, y] : tries) {

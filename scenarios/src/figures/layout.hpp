@@ -40,7 +40,8 @@ struct PlacedLabel {
 
 // Places each labels[i] beside points[i] (pixel centres), trying eight
 // positions around the point in turn (right, above right, below right,
-// left, ...) and taking the first whose box stays inside `bounds` and
+// left, ...), then the same sides up to four lines farther out, and taking
+// the first whose box stays inside `bounds` and
 // overlaps neither an obstacle (markers, other series) nor a label placed
 // before it. When no position is free it takes the one overlapping least,
 // so a crowded plot still gets every label.

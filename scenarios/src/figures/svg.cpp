@@ -1,5 +1,7 @@
 #include "svg.hpp"
 
+#include "layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -151,17 +153,30 @@ void Svg::axes(const Frame& f, std::string_view xlabel, std::string_view ylabel)
     if (t.size() < 2) return 2;
     return std::clamp(static_cast<int>(std::ceil(-std::log10(t[1] - t[0]) + 1e-9)), 0, 6);
   };
+  // Every label of an axis with the same number of decimals ("0.0005",
+  // "0.0010", not "0.001"), as a reader compares them.
   const int dx = decimals(xt), dy = decimals(yt);
+  const auto fixed = [](double v, int d) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", d, std::abs(v) < 1e-12 ? 0.0 : v);
+    return std::string(buf);
+  };
   for (double x : xt) {
-    text(f.px(x), f.top + f.height + tick + 12, num(x, dx), R"(text-anchor="middle")");
+    text(f.px(x), f.top + f.height + tick + 12, fixed(x, dx), R"(text-anchor="middle")");
   }
+  double widest = 0.0;
   for (double y : yt) {
-    text(f.left - tick - 3, f.py(y) + 4, num(y, dy), R"(text-anchor="end")");
+    const std::string label = fixed(y, dy);
+    const PixelBox b = text_box(f.left - tick - 3, f.py(y) + 4, label, 11, Anchor::End);
+    widest = std::max(widest, b.x1 - b.x0);
+    text(f.left - tick - 3, f.py(y) + 4, label, R"(text-anchor="end")");
   }
   close_group();
   open_group(R"(class="axis-labels" font-family="sans-serif" font-size="13" fill="#222")");
   text(f.left + f.width / 2, f.top + f.height + 38, xlabel, R"(text-anchor="middle")");
-  const double lx = f.left - 48, ly = f.top + f.height / 2;
+  // The y label turned upright, its descent (0.25 em) clear of the widest
+  // tick label.
+  const double lx = f.left - tick - 3 - widest - 6 - 0.25 * 13, ly = f.top + f.height / 2;
   text(lx, ly, ylabel,
        "text-anchor=\"middle\" transform=\"rotate(-90 " + num(lx) + " " + num(ly) + ")\"");
   close_group();

@@ -120,7 +120,7 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
-  if (cube && cube->binding) sub += "\n" + binding_line(*cube, s.dimension);
+  if (cube && cube->binding) sub.append("\n").append(binding_line(*cube, s.dimension));
   info.subtitle = sub;
   info.unit = length_unit(s).empty() ? std::string() : length_unit(s).substr(1);
   const std::optional<CubeFigure> reference = reference_cube(s);
@@ -152,7 +152,10 @@ void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepP
   const std::string title = s.model->name() + ": largest dextrous " +
                             (s.dimension == 2 ? "square" : "cube") + ", \u03c8 \u2208 [" +
                             s.criteria.psi_min.literal + ", " + s.criteria.psi_max.literal + "]";
-  ctx.figures->set(FigureFormat::Svg, figures::sweep_svg(points, title, xlabel));
+  const std::string unit = length_unit(s);
+  const std::string ylabel = std::string(s.dimension == 2 ? "square" : "cube") + " edge" +
+                             (unit.empty() ? " (normalized)" : " [" + unit.substr(1) + "]");
+  ctx.figures->set(FigureFormat::Svg, figures::sweep_svg(points, title, xlabel, ylabel));
 }
 
 }  // namespace dexcube::scenarios
