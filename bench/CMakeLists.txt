@@ -6,7 +6,9 @@ target_link_libraries(pave_bench PRIVATE dexcube::solver dexcube::models)
 
 # Certifier versus sampling (docs/certifier_vs_sampling.md); writes into docs/.
 add_executable(certifier_vs_sampling certifier_vs_sampling.cpp)
-target_link_libraries(certifier_vs_sampling PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+# The figure is drawn by the figure library's log-log panels (scenarios/src/figures/log_plot.hpp).
+target_link_libraries(certifier_vs_sampling PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
+target_include_directories(certifier_vs_sampling PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(certifier_vs_sampling PRIVATE DEXCUBE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 # Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).

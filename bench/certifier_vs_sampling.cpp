@@ -1,6 +1,6 @@
 // Certifier versus sampling (issue 4, docs/certifier_vs_sampling.md).
 //
-//   build/bench/certifier_vs_sampling [--runs N] [--quick] [--threads T] [--out DIR]
+//   build/bench/certifier_vs_sampling [--runs N] [--quick] [--threads T] [--out DIR] [--replot CSV]
 //
 // The largest dextrous cube by sampling (a grid or Sobol points checked in
 // double precision, sampling.hpp) against the certified largest_cube(), on
@@ -8,8 +8,10 @@
 // UraneSX sweep (Table 1). For every sampling result the certifier judges
 // the reported cube: certify_inside() on it, and the certified largest
 // cube about the same centre, which says by how much it is too big.
-// Writes DIR/certifier_vs_sampling.md and DIR/figures/certifier_vs_sampling.svg
-// (DIR defaults to the source tree's docs/) and prints the markdown.
+// Writes DIR/certifier_vs_sampling.md, DIR/figures/certifier_vs_sampling.svg
+// and the plotted points as DIR/figures/certifier_vs_sampling.csv (DIR
+// defaults to the source tree's docs/) and prints the markdown. --replot CSV
+// only redraws the SVG from such a CSV.
 // Times are medians of N runs (default 5; --quick: 1 run, fewer samples).
 #include <sys/utsname.h>
 
@@ -34,6 +36,7 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/verify.hpp"
+#include "figures/log_plot.hpp"
 #include "median.hpp"
 
 #ifndef DEXCUBE_DOCS_DIR
@@ -41,6 +44,7 @@
 #endif
 
 using namespace dexcube;
+namespace figures = dexcube::scenarios::figures;
 
 namespace {
 
@@ -125,130 +129,106 @@ std::pair<double, double> proven_edge_at(const Case& c, const Point& centre, dou
   return {2.0 * lo, 2.0 * b};
 }
 
-// ---- SVG: edge error against time, log-log ------------------------------------
-
-struct Series {
-  std::string name;
-  std::string colour;
-  std::string marker;  // "circle", "square", "triangle"
-  double label_dy = -6;  // labels above (-) or below (+) the points
-  std::vector<std::pair<double, double>> pts;   // (seconds, error)
-  std::vector<std::string> labels;              // beside each point
+// ---- the figure: drawn from plotted records, which are also written as CSV ----
+//
+// One record per plotted point; --replot reads them back, so the figure can
+// be redrawn without running the benchmark again.
+struct PlotRecord {
+  std::string panel;   // the case, e.g. "Orthoglide, psi in [0.5, 2]"
+  std::string series;  // "sampling, grid", "sampling, Sobol" or "certified"
+  double seconds = 0.0;
+  double y = 0.0;      // sampling: |edge - H|; certified: edge_upper - edge
+  std::string label;   // samples, or the accuracy asked for
 };
 
-void marker(std::ostringstream& s, const std::string& kind, double x, double y,
-            const std::string& colour) {
-  if (kind == "circle") {
-    s << fmt("<circle cx='%.1f' cy='%.1f' r='4' fill='%s'/>\n", x, y, colour.c_str());
-  } else if (kind == "square") {
-    s << fmt("<rect x='%.1f' y='%.1f' width='8' height='8' fill='%s'/>\n", x - 4, y - 4,
-             colour.c_str());
-  } else {
-    s << fmt("<polygon points='%.1f,%.1f %.1f,%.1f %.1f,%.1f' fill='%s'/>\n", x, y - 5, x - 5,
-             y + 4, x + 5, y + 4, colour.c_str());
-  }
-}
-
-// 1000 -> "1e3", 10648 -> "1.1e4".
-std::string short_count(std::size_t n) {
-  std::string t = fmt("%.2g", static_cast<double>(n));
-  for (const char* junk : {"+0", "+"}) {
-    if (const auto p = t.find(junk); p != std::string::npos) t.erase(p, std::strlen(junk));
-  }
+// 10648 -> "10,648".
+std::string grouped(std::size_t n) {
+  std::string t = std::to_string(n);
+  for (int i = static_cast<int>(t.size()) - 3; i > 0; i -= 3) t.insert(static_cast<std::size_t>(i), ",");
   return t;
 }
 
-std::string decade_label(int e) {
-  if (e == 0) return "1";
-  if (e == 1) return "10";
-  if (e == -1) return "0.1";
-  return fmt("1e%d", e);
+std::string csv_text(const std::vector<PlotRecord>& records, const std::vector<std::string>& notes) {
+  std::string out;
+  for (const std::string& n : notes) out += "# " + n + "\n";
+  out += "panel,series,seconds,y,label\n";
+  for (const PlotRecord& r : records) {
+    out += "\"" + r.panel + "\",\"" + r.series + "\"," + fmt("%.9g", r.seconds) + "," + fmt("%.9g", r.y) + ",\"" +
+           r.label + "\"\n";
+  }
+  return out;
 }
 
-void panel(std::ostringstream& s, double x0, double y0, double w, double h,
-           const std::string& title, const std::vector<Series>& series) {
-  double tmin = 1e300, tmax = -1e300, emin = 1e300, emax = -1e300;
-  for (const Series& se : series) {
-    for (auto [t, e] : se.pts) {
-      tmin = std::min(tmin, t);
-      tmax = std::max(tmax, t);
-      emin = std::min(emin, e);
-      emax = std::max(emax, e);
+// The CSV csv_text() writes: comment lines are notes; fields in quotes may hold commas.
+bool read_csv(const std::string& path, std::vector<PlotRecord>& records, std::vector<std::string>& notes) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line;
+  bool header = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("# ", 0) == 0) {
+      notes.push_back(line.substr(2));
+      continue;
     }
-  }
-  const int tx0 = static_cast<int>(std::floor(std::log10(tmin)));
-  const int tx1 = static_cast<int>(std::ceil(std::log10(tmax)));
-  const int ey0 = static_cast<int>(std::floor(std::log10(emin)));
-  const int ey1 = std::max(static_cast<int>(std::ceil(std::log10(emax))), ey0 + 1);
-  auto X = [&](double t) { return x0 + w * (std::log10(t) - tx0) / (tx1 - tx0); };
-  auto Y = [&](double e) { return y0 + h - h * (std::log10(e) - ey0) / (ey1 - ey0); };
-
-  s << fmt("<text x='%.1f' y='%.1f' text-anchor='middle' font-size='14' font-weight='bold'>%s</text>\n",
-           x0 + w / 2, y0 - 12, title.c_str());
-  s << fmt("<rect x='%.1f' y='%.1f' width='%.1f' height='%.1f' fill='none' stroke='#333'/>\n", x0,
-           y0, w, h);
-  for (int e = tx0; e <= tx1; ++e) {
-    const double x = X(std::pow(10.0, e));
-    s << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#ddd'/>\n", x, y0, x, y0 + h);
-    s << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#333'/>\n", x, y0 + h, x,
-             y0 + h + 5);
-    s << fmt("<text x='%.1f' y='%.1f' text-anchor='middle' font-size='11'>%s</text>\n", x,
-             y0 + h + 18, decade_label(e).c_str());
-  }
-  for (int e = ey0; e <= ey1; ++e) {
-    const double y = Y(std::pow(10.0, e));
-    s << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#ddd'/>\n", x0, y, x0 + w, y);
-    s << fmt("<line x1='%.1f' y1='%.1f' x2='%.1f' y2='%.1f' stroke='#333'/>\n", x0 - 5, y, x0, y);
-    s << fmt("<text x='%.1f' y='%.1f' text-anchor='end' font-size='11'>%s</text>\n", x0 - 8, y + 4,
-             decade_label(e).c_str());
-  }
-  s << fmt("<text x='%.1f' y='%.1f' text-anchor='middle' font-size='12'>wall time (s)</text>\n",
-           x0 + w / 2, y0 + h + 36);
-  s << fmt("<text x='%.1f' y='%.1f' text-anchor='middle' font-size='12' "
-           "transform='rotate(-90 %.1f %.1f)'>edge error</text>\n",
-           x0 - 44, y0 + h / 2, x0 - 44, y0 + h / 2);
-  for (const Series& se : series) {
-    std::string path;
-    for (auto [t, e] : se.pts) path += fmt("%.1f,%.1f ", X(t), Y(e));
-    s << "<polyline fill='none' stroke='" << se.colour << "' stroke-width='1.5' points='" << path
-      << "'/>\n";
-    for (std::size_t i = 0; i < se.pts.size(); ++i) {
-      const double x = X(se.pts[i].first), y = Y(se.pts[i].second);
-      marker(s, se.marker, x, y, se.colour);
-      if (i < se.labels.size()) {
-        s << fmt("<text x='%.1f' y='%.1f' font-size='10' fill='%s'>%s</text>\n", x + 6,
-                 y + se.label_dy, se.colour.c_str(), se.labels[i].c_str());
+    if (!header) {
+      header = true;
+      continue;
+    }
+    std::vector<std::string> f;
+    std::string cur;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') {
+        quoted = !quoted;
+      } else if (c == ',' && !quoted) {
+        f.push_back(cur);
+        cur.clear();
+      } else {
+        cur += c;
       }
     }
+    f.push_back(cur);
+    if (f.size() != 5) return false;
+    records.push_back({f[0], f[1], std::stod(f[2]), std::stod(f[3]), f[4]});
   }
+  return header;
 }
 
-std::string svg_figure(const std::vector<std::pair<std::string, std::vector<Series>>>& panels) {
-  const double pw = 380, ph = 300, left = 70, top = 50, gap = 90;
-  const double width = left + panels.size() * (pw + gap);
-  const double height = top + ph + 130;
-  std::ostringstream s;
-  s << fmt("<svg xmlns='http://www.w3.org/2000/svg' width='%.0f' height='%.0f' "
-           "font-family='sans-serif'>\n",
-           width, height);
-  s << fmt("<rect width='%.0f' height='%.0f' fill='white'/>\n", width, height);
-  for (std::size_t i = 0; i < panels.size(); ++i) {
-    panel(s, left + i * (pw + gap), top, pw, ph, panels[i].first, panels[i].second);
+std::string figure_svg(const std::vector<PlotRecord>& records, const std::vector<std::string>& notes) {
+  using figures::LogPanel;
+  using figures::LogSeries;
+  figures::LogFigure fig;
+  fig.title = "Certifier versus sampling: the largest dextrous cube";
+  std::vector<std::string> order;
+  for (const PlotRecord& r : records) {
+    if (std::find(order.begin(), order.end(), r.panel) == order.end()) order.push_back(r.panel);
   }
-  // One legend for both panels.
-  const double ly = top + ph + 62;
-  double lx = left;
-  for (const Series& se : panels.front().second) {
-    marker(s, se.marker, lx, ly - 4, se.colour);
-    s << fmt("<text x='%.1f' y='%.1f' font-size='12'>%s</text>\n", lx + 10, ly, se.name.c_str());
-    lx += 12 + 7.0 * se.name.size();
+  for (const std::string& name : order) {
+    std::string title = name;
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+             {"&lambda;", "\u03bb"}, {"psi in", "\u03c8 \u2208"}}) {
+      if (const auto p = title.find(from); p != std::string::npos) title.replace(p, from.size(), to);
+    }
+    LogPanel sampling{title + ": sampling", "wall time [s]", "sampling error |edge \u2212 H|",
+                      {{"sampling, grid", "#d55e00", LogSeries::Marker::Circle, "", {}},
+                       {"sampling, Sobol", "#009e73", LogSeries::Marker::Square, "5 3", {}}}};
+    LogPanel certified{title + ": certified", "wall time [s]", "bracket width edge_upper \u2212 edge",
+                       {{"certified: proven bracket", "#0072b2", LogSeries::Marker::Triangle, "", {}}}};
+    for (const PlotRecord& r : records) {
+      if (r.panel != name) continue;
+      LogSeries& s = r.series == "certified" ? certified.series[0]
+                     : r.series == "sampling, grid" ? sampling.series[0]
+                                                     : sampling.series[1];
+      s.points.push_back({r.seconds, r.y, r.label});
+    }
+    fig.rows.push_back({sampling, certified});
   }
-  s << fmt("<text x='%.1f' y='%.1f' font-size='11' fill='#555'>Sampling: |edge - H| against a "
-           "certified H to 1e-5 (its user cannot know it), labels = samples. Certified: the "
-           "proven bracket width edge_upper - edge, labels = accuracy.</text>\n",
-           left, ly + 24);
-  s << "</svg>\n";
-  return s.str();
+  fig.notes = {
+      "Left: |edge \u2212 H| of the cube sampling reports, H the certified edge to 10\u207b\u2075 (its user cannot know it); labels: samples.",
+      "Right: the width of the certified bracket [edge, edge_upper], both ends proven; labels: the accuracy asked for.",
+      "The panels of a row share their time axis; each has its own y axis."};
+  fig.notes.insert(fig.notes.end(), notes.begin(), notes.end());
+  return figures::log_figure_svg(fig);
 }
 
 // ---- tables -----------------------------------------------------------------------
@@ -273,6 +253,7 @@ int main(int argc, char** argv) {
   int threads = 1;
   bool quick = false;
   std::string out_dir = DEXCUBE_DOCS_DIR;
+  std::string replot;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) {
       runs = std::atoi(argv[++i]);
@@ -282,11 +263,28 @@ int main(int argc, char** argv) {
       out_dir = argv[++i];
     } else if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
+    } else if (!std::strcmp(argv[i], "--replot") && i + 1 < argc) {
+      replot = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: certifier_vs_sampling [--runs N] [--quick] [--threads T] [--out DIR]\n");
+                   "usage: certifier_vs_sampling [--runs N] [--quick] [--threads T] [--out DIR] [--replot CSV]\n");
       return 2;
     }
+  }
+  if (!replot.empty()) {
+    // Only the figure, from the points a run wrote; nothing is measured.
+    std::vector<PlotRecord> records;
+    std::vector<std::string> notes;
+    if (!read_csv(replot, records, notes)) {
+      std::fprintf(stderr, "certifier_vs_sampling: %s: not a CSV this bench wrote (panel,series,seconds,y,label)\n",
+                   replot.c_str());
+      return 2;
+    }
+    const std::filesystem::path svg = std::filesystem::path(out_dir) / "figures" / "certifier_vs_sampling.svg";
+    std::filesystem::create_directories(svg.parent_path());
+    std::ofstream(svg) << figure_svg(records, notes);
+    std::fprintf(stderr, "wrote %s from %s\n", svg.c_str(), replot.c_str());
+    return 0;
   }
   if (quick) runs = 1;
   std::string command = "certifier_vs_sampling";
@@ -495,38 +493,39 @@ int main(int argc, char** argv) {
      << summary.str();
 
   // ---- the figure: the plotted cases ----
-  std::vector<std::pair<std::string, std::vector<Series>>> panels;
+  std::vector<PlotRecord> records;
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     if (!cases[ci].plotted) continue;
     const CaseResult& res = results[ci];
     const LargestCubeResult& ref = res.sweep.back().r;  // the tightest accuracy
     const double truth = 0.5 * (ref.edge + ref.edge_upper);
-    std::vector<Series> ss{{"sampling, grid", "#d62728", "circle", -6, {}, {}},
-                           {"sampling, Sobol", "#ff7f0e", "square", 14, {}, {}},
-                           {"certified (proven bound)", "#1f77b4", "triangle", -6, {}, {}}};
+    const std::string panel = cases[ci].label + ", psi in " + cases[ci].psi_text;
     for (const SamplingRow& s : res.samples) {
       if (s.r.termination == Termination::Empty) continue;
-      Series& se = ss[s.pattern == SamplePattern::Grid ? 0 : 1];
-      se.pts.push_back({s.seconds, std::max(std::abs(s.r.edge - truth), 1e-7)});
-      se.labels.push_back(short_count(s.r.samples_evaluated));
+      records.push_back({panel, s.pattern == SamplePattern::Grid ? "sampling, grid" : "sampling, Sobol", s.seconds,
+                         std::max(std::abs(s.r.edge - truth), 1e-7), grouped(s.r.samples_evaluated)});
     }
     for (const CertifiedRow& r : res.sweep) {
-      ss[2].pts.push_back({r.seconds, std::max(r.r.edge_upper - r.r.edge, 1e-7)});
-      ss[2].labels.push_back(fmt("%g", r.accuracy));
+      records.push_back({panel, "certified", r.seconds, std::max(r.r.edge_upper - r.r.edge, 1e-7),
+                         figures::decade_label(static_cast<int>(std::lround(std::log10(r.accuracy))))});
     }
-    std::string title = cases[ci].label + ", psi in " + cases[ci].psi_text;
-    if (const auto p = title.find("&lambda;"); p != std::string::npos) title.replace(p, 8, "\u03bb");
-    panels.push_back({title, ss});
   }
-  std::string svg = svg_figure(panels);
-  md << "\n## Figure\n\n![edge error against time](figures/certifier_vs_sampling.svg)\n";
+  const std::vector<std::string> notes{
+      "Times: medians of " + std::to_string(runs) + " run(s), " + std::to_string(threads) + " thread(s); " + cpu + ", " +
+      date + "; build/bench/" + command + "."};
+  const std::string csv = csv_text(records, notes);
+  std::string svg = figure_svg(records, notes);
+  md << "\n## Figure\n\n![edge error against time](figures/certifier_vs_sampling.svg)\n\n"
+        "Its points are in [figures/certifier_vs_sampling.csv](figures/certifier_vs_sampling.csv); "
+        "`build/bench/certifier_vs_sampling --replot docs/figures/certifier_vs_sampling.csv` redraws it from them.\n";
 
   namespace fs = std::filesystem;
   fs::create_directories(fs::path(out_dir) / "figures");
   std::ofstream(fs::path(out_dir) / "certifier_vs_sampling.md") << md.str();
   std::ofstream(fs::path(out_dir) / "figures" / "certifier_vs_sampling.svg") << svg;
+  std::ofstream(fs::path(out_dir) / "figures" / "certifier_vs_sampling.csv") << csv;
   std::fputs(md.str().c_str(), stdout);
-  std::fprintf(stderr, "wrote %s/certifier_vs_sampling.md and figures/certifier_vs_sampling.svg\n",
+  std::fprintf(stderr, "wrote %s/certifier_vs_sampling.md and figures/certifier_vs_sampling.{svg,csv}\n",
                out_dir.c_str());
   return 0;
 }

@@ -15,6 +15,7 @@ add_library(dexcube_scenarios
   src/figures/paving_svg.cpp
   src/figures/sweep_svg.cpp
   src/figures/layout.cpp
+  src/figures/log_plot.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
 )

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,7 @@
 #include "dexcube/pave.hpp"
 #include "figures/figures.hpp"
 #include "figures/layout.hpp"
+#include "figures/log_plot.hpp"
 #include "svg_reader.hpp"
 
 namespace fig = dexcube::scenarios::figures;
@@ -244,6 +246,69 @@ TEST_CASE("sweep SVG: bracket labels clear of each other, of the dots and rings,
   }
   // x ticks (middle) of both panels, y ticks (end) of each panel.
   CHECK(decimals_by_axis["middle"].size() == 1);
+}
+
+TEST_CASE("log-log panels: each quantity on its own axis, ticks all 10^n, labels clear", "[figures][layout]") {
+  CHECK(fig::decade_label(-3) == "10\u207b\u00b3");
+  CHECK(fig::decade_label(0) == "10\u2070");
+  CHECK(fig::decade_label(12) == "10\u00b9\u00b2");
+  using M = fig::LogSeries::Marker;
+  // Two sampling series crossing each other with labels on every point, as
+  // the benchmark's UraneSX panel does, and a certified series beside them.
+  fig::LogPanel sampling{"sampling", "wall time [s]", "sampling error |edge \u2212 H|",
+                         {{"grid", "#d55e00", M::Circle, "", {}}, {"Sobol", "#009e73", M::Square, "5 3", {}}}};
+  fig::LogPanel certified{"certified", "wall time [s]", "bracket width edge_upper \u2212 edge",
+                          {{"certified", "#0072b2", M::Triangle, "", {}}}};
+  const std::vector<double> t{3e-4, 8e-4, 5e-3, 5e-2, 0.7};
+  const std::vector<double> grid{0.18, 9e-3, 4.6e-3, 5e-3, 1.3e-3}, sobol{0.11, 0.024, 0.015, 5e-3, 1.8e-3};
+  const std::vector<std::string> n{"100", "1,024", "10,000", "99,856", "1,000,000"};
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    sampling.series[0].points.push_back({t[i], grid[i], n[i]});
+    sampling.series[1].points.push_back({t[i] * 1.2, sobol[i], n[i]});
+  }
+  for (int e = -2; e >= -5; --e) certified.series[0].points.push_back({0.015, std::pow(10.0, e), fig::decade_label(e)});
+  const fig::LogFigure figure{"certifier versus sampling", {{sampling, certified}, {sampling, certified}}, {"a note"}};
+  const auto xs = parse_xml(fig::log_figure_svg(figure));
+  const auto problems = overlapping_texts(xs);
+  CHECK(problems.empty());
+  for (const std::string& p : problems) WARN(p);
+  // Point labels clear of every marker.
+  std::vector<PixelBox> marks;
+  for (const Element& e : xs) {
+    if (!inside_class(e, "markers")) continue;
+    if (e.name == "circle") marks.push_back({attr(e, "cx") - 4.5, attr(e, "cy") - 4.5, attr(e, "cx") + 4.5, attr(e, "cy") + 4.5});
+    if (e.name == "rect") marks.push_back({attr(e, "x"), attr(e, "y"), attr(e, "x") + attr(e, "width"), attr(e, "y") + attr(e, "height")});
+  }
+  CHECK(marks.size() == 2 * 10);
+  std::size_t labels = 0;
+  for (const Element& e : xs) {
+    if (e.name != "text" || !inside_class(e, "point-labels")) continue;
+    ++labels;
+    for (const PixelBox& m : marks) CHECK_FALSE(fig::overlaps(box_of(e), m));
+  }
+  CHECK(labels == 2 * (10 + 4));
+  // Every tick label a power of ten written the same way.
+  std::size_t ticks = 0;
+  for (const Element& e : xs) {
+    if (e.name != "text" || !inside_class(e, "ticks")) continue;
+    ++ticks;
+    CHECK(e.text.rfind("10", 0) == 0);
+    CHECK(e.text.find('e') == std::string::npos);
+  }
+  CHECK(ticks > 20);
+  // The two quantities on separate axes: one y label each per row.
+  std::size_t sampling_axes = 0, bracket_axes = 0;
+  for (const Element& e : xs) {
+    if (e.name != "text" || !inside_class(e, "axis-labels")) continue;
+    sampling_axes += unescaped(e.text) == "sampling error |edge \u2212 H|";
+    bracket_axes += unescaped(e.text) == "bracket width edge_upper \u2212 edge";
+  }
+  CHECK(sampling_axes == 2);
+  CHECK(bracket_axes == 2);
+  // The legend draws each series' marker: a circle, a square, a triangle.
+  CHECK(count(xs, "circle", "legend") == 1);
+  CHECK(count(xs, "polygon", "legend") == 1);
+  CHECK(count(xs, "rect", "legend") == 2 + 1);  // two backgrounds and the square
 }
 
 #if defined(DEXCUBE_EXE) && defined(DEXCUBE_SCENARIO_DIR) && defined(DEXCUBE_TEST_OUTPUT_DIR)

@@ -114,6 +114,10 @@ void Svg::polygon(std::string_view points, std::string_view attrs) {
   body_ += "<polygon points=\"" + std::string(points) + "\"" + with(attrs) + "/>\n";
 }
 
+void Svg::polyline(std::string_view points, std::string_view attrs) {
+  body_ += "<polyline points=\"" + std::string(points) + "\"" + with(attrs) + "/>\n";
+}
+
 void Svg::comment(std::string_view content) {
   std::string safe(content);
   // "--" may not appear inside an XML comment.

@@ -71,6 +71,7 @@ class Svg {
   void text(double x, double y, std::string_view content, std::string_view attrs = {});
   // `points` as diamond_points() writes them: "x,y x,y ...".
   void polygon(std::string_view points, std::string_view attrs = {});
+  void polyline(std::string_view points, std::string_view attrs = {});
   void comment(std::string_view content);
   // <g attrs> ... </g>
   void open_group(std::string_view attrs);
