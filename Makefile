@@ -77,5 +77,16 @@ figures:
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-sweep.toml \
 	    --svg $(FIGURES_DIR)/uranesx-sweep.svg
 
+# The figures in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/,
+# to look at them as a reader will before calling one done (librsvg, the
+# renderer GNOME uses; install-deps --figures installs it).
+.PHONY: figures-png
+figures-png:
+	scripts/install-deps --figures
+	mkdir -p $(BUILD_DIR)/figures-png
+	for f in $(FIGURES_DIR)/*.svg; do \
+	    rsvg-convert -b white -o $(BUILD_DIR)/figures-png/$$(basename $$f .svg).png $$f || exit 1; \
+	done
+
 clean:
 	rm -rf $(BUILD_DIR)
