@@ -10,6 +10,12 @@ add_executable(certifier_vs_sampling certifier_vs_sampling.cpp)
 target_link_libraries(certifier_vs_sampling PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
 target_include_directories(certifier_vs_sampling PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
 target_compile_definitions(certifier_vs_sampling PRIVATE DEXCUBE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
+# The committed figure is the one its committed points draw (--replot measures nothing).
+if(BUILD_TESTING)
+  add_test(NAME bench/certifier_vs_sampling/replot
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:certifier_vs_sampling> -DDOCS=${PROJECT_SOURCE_DIR}/docs
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replot -P ${CMAKE_CURRENT_SOURCE_DIR}/replot_test.cmake)
+endif()
 
 # Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).
 add_executable(largest_cube_bench largest_cube_bench.cpp)

@@ -73,6 +73,16 @@ std::string load_average() {
   return a + " " + b + " " + c;
 }
 
+std::string compiler() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("GCC ") + __VERSION__;
+#else
+  return "an unknown compiler";
+#endif
+}
+
 struct Case {
   std::string label;      // table row label
   std::string psi_text;   // "[0.5, 2]"
@@ -386,7 +396,7 @@ int main(int argc, char** argv) {
         "cmake --build build -j1 --target certifier_vs_sampling\n"
      << "build/bench/" << command << "\n```\n\n"
      << "- machine: " << cpu << ", " << std::thread::hardware_concurrency() << " hardware threads, "
-     << un.sysname << " " << un.release << " " << un.machine << "\n"
+     << un.sysname << " " << un.release << " " << un.machine << ", " << compiler() << "\n"
      << "- " << date << "; " << threads << " thread(s) for both methods; times are medians of "
      << runs << " run(s); whole run " << fmt("%.0f", total_seconds) << " s\n"
      << "- load average (1, 5, 15 min) before: " << load_before << ", after: " << load_after
@@ -512,7 +522,9 @@ int main(int argc, char** argv) {
   }
   const std::vector<std::string> notes{
       "Times: medians of " + std::to_string(runs) + " run(s), " + std::to_string(threads) + " thread(s); " + cpu + ", " +
-      date + "; build/bench/" + command + "."};
+          std::to_string(std::thread::hardware_concurrency()) + " hardware threads, " + compiler() + "; load average " +
+          load_before + " before, " + load_after + " after;",
+      std::string(date) + ", build/bench/" + command + "."};
   const std::string csv = csv_text(records, notes);
   std::string svg = figure_svg(records, notes);
   md << "\n## Figure\n\n![edge error against time](figures/certifier_vs_sampling.svg)\n\n"
