@@ -207,6 +207,10 @@ TEST_CASE("without a binding point the sections go through the centre and mark n
   const auto headings = with_class(xs, "text", "panel-title");
   REQUIRE(headings.size() == 3);
   CHECK(unescaped(headings[0]->text) == "x\u2013y section at z = 0.5 (the centre)");
+  // No cylinders given (as for the Delta): none in the legend either.
+  for (const Element& e : xs) {
+    if (e.name == "text" && inside_class(e, "legend")) CHECK(e.text.find("cylinders") == std::string::npos);
+  }
 }
 
 TEST_CASE("sweep SVG: bracket labels clear of each other, of the dots and rings, ticks with one format",

@@ -266,15 +266,18 @@ void draw_binding(Svg& svg, const Frame& f, const Point& w, int a, int b) {
               std::string("class=\"binding\" fill=\"") + kBindingColour + "\" stroke=\"#000\" stroke-width=\"1\"");
 }
 
-std::vector<LegendEntry> legend_entries(const std::optional<CubeFigure>& cube, bool has_reference,
-                                        bool spatial) {
+std::vector<LegendEntry> legend_entries(const FigureInfo& info, const std::optional<CubeFigure>& cube,
+                                        bool has_reference, bool spatial) {
   using S = LegendEntry::Symbol;
   std::vector<LegendEntry> out{
       {S::Fill, kInnerColour, "inner: proven dextrous"},
       {S::Fill, kBoundaryColour, "boundary: undecided, \u2264 \u03b5"},
       {S::Fill, kOuterColour, "outer: proven not dextrous"},
-      {S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L", kCylinderDash, 1.2},
   };
+  // The Delta has none to draw.
+  if (!info.cylinders.empty()) {
+    out.push_back({S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L", kCylinderDash, 1.2});
+  }
   if (cube) {
     out.push_back({S::Outline, kCubeColour, spatial ? "certified cube" : "certified square", "", 3});
     out.push_back({S::Cross, kCubeColour, "its centre"});
@@ -406,7 +409,7 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
   const double left = 80, top = 51 + 19 * subtitle_rows(info);
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
-  const auto entries = legend_entries(cube, reference.has_value(), false);
+  const auto entries = legend_entries(info, cube, reference.has_value(), false);
   Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, 760.0), f.top + f.height + 60);
   draw_titles(svg, info, left - 60);
   draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
@@ -447,7 +450,7 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     height = std::max(height, frames[i].height);
   }
   const double legend_x = x - gap + 30;
-  const auto entries = legend_entries(cube, reference.has_value(), true);
+  const auto entries = legend_entries(info, cube, reference.has_value(), true);
   Svg svg(legend_x + Svg::legend_width(entries) + 20, top + height + 60);
   draw_titles(svg, info, left - 60);
   for (std::size_t i = 0; i < 3; ++i) {
