@@ -14,6 +14,8 @@ add_library(dexcube_scenarios
   src/figures/paving_svg.cpp
   src/figures/sweep_svg.cpp
   src/figures/map_svg.cpp
+  src/figures/layout.cpp
+  src/figures/log_plot.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
   src/tasks/result_codec.cpp

@@ -1,5 +1,7 @@
 #include "svg.hpp"
 
+#include "layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -61,6 +63,11 @@ Frame equal_aspect_frame(double left, double top, double max_width, double max_h
   return Frame{left, top, (xmax - xmin) * scale, (ymax - ymin) * scale, xmin, xmax, ymin, ymax};
 }
 
+std::string diamond_points(double cx, double cy, double r) {
+  return num(cx) + "," + num(cy - r) + " " + num(cx + r) + "," + num(cy) + " " + num(cx) + "," +
+         num(cy + r) + " " + num(cx - r) + "," + num(cy);
+}
+
 Svg::Svg(double width, double height) : width_(width), height_(height) {}
 
 namespace {
@@ -103,6 +110,14 @@ void Svg::text(double x, double y, std::string_view content, std::string_view at
            xml_escape(content) + "</text>\n";
 }
 
+void Svg::polygon(std::string_view points, std::string_view attrs) {
+  body_ += "<polygon points=\"" + std::string(points) + "\"" + with(attrs) + "/>\n";
+}
+
+void Svg::polyline(std::string_view points, std::string_view attrs) {
+  body_ += "<polyline points=\"" + std::string(points) + "\"" + with(attrs) + "/>\n";
+}
+
 void Svg::comment(std::string_view content) {
   std::string safe(content);
   // "--" may not appear inside an XML comment.
@@ -142,17 +157,30 @@ void Svg::axes(const Frame& f, std::string_view xlabel, std::string_view ylabel)
     if (t.size() < 2) return 2;
     return std::clamp(static_cast<int>(std::ceil(-std::log10(t[1] - t[0]) + 1e-9)), 0, 6);
   };
+  // Every label of an axis with the same number of decimals ("0.0005",
+  // "0.0010", not "0.001"), as a reader compares them.
   const int dx = decimals(xt), dy = decimals(yt);
+  const auto fixed = [](double v, int d) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", d, std::abs(v) < 1e-12 ? 0.0 : v);
+    return std::string(buf);
+  };
   for (double x : xt) {
-    text(f.px(x), f.top + f.height + tick + 12, num(x, dx), R"(text-anchor="middle")");
+    text(f.px(x), f.top + f.height + tick + 12, fixed(x, dx), R"(text-anchor="middle")");
   }
+  double widest = 0.0;
   for (double y : yt) {
-    text(f.left - tick - 3, f.py(y) + 4, num(y, dy), R"(text-anchor="end")");
+    const std::string label = fixed(y, dy);
+    const PixelBox b = text_box(f.left - tick - 3, f.py(y) + 4, label, 11, Anchor::End);
+    widest = std::max(widest, b.x1 - b.x0);
+    text(f.left - tick - 3, f.py(y) + 4, label, R"(text-anchor="end")");
   }
   close_group();
   open_group(R"(class="axis-labels" font-family="sans-serif" font-size="13" fill="#222")");
   text(f.left + f.width / 2, f.top + f.height + 38, xlabel, R"(text-anchor="middle")");
-  const double lx = f.left - 48, ly = f.top + f.height / 2;
+  // The y label turned upright, its descent (0.25 em) clear of the widest
+  // tick label.
+  const double lx = f.left - tick - 3 - widest - 6 - 0.25 * 13, ly = f.top + f.height / 2;
   text(lx, ly, ylabel,
        "text-anchor=\"middle\" transform=\"rotate(-90 " + num(lx) + " " + num(ly) + ")\"");
   close_group();
@@ -175,15 +203,30 @@ void Svg::legend(double x, double y, const std::vector<LegendEntry>& entries) {
     const LegendEntry& e = entries[i];
     const double cy = y + 15 + row * static_cast<double>(i);
     const std::string c = xml_escape(e.colour);
+    const auto stroke = [&e, &c](double default_width, std::string_view default_dash) {
+      const std::string dash = e.dash.empty() ? std::string(default_dash) : e.dash;
+      return "stroke=\"" + c + "\" stroke-width=\"" + num(e.stroke_width > 0 ? e.stroke_width : default_width) +
+             "\"" + (dash.empty() ? std::string() : " stroke-dasharray=\"" + xml_escape(dash) + "\"");
+    };
     switch (e.symbol) {
       case LegendEntry::Symbol::Fill:
         rect(x + 8, cy - 6, 18, 12, "fill=\"" + c + "\" stroke=\"#666\" stroke-width=\"0.5\"");
         break;
       case LegendEntry::Symbol::Line:
-        line(x + 8, cy, x + 26, cy, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 8, cy, x + 26, cy, stroke(2, ""));
         break;
       case LegendEntry::Symbol::DashedLine:
-        line(x + 8, cy, x + 26, cy, "stroke=\"" + c + "\" stroke-width=\"1.5\" stroke-dasharray=\"4 3\"");
+        line(x + 8, cy, x + 26, cy, stroke(1.5, "4 3"));
+        break;
+      case LegendEntry::Symbol::Outline:
+        rect(x + 9, cy - 6, 16, 12, "fill=\"none\" " + stroke(2, ""));
+        break;
+      case LegendEntry::Symbol::Diamond:
+        polygon(diamond_points(x + 17, cy, 6), "fill=\"" + c + "\" stroke=\"#000\" stroke-width=\"1\"");
+        break;
+      case LegendEntry::Symbol::Cross:
+        line(x + 11, cy, x + 23, cy, "stroke=\"" + c + "\" stroke-width=\"2\"");
+        line(x + 17, cy - 6, x + 17, cy + 6, "stroke=\"" + c + "\" stroke-width=\"2\"");
         break;
       case LegendEntry::Symbol::Marker:
         circle(x + 17, cy, 4, "fill=\"" + c + "\"");

@@ -164,6 +164,13 @@ Interval joint_range(const Scenario& s, const LargestCubeResult& r, int i) {
   return is_empty(narrowed) ? j : narrowed;
 }
 
+// The cube to draw, with what its binding point violates.
+std::optional<figures::CubeFigure> cube_to_draw(const SolvedCube& solved) {
+  std::optional<figures::CubeFigure> c = cube_figure(solved.search);
+  if (c && solved.binding) c->binding_constraint = solved.binding->text;
+  return c;
+}
+
 }  // namespace
 
 SolvedCube finish_solve(const Scenario& s, LargestCubeResult r) {
@@ -477,7 +484,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   out["tolerance_cost_upper"] = robust_found ? nlohmann::json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
   add_reference(out, s, r.edge, rr.edge_upper);
   if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
-  draw_figures(ctx, nullptr, cube_figure(r));
+  draw_figures(ctx, nullptr, cube_to_draw(robust));
   return out;
 }
 
@@ -522,7 +529,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
       fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
     }
   }
-  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_figure(r))) {
+  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_to_draw(solved))) {
     // The figure's own paving: a limit that stopped it is exit status 3.
     out["figure_paving"] = {{"termination", to_string(*t)}, {"epsilon", ctx.flags.figure_accuracy}};
   }
