@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <limits>
 #include <queue>
-#include <stdexcept>
 #include <vector>
 
+#include "dexcube/deadline.hpp"
 #include "dexcube/local/local_search.hpp"
 #include "dexcube/prove_cube.hpp"
 #include "dexcube/verify.hpp"
@@ -123,6 +123,10 @@ struct Candidate {
   Point center{};
   double half_edge = -kInf;  // -inf: nothing certified
   bool tried = false;        // a cube was sent to the certifier
+  // With record_evidence: the pieces of cube(center, half_edge) proven
+  // Inside, kept from the certificate itself (not proven a second time at
+  // the end, which a time limit could cut short).
+  std::vector<Box> leaves;
 };
 
 // What processing one centre box found; merged in batch order.
@@ -215,7 +219,9 @@ class Search {
     }
     std::vector<CertifyResult> parts(pieces.size());
     const std::size_t each = budget / pieces.size() + 1;
-    auto run = [&](std::size_t i) { parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12, record}); };
+    auto run = [&](std::size_t i) {
+      parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12, record, deadline_});
+    };
     if (threads_ > 1) {
       arena_.execute([&] { tbb::parallel_for(std::size_t(0), pieces.size(), run); });
     } else {
@@ -225,6 +231,7 @@ class Search {
     out.verdict = Verdict::Inside;
     for (const CertifyResult& r : parts) {
       out.boxes += r.boxes;
+      out.stopped = out.stopped || r.stopped;
       out.leaves.insert(out.leaves.end(), r.leaves.begin(), r.leaves.end());
       if (r.verdict == Verdict::Outside) out.verdict = Verdict::Outside;
       if (r.verdict == Verdict::Unknown && out.verdict == Verdict::Inside) out.verdict = Verdict::Unknown;
@@ -317,7 +324,7 @@ class Search {
     Candidate out;
     for (int attempt = 0; attempt < 3; ++attempt, step *= 4.0) {
       const double try_h = h - step;
-      if (!(try_h > 0.0) || try_h <= floor || out_of_time()) break;
+      if (!(try_h > 0.0) || try_h <= floor || deadline_.passed()) break;
       out.tried = true;
       const Box cube = cube_box(c, try_h, dim_);
       // Cheap refutations first: a denser worst-point search (5 points per
@@ -336,15 +343,15 @@ class Search {
           break;
         }
       }
-      const ProveResult quick = prove_cube(mech_, cube, criteria_, {kRefuteBudget, 1e-9});
+      const ProveResult quick = prove_cube(mech_, cube, criteria_, {kRefuteBudget, 1e-9, false, deadline_});
       verifications += quick.verifications;
       if (quick.witness && quick.witness_verdict == Verdict::Outside) {
         found.push_back(*quick.witness);
         break;
       }
-      const CertifyResult r = certify_split(cube, criteria_, options_.certify_budget);
+      CertifyResult r = certify_split(cube, criteria_, options_.certify_budget, record_);
       verifications += r.boxes;
-      if (r.verdict == Verdict::Inside) return {c, try_h, true};
+      if (r.verdict == Verdict::Inside) return {c, try_h, true, std::move(r.leaves)};
     }
     return out;
   }
@@ -354,6 +361,7 @@ class Search {
     local::LocalCubeOptions lo;
     lo.backend = backend_;
     lo.region = region_;
+    lo.deadline = deadline_;
     local::LocalCube cube = local::local_largest_cube(mech_, criteria_, start, lo);
     // The certified centre must lie in the region that edge_upper is about
     // (Ipopt may relax bounds by ~1e-8).
@@ -679,11 +687,10 @@ class Search {
   LargestCubeResult run();
 
  private:
-  bool out_of_time() const {
-    return options_.time_limit > 0.0 && seconds_since(t0_) > options_.time_limit;
-  }
+  bool out_of_time() const { return deadline_.time_passed(); }
 
-  void finish_ranges(LargestCubeResult& result) const;
+  // False when the deadline cut one of the psi ranges' proofs short.
+  bool finish_ranges(LargestCubeResult& result) const;
   static void set_proof(Outcome& out, const BoundEvidence& why) {
     out.new_proof = true;
     out.proof = why;
@@ -699,7 +706,10 @@ class Search {
   int threads_;
   mutable tbb::task_arena arena_;
   double half_accuracy_;
-  Clock::time_point t0_ = Clock::now();
+  // task.time_limit from the start of run(), and the caller's stop flag:
+  // every step that can run long (certificates, refutations, local solves,
+  // the psi ranges) checks it, so the limit holds for the whole search.
+  Deadline deadline_{};
   std::array<Interval, 3> lsq_;
   Interval lambda_lo_, lambda_hi_;
   std::vector<Point> witnesses_;
@@ -711,7 +721,7 @@ class Search {
 
 LargestCubeResult Search::run() {
   const auto t0 = Clock::now();
-  t0_ = t0;
+  deadline_ = Deadline::after(options_.time_limit, t0, options_.stop);
   LargestCubeResult result;
   result.dimension = dim_;
   result.center = {kNaN, kNaN, kNaN};
@@ -724,6 +734,7 @@ LargestCubeResult Search::run() {
 
   double h_lower = -kInf;
   Point best{kNaN, kNaN, kNaN};
+  std::vector<Box> best_leaves;  // with record_: the certificate of `best`
   double dropped_max = -kInf;  // the largest bound of a dropped or stuck box
   std::priority_queue<Node, std::vector<Node>, NodeOrder> open;
   std::uint64_t seq = 0;
@@ -738,6 +749,7 @@ LargestCubeResult Search::run() {
     if (c.half_edge > h_lower) {
       h_lower = c.half_edge;
       best = c.center;
+      best_leaves = c.leaves;
       ++stats.proposals_accepted;
     }
   };
@@ -884,7 +896,12 @@ LargestCubeResult Search::run() {
     result.center = best;
     result.edge = 2.0 * h_lower;
     result.edge_upper = 2.0 * std::max(upper, h_lower);
-    finish_ranges(result);
+    if (!finish_ranges(result) && termination == Termination::Converged) {
+      // The bracket converged, but the deadline cut a psi range's proof
+      // short (that range is the scenario's bound, valid but looser).
+      termination = deadline_.stop_requested() ? Termination::Interrupted : Termination::TimeLimit;
+      result.termination = termination;
+    }
     double nearest = kInf;
     for (const Point& w : witnesses_) {
       double d = 0.0;
@@ -910,12 +927,8 @@ LargestCubeResult Search::run() {
     ev.proofs = std::move(proofs);
     ev.leaves = std::move(leaves);
     if (h_lower > -kInf) {
-      // The accepted certificate again, the same pieces and budget, now
-      // keeping its leaves: the same deterministic proof, so Inside again.
       ev.cube = cube_box(best, h_lower, dim_);
-      CertifyResult again = certify_split(ev.cube, criteria_, options_.certify_budget, true);
-      if (again.verdict != Verdict::Inside) throw std::logic_error("largest_cube: the certified cube did not certify again");
-      ev.cube_leaves = std::move(again.leaves);
+      ev.cube_leaves = std::move(best_leaves);
     }
   }
   stats.seconds = seconds_since(t0);
@@ -924,15 +937,18 @@ LargestCubeResult Search::run() {
   }
   return result;
 }
-// Proves every point of `box` non-dextrous for `criteria` by bisection.
+// Proves every point of `box` non-dextrous for `criteria` by bisection;
+// false when it cannot within `budget` verifications or before `deadline`.
 bool certify_outside(const Mechanism& mech, const Box& box, const Criteria& criteria,
-                     std::size_t budget, std::size_t& verifications) {
+                     std::size_t budget, const Deadline& deadline, std::size_t& verifications) {
   const int dim = mech.dimension();
   std::vector<Box> stack{box};
+  std::size_t spent = 0;
   while (!stack.empty()) {
     const Box b = stack.back();
     stack.pop_back();
     if (budget-- == 0) return false;
+    if (spent++ % 64 == 0 && deadline.passed()) return false;
     ++verifications;
     const Verdict v = verify(mech, b, criteria);
     if (v == Verdict::Outside) continue;
@@ -946,7 +962,7 @@ bool certify_outside(const Mechanism& mech, const Box& box, const Criteria& crit
   return true;
 }
 
-void Search::finish_ranges(LargestCubeResult& result) const {
+bool Search::finish_ranges(LargestCubeResult& result) const {
   const double h = 0.5 * result.edge;
   const Box cube = cube_box(result.center, h, dim_);
   std::size_t& verifications = result.stats.verifications;
@@ -1056,14 +1072,22 @@ void Search::finish_ranges(LargestCubeResult& result) const {
   double psi1_lo = criteria_.psi_min.inf(), psi3_hi = criteria_.psi_max.sup();
   double psi1_hi = kInf, psi3_lo = -kInf;
   std::array<std::size_t, 4> spent{0, 0, 0, 0};
+  // A proof that failed once the deadline had passed may have been cut
+  // short (one slot per proof: they run side by side).
+  std::array<bool, 4> cut{false, false, false, false};
   auto raise_psi1_lo = [&] {
     for (int t = 0; t < 3; ++t) {
       const double a = s1_min - slack(s1_min, t);
       if (!(a > criteria_.psi_min.inf())) break;
-      const CertifyResult r = certify_inside(mech_, cube, {Interval(a), criteria_.psi_max}, {budget, 1e-12});
+      const CertifyResult r =
+          certify_inside(mech_, cube, {Interval(a), criteria_.psi_max}, {budget, 1e-12, false, deadline_});
       spent[0] += r.boxes;
       if (r.verdict == Verdict::Inside) {
         psi1_lo = a;
+        break;
+      }
+      if (r.stopped) {
+        cut[0] = true;
         break;
       }
     }
@@ -1072,10 +1096,15 @@ void Search::finish_ranges(LargestCubeResult& result) const {
     for (int t = 0; t < 3; ++t) {
       const double b = s3_max + slack(s3_max, t);
       if (!(b < criteria_.psi_max.sup())) break;
-      const CertifyResult r = certify_inside(mech_, cube, {criteria_.psi_min, Interval(b)}, {budget, 1e-12});
+      const CertifyResult r =
+          certify_inside(mech_, cube, {criteria_.psi_min, Interval(b)}, {budget, 1e-12, false, deadline_});
       spent[1] += r.boxes;
       if (r.verdict == Verdict::Inside) {
         psi3_hi = b;
+        break;
+      }
+      if (r.stopped) {
+        cut[1] = true;
         break;
       }
     }
@@ -1085,8 +1114,12 @@ void Search::finish_ranges(LargestCubeResult& result) const {
       // Every point fails psi >= a with psi_3 <= 1e6, so psi_1 < a there.
       const double a = s1_max + slack(s1_max, t);
       if (!(a < criteria_.psi_max.sup())) break;
-      if (certify_outside(mech_, cube, {Interval(a), huge}, budget, spent[2])) {
+      if (certify_outside(mech_, cube, {Interval(a), huge}, budget, deadline_, spent[2])) {
         psi1_hi = a;
+        break;
+      }
+      if (deadline_.passed()) {
+        cut[2] = true;
         break;
       }
     }
@@ -1096,8 +1129,12 @@ void Search::finish_ranges(LargestCubeResult& result) const {
       // Every point fails psi <= b with psi_1 >= 1e-6, so psi_3 > b there.
       const double b = s3_min - slack(s3_min, t);
       if (!(b > criteria_.psi_min.inf())) break;
-      if (certify_outside(mech_, cube, {tiny, Interval(b)}, budget, spent[3])) {
+      if (certify_outside(mech_, cube, {tiny, Interval(b)}, budget, deadline_, spent[3])) {
         psi3_lo = b;
+        break;
+      }
+      if (deadline_.passed()) {
+        cut[3] = true;
         break;
       }
     }
@@ -1115,6 +1152,7 @@ void Search::finish_ranges(LargestCubeResult& result) const {
   psi1_hi = std::min(psi1_hi, psi3_hi);
   psi3_lo = std::max(psi3_lo, psi1_lo);
   result.psi_range = {Interval(psi1_lo, psi1_hi), Interval(psi1_lo, psi3_hi), Interval(psi3_lo, psi3_hi)};
+  return !(cut[0] || cut[1] || cut[2] || cut[3]);
 }
 
 }  // namespace

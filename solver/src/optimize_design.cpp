@@ -1,5 +1,6 @@
 #include "dexcube/optimize_design.hpp"
 
+#include "dexcube/deadline.hpp"
 #include "dexcube/verify.hpp"
 
 #include <algorithm>
@@ -45,7 +46,8 @@ bool stopped(Termination t) { return t == Termination::TimeLimit || t == Termina
 class DesignSearch {
  public:
   DesignSearch(const DesignFamily& family, const Criteria& criteria, const OptimizeDesignOptions& options)
-      : family_(family), criteria_(criteria), options_(options), start_(Clock::now()) {}
+      : family_(family), criteria_(criteria), options_(options), start_(Clock::now()),
+        deadline_(Deadline::after(options.search.time_limit, start_, options.search.stop)) {}
 
   OptimizeDesignResult run(const Interval& range) {
     OptimizeDesignResult out;
@@ -150,6 +152,12 @@ class DesignSearch {
     // Not after a time limit or an interrupt: the bisection is more work.
     if (std::isfinite(out.center[0]) && termination_ == DesignTermination::Converged) {
       out.bracket_edge = bracket_edge(out.bracket, out.center, out.edge);
+      if (deadline_.passed()) {
+        // The bisection may have been cut short: its edge is certified, but
+        // it is not the largest one to accuracy / 4.
+        out.termination =
+            deadline_.stop_requested() ? DesignTermination::Interrupted : DesignTermination::TimeLimit;
+      }
     }
     stats_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     out.stats = stats_;
@@ -169,14 +177,7 @@ class DesignSearch {
     // Tighter than the bracket asked for, so that the pieces' bounds can
     // close it: each search's own gap is at most a quarter of it.
     search.accuracy = options_.search.accuracy / 4;
-    if (options_.search.time_limit > 0.0) {
-      const double left = options_.search.time_limit - std::chrono::duration<double>(Clock::now() - start_).count();
-      if (left <= 0.0) {
-        termination_ = DesignTermination::TimeLimit;
-        return std::nullopt;
-      }
-      search.time_limit = left;
-    }
+    if (!set_time_left(search)) return std::nullopt;
     ++stats_.pieces;
     DesignPiece p;
     p.parameter = piece;
@@ -200,6 +201,8 @@ class DesignSearch {
     LargestCubeOptions family = search;
     family.propose = false;
     family.max_boxes = std::min(options_.search.max_boxes, std::max<std::size_t>(500, 10 * point.stats.boxes));
+    // What the point search left of the limit, not what it started with.
+    if (!set_time_left(family)) return std::nullopt;
     const LargestCubeResult all = largest_cube(*family_(piece), criteria_, family);
     stats_.verifications += all.stats.verifications;
     if (stopped(all.termination)) return halt(all.termination);
@@ -215,17 +218,32 @@ class DesignSearch {
   double bracket_edge(const Interval& bracket, const Point& center, double edge) {
     const std::shared_ptr<const Mechanism> machines = family_(bracket);
     const auto certified = [&](double e) {
-      const CertifyResult r = certify_inside(*machines, cube_box(center, e / 2, dimension_), criteria_, {20'000});
+      const CertifyResult r =
+          certify_inside(*machines, cube_box(center, e / 2, dimension_), criteria_, {20'000, 1e-9, false, deadline_});
       stats_.verifications += r.boxes;
       return r.verdict == Verdict::Inside;
     };
     if (certified(edge)) return edge;
     double lo = 0.0, hi = edge;
-    while (hi - lo > options_.search.accuracy / 4) {
+    // Cut short by the deadline: the largest edge certified so far.
+    while (hi - lo > options_.search.accuracy / 4 && !deadline_.passed()) {
       const double e = 0.5 * (lo + hi);
       (certified(e) ? lo : hi) = e;
     }
     return lo;
+  }
+
+  // search.time_limit = what is left of the whole run's limit; false (and
+  // termination_ TimeLimit) when nothing is left.
+  bool set_time_left(LargestCubeOptions& search) {
+    if (!deadline_.has_time_limit()) return true;
+    const double left = deadline_.seconds_left();
+    if (left <= 0.0) {
+      termination_ = DesignTermination::TimeLimit;
+      return false;
+    }
+    search.time_limit = left;
+    return true;
   }
 
   std::optional<DesignPiece> halt(Termination t) {
@@ -237,6 +255,7 @@ class DesignSearch {
   const Criteria& criteria_;
   const OptimizeDesignOptions& options_;
   Clock::time_point start_;
+  Deadline deadline_;  // options.search.time_limit from start_, for every step
   DesignTermination termination_ = DesignTermination::Converged;
   OptimizeDesignStats stats_;
   int dimension_ = 3;

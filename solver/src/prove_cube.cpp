@@ -35,6 +35,13 @@ ProveResult prove_cube(const Mechanism& mech, const Box& box, const Criteria& cr
       result.termination = Termination::BoxLimit;
       break;
     }
+    // A clock read every 64 verifications (microseconds each) costs nothing.
+    if (result.verifications % 64 == 0 && options.deadline.passed()) {
+      undecided = true;
+      result.termination =
+          options.deadline.stop_requested() ? Termination::Interrupted : Termination::TimeLimit;
+      break;
+    }
     auto [b, known] = stack.back();
     stack.pop_back();
     ++result.verifications;

@@ -458,6 +458,7 @@ Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria) 
 
 CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criteria& criteria,
                              const CertifyOptions& options) {
+  constexpr std::size_t kDeadlineEvery = 64;
   CertifyResult result;
   const int dim = mech.dimension();
   const BoxVerifier verifier(mech, criteria);
@@ -467,6 +468,13 @@ CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criter
     stack.pop_back();
     if (result.boxes >= options.max_boxes) {
       result.verdict = Verdict::Unknown;
+      return result;
+    }
+    // A verification takes microseconds: a clock read every 64 costs
+    // nothing and stops within a millisecond.
+    if (result.boxes % kDeadlineEvery == 0 && options.deadline.passed()) {
+      result.verdict = Verdict::Unknown;
+      result.stopped = true;
       return result;
     }
     ++result.boxes;

@@ -13,6 +13,7 @@
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
+#include "dexcube/deadline.hpp"
 #include "dexcube/mechanism.hpp"
 #include "dexcube/termination.hpp"
 #include "dexcube/verify.hpp"
@@ -36,6 +37,9 @@ struct ProveOptions {
   // outside_leaves) for a certificate; the search and its result are
   // otherwise the same.
   bool record_leaves = false;
+  // Checked every few verifications; once passed, the bisection stops as
+  // at the budget (termination TimeLimit, or Interrupted for the stop flag).
+  Deadline deadline{};
 };
 
 struct ProveResult {
@@ -50,7 +54,8 @@ struct ProveResult {
   std::size_t inside_pieces = 0;   // pieces proven Inside
   std::size_t outside_pieces = 0;  // pieces proven Outside
   std::size_t verifications = 0;  // the center's, the pieces' and the witness's
-  // BoxLimit when the budget ran out first, else Converged; never Empty.
+  // BoxLimit when the budget ran out first, TimeLimit or Interrupted when
+  // the deadline passed first, else Converged; never Empty.
   Termination termination = Termination::Converged;
   // The piece proven Outside whose center is the witness (with a witness).
   std::optional<Box> witness_piece;

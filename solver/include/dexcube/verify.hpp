@@ -7,6 +7,7 @@
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
+#include "dexcube/deadline.hpp"
 #include "dexcube/mechanism.hpp"
 
 namespace dexcube {
@@ -141,11 +142,15 @@ struct CertifyOptions {
   // Keep the pieces proven Inside in CertifyResult::leaves (a proof that an
   // independent checker can replay); off, nothing is stored.
   bool record_leaves = false;
+  // Checked every few verifications: once passed, the bisection gives up
+  // (Unknown, with `stopped`), so that a caller's time limit holds.
+  Deadline deadline{};
 };
 
 struct CertifyResult {
   Verdict verdict = Verdict::Unknown;  // Inside: every piece proven Inside
   std::size_t boxes = 0;               // verifications spent
+  bool stopped = false;                // Unknown because the deadline passed
   // With record_leaves: the pieces proven Inside, in the order proven (a
   // depth-first walk of the bisection: each box split at mid() of its
   // widest coordinate). For an Inside verdict they tile the box exactly.
@@ -154,7 +159,7 @@ struct CertifyResult {
 
 // Proves a whole box Inside by bisecting it until every piece is Inside;
 // returns Outside as soon as a piece is proven Outside, Unknown when the
-// budget is spent. Depth-first, so memory stays proportional to the depth.
+// budget is spent or the deadline passed. Depth-first, so memory stays proportional to the depth.
 CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criteria& criteria,
                              const CertifyOptions& options = {});
 

@@ -309,6 +309,7 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
   const int per_point = pencil_rows + joint_rows;
   LocalCube out;
   for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
+    if (options.deadline.passed()) break;
     NlpProblem nlp;
     nlp.n = dim + 1;
     nlp.m = per_point * static_cast<int>(relative.size());
@@ -448,7 +449,7 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
   // the first solve stalls, the polynomial form moves on.
   LocalCube first = exchange_from(mech, criteria, c, h_ok, relative, h_max, options, Formulation::Eigenvalues);
   first.evaluations += out.evaluations;
-  if (!(first.half_edge > 0.0)) return first;
+  if (!(first.half_edge > 0.0) || options.deadline.passed()) return first;
   LocalCube second =
       exchange_from(mech, criteria, first.center, first.half_edge, relative, h_max, options, Formulation::Invariants);
   second.evaluations += first.evaluations;

@@ -12,6 +12,7 @@
 
 #include "dexcube/box.hpp"
 #include "dexcube/criterion.hpp"
+#include "dexcube/deadline.hpp"
 #include "dexcube/mechanism.hpp"
 
 namespace dexcube::local {
@@ -81,6 +82,9 @@ struct LocalCubeOptions {
   Backend backend = Backend::Nlopt;
   Box region{};           // centres are kept in here
   int max_exchanges = 25; // outer iterations of the exchange method
+  // Checked before each subproblem: once passed, the cube reached so far
+  // is returned (a proposal like any other; the certifier decides).
+  Deadline deadline{};
 };
 
 struct LocalCube {
