@@ -63,6 +63,7 @@ add_executable(largest_cube_tests
   solver/largest_cube_test.cpp
   solver/largest_cube_properties_test.cpp
   solver/joint_limits_test.cpp
+  solver/deadline_test.cpp
 )
 target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models dexcube::local Catch2::Catch2 dexcube_warnings)
 catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")

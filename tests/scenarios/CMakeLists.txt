@@ -20,7 +20,7 @@ catch_discover_tests(scenarios_tests TEST_PREFIX "scenarios/")
 # One CTest case per command line (as nlopt does), checked by run_cli.cmake.
 #   dexcube_cli_test(NAME [STATUS n] [STDERR regex] [STDOUT regex] [NOT_STDOUT regex]
 #                    [JSON] [STDOUT_JSON] [NO_OUTPUT] [CHECKS check...]
-#                    ARGS arg...)
+#                    [MAX_SECONDS s] ARGS arg...)
 # JSON adds --json FILE and reads FILE back; STDOUT_JSON reads the JSON
 # from standard output (the ARGS say --json -); NO_OUTPUT adds --json FILE
 # and requires that FILE is not created.
@@ -30,7 +30,8 @@ set(SCN ${PROJECT_SOURCE_DIR}/scenarios)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 function(dexcube_cli_test name)
-  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;NOT_STDOUT;TIMEOUT" "CHECKS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "JSON;STDOUT_JSON;NO_OUTPUT" "STATUS;STDERR;STDOUT;NOT_STDOUT;TIMEOUT;MAX_SECONDS" "CHECKS;ARGS"
+                        ${ARGN})
   set(defs "")
   set(args ${T_ARGS})
   set(out ${DEXCUBE_CLI_DIR}/${name}.json)
@@ -45,6 +46,9 @@ function(dexcube_cli_test name)
   endif()
   if(DEFINED T_NOT_STDOUT)
     list(APPEND defs "-DREJECT_STDOUT=${T_NOT_STDOUT}")
+  endif()
+  if(DEFINED T_MAX_SECONDS)
+    list(APPEND defs "-DMAX_SECONDS=${T_MAX_SECONDS}")
   endif()
   if(T_JSON)
     list(APPEND defs "-DJSON=${out}")
@@ -822,3 +826,6 @@ dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
 dexcube_cli_test(optimize_time_limit JSON STATUS 3
   ARGS solve ${SCN}/uranesx-optimize.toml --time-limit 0.01
   CHECKS termination==time_limit edge_upper==inf bracket.offset.0==0 "bracket.offset.1==0.2")
+
+# ---- task.time_limit holds for the whole run ----------------------------------
+include(${CMAKE_CURRENT_SOURCE_DIR}/time_limits.cmake)

@@ -10,6 +10,8 @@
 # An argument @EMPTY@ is passed as an empty string.
 # NO_OUTPUT is a path that must not exist afterwards, nor any temporary
 # file beside it. A status 2 run must explain itself in exactly one line.
+# MAX_SECONDS: the run's wall time (measured here, the whole process) must
+# not exceed it, for tests that a time limit holds.
 cmake_minimum_required(VERSION 3.20)
 
 set(command "")
@@ -38,6 +40,7 @@ endforeach()
 # One argument written @EMPTY@ is passed as an empty string (a CMake list
 # cannot hold one): `--json ''` as a shell user would type it.
 list(FIND command "@EMPTY@" empty_at)
+string(TIMESTAMP started "%s%f")  # microseconds since the epoch
 if(empty_at LESS 0)
   execute_process(COMMAND ${command}
     RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -52,8 +55,14 @@ else()
   execute_process(COMMAND ${before} "" ${after}
     RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 endif()
+string(TIMESTAMP ended "%s%f")
+math(EXPR elapsed_ms "(${ended} - ${started}) / 1000")
+math(EXPR whole "${elapsed_ms} / 1000")
+math(EXPR thousandths "1000 + ${elapsed_ms} % 1000")
+string(SUBSTRING "${thousandths}" 1 3 thousandths)
+set(elapsed "${whole}.${thousandths}")
 list(JOIN command " " shown)
-set(context "\ncommand: ${shown}\nstatus: ${status}\nstdout:\n${out}\nstderr:\n${err}")
+set(context "\ncommand: ${shown}\nstatus: ${status}\nwall time: ${elapsed} s\nstdout:\n${out}\nstderr:\n${err}")
 
 set(failures "")
 if(NOT status STREQUAL "${EXPECT_STATUS}")
@@ -67,6 +76,9 @@ if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
 endif()
 if(DEFINED REJECT_STDOUT AND out MATCHES "${REJECT_STDOUT}")
   string(APPEND failures "\nstdout matches what it must not: ${REJECT_STDOUT}")
+endif()
+if(DEFINED MAX_SECONDS AND elapsed GREATER MAX_SECONDS)
+  string(APPEND failures "\nthe run took ${elapsed} s of wall time, more than ${MAX_SECONDS} s")
 endif()
 if(EXPECT_STATUS EQUAL 2 AND NOT err MATCHES "^dexcube: error: [^\n]+\n$")
   string(APPEND failures "\nstderr is not one line 'dexcube: error: ...'")
