@@ -127,6 +127,7 @@ struct Candidate {
   // Inside, kept from the certificate itself (not proven a second time at
   // the end, which a time limit could cut short).
   std::vector<Box> leaves;
+  std::size_t boxes = 0;  // verifications the accepted certificate took
 };
 
 // What processing one centre box found; merged in batch order.
@@ -205,6 +206,13 @@ class Search {
 
   // certify_inside() on the 2^dim halves-of-halves of a box in parallel: the
   // same proof, and the same verdict and count for any thread count.
+  // The pieces rarely cost the same (under passive joint limits one of the
+  // Delta's needs twice its eighth of the budget while the others need a
+  // third), so the budget is pooled in two rounds: each piece gets an equal
+  // share, and when every piece is Inside but those that ran out of it,
+  // what the finished pieces left of the budget is shared among those,
+  // which start again (so at most twice the budget is spent). Both rounds
+  // depend only on counts, never on which thread ran what.
   CertifyResult certify_split(const Box& box, const Criteria& criteria, std::size_t budget,
                               bool record = false) const {
     std::vector<Box> pieces{box};
@@ -219,18 +227,43 @@ class Search {
     }
     std::vector<CertifyResult> parts(pieces.size());
     const std::size_t each = budget / pieces.size() + 1;
-    auto run = [&](std::size_t i) {
-      parts[i] = certify_inside(mech_, pieces[i], criteria, {each, 1e-12, record, deadline_});
+    std::size_t spent = 0;
+    auto run_round = [&](const std::vector<std::size_t>& which, std::size_t share) {
+      auto run = [&](std::size_t j) {
+        const std::size_t i = which[j];
+        parts[i] = certify_inside(mech_, pieces[i], criteria, {share, 1e-12, record, deadline_});
+      };
+      if (threads_ > 1) {
+        arena_.execute([&] { tbb::parallel_for(std::size_t(0), which.size(), run); });
+      } else {
+        for (std::size_t j = 0; j < which.size(); ++j) run(j);
+      }
+      for (const std::size_t i : which) spent += parts[i].boxes;
     };
-    if (threads_ > 1) {
-      arena_.execute([&] { tbb::parallel_for(std::size_t(0), pieces.size(), run); });
-    } else {
-      for (std::size_t i = 0; i < pieces.size(); ++i) run(i);
+    std::vector<std::size_t> all(pieces.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    run_round(all, each);
+    std::vector<std::size_t> starved;  // Unknown only for want of budget
+    bool others_inside = true;
+    std::size_t finished = 0;  // spent by the pieces proven Inside
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      const CertifyResult& r = parts[i];
+      if (r.verdict == Verdict::Unknown && !r.stopped && r.boxes >= each) {
+        starved.push_back(i);
+      } else if (r.verdict != Verdict::Inside) {
+        others_inside = false;
+      } else {
+        finished += r.boxes;
+      }
+    }
+    if (others_inside && !starved.empty() && finished < budget) {
+      const std::size_t share = (budget - finished) / starved.size();
+      if (share > each) run_round(starved, share);
     }
     CertifyResult out;
     out.verdict = Verdict::Inside;
+    out.boxes = spent;
     for (const CertifyResult& r : parts) {
-      out.boxes += r.boxes;
       out.stopped = out.stopped || r.stopped;
       out.leaves.insert(out.leaves.end(), r.leaves.begin(), r.leaves.end());
       if (r.verdict == Verdict::Outside) out.verdict = Verdict::Outside;
@@ -315,8 +348,8 @@ class Search {
   // Certifies a cube near a guess: the largest of h - tau, h - 4 tau, h -
   // 16 tau that certify_inside() proves, or nothing; tau is accuracy / 16
   // (less for a cube smaller than the accuracy).
-  Candidate certify_proposal(const Point& c, double h, double floor, std::size_t& verifications,
-                             std::vector<Point>& found) const {
+  Candidate certify_proposal(const Point& c, double h, double floor, std::size_t budget,
+                             std::size_t& verifications, std::vector<Point>& found) const {
     // Not closer to the guess than 1e-8 h: a cube that touches the boundary
     // that closely costs the whole budget, whatever the accuracy asked.
     const double tau = std::min(std::max(options_.accuracy / 16.0, 1e-8 * h), h / 64.0);
@@ -349,9 +382,9 @@ class Search {
         found.push_back(*quick.witness);
         break;
       }
-      CertifyResult r = certify_split(cube, criteria_, options_.certify_budget, record_);
+      CertifyResult r = certify_split(cube, criteria_, budget, record_);
       verifications += r.boxes;
-      if (r.verdict == Verdict::Inside) return {c, try_h, true, std::move(r.leaves)};
+      if (r.verdict == Verdict::Inside) return {c, try_h, true, std::move(r.leaves), r.boxes};
     }
     return out;
   }
@@ -735,6 +768,12 @@ LargestCubeResult Search::run() {
   double h_lower = -kInf;
   Point best{kNaN, kNaN, kNaN};
   std::vector<Box> best_leaves;  // with record_: the certificate of `best`
+  // A better cube costs about as much to certify as the last one accepted
+  // (its pieces are as fine near the same boundary): the budget follows
+  // it, at twice that, so that a proposal is not refused for want of
+  // budget again and again (the Delta under a 40° passive limit needs 600k
+  // verifications where the default budget is 400k).
+  std::size_t certify_budget = options_.certify_budget;
   double dropped_max = -kInf;  // the largest bound of a dropped or stuck box
   std::priority_queue<Node, std::vector<Node>, NodeOrder> open;
   std::uint64_t seq = 0;
@@ -750,6 +789,7 @@ LargestCubeResult Search::run() {
       h_lower = c.half_edge;
       best = c.center;
       best_leaves = c.leaves;
+      certify_budget = std::max(certify_budget, 2 * c.boxes);
       ++stats.proposals_accepted;
     }
   };
@@ -777,6 +817,23 @@ LargestCubeResult Search::run() {
     if (h_lower == -kInf) return guess > 0.0;
     const double gap = upper_now() - h_lower;
     return guess > h_lower + std::max(options_.accuracy / 8.0, gap / 16.0);
+  };
+  // Local solves from different guesses often end at the same optimum (to
+  // 1e-15 under passive joint limits, where a certificate costs seconds):
+  // a cube that failed its certificate is not tried again, nor a larger one
+  // about the same centre. This chooses proposals only, never a bound.
+  struct Failed {
+    Point center;
+    double half_edge;
+  };
+  std::vector<Failed> failed;
+  auto failed_before = [&](const Point& c, double h) {
+    for (const Failed& f : failed) {
+      double d = 0.0;
+      for (int k = 0; k < dim_; ++k) d = std::max(d, std::fabs(c[k] - f.center[k]));
+      if (d <= 1e-9 * f.half_edge && h >= f.half_edge * (1.0 - 1e-9)) return true;
+    }
+    return false;
   };
   auto last_report = t0;
   Termination termination = Termination::Converged;
@@ -860,12 +917,13 @@ LargestCubeResult Search::run() {
         const local::LocalCube cube = local_solve(o.guess_center);
         Candidate c;
         std::vector<Point> found;
-        if (cube.half_edge > o.guess_half_edge && worth(cube.half_edge)) {
-          c = certify_proposal(cube.center, cube.half_edge, h_lower, stats.verifications, found);
+        if (cube.half_edge > o.guess_half_edge && worth(cube.half_edge) && !failed_before(cube.center, cube.half_edge)) {
+          c = certify_proposal(cube.center, cube.half_edge, h_lower, certify_budget, stats.verifications, found);
           accept(c);
+          if (c.tried && c.half_edge == -kInf) failed.push_back({cube.center, cube.half_edge});
         }
         if (c.half_edge == -kInf) {
-          c = certify_proposal(o.guess_center, o.guess_half_edge, h_lower, stats.verifications, found);
+          c = certify_proposal(o.guess_center, o.guess_half_edge, h_lower, certify_budget, stats.verifications, found);
           accept(c);
         }
         for (const Point& w : found) add_witness(w);

@@ -74,8 +74,17 @@ namespace {
 // the whole box (then c is smooth on the convex box and the form holds).
 // The Delta's cosine, a quotient of square roots, is enclosed far too
 // widely by the natural extension alone for a cube's faces to be proven.
-Vec3<Interval> passive_enclosure(const Mechanism& mech, const Box& box) {
+Vec3<Interval> passive_enclosure(const Mechanism& mech, const Box& box, const Interval& lo) {
   Vec3<Interval> out = mech.passive_cosines(box);
+  // The mean-value form costs several times the pencils' whole test (a dual
+  // quotient of square roots). It only narrows the natural enclosure, so
+  // when that already decides every leg against the limit `lo` it would
+  // decide each the same way: skip it.
+  bool decided = true;
+  for (const Interval& c : out) {
+    decided = decided && !is_empty(c) && (c.sup() < lo.inf() || c.inf() >= lo.sup());
+  }
+  if (decided) return out;
   const LegGram<Interval> legs = mech.legs(box);
   for (const Interval& c : legs.clearance) {
     if (!certainly_positive(c)) return out;
@@ -101,8 +110,8 @@ Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria
   bool within = true;
   if (criteria.passive_cos_min) {
     // the same rule for cos of the passive angles, bounded below only
-    const Vec3<Interval> c = passive_enclosure(mech, box);
     const Interval& lo = *criteria.passive_cos_min;
+    const Vec3<Interval> c = passive_enclosure(mech, box, lo);
     for (std::size_t i = 0; i < 3; ++i) {
       // no point of the box reachable: the pencils decide (and cannot have
       // said Inside, which needs every clearance certainly positive)
