@@ -6,20 +6,23 @@
 # overrun is a few hundredths of a second (docs/method.md §6, "Limits");
 # the 3 s are for a loaded 2-core machine, so that these do not flake.
 # Each result must still bracket the optimum: its edge below a bound proven
-# by a longer run and its edge_upper above a cube certified by one.
-set(DELTA_PASSIVE "--set" "limits.angle_units=deg" "--set")
+# by a longer run and its edge_upper above a cube certified by one. An
+# accuracy of 1e-5 keeps every case from converging before its limit on a
+# fast machine.
+set(DELTA_PASSIVE "--set" "task.accuracy=1e-5" "--set" "limits.angle_units=deg" "--set")
 
-# Stopped inside a certificate of 400k verifications.
+# Stopped inside a certificate of 300k verifications (35°: the cube
+# 0.135492 certified, none above 0.136462, by the solve at accuracy 1e-3).
 dexcube_cli_test(time_limit_delta_passive35 JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 60
   ARGS solve ${SCN}/delta.toml ${DELTA_PASSIVE} limits.passive=35 --time-limit 2 --quiet
-  CHECKS termination==time_limit "stats.seconds<5" "edge<0.164704" "edge_upper>0.06769")
+  CHECKS termination==time_limit "stats.seconds<5" "edge<0.136463" "edge_upper>0.135491")
 # One thread: the certificate's eight parts and the psi ranges run in turn.
 dexcube_cli_test(time_limit_delta_passive30_one_thread JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
   ARGS solve ${SCN}/delta.toml ${DELTA_PASSIVE} limits.passive=30 --time-limit 1 --threads 1 --quiet
   CHECKS termination==time_limit "edge<0.084828" "edge_upper>0.083867")
 # The search on a wide criterion, which certifies many proposals.
 dexcube_cli_test(time_limit_orthoglide_wide_psi JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 60
-  ARGS solve ${SCN}/orthoglide.toml "--set" "criteria.psi=[0.2,20]" --time-limit 2 --quiet
+  ARGS solve ${SCN}/orthoglide.toml "--set" "criteria.psi=[0.2,20]" "--set" "task.accuracy=1e-5" --time-limit 2 --quiet
   CHECKS termination==time_limit "edge>0.5" "edge_upper>0.9586")
 # A machine with tolerances: the nominal search, the bisection at its
 # centre and the robust search share the limit (each used to get all of it).
@@ -36,5 +39,12 @@ dexcube_cli_test(time_limit_sweep_rows JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 60
          "rows.0.edge<0.084828" "rows.0.edge_upper>0.083867" "rows.1.edge_upper>0.084685")
 # optimize: the point and family searches of each piece share the limit.
 dexcube_cli_test(time_limit_optimize JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
-  ARGS solve ${SCN}/uranesx-optimize.toml --time-limit 1 --quiet
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "task.accuracy=1e-5" --time-limit 1 --quiet
   CHECKS termination==time_limit "edge>0.5" "edge_upper>0.519130")
+
+# The Delta under a 35° passive limit converges (it found no cube within
+# 10 s before the certificate's budget was pooled and the passive cosines'
+# mean-value form made lazy; docs/method.md §6). The limit is a safety net.
+dexcube_cli_test(delta_passive35_converges JSON TIMEOUT 120
+  ARGS solve ${SCN}/delta.toml "--set" "limits.angle_units=deg" "--set" "limits.passive=35" --time-limit 60 --quiet
+  CHECKS termination==converged "edge>0.1354" "edge_upper<0.1365" "gap<0.001")

@@ -115,7 +115,7 @@ TEST_CASE("largest_cube: the time limit holds through certificates, with valid b
   Box region = mech->workspace_bounds();
   region[2] = Interval(region[2].inf(), 0.0);  // below the base, as the scenario loader gives it
   LargestCubeOptions options;
-  options.accuracy = 1e-3;
+  options.accuracy = 1e-6;  // not reached in 1.5 s on any machine
   options.region = region;
   options.threads = 2;
   options.time_limit = 1.5;
@@ -125,10 +125,10 @@ TEST_CASE("largest_cube: the time limit holds through certificates, with valid b
   const double took = seconds_since(t0);
   CHECK(took < 1.5 + 2.0);  // a few hundredths over; 2 s for a loaded machine
   CHECK(r.termination == Termination::TimeLimit);
-  // A 20 s run certified a cube of 0.067691 and proved no cube above
-  // 0.164703: any valid pair of bounds brackets that.
-  CHECK(r.edge <= 0.164704);
-  CHECK(r.edge_upper >= 0.067691);
+  // The solve at accuracy 1e-3 certified a cube of 0.135492 and proved no
+  // cube above 0.136462: any valid pair of bounds brackets that.
+  CHECK(r.edge <= 0.136463);
+  CHECK(r.edge_upper >= 0.135491);
   CHECK(r.edge <= r.edge_upper);
   REQUIRE(r.evidence);
   if (r.edge > 0.0) {
