@@ -26,7 +26,7 @@ int negative_eigenvalues(const Interval& m1, const Interval& m2, const Interval&
   int changes = 0;
   bool previous_positive = true;
   for (const Interval& mk : m) {
-    if (possibly_zero(mk)) return -1;
+    if (possibly_zero(mk) || is_empty(mk)) return -1;  // an empty enclosure has no sign
     const bool positive = certainly_positive(mk);
     if (positive != previous_positive) ++changes;
     previous_positive = positive;
@@ -114,7 +114,9 @@ Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria
   if (!criteria.joint_lo && !criteria.joint_hi) return v == Verdict::Inside && !within ? Verdict::Unknown : v;
   const Vec3<Interval> q = mech.joints(box);
   for (std::size_t i = 0; i < 3; ++i) {
-    if (is_empty(q[i])) return v;  // no point of the box inside the cylinders: the pencils decide
+    // no point of the box inside the cylinders: the pencils decide, but an
+    // Inside cannot stand without the joints' enclosures
+    if (is_empty(q[i])) return v == Verdict::Inside ? Verdict::Unknown : v;
     if (criteria.joint_lo) {
       const Interval& lo = (*criteria.joint_lo)[i];
       if (q[i].sup() < lo.inf()) return Verdict::Outside;
@@ -211,6 +213,9 @@ CentreValues centre_values(const Mechanism& mech, const Point& c, const std::arr
 // Both determinants certainly nonzero on the connected box: no eigenvalue of
 // either pencil crosses zero, so the inertia everywhere is the centre's.
 Verdict decide(const Interval& dlo, const Interval& dhi, const CentreValues& cv) {
+  // An empty enclosure tells no sign (it is neither negative nor does it
+  // contain zero), so it must not fall through to the centre's counts.
+  if (is_empty(dlo) || is_empty(dhi)) return Verdict::Unknown;
   // An odd number of eigenvalues of a pencil is negative at every point.
   if (certainly_negative(dlo) || certainly_negative(dhi)) return Verdict::Outside;
   if (possibly_zero(dlo) || possibly_zero(dhi)) return Verdict::Unknown;
