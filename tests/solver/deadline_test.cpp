@@ -88,7 +88,7 @@ TEST_CASE("certify_inside and prove_cube claim nothing after their deadline", "[
   CHECK(prove_cube(*mech, cube, c, po).termination == Termination::Interrupted);
 }
 
-TEST_CASE("certify_inside stops at its deadline on a cube that touches the boundary", "[deadline][verify]") {
+TEST_CASE("certify_inside stops at its deadline on a cube whose proof takes seconds", "[deadline][verify]") {
   // A proposal of the 35° search, 1e-4 from where the local solver put the
   // boundary: inside, but its proof takes 314k verifications (seconds).
   const auto mech = delta();
