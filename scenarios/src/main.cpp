@@ -306,10 +306,11 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  if (!common.certificate.empty() && scenario.limits) {
-    throw UsageError("--certificate: dexcube-check does not know actuator limits yet (docs/certificate.md)");
+  if (!common.certificate.empty() && scenario.limits && (scenario.limits->theta || scenario.limits->passive)) {
+    throw UsageError("--certificate: dexcube-check knows only rho limits, not limits." +
+                     std::string(scenario.limits->theta ? "theta" : "passive") + " (docs/certificate.md)");
   }
-  if (!common.certificate.empty() && (scenario.mechanism.preset == "delta" || scenario.mechanism.preset == "linear_delta")) {
+  if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
     throw UsageError("--certificate: dexcube-check has no model of preset \"" + scenario.mechanism.preset +
                      "\" yet (docs/certificate.md)");
   }

@@ -113,6 +113,27 @@ foreach(m inner_volume_raised not_json)
   set_tests_properties(check/tamper/pave_cbor_${m} PROPERTIES FIXTURES_REQUIRED cert_pave_uranesx_cbor)
 endforeach()
 
+# ---- the linear Delta printer: the UraneSX's model under the printer's keys ----
+certificate_case(linear_delta solve ${SCN}/linear-delta.toml)
+tamper_case(linear_delta_edge_upper_lowered linear_delta edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(linear_delta_rod_shortened linear_delta rod_length_shortened 1 "invalid: evidence")
+
+# ---- rho limits (format version 2): problem.limits.rho replayed by the checker ----
+set(LIMITS ${PROJECT_SOURCE_DIR}/tests/scenarios/data/orthoglide-limits.toml)  # rho in [-1.1, -0.45]
+certificate_case(rho_limits solve ${LIMITS})
+certificate_case(rho_limits_verify_not_inside verify ${LIMITS} ${PAPER_CUBE})
+certificate_case(rho_limits_pave pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05
+                 "--set" "limits.rho=[-1.1,-0.45]")
+# Wider limits: the upper bound's boxes, outside W only by rho, are no longer.
+tamper_case(rho_widened rho_limits rho_widened 1 "not proven outside W")
+# Narrower limits: a piece of the cube is no longer within them.
+tamper_case(rho_narrowed rho_limits rho_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(rho_pave_narrowed rho_limits_pave rho_narrowed 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+# The paper's cube, inside W without limits, has pieces beyond rho = -0.45.
+tamper_case(rho_limits_added verify_inside rho_limits_added 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(rho_version_1 rho_limits version_1_with_limits 2 "a version 1 certificate has no limits")
+tamper_case(rho_passive_added rho_limits passive_limit_added 2 "knows only rho limits")
+
 # verify, pave and a certified largest-cube solve write certificates; the
 # others are refused before they run (exit 2), and write no file.
 add_test(NAME check/write/refused_for_sweep

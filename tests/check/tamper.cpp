@@ -69,6 +69,33 @@ bool mutate_verify_or_pave(json& c, const std::string& what) {
   return true;
 }
 
+// Every rho_i limited to [lo, hi] (literals).
+json rho_rows(const char* lo, const char* hi) {
+  return json::array({json::array({lo, hi}), json::array({lo, hi}), json::array({lo, hi})});
+}
+
+// Mutations of problem.limits and of the format version; false when `what`
+// is none. The certificates tampered here limit rho to [-1.1, -0.45].
+bool mutate_limits(json& c, const std::string& what) {
+  json& problem = c.at("problem");
+  if (what == "rho_widened") {
+    problem.at("limits")["rho"] = rho_rows("-1.1", "-0.40");
+  } else if (what == "rho_narrowed") {
+    problem.at("limits")["rho"] = rho_rows("-1.1", "-0.46");
+  } else if (what == "rho_limits_added") {
+    // The paper's cube, certified without limits, now claimed within them.
+    problem["limits"] = {{"rho", rho_rows("-1.1", "-0.45")}};
+    c.at("format")["version"] = 2;
+  } else if (what == "version_1_with_limits") {
+    c.at("format")["version"] = 1;
+  } else if (what == "passive_limit_added") {
+    problem.at("limits")["passive"] = "30";
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void mutate(json& c, const std::string& what) {
   if (what == "psi_narrowed") {
     c.at("problem").at("criteria").at("psi")[0] = "0.52";
@@ -82,6 +109,11 @@ void mutate(json& c, const std::string& what) {
     c.at("problem").at("mechanism")["leg_length"] = what == "leg_length_shortened" ? "0.999" : "0.95";
     return;
   }
+  if (what == "rod_length_shortened") {  // the linear Delta printer's rods, 215 mm
+    c.at("problem").at("mechanism")["rod_length"] = "214";
+    return;
+  }
+  if (mutate_limits(c, what)) return;
   if (what == "not_json") {
     c = json();  // written truncated
     return;

@@ -695,9 +695,11 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
+# rho limits are in certificates (tests/check/); passive and theta are not.
 dexcube_cli_test(error_limits_certificate
-  ARGS solve ${DATA}/orthoglide-limits.toml --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
-  STATUS 2 STDERR "does not know actuator limits")
+  ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
+       --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
+  STATUS 2 STDERR "knows only rho limits, not limits.passive")
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,

@@ -60,7 +60,12 @@ json box_list(const std::vector<Box>& boxes, int dim) {
   return out;
 }
 
-json format_json() { return {{"name", kCertificateFormat}, {"version", kCertificateVersion}}; }
+// Version 2 only when it is needed (problem.limits), so that a checker of
+// version 1 refuses a certificate whose limits it would not replay, and
+// every other certificate stays readable by it.
+json format_json(const Scenario& s) {
+  return {{"name", kCertificateFormat}, {"version", s.limits ? kCertificateVersionLimits : kCertificateVersion}};
+}
 
 }  // namespace
 
@@ -94,7 +99,7 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
                 {"proofs", proofs},
                 {"leaves", leaves}};
 
-  return {{"format", format_json()},
+  return {{"format", format_json(s)},
           {"problem", scenario_json(s)},
           {"claims", claims},
           {"evidence", {{"lower", lower}, {"upper", upper}}}};
@@ -127,7 +132,7 @@ json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r
       break;
     case BoxVerdict::Unknown: break;  // claims nothing, proves nothing
   }
-  json out = {{"format", format_json()}, {"problem", scenario_json(s)}, {"claims", claims}};
+  json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};
   out["evidence"] = std::move(evidence);
   return out;
 }
@@ -142,7 +147,7 @@ json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r)
                        {"inner_volume", to_json(r.inner_volume)},
                        {"outer_volume", to_json(outer_volume)},
                        {"termination", to_string(r.termination)}};
-  json out = {{"format", format_json()}, {"problem", scenario_json(s)}, {"claims", claims}};
+  json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};
   // Assigned in place, not copied: the lists may hold a million boxes.
   json& evidence = out["evidence"];
   evidence["region"] = box_json(region, dim);

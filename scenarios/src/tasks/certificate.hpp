@@ -17,6 +17,8 @@ namespace dexcube::scenarios {
 // The format's name and version, written as "format".
 inline constexpr const char* kCertificateFormat = "dexcube-certificate";
 inline constexpr int kCertificateVersion = 1;
+// Version 2 adds problem.limits (rho limits), written only with [limits].
+inline constexpr int kCertificateVersionLimits = 2;
 
 // A largest-cube certificate; `r` must carry evidence (record_evidence).
 nlohmann::json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r);

@@ -55,6 +55,11 @@ class I {
   // Every element is <= d, >= d.
   bool sup_at_most(double d) const { return mpfr_cmp_d(&x_->right, d) <= 0; }
   bool inf_at_least(double d) const { return mpfr_cmp_d(&x_->left, d) >= 0; }
+  // Every element is >= (<=) every element of b; strictly below (above).
+  bool certainly_at_least(const I& b) const { return mpfr_cmp(&x_->left, &b.x_->right) >= 0; }
+  bool certainly_at_most(const I& b) const { return mpfr_cmp(&x_->right, &b.x_->left) <= 0; }
+  bool certainly_below(const I& b) const { return mpfr_cmp(&x_->right, &b.x_->left) < 0; }
+  bool certainly_above(const I& b) const { return mpfr_cmp(&x_->left, &b.x_->right) > 0; }
   double inf_down() const { return mpfr_get_d(&x_->left, MPFR_RNDD); }
   double sup_up() const { return mpfr_get_d(&x_->right, MPFR_RNDU); }
 
@@ -82,7 +87,12 @@ inline D operator*(const D& a, const D& b) {
   return {a.v * b.v, {a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1], a.d[2] * b.v + a.v * b.d[2]}};
 }
 inline D operator*(const I& c, const D& a) { return {c * a.v, {c * a.d[0], c * a.d[1], c * a.d[2]}}; }
-inline D sqr(const D& a) { return a * a; }
+// sqr of the value, not v * v: an interval's square is >= 0 (x in [-1, 2]
+// gives [0, 4], not [-2, 4]).
+inline D sqr(const D& a) {
+  const I twice = a.v + a.v;
+  return {sqr(a.v), {twice * a.d[0], twice * a.d[1], twice * a.d[2]}};
+}
 // Only where a.v > 0: d sqrt(a) = d a / (2 sqrt(a)).
 inline D sqrt(const D& a) {
   const I s = sqrt(a.v);

@@ -89,8 +89,8 @@ std::array<T, 3> clearances(const Machine& m, const std::array<T, 3>& p) {
     std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
                        plus_constant(p[2], leg.offset[2])};
     const std::array<T, 3> w = perp(leg, q);
-    T n2 = w[0] * w[0] + w[1] * w[1];
-    n2 = n2 + w[2] * w[2];
+    T n2 = sqr(w[0]) + sqr(w[1]);  // sqr, not w * w: |q perp|^2 >= 0
+    n2 = n2 + sqr(w[2]);
     c[i] = minus_from_constant(sqr(leg.length), n2);
   }
   return c;
@@ -106,8 +106,8 @@ std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>&
     std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
                        plus_constant(p[2], leg.offset[2])};
     const std::array<T, 3> w = perp(leg, q);
-    T n2 = w[0] * w[0] + w[1] * w[1];
-    n2 = n2 + w[2] * w[2];
+    T n2 = sqr(w[0]) + sqr(w[1]);  // sqr, not w * w: |q perp|^2 >= 0
+    n2 = n2 + sqr(w[2]);
     c[i] = minus_from_constant(sqr(leg.length), n2);
     T eta = sqrt(c[i]);
     if (leg.branch < 0) eta = -eta;
@@ -231,7 +231,69 @@ bool quadratic_form_negative(const Machine& m, const Box& x, int which) {
   return intersect(q.v, qc).certainly_negative();
 }
 
+// q_i . e_i - eta_i for the given eta_i (docs/method.md §1, inverse kinematics)
+template <class T>
+T rho_from(const Leg& leg, const std::array<T, 3>& p, const T& eta) {
+  T t = times(plus_constant(p[0], leg.offset[0]), leg.e[0]) + times(plus_constant(p[1], leg.offset[1]), leg.e[1]);
+  t = t + times(plus_constant(p[2], leg.offset[2]), leg.e[2]);
+  return t - eta;
+}
+
+// Every rho_i certainly within its limits on the box (true without limits).
+bool rho_within(const Machine& m, const Box& x) {
+  if (!m.rho) return true;
+  const std::array<I, 3> r = rho_enclosure(m, x);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (r[i].is_empty() || !r[i].certainly_at_least(m.rho->lo[i]) || !r[i].certainly_at_most(m.rho->hi[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Some rho_i certainly beyond a limit wherever it is defined on the box:
+// no point of the box is in W (a point outside cylinder i is not either).
+bool rho_beyond(const Machine& m, const Box& x) {
+  if (!m.rho) return false;
+  const std::array<I, 3> r = rho_enclosure(m, x);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (r[i].is_empty()) continue;  // no point inside cylinder i: the tests below say outside
+    if (r[i].certainly_below(m.rho->lo[i]) || r[i].certainly_above(m.rho->hi[i])) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+std::array<I, 3> rho_enclosure(const Machine& m, const Box& x) {
+  const std::array<I, 3> p = interval_point(x);
+  const std::array<I, 3> c = clearances(m, p);
+  const I nonnegative(0.0, std::numeric_limits<double>::infinity());
+  std::array<I, 3> out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Leg& leg = m.legs[i];
+    // rho_i is defined where c_i >= 0: enclose it over that part only
+    const I ci = intersect(c[i], nonnegative);
+    if (ci.is_empty()) {
+      out[i] = ci;
+      continue;
+    }
+    const I root = sqrt(ci);
+    out[i] = rho_from(leg, p, leg.branch < 0 ? -root : root);
+    if (!c[i].certainly_positive()) continue;  // the gradient 1 / sqrt(c_i) is unbounded
+    // mean-value form rho(mid) + grad rho(X) . (X - mid)
+    const std::array<D, 3> pd = dual_point(x);
+    const D root_d = sqrt(clearances(m, pd)[i]);
+    const D r = rho_from(leg, pd, leg.branch < 0 ? -root_d : root_d);
+    const std::array<double, 3> mid = midpoint(x);
+    const std::array<I, 3> pm = interval_point(thin(mid));
+    const I root_m = sqrt(clearances(m, pm)[i]);
+    I mv = rho_from(leg, pm, leg.branch < 0 ? -root_m : root_m);
+    for (std::size_t k = 0; k < 3; ++k) mv = mv + r.d[k] * (box_interval(x, static_cast<int>(k)) - I(mid[k]));
+    out[i] = intersect(out[i], mv);
+  }
+  return out;
+}
 
 bool inside(const Machine& m, const Box& x) {
   if (!all_clear(clearances(m, interval_point(x)))) return false;
@@ -239,10 +301,12 @@ bool inside(const Machine& m, const Box& x) {
     if (!det_enclosure(m, x, which).certainly_positive()) return false;
   }
   const Box c = thin(midpoint(x));
-  return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1));
+  return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1)) &&
+         rho_within(m, x);
 }
 
 bool outside(const Machine& m, const Box& x) {
+  if (rho_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 
 #include "interval.hpp"
@@ -28,10 +29,18 @@ struct Leg {
   double axis_sign = 1.0;
 };
 
+// [limits] rho (certificate version 2): W is then also restricted to
+// rho_i in [lo_i, hi_i], with the actuator coordinate (docs/method.md §1)
+//   rho_i = q_i . e_i - eta_i,   eta_i = branch_i sqrt(c_i).
+struct RhoLimits {
+  std::array<I, 3> lo, hi;  // enclosures of the literals
+};
+
 struct Machine {
   std::array<Leg, 3> legs;
-  int dim = 3;  // 2 when every e_i = +-z: nothing depends on z
+  int dim = 3;  // 2 when every e_i = +-z: nothing depends on z (boxes have z = 0)
   I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
+  std::optional<RhoLimits> rho;
 };
 
 // An axis-aligned box; for dim 2 only x and y are used (z is 0).
@@ -48,11 +57,13 @@ bool finish_machine(Machine& m, std::string& why);
 
 // Proven: every point of the box is in W (the cylinders strictly, det P_lo
 // and det P_hi certainly positive on the box, both pencils positive
-// definite at the box's midpoint, so by continuity everywhere).
+// definite at the box's midpoint, so by continuity everywhere; with rho
+// limits, every rho_i certainly within them on the box).
 bool inside(const Machine& m, const Box& x);
 
 // Proven: no point of the box is in W (outside a cylinder, or a principal
-// minor of P_lo or P_hi certainly negative on the whole box).
+// minor of P_lo or P_hi certainly negative on the whole box, or some rho_i
+// certainly beyond a limit at every point of the box inside cylinder i).
 bool outside(const Machine& m, const Box& x);
 
 // The same, bisecting the box up to `depth` times when undecided.
@@ -65,6 +76,11 @@ bool outside_by_bisection(const Machine& m, const Box& x, int depth);
 // `depth` times.
 bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<double, 3>, 2>& s, double h,
                 const std::array<int, 2>& pencils, const std::array<double, 2>& weights, int depth);
+
+// Enclosures of rho_i over the part of the box inside cylinder i (empty
+// when no point of the box is): the natural extension, intersected with
+// the mean-value form where c_i > 0 on the whole box.
+std::array<I, 3> rho_enclosure(const Machine& m, const Box& x);
 
 // The box c + h s, outward rounded.
 Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim);

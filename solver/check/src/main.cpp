@@ -13,6 +13,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -48,8 +49,32 @@ I literal(const json& j, const std::string& where) {
   return x;
 }
 
-// problem.mechanism and problem.criteria, from the literals (docs/method.md §1).
-Machine machine_of(const json& problem) {
+// problem.limits (format version 2): only rho, three rows [min, max] of
+// literals, min < max. Version 1 has no limits.
+std::optional<RhoLimits> rho_limits_of(const json& problem, int version) {
+  if (!problem.contains("limits")) return std::nullopt;
+  if (version < 2) throw Unreadable("problem.limits: a version 1 certificate has no limits");
+  const json& limits = problem.at("limits");
+  for (const auto& [key, value] : limits.items()) {
+    if (key != "rho") throw Unreadable("problem.limits." + key + ": this checker knows only rho limits");
+  }
+  if (!limits.contains("rho")) return std::nullopt;
+  const json& rows = limits.at("rho");
+  if (!rows.is_array() || rows.size() != 3) throw Unreadable("problem.limits.rho: expected three rows [min, max]");
+  RhoLimits out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string where = "problem.limits.rho[" + std::to_string(i) + "]";
+    if (!rows[i].is_array() || rows[i].size() != 2) throw Unreadable(where + ": expected [min, max]");
+    out.lo[i] = literal(rows[i][0], where);
+    out.hi[i] = literal(rows[i][1], where);
+    if (!(out.hi[i] - out.lo[i]).certainly_positive()) throw Invalid(where + ": expected min < max");
+  }
+  return out;
+}
+
+// problem.mechanism, problem.criteria and problem.limits, from the literals
+// (docs/method.md §1).
+Machine machine_of(const json& problem, int version) {
   const json& mech = problem.at("mechanism");
   const std::string preset = mech.at("preset").get<std::string>();
   Machine m;
@@ -64,11 +89,18 @@ Machine machine_of(const json& problem) {
       leg.offset = {zero, zero, zero};
       leg.length = L;
     }
-  } else if (preset == "uranesx") {
-    // e_i = z; o_i - a0_i = (r - R)(cos t_i, sin t_i, 0), t_i = 0, 120, 240 degrees
-    const I L = literal(mech.at("leg_length"), "problem.mechanism.leg_length");
-    const I R = literal(mech.at("base_radius"), "problem.mechanism.base_radius");
-    const I r = literal(mech.at("platform_radius"), "problem.mechanism.platform_radius");
+  } else if (preset == "uranesx" || preset == "linear_delta") {
+    // e_i = z; o_i - a0_i = (r - R)(cos t_i, sin t_i, 0), t_i = 0, 120, 240 degrees.
+    // The linear Delta printer is this machine in a printer's words
+    // (docs/scenarios.md): rod length L, rail radius R, effector offset r.
+    // Its offsets hold sqrt(3)/2, so they cannot be written as exact
+    // literals of a custom machine: the checker names the preset instead.
+    const bool printer = preset == "linear_delta";
+    const char* const keys[3] = {printer ? "rod_length" : "leg_length", printer ? "rail_radius" : "base_radius",
+                                 printer ? "effector_offset" : "platform_radius"};
+    const I L = literal(mech.at(keys[0]), std::string("problem.mechanism.") + keys[0]);
+    const I R = literal(mech.at(keys[1]), std::string("problem.mechanism.") + keys[1]);
+    const I r = literal(mech.at(keys[2]), std::string("problem.mechanism.") + keys[2]);
     const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
     const std::array<I, 3> cos_t{one, I(-0.5), I(-0.5)};
     const std::array<I, 3> sin_t{zero, half_sqrt3, -half_sqrt3};
@@ -106,6 +138,7 @@ Machine machine_of(const json& problem) {
   }
   m.lo = I(1.0) / sqr(psi_max);
   m.hi = I(1.0) / sqr(psi_min);
+  m.rho = rho_limits_of(problem, version);
   return m;
 }
 
@@ -543,11 +576,13 @@ json read_certificate(const std::string& path) {
 int run(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
   json cert;
+  int version = 0;
   try {
     cert = read_certificate(path);
     const json& format = cert.at("format");
-    if (format.at("name").get<std::string>() != "dexcube-certificate" || format.at("version").get<int>() != 1) {
-      throw Unreadable("format: not a dexcube-certificate of version 1");
+    version = format.at("version").get<int>();
+    if (format.at("name").get<std::string>() != "dexcube-certificate" || (version != 1 && version != 2)) {
+      throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
     }
   } catch (const json::exception& e) {
     std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
@@ -557,7 +592,7 @@ int run(const std::string& path) {
     return 2;
   }
   try {
-    const Machine m = machine_of(cert.at("problem"));
+    const Machine m = machine_of(cert.at("problem"), version);
     const std::string task = cert.at("claims").at("task").get<std::string>();
     std::string summary;
     if (task == "largest_cube") {
@@ -569,6 +604,7 @@ int run(const std::string& path) {
     } else {
       throw Unreadable("claims.task: '" + task + "' is not a task this checker knows");
     }
+    if (m.rho) summary += " (with the rho limits of problem.limits)";
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("dexcube-check: %s: valid: %s; %.3g s\n", path.c_str(), summary.c_str(), seconds);
     return 0;
