@@ -124,6 +124,12 @@ certificate_case(rho_limits solve ${LIMITS})
 certificate_case(rho_limits_verify_not_inside verify ${LIMITS} ${PAPER_CUBE})
 certificate_case(rho_limits_pave pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05
                  "--set" "limits.rho=[-1.1,-0.45]")
+# A reversed, offset actuator with branch -1, one row a leg: the solver's and
+# the checker's rho_i agree on the model's conventions (edge 0.6312, 0.6461
+# without the limits); and a planar machine, whose rho_i are taken at z = 0.
+certificate_case(rho_limits_custom solve ${CMAKE_CURRENT_SOURCE_DIR}/data/custom-skewed.toml
+                 "--set" "limits.rho=[[0.5,1.3],[-1.3,-0.45],[-1.3,-0.4]]")
+certificate_case(rho_limits_uranesx solve ${SCN}/uranesx.toml "--set" "limits.rho=[-0.97,-0.65]")
 # Wider limits: the upper bound's boxes, outside W only by rho, are no longer.
 tamper_case(rho_widened rho_limits rho_widened 1 "not proven outside W")
 # Narrower limits: a piece of the cube is no longer within them.
@@ -145,3 +151,12 @@ set_tests_properties(check/write/refused_for_sweep PROPERTIES
 add_test(NAME check/independent
   COMMAND ${CMAKE_COMMAND} "-DLIBS=$<TARGET_PROPERTY:dexcube-check,LINK_LIBRARIES>"
           -DBIN=$<TARGET_FILE:dexcube-check> -P ${CMAKE_CURRENT_SOURCE_DIR}/independent.cmake)
+
+# The checker's own rho enclosure against MPFR at 256 bits (it is built from
+# the checker's source, like dexcube-check, and links no dexcube library).
+add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp
+               ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp)
+target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
+target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
+target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic)
+catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
