@@ -307,8 +307,15 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
   if (!common.certificate.empty() && scenario.limits && (scenario.limits->theta || scenario.limits->passive)) {
-    throw UsageError("--certificate: dexcube-check knows only rho limits, not limits." +
-                     std::string(scenario.limits->theta ? "theta" : "passive") + " (docs/certificate.md)");
+    throw ScenarioError(scenario.file, std::string("limits.") + (scenario.limits->theta ? "theta" : "passive"),
+                        "--certificate: dexcube-check knows only rho limits (docs/certificate.md)");
+  }
+  // dexcube-check replays one machine from its literals: a toleranced one
+  // ("1 +- 0.001") would be written but unreadable to it (exit 2).
+  if (!common.certificate.empty() && !toleranced_parameters(scenario).empty()) {
+    throw ScenarioError(scenario.file, toleranced_parameters(scenario).front().first,
+                        "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
+                        "its literals (docs/certificate.md)");
   }
   if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
     throw UsageError("--certificate: dexcube-check has no model of preset \"" + scenario.mechanism.preset +

@@ -695,11 +695,16 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
+# A machine with tolerances has no certificate: refused before the run.
+dexcube_cli_test(error_tolerance_certificate
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
+  STATUS 2 STDERR "orthoglide.toml: mechanism.leg_length: --certificate: a tolerance has no certificate")
 # rho limits are in certificates (tests/check/); passive and theta are not.
 dexcube_cli_test(error_limits_certificate
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
        --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
-  STATUS 2 STDERR "knows only rho limits, not limits.passive")
+  STATUS 2 STDERR "orthoglide.toml: limits.passive: --certificate: dexcube-check knows only rho limits")
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,
