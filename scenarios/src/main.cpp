@@ -311,8 +311,10 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                         "--certificate: dexcube-check knows only rho limits (docs/certificate.md)");
   }
   // dexcube-check replays one machine from its literals: a toleranced one
-  // ("1 +- 0.001") would be written but unreadable to it (exit 2).
-  if (!common.certificate.empty() && !toleranced_parameters(scenario).empty()) {
+  // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
+  // largest-cube solve refuses it itself, listing every tolerance
+  // (run_robust_cube), before it runs.
+  if (!common.certificate.empty() && !toleranced_parameters(scenario).empty() && task != run_largest_cube) {
     throw ScenarioError(scenario.file, toleranced_parameters(scenario).front().first,
                         "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
                         "its literals (docs/certificate.md)");
