@@ -15,6 +15,10 @@ if(BUILD_TESTING)
   add_test(NAME bench/certifier_vs_sampling/replot
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:certifier_vs_sampling> -DDOCS=${PROJECT_SOURCE_DIR}/docs
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replot -P ${CMAKE_CURRENT_SOURCE_DIR}/replot_test.cmake)
+  # docs/performance.md's table quotes that same committed run (no build needed).
+  add_test(NAME bench/certifier_vs_sampling/performance_table
+           COMMAND ${CMAKE_COMMAND} -DDOCS=${PROJECT_SOURCE_DIR}/docs
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/performance_table_test.cmake)
 endif()
 
 # Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).
