@@ -822,3 +822,6 @@ dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
 dexcube_cli_test(optimize_time_limit JSON STATUS 3
   ARGS solve ${SCN}/uranesx-optimize.toml --time-limit 0.01
   CHECKS termination==time_limit edge_upper==inf bracket.offset.0==0 "bracket.offset.1==0.2")
+
+# Printed lines that say what was run (sweep headers, accuracies, ...).
+include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)

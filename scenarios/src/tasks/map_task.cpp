@@ -33,11 +33,6 @@ std::vector<std::size_t> grid_index(const SweepParams& sweep, std::size_t n) {
   return at;
 }
 
-std::string short_key(const std::string& parameter) {
-  const std::string prefix = "mechanism.";
-  return parameter.rfind(prefix, 0) == 0 ? parameter.substr(prefix.size()) : parameter;
-}
-
 // How an axis is drawn: the paper's symbol and the values plotted. The
 // UraneSX's base radius is drawn as R - r (paper §4.4 asks how large R - r
 // should be) when r is not swept too; the plotted values are doubles near

@@ -15,6 +15,7 @@ namespace dexcube::scenarios {
 
 nlohmann::json point_json(const Point& p, int dim);
 std::string point_text(const Point& p, int dim);  // "(0.123456, -0.012345)"
+std::string short_key(const std::string& parameter);  // "base_radius" for "mechanism.base_radius"
 
 // The search as the scenario asks for it (accuracy, region, threads,
 // limits, the interrupt flag).

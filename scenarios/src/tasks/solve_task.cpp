@@ -39,6 +39,11 @@ std::string point_text(const Point& p, int dim) {
   return out + ")";
 }
 
+std::string short_key(const std::string& parameter) {
+  const std::string prefix = "mechanism.";
+  return parameter.rfind(prefix, 0) == 0 ? parameter.substr(prefix.size()) : parameter;
+}
+
 double accuracy_of(const Scenario& s) {
   if (!s.task.accuracy) {
     throw ScenarioError(s.file, "task.accuracy", "missing; the largest cube needs an accuracy > 0");
@@ -248,7 +253,9 @@ std::size_t max_boxes_of(const Scenario& s) {
   return s.task.max_boxes ? *s.task.max_boxes : LargestCubeOptions{}.max_boxes;
 }
 
-void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) {
+// `accuracy`: the one its search ran at, as written: task.accuracy's
+// literal, or a robust search's widened accuracy (docs/method.md §7).
+void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
@@ -260,7 +267,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) 
                units);
   }
   fmt::print(report, "  proven: no {} centred in {} has an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
-             shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, s.task.accuracy->literal);
+             shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, accuracy);
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
@@ -427,7 +434,8 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   if (rr.robust_searched) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
-    print_cube(ctx.report, s, robust);
+    print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
+                                                  s.task.accuracy->literal));
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -435,7 +443,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                shape, accuracy_of(s) / 4);
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
-  print_cube(ctx.report, nominal, nominal_cube);
+  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
   fmt::print(ctx.report, "  robust {}: edge {:.6f}{} certified for every machine within tolerance; no {} with an "
@@ -516,7 +524,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
              r.dimension == 2 ? "square" : "cube", machine_text(s), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, to_string(ctx.flags.local));
-  print_cube(ctx.report, s, solved);
+  print_cube(ctx.report, s, solved, s.task.accuracy->literal);
   nlohmann::json out = result_header(s, "largest_cube");
   const nlohmann::json fields = cube_json(s, solved, ctx.flags.local);
   for (const auto& [k, v] : fields.items()) out[k] = v;
@@ -559,9 +567,15 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
              machine_text(s), sweep.parameter, points.size(), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
-  const char* given_name = sweep.offsets ? "offset" : "value";
-  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_name, "value",
-             "center", "edge", "edge_upper", "paper", "time (s)", "termination");
+  const char* given_name = sweep.offsets ? "offset" : "value";  // the JSON key of the given column
+  // The columns: the offset and the parameter it gives, or the parameter
+  // as written and the decimal nearest it (the literal may be "7/13").
+  const std::string given_head = sweep.offsets ? "offset" : short_key(sweep.parameter);
+  const std::string value_head = sweep.offsets ? short_key(sweep.parameter) : "\u2248 decimal";
+  const std::size_t given_width = std::max<std::size_t>(8, given_head.size());
+  const std::size_t value_width = std::max<std::size_t>(12, value_head.size());
+  fmt::print(ctx.report, "  {:>{}}  {:>{}}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_head, given_width,
+             value_head, value_width, "center", "edge", "edge_upper", "paper", "time (s)", "termination");
   std::size_t limited = 0;  // rows stopped by a time or box limit
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
@@ -594,8 +608,8 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       row["paper_center"] = c;
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
-               sweep.given[n].literal, nearest_double(sweep.values[n]),
+    fmt::print(ctx.report, "  {:>{}}  {:>{}.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
+               sweep.given[n].literal, given_width, nearest_double(sweep.values[n]), value_width,
                found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
                paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
                to_string(r.termination));
