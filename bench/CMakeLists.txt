@@ -23,7 +23,15 @@ endif()
 
 # Largest-cube search: accuracy, threads, Table 1 rows, local solvers (docs/performance.md, docs/results.md).
 add_executable(largest_cube_bench largest_cube_bench.cpp)
-target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)
+# dexcube::scenarios for fixed(), the CLI's number format (no "-0.00000").
+target_link_libraries(largest_cube_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube::scenarios
+                      dexcube_warnings)
+if(BUILD_TESTING)
+  # The Table 1 rows (one run each): no centre printed as a negative zero.
+  add_test(NAME bench/largest_cube/table1_no_negative_zero COMMAND largest_cube_bench --runs 1 --only table1)
+  set_tests_properties(bench/largest_cube/table1_no_negative_zero PROPERTIES
+                       FAIL_REGULAR_EXPRESSION "-0[.]0+[^0-9]" PASS_REGULAR_EXPRESSION "All five rows")
+endif()
 
 # Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
 add_executable(robustness_bench robustness_bench.cpp)

@@ -35,6 +35,7 @@
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/sampling.hpp"
+#include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
 #include "figures/log_plot.hpp"
 #include "median.hpp"
@@ -243,8 +244,11 @@ std::string figure_svg(const std::vector<PlotRecord>& records, const std::vector
 
 // ---- tables -----------------------------------------------------------------------
 
+// Through the CLI's fixed(): a centre of -1e-9 is "0.0000", not "-0.0000".
 std::string centre_text(const Point& c, int dim) {
-  return dim == 2 ? fmt("(%.4f, %.4f)", c[0], c[1]) : fmt("(%.4f, %.4f, %.4f)", c[0], c[1], c[2]);
+  std::string out = "(";
+  for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + scenarios::fixed(c[static_cast<std::size_t>(k)], 4);
+  return out + ")";
 }
 
 const char* verdict_text(Verdict v) {

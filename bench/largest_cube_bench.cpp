@@ -19,6 +19,7 @@
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/local/local_search.hpp"
 #include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
 #include "robustness_problems.hpp"
 
@@ -165,10 +166,11 @@ int main(int argc, char** argv) {
     total2 += t2.median_seconds;
     const LargestCubeResult& r = t1.result;
     rows.push_back(r);
-    std::printf("| %s | %.3f | (%.4f, %.4f) | [%.5f, %.5f] | (%.5f, %.5f) | %.3f | %.3f | %zu |\n",
+    // The centres through the CLI's fixed(): y is about -1e-9, printed "0.00000", not "-0.00000".
+    std::printf("| %s | %.3f | (%.4f, %.4f) | [%.5f, %.5f] | (%s, %s) | %.3f | %.3f | %zu |\n",
                 row.lambda, row.paper_edge, row.paper_center[0], row.paper_center[1], r.edge,
-                r.edge_upper, r.center[0], r.center[1], t1.median_seconds, t2.median_seconds,
-                r.stats.boxes);
+                r.edge_upper, scenarios::fixed(r.center[0], 5).c_str(), scenarios::fixed(r.center[1], 5).c_str(),
+                t1.median_seconds, t2.median_seconds, r.stats.boxes);
   }
   std::printf("\nAll five rows: %.3f s with 1 thread, %.3f s with 2 threads.\n", total1, total2);
 
@@ -254,9 +256,10 @@ int main(int argc, char** argv) {
   for (const Row& row : kRows) {
     const auto mech = make_mechanism(uranesx_spec("1", row.big_r, "3/26"));
     const LargestCubeResult r = largest_cube(*mech, kPsi, {.accuracy = 1e-5});
-    std::printf("uranesx lambda %s: certified edge %.6f at (%.6f, %.6f), edge_upper %.6f, %s, %.3f s; "
+    std::printf("uranesx lambda %s: certified edge %.6f at (%s, %s), edge_upper %.6f, %s, %.3f s; "
                 "strokes %.5f %.5f %.5f\n",
-                row.lambda, r.edge, r.center[0], r.center[1], r.edge_upper, to_string(r.termination),
+                row.lambda, r.edge, scenarios::fixed(r.center[0], 6).c_str(), scenarios::fixed(r.center[1], 6).c_str(),
+                r.edge_upper, to_string(r.termination),
                 r.stats.seconds, r.strokes[0], r.strokes[1], r.strokes[2]);
     std::printf("  psi ranges: [%.6f, %.6f] [%.6f, %.6f] [%.6f, %.6f]\n", r.psi_range[0].inf(),
                 r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(), r.psi_range[2].inf(),
