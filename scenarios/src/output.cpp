@@ -72,6 +72,12 @@ std::string length_unit(const Scenario& s) {
 std::string machine_text(const Scenario& s) {
   std::string out = s.model->name() + " (" + std::to_string(s.dimension) + "D";
   if (!s.mechanism.units.empty()) out += ", units: " + s.mechanism.units;
+  // A revolute actuator's psi is a length per radian (docs/method.md §1),
+  // not the ratio of two lengths the paper's machines have: said once here.
+  if (s.machine.actuation == Actuation::Revolute) {
+    const std::string unit = length_unit(s);
+    out += ", psi in " + (unit.empty() ? std::string("lengths") : unit.substr(1)) + "/rad";
+  }
   return out + ")";
 }
 

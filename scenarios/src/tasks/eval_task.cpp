@@ -54,6 +54,14 @@ const char* verdict_meaning(Verdict v) {
 
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
+// A margin's sign decides "dextrous" below, so one that rounds to zero at
+// six decimals keeps its sign in three significant digits (-1.2e-07), not
+// "0.000000" beside "one < 0".
+std::string margin_text(double x) {
+  const std::string six = fixed(x, 6);
+  return x != 0.0 && six == fixed(0.0, 6) ? fmt::format("{:.3g}", x) : six;
+}
+
 }  // namespace
 
 nlohmann::json run_eval(const TaskContext& ctx) {
@@ -87,7 +95,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
     // With [limits], W also needs every joint within them: said apart.
     const bool psi_ok = m.lower >= 0.0 && m.upper >= 0.0;
-    fmt::print(out, "    margins: ψ₁ − ψmin = {:.6f}, ψmax − ψ₃ = {:.6f} ({})\n", m.lower, m.upper,
+    fmt::print(out, "    margins: ψ₁ − ψmin = {}, ψmax − ψ₃ = {} ({})\n", margin_text(m.lower), margin_text(m.upper),
                !s.limits ? (psi_ok ? "both >= 0: dextrous" : "one < 0: not dextrous")
                          : (psi_ok ? "both >= 0: ψ within range" : "one < 0: not dextrous"));
     if (s.limits) {
@@ -102,11 +110,11 @@ nlohmann::json run_eval(const TaskContext& ctx) {
                  s.limits->angle_units);
     }
     if (revolute) {
-      fmt::print(out, "    actuators: θ = ({:.4f}°, {:.4f}°, {:.4f}°) (t = tan(θ/2) = {:.6f}, {:.6f}, {:.6f})\n",
-                 360.0 / M_PI * std::atan(rho[0]), 360.0 / M_PI * std::atan(rho[1]), 360.0 / M_PI * std::atan(rho[2]),
-                 rho[0], rho[1], rho[2]);
+      const auto degrees = [](double t) { return fixed(360.0 / M_PI * std::atan(t), 4); };
+      fmt::print(out, "    actuators: θ = ({}°, {}°, {}°) (t = tan(θ/2) = {}, {}, {})\n", degrees(rho[0]),
+                 degrees(rho[1]), degrees(rho[2]), fixed(rho[0], 6), fixed(rho[1], 6), fixed(rho[2], 6));
     } else {
-      fmt::print(out, "    actuators: ρ = ({:.6f}, {:.6f}, {:.6f})\n", rho[0], rho[1], rho[2]);
+      fmt::print(out, "    actuators: ρ = ({}, {}, {})\n", fixed(rho[0], 6), fixed(rho[1], 6), fixed(rho[2], 6));
     }
     if (jac) fmt::print(out, "    det A = {:.6g}, det B = {:.6g}\n", jac->det_a, jac->det_b);
   } else {

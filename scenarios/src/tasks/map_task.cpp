@@ -220,7 +220,8 @@ nlohmann::json run_map(const TaskContext& ctx) {
     const LargestCubeResult& b = run.results[*best];
     bool decided = true;
     for (std::size_t n = 0; n < run.results.size(); ++n) {
-      if (n != *best && run.results[n].edge_upper > b.edge) decided = false;
+      // Not `edge_upper > b.edge`: a bound that is not a number decides nothing.
+      if (n != *best && !(run.results[n].edge_upper <= b.edge)) decided = false;
     }
     decided = decided && run.results.size() == points.size();
     std::string where;
@@ -231,7 +232,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     fmt::print(ctx.report, "  best design: {} with edge {:.6f}{} (certified); no design {} has a cube above "
                "{:.6f} (proven){}\n",
                where, b.edge, length_unit(s), run.results.size() == points.size() ? "of the grid" : "run", max_upper,
-               decided ? "; this design is the grid's optimum (proven: every other design's bound is below its edge)"
+               decided ? "; this design is the grid's optimum (proven: no other design's bound exceeds its edge)"
                        : "");
     out["best"] = {{"point", *best},
                    {"index", rows[*best]["index"]},

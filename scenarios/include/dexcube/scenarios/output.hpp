@@ -33,7 +33,8 @@ double nearest_double(const Real& x);
 std::string fixed(double x, int decimals);
 
 // "orthoglide (3D)", or "orthoglide (3D, units: mm)" when the scenario
-// gives mechanism.units.
+// gives mechanism.units; a revolute machine adds psi's unit ("delta (3D,
+// units: m, psi in m/rad)").
 std::string machine_text(const Scenario& scenario);
 
 // " mm", to print after a length: mechanism.units, except "normalized"
