@@ -20,6 +20,12 @@ dexcube_cli_test(tolerance_lines_state_their_accuracy
        "--set" "mechanism.platform_radius=3/26 ± 0.001" "--set" "mechanism.leg_length=1 ± 0.001"
   STDOUT "accuracy widened to 0[.][0-9]+[)]:\n[^\n]*\n[^\n]*accuracy 0[.][0-9]+, widened from 0[.]001[)]\n.*nominal [(]every tolerance 0[)]:\n[^\n]*\n[^\n]*[(]gap [0-9.e-]+, accuracy 0[.]001[)]\n"
   NOT_STDOUT "accuracy widened to[^\n]*:\n[^\n]*\n[^\n]*accuracy 0[.]001[)]")
+# The robust search has a box budget of its own: a box_limit there says so
+# (a search that converges prints no box_limit line at all).
+dexcube_cli_test(tolerance_box_limit_names_its_budget
+  ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.001"
+       "--set" "mechanism.platform_radius=3/26 ± 0.001" "--set" "mechanism.leg_length=1 ± 0.001"
+  NOT_STDOUT "box_limit: [^\n]* s on [0-9]+ threads?\n")
 
 # eval prints no negative zero: at a point just inside the unit sphere the
 # Orthoglide's rho_i are about -1e-7, printed 0.000000 (not -0.000000).

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -255,7 +256,10 @@ std::size_t max_boxes_of(const Scenario& s) {
 
 // `accuracy`: the one its search ran at, as written: task.accuracy's
 // literal, or a robust search's widened accuracy (docs/method.md §7).
-void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy) {
+// `own_budget`: a search's box budget when it is not task.max_boxes (the
+// robust search's), so a box_limit says which budget was spent.
+void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy,
+                std::optional<std::size_t> own_budget = std::nullopt) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
@@ -296,14 +300,16 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
     }
     if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
-  const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
+  const std::size_t budget = own_budget ? *own_budget : max_boxes_of(s);
+  const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= budget;
+  const std::string budget_text = own_budget ? fmt::format(" (its own budget of {} centre boxes is spent)", budget)
+                                             : fmt::format(" (the budget task.max_boxes = {} is spent)", budget);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
              "{:.3g} s on {} thread{}{}\n",
              to_string(r.termination), r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
              r.stats.proposals_tried, r.stats.witnesses, r.stats.seconds, r.stats.threads,
              r.stats.threads == 1 ? "" : "s",
-             budget_spent ? fmt::format(" (the budget task.max_boxes = {} is spent)", max_boxes_of(s))
-                          : std::string());
+             budget_spent ? budget_text : std::string());
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -435,7 +441,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
     print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
-                                                  s.task.accuracy->literal));
+                                                  s.task.accuracy->literal), rr.robust_budget);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
