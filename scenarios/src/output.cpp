@@ -69,6 +69,43 @@ std::string length_unit(const Scenario& s) {
   return u.empty() || u == "normalized" ? std::string() : " " + u;
 }
 
+namespace {
+
+// x with `decimals` digits after the point, rounded toward -inf (`up`
+// false) or +inf. A double's decimal expansion ends within 1074 digits
+// after the point, and glibc's printf writes it exactly, so the digits
+// dropped are the true ones and the direction is exact.
+std::string fixed_directed(double x, int decimals, bool up) {
+  if (!std::isfinite(x) || !(std::fabs(x) < 1e15)) return fixed(x, decimals);
+  char buf[1200];
+  std::snprintf(buf, sizeof buf, "%.1100f", std::fabs(x));
+  std::string out = buf;
+  const std::size_t point = out.find('.');
+  const std::size_t keep = point + (decimals > 0 ? 1 + static_cast<std::size_t>(decimals) : 0);
+  const bool inexact = out.find_first_not_of('0', point + 1 + static_cast<std::size_t>(decimals)) != std::string::npos;
+  out.resize(keep);
+  // Rounding the magnitude away from zero: up for x > 0, down for x < 0.
+  if (inexact && up != std::signbit(x)) {
+    std::size_t i = out.size();
+    while (i-- > 0) {
+      if (out[i] == '.') continue;
+      if (out[i] != '9') {
+        ++out[i];
+        break;
+      }
+      out[i] = '0';
+      if (i == 0) out.insert(out.begin(), '1');
+    }
+  }
+  if (std::signbit(x) && out.find_first_not_of("0.") != std::string::npos) out.insert(out.begin(), '-');
+  return out;
+}
+
+}  // namespace
+
+std::string fixed_down(double x, int decimals) { return fixed_directed(x, decimals, false); }
+std::string fixed_up(double x, int decimals) { return fixed_directed(x, decimals, true); }
+
 std::string machine_text(const Scenario& s) {
   std::string out = s.model->name() + " (" + std::to_string(s.dimension) + "D";
   if (!s.mechanism.units.empty()) out += ", units: " + s.mechanism.units;

@@ -8,6 +8,7 @@ add_executable(scenarios_tests
   result_codec_test.cpp
   optimize_test.cpp
   literal_agreement_test.cpp
+  output_format_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios dexcube::exact dexcube::rational Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)

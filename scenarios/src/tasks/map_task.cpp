@@ -180,9 +180,9 @@ nlohmann::json run_map(const TaskContext& ctx) {
       }
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "{}  {:>24}  {:>9.6f}  {:>10.6f}  {:>8.3g}  {}\n", line,
-               found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper, r.stats.seconds,
-               to_string(r.termination));
+    fmt::print(ctx.report, "{}  {:>24}  {:>9}  {:>10}  {:>8.3g}  {}\n", line,
+               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               fixed_up(r.edge_upper, 6), r.stats.seconds, to_string(r.termination));
     if (limited(r.termination)) ++not_converged;
     csv += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", found ? csv_number(r.center[0]) : "",
                        found ? csv_number(r.center[1]) : "", found && r.dimension == 3 ? csv_number(r.center[2]) : "",
@@ -229,9 +229,10 @@ nlohmann::json run_map(const TaskContext& ctx) {
       where += fmt::format("{}{} = {}", k ? ", " : "", sweep.axes[k].parameter,
                            rows[*best]["value_literals"][k].get<std::string>());
     }
-    fmt::print(ctx.report, "  best design: {} with edge {:.6f}{} (certified); no design {} has a cube above "
-               "{:.6f} (proven){}\n",
-               where, b.edge, length_unit(s), run.results.size() == points.size() ? "of the grid" : "run", max_upper,
+    fmt::print(ctx.report, "  best design: {} with edge {}{} (certified); no design {} has a cube above "
+               "{} (proven){}\n",
+               where, fixed_down(b.edge, 6), length_unit(s), run.results.size() == points.size() ? "of the grid" : "run",
+               fixed_up(max_upper, 6),
                decided ? "; this design is the grid's optimum (proven: no other design's bound exceeds its edge)"
                        : "");
     out["best"] = {{"point", *best},
@@ -245,7 +246,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
       // In the figure's symbols and plotted values (R - r rather than R).
       const std::vector<std::size_t> at = grid_index(sweep, *best);
       const auto symbol = [](const std::string& label) { return label.substr(0, label.find(" (")); };
-      best_label = fmt::format("ringed: the best design, edge {:.4f} at {} = {:.4g}, {} = {:.4g}{}", b.edge,
+      best_label = fmt::format("ringed: the best design, edge {} at {} = {:.4g}, {} = {:.4g}{}", fixed_down(b.edge, 4),
                                symbol(views[0].label), views[0].plotted[at[0]], symbol(views[1].label),
                                views[1].plotted[at[1]], decided ? " (the grid's optimum, proven)" : "");
     }

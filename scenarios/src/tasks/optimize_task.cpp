@@ -106,15 +106,15 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   if (found) {
     std::string centre;
     for (int k = 0; k < r.dimension; ++k) centre += (k ? ", " : "") + fixed(r.center[static_cast<std::size_t>(k)], 6);
-    fmt::print(ctx.report, "  certified {}: edge {:.6f}{} at centre ({}) for the machine with {}\n", shape, r.edge,
-               unit, centre, axis.text(r.edge_piece));
-    fmt::print(ctx.report, "  certified for every machine with {}: edge {:.6f}{} at the same centre\n",
-               axis.text(r.bracket), r.bracket_edge, unit);
+    fmt::print(ctx.report, "  certified {}: edge {}{} at centre ({}) for the machine with {}\n", shape,
+               fixed_down(r.edge, 6), unit, centre, axis.text(r.edge_piece));
+    fmt::print(ctx.report, "  certified for every machine with {}: edge {}{} at the same centre\n",
+               axis.text(r.bracket), fixed_down(r.bracket_edge, 6), unit);
   } else {
     fmt::print(ctx.report, "  no {} certified\n", shape);
   }
-  fmt::print(ctx.report, "  proven: no {} in the interval has a {} with an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
-             axis.name(), shape, r.edge_upper, unit, r.edge_upper - r.edge, s.task.accuracy->literal);
+  fmt::print(ctx.report, "  proven: no {} in the interval has a {} with an edge above {}{} (gap {:.2g}, accuracy {})\n",
+             axis.name(), shape, fixed_up(r.edge_upper, 6), unit, r.edge_upper - r.edge, s.task.accuracy->literal);
   fmt::print(ctx.report, "  {}: {} pieces searched, {} discarded, {} verifications, {:.3g} s\n",
              to_string(r.termination), r.stats.pieces, r.stats.discarded, r.stats.verifications, r.stats.seconds);
 

@@ -267,11 +267,11 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
   if (!std::isfinite(r.center[0])) {
     fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
   } else {
-    fmt::print(report, "  certified {}: centre {}, edge {:.6f}{}\n", shape, point_text(r.center, dim), r.edge,
-               units);
+    fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(r.center, dim),
+               fixed_down(r.edge, 6), units);
   }
-  fmt::print(report, "  proven: no {} centred in {} has an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
-             shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, accuracy);
+  fmt::print(report, "  proven: no {} centred in {} has an edge above {}{} (gap {:.2g}, accuracy {})\n",
+             shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge, accuracy);
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
@@ -452,15 +452,15 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
-  fmt::print(ctx.report, "  robust {}: edge {:.6f}{} certified for every machine within tolerance; no {} with an "
-             "edge above {:.6f}{} is inside W for all of them ({})\n",
-             shape, r.edge, units, shape, rr.edge_upper, units,
+  fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
+             "edge above {}{} is inside W for all of them ({})\n",
+             shape, fixed_down(r.edge, 6), units, shape, fixed_up(rr.edge_upper, 6), units,
              rr.edge_upper == n.edge_upper ? "the nominal machine's bound" : "the robust search's own bound");
   if (nominal_found) {
-    fmt::print(ctx.report, "  nominal edge {:.6f}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
-               "at most {:.6f}, nominal edge_upper - robust edge)\n",
-               n.edge, units, n.edge - r.edge, units, n.edge_upper - r.edge);
-    fmt::print(ctx.report, "  at the nominal centre the robust edge is {:.6f}{}\n", rr.center_edge, units);
+    fmt::print(ctx.report, "  nominal edge {}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
+               "at most {}, nominal edge_upper - robust edge)\n",
+               fixed_down(n.edge, 6), units, n.edge - r.edge, units, fixed_up(n.edge_upper - r.edge, 6));
+    fmt::print(ctx.report, "  at the nominal centre the robust edge is {}{}\n", fixed_down(rr.center_edge, 6), units);
   }
 
   nlohmann::json out = result_header(s, "largest_cube");
@@ -614,9 +614,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       row["paper_center"] = c;
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "  {:>{}}  {:>{}.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
+    fmt::print(ctx.report, "  {:>{}}  {:>{}.6g}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8.3g}  {}\n",
                sweep.given[n].literal, given_width, nearest_double(sweep.values[n]), value_width,
-               found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
+               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               fixed_up(r.edge_upper, 6),
                paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
                to_string(r.termination));
     if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit ||

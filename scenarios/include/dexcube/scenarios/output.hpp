@@ -32,6 +32,12 @@ double nearest_double(const Real& x);
 // rounds to zero is printed without a sign ("0.000000", never "-0.000000").
 std::string fixed(double x, int decimals);
 
+// The same, rounded the safe way for a proven bound: a certified edge down
+// (the edge printed is certified too), an upper bound up. Exact: 0.6438259
+// is "0.643825" down and "0.643826" up, 0.5 is "0.500000" both ways.
+std::string fixed_down(double x, int decimals);
+std::string fixed_up(double x, int decimals);
+
 // "orthoglide (3D)", or "orthoglide (3D, units: mm)" when the scenario
 // gives mechanism.units; a revolute machine adds psi's unit ("delta (3D,
 // units: m, psi in m/rad)").
