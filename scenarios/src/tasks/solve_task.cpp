@@ -71,8 +71,8 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, &label](const CubeProgress& p) {
-      progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]", label,
-                                p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+      progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{}, {}]", label, p.seconds,
+                                p.boxes, p.open_boxes, fixed_down(p.edge, 6), fixed_up(p.edge_upper, 6)));
     };
   }
   LargestCubeResult r = largest_cube(*s.model, solver_criteria(s), options);
@@ -421,8 +421,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress](RobustPhase phase, const CubeProgress& p) {
-      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]",
-                                to_string(phase), p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{}, {}]",
+                                to_string(phase), p.seconds, p.boxes, p.open_boxes, fixed_down(p.edge, 6),
+                                fixed_up(p.edge_upper, 6)));
     };
   }
   const RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
