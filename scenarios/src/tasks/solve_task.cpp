@@ -280,20 +280,21 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
         // theta = 2 atan t is increasing, its ends shown in double precision.
         const double to_degrees = 360.0 / M_PI;
         fmt::print(report, "  actuator {}: t{} = tan(θ{}/2) ∈ [{}, {}], so θ{} ∈ [{:.3f}°, {:.3f}°]\n", i + 1, i + 1,
-                   i + 1, fixed(j.inf(), 6), fixed(j.sup(), 6), i + 1, to_degrees * std::atan(j.inf()),
+                   i + 1, fixed_down(j.inf(), 6), fixed_up(j.sup(), 6), i + 1, to_degrees * std::atan(j.inf()),
                    to_degrees * std::atan(j.sup()));
         continue;
       }
-      fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed(j.inf(), 6),
-                 fixed(j.sup(), 6), fixed(r.strokes[static_cast<std::size_t>(i)], 6));
+      // Enclosures printed outward, the stroke (an upper bound) up.
+      fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed_down(j.inf(), 6),
+                 fixed_up(j.sup(), 6), fixed_up(r.strokes[static_cast<std::size_t>(i)], 6));
     }
     if (dim == 2) {
       fmt::print(report, "  (a planar stroke is the edge plus ρ's travel over the square: the travel that "
                  "sweeps the square at every height from 0 to the edge, paper §4.4)\n");
     }
-    fmt::print(report, "  ψ over the {}: ψ₁ ∈ [{:.4f}, {:.4f}], ψ₂ ∈ [{:.4f}, {:.4f}], ψ₃ ∈ [{:.4f}, {:.4f}]\n",
-               shape, r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
-               r.psi_range[2].inf(), r.psi_range[2].sup());
+    const auto range4 = [](const Interval& x) { return "[" + fixed_down(x.inf(), 4) + ", " + fixed_up(x.sup(), 4) + "]"; };
+    fmt::print(report, "  ψ over the {}: ψ₁ ∈ {}, ψ₂ ∈ {}, ψ₃ ∈ {}\n", shape, range4(r.psi_range[0]),
+               range4(r.psi_range[1]), range4(r.psi_range[2]));
     if (solved.binding) {
       fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
                  solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
