@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,14 @@ std::string region_text(const Box& region, int dim) {
     out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
   }
   return out;
+}
+
+// The inner volume is a proven lower bound on W's volume: its six
+// significant digits are rounded down, so the number printed is one too.
+std::string lower_bound_text(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) return fmt::format("{:.6g}", x);
+  const int decimals = std::clamp(5 - static_cast<int>(std::floor(std::log10(x))), 0, 17);
+  return fixed_down(x, decimals);
 }
 
 double max_unfinished_width(const std::vector<Box>& boxes, int dim) {
@@ -82,8 +91,8 @@ nlohmann::json run_pave(const TaskContext& ctx) {
              s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
   fmt::print(ctx.report, "  region {}\n", region_text(options.region, dim));
-  fmt::print(ctx.report, "  inner {:<9} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
-             r.inner_volume.inf(), r.inner_volume.inf(), r.inner_volume.sup());
+  fmt::print(ctx.report, "  inner {:<9} {}  (enclosure [{:.17g}, {:.17g}])\n", measure,
+             lower_bound_text(r.inner_volume.inf()), r.inner_volume.inf(), r.inner_volume.sup());
   fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
              r.boundary_volume.inf(), r.boundary_volume.inf(), r.boundary_volume.sup());
   if (!r.unfinished.empty()) {
