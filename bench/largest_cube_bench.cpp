@@ -166,10 +166,12 @@ int main(int argc, char** argv) {
     total2 += t2.median_seconds;
     const LargestCubeResult& r = t1.result;
     rows.push_back(r);
-    // The centres through the CLI's fixed(): y is about -1e-9, printed "0.00000", not "-0.00000".
-    std::printf("| %s | %.3f | (%.4f, %.4f) | [%.5f, %.5f] | (%s, %s) | %.3f | %.3f | %zu |\n",
-                row.lambda, row.paper_edge, row.paper_center[0], row.paper_center[1], r.edge,
-                r.edge_upper, scenarios::fixed(r.center[0], 5).c_str(), scenarios::fixed(r.center[1], 5).c_str(),
+    // Through the CLI's formats: the bracket outward (its ends stay proven), the centre without
+    // the "-0.00000" of a y of about -1e-9.
+    std::printf("| %s | %.3f | (%.4f, %.4f) | [%s, %s] | (%s, %s) | %.3f | %.3f | %zu |\n",
+                row.lambda, row.paper_edge, row.paper_center[0], row.paper_center[1],
+                scenarios::fixed_down(r.edge, 5).c_str(), scenarios::fixed_up(r.edge_upper, 5).c_str(),
+                scenarios::fixed(r.center[0], 5).c_str(), scenarios::fixed(r.center[1], 5).c_str(),
                 t1.median_seconds, t2.median_seconds, r.stats.boxes);
   }
   std::printf("\nAll five rows: %.3f s with 1 thread, %.3f s with 2 threads.\n", total1, total2);

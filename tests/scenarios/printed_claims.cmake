@@ -48,5 +48,5 @@ dexcube_cli_test(map_optimum_not_claimed JSON
   CHECKS best.proven_optimum==OFF "best.edge<0.52")
 dexcube_cli_test(map_optimum_claimed JSON
   ARGS solve ${SCN}/uranesx-map.toml "--set" "sweep.axes[0].offsets=[0, 0.2]" "--set" "sweep.axes[1].values=[1]"
-  STDOUT "this design is the grid's optimum [(]proven: no other design's bound exceeds its edge[)]"
+  STDOUT "no design of the grid has a square above [0-9.]+ [(]proven[)]; this design is the grid's optimum [(]proven: no other design's bound exceeds its edge[)]"
   CHECKS best.proven_optimum==ON best.point==0)

@@ -229,10 +229,10 @@ nlohmann::json run_map(const TaskContext& ctx) {
       where += fmt::format("{}{} = {}", k ? ", " : "", sweep.axes[k].parameter,
                            rows[*best]["value_literals"][k].get<std::string>());
     }
-    fmt::print(ctx.report, "  best design: {} with edge {}{} (certified); no design {} has a cube above "
+    fmt::print(ctx.report, "  best design: {} with edge {}{} (certified); no design {} has a {} above "
                "{} (proven){}\n",
                where, fixed_down(b.edge, 6), length_unit(s), run.results.size() == points.size() ? "of the grid" : "run",
-               fixed_up(max_upper, 6),
+               s.dimension == 2 ? "square" : "cube", fixed_up(max_upper, 6),
                decided ? "; this design is the grid's optimum (proven: no other design's bound exceeds its edge)"
                        : "");
     out["best"] = {{"point", *best},
