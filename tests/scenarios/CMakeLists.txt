@@ -8,6 +8,7 @@ add_executable(scenarios_tests
   result_codec_test.cpp
   optimize_test.cpp
   literal_agreement_test.cpp
+  output_format_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios dexcube::exact dexcube::rational Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
@@ -829,3 +830,6 @@ dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
 dexcube_cli_test(optimize_time_limit JSON STATUS 3
   ARGS solve ${SCN}/uranesx-optimize.toml --time-limit 0.01
   CHECKS termination==time_limit edge_upper==inf bracket.offset.0==0 "bracket.offset.1==0.2")
+
+# Printed lines that say what was run (sweep headers, accuracies, ...).
+include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)

@@ -33,11 +33,6 @@ std::vector<std::size_t> grid_index(const SweepParams& sweep, std::size_t n) {
   return at;
 }
 
-std::string short_key(const std::string& parameter) {
-  const std::string prefix = "mechanism.";
-  return parameter.rfind(prefix, 0) == 0 ? parameter.substr(prefix.size()) : parameter;
-}
-
 // How an axis is drawn: the paper's symbol and the values plotted. The
 // UraneSX's base radius is drawn as R - r (paper §4.4 asks how large R - r
 // should be) when r is not swept too; the plotted values are doubles near
@@ -185,9 +180,9 @@ nlohmann::json run_map(const TaskContext& ctx) {
       }
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "{}  {:>24}  {:>9.6f}  {:>10.6f}  {:>8.3g}  {}\n", line,
-               found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper, r.stats.seconds,
-               to_string(r.termination));
+    fmt::print(ctx.report, "{}  {:>24}  {:>9}  {:>10}  {:>8.3g}  {}\n", line,
+               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               fixed_up(r.edge_upper, 6), r.stats.seconds, to_string(r.termination));
     if (limited(r.termination)) ++not_converged;
     csv += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", found ? csv_number(r.center[0]) : "",
                        found ? csv_number(r.center[1]) : "", found && r.dimension == 3 ? csv_number(r.center[2]) : "",
@@ -225,7 +220,8 @@ nlohmann::json run_map(const TaskContext& ctx) {
     const LargestCubeResult& b = run.results[*best];
     bool decided = true;
     for (std::size_t n = 0; n < run.results.size(); ++n) {
-      if (n != *best && run.results[n].edge_upper > b.edge) decided = false;
+      // Not `edge_upper > b.edge`: a bound that is not a number decides nothing.
+      if (n != *best && !(run.results[n].edge_upper <= b.edge)) decided = false;
     }
     decided = decided && run.results.size() == points.size();
     std::string where;
@@ -233,10 +229,11 @@ nlohmann::json run_map(const TaskContext& ctx) {
       where += fmt::format("{}{} = {}", k ? ", " : "", sweep.axes[k].parameter,
                            rows[*best]["value_literals"][k].get<std::string>());
     }
-    fmt::print(ctx.report, "  best design: {} with edge {:.6f}{} (certified); no design {} has a cube above "
-               "{:.6f} (proven){}\n",
-               where, b.edge, length_unit(s), run.results.size() == points.size() ? "of the grid" : "run", max_upper,
-               decided ? "; this design is the grid's optimum (proven: every other design's bound is below its edge)"
+    fmt::print(ctx.report, "  best design: {} with edge {}{} (certified); no design {} has a {} above "
+               "{} (proven){}\n",
+               where, fixed_down(b.edge, 6), length_unit(s), run.results.size() == points.size() ? "of the grid" : "run",
+               s.dimension == 2 ? "square" : "cube", fixed_up(max_upper, 6),
+               decided ? "; this design is the grid's optimum (proven: no other design's bound exceeds its edge)"
                        : "");
     out["best"] = {{"point", *best},
                    {"index", rows[*best]["index"]},
@@ -249,7 +246,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
       // In the figure's symbols and plotted values (R - r rather than R).
       const std::vector<std::size_t> at = grid_index(sweep, *best);
       const auto symbol = [](const std::string& label) { return label.substr(0, label.find(" (")); };
-      best_label = fmt::format("ringed: the best design, edge {:.4f} at {} = {:.4g}, {} = {:.4g}{}", b.edge,
+      best_label = fmt::format("ringed: the best design, edge {} at {} = {:.4g}, {} = {:.4g}{}", fixed_down(b.edge, 4),
                                symbol(views[0].label), views[0].plotted[at[0]], symbol(views[1].label),
                                views[1].plotted[at[1]], decided ? " (the grid's optimum, proven)" : "");
     }
