@@ -306,10 +306,20 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  if (!common.certificate.empty() && scenario.limits) {
-    throw UsageError("--certificate: dexcube-check does not know actuator limits yet (docs/certificate.md)");
+  if (!common.certificate.empty() && scenario.limits && (scenario.limits->theta || scenario.limits->passive)) {
+    throw ScenarioError(scenario.file, std::string("limits.") + (scenario.limits->theta ? "theta" : "passive"),
+                        "--certificate: dexcube-check knows only rho limits (docs/certificate.md)");
   }
-  if (!common.certificate.empty() && (scenario.mechanism.preset == "delta" || scenario.mechanism.preset == "linear_delta")) {
+  // dexcube-check replays one machine from its literals: a toleranced one
+  // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
+  // largest-cube solve refuses it itself, listing every tolerance
+  // (run_robust_cube), before it runs.
+  if (!common.certificate.empty() && !toleranced_parameters(scenario).empty() && task != run_largest_cube) {
+    throw ScenarioError(scenario.file, toleranced_parameters(scenario).front().first,
+                        "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
+                        "its literals (docs/certificate.md)");
+  }
+  if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
     throw UsageError("--certificate: dexcube-check has no model of preset \"" + scenario.mechanism.preset +
                      "\" yet (docs/certificate.md)");
   }

@@ -8,6 +8,7 @@ add_executable(scenarios_tests
   result_codec_test.cpp
   optimize_test.cpp
   literal_agreement_test.cpp
+  output_format_test.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE dexcube::scenarios dexcube::exact dexcube::rational Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_include_directories(scenarios_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
@@ -699,9 +700,16 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
+# A machine with tolerances has no certificate: refused before the run.
+dexcube_cli_test(error_tolerance_certificate
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
+  STATUS 2 STDERR "orthoglide.toml: mechanism.leg_length: --certificate: a tolerance has no certificate")
+# rho limits are in certificates (tests/check/); passive and theta are not.
 dexcube_cli_test(error_limits_certificate
-  ARGS solve ${DATA}/orthoglide-limits.toml --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
-  STATUS 2 STDERR "does not know actuator limits")
+  ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
+       --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
+  STATUS 2 STDERR "orthoglide.toml: limits.passive: --certificate: dexcube-check knows only rho limits")
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,
@@ -829,3 +837,6 @@ dexcube_cli_test(optimize_time_limit JSON STATUS 3
 
 # ---- task.time_limit holds for the whole run ----------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/time_limits.cmake)
+
+# Printed lines that say what was run (sweep headers, accuracies, ...).
+include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ std::string point_text(const Point& p, int dim) {
   return out + ")";
 }
 
+std::string short_key(const std::string& parameter) {
+  const std::string prefix = "mechanism.";
+  return parameter.rfind(prefix, 0) == 0 ? parameter.substr(prefix.size()) : parameter;
+}
+
 double accuracy_of(const Scenario& s) {
   if (!s.task.accuracy) {
     throw ScenarioError(s.file, "task.accuracy", "missing; the largest cube needs an accuracy > 0");
@@ -65,8 +71,8 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress, &label](const CubeProgress& p) {
-      progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]", label,
-                                p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+      progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{}, {}]", label, p.seconds,
+                                p.boxes, p.open_boxes, fixed_down(p.edge, 6), fixed_up(p.edge_upper, 6)));
     };
   }
   LargestCubeResult r = largest_cube(*s.model, solver_criteria(s), options);
@@ -248,7 +254,12 @@ std::size_t max_boxes_of(const Scenario& s) {
   return s.task.max_boxes ? *s.task.max_boxes : LargestCubeOptions{}.max_boxes;
 }
 
-void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) {
+// `accuracy`: the one its search ran at, as written: task.accuracy's
+// literal, or a robust search's widened accuracy (docs/method.md §7).
+// `own_budget`: a search's box budget when it is not task.max_boxes (the
+// robust search's), so a box_limit says which budget was spent.
+void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy,
+                std::optional<std::size_t> own_budget = std::nullopt) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
@@ -256,11 +267,11 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) 
   if (!std::isfinite(r.center[0])) {
     fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
   } else {
-    fmt::print(report, "  certified {}: centre {}, edge {:.6f}{}\n", shape, point_text(r.center, dim), r.edge,
-               units);
+    fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(r.center, dim),
+               fixed_down(r.edge, 6), units);
   }
-  fmt::print(report, "  proven: no {} centred in {} has an edge above {:.6f}{} (gap {:.2g}, accuracy {})\n",
-             shape, region_text(s), r.edge_upper, units, r.edge_upper - r.edge, s.task.accuracy->literal);
+  fmt::print(report, "  proven: no {} centred in {} has an edge above {}{} (gap {:.2g}, accuracy {})\n",
+             shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge, accuracy);
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
@@ -269,34 +280,37 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved) 
         // theta = 2 atan t is increasing, its ends shown in double precision.
         const double to_degrees = 360.0 / M_PI;
         fmt::print(report, "  actuator {}: t{} = tan(θ{}/2) ∈ [{}, {}], so θ{} ∈ [{:.3f}°, {:.3f}°]\n", i + 1, i + 1,
-                   i + 1, fixed(j.inf(), 6), fixed(j.sup(), 6), i + 1, to_degrees * std::atan(j.inf()),
+                   i + 1, fixed_down(j.inf(), 6), fixed_up(j.sup(), 6), i + 1, to_degrees * std::atan(j.inf()),
                    to_degrees * std::atan(j.sup()));
         continue;
       }
-      fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed(j.inf(), 6),
-                 fixed(j.sup(), 6), fixed(r.strokes[static_cast<std::size_t>(i)], 6));
+      // Enclosures printed outward, the stroke (an upper bound) up.
+      fmt::print(report, "  actuator {}: ρ{} ∈ [{}, {}], stroke {}\n", i + 1, i + 1, fixed_down(j.inf(), 6),
+                 fixed_up(j.sup(), 6), fixed_up(r.strokes[static_cast<std::size_t>(i)], 6));
     }
     if (dim == 2) {
       fmt::print(report, "  (a planar stroke is the edge plus ρ's travel over the square: the travel that "
                  "sweeps the square at every height from 0 to the edge, paper §4.4)\n");
     }
-    fmt::print(report, "  ψ over the {}: ψ₁ ∈ [{:.4f}, {:.4f}], ψ₂ ∈ [{:.4f}, {:.4f}], ψ₃ ∈ [{:.4f}, {:.4f}]\n",
-               shape, r.psi_range[0].inf(), r.psi_range[0].sup(), r.psi_range[1].inf(), r.psi_range[1].sup(),
-               r.psi_range[2].inf(), r.psi_range[2].sup());
+    const auto range4 = [](const Interval& x) { return "[" + fixed_down(x.inf(), 4) + ", " + fixed_up(x.sup(), 4) + "]"; };
+    fmt::print(report, "  ψ over the {}: ψ₁ ∈ {}, ψ₂ ∈ {}, ψ₃ ∈ {}\n", shape, range4(r.psi_range[0]),
+               range4(r.psi_range[1]), range4(r.psi_range[2]));
     if (solved.binding) {
       fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
                  solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
     }
     if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
-  const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= max_boxes_of(s);
+  const std::size_t budget = own_budget ? *own_budget : max_boxes_of(s);
+  const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= budget;
+  const std::string budget_text = own_budget ? fmt::format(" (its own budget of {} centre boxes is spent)", budget)
+                                             : fmt::format(" (the budget task.max_boxes = {} is spent)", budget);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
              "{:.3g} s on {} thread{}{}\n",
              to_string(r.termination), r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
              r.stats.proposals_tried, r.stats.witnesses, r.stats.seconds, r.stats.threads,
              r.stats.threads == 1 ? "" : "s",
-             budget_spent ? fmt::format(" (the budget task.max_boxes = {} is spent)", max_boxes_of(s))
-                          : std::string());
+             budget_spent ? budget_text : std::string());
 }
 
 std::string joined(const std::vector<std::string>& parts) {
@@ -408,8 +422,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   ProgressLine progress(ctx.show_progress);
   if (ctx.show_progress) {
     options.progress = [&progress](RobustPhase phase, const CubeProgress& p) {
-      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{:.6f}, {:.6f}]",
-                                to_string(phase), p.seconds, p.boxes, p.open_boxes, p.edge, p.edge_upper));
+      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{}, {}]",
+                                to_string(phase), p.seconds, p.boxes, p.open_boxes, fixed_down(p.edge, 6),
+                                fixed_up(p.edge_upper, 6)));
     };
   }
   const RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
@@ -427,7 +442,8 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   if (rr.robust_searched) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
-    print_cube(ctx.report, s, robust);
+    print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
+                                                  s.task.accuracy->literal), rr.robust_budget);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -435,18 +451,18 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                shape, accuracy_of(s) / 4);
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
-  print_cube(ctx.report, nominal, nominal_cube);
+  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
-  fmt::print(ctx.report, "  robust {}: edge {:.6f}{} certified for every machine within tolerance; no {} with an "
-             "edge above {:.6f}{} is inside W for all of them ({})\n",
-             shape, r.edge, units, shape, rr.edge_upper, units,
+  fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
+             "edge above {}{} is inside W for all of them ({})\n",
+             shape, fixed_down(r.edge, 6), units, shape, fixed_up(rr.edge_upper, 6), units,
              rr.edge_upper == n.edge_upper ? "the nominal machine's bound" : "the robust search's own bound");
   if (nominal_found) {
-    fmt::print(ctx.report, "  nominal edge {:.6f}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
-               "at most {:.6f}, nominal edge_upper - robust edge)\n",
-               n.edge, units, n.edge - r.edge, units, n.edge_upper - r.edge);
-    fmt::print(ctx.report, "  at the nominal centre the robust edge is {:.6f}{}\n", rr.center_edge, units);
+    fmt::print(ctx.report, "  nominal edge {}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
+               "at most {}, nominal edge_upper - robust edge)\n",
+               fixed_down(n.edge, 6), units, n.edge - r.edge, units, fixed_up(n.edge_upper - r.edge, 6));
+    fmt::print(ctx.report, "  at the nominal centre the robust edge is {}{}\n", fixed_down(rr.center_edge, 6), units);
   }
 
   nlohmann::json out = result_header(s, "largest_cube");
@@ -516,7 +532,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
              r.dimension == 2 ? "square" : "cube", machine_text(s), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, to_string(ctx.flags.local));
-  print_cube(ctx.report, s, solved);
+  print_cube(ctx.report, s, solved, s.task.accuracy->literal);
   nlohmann::json out = result_header(s, "largest_cube");
   const nlohmann::json fields = cube_json(s, solved, ctx.flags.local);
   for (const auto& [k, v] : fields.items()) out[k] = v;
@@ -559,9 +575,15 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
              machine_text(s), sweep.parameter, points.size(), s.criteria.psi_min.literal,
              s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
-  const char* given_name = sweep.offsets ? "offset" : "value";
-  fmt::print(ctx.report, "  {:>8}  {:>12}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_name, "value",
-             "center", "edge", "edge_upper", "paper", "time (s)", "termination");
+  const char* given_name = sweep.offsets ? "offset" : "value";  // the JSON key of the given column
+  // The columns: the offset and the parameter it gives, or the parameter
+  // as written and the decimal nearest it (the literal may be "7/13").
+  const std::string given_head = sweep.offsets ? "offset" : short_key(sweep.parameter);
+  const std::string value_head = sweep.offsets ? short_key(sweep.parameter) : "\u2248 decimal";
+  const std::size_t given_width = std::max<std::size_t>(8, given_head.size());
+  const std::size_t value_width = std::max<std::size_t>(12, value_head.size());
+  fmt::print(ctx.report, "  {:>{}}  {:>{}}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8}  {}\n", given_head, given_width,
+             value_head, value_width, "center", "edge", "edge_upper", "paper", "time (s)", "termination");
   std::size_t limited = 0;  // rows stopped by a time or box limit
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
@@ -594,9 +616,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       row["paper_center"] = c;
     }
     const bool found = std::isfinite(r.center[0]);
-    fmt::print(ctx.report, "  {:>8}  {:>12.6g}  {:>24}  {:>9.6f}  {:>10.6f}  {:>7}  {:>8.3g}  {}\n",
-               sweep.given[n].literal, nearest_double(sweep.values[n]),
-               found ? point_text(r.center, r.dimension) : std::string("-"), r.edge, r.edge_upper,
+    fmt::print(ctx.report, "  {:>{}}  {:>{}.6g}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8.3g}  {}\n",
+               sweep.given[n].literal, given_width, nearest_double(sweep.values[n]), value_width,
+               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               fixed_up(r.edge_upper, 6),
                paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
                to_string(r.termination));
     if (r.termination == Termination::TimeLimit || r.termination == Termination::BoxLimit ||
