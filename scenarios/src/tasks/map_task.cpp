@@ -168,17 +168,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     row["values"] = values;
     row["value_literals"] = literals;
     row["given_literals"] = given;
-    std::optional<double> paper;
-    if (p.reference && p.reference->edge && n < sweep.paper.size()) {
-      row["paper_edge"] = nearest_double(*p.reference->edge);
-      row["paper_applicable"] = p.reference->applies();
-      if (p.reference->applies()) {
-        paper = nearest_double(*p.reference->edge);
-      } else {
-        row["paper_differs"] = p.reference->differs;
-        not_applicable = p.reference->differs;
-      }
-    }
+    const std::optional<double> paper = add_paper_edge(row, p, n < sweep.paper.size(), not_applicable);
     const bool found = std::isfinite(r.center[0]);
     fmt::print(ctx.report, "{}  {:>24}  {:>9}  {:>10}  {:>8.3g}  {}\n", line,
                found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),

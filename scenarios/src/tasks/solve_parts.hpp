@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "dexcube/largest_cube.hpp"
 #include "exact_step.hpp"
@@ -44,6 +45,12 @@ struct SolvedCube {
 
 // The steps after a search (throws when the exact check disagrees).
 SolvedCube finish_solve(const Scenario& s, LargestCubeResult r);
+
+// A sweep or map row's paper value (`has_paper`: the sweep gives one for
+// this point): paper_edge and paper_applicable in `row`; the value when it
+// belongs to this problem, else what differs (also left in not_applicable).
+std::optional<double> add_paper_edge(nlohmann::json& row, const Scenario& p, bool has_paper,
+                                     std::vector<std::string>& not_applicable);
 
 // Every field a certified result carries (a solve's or a sweep row's).
 nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolver local);

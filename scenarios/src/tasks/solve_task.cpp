@@ -187,6 +187,17 @@ SolvedCube finish_solve(const Scenario& s, LargestCubeResult r) {
   return out;
 }
 
+std::optional<double> add_paper_edge(nlohmann::json& row, const Scenario& p, bool has_paper,
+                                     std::vector<std::string>& not_applicable) {
+  if (!has_paper || !p.reference || !p.reference->edge) return std::nullopt;
+  row["paper_edge"] = nearest_double(*p.reference->edge);
+  row["paper_applicable"] = p.reference->applies();
+  if (p.reference->applies()) return nearest_double(*p.reference->edge);
+  row["paper_differs"] = p.reference->differs;
+  not_applicable = p.reference->differs;
+  return std::nullopt;
+}
+
 // Every field a certified result carries, shared by solve and sweep rows.
 nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolver local) {
   const LargestCubeResult& r = solved.search;
@@ -598,18 +609,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     row["value"] = nearest_double(sweep.values[n]);
     row["value_literal"] = sweep.values[n].literal;
     row[given_name] = nearest_double(sweep.given[n]);
-    // The paper's value at this point, when it belongs to this problem.
-    std::optional<double> paper;
-    if (p.reference && p.reference->edge && n < sweep.paper.size()) {
-      row["paper_edge"] = nearest_double(*p.reference->edge);
-      row["paper_applicable"] = p.reference->applies();
-      if (p.reference->applies()) {
-        paper = nearest_double(*p.reference->edge);
-      } else {
-        row["paper_differs"] = p.reference->differs;
-        not_applicable = p.reference->differs;
-      }
-    }
+    const std::optional<double> paper = add_paper_edge(row, p, n < sweep.paper.size(), not_applicable);
     if (n < sweep.paper_centers.size()) {
       nlohmann::json c = nlohmann::json::array();
       for (const Real& x : sweep.paper_centers[n]) c.push_back(nearest_double(x));
