@@ -13,6 +13,7 @@
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "literal.hpp"
+#include "scenario_errors.hpp"
 
 using namespace dexcube;
 using namespace dexcube::scenarios;
@@ -75,15 +76,7 @@ std::string with(const std::string& base, const std::string& table, const std::s
   return text;
 }
 
-ScenarioError error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
-  try {
-    parse_scenario(text, "test.toml", overrides);
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  FAIL("the scenario was accepted:\n" << text);
-  throw std::logic_error("unreachable");
-}
+using testing::error_of;
 
 Override set(const std::string& assignment) { return parse_override(assignment); }
 

@@ -9,6 +9,7 @@
 
 #include "dexcube/scenarios/scenario.hpp"
 #include "literal.hpp"
+#include "scenario_errors.hpp"
 #include "tolerance_scenarios.hpp"
 
 using namespace dexcube;
@@ -25,15 +26,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
-ScenarioError error_of(const std::string& text, const std::vector<Override>& overrides = {}) {
-  try {
-    parse_scenario(text, "test.toml", overrides);
-  } catch (const ScenarioError& e) {
-    return e;
-  }
-  FAIL("the scenario was accepted:\n" << text);
-  throw std::logic_error("unreachable");
-}
+using testing::error_of;
 
 // The double just above x.
 double up(double x) { return std::nextafter(x, INFINITY); }
