@@ -20,10 +20,11 @@ dexcube_cli_test(time_limit_delta_passive35 JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 
 dexcube_cli_test(time_limit_delta_passive30_one_thread JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
   ARGS solve ${SCN}/delta.toml ${DELTA_PASSIVE} limits.passive=30 --time-limit 1 --threads 1 --quiet
   CHECKS termination==time_limit "edge<0.084828" "edge_upper>0.083867")
-# The search on a wide criterion, which certifies many proposals.
+# The search on a wide criterion, which certifies many proposals (20 s:
+# the cube 0.961522 certified, none above 0.961643).
 dexcube_cli_test(time_limit_orthoglide_wide_psi JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 60
   ARGS solve ${SCN}/orthoglide.toml "--set" "criteria.psi=[0.2,20]" "--set" "task.accuracy=1e-5" --time-limit 2 --quiet
-  CHECKS termination==time_limit "edge>0.5" "edge_upper>0.9586")
+  CHECKS termination==time_limit "edge<0.961644" "edge_upper>0.961522")
 # A machine with tolerances: the nominal search, the bisection at its
 # centre and the robust search share the limit (each used to get all of it).
 dexcube_cli_test(time_limit_robust JSON STATUS 3 MAX_SECONDS 6 TIMEOUT 60
@@ -37,10 +38,13 @@ dexcube_cli_test(time_limit_sweep_rows JSON STATUS 3 MAX_SECONDS 5 TIMEOUT 60
        --time-limit 1 --threads 1 --quiet
   CHECKS rows.0.termination==time_limit rows.1.termination==time_limit
          "rows.0.edge<0.084828" "rows.0.edge_upper>0.083867" "rows.1.edge_upper>0.084685")
-# optimize: the point and family searches of each piece share the limit.
+# optimize: the point and family searches of each piece share the limit
+# (20 s at this accuracy: the square 0.519406 certified for one machine,
+# none above 0.519566 for any). How far 1 s gets depends on the machine, so
+# only the bracket is checked (a check "edge>0.5" failed in CI at 0.498).
 dexcube_cli_test(time_limit_optimize JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
   ARGS solve ${SCN}/uranesx-optimize.toml "--set" "task.accuracy=1e-5" --time-limit 1 --quiet
-  CHECKS termination==time_limit "edge>0.5" "edge_upper>0.519130")
+  CHECKS termination==time_limit "edge<0.519567" "edge_upper>0.519406")
 
 # The Delta under a 35° passive limit converges (it found no cube within
 # 10 s before the certificate's budget was pooled and the passive cosines'
