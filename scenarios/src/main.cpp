@@ -319,10 +319,6 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                         "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
                         "its literals (docs/certificate.md)");
   }
-  if (!common.certificate.empty() && scenario.mechanism.preset == "delta") {
-    throw UsageError("--certificate: dexcube-check has no model of preset \"" + scenario.mechanism.preset +
-                     "\" yet (docs/certificate.md)");
-  }
   if (!common.certificate.empty() && !(task == run_verify || task == run_pave ||
                                        (task == run_largest_cube && !flags.sampling))) {
     throw UsageError("--certificate: only verify, pave and a certified largest_cube solve write a certificate "

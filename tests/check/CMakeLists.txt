@@ -118,6 +118,24 @@ certificate_case(linear_delta solve ${SCN}/linear-delta.toml)
 tamper_case(linear_delta_edge_upper_lowered linear_delta edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(linear_delta_rod_shortened linear_delta rod_length_shortened 1 "invalid: evidence")
 
+# ---- the Delta robot: the checker's own model of revolute actuators ----------
+certificate_case(delta solve ${SCN}/delta.toml)
+certificate_case(delta_verify_inside verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3)
+certificate_case(delta_verify_not_inside verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.4)
+certificate_case(delta_pave pave ${SCN}/delta.toml --set task.kind=pave --set task.accuracy=0.04)
+tamper_case(delta_edge_raised delta edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")
+tamper_case(delta_edge_upper_lowered delta edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(delta_cube_leaf_moved delta cube_leaf_moved 1 "evidence.lower.inside: do not tile the cube")
+tamper_case(delta_arm_shortened delta arm_length_shortened 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(delta_psi_min_raised delta psi_min_raised 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(delta_verify_leaf_moved delta_verify_inside verify_leaf_moved 1 "evidence.inside: do not tile the cube")
+tamper_case(delta_verify_arm_shortened delta_verify_inside arm_length_shortened 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(delta_witness_to_centre delta_verify_not_inside witness_to_centre 1 "the witness is not proven outside W")
+tamper_case(delta_pave_box_moved delta_pave pave_box_moved 1 "evidence: the boxes do not tile the region")
+tamper_case(delta_pave_outer_box_in_w delta_pave inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(delta_pave_psi_max_lowered delta_pave psi_max_lowered 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
+
 # ---- rho limits (format version 2): problem.limits.rho replayed by the checker ----
 set(LIMITS ${PROJECT_SOURCE_DIR}/tests/scenarios/data/orthoglide-limits.toml)  # rho in [-1.1, -0.45]
 certificate_case(rho_limits solve ${LIMITS})
@@ -154,7 +172,7 @@ add_test(NAME check/independent
 
 # The checker's own rho enclosure against MPFR at 256 bits (it is built from
 # the checker's source, like dexcube-check, and links no dexcube library).
-add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp
+add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp delta_enclosure_test.cpp
                ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
 target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)

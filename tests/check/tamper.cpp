@@ -109,6 +109,18 @@ void mutate(json& c, const std::string& what) {
     c.at("problem").at("mechanism")["leg_length"] = what == "leg_length_shortened" ? "0.999" : "0.95";
     return;
   }
+  if (what == "arm_length_shortened") {  // the Delta's arms, 0.35 m
+    c.at("problem").at("mechanism")["arm_length"] = "0.34";
+    return;
+  }
+  if (what == "psi_min_raised") {  // the Delta's psi in [0.15, 0.6]
+    c.at("problem").at("criteria").at("psi")[0] = "0.152";
+    return;
+  }
+  if (what == "psi_max_lowered") {  // the Delta's psi in [0.15, 0.6]
+    c.at("problem").at("criteria").at("psi")[1] = "0.3";
+    return;
+  }
   if (what == "rod_length_shortened") {  // the linear Delta printer's rods, 215 mm
     c.at("problem").at("mechanism")["rod_length"] = "214";
     return;

@@ -645,9 +645,10 @@ dexcube_cli_test(error_delta_leg_length
 dexcube_cli_test(error_delta_missing_arm
   ARGS check ${SCN}/delta.toml --set mechanism.preset=orthoglide --set mechanism.leg_length=1
   STATUS 2 STDERR "mechanism.base_radius: only used by presets")
-dexcube_cli_test(error_delta_certificate
-  ARGS solve ${SCN}/delta.toml --certificate ${DEXCUBE_CLI_DIR}/delta.cert.json
-  STATUS 2 STDERR "no model of preset")
+dexcube_cli_test(error_delta_certificate_passive
+  ARGS solve ${SCN}/delta.toml --set limits.passive=30 --set limits.angle_units=deg
+       --certificate ${DEXCUBE_CLI_DIR}/delta.cert.json
+  STATUS 2 STDERR "limits.passive: --certificate")
 dexcube_sweep_equality_test(sweep_equals_set_delta_arm_length ${SCN}/delta.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.arm_length', values = [0.33, 0.37]}")
 dexcube_sweep_equality_test(sweep_equals_set_delta_forearm_length ${SCN}/delta.toml

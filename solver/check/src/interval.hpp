@@ -52,14 +52,13 @@ class I {
   bool certainly_positive() const { return mpfi_is_strictly_pos(x_) > 0; }
   bool certainly_negative() const { return mpfi_is_strictly_neg(x_) > 0; }
   bool is_empty() const { return mpfi_is_empty(x_) > 0; }
-  // Every element is <= d, >= d.
-  bool sup_at_most(double d) const { return mpfr_cmp_d(&x_->right, d) <= 0; }
-  bool inf_at_least(double d) const { return mpfr_cmp_d(&x_->left, d) >= 0; }
   // Every element is >= (<=) every element of b; strictly below (above).
-  bool certainly_at_least(const I& b) const { return mpfr_cmp(&x_->left, &b.x_->right) >= 0; }
-  bool certainly_at_most(const I& b) const { return mpfr_cmp(&x_->right, &b.x_->left) <= 0; }
-  bool certainly_below(const I& b) const { return mpfr_cmp(&x_->right, &b.x_->left) < 0; }
-  bool certainly_above(const I& b) const { return mpfr_cmp(&x_->left, &b.x_->right) > 0; }
+  // The mpfr_*_p predicates are false when an end is NaN (mpfr_cmp would
+  // return 0, which `>= 0` would take for a proof).
+  bool certainly_at_least(const I& b) const { return mpfr_greaterequal_p(&x_->left, &b.x_->right) != 0; }
+  bool certainly_at_most(const I& b) const { return mpfr_lessequal_p(&x_->right, &b.x_->left) != 0; }
+  bool certainly_below(const I& b) const { return mpfr_less_p(&x_->right, &b.x_->left) != 0; }
+  bool certainly_above(const I& b) const { return mpfr_greater_p(&x_->left, &b.x_->right) != 0; }
   double inf_down() const { return mpfr_get_d(&x_->left, MPFR_RNDD); }
   double sup_up() const { return mpfr_get_d(&x_->right, MPFR_RNDU); }
 
@@ -92,6 +91,11 @@ inline D operator*(const I& c, const D& a) { return {c * a.v, {c * a.d[0], c * a
 inline D sqr(const D& a) {
   const I twice = a.v + a.v;
   return {sqr(a.v), {twice * a.d[0], twice * a.d[1], twice * a.d[2]}};
+}
+// Only where b.v excludes 0: d (a / b) = (d a - (a / b) d b) / b.
+inline D operator/(const D& a, const D& b) {
+  const I r = a.v / b.v;
+  return {r, {(a.d[0] - r * b.d[0]) / b.v, (a.d[1] - r * b.d[1]) / b.v, (a.d[2] - r * b.d[2]) / b.v}};
 }
 // Only where a.v > 0: d sqrt(a) = d a / (2 sqrt(a)).
 inline D sqrt(const D& a) {

@@ -22,6 +22,15 @@ bool I::from_literal(const std::string& text, I& out) {
 }
 
 bool finish_machine(Machine& m, std::string& why) {
+  if (m.delta) {
+    const DeltaGeometry& g = *m.delta;
+    if (!g.a.certainly_positive() || !g.f.certainly_positive()) {
+      why = "the arm and forearm lengths must be > 0";
+      return false;
+    }
+    m.dim = 3;
+    return true;
+  }
   bool all_z = true;
   for (int i = 0; i < 3; ++i) {
     Leg& leg = m.legs[static_cast<std::size_t>(i)];
@@ -80,11 +89,24 @@ D plus_constant(const D& a, const I& c) { return {a.v + c, a.d}; }
 D minus_from_constant(const I& c, const D& a) { return {c - a.v, {-a.d[0], -a.d[1], -a.d[2]}}; }
 I minus_from_constant(const I& c, const I& a) { return c - a; }
 
+// The legs at p: the rows u_i of A, the clearances c_i (B_ii^2) and
+// |u_i|^2 = L_i^2 (f^2 for the Delta). u_i needs every c_i > 0 on p.
+template <class T>
+struct Legs {
+  std::array<std::array<T, 3>, 3> u;
+  std::array<T, 3> c;
+  std::array<I, 3> length_sq;
+};
+
 // The clearances c_i over p.
 template <class T>
 std::array<T, 3> clearances(const Machine& m, const std::array<T, 3>& p) {
   std::array<T, 3> c;
   for (std::size_t i = 0; i < 3; ++i) {
+    if (m.delta) {
+      c[i] = delta_leg(*m.delta, i, p).clearance;
+      continue;
+    }
     const Leg& leg = m.legs[i];
     std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
                        plus_constant(p[2], leg.offset[2])};
@@ -96,26 +118,41 @@ std::array<T, 3> clearances(const Machine& m, const std::array<T, 3>& p) {
   return c;
 }
 
-// P_lo (which 0) or P_hi (1); every c_i must be > 0 on p.
 template <class T>
-std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>& p, int which) {
-  std::array<std::array<T, 3>, 3> u;
-  std::array<T, 3> c;
+Legs<T> legs_at(const Machine& m, const std::array<T, 3>& p) {
+  Legs<T> out;
   for (std::size_t i = 0; i < 3; ++i) {
+    if (m.delta) {
+      const DeltaLeg<T> l = delta_leg(*m.delta, i, p);
+      out.c[i] = l.clearance;
+      out.u[i] = delta_forearm(*m.delta, i, l);
+      out.length_sq[i] = sqr(m.delta->f);
+      continue;
+    }
     const Leg& leg = m.legs[i];
     std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
                        plus_constant(p[2], leg.offset[2])};
     const std::array<T, 3> w = perp(leg, q);
     T n2 = sqr(w[0]) + sqr(w[1]);  // sqr, not w * w: |q perp|^2 >= 0
     n2 = n2 + sqr(w[2]);
-    c[i] = minus_from_constant(sqr(leg.length), n2);
-    T eta = sqrt(c[i]);
+    out.c[i] = minus_from_constant(sqr(leg.length), n2);
+    T eta = sqrt(out.c[i]);
     if (leg.branch < 0) eta = -eta;
-    for (std::size_t k = 0; k < 3; ++k) u[i][k] = w[k] + times(eta, leg.e[k]);  // u_i = q_i perp + eta_i e_i
+    for (std::size_t k = 0; k < 3; ++k) out.u[i][k] = w[k] + times(eta, leg.e[k]);  // u_i = q_i perp + eta_i e_i
+    out.length_sq[i] = sqr(leg.length);
   }
+  return out;
+}
+
+// P_lo (which 0) or P_hi (1); every c_i must be > 0 on p.
+template <class T>
+std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>& p, int which) {
+  const Legs<T> legs = legs_at(m, p);
+  const auto& u = legs.u;
+  const auto& c = legs.c;
   std::array<std::array<T, 3>, 3> P;
   for (std::size_t i = 0; i < 3; ++i) {
-    const I L2 = sqr(m.legs[i].length);
+    const I& L2 = legs.length_sq[i];
     // diagonal: |u_i|^2 = L_i^2 exactly
     P[i][i] = which == 0 ? minus_from_constant(L2, times(c[i], m.lo)) : plus_constant(times(c[i], m.hi), -L2);
     for (std::size_t j = i + 1; j < 3; ++j) {
@@ -263,6 +300,18 @@ bool rho_beyond(const Machine& m, const Box& x) {
   return false;
 }
 
+// The Delta's working mode on the whole box: at or below the base plane,
+// and rho_i^2 > 0 for every leg, so that the elbow-out solution's
+// divisions are defined (implied by B_ii^2 > 0, checked all the same).
+bool delta_mode_holds(const DeltaGeometry& g, const Box& x) {
+  if (!(x.hi[2] <= 0.0)) return false;
+  const std::array<I, 3> p = interval_point(x);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!delta_leg(g, i, p).rho_sq.certainly_positive()) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::array<I, 3> rho_enclosure(const Machine& m, const Box& x) {
@@ -295,7 +344,14 @@ std::array<I, 3> rho_enclosure(const Machine& m, const Box& x) {
   return out;
 }
 
+std::array<I, 3> clearance_enclosure(const Machine& m, const Box& x) { return clearances(m, interval_point(x)); }
+std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x, int which) {
+  return pencil(m, interval_point(x), which);
+}
+I det_pencil_enclosure(const Machine& m, const Box& x, int which) { return det_enclosure(m, x, which); }
+
 bool inside(const Machine& m, const Box& x) {
+  if (m.delta && !delta_mode_holds(*m.delta, x)) return false;
   if (!all_clear(clearances(m, interval_point(x)))) return false;
   for (int which = 0; which < 2; ++which) {
     if (!det_enclosure(m, x, which).certainly_positive()) return false;
@@ -306,13 +362,15 @@ bool inside(const Machine& m, const Box& x) {
 }
 
 bool outside(const Machine& m, const Box& x) {
+  if (m.delta && x.lo[2] > 0.0) return true;  // above the base: not the working mode
   if (rho_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i
     // P_hi's diagonal entry: negative means P_hi is not semidefinite (and
     // holds outside the cylinder as well)
-    if ((c[i] * m.hi - sqr(m.legs[i].length)).certainly_negative()) return true;
+    const I L2 = m.delta ? sqr(m.delta->f) : sqr(m.legs[i].length);
+    if ((c[i] * m.hi - L2).certainly_negative()) return true;
   }
   if (!all_clear(c)) return false;
   // A symmetric matrix with a negative principal minor is not semidefinite.
@@ -410,6 +468,23 @@ bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<doub
 Box workspace_bounds(const Machine& m) {
   const double inf = std::numeric_limits<double>::infinity();
   Box b{{-inf, -inf, -inf}, {inf, inf, inf}};
+  if (m.delta) {
+    // B_ii^2 >= 0 means a rho >= |Q| >= Q, and with rho <= |d_i| that gives
+    // (|d_i| - a)^2 <= f^2: p lies in the ball of radius a + f about
+    // (R - r) u_i. The working mode adds z <= 0.
+    const DeltaGeometry& g = *m.delta;
+    const I reach = g.a + g.f;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::array<I, 2> centre{-g.rr * g.cu[i], -g.rr * g.su[i]};
+      for (std::size_t k = 0; k < 2; ++k) {
+        b.lo[k] = std::max(b.lo[k], (centre[k] - reach).inf_down());
+        b.hi[k] = std::min(b.hi[k], (centre[k] + reach).sup_up());
+      }
+    }
+    b.lo[2] = (-reach).inf_down();
+    b.hi[2] = 0.0;
+    return b;
+  }
   for (const Leg& leg : m.legs) {
     if (leg.axis < 0) continue;
     // cylinder: |q_k| <= L for the two coordinates k other than the axis,

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "delta.hpp"
 #include "interval.hpp"
 
 namespace check {
@@ -37,7 +38,11 @@ struct RhoLimits {
 };
 
 struct Machine {
-  std::array<Leg, 3> legs;
+  std::array<Leg, 3> legs;  // the linear machines
+  // The Delta robot (delta.hpp) instead of legs. Its W is also restricted
+  // to its working mode: the elbow-out solution, at or below the base
+  // plane (z <= 0), where that solution is the elbow-out one.
+  std::optional<DeltaGeometry> delta;
   int dim = 3;  // 2 when every e_i = +-z: nothing depends on z (boxes have z = 0)
   I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
   std::optional<RhoLimits> rho;
@@ -81,6 +86,15 @@ bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<doub
 // when no point of the box is): the natural extension, intersected with
 // the mean-value form where c_i > 0 on the whole box.
 std::array<I, 3> rho_enclosure(const Machine& m, const Box& x);
+
+// Enclosures over the box, for the tests (tests/check/): the clearances
+// c_i (B_ii^2 for the Delta), the pencil P_lo (which 0) or P_hi (1) by
+// its natural extension (every c_i must be > 0 on the box), and its
+// determinant as the inside test takes it (natural extension intersected
+// with the mean-value form).
+std::array<I, 3> clearance_enclosure(const Machine& m, const Box& x);
+std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x, int which);
+I det_pencil_enclosure(const Machine& m, const Box& x, int which);
 
 // The box c + h s, outward rounded.
 Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim);

@@ -110,6 +110,19 @@ Machine machine_of(const json& problem, int version) {
       leg.offset = {(r - R) * cos_t[i], (r - R) * sin_t[i], zero};
       leg.length = L;
     }
+  } else if (preset == "delta") {
+    // docs/method.md §1, "Delta robot": legs at 0, 120, 240 degrees.
+    DeltaGeometry g;
+    const I R = literal(mech.at("base_radius"), "problem.mechanism.base_radius");
+    const I r = literal(mech.at("platform_radius"), "problem.mechanism.platform_radius");
+    g.a = literal(mech.at("arm_length"), "problem.mechanism.arm_length");
+    g.f = literal(mech.at("forearm_length"), "problem.mechanism.forearm_length");
+    if (!R.certainly_positive() || !r.certainly_positive()) throw Invalid("problem.mechanism: the radii must be > 0");
+    g.rr = r - R;
+    const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
+    g.cu = {one, I(-0.5), I(-0.5)};
+    g.su = {zero, half_sqrt3, -half_sqrt3};
+    m.delta = g;
   } else if (preset == "custom") {
     const json& legs = mech.at("leg");
     if (legs.size() != 3) throw Unreadable("problem.mechanism.leg: expected three legs");
@@ -139,6 +152,7 @@ Machine machine_of(const json& problem, int version) {
   m.lo = I(1.0) / sqr(psi_max);
   m.hi = I(1.0) / sqr(psi_min);
   m.rho = rho_limits_of(problem, version);
+  if (m.rho && m.delta) throw Unreadable("problem.limits.rho: the Delta's actuators are revolute (limits.theta)");
   return m;
 }
 
@@ -297,6 +311,8 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
   counts.leaves = leaves.size();
 }
 
+void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside, const std::string& where);
+
 // The lower bound: the cube(center, edge / 2) lies in evidence.lower.cube,
 // which the leaves tile, each proven inside W.
 void check_lower(const Machine& m, const json& claims, const json& lower, Counts& counts) {
@@ -318,11 +334,7 @@ void check_lower(const Machine& m, const json& claims, const json& lower, Counts
   }
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid("evidence.lower.inside: do not tile the cube: " + tiling);
-  for (std::size_t i = 0; i < leaves.size(); ++i) {
-    if (!inside_by_bisection(m, leaves[i], kInsideDepth)) {
-      throw Invalid("evidence.lower.inside[" + std::to_string(i) + "]: not proven inside W, " + box_text(leaves[i], dim));
-    }
-  }
+  check_all(m, leaves, true, "evidence.lower.inside");
   counts.inside = leaves.size();
 }
 
