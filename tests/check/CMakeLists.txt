@@ -156,7 +156,25 @@ tamper_case(rho_pave_narrowed rho_limits_pave rho_narrowed 1 "evidence.inner\\[[
 # The paper's cube, inside W without limits, has pieces beyond rho = -0.45.
 tamper_case(rho_limits_added verify_inside rho_limits_added 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(rho_version_1 rho_limits version_1_with_limits 2 "a version 1 certificate has no limits")
-tamper_case(rho_passive_added rho_limits passive_limit_added 2 "knows only rho limits")
+tamper_case(rho_passive_added rho_limits passive_limit_added 2 "knows only rho and theta limits")
+
+# ---- theta limits of the Delta (format version 2): t_i = tan(theta_i / 2) ----
+set(THETA "--set" "limits.theta=[-40,70]" --set limits.angle_units=deg)  # the cube 0.3438 instead of 0.3538
+certificate_case(theta_limits solve ${SCN}/delta.toml ${THETA})
+certificate_case(theta_limits_rad solve ${SCN}/delta.toml "--set" "limits.theta=[-0.7,1.2]")
+certificate_case(theta_limits_verify verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3 ${THETA})
+certificate_case(theta_limits_verify_not_inside verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3
+                 "--set" "limits.theta=[-30,70]" --set limits.angle_units=deg)
+certificate_case(theta_limits_pave pave ${SCN}/delta.toml --set task.kind=pave --set task.accuracy=0.04 ${THETA})
+# Wider limits: witnesses outside W only by theta (at either end) are no longer.
+tamper_case(theta_widened theta_limits theta_widened 1 "the witness is not proven outside W")
+# A narrower minimum: a piece of the cube reaches theta = -39 degrees.
+tamper_case(theta_narrowed theta_limits theta_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(theta_in_radians theta_limits theta_in_radians 1 "problem.limits.theta\\[0\\]: expected an angle within a half turn")
+tamper_case(theta_limits_added delta theta_limits_added 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(theta_verify_widened theta_limits_verify_not_inside theta_widened 1 "the witness is not proven outside W")
+tamper_case(theta_pave_widened theta_limits_pave theta_widened 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(theta_rho_added theta_limits rho_limits_added 2 "the Delta's actuators are revolute")
 
 # verify, pave and a certified largest-cube solve write certificates; the
 # others are refused before they run (exit 2), and write no file.

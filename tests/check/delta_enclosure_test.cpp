@@ -4,7 +4,8 @@
 // by its distance from the vertical axis (docs/method.md §1), the forearm
 // w_i = c_i - e_i and B_ii = w_i . de_i/dtheta_i built from the angle. At
 // points sampled in random boxes, every value lies in the checker's
-// enclosure of the box, and the inside / outside verdicts hold at the points.
+// enclosure of the box, and the inside / outside verdicts hold at the points;
+// the same for t_i = tan(theta_i / 2) and the theta limits.
 #include <catch2/catch.hpp>
 #include <mpfr.h>
 
@@ -64,6 +65,7 @@ R sin(const R& a) { R r; mpfr_sin(r.v, a.v, MPFR_RNDN); return r; }
 R acos(const R& a) { R r; mpfr_acos(r.v, a.v, MPFR_RNDN); return r; }
 R atan2(const R& y, const R& x) { R r; mpfr_atan2(r.v, y.v, x.v, MPFR_RNDN); return r; }
 R sqrt(const R& a) { R r; mpfr_sqrt(r.v, a.v, MPFR_RNDN); return r; }
+R tan(const R& a) { R r; mpfr_tan(r.v, a.v, MPFR_RNDN); return r; }
 using V = std::array<R, 3>;
 R dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
@@ -256,4 +258,60 @@ TEST_CASE("the checker's Delta: the working mode lies below the base", "[check][
   CHECK(w.lo[0] > -1.0001);
   CHECK(w.hi[0] >= 1.075);
   CHECK(w.hi[0] < 1.0751);
+}
+
+TEST_CASE("the checker's t_i = tan(theta_i / 2) holds the arm angles' half tangents", "[check][delta][theta]") {
+  const Machine m = shipped_delta();
+  std::mt19937_64 rng(21);
+  int checked = 0, mean_value = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Box b = random_box(rng, 0.2);
+    const std::array<I, 3> t = check::half_angle_enclosure(m, b);
+    const std::array<I, 3> c = check::clearance_enclosure(m, b);
+    for (std::size_t i = 0; i < 3; ++i) mean_value += c[i].certainly_positive() ? 1 : 0;
+    for (int s = 0; s < 10; ++s) {
+      const std::array<double, 3> p = sample(b, rng);
+      const Reference ref = reference(p);
+      if (!ref.reachable) continue;
+      INFO("point (" << p[0] << ", " << p[1] << ", " << p[2] << ")");
+      for (std::size_t i = 0; i < 3; ++i) {
+        REQUIRE_FALSE(t[i].is_empty());
+        CHECK(within(t[i], tan(ref.theta[i] * R(0.5)).d()));
+      }
+      ++checked;
+    }
+  }
+  CHECK(checked > 3000);
+  CHECK(mean_value > 500);  // (box, leg) pairs that leg reaches throughout, with the mean-value form
+}
+
+TEST_CASE("the theta limit tests: inside needs t within, outside follows from t beyond", "[check][delta][theta]") {
+  Machine m = shipped_delta();
+  const Box small{{-0.01, -0.01, -0.71}, {0.01, 0.01, -0.69}};
+  const std::array<double, 3> centre{0.0, 0.0, -0.7};
+  const Reference ref = reference(centre);
+  const double t0 = tan(ref.theta[0] * R(0.5)).d();
+  const std::array<I, 3> t = check::half_angle_enclosure(m, small);
+  CHECK(within(t[0], t0));
+  CHECK(t[0].sup_up() - t[0].inf_down() < 0.1);  // about 6 rad/m at psi ~ 0.15-0.6 m/rad
+  REQUIRE(check::inside(m, small));
+  const double wide = 10.0;
+  m.theta = check::ThetaLimits{{I(-wide), I(-wide), I(-wide)}, {I(wide), I(wide), I(wide)}};
+  CHECK(check::inside(m, small));
+  CHECK_FALSE(check::outside(m, small));
+  // a limit through t_1's range decides nothing
+  check::ThetaLimits cut = *m.theta;
+  cut.hi[0] = I(t0);
+  m.theta = cut;
+  CHECK_FALSE(check::inside(m, small));
+  CHECK_FALSE(check::outside(m, small));
+  // a limit below the whole range: every point of the box is beyond it
+  cut.hi[0] = I(t[0].inf_down() - 1e-3);
+  cut.lo[0] = I(-wide);
+  m.theta = cut;
+  CHECK(check::outside(m, small));
+  cut.hi[0] = I(wide);
+  cut.lo[0] = I(t[0].sup_up() + 1e-3);
+  m.theta = cut;
+  CHECK(check::outside(m, small));
 }

@@ -74,6 +74,8 @@ json rho_rows(const char* lo, const char* hi) {
   return json::array({json::array({lo, hi}), json::array({lo, hi}), json::array({lo, hi})});
 }
 
+json theta_rows(const char* lo, const char* hi) { return rho_rows(lo, hi); }
+
 // Mutations of problem.limits and of the format version; false when `what`
 // is none. The certificates tampered here limit rho to [-1.1, -0.45].
 bool mutate_limits(json& c, const std::string& what) {
@@ -88,6 +90,15 @@ bool mutate_limits(json& c, const std::string& what) {
     c.at("format")["version"] = 2;
   } else if (what == "version_1_with_limits") {
     c.at("format")["version"] = 1;
+  } else if (what == "theta_widened") {  // the Delta's theta in [-40, 70] degrees
+    problem.at("limits")["theta"] = theta_rows("-45", "75");
+  } else if (what == "theta_narrowed") {
+    problem.at("limits")["theta"] = theta_rows("-39", "70");
+  } else if (what == "theta_in_radians") {  // -40 rad is no angle within a half turn
+    problem.at("limits")["angle_units"] = "rad";
+  } else if (what == "theta_limits_added") {
+    problem["limits"] = {{"theta", theta_rows("-40", "70")}, {"angle_units", "deg"}};
+    c.at("format")["version"] = 2;
   } else if (what == "passive_limit_added") {
     problem.at("limits")["passive"] = "30";
   } else {

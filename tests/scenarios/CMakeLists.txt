@@ -706,11 +706,11 @@ dexcube_cli_test(error_tolerance_certificate
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
   STATUS 2 STDERR "orthoglide.toml: mechanism.leg_length: --certificate: a tolerance has no certificate")
-# rho limits are in certificates (tests/check/); passive and theta are not.
+# rho and theta limits are in certificates (tests/check/); passive limits are not.
 dexcube_cli_test(error_limits_certificate
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
        --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
-  STATUS 2 STDERR "orthoglide.toml: limits.passive: --certificate: dexcube-check knows only rho limits")
+  STATUS 2 STDERR "orthoglide.toml: limits.passive: --certificate: dexcube-check knows only rho and theta limits")
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,

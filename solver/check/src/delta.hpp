@@ -65,4 +65,12 @@ std::array<T, 3> delta_forearm(const DeltaGeometry& g, std::size_t i, const Delt
   return {g.cu[i] * radial - g.su[i] * l.y, g.su[i] * radial + g.cu[i] * l.y, vertical};
 }
 
+// The arm's joint coordinate t_i = tan(theta_i / 2) = a sin theta / (a + a
+// cos theta) (docs/method.md §3), for s = sqrt(B_ii^2).
+template <class T>
+T delta_half_angle_tan(const DeltaGeometry& g, const DeltaLeg<T>& l, const T& s) {
+  const std::array<T, 2> arm = delta_arm(l, s);
+  return arm[1] / (lift(g.a, s) + arm[0]);
+}
+
 }  // namespace check

@@ -300,6 +300,31 @@ bool rho_beyond(const Machine& m, const Box& x) {
   return false;
 }
 
+// Every t_i certainly within its limits on the box (true without limits).
+bool theta_within(const Machine& m, const Box& x) {
+  if (!m.theta) return true;
+  const std::array<I, 3> t = half_angle_enclosure(m, x);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (t[i].is_empty() || !t[i].certainly_at_least(m.theta->lo[i]) ||
+        !t[i].certainly_at_most(m.theta->hi[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Some t_i certainly beyond a limit wherever leg i reaches the box: no
+// point of the box is in W (a point leg i cannot reach is not either).
+bool theta_beyond(const Machine& m, const Box& x) {
+  if (!m.theta) return false;
+  const std::array<I, 3> t = half_angle_enclosure(m, x);
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (t[i].is_empty()) continue;
+    if (t[i].certainly_below(m.theta->lo[i]) || t[i].certainly_above(m.theta->hi[i])) return true;
+  }
+  return false;
+}
+
 // The Delta's working mode on the whole box: at or below the base plane,
 // and rho_i^2 > 0 for every leg, so that the elbow-out solution's
 // divisions are defined (implied by B_ii^2 > 0, checked all the same).
@@ -344,6 +369,33 @@ std::array<I, 3> rho_enclosure(const Machine& m, const Box& x) {
   return out;
 }
 
+std::array<I, 3> half_angle_enclosure(const Machine& m, const Box& x) {
+  const DeltaGeometry& g = *m.delta;
+  const std::array<I, 3> p = interval_point(x);
+  const I nonnegative(0.0, std::numeric_limits<double>::infinity());
+  std::array<I, 3> out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const DeltaLeg<I> l = delta_leg(g, i, p);
+    // t_i is defined where B_ii^2 >= 0: enclose it over that part only
+    const I b2 = intersect(l.clearance, nonnegative);
+    if (b2.is_empty()) {
+      out[i] = b2;
+      continue;
+    }
+    out[i] = delta_half_angle_tan(g, l, sqrt(b2));
+    if (!l.clearance.certainly_positive()) continue;  // d s = d B^2 / (2 s) is unbounded
+    // mean-value form t(mid) + grad t(X) . (X - mid)
+    const DeltaLeg<D> ld = delta_leg(g, i, dual_point(x));
+    const D td = delta_half_angle_tan(g, ld, sqrt(ld.clearance));
+    const std::array<double, 3> mid = midpoint(x);
+    const DeltaLeg<I> lm = delta_leg(g, i, interval_point(thin(mid)));
+    I mv = delta_half_angle_tan(g, lm, sqrt(lm.clearance));
+    for (std::size_t k = 0; k < 3; ++k) mv = mv + td.d[k] * (box_interval(x, static_cast<int>(k)) - I(mid[k]));
+    out[i] = intersect(out[i], mv);
+  }
+  return out;
+}
+
 std::array<I, 3> clearance_enclosure(const Machine& m, const Box& x) { return clearances(m, interval_point(x)); }
 std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x, int which) {
   return pencil(m, interval_point(x), which);
@@ -358,12 +410,12 @@ bool inside(const Machine& m, const Box& x) {
   }
   const Box c = thin(midpoint(x));
   return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1)) &&
-         rho_within(m, x);
+         rho_within(m, x) && theta_within(m, x);
 }
 
 bool outside(const Machine& m, const Box& x) {
   if (m.delta && x.lo[2] > 0.0) return true;  // above the base: not the working mode
-  if (rho_beyond(m, x)) return true;
+  if (rho_beyond(m, x) || theta_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i

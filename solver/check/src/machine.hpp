@@ -37,6 +37,14 @@ struct RhoLimits {
   std::array<I, 3> lo, hi;  // enclosures of the literals
 };
 
+// [limits] theta of the Delta (version 2): W is then also restricted to
+// theta_i in [min_i, max_i], i.e. t_i = tan(theta_i / 2) in [lo_i, hi_i]
+// with lo_i, hi_i enclosures of tan(min_i / 2), tan(max_i / 2) (t is
+// increasing in theta on (-pi, pi)).
+struct ThetaLimits {
+  std::array<I, 3> lo, hi;
+};
+
 struct Machine {
   std::array<Leg, 3> legs;  // the linear machines
   // The Delta robot (delta.hpp) instead of legs. Its W is also restricted
@@ -46,6 +54,7 @@ struct Machine {
   int dim = 3;  // 2 when every e_i = +-z: nothing depends on z (boxes have z = 0)
   I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
   std::optional<RhoLimits> rho;
+  std::optional<ThetaLimits> theta;  // the Delta only
 };
 
 // An axis-aligned box; for dim 2 only x and y are used (z is 0).
@@ -95,6 +104,11 @@ std::array<I, 3> rho_enclosure(const Machine& m, const Box& x);
 std::array<I, 3> clearance_enclosure(const Machine& m, const Box& x);
 std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x, int which);
 I det_pencil_enclosure(const Machine& m, const Box& x, int which);
+
+// The Delta's t_i over the part of the box that leg i reaches (empty when
+// it reaches none of it): the natural extension, intersected with the
+// mean-value form where B_ii^2 > 0 on the whole box.
+std::array<I, 3> half_angle_enclosure(const Machine& m, const Box& x);
 
 // The box c + h s, outward rounded.
 Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim);

@@ -49,27 +49,66 @@ I literal(const json& j, const std::string& where) {
   return x;
 }
 
-// problem.limits (format version 2): only rho, three rows [min, max] of
-// literals, min < max. Version 1 has no limits.
-std::optional<RhoLimits> rho_limits_of(const json& problem, int version) {
-  if (!problem.contains("limits")) return std::nullopt;
+// Three rows [min, max] of literals, min < max (one row an actuator, as
+// dexcube echoes a single row too).
+std::array<std::array<I, 2>, 3> limit_rows(const json& rows, const std::string& key) {
+  if (!rows.is_array() || rows.size() != 3) throw Unreadable(key + ": expected three rows [min, max]");
+  std::array<std::array<I, 2>, 3> out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string where = key + "[" + std::to_string(i) + "]";
+    if (!rows[i].is_array() || rows[i].size() != 2) throw Unreadable(where + ": expected [min, max]");
+    out[i][0] = literal(rows[i][0], where);
+    out[i][1] = literal(rows[i][1], where);
+    if (!(out[i][1] - out[i][0]).certainly_positive()) throw Invalid(where + ": expected min < max");
+  }
+  return out;
+}
+
+// tan(angle / 2) for an angle literal in rad or deg, which must lie
+// certainly within (-pi, pi), where t = tan(theta / 2) is increasing.
+I tan_half(const I& angle, bool degrees, const std::string& where) {
+  const I half = (degrees ? angle * I::pi() / I(180.0) : angle) * I(0.5);
+  const I quarter_turn = I::pi() * I(0.5);
+  if (!(half + quarter_turn).certainly_positive() || !(quarter_turn - half).certainly_positive()) {
+    throw Invalid(where + ": expected an angle within a half turn (-pi, pi)");
+  }
+  return tan(half);
+}
+
+// problem.limits (format version 2): rho for the linear machines, theta
+// (with angle_units) for the Delta. Version 1 has no limits.
+void read_limits(const json& problem, int version, Machine& m) {
+  if (!problem.contains("limits")) return;
   if (version < 2) throw Unreadable("problem.limits: a version 1 certificate has no limits");
   const json& limits = problem.at("limits");
   for (const auto& [key, value] : limits.items()) {
-    if (key != "rho") throw Unreadable("problem.limits." + key + ": this checker knows only rho limits");
+    if (key != "rho" && key != "theta" && key != "angle_units") {
+      throw Unreadable("problem.limits." + key + ": this checker knows only rho and theta limits");
+    }
   }
-  if (!limits.contains("rho")) return std::nullopt;
-  const json& rows = limits.at("rho");
-  if (!rows.is_array() || rows.size() != 3) throw Unreadable("problem.limits.rho: expected three rows [min, max]");
-  RhoLimits out;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const std::string where = "problem.limits.rho[" + std::to_string(i) + "]";
-    if (!rows[i].is_array() || rows[i].size() != 2) throw Unreadable(where + ": expected [min, max]");
-    out.lo[i] = literal(rows[i][0], where);
-    out.hi[i] = literal(rows[i][1], where);
-    if (!(out.hi[i] - out.lo[i]).certainly_positive()) throw Invalid(where + ": expected min < max");
+  if (limits.contains("rho")) {
+    if (m.delta) throw Unreadable("problem.limits.rho: the Delta's actuators are revolute (limits.theta)");
+    const auto rows = limit_rows(limits.at("rho"), "problem.limits.rho");
+    RhoLimits out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      out.lo[i] = rows[i][0];
+      out.hi[i] = rows[i][1];
+    }
+    m.rho = out;
   }
-  return out;
+  if (limits.contains("theta")) {
+    if (!m.delta) throw Unreadable("problem.limits.theta: only the Delta has revolute actuators");
+    const std::string units = limits.contains("angle_units") ? limits.at("angle_units").get<std::string>() : "";
+    if (units != "rad" && units != "deg") throw Unreadable("problem.limits.angle_units: expected \"rad\" or \"deg\"");
+    const auto rows = limit_rows(limits.at("theta"), "problem.limits.theta");
+    ThetaLimits out;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string where = "problem.limits.theta[" + std::to_string(i) + "]";
+      out.lo[i] = tan_half(rows[i][0], units == "deg", where);
+      out.hi[i] = tan_half(rows[i][1], units == "deg", where);
+    }
+    m.theta = out;
+  }
 }
 
 // problem.mechanism, problem.criteria and problem.limits, from the literals
@@ -151,8 +190,7 @@ Machine machine_of(const json& problem, int version) {
   }
   m.lo = I(1.0) / sqr(psi_max);
   m.hi = I(1.0) / sqr(psi_min);
-  m.rho = rho_limits_of(problem, version);
-  if (m.rho && m.delta) throw Unreadable("problem.limits.rho: the Delta's actuators are revolute (limits.theta)");
+  read_limits(problem, version, m);
   return m;
 }
 
@@ -617,6 +655,7 @@ int run(const std::string& path) {
       throw Unreadable("claims.task: '" + task + "' is not a task this checker knows");
     }
     if (m.rho) summary += " (with the rho limits of problem.limits)";
+    if (m.theta) summary += " (with the theta limits of problem.limits)";
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("dexcube-check: %s: valid: %s; %.3g s\n", path.c_str(), summary.c_str(), seconds);
     return 0;
