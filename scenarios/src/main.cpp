@@ -306,10 +306,6 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  if (!common.certificate.empty() && scenario.limits && scenario.limits->passive) {
-    throw ScenarioError(scenario.file, "limits.passive",
-                        "--certificate: dexcube-check knows only rho and theta limits (docs/certificate.md)");
-  }
   // dexcube-check replays one machine from its literals: a toleranced one
   // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
   // largest-cube solve refuses it itself, listing every tolerance

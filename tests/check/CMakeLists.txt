@@ -156,7 +156,7 @@ tamper_case(rho_pave_narrowed rho_limits_pave rho_narrowed 1 "evidence.inner\\[[
 # The paper's cube, inside W without limits, has pieces beyond rho = -0.45.
 tamper_case(rho_limits_added verify_inside rho_limits_added 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(rho_version_1 rho_limits version_1_with_limits 2 "a version 1 certificate has no limits")
-tamper_case(rho_passive_added rho_limits passive_limit_added 2 "knows only rho and theta limits")
+tamper_case(rho_passive_added rho_limits passive_limit_added 2 "problem.limits.angle_units: expected")
 
 # ---- theta limits of the Delta (format version 2): t_i = tan(theta_i / 2) ----
 set(THETA "--set" "limits.theta=[-40,70]" --set limits.angle_units=deg)  # the cube 0.3438 instead of 0.3538
@@ -175,6 +175,25 @@ tamper_case(theta_limits_added delta theta_limits_added 1 "evidence.lower.inside
 tamper_case(theta_verify_widened theta_limits_verify_not_inside theta_widened 1 "the witness is not proven outside W")
 tamper_case(theta_pave_widened theta_limits_pave theta_widened 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
 tamper_case(theta_rho_added theta_limits rho_limits_added 2 "the Delta's actuators are revolute")
+
+# ---- passive limits (format version 2): cos(passive angle) >= cos(max) --------
+set(PASSIVE --set limits.angle_units=deg --set limits.passive)
+certificate_case(passive_orthoglide solve ${SCN}/orthoglide.toml ${PASSIVE}=30)  # edge 0.5891
+certificate_case(passive_delta solve ${SCN}/delta.toml ${PASSIVE}=60)            # edge 0.3430
+certificate_case(passive_uranesx solve ${SCN}/uranesx.toml ${PASSIVE}=40)
+certificate_case(passive_pave pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 ${PASSIVE}=30)
+certificate_case(passive_verify_not_inside verify ${SCN}/orthoglide.toml ${PAPER_CUBE} ${PASSIVE}=30)
+# A narrower limit: a piece of the cube is beyond it; a wider one: boxes
+# outside W only by the limit are no longer.
+tamper_case(passive_narrowed passive_orthoglide passive=29 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(passive_widened passive_orthoglide passive=31 1 "not proven outside W")
+tamper_case(passive_delta_narrowed passive_delta passive=59 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(passive_delta_widened passive_delta passive=61 1 "the witness is not proven outside W")
+tamper_case(passive_verify_widened passive_verify_not_inside passive=60 1 "the witness is not proven outside W")
+tamper_case(passive_pave_narrowed passive_pave passive=25 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(passive_pave_widened passive_pave passive=35 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(passive_limit_added orthoglide passive_limit_added_deg 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(passive_right_angle passive_orthoglide passive=90 1 "problem.limits.passive: expected an angle above 0 and below a right angle")
 
 # verify, pave and a certified largest-cube solve write certificates; the
 # others are refused before they run (exit 2), and write no file.

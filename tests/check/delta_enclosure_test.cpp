@@ -5,7 +5,8 @@
 // w_i = c_i - e_i and B_ii = w_i . de_i/dtheta_i built from the angle. At
 // points sampled in random boxes, every value lies in the checker's
 // enclosure of the box, and the inside / outside verdicts hold at the points;
-// the same for t_i = tan(theta_i / 2) and the theta limits.
+// the same for t_i = tan(theta_i / 2) and the theta limits, and for the
+// passive limits' margins (of the Delta and of the Orthoglide).
 #include <catch2/catch.hpp>
 #include <mpfr.h>
 
@@ -73,6 +74,7 @@ struct Reference {
   bool reachable = true;
   std::array<R, 3> clearance;  // B_ii^2
   std::array<R, 3> theta;
+  std::array<R, 3> forearm_z;  // (c_i - e_i) . z
   std::array<std::array<R, 3>, 3> p_lo, p_hi;
 };
 
@@ -113,6 +115,7 @@ Reference reference(const std::array<double, 3>& point) {
     }
     // the solved angle closes the leg: |w_i| = f
     REQUIRE(std::fabs((dot(w[i], w[i]) - f * f).d()) < 1e-60);
+    out.forearm_z[i] = w[i][2];
     const R B = dot(w[i], de);
     out.clearance[i] = B * B;
   }
@@ -314,4 +317,69 @@ TEST_CASE("the theta limit tests: inside needs t within, outside follows from t 
   cut.lo[0] = I(t[0].sup_up() + 1e-3);
   m.theta = cut;
   CHECK(check::outside(m, small));
+}
+
+TEST_CASE("the passive limits' margins hold -u_i[2] - f cos(max) and c_i - L^2 cos^2(max)", "[check][passive]") {
+  Machine delta = shipped_delta();
+  R deg;
+  mpfr_const_pi(deg.v, MPFR_RNDN);
+  const R cos_max = cos(R(40.0) * deg / R(180.0));
+  delta.passive_cos = cos(I(40.0) * I::pi() / I(180.0));
+  // The Orthoglide, L = 1: c_i = 1 - |p|^2 + p_i^2.
+  Machine ortho;
+  for (std::size_t i = 0; i < 3; ++i) {
+    ortho.legs[i] = {{I(0.0), I(0.0), I(0.0)}, {I(0.0), I(0.0), I(0.0)}, I(1.0), 1};
+    ortho.legs[i].e[i] = I(1.0);
+  }
+  std::string why;
+  REQUIRE(check::finish_machine(ortho, why));
+  ortho.lo = I(1.0) / sqr(I(2.0));
+  ortho.hi = I(1.0) / sqr(I(0.5));
+  ortho.passive_cos = delta.passive_cos;
+  std::mt19937_64 rng(40);
+  std::uniform_real_distribution<double> centre(-0.9, 0.9), width(1e-6, 0.3);
+  int checked = 0, beyond = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Box bd = random_box(rng, 0.2);
+    const std::array<I, 3> gd = check::passive_margin_enclosure(delta, bd);
+    Box bo;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double c = centre(rng), w = width(rng);
+      bo.lo[k] = c - w / 2;
+      bo.hi[k] = c + w / 2;
+    }
+    const std::array<I, 3> go = check::passive_margin_enclosure(ortho, bo);
+    for (int s = 0; s < 10; ++s) {
+      const std::array<double, 3> p = sample(bd, rng);
+      const Reference ref = reference(p);
+      if (ref.reachable) {
+        INFO("Delta, point (" << p[0] << ", " << p[1] << ", " << p[2] << ")");
+        for (std::size_t i = 0; i < 3; ++i) {
+          const R margin = R(0.0) - ref.forearm_z[i] - R("0.8") * cos_max;
+          CHECK(within(gd[i], margin.d()));
+          beyond += margin.d() < 0 ? 1 : 0;
+        }
+        ++checked;
+      }
+      const std::array<double, 3> q = sample(bo, rng);
+      const R n2 = R(q[0]) * R(q[0]) + R(q[1]) * R(q[1]) + R(q[2]) * R(q[2]);
+      for (std::size_t i = 0; i < 3; ++i) {
+        const R c = R(1.0) - n2 + R(q[i]) * R(q[i]);
+        if (c.d() < 0) continue;  // outside cylinder i: no passive angle
+        INFO("Orthoglide, point (" << q[0] << ", " << q[1] << ", " << q[2] << ")");
+        CHECK(within(go[i], (c - cos_max * cos_max).d()));
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked > 8000);
+  CHECK(beyond > 100);  // the limit cuts the sampled region
+  // At (0, 0, -0.7) every forearm is 38.04 degrees from the vertical
+  // (cos 0.7876, python3 with the formulas of docs/method.md §1): within
+  // 40, beyond 30.
+  const Box small{{-0.005, -0.005, -0.705}, {0.005, 0.005, -0.695}};
+  CHECK(check::inside(delta, small));
+  delta.passive_cos = cos(I(30.0) * I::pi() / I(180.0));
+  CHECK_FALSE(check::inside(delta, small));
+  CHECK(check::outside(delta, small));
 }

@@ -99,7 +99,12 @@ bool mutate_limits(json& c, const std::string& what) {
   } else if (what == "theta_limits_added") {
     problem["limits"] = {{"theta", theta_rows("-40", "70")}, {"angle_units", "deg"}};
     c.at("format")["version"] = 2;
-  } else if (what == "passive_limit_added") {
+  } else if (what.rfind("passive=", 0) == 0) {  // passive=ANGLE: the limit changed
+    problem.at("limits")["passive"] = what.substr(8);
+  } else if (what == "passive_limit_added_deg") {  // to a certificate without limits
+    problem["limits"] = {{"passive", "30"}, {"angle_units", "deg"}};
+    c.at("format")["version"] = 2;
+  } else if (what == "passive_limit_added") {  // without angle_units
     problem.at("limits")["passive"] = "30";
   } else {
     return false;

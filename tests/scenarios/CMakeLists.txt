@@ -645,10 +645,6 @@ dexcube_cli_test(error_delta_leg_length
 dexcube_cli_test(error_delta_missing_arm
   ARGS check ${SCN}/delta.toml --set mechanism.preset=orthoglide --set mechanism.leg_length=1
   STATUS 2 STDERR "mechanism.base_radius: only used by presets")
-dexcube_cli_test(error_delta_certificate_passive
-  ARGS solve ${SCN}/delta.toml --set limits.passive=30 --set limits.angle_units=deg
-       --certificate ${DEXCUBE_CLI_DIR}/delta.cert.json
-  STATUS 2 STDERR "limits.passive: --certificate")
 dexcube_sweep_equality_test(sweep_equals_set_delta_arm_length ${SCN}/delta.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.arm_length', values = [0.33, 0.37]}")
 dexcube_sweep_equality_test(sweep_equals_set_delta_forearm_length ${SCN}/delta.toml
@@ -706,11 +702,6 @@ dexcube_cli_test(error_tolerance_certificate
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
   STATUS 2 STDERR "orthoglide.toml: mechanism.leg_length: --certificate: a tolerance has no certificate")
-# rho and theta limits are in certificates (tests/check/); passive limits are not.
-dexcube_cli_test(error_limits_certificate
-  ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
-       --certificate ${DEXCUBE_CLI_DIR}/limits.cert.json
-  STATUS 2 STDERR "orthoglide.toml: limits.passive: --certificate: dexcube-check knows only rho and theta limits")
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,

@@ -65,6 +65,12 @@ std::array<T, 3> delta_forearm(const DeltaGeometry& g, std::size_t i, const Delt
   return {g.cu[i] * radial - g.su[i] * l.y, g.su[i] * radial + g.cu[i] * l.y, vertical};
 }
 
+// The forearm's vertical component u_i[2] = z + a sin theta.
+template <class T>
+T delta_forearm_z(const DeltaLeg<T>& l, const T& s) {
+  return l.z + delta_arm(l, s)[1];
+}
+
 // The arm's joint coordinate t_i = tan(theta_i / 2) = a sin theta / (a + a
 // cos theta) (docs/method.md §3), for s = sqrt(B_ii^2).
 template <class T>

@@ -325,6 +325,26 @@ bool theta_beyond(const Machine& m, const Box& x) {
   return false;
 }
 
+// Every passive angle certainly within the limit on the box (true without).
+bool passive_within(const Machine& m, const Box& x) {
+  if (!m.passive_cos) return true;
+  const std::array<I, 3> margin = passive_margin_enclosure(m, x);
+  for (const I& g : margin) {
+    if (g.is_empty() || !g.certainly_at_least(I(0.0))) return false;
+  }
+  return true;
+}
+
+// Some passive angle certainly beyond the limit wherever its leg reaches.
+bool passive_beyond(const Machine& m, const Box& x) {
+  if (!m.passive_cos) return false;
+  const std::array<I, 3> margin = passive_margin_enclosure(m, x);
+  for (const I& g : margin) {
+    if (!g.is_empty() && g.certainly_negative()) return true;
+  }
+  return false;
+}
+
 // The Delta's working mode on the whole box: at or below the base plane,
 // and rho_i^2 > 0 for every leg, so that the elbow-out solution's
 // divisions are defined (implied by B_ii^2 > 0, checked all the same).
@@ -396,6 +416,47 @@ std::array<I, 3> half_angle_enclosure(const Machine& m, const Box& x) {
   return out;
 }
 
+namespace {
+
+// The margin of passive_margin_enclosure for leg i; `root` is sqrt(c_i)
+// (the Delta's s), used by the Delta only.
+template <class T>
+T passive_margin(const Machine& m, std::size_t i, const std::array<T, 3>& p, const T& clearance, const T& root) {
+  const I& k = *m.passive_cos;
+  if (m.delta) return -delta_forearm_z(delta_leg(*m.delta, i, p), root) - lift(m.delta->f * k, root);
+  return clearance - lift(sqr(m.legs[i].length) * sqr(k), root);
+}
+
+}  // namespace
+
+std::array<I, 3> passive_margin_enclosure(const Machine& m, const Box& x) {
+  const std::array<I, 3> p = interval_point(x);
+  const std::array<I, 3> c = clearances(m, p);
+  const I nonnegative(0.0, std::numeric_limits<double>::infinity());
+  std::array<I, 3> out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    // the passive angle is defined where leg i reaches: c_i >= 0
+    const I ci = intersect(c[i], nonnegative);
+    if (ci.is_empty()) {
+      out[i] = ci;
+      continue;
+    }
+    out[i] = passive_margin(m, i, p, ci, sqrt(ci));
+    if (!c[i].certainly_positive()) continue;  // d sqrt(c_i) is unbounded
+    // mean-value form g(mid) + grad g(X) . (X - mid)
+    const std::array<D, 3> pd = dual_point(x);
+    const D cd = clearances(m, pd)[i];
+    const D gd = passive_margin(m, i, pd, cd, sqrt(cd));
+    const std::array<double, 3> mid = midpoint(x);
+    const std::array<I, 3> pm = interval_point(thin(mid));
+    const I cm = clearances(m, pm)[i];
+    I mv = passive_margin(m, i, pm, cm, sqrt(cm));
+    for (std::size_t k = 0; k < 3; ++k) mv = mv + gd.d[k] * (box_interval(x, static_cast<int>(k)) - I(mid[k]));
+    out[i] = intersect(out[i], mv);
+  }
+  return out;
+}
+
 std::array<I, 3> clearance_enclosure(const Machine& m, const Box& x) { return clearances(m, interval_point(x)); }
 std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x, int which) {
   return pencil(m, interval_point(x), which);
@@ -410,12 +471,12 @@ bool inside(const Machine& m, const Box& x) {
   }
   const Box c = thin(midpoint(x));
   return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1)) &&
-         rho_within(m, x) && theta_within(m, x);
+         rho_within(m, x) && theta_within(m, x) && passive_within(m, x);
 }
 
 bool outside(const Machine& m, const Box& x) {
   if (m.delta && x.lo[2] > 0.0) return true;  // above the base: not the working mode
-  if (rho_beyond(m, x) || theta_beyond(m, x)) return true;
+  if (rho_beyond(m, x) || theta_beyond(m, x) || passive_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i

@@ -55,6 +55,12 @@ struct Machine {
   I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
   std::optional<RhoLimits> rho;
   std::optional<ThetaLimits> theta;  // the Delta only
+  // [limits] passive: an enclosure of cos(max), max in (0, pi/2). W is then
+  // also restricted to every passive angle <= max, i.e. its cosine >= cos(max)
+  // (docs/method.md §3): cos beta_i = sqrt(c_i) / L_i for a linear leg
+  // against its actuator axis, cos gamma_i = -u_i[2] / f for the Delta's
+  // forearm against the platform normal.
+  std::optional<I> passive_cos;
 };
 
 // An axis-aligned box; for dim 2 only x and y are used (z is 0).
@@ -109,6 +115,14 @@ I det_pencil_enclosure(const Machine& m, const Box& x, int which);
 // it reaches none of it): the natural extension, intersected with the
 // mean-value form where B_ii^2 > 0 on the whole box.
 std::array<I, 3> half_angle_enclosure(const Machine& m, const Box& x);
+
+// With a passive limit: for each leg, an enclosure of a margin that is >= 0
+// exactly where the passive angle is within the limit, over the part of the
+// box the leg reaches (empty when none): c_i - L_i^2 cos^2(max) for a
+// linear leg (cos beta_i >= cos(max) > 0, squared), -u_i[2] - f cos(max) for
+// the Delta. Natural extension intersected with the mean-value form where
+// the leg reaches the whole box.
+std::array<I, 3> passive_margin_enclosure(const Machine& m, const Box& x);
 
 // The box c + h s, outward rounded.
 Box shifted(const Box& c, double h, const std::array<double, 3>& s, int dim);

@@ -76,15 +76,21 @@ I tan_half(const I& angle, bool degrees, const std::string& where) {
 }
 
 // problem.limits (format version 2): rho for the linear machines, theta
-// (with angle_units) for the Delta. Version 1 has no limits.
+// for the Delta, passive for both (with angle_units for theta and
+// passive). Version 1 has no limits.
 void read_limits(const json& problem, int version, Machine& m) {
   if (!problem.contains("limits")) return;
   if (version < 2) throw Unreadable("problem.limits: a version 1 certificate has no limits");
   const json& limits = problem.at("limits");
   for (const auto& [key, value] : limits.items()) {
-    if (key != "rho" && key != "theta" && key != "angle_units") {
-      throw Unreadable("problem.limits." + key + ": this checker knows only rho and theta limits");
+    if (key != "rho" && key != "theta" && key != "passive" && key != "angle_units") {
+      throw Unreadable("problem.limits." + key + ": this checker knows only rho, theta and passive limits");
     }
+  }
+  const bool angles = limits.contains("theta") || limits.contains("passive");
+  const std::string units = limits.contains("angle_units") ? limits.at("angle_units").get<std::string>() : "";
+  if (angles && units != "rad" && units != "deg") {
+    throw Unreadable("problem.limits.angle_units: expected \"rad\" or \"deg\"");
   }
   if (limits.contains("rho")) {
     if (m.delta) throw Unreadable("problem.limits.rho: the Delta's actuators are revolute (limits.theta)");
@@ -98,8 +104,6 @@ void read_limits(const json& problem, int version, Machine& m) {
   }
   if (limits.contains("theta")) {
     if (!m.delta) throw Unreadable("problem.limits.theta: only the Delta has revolute actuators");
-    const std::string units = limits.contains("angle_units") ? limits.at("angle_units").get<std::string>() : "";
-    if (units != "rad" && units != "deg") throw Unreadable("problem.limits.angle_units: expected \"rad\" or \"deg\"");
     const auto rows = limit_rows(limits.at("theta"), "problem.limits.theta");
     ThetaLimits out;
     for (std::size_t i = 0; i < 3; ++i) {
@@ -108,6 +112,16 @@ void read_limits(const json& problem, int version, Machine& m) {
       out.hi[i] = tan_half(rows[i][1], units == "deg", where);
     }
     m.theta = out;
+  }
+  if (limits.contains("passive")) {
+    // cos(max) for max in (0, pi/2): cos(angle) >= cos(max) <=> angle <= max
+    // for a passive angle in [0, pi]
+    const I angle = literal(limits.at("passive"), "problem.limits.passive");
+    const I max = units == "deg" ? angle * I::pi() / I(180.0) : angle;
+    if (!max.certainly_positive() || !(I::pi() * I(0.5) - max).certainly_positive()) {
+      throw Invalid("problem.limits.passive: expected an angle above 0 and below a right angle");
+    }
+    m.passive_cos = cos(max);
   }
 }
 
@@ -656,6 +670,7 @@ int run(const std::string& path) {
     }
     if (m.rho) summary += " (with the rho limits of problem.limits)";
     if (m.theta) summary += " (with the theta limits of problem.limits)";
+    if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("dexcube-check: %s: valid: %s; %.3g s\n", path.c_str(), summary.c_str(), seconds);
     return 0;
