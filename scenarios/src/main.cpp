@@ -2,7 +2,7 @@
 // and optionally writes a JSON result. Exit status: 0 success, 1 a failure
 // while solving (or a task not implemented yet), 2 a usage or scenario
 // error, reported as one line "dexcube: error: FILE: KEY: message", 3 a
-// solve, sweep or pave stopped by task.time_limit, task.max_boxes or the
+// verify, solve, sweep or pave stopped by task.time_limit, task.max_boxes or the
 // first Ctrl-C (its valid bounds written; a second Ctrl-C kills it).
 #include <unistd.h>
 
@@ -151,6 +151,11 @@ void add_figure_accuracy(CLI::App& cmd, CommonOptions& o) {
       ->check(positive("a number"));
 }
 
+void add_time_limit(CLI::App& cmd, CommonOptions& o) {
+  cmd.add_option("--time-limit", o.time_limit, "Stop after S seconds, 0 for none (task.time_limit)")
+      ->type_name("S");
+}
+
 void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
   cmd.add_option("scenario", o.scenario, "Scenario file (TOML), see docs/scenarios.md")
       ->required()
@@ -164,8 +169,7 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
   if (solving) {
     cmd.add_option("--threads", o.threads, "Worker threads, 0 for all cores (task.threads)")
         ->type_name("N");
-    cmd.add_option("--time-limit", o.time_limit, "Stop after S seconds, 0 for none (task.time_limit)")
-        ->type_name("S");
+    add_time_limit(cmd, o);
     cmd.add_flag("--quiet", o.quiet, "No progress line on standard error");
     add_figure_options(cmd, o);
   }
@@ -210,6 +214,7 @@ bool stopped_by_limit(const nlohmann::json& result) {
 
 int exit_status(const nlohmann::json& result) {
   const std::string task = result.value("task", "");
+  if (task == "verify") return stopped_by_limit(result) ? kLimitStatus : 0;  // the bisection's termination
   if (task == "largest_cube" || task == "pave") {
     const auto figure = result.find("figure_paving");
     if (figure != result.end() && stopped_by_limit(*figure)) return kLimitStatus;
@@ -373,7 +378,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   std::string csv;
   const bool progress = ::isatty(STDERR_FILENO) == 1 && !common.quiet;
   // A long search stops at the first Ctrl-C and writes what it proved.
-  if (task != run_verify && task != run_eval && !flags.sampling) catch_interrupts(progress);
+  if (task != run_eval && !flags.sampling) catch_interrupts(progress);
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout, progress, task_flags,
                         &*figure_files, certificate_file ? &certificate : nullptr, csv_file ? &csv : nullptr};
   const nlohmann::json result = task(ctx);
@@ -520,13 +525,15 @@ int main_impl(int argc, char** argv) {
   verify_cmd->add_option("--center", verify_options.center, "Cube centre (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]");
   verify_cmd->add_option("--edge", verify_options.edge, "Cube edge length")->type_name("E");
+  add_time_limit(*verify_cmd, verify_common);
   add_certificate_option(*verify_cmd, verify_common);
   CLI::Option* bisect_flag = verify_cmd->add_flag(
       "--bisect", verify_options.bisect, "Bisect until every piece is proven (the default; task.max_boxes)");
   verify_cmd->add_flag("--single", verify_options.single, "One verification of the whole cube instead")
       ->excludes(bisect_flag);
   verify_cmd->footer("Exit status: 0 a verdict (inside, outside, not_inside or unknown), 1 a failure,\n"
-                     "2 a usage or scenario error.");
+                     "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes or an\n"
+                     "interrupt (the verdict is what was proven by then: unknown unless decided).");
 
   CommonOptions eval_common;
   std::string eval_at;

@@ -486,6 +486,10 @@ dexcube_interrupt_test(interrupt_pave INT 1 pave ${SCN}/orthoglide-pave.toml --s
 dexcube_interrupt_test(interrupt_solve TERM 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8)
 dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [1, 1.1]}")
+# verify's bisection under a tolerance never decides (time_limits.cmake).
+dexcube_interrupt_test(interrupt_verify INT 1 verify ${SCN}/orthoglide.toml
+  --center 0.086273015,0.086273015,0.086273015 --edge 0.6439 "--set" "mechanism.leg_length=1+-0.001"
+  "--set" "task.max_boxes=1000000000")
 # --boxes makes writing the result take seconds: the second signal comes
 # while the first is being honoured.
 dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)

@@ -46,6 +46,24 @@ dexcube_cli_test(time_limit_optimize JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
   ARGS solve ${SCN}/uranesx-optimize.toml "--set" "task.accuracy=1e-5" --time-limit 1 --quiet
   CHECKS termination==time_limit "edge<0.519567" "edge_upper>0.519406")
 
+
+# verify's bisection stops at the limit too, with the verdict it proved by
+# then. Under a tolerance the pieces along the band where only some
+# machines are dextrous are never decided (neither inside for all nor
+# outside for all), so this bisection would run for hours within its
+# budget of 10^9 verifications.
+set(VERIFY_UNDECIDED verify ${SCN}/orthoglide.toml --center 0.086273015,0.086273015,0.086273015 --edge 0.6439
+    "--set" "mechanism.leg_length=1+-0.001" "--set" "task.max_boxes=1000000000")
+dexcube_cli_test(time_limit_verify JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
+  STDOUT "verdict: unknown .*stopped by task[.]time_limit = 1 s"
+  ARGS ${VERIFY_UNDECIDED} --time-limit 1
+  CHECKS termination==time_limit verdict==unknown "stats.seconds<4")
+# The same through solve (task.kind = verify) and task.time_limit.
+dexcube_cli_test(time_limit_verify_by_kind JSON STATUS 3 MAX_SECONDS 4 TIMEOUT 60
+  ARGS solve ${SCN}/orthoglide.toml "--set" task.kind=verify "--set" "task.center=[0.086273015,0.086273015,0.086273015]"
+       "--set" task.edge=0.6439 "--set" "mechanism.leg_length=1+-0.001" "--set" "task.max_boxes=1000000000"
+       "--set" task.time_limit=1
+  CHECKS task==verify termination==time_limit verdict==unknown)
 # The Delta under a 35° passive limit converges (it found no cube within
 # 10 s before the certificate's budget was pooled and the passive cosines'
 # mean-value form made lazy; docs/method.md §6). The limit is a safety net.

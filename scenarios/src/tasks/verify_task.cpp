@@ -54,6 +54,18 @@ bool certainly_in_cube(const Scenario& s, const Point& p) {
   return true;
 }
 
+// Why the bisection stopped before deciding, for the summary line.
+std::string stop_text(const Scenario& s, Termination t) {
+  switch (t) {
+    case Termination::BoxLimit:
+      return fmt::format("; the budget task.max_boxes = {} is spent",
+                         s.task.max_boxes ? *s.task.max_boxes : ProveOptions{}.max_boxes);
+    case Termination::TimeLimit: return fmt::format("; stopped by task.time_limit = {} s", s.task.time_limit);
+    case Termination::Interrupted: return "; interrupted";
+    default: return "";
+  }
+}
+
 }  // namespace
 
 nlohmann::json run_verify(const TaskContext& ctx) {
@@ -74,6 +86,10 @@ nlohmann::json run_verify(const TaskContext& ctx) {
     ProveOptions options;
     if (s.task.max_boxes) options.max_boxes = *s.task.max_boxes;
     options.record_leaves = ctx.certificate != nullptr;
+    // task.time_limit and the first Ctrl-C stop the bisection as they stop
+    // pave and solve; the verdict is then what was proven (unknown unless
+    // decided).
+    options.deadline = Deadline::after(s.task.time_limit, ctx.start, &interrupt_flag());
     r = prove_cube(*s.model, box, criteria, options);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -117,10 +133,7 @@ nlohmann::json run_verify(const TaskContext& ctx) {
     fmt::print(ctx.report, "  {} verifications in {:.3g} s (bisecting: center {}, {} pieces inside, {} outside){}\n",
                r.verifications, seconds, r.center_dextrous ? "dextrous" : "undecided", r.inside_pieces,
                r.outside_pieces,
-               r.termination == Termination::BoxLimit
-                   ? fmt::format("; the budget task.max_boxes = {} is spent", s.task.max_boxes ? *s.task.max_boxes
-                                                                                            : ProveOptions{}.max_boxes)
-                   : std::string());
+               stop_text(s, r.termination));
   }
 
   nlohmann::json out = result_header(s, "verify");
