@@ -151,9 +151,12 @@ void add_figure_accuracy(CLI::App& cmd, CommonOptions& o) {
       ->check(positive("a number"));
 }
 
-void add_time_limit(CLI::App& cmd, CommonOptions& o) {
-  cmd.add_option("--time-limit", o.time_limit, "Stop after S seconds, 0 for none (task.time_limit)")
-      ->type_name("S");
+void add_time_limit(CLI::App& cmd, CommonOptions& o, const char* help = "Stop after S seconds, 0 for none (task.time_limit)") {
+  cmd.add_option("--time-limit", o.time_limit, help)->type_name("S");
+}
+
+void add_threads(CLI::App& cmd, CommonOptions& o, const char* help = "Worker threads, 0 for all cores (task.threads)") {
+  cmd.add_option("--threads", o.threads, help)->type_name("N");
 }
 
 void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
@@ -166,11 +169,13 @@ void add_common(CLI::App& cmd, CommonOptions& o, bool solving) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  // Every command takes --quiet, so that a script can pass it to each; only
+  // the long ones (pave, solve) draw a progress line for it to silence.
+  cmd.add_flag("--quiet", o.quiet, solving ? "No progress line on standard error"
+                                           : "Accepted on every command; this one draws no progress line");
   if (solving) {
-    cmd.add_option("--threads", o.threads, "Worker threads, 0 for all cores (task.threads)")
-        ->type_name("N");
+    add_threads(cmd, o);
     add_time_limit(cmd, o);
-    cmd.add_flag("--quiet", o.quiet, "No progress line on standard error");
     add_figure_options(cmd, o);
   }
 }
@@ -481,6 +486,26 @@ std::string choice(const CLI::App& cmd, const std::string& option, const std::st
                    (near.empty() ? "" : " (did you mean '" + near + "'?)") + see_help(cmd.get_name()));
 }
 
+// Why a command does not take an option that others do (empty: it is
+// simply unknown here).
+std::string not_for(const std::string& command, const std::string& option) {
+  const bool figure = option == "--svg" || option == "--vtk" || option == "--obj";
+  if (option == "--figure-accuracy") {
+    return command == "pave" ? "pave draws the boxes it proves (task.accuracy); only solve paves again for a figure"
+                             : command + " draws no figure; only solve paves for one";
+  }
+  if (command == "verify" && option == "--threads") {
+    return "verify bisects the cube on one thread (prove_cube is sequential); task.threads is for pave and solve";
+  }
+  if (command == "eval" && (option == "--threads" || option == "--time-limit")) {
+    return "eval evaluates one point at once; there is nothing to share among threads or to stop";
+  }
+  if (figure && (command == "verify" || command == "eval" || command == "check")) {
+    return command + " draws no figure; pave and solve do";
+  }
+  return "";
+}
+
 // What CLI11 left over: an option this command does not have, or an
 // extra argument.
 [[noreturn]] void unknown_argument(const CLI::App& cmd, const std::string& arg) {
@@ -489,9 +514,8 @@ std::string choice(const CLI::App& cmd, const std::string& option, const std::st
     throw UsageError("unexpected argument '" + arg + "'; " + cmd.get_name() + " takes one SCENARIO" +
                      see_help(cmd.get_name()));
   }
-  if (name == "--figure-accuracy") {
-    throw UsageError("--figure-accuracy: " + cmd.get_name() + " draws the boxes it proves (task.accuracy); "
-                     "only solve paves again for a figure" + see_help(cmd.get_name()));
+  if (const std::string why = not_for(cmd.get_name(), name); !why.empty()) {
+    throw UsageError(name + ": " + why + see_help(cmd.get_name()));
   }
   std::vector<std::string> names;
   for (const CLI::Option* opt : cmd.get_options()) {
@@ -533,7 +557,8 @@ int main_impl(int argc, char** argv) {
       ->excludes(bisect_flag);
   verify_cmd->footer("Exit status: 0 a verdict (inside, outside, not_inside or unknown), 1 a failure,\n"
                      "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes or an\n"
-                     "interrupt (the verdict is what was proven by then: unknown unless decided).");
+                     "interrupt (the verdict is what was proven by then: unknown unless decided).\n"
+                     "verify bisects on one thread, so it takes no --threads.");
 
   CommonOptions eval_common;
   std::string eval_at;
@@ -543,7 +568,8 @@ int main_impl(int argc, char** argv) {
       ->type_name("X,Y[,Z]")
       ->required();
   eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 1 a failure (writing the JSON),\n"
-                   "2 a usage or scenario error.");
+                   "2 a usage or scenario error.\n"
+                   "eval evaluates one point at once, so it takes no --threads or --time-limit.");
 
   CLI::App* pave_cmd = app.add_subcommand(
       "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
@@ -577,6 +603,10 @@ int main_impl(int argc, char** argv) {
 
   CLI::App* check_cmd = app.add_subcommand("check", "Validate a scenario and print it as parsed");
   add_common(*check_cmd, check_common, false);
+  // check validates what a run would use, so the shorthands are overrides
+  // here too (checked and echoed like --set task.threads=N).
+  add_threads(*check_cmd, check_common, "Check and echo task.threads = N, as a run would use it");
+  add_time_limit(*check_cmd, check_common, "Check and echo task.time_limit = S, as a run would use it");
   check_cmd->footer("Exit status: 0 valid, 1 a failure (writing the JSON), 2 a usage or scenario error.");
 
   std::vector<CLI::App*> commands = {verify_cmd, eval_cmd, pave_cmd, solve_cmd, check_cmd};

@@ -844,3 +844,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/time_limits.cmake)
 
 # Printed lines that say what was run (sweep headers, accuracies, ...).
 include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)
+
+# Issue 10's follow-ups: common options, and printed claims (verify's witness, ...).
+include(${CMAKE_CURRENT_SOURCE_DIR}/honest_cli.cmake)
