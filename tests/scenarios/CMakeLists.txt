@@ -122,7 +122,7 @@ dexcube_cli_test(verify_orthoglide_big_cube_bisect JSON
 # that reaches past psi_max. The witness is a point of the cube whose thin
 # box is proven outside, and its psi are shown.
 dexcube_cli_test(verify_not_inside_witness JSON
-  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.e]+, [-0-9.e]+, [-0-9.e]+[)]: psi = "
+  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.]+, [-0-9.]+, [-0-9.]+[)]: ψ₃ = 1[.][0-9]+ > ψmax = 1[.]5 [(]ψ = "
   ARGS verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]" --center 0.06965,0.06965,0.06965
        --edge 0.4645
   CHECKS verdict==not_inside witness.thin_box_verdict==outside witness.in_cylinders==ON

@@ -39,3 +39,25 @@ dexcube_cli_test(cli_help_eval_common_options STDOUT "\n  --quiet [^\n]*\n.*take
   ARGS help eval)
 dexcube_cli_test(cli_help_check_common_options STDOUT "\n  --quiet [^\n]*\n  --threads N [^\n]*\n  --time-limit S "
   ARGS help check)
+
+# ---- verify's witness says which criterion fails there, to 6 decimals --------
+# A joint limit, the psi all within range (it used to say "not all in").
+dexcube_cli_test(verify_witness_rho_limit JSON
+  STDOUT "witness [(]-0[.]213727, -0[.]193727, -0[.]193727[)]: ρ1 = -1[.]175465 outside its limits [[]-1[.]1, -0[.]45[]] [(]ψ = 0[.]822487, 0[.]831720, 1[.]717883, all in [[]0[.]5, 2[.]0[]]"
+  NOT_STDOUT "not all in"
+  ARGS verify ${DATA}/orthoglide-limits.toml --center 0.086273,0.086273,0.086273 --edge 0.64
+  CHECKS verdict==not_inside witness.constraint==rho_limit "witness.psi.2<2")
+# An arm angle a hair beyond its limit: rounded to nearest it would print
+# the limit itself (-0.350000), so it is rounded away from the range.
+dexcube_cli_test(verify_witness_theta_limit JSON
+  STDOUT "witness [(]-0[.]150000, -0[.]150000, -0[.]629637[)]: θ3 = -0[.]350001 rad outside its limits [[]-0[.]35, 1[.]05[]]"
+  ARGS verify ${SCN}/delta.toml --center 0,0,-0.7 --edge 0.3 "--set" "limits.theta=[-0.35,1.05]"
+  CHECKS witness.constraint==theta_limit)
+dexcube_cli_test(verify_witness_psi_max JSON
+  STDOUT "witness [(]-0[.]235821, -0[.]235821, -0[.]235821[)]: ψ₃ = 2[.]001138 > ψmax = 2[.]0 [(]ψ = "
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.6438
+  CHECKS witness.constraint==psi_max "witness.point.0==-0.23582141113281252")
+dexcube_cli_test(verify_witness_cylinder JSON
+  STDOUT "witness [(]-1[.]125000, -1[.]125000, -0[.]750000[)]: it is outside leg 3's cylinder [(]no ψ[)]"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 3
+  CHECKS witness.constraint==reach witness.in_cylinders==OFF)

@@ -34,6 +34,11 @@ struct Binding {
   PointMargins margins;
 };
 
+// The constraint `w` violates (verify's witness uses it too). The psi
+// cases assume it violates one: a point that meets every criterion in
+// double precision is classified psi_max.
+Binding classify_binding(const Scenario& s, const Point& w);
+
 // A certified search with the steps that follow it, each run once: the
 // constraint that limits the cube (double precision) and the exact
 // cylinder check (CGAL). The summary and the JSON result only read this.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,17 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 
 namespace {
 
+// v, beyond `limit` (below it when `below`), to 6 decimals: to nearest,
+// unless that would print the limit itself or a value within it
+// (-0.350000 for -0.35000022 below -0.35); then rounded away from the
+// range, so the printed comparison holds.
+std::string beyond(double v, double limit, bool below) {
+  const std::string near = fixed(v, 6);
+  const double shown = std::strtod(near.c_str(), nullptr);
+  if (below ? shown < limit : shown > limit) return near;
+  return below ? fixed_down(v, 6) : fixed_up(v, 6);
+}
+
 // Which joint limit w violates most, in the units of the margins
 // (point_margins: joints() coordinates, passive cosines).
 void classify_limit(const Scenario& s, const Point& w, Binding& b) {
@@ -117,22 +129,30 @@ void classify_limit(const Scenario& s, const Point& w, Binding& b) {
   const char* unit = deg ? "°" : " rad";
   if (passive || !limits.joint_bounds) {
     b.constraint = "passive_limit";
-    b.text = fmt::format("leg {}'s passive joint angle {:.6f}{} above its limit {}{}", worst + 1,
-                         per_radian * std::acos(std::clamp(s.model->passive_cosines(w)[k], -1.0, 1.0)), unit,
-                         limits.passive->literal, unit);
+    b.text = fmt::format("leg {}'s passive joint angle {}{} above its limit {}{}", worst + 1,
+                         beyond(per_radian * std::acos(std::clamp(s.model->passive_cosines(w)[k], -1.0, 1.0)),
+                                nearest_double(*limits.passive), false),
+                         unit, limits.passive->literal, unit);
   } else if (limits.theta) {
     // theta = 2 atan t (models/delta.hpp), in double precision for the text
     const auto& row = (*limits.theta)[k];
     b.constraint = "theta_limit";
-    b.text = fmt::format("θ{} = {:.6f}{} outside its limits [{}, {}]", worst + 1,
-                         per_radian * 2.0 * std::atan(s.model->joints(w)[k]), unit, row[0].literal, row[1].literal);
+    const double theta = per_radian * 2.0 * std::atan(s.model->joints(w)[k]);
+    const bool below = theta < nearest_double(row[0]);
+    b.text = fmt::format("θ{} = {}{} outside its limits [{}, {}]", worst + 1,
+                         beyond(theta, nearest_double(below ? row[0] : row[1]), below), unit, row[0].literal,
+                         row[1].literal);
   } else {
     const auto& row = (*limits.rho)[k];
     b.constraint = "rho_limit";
-    b.text = fmt::format("ρ{} = {:.6f} outside its limits [{}, {}]", worst + 1, s.model->joints(w)[k],
-                         row[0].literal, row[1].literal);
+    const double rho = s.model->joints(w)[k];
+    const bool below = rho < nearest_double(row[0]);
+    b.text = fmt::format("ρ{} = {} outside its limits [{}, {}]", worst + 1,
+                         beyond(rho, nearest_double(below ? row[0] : row[1]), below), row[0].literal, row[1].literal);
   }
 }
+
+}  // namespace
 
 Binding classify_binding(const Scenario& s, const Point& w) {
   Binding b;
@@ -150,13 +170,17 @@ Binding classify_binding(const Scenario& s, const Point& w) {
     classify_limit(s, w, b);
   } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
     b.constraint = "psi_min";
-    b.text = fmt::format("ψ₁ = {:.6f} < ψmin = {}", m.psi[0], s.criteria.psi_min.literal);
+    b.text = fmt::format("ψ₁ = {} < ψmin = {}", beyond(m.psi[0], nearest_double(s.criteria.psi_min), true),
+                         s.criteria.psi_min.literal);
   } else {
     b.constraint = "psi_max";
-    b.text = fmt::format("ψ₃ = {:.6f} > ψmax = {}", m.psi[2], s.criteria.psi_max.literal);
+    b.text = fmt::format("ψ₃ = {} > ψmax = {}", beyond(m.psi[2], nearest_double(s.criteria.psi_max), false),
+                         s.criteria.psi_max.literal);
   }
   return b;
 }
+
+namespace {
 
 // The enclosure of joint i over the cube. Under arm-angle limits it is
 // narrowed to them: the cube is proven inside W, where every t_i is within

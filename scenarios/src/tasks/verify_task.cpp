@@ -12,6 +12,7 @@
 #include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
+#include "solve_parts.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
@@ -66,6 +67,24 @@ std::string stop_text(const Scenario& s, Termination t) {
   }
 }
 
+// What fails at the witness, in double precision (the piece around it is
+// proven outside W; this says which criterion, for the reader).
+std::string witness_text(const Scenario& s, const Binding& b) {
+  const PointMargins& m = b.margins;
+  if (!m.in_cylinders) return b.text + " (no ψ)";
+  const std::string psi = fmt::format("ψ = {:.6f}, {:.6f}, {:.6f}", m.psi[0], m.psi[1], m.psi[2]);
+  if (m.margin() >= 0.0) {
+    // The interval proof is right; double precision is a rounding off.
+    return psi + " and every limit met in double precision: the point is within rounding of W's boundary";
+  }
+  if (b.constraint == "psi_min" || b.constraint == "psi_max") {
+    const bool limit_too = s.limits && m.joints < 0.0;
+    return b.text + " (" + psi + " in double precision" + (limit_too ? "; a joint limit fails too" : "") + ")";
+  }
+  return b.text + " (" + psi + ", all in [" + s.criteria.psi_min.literal + ", " + s.criteria.psi_max.literal +
+         "], in double precision)";
+}
+
 }  // namespace
 
 nlohmann::json run_verify(const TaskContext& ctx) {
@@ -110,18 +129,10 @@ nlohmann::json run_verify(const TaskContext& ctx) {
              s.task.edge->literal);
   fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(r.verdict), verdict_meaning(r.verdict, shape));
 
-  std::optional<PointMargins> margins;
+  std::optional<Binding> failing;  // what fails at the witness
   if (r.witness) {
-    margins = point_margins(*s.model, *r.witness, criteria);
-    std::string at;
-    for (int k = 0; k < s.dimension; ++k) at += fmt::format("{}{}", k ? ", " : "", (*r.witness)[static_cast<std::size_t>(k)]);
-    if (margins->in_cylinders) {
-      fmt::print(ctx.report, "  witness ({}): psi = {:.6f}, {:.6f}, {:.6f} (double precision), not all in [{}, {}]\n",
-                 at, margins->psi[0], margins->psi[1], margins->psi[2], s.criteria.psi_min.literal,
-                 s.criteria.psi_max.literal);
-    } else {
-      fmt::print(ctx.report, "  witness ({}): outside the leg cylinders (no psi)\n", at);
-    }
+    failing = classify_binding(s, *r.witness);
+    fmt::print(ctx.report, "  witness {}: {}\n", point_text(*r.witness, s.dimension), witness_text(s, *failing));
   }
   if (ctx.flags.single) {
     fmt::print(ctx.report, "  1 verification in {:.3g} s (--single)\n", seconds);
@@ -156,9 +167,10 @@ nlohmann::json run_verify(const TaskContext& ctx) {
     nlohmann::json point = nlohmann::json::array();
     for (int k = 0; k < s.dimension; ++k) point.push_back((*r.witness)[static_cast<std::size_t>(k)]);
     nlohmann::json psi = nlohmann::json::array();
-    for (double p : margins->psi) psi.push_back(std::isfinite(p) ? nlohmann::json(p) : nlohmann::json(nullptr));
+    for (double p : failing->margins.psi) psi.push_back(std::isfinite(p) ? nlohmann::json(p) : nlohmann::json(nullptr));
     out["witness"] = {{"point", point},
-                      {"in_cylinders", margins->in_cylinders},
+                      {"in_cylinders", failing->margins.in_cylinders},
+                      {"constraint", failing->margins.margin() >= 0.0 ? "none_in_double_precision" : failing->constraint},
                       {"psi", psi},
                       {"thin_box_verdict", to_string(r.witness_verdict)}};
   }
