@@ -103,6 +103,10 @@ std::string fixed_directed(double x, int decimals, bool up) {
 
 }  // namespace
 
+std::string count_of(std::size_t n, std::string_view noun) {
+  return std::to_string(n) + " " + std::string(noun) + (n == 1 ? "" : "s");
+}
+
 std::string fixed_down(double x, int decimals) { return fixed_directed(x, decimals, false); }
 std::string fixed_up(double x, int decimals) { return fixed_directed(x, decimals, true); }
 

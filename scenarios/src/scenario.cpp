@@ -24,6 +24,7 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/trig.hpp"
 #include "dexcube/rational.hpp"
+#include "dexcube/scenarios/output.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
 
@@ -442,8 +443,7 @@ std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::st
                              Tolerance tolerance = Tolerance::Refused) {
   const toml::array& a = read_array(r, n, key, what);
   if (a.size() != count) {
-    r.fail(key, "expected " + what + ", got " + std::to_string(a.size()) +
-                    (a.size() == 1 ? " element" : " elements"));
+    r.fail(key, "expected " + what + ", got " + count_of(a.size(), "element"));
   }
   return read_reals(r, n, key, tolerance);
 }
@@ -561,8 +561,8 @@ void place(const Reader& r, toml::table& root, const std::string& key, toml::nod
       const std::size_t index = seg.indices[k];
       if (array == nullptr) r.fail(key, "'" + seg.name + "' is not an array");
       if (index >= array->size()) {
-        r.fail(key, "'" + seg.name + "' has " + std::to_string(array->size()) +
-                        " elements, no element " + std::to_string(index));
+        r.fail(key, "'" + seg.name + "' has " + count_of(array->size(), "element") + ", no element " +
+                        std::to_string(index));
       }
       if (last && k + 1 == seg.indices.size()) {
         value.visit([&](auto& v) { array->replace(array->cbegin() + static_cast<std::ptrdiff_t>(index), std::move(v)); });
@@ -778,7 +778,7 @@ LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const s
   const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
   const toml::array& a = read_array(r, n, key, what);
   const bool one_row = !a.empty() && !a[0].is_array();
-  if (!one_row && a.size() != 3) r.fail(key, "expected " + what + ", got " + std::to_string(a.size()) + " rows");
+  if (!one_row && a.size() != 3) r.fail(key, "expected " + what + ", got " + count_of(a.size(), "row"));
   LimitsParams::Rows rows;
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string row_key = one_row ? key : indexed(key, i);
@@ -1088,14 +1088,14 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
   if (const toml::node* v = t->get("paper")) {
     s.paper = read_reals(r, *v, "sweep.paper");
     if (s.paper.size() != n) {
-      r.fail("sweep.paper", "expected " + std::to_string(n) + " values, one per sweep point, got " +
+      r.fail("sweep.paper", "expected " + count_of(n, "value") + ", one per sweep point, got " +
                                 std::to_string(s.paper.size()));
     }
   }
   if (const toml::node* v = t->get("paper_centers")) {
     const toml::array& a = read_array(r, *v, "sweep.paper_centers", "an array of centres");
     if (a.size() != n) {
-      r.fail("sweep.paper_centers", "expected " + std::to_string(n) + " centres, one per sweep point, got " +
+      r.fail("sweep.paper_centers", "expected " + count_of(n, "centre") + ", one per sweep point, got " +
                                         std::to_string(a.size()));
     }
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -61,3 +61,7 @@ dexcube_cli_test(verify_witness_cylinder JSON
   STDOUT "witness [(]-1[.]125000, -1[.]125000, -0[.]750000[)]: it is outside leg 3's cylinder [(]no ψ[)]"
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 3
   CHECKS witness.constraint==reach witness.in_cylinders==OFF)
+
+# A count of one takes the singular in verify's summary too.
+dexcube_cli_test(verify_one_piece_singular STDOUT "2 verifications in [^\n]* [(]bisecting: center dextrous, 1 piece inside, 0 outside[)]"
+  ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1)

@@ -141,8 +141,9 @@ nlohmann::json run_verify(const TaskContext& ctx) {
                  "without --single it is proven piece by piece\n", shape);
     }
   } else {
-    fmt::print(ctx.report, "  {} verifications in {:.3g} s (bisecting: center {}, {} pieces inside, {} outside){}\n",
-               r.verifications, seconds, r.center_dextrous ? "dextrous" : "undecided", r.inside_pieces,
+    fmt::print(ctx.report, "  {} in {:.3g} s (bisecting: center {}, {} inside, {} outside){}\n",
+               count_of(r.verifications, "verification"), seconds, r.center_dextrous ? "dextrous" : "undecided",
+               count_of(r.inside_pieces, "piece"),
                r.outside_pieces,
                stop_text(s, r.termination));
   }

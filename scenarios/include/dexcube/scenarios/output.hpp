@@ -38,6 +38,10 @@ std::string fixed(double x, int decimals);
 std::string fixed_down(double x, int decimals);
 std::string fixed_up(double x, int decimals);
 
+// "1 value", "5 values": a count and its noun (a regular plural), for
+// messages and summaries.
+std::string count_of(std::size_t n, std::string_view noun);
+
 // "orthoglide (3D)", or "orthoglide (3D, units: mm)" when the scenario
 // gives mechanism.units; a revolute machine adds psi's unit ("delta (3D,
 // units: m, psi in m/rad)").
