@@ -65,3 +65,12 @@ dexcube_cli_test(verify_witness_cylinder JSON
 # A count of one takes the singular in verify's summary too.
 dexcube_cli_test(verify_one_piece_singular STDOUT "2 verifications in [^\n]* [(]bisecting: center dextrous, 1 piece inside, 0 outside[)]"
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1)
+
+# ---- with tolerances, "limited by" says for which machine ---------------------
+# The robust search's witness is proven outside W for every machine within
+# tolerance; the nominal search's only for the nominal machine.
+set(URANESX_TOLERANCED "--set" "mechanism.base_radius=7/13 ± 0.0001" "--set" "mechanism.platform_radius=3/26+-0.0001"
+    "--set" "mechanism.leg_length=1+-0.0001")
+dexcube_cli_test(robust_limited_by_says_machine
+  STDOUT "robust [^\n]*\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 [(]the nominal machine's, in double precision[)] at [(][-0-9., ]+[)], a point proven outside W for every machine within tolerance at distance [^\n]*\n([^\n]*\n)*nominal [(]every tolerance 0[)]:\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 at [(][-0-9., ]+[)], a point proven outside the nominal machine's W at distance"
+  ARGS solve ${SCN}/uranesx.toml ${URANESX_TOLERANCED} --quiet)

@@ -293,8 +293,12 @@ std::size_t max_boxes_of(const Scenario& s) {
 // literal, or a robust search's widened accuracy (docs/method.md §7).
 // `own_budget`: a search's box budget when it is not task.max_boxes (the
 // robust search's), so a box_limit says which budget was spent.
+// `machine`: which machine a tolerance run's part is about, so that its
+// "limited by" says for which machine the point is proven outside W.
+enum class Machine { Only, Family, Nominal };
+
 void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy,
-                std::optional<std::size_t> own_budget = std::nullopt) {
+                std::optional<std::size_t> own_budget = std::nullopt, Machine machine = Machine::Only) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
@@ -331,8 +335,15 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
     fmt::print(report, "  ψ over the {}: ψ₁ ∈ {}, ψ₂ ∈ {}, ψ₃ ∈ {}\n", shape, range4(r.psi_range[0]),
                range4(r.psi_range[1]), range4(r.psi_range[2]));
     if (solved.binding) {
-      fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
-                 solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
+      // The family's witness is proven outside W for every machine within
+      // tolerance (an interval-model verdict Outside); its double-precision
+      // text is computed at the parameters' midpoints, the nominal machine.
+      const char* whose = machine == Machine::Family ? " (the nominal machine's, in double precision)" : "";
+      const char* outside = machine == Machine::Family    ? "outside W for every machine within tolerance"
+                            : machine == Machine::Nominal ? "outside the nominal machine's W"
+                                                          : "outside W";
+      fmt::print(report, "  limited by: {}{} at {}, a point proven {} at distance {:.6f}{} from the centre\n",
+                 solved.binding->text, whose, point_text(*r.binding_point, dim), outside, r.binding_distance, units);
     }
     if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
@@ -478,7 +489,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
     print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
-                                                  s.task.accuracy->literal), rr.robust_budget);
+                                                  s.task.accuracy->literal), rr.robust_budget, Machine::Family);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -486,7 +497,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                shape, accuracy_of(s) / 4);
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
-  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
+  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal, std::nullopt, Machine::Nominal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
   fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
