@@ -67,3 +67,12 @@ target_compile_definitions(certificate_bench PRIVATE
   DEXCUBE_EXE="$<TARGET_FILE:dexcube>" DEXCUBE_CHECK_EXE="$<TARGET_FILE:dexcube-check>"
   DEXCUBE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 add_dependencies(certificate_bench dexcube dexcube-check)
+if(BUILD_TESTING)
+  # It writes in a directory of its own under $TMPDIR and removes it.
+  add_test(NAME bench/certificate_bench/temporary_directory
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:certificate_bench>
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/uranesx.toml
+                   -DTMP=${CMAKE_CURRENT_BINARY_DIR}/certificate_bench_tmp
+                   -P ${PROJECT_SOURCE_DIR}/bench/certificate_bench_test.cmake)
+  set_tests_properties(bench/certificate_bench/temporary_directory PROPERTIES TIMEOUT 120)
+endif()

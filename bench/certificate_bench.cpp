@@ -5,32 +5,70 @@
 //
 //   certificate_bench [SCENARIO] [RUNS] [THREADS]
 //   (defaults: scenarios/orthoglide.toml, 5 runs, 1 solver thread)
+//
+// The certificate goes to a directory of its own (mkdtemp under $TMPDIR or
+// /tmp), removed at the end, so that two benches never share a file and
+// none is left behind.
+#include <stdlib.h>
 #include <sys/stat.h>
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "median.hpp"
+
+namespace {
+
+// A fresh directory, removed with what it holds when this goes out of scope.
+class TempDir {
+ public:
+  TempDir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern = std::string(base != nullptr && *base != '\0' ? base : "/tmp") +
+                          "/dexcube-certificate-bench.XXXXXX";
+    if (::mkdtemp(pattern.data()) != nullptr) path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    if (!path_.empty()) std::filesystem::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }  // empty when mkdtemp failed
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const std::string scenario = argc > 1 ? argv[1] : DEXCUBE_SCENARIO_DIR "/orthoglide.toml";
   const int runs = argc > 2 ? std::atoi(argv[2]) : 5;
   const std::string threads = argc > 3 ? argv[3] : "1";
-  const std::string cert = "/tmp/dexcube-certificate-bench.json";
+  const TempDir dir;
+  if (dir.path().empty()) {
+    std::perror("certificate_bench: mkdtemp");
+    return 1;
+  }
+  const std::string cert = dir.path() + "/certificate.json";
   const std::string solve = std::string(DEXCUBE_EXE) + " solve " + scenario + " --threads " + threads;
   const std::string check = std::string(DEXCUBE_CHECK_EXE) + " " + cert;
-  auto run = [](const std::string& command) {
+  bool failed = false;
+  auto run = [&failed](const std::string& command) {
+    if (failed) return;
     if (std::system((command + " > /dev/null 2>&1").c_str()) != 0) {
       std::fprintf(stderr, "certificate_bench: failed: %s\n", command.c_str());
-      std::exit(1);
+      failed = true;  // main returns 1 and the directory is removed
     }
   };
   const double t_solve = dexcube::bench::median_seconds(runs, [&] { run(solve); });
   const double t_write = dexcube::bench::median_seconds(runs, [&] { run(solve + " --certificate " + cert); });
   const double t_check = dexcube::bench::median_seconds(runs, [&] { run(check); });
   struct stat st {};
-  if (::stat(cert.c_str(), &st) != 0) return 1;
+  if (failed || ::stat(cert.c_str(), &st) != 0) return 1;
   std::printf("scenario %s, %d runs, solver threads %s (medians, wall time)\n", scenario.c_str(), runs,
               threads.c_str());
   std::printf("  solve                    %8.3f s\n", t_solve);
@@ -38,6 +76,6 @@ int main(int argc, char** argv) {
   std::printf("  dexcube-check            %8.3f s  (%.2fx the solve)\n", t_check, t_check / t_solve);
   std::printf("  certificate size         %8.3f MB (%lld bytes)\n", static_cast<double>(st.st_size) / 1e6,
               static_cast<long long>(st.st_size));
-  std::remove(cert.c_str());
+  std::printf("  (written in %s, removed)\n", dir.path().c_str());
   return 0;
 }
