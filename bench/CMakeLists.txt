@@ -39,7 +39,9 @@ target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models d
 
 # The Delta robot against issue 12's time goals (docs/performance.md).
 add_executable(delta_bench delta_bench.cpp)
-target_link_libraries(delta_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)
+# dexcube::scenarios for fixed_down/fixed_up: proven bounds printed outward.
+target_link_libraries(delta_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube::scenarios
+                      dexcube_warnings)
 # Sweeps and design maps across cores and MPI processes (docs/performance.md, "Design maps"):
 # whole dexcube runs, so it needs the command built.
 add_executable(sweep_bench sweep_bench.cpp)
@@ -52,4 +54,13 @@ endif()
 add_dependencies(sweep_bench dexcube)
 # The optimal design with its certified bracket, and robust cubes at 1e-3 (docs/method.md §7-8).
 add_executable(optimize_bench optimize_bench.cpp)
-target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
+if(BUILD_TESTING)
+  # Proven bounds printed outward: edges and lower ends down, upper bounds up (bench/bounds.hpp).
+  foreach(b delta optimize)
+    add_test(NAME bench/${b}/bounds_printed_outward
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${b}_bench>;--runs;1"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bounds_check.cmake)
+    set_tests_properties(bench/${b}/bounds_printed_outward PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

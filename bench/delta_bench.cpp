@@ -20,6 +20,7 @@
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/models/delta.hpp"
 #include "dexcube/pave.hpp"
+#include "bounds.hpp"
 #include "median.hpp"
 
 using namespace dexcube;
@@ -89,12 +90,16 @@ int main(int argc, char** argv) {
   PaveResult p;
   const Times pave_t = timed(runs, [&] { p = pave(*mech, criteria, paving); });
 
+  bench::PrintedBounds printed;  // lower bounds down, upper bounds up
   std::printf("| Delta (scenarios/delta.toml), %d threads, median of %d | wall s | CPU s | goal s | result |\n",
               threads, runs);
   std::printf("|---|---:|---:|---:|---|\n");
-  std::printf("| largest cube, accuracy 1e-3 | %.3f | %.3f | 2 | edge %.6f, upper %.6f, %s, %zu verifications |\n",
-              cube_t.wall, cube_t.cpu, r.edge, r.edge_upper, to_string(r.termination), r.stats.verifications);
-  std::printf("| paving, epsilon 0.01 | %.3f | %.3f | 5 | inner %.6f, boundary %.6f, %zu verifications |\n",
-              pave_t.wall, pave_t.cpu, p.inner_volume.inf(), p.boundary_volume.inf(), p.verifications);
+  std::printf("| largest cube, accuracy 1e-3 | %.3f | %.3f | 2 | edge %s, upper %s, %s, %zu verifications |\n",
+              cube_t.wall, cube_t.cpu, printed.lower(r.edge).c_str(), printed.upper(r.edge_upper).c_str(),
+              to_string(r.termination), r.stats.verifications);
+  std::printf("| paving, epsilon 0.01 | %.3f | %.3f | 5 | inner %s, boundary %.6f, %zu verifications |\n",
+              pave_t.wall, pave_t.cpu, printed.lower(p.inner_volume.inf()).c_str(), p.boundary_volume.inf(),
+              p.verifications);
+  printed.print_log();
   return 0;
 }

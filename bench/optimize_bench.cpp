@@ -12,6 +12,7 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/robust_cube.hpp"
+#include "bounds.hpp"
 #include "median.hpp"
 
 using namespace dexcube;
@@ -35,10 +36,14 @@ int main(int argc, char** argv) {
   const Interval range(R.inf(), (R + Interval::enclose("0.2")).sup());
   OptimizeDesignResult best;
   const double t_opt = bench::median_seconds(runs, [&] { best = optimize_design(family, range, criteria, options); });
+  bench::PrintedBounds printed;  // lower bounds down, upper bounds up
   std::printf("| problem | median s (%d runs, %d threads) | result |\n|---|---|---|\n", runs, threads);
-  std::printf("| UraneSX, lambda in [0, 0.2] | %.2f | lambda in [%.6f, %.6f], edge %.6f, upper %.6f, %zu pieces, %s |\n",
-              t_opt, best.bracket.inf() - R.sup(), best.bracket.sup() - R.inf(), best.edge, best.edge_upper,
-              best.stats.pieces, to_string(best.termination));
+  // lambda = R' - 7/13, enclosed (outward) before it is printed outward.
+  const Interval lambda = best.bracket - R;
+  std::printf("| UraneSX, lambda in [0, 0.2] | %.2f | lambda in [%s, %s], edge %s, upper %s, %zu pieces, %s |\n",
+              t_opt, printed.lower(lambda.inf()).c_str(), printed.upper(lambda.sup()).c_str(),
+              printed.lower(best.edge).c_str(), printed.upper(best.edge_upper).c_str(), best.stats.pieces,
+              to_string(best.termination));
 
   // Robust squares with 1e-3 on every length.
   const Interval t(-1e-3, 1e-3);
@@ -50,7 +55,9 @@ int main(int argc, char** argv) {
   RobustCubeResult rr;
   const double t_rob =
       bench::median_seconds(runs, [&] { rr = robust_largest_cube(*machines, *nominal, criteria, robust); });
-  std::printf("| UraneSX, 1e-3 on R, r, L | %.2f | robust edge %.6f (nominal %.6f), bound %.6f, %s |\n", t_rob,
-              rr.robust.edge, rr.nominal.edge, rr.edge_upper, to_string(rr.robust.termination));
+  std::printf("| UraneSX, 1e-3 on R, r, L | %.2f | robust edge %s (nominal %s), bound %s, %s |\n", t_rob,
+              printed.lower(rr.robust.edge).c_str(), printed.lower(rr.nominal.edge).c_str(),
+              printed.upper(rr.edge_upper).c_str(), to_string(rr.robust.termination));
+  printed.print_log();
   return 0;
 }
