@@ -34,6 +34,7 @@ catch_discover_tests(models_tests TEST_PREFIX "models/")
 add_executable(exact_tests
   main.cpp
   models/exact_check_test.cpp
+  models/exact_check_includes_test.cpp
 )
 target_link_libraries(exact_tests PRIVATE dexcube::exact Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 catch_discover_tests(exact_tests TEST_PREFIX "exact/")

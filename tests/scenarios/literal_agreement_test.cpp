@@ -17,6 +17,7 @@
 #include "dexcube/interval.hpp"
 #include "dexcube/literal.hpp"
 #include "dexcube/models/exact_check.hpp"
+#include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/rational.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "literal.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/rational.hpp"
 
 namespace dexcube {

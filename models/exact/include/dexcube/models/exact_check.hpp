@@ -16,9 +16,13 @@
 #include <cstddef>
 
 #include "dexcube/box.hpp"
-#include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/models/machine.hpp"  // ExactCylinder
 
 namespace dexcube {
+
+// Declared only: a caller that has a PkmSpec includes linear_pkm.hpp itself,
+// and the rest (the scenarios' exact step) see only the machine description.
+struct PkmSpec;
 
 struct ExactCheckResult {
   // Every corner lies in every (closed) cylinder: decided exactly.
