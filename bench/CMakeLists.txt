@@ -15,6 +15,12 @@ if(BUILD_TESTING)
   add_test(NAME bench/certifier_vs_sampling/replot
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:certifier_vs_sampling> -DDOCS=${PROJECT_SOURCE_DIR}/docs
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replot -P ${CMAKE_CURRENT_SOURCE_DIR}/replot_test.cmake)
+  # A quick run (one run, fewer samples; seconds) into the build tree: no
+  # number in its tables is a negative zero ("-0.0000").
+  add_test(NAME bench/certifier_vs_sampling/no_negative_zero
+           COMMAND certifier_vs_sampling --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(bench/certifier_vs_sampling/no_negative_zero PROPERTIES TIMEOUT 300
+                       FAIL_REGULAR_EXPRESSION "-0[.]0+([^0-9]|$)" PASS_REGULAR_EXPRESSION "## Summary")
   # docs/performance.md's table quotes that same committed run (no build needed).
   add_test(NAME bench/certifier_vs_sampling/performance_table
            COMMAND ${CMAKE_COMMAND} -DDOCS=${PROJECT_SOURCE_DIR}/docs

@@ -251,6 +251,13 @@ std::string centre_text(const Point& c, int dim) {
   return out + ")";
 }
 
+// A signed difference through fixed(): "+0.00123", "-0.00045", and
+// "0.00000" for a value that rounds to zero (never "-0.00000").
+std::string signed_text(double x, int decimals) {
+  const std::string t = scenarios::fixed(x, decimals);
+  return t[0] == '-' || t.find_first_not_of("0.") == std::string::npos ? t : "+" + t;
+}
+
 const char* verdict_text(Verdict v) {
   switch (v) {
     case Verdict::Inside: return "inside";
@@ -416,8 +423,9 @@ int main(int argc, char** argv) {
     const Case& c = cases[ci];
     const CertifiedRow& r = results[ci].cert;
     md << "| " << c.label << " | " << c.psi_text << " | "
-       << fmt("%.5f | %.5f | %s | %.3f | %zu | %zu |\n", r.r.edge, r.r.edge_upper,
-              centre_text(r.r.center, r.r.dimension).c_str(), r.seconds, r.r.stats.boxes,
+       << fmt("%s | %s | %s | %.3f | %zu | %zu |\n", scenarios::fixed_down(r.r.edge, 5).c_str(),
+              scenarios::fixed_up(r.r.edge_upper, 5).c_str(), centre_text(r.r.center, r.r.dimension).c_str(),
+              r.seconds, r.r.stats.boxes,
               r.r.stats.verifications);
   }
 
@@ -428,8 +436,9 @@ int main(int argc, char** argv) {
     if (!cases[ci].plotted) continue;
     for (const CertifiedRow& r : results[ci].sweep) {
       md << "| " << cases[ci].label << " | " << cases[ci].psi_text << " | "
-         << fmt("%g | %.6f | %.6f | %.2g | %.3f | %zu | %zu | %s |\n", r.accuracy, r.r.edge,
-                r.r.edge_upper, r.r.edge_upper - r.r.edge, r.seconds, r.r.stats.boxes,
+         << fmt("%g | %s | %s | %.2g | %.3f | %zu | %zu | %s |\n", r.accuracy,
+                scenarios::fixed_down(r.r.edge, 6).c_str(), scenarios::fixed_up(r.r.edge_upper, 6).c_str(),
+                r.r.edge_upper - r.r.edge, r.seconds, r.r.stats.boxes,
                 r.r.stats.verifications, to_string(r.r.termination));
     }
   }
@@ -474,8 +483,11 @@ int main(int argc, char** argv) {
         if (first_within == 0 && excess <= 0.0 && s.r.edge >= res.cert.r.edge - 1e-3) {
           first_within = s.r.samples_evaluated;
         }
-        md << fmt("%.5f | %+.5f | [%.5f, %.5f] | %.5f | %s |\n", s.r.edge, excess, s.centre_lower,
-                  s.centre_upper, over, verdict_text(s.verdict));
+        // The proven bracket at the centre outward; the differences through
+        // fixed() (no "-0.00000").
+        md << fmt("%.5f | %s | [%s, %s] | %s | %s |\n", s.r.edge, signed_text(excess, 5).c_str(),
+                  scenarios::fixed_down(s.centre_lower, 5).c_str(), scenarios::fixed_up(s.centre_upper, 5).c_str(),
+                  scenarios::fixed(over, 5).c_str(), verdict_text(s.verdict));
         last = &s;
       }
       if (last == nullptr) {
@@ -490,8 +502,8 @@ int main(int argc, char** argv) {
       const double needed = static_cast<double>(last->r.samples_evaluated) *
                             std::pow(std::max(err / 1e-3, 1.0), c.mech->dimension());
       summary << "| " << c.label << " | " << c.psi_text << " | " << to_string(pattern) << " | "
-              << fmt("%.4f | %.4f (%zu) | ", worst, last->r.edge - last->centre_upper,
-                     last->r.samples_evaluated)
+              << fmt("%s | %s (%zu) | ", scenarios::fixed(worst, 4).c_str(),
+                     scenarios::fixed(last->r.edge - last->centre_upper, 4).c_str(), last->r.samples_evaluated)
               << (first_within ? std::to_string(first_within) : std::string("not reached"))
               << fmt(" | %.0e |\n", needed);
     }
