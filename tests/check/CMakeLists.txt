@@ -58,9 +58,11 @@ certificate_case(verify_not_inside verify ${SCN}/orthoglide.toml --set "criteria
 certificate_case(verify_outside verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5)
 certificate_case(verify_single verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.1 --single)
 certificate_case(verify_uranesx verify ${SCN}/uranesx.toml --center -0.0178,-0.0045 --edge 0.4)
-# A spent budget: verdict unknown, a certificate that claims nothing.
+# A spent budget: verdict unknown, a certificate that claims nothing, and
+# exit status 3 (a limit struck, what was proven written).
 add_test(NAME check/write/verify_unknown
-  COMMAND $<TARGET_FILE:dexcube> verify ${SCN}/orthoglide.toml ${PAPER_CUBE} --set task.max_boxes=3
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=3 -P ${PROJECT_SOURCE_DIR}/tests/scenarios/run_cli.cmake
+          -- $<TARGET_FILE:dexcube> verify ${SCN}/orthoglide.toml ${PAPER_CUBE} --set task.max_boxes=3
           --certificate ${CERT_DIR}/verify_unknown.json)
 set_tests_properties(check/write/verify_unknown PROPERTIES FIXTURES_SETUP cert_verify_unknown)
 add_test(NAME check/valid/verify_unknown

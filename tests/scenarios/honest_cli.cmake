@@ -74,3 +74,8 @@ set(URANESX_TOLERANCED "--set" "mechanism.base_radius=7/13 ± 0.0001" "--set" "m
 dexcube_cli_test(robust_limited_by_says_machine
   STDOUT "robust [^\n]*\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 [(]the nominal machine's, in double precision[)] at [(][-0-9., ]+[)], a point proven outside W for every machine within tolerance at distance [^\n]*\n([^\n]*\n)*nominal [(]every tolerance 0[)]:\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 at [(][-0-9., ]+[)], a point proven outside the nominal machine's W at distance"
   ARGS solve ${SCN}/uranesx.toml ${URANESX_TOLERANCED} --quiet)
+
+# ---- verify stopped by its budget: exit status 3, like pave and solve ---------
+dexcube_cli_test(verify_box_limit_status JSON STATUS 3 STDOUT "the budget task[.]max_boxes = 3 is spent"
+  ARGS verify ${SCN}/orthoglide.toml --center 0.086,0.086,0.086 --edge 0.64 "--set" task.max_boxes=3
+  CHECKS termination==box_limit verdict==unknown)
