@@ -15,6 +15,12 @@ if(BUILD_TESTING)
   add_test(NAME bench/certifier_vs_sampling/replot
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:certifier_vs_sampling> -DDOCS=${PROJECT_SOURCE_DIR}/docs
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/replot -P ${CMAKE_CURRENT_SOURCE_DIR}/replot_test.cmake)
+  # A quick run (one run, fewer samples; seconds) into the build tree: no
+  # number in its tables is a negative zero ("-0.0000").
+  add_test(NAME bench/certifier_vs_sampling/no_negative_zero
+           COMMAND certifier_vs_sampling --quick --out ${CMAKE_CURRENT_BINARY_DIR}/quick)
+  set_tests_properties(bench/certifier_vs_sampling/no_negative_zero PROPERTIES TIMEOUT 300
+                       FAIL_REGULAR_EXPRESSION "-0[.]0+([^0-9]|$)" PASS_REGULAR_EXPRESSION "## Summary")
   # docs/performance.md's table quotes that same committed run (no build needed).
   add_test(NAME bench/certifier_vs_sampling/performance_table
            COMMAND ${CMAKE_COMMAND} -DDOCS=${PROJECT_SOURCE_DIR}/docs
@@ -39,7 +45,9 @@ target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models d
 
 # The Delta robot against issue 12's time goals (docs/performance.md).
 add_executable(delta_bench delta_bench.cpp)
-target_link_libraries(delta_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube_warnings)
+# dexcube::scenarios for fixed_down/fixed_up: proven bounds printed outward.
+target_link_libraries(delta_bench PRIVATE dexcube::solver dexcube::models dexcube::local dexcube::scenarios
+                      dexcube_warnings)
 # Sweeps and design maps across cores and MPI processes (docs/performance.md, "Design maps"):
 # whole dexcube runs, so it needs the command built.
 add_executable(sweep_bench sweep_bench.cpp)
@@ -52,4 +60,13 @@ endif()
 add_dependencies(sweep_bench dexcube)
 # The optimal design with its certified bracket, and robust cubes at 1e-3 (docs/method.md §7-8).
 add_executable(optimize_bench optimize_bench.cpp)
-target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+target_link_libraries(optimize_bench PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
+if(BUILD_TESTING)
+  # Proven bounds printed outward: edges and lower ends down, upper bounds up (bench/bounds.hpp).
+  foreach(b delta optimize)
+    add_test(NAME bench/${b}/bounds_printed_outward
+             COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:${b}_bench>;--runs;1"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/bounds_check.cmake)
+    set_tests_properties(bench/${b}/bounds_printed_outward PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()

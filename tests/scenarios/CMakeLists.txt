@@ -122,7 +122,7 @@ dexcube_cli_test(verify_orthoglide_big_cube_bisect JSON
 # that reaches past psi_max. The witness is a point of the cube whose thin
 # box is proven outside, and its psi are shown.
 dexcube_cli_test(verify_not_inside_witness JSON
-  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.e]+, [-0-9.e]+, [-0-9.e]+[)]: psi = "
+  STDOUT "verdict: not_inside [(]proven: a point of the cube is not dextrous[)].*witness [(][-0-9.]+, [-0-9.]+, [-0-9.]+[)]: ψ₃ = 1[.][0-9]+ > ψmax = 1[.]5 [(]ψ = "
   ARGS verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]" --center 0.06965,0.06965,0.06965
        --edge 0.4645
   CHECKS verdict==not_inside witness.thin_box_verdict==outside witness.in_cylinders==ON
@@ -486,6 +486,10 @@ dexcube_interrupt_test(interrupt_pave INT 1 pave ${SCN}/orthoglide-pave.toml --s
 dexcube_interrupt_test(interrupt_solve TERM 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8)
 dexcube_interrupt_test(interrupt_sweep HUP 1 solve ${SCN}/orthoglide.toml --set task.accuracy=1e-8
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg_length', values = [1, 1.1]}")
+# verify's bisection under a tolerance never decides (time_limits.cmake).
+dexcube_interrupt_test(interrupt_verify INT 1 verify ${SCN}/orthoglide.toml
+  --center 0.086273015,0.086273015,0.086273015 --edge 0.6439 "--set" "mechanism.leg_length=1+-0.001"
+  "--set" "task.max_boxes=1000000000")
 # --boxes makes writing the result take seconds: the second signal comes
 # while the first is being honoured.
 dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.0005 --boxes)
@@ -832,3 +836,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/time_limits.cmake)
 
 # Printed lines that say what was run (sweep headers, accuracies, ...).
 include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)
+
+# Issue 10's follow-ups: common options, and printed claims (verify's witness, ...).
+include(${CMAKE_CURRENT_SOURCE_DIR}/honest_cli.cmake)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,17 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 
 namespace {
 
+// v, beyond `limit` (below it when `below`), to 6 decimals: to nearest,
+// unless that would print the limit itself or a value within it
+// (-0.350000 for -0.35000022 below -0.35); then rounded away from the
+// range, so the printed comparison holds.
+std::string beyond(double v, double limit, bool below) {
+  const std::string near = fixed(v, 6);
+  const double shown = std::strtod(near.c_str(), nullptr);
+  if (below ? shown < limit : shown > limit) return near;
+  return below ? fixed_down(v, 6) : fixed_up(v, 6);
+}
+
 // Which joint limit w violates most, in the units of the margins
 // (point_margins: joints() coordinates, passive cosines).
 void classify_limit(const Scenario& s, const Point& w, Binding& b) {
@@ -117,22 +129,30 @@ void classify_limit(const Scenario& s, const Point& w, Binding& b) {
   const char* unit = deg ? "°" : " rad";
   if (passive || !limits.joint_bounds) {
     b.constraint = "passive_limit";
-    b.text = fmt::format("leg {}'s passive joint angle {:.6f}{} above its limit {}{}", worst + 1,
-                         per_radian * std::acos(std::clamp(s.model->passive_cosines(w)[k], -1.0, 1.0)), unit,
-                         limits.passive->literal, unit);
+    b.text = fmt::format("leg {}'s passive joint angle {}{} above its limit {}{}", worst + 1,
+                         beyond(per_radian * std::acos(std::clamp(s.model->passive_cosines(w)[k], -1.0, 1.0)),
+                                nearest_double(*limits.passive), false),
+                         unit, limits.passive->literal, unit);
   } else if (limits.theta) {
     // theta = 2 atan t (models/delta.hpp), in double precision for the text
     const auto& row = (*limits.theta)[k];
     b.constraint = "theta_limit";
-    b.text = fmt::format("θ{} = {:.6f}{} outside its limits [{}, {}]", worst + 1,
-                         per_radian * 2.0 * std::atan(s.model->joints(w)[k]), unit, row[0].literal, row[1].literal);
+    const double theta = per_radian * 2.0 * std::atan(s.model->joints(w)[k]);
+    const bool below = theta < nearest_double(row[0]);
+    b.text = fmt::format("θ{} = {}{} outside its limits [{}, {}]", worst + 1,
+                         beyond(theta, nearest_double(below ? row[0] : row[1]), below), unit, row[0].literal,
+                         row[1].literal);
   } else {
     const auto& row = (*limits.rho)[k];
     b.constraint = "rho_limit";
-    b.text = fmt::format("ρ{} = {:.6f} outside its limits [{}, {}]", worst + 1, s.model->joints(w)[k],
-                         row[0].literal, row[1].literal);
+    const double rho = s.model->joints(w)[k];
+    const bool below = rho < nearest_double(row[0]);
+    b.text = fmt::format("ρ{} = {} outside its limits [{}, {}]", worst + 1,
+                         beyond(rho, nearest_double(below ? row[0] : row[1]), below), row[0].literal, row[1].literal);
   }
 }
+
+}  // namespace
 
 Binding classify_binding(const Scenario& s, const Point& w) {
   Binding b;
@@ -150,13 +170,17 @@ Binding classify_binding(const Scenario& s, const Point& w) {
     classify_limit(s, w, b);
   } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
     b.constraint = "psi_min";
-    b.text = fmt::format("ψ₁ = {:.6f} < ψmin = {}", m.psi[0], s.criteria.psi_min.literal);
+    b.text = fmt::format("ψ₁ = {} < ψmin = {}", beyond(m.psi[0], nearest_double(s.criteria.psi_min), true),
+                         s.criteria.psi_min.literal);
   } else {
     b.constraint = "psi_max";
-    b.text = fmt::format("ψ₃ = {:.6f} > ψmax = {}", m.psi[2], s.criteria.psi_max.literal);
+    b.text = fmt::format("ψ₃ = {} > ψmax = {}", beyond(m.psi[2], nearest_double(s.criteria.psi_max), false),
+                         s.criteria.psi_max.literal);
   }
   return b;
 }
+
+namespace {
 
 // The enclosure of joint i over the cube. Under arm-angle limits it is
 // narrowed to them: the cube is proven inside W, where every t_i is within
@@ -269,8 +293,12 @@ std::size_t max_boxes_of(const Scenario& s) {
 // literal, or a robust search's widened accuracy (docs/method.md §7).
 // `own_budget`: a search's box budget when it is not task.max_boxes (the
 // robust search's), so a box_limit says which budget was spent.
+// `machine`: which machine a tolerance run's part is about, so that its
+// "limited by" says for which machine the point is proven outside W.
+enum class Machine { Only, Family, Nominal };
+
 void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy,
-                std::optional<std::size_t> own_budget = std::nullopt) {
+                std::optional<std::size_t> own_budget = std::nullopt, Machine machine = Machine::Only) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
@@ -307,8 +335,15 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
     fmt::print(report, "  ψ over the {}: ψ₁ ∈ {}, ψ₂ ∈ {}, ψ₃ ∈ {}\n", shape, range4(r.psi_range[0]),
                range4(r.psi_range[1]), range4(r.psi_range[2]));
     if (solved.binding) {
-      fmt::print(report, "  limited by: {} at {}, a point proven outside W at distance {:.6f}{} from the centre\n",
-                 solved.binding->text, point_text(*r.binding_point, dim), r.binding_distance, units);
+      // The family's witness is proven outside W for every machine within
+      // tolerance (an interval-model verdict Outside); its double-precision
+      // text is computed at the parameters' midpoints, the nominal machine.
+      const char* whose = machine == Machine::Family ? " (the nominal machine's, in double precision)" : "";
+      const char* outside = machine == Machine::Family    ? "outside W for every machine within tolerance"
+                            : machine == Machine::Nominal ? "outside the nominal machine's W"
+                                                          : "outside W";
+      fmt::print(report, "  limited by: {}{} at {}, a point proven {} at distance {:.6f}{} from the centre\n",
+                 solved.binding->text, whose, point_text(*r.binding_point, dim), outside, r.binding_distance, units);
     }
     if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
@@ -454,7 +489,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
     print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
-                                                  s.task.accuracy->literal), rr.robust_budget);
+                                                  s.task.accuracy->literal), rr.robust_budget, Machine::Family);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -462,7 +497,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                shape, accuracy_of(s) / 4);
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
-  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
+  print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal, std::nullopt, Machine::Nominal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
   fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
