@@ -26,6 +26,14 @@ certificate_case(orthoglide_psi_0.6 solve ${SCN}/orthoglide.toml --set criteria.
 certificate_case(uranesx_psi_0.4_2.5 solve ${SCN}/uranesx.toml --set criteria.psi=[0.4,2.5])
 certificate_case(custom_skewed solve ${CMAKE_CURRENT_SOURCE_DIR}/data/custom-skewed.toml)
 certificate_case(orthoglide_region solve ${SCN}/orthoglide.toml --set "task.region=[[0,0.2],[0,0.2],[-0.1,0.2]]")
+# The checker's summary prints its bounds the safe way: the certified edge
+# 0.64382555... rounded down, edge_upper 0.64482555... rounded up (it
+# printed the edge 0.643826 before).
+add_test(NAME check/summary/bounds_printed_outward
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/orthoglide.json -DSTATUS=0
+          "-DMESSAGE=valid: largest cube: edge 0[.]643825 proven inside W by [0-9]+ pieces; edge_upper 0[.]644826 by"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/bounds_printed_outward PROPERTIES FIXTURES_REQUIRED cert_orthoglide TIMEOUT 300)
 
 # tamper_case(NAME CERT MUTATION STATUS MESSAGE): the changed certificate is
 # refused with that status and a message matching MESSAGE.

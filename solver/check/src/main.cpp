@@ -226,6 +226,21 @@ std::array<double, 3> point_of(const json& j, int dim, const std::string& where)
   return p;
 }
 
+// A proven bound as the summary prints it: a lower bound rounded down, an
+// upper bound rounded up (MPFR's directed conversion of the exact double),
+// so that the printed number is a bound too.
+std::string bound_text(double x, mpfr_rnd_t way, int digits) {
+  mpfr_t v;
+  mpfr_init2(v, 53);
+  mpfr_set_d(v, x, MPFR_RNDN);  // exact: a double
+  char buf[64];
+  mpfr_snprintf(buf, sizeof buf, way == MPFR_RNDD ? "%.*RDf" : "%.*RUf", digits, v);
+  mpfr_clear(v);
+  return buf;
+}
+std::string lower_text(double x) { return bound_text(x, MPFR_RNDD, 6); }
+std::string upper_text(double x) { return bound_text(x, MPFR_RNDU, 6); }
+
 std::string box_text(const Box& b, int dim) {
   std::string out;
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
@@ -408,8 +423,8 @@ std::string check_largest_cube(const Machine& m, const json& cert) {
   // Implied by the two checks above (the certified cube's centre lies in
   // some leaf or outside the region); kept as a plain statement.
   if (!(claims.at("edge").get<double>() <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
-  std::string out = "largest cube: edge " + std::to_string(claims.at("edge").get<double>()) + " proven inside W by " +
-                    std::to_string(counts.inside) + " pieces; edge_upper " + std::to_string(edge_upper) + " by " +
+  std::string out = "largest cube: edge " + lower_text(claims.at("edge").get<double>()) + " proven inside W by " +
+                    std::to_string(counts.inside) + " pieces; edge_upper " + upper_text(edge_upper) + " by " +
                     std::to_string(counts.leaves) + " centre boxes (";
   bool first = true;
   for (const auto& [kind, n] : counts.proofs) {
@@ -620,10 +635,11 @@ std::string check_pave(const Machine& m, const json& cert) {
   check_volume(claims.at("inner_volume"), boxes[0], dim, "claims.inner_volume");
   check_volume(claims.at("outer_volume"), boxes[1], dim, "claims.outer_volume");
   char buf[200];
-  std::snprintf(buf, sizeof buf, "pave: inner volume >= %.9g (%zu boxes inside W), outer volume >= %.9g (%zu boxes "
+  std::snprintf(buf, sizeof buf, "pave: inner volume >= %s (%zu boxes inside W), outer volume >= %s (%zu boxes "
                 "outside W), tiling the region with %zu boundary and %zu unfinished boxes",
-                claims.at("inner_volume").at(0).get<double>(), boxes[0].size(),
-                claims.at("outer_volume").at(0).get<double>(), boxes[1].size(), boxes[2].size(), boxes[3].size());
+                bound_text(claims.at("inner_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[0].size(),
+                bound_text(claims.at("outer_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[1].size(),
+                boxes[2].size(), boxes[3].size());
   return buf;
 }
 
