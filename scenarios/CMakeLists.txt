@@ -41,6 +41,7 @@ add_executable(dexcube
   src/tasks/certificate.cpp
   src/tasks/map_task.cpp
   src/tasks/sweep_points_run.cpp
+  src/tasks/corner_machines.cpp
 )
 target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
 

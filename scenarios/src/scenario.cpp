@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -1648,29 +1649,54 @@ std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& 
   return out;
 }
 
-Scenario nominal_scenario(const Scenario& scenario) {
-  if (toleranced_parameters(scenario).empty()) return scenario;
+namespace {
+
+// The scenario with each toleranced parameter replaced by the exact
+// literal `pick(key, x)` and the model rebuilt: the nominal machine, or
+// one corner of the tolerances' box.
+Scenario with_parameters(const Scenario& scenario,
+                         const std::function<std::string(const std::string&, const Real&)>& pick) {
   Scenario out = scenario;
   const Reader r(scenario.file);
-  const auto nominal = [&r](Real& x, const std::string& key) {
-    if (x.has_tolerance()) x = enclose_literal(r, x.nominal, key);
+  const auto set = [&](Real& x, const std::string& key) {
+    if (x.has_tolerance()) x = enclose_literal(r, pick(key, x), key);
   };
   MechanismParams& m = out.mechanism;
-  if (m.leg_length) nominal(*m.leg_length, "mechanism.leg_length");
-  if (m.base_radius) nominal(*m.base_radius, "mechanism.base_radius");
-  if (m.platform_radius) nominal(*m.platform_radius, "mechanism.platform_radius");
-  if (m.arm_length) nominal(*m.arm_length, "mechanism.arm_length");
-  if (m.forearm_length) nominal(*m.forearm_length, "mechanism.forearm_length");
-  if (m.rail_radius) nominal(*m.rail_radius, "mechanism.rail_radius");
-  if (m.effector_offset) nominal(*m.effector_offset, "mechanism.effector_offset");
-  if (m.rod_length) nominal(*m.rod_length, "mechanism.rod_length");
+  if (m.leg_length) set(*m.leg_length, "mechanism.leg_length");
+  if (m.base_radius) set(*m.base_radius, "mechanism.base_radius");
+  if (m.platform_radius) set(*m.platform_radius, "mechanism.platform_radius");
+  if (m.arm_length) set(*m.arm_length, "mechanism.arm_length");
+  if (m.forearm_length) set(*m.forearm_length, "mechanism.forearm_length");
+  if (m.rail_radius) set(*m.rail_radius, "mechanism.rail_radius");
+  if (m.effector_offset) set(*m.effector_offset, "mechanism.effector_offset");
+  if (m.rod_length) set(*m.rod_length, "mechanism.rod_length");
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     const std::string leg = indexed("mechanism.leg", i);
-    nominal(m.legs[i].length, leg + ".length");
-    for (std::size_t k = 0; k < 3; ++k) nominal(m.legs[i].offset[k], indexed(leg + ".offset", k));
+    // A leg without a length of its own takes mechanism.leg_length's end.
+    const bool shared = m.leg_length && scenario.mechanism.leg_length->literal == m.legs[i].length.literal;
+    set(m.legs[i].length, shared ? "mechanism.leg_length" : leg + ".length");
+    for (std::size_t k = 0; k < 3; ++k) set(m.legs[i].offset[k], indexed(leg + ".offset", k));
   }
   build_model(r, out, "mechanism");
   return out;
+}
+
+}  // namespace
+
+Scenario nominal_scenario(const Scenario& scenario) {
+  if (toleranced_parameters(scenario).empty()) return scenario;
+  return with_parameters(scenario, [](const std::string&, const Real& x) { return x.nominal; });
+}
+
+Scenario corner_scenario(const Scenario& scenario, unsigned long corner) {
+  const auto params = toleranced_parameters(scenario);
+  return with_parameters(scenario, [&](const std::string& key, const Real& x) {
+    const auto parts = split_tolerance(x.literal);
+    for (std::size_t k = 0; k < params.size(); ++k) {
+      if (params[k].first == key) return ((corner >> k) & 1UL) != 0 ? parts->upper : parts->lower;
+    }
+    return x.nominal;  // not reached: every toleranced parameter is listed
+  });
 }
 
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,

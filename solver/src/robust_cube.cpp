@@ -13,6 +13,7 @@ namespace dexcube {
 const char* to_string(RobustPhase p) {
   switch (p) {
     case RobustPhase::Nominal: return "nominal";
+    case RobustPhase::Member: return "machine";
     case RobustPhase::Robust: return "robust";
   }
   return "unknown";
@@ -43,12 +44,63 @@ double robust_edge_at(const Mechanism& machines, const Criteria& criteria, const
   return lo;
 }
 
+// The smallest bound proven by any of the searches, and whose it is.
+void finish_upper(RobustCubeResult& out) {
+  out.edge_upper = std::min(out.nominal.edge_upper, out.robust.edge_upper);
+  out.upper_member = -1;
+  for (std::size_t i = 0; i < out.members.size(); ++i) {
+    if (out.members[i].result.edge_upper < out.edge_upper) {
+      out.edge_upper = out.members[i].result.edge_upper;
+      out.upper_member = static_cast<int>(i);
+    }
+  }
+}
+
 LargestCubeOptions with_progress(const RobustCubeOptions& options, RobustPhase phase) {
   LargestCubeOptions out = options.search;
   out.progress = nullptr;
   if (options.progress) {
     out.progress = [&options, phase](const CubeProgress& p) { options.progress(phase, p); };
   }
+  return out;
+}
+
+// The lowest double-precision margin of `mech` at the corners, edge
+// midpoints and face centres of the cube (a cheap guess at how far the machine's workspace
+// shrinks there; it orders the members and proves nothing).
+double margin_on_cube(const Mechanism& mech, const Criteria& criteria, const Point& center, double half, int dim) {
+  double lowest = std::numeric_limits<double>::infinity();
+  const int n = dim == 2 ? 9 : 27;
+  for (int code = 0; code < n; ++code) {
+    Point p = center;
+    int rest = code;
+    bool interior = true;
+    for (int k = 0; k < dim; ++k) {
+      const int step = rest % 3 - 1;  // -1, 0, +1: a corner, an edge, a face or the centre
+      rest /= 3;
+      p[k] += step * half;
+      interior = interior && step == 0;
+    }
+    if (!interior) lowest = std::min(lowest, point_margins(mech, p, criteria).margin());
+  }
+  return lowest;
+}
+
+// The members most likely to shrink the workspace first, at most `cap`.
+std::vector<MemberSearch> rank_members(const RobustCubeOptions& options, const Criteria& criteria,
+                                       const LargestCubeResult& nominal) {
+  std::vector<MemberSearch> out;
+  for (std::size_t i = 0; i < options.members.size(); ++i) {
+    MemberSearch m;
+    m.index = i;
+    m.margin = std::isfinite(nominal.center[0])
+                   ? margin_on_cube(*options.members[i], criteria, nominal.center, nominal.edge / 2, nominal.dimension)
+                   : 0.0;
+    if (std::isnan(m.margin)) m.margin = -std::numeric_limits<double>::infinity();
+    out.push_back(std::move(m));
+  }
+  std::stable_sort(out.begin(), out.end(), [](const MemberSearch& a, const MemberSearch& b) { return a.margin < b.margin; });
+  if (out.size() > options.max_members) out.resize(options.max_members);
   return out;
 }
 
@@ -62,6 +114,17 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
   const Deadline deadline = Deadline::after(options.search.time_limit, Deadline::Clock::now(), options.search.stop);
   out.nominal = largest_cube(nominal, criteria, with_progress(options, RobustPhase::Nominal));
   const double accuracy = options.search.accuracy;
+  // Every member is a machine of the family: its optimum bounds the robust
+  // one, and so does its proven edge_upper.
+  out.members = rank_members(options, criteria, out.nominal);
+  for (MemberSearch& m : out.members) {
+    if (deadline.passed()) break;
+    LargestCubeOptions o = with_progress(options, RobustPhase::Member);
+    if (deadline.has_time_limit()) o.time_limit = std::max(deadline.seconds_left(), 1e-9);
+    m.result = largest_cube(*options.members[m.index], criteria, o);
+  }
+  // A search the deadline stopped before it began proves nothing: drop it.
+  std::erase_if(out.members, [](const MemberSearch& m) { return m.result.stats.boxes == 0; });
   if (std::isfinite(out.nominal.center[0])) {
     // A cube a little too large for some machine is rarely proven Outside
     // (its corner is outside only for some machines): a small budget per
@@ -84,7 +147,7 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
     out.robust.edge_upper = out.nominal.edge_upper;
     out.robust.termination = out.nominal.termination;
     out.robust_searched = false;
-    out.edge_upper = out.nominal.edge_upper;
+    finish_upper(out);
     return out;
   }
   LargestCubeOptions robust = with_progress(options, RobustPhase::Robust);
@@ -97,7 +160,7 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
   // at its first check (with TimeLimit or Interrupted, and no cube).
   if (deadline.has_time_limit()) robust.time_limit = std::max(deadline.seconds_left(), 1e-9);
   out.robust = largest_cube(machines, criteria, robust);
-  out.edge_upper = std::min(out.nominal.edge_upper, out.robust.edge_upper);
+  finish_upper(out);
   return out;
 }
 

@@ -766,6 +766,15 @@ dexcube_cli_test(solve_uranesx_tolerance_1e-3 JSON
   ARGS solve ${SCN}/uranesx.toml --set mechanism.base_radius=7/13+-0.001
        --set mechanism.platform_radius=3/26+-0.001 --set mechanism.leg_length=1+-0.001
   CHECKS robust.searched==ON edge>0.51 nominal_edge>0.51848)
+# The bound from the machines within tolerance: the shorter legs' corner
+# (0.999 W) bounds the robust cube below the nominal machine's 0.644826.
+dexcube_cli_test(solve_orthoglide_tolerance_corner_bound JSON
+  STDOUT "the bound of the machine mechanism[.]leg_length = 0[.]999[)].*searched for the bound: 2 of 2 corners [(]at most 8[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
+  CHECKS robust.upper_machine.parameters.0.key==mechanism.leg_length robust.upper_machine.parameters.0.value==0.999
+         robust.corners==2 robust.machine_cap==8 robust.machines.1.parameters.0.value==1.001
+         edge_upper<0.6445 nominal_edge_upper>0.6448 robust.upper_machine.edge_upper<0.6445
+         robust.machines.0.termination==converged)
 # A verify cube proven for every machine within tolerance.
 dexcube_cli_test(verify_tolerance_inside JSON
   ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.0001"

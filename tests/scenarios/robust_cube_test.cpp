@@ -160,3 +160,69 @@ TEST_CASE("the UraneSX's robust square holds for every machine within tolerance 
 TEST_CASE("the Orthoglide's robust cube holds for every leg length within tolerance", "[tolerance][robust]") {
   check_robust_family(kOrthoglide, {"mechanism.leg_length"}, {"0", "0.001", "0.01"});
 }
+
+// ---- the bound from machines within tolerance ---------------------------------
+
+TEST_CASE("the corner machines' searches bound the robust cube of the Orthoglide", "[tolerance][robust]") {
+  const Scenario s = parse_scenario(kOrthoglide, "test.toml", {{"mechanism.leg_length", "\"1 \u00b1 0.001\"", ""}});
+  const Scenario nominal = nominal_scenario(s);
+  // Bit 0 of the corner is the one parameter: L = 0.999, then L = 1.001.
+  const Scenario shorter = corner_scenario(s, 0), longer = corner_scenario(s, 1);
+  CHECK(shorter.mechanism.leg_length->literal == "0.999");
+  CHECK(longer.mechanism.leg_length->literal == "1.001");
+  CHECK_FALSE(shorter.mechanism.leg_length->has_tolerance());
+  RobustCubeOptions options;
+  options.search.accuracy = s.task.accuracy->value.inf();
+  options.search.threads = 2;
+  options.members = {longer.model.get(), shorter.model.get()};
+  const RobustCubeResult r = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
+  REQUIRE(r.robust_searched);
+  REQUIRE(r.members.size() == 2);
+  // The ranking puts the shorter legs first: their workspace is the
+  // smaller (0.999 W); and it is the shorter machine's bound that counts.
+  CHECK(r.members[0].index == 1);
+  REQUIRE(r.upper_member == 0);
+  const LargestCubeResult& bounding = r.members[0].result;
+  CHECK(r.edge_upper == bounding.edge_upper);
+  INFO("robust edge " << r.robust.edge << ", bound " << r.edge_upper << ", nominal bound " << r.nominal.edge_upper);
+  // Below the nominal machine's bound by about the tolerance's share of
+  // the edge (0.6438 x 0.001), less the two searches' accuracies.
+  CHECK(r.edge_upper < r.nominal.edge_upper - 0.0002);
+  CHECK(r.edge_upper < r.robust.edge_upper);
+  // Theorems: the robust cube is a cube of every machine, so its edge is
+  // below every bound proven for one of them; the shorter machine's own
+  // certified cube is below its optimum, which is below its bound.
+  CHECK(r.robust.edge <= r.edge_upper);
+  for (const MemberSearch& m : r.members) CHECK(r.robust.edge <= m.result.edge_upper);
+  const Scenario plain = parse_scenario(kOrthoglide, "plain.toml", {{"mechanism.leg_length", "0.999", ""}});
+  LargestCubeOptions o;
+  o.accuracy = options.search.accuracy;
+  o.threads = 2;
+  const LargestCubeResult alone = largest_cube(*plain.model, solver_criteria(plain), o);
+  CHECK(alone.edge <= r.edge_upper);
+  CHECK(alone.edge_upper == bounding.edge_upper);  // the same machine, the same search
+  // The robust cube is one of the shorter machine's cubes.
+  const LargestCubeResult& cube = r.robust;
+  CHECK(certify_inside(*plain.model, cube_box(cube.center, cube.edge / 2, cube.dimension), solver_criteria(plain))
+            .verdict == Verdict::Inside);
+}
+
+TEST_CASE("corner_scenario takes each toleranced parameter to the end its bit names", "[tolerance]") {
+  const Scenario s = parse_scenario(kUranesx, "test.toml",
+                                    {{"mechanism.leg_length", "\"1 \u00b1 0.001\"", ""},
+                                     {"mechanism.base_radius", "\"7/13 \u00b1 0.001\"", ""}});
+  const auto params = toleranced_parameters(s);
+  REQUIRE(params.size() == 2);
+  REQUIRE(params[0].first == "mechanism.leg_length");
+  // bit 0: L at its upper end; bit 1 clear: R at its lower end, exactly.
+  const Scenario c = corner_scenario(s, 1);
+  CHECK(c.mechanism.leg_length->literal == "1.001");
+  CHECK(c.mechanism.base_radius->literal == "6987/13000");
+  CHECK(c.mechanism.platform_radius->literal == "3/26");
+  CHECK(toleranced_parameters(c).empty());
+  // enclosed from the exact end, like the literal written out
+  const Interval end = Interval::enclose("6987/13000");
+  CHECK(c.mechanism.base_radius->value.inf() == end.inf());
+  CHECK(c.mechanism.base_radius->value.sup() == end.sup());
+  CHECK(width(end) < 1e-15);
+}

@@ -16,6 +16,7 @@
 #include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "certificate.hpp"
+#include "corner_machines.hpp"
 #include "exact_step.hpp"
 #include "figures_task.hpp"
 #include "map_task.hpp"
@@ -425,8 +426,10 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                             ") has no certificate: dexcube-check replays one machine from its literals");
   }
   const Scenario nominal = nominal_scenario(s);
+  const std::vector<Scenario> corners = corner_machines(s);
   RobustCubeOptions options;
   options.search = search_options(ctx, s);
+  for (const Scenario& c : corners) options.members.push_back(c.model.get());
   // Without task.region each search takes its own machine's workspace
   // bounds, so the nominal search is exactly the solve without tolerances.
   if (s.task.region.empty()) options.search.region.reset();
@@ -465,10 +468,24 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal);
   const bool robust_found = std::isfinite(r.center[0]);
   const bool nominal_found = std::isfinite(n.center[0]);
+  const std::string upper_source =
+      rr.upper_member >= 0
+          ? "the bound of the machine " + corner_text(corner_values(s, rr.members[static_cast<std::size_t>(rr.upper_member)].index))
+          : rr.edge_upper == n.edge_upper ? std::string("the nominal machine's bound")
+                                          : std::string("the robust search's own bound");
   fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
              "edge above {}{} is inside W for all of them ({})\n",
              shape, fixed_down(r.edge, 6), units, shape, fixed_up(rr.edge_upper, 6), units,
-             rr.edge_upper == n.edge_upper ? "the nominal machine's bound" : "the robust search's own bound");
+             upper_source);
+  if (!corners.empty()) {
+    fmt::print(ctx.report, "  machines within tolerance searched for the bound: {} of {} corners (at most {}):\n",
+               rr.members.size(), corners.size(), options.max_members);
+    for (const MemberSearch& m : rr.members) {
+      fmt::print(ctx.report, "    {}: edge {} to {}{}, {}\n", corner_text(corner_values(s, m.index)),
+                 fixed_down(m.result.edge, 6), fixed_up(m.result.edge_upper, 6), units,
+                 to_string(m.result.termination));
+    }
+  }
   if (nominal_found) {
     fmt::print(ctx.report, "  nominal edge {}{}; the tolerance costs {:.6f}{} (nominal edge - robust edge; proven "
                "at most {}, nominal edge_upper - robust edge)\n",
@@ -497,13 +514,31 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                           {"enclosure", to_json(x.value)}});
   }
   out["tolerances"] = tolerances;
+  // The machines within tolerance whose searches bound the robust cube,
+  // and the one whose bound is edge_upper (null: the nominal machine's or
+  // the robust search's own).
+  nlohmann::json machines = nlohmann::json::array();
+  for (const MemberSearch& m : rr.members) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& [key, v] : corner_values(s, m.index)) values.push_back({{"key", key}, {"value", v}});
+    machines.push_back({{"parameters", values},
+                        {"edge", m.result.edge},
+                        {"edge_upper", m.result.edge_upper},
+                        {"termination", to_string(m.result.termination)}});
+  }
+  const nlohmann::json upper_machine =
+      rr.upper_member >= 0 ? machines[static_cast<std::size_t>(rr.upper_member)] : nlohmann::json(nullptr);
   out["robust"] = {{"edge", r.edge},
                    {"edge_upper", r.edge_upper},
                    {"search_accuracy", rr.search_accuracy},
                    {"center_edge", rr.center_edge},
                    {"searched", rr.robust_searched},
                    {"box_budget", rr.robust_budget},
-                   {"termination", rr.robust_searched ? to_string(r.termination) : "not_run"}};
+                   {"termination", rr.robust_searched ? to_string(r.termination) : "not_run"},
+                   {"machine_cap", options.max_members},
+                   {"corners", corners.size()},
+                   {"machines", machines},
+                   {"upper_machine", upper_machine}};
   out["nominal"] = cube_json(nominal, nominal_cube, ctx.flags.local);
   out["nominal_edge"] = n.edge;
   out["nominal_edge_upper"] = n.edge_upper;

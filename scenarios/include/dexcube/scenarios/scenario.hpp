@@ -225,6 +225,12 @@ std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& 
 // model rebuilt. A scenario without tolerances is returned as it is.
 Scenario nominal_scenario(const Scenario& scenario);
 
+// One corner of the tolerances' box, a real machine within them: parameter
+// k of toleranced_parameters() at the lower end of its interval when bit k
+// of `corner` is 0, at the upper end otherwise (the ends' exact literals,
+// enclosed like any other), and the model rebuilt.
+Scenario corner_scenario(const Scenario& scenario, unsigned long corner);
+
 // The criterion as the solver takes it.
 Criteria solver_criteria(const Scenario& scenario);
 
