@@ -159,6 +159,45 @@ class LinearPkm {
     return s;
   }
 
+  // The legs at p over the family with first and second derivatives in
+  // theta, and the centre machine's with first derivatives.
+  std::optional<ParameterTaylor> parameter_taylor(const Vec3<Interval>& p) const {
+    if (!family_) return std::nullopt;
+    ParameterTaylor t;
+    t.over_family = eval(family_->taylor, Vec3<DualDI>{DualDI(DualI(p[0])), DualDI(DualI(p[1])), DualDI(DualI(p[2]))});
+    for (int i = 0; i < 3; ++i) {
+      if (!certainly_positive(t.over_family.clearance[i].v.v)) return std::nullopt;
+      t.length_sq[i] = family_->taylor[i].length_sq;
+      t.centre_length_sq[i] = family_->centre_slopes[i].length_sq;
+    }
+    t.at_centre = eval(family_->centre_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    t.deviation = family_->deviation;
+    return t;
+  }
+
+  // The legs over a box and the family, differentiated in p and, inside
+  // that, in the parameters; and the centre machine's over the box.
+  std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const {
+    if (!family_) return std::nullopt;
+    ParameterGradientSlopes s;
+    Vec3<DualDI> p;
+    Vec3<DualI> pc;
+    for (int k = 0; k < 3; ++k) {
+      p[k] = DualDI::variable(DualI(box[k]), k);
+      pc[k] = DualI::variable(box[k], k);
+    }
+    s.legs = eval(family_->box_slopes, p);
+    for (int i = 0; i < 3; ++i) {
+      // smooth in p and theta only where eta_i = sqrt(clearance) > 0
+      if (!certainly_positive(s.legs.clearance[i].v.v)) return std::nullopt;
+      s.length_sq[i] = family_->slopes[i].length_sq;
+      s.centre_length_sq[i] = family_->centre[i].length_sq;
+    }
+    s.centre_legs = eval(family_->centre_box, pc);
+    s.deviation = family_->deviation;
+    return s;
+  }
+
  private:
   template <class S>
   static void fill(LegConstants<S>& c, const LegSpec& leg, const Vec3<Interval>& f1,
@@ -374,10 +413,39 @@ class LinearPkm {
       d = cdi_[i];
       d.offset = offset;
       d.length_sq = sqr(length);
+      // theta as a dual over a dual (second derivatives: Taylor), and at theta_c
+      DualDI length2(length);
+      DualI length_cd(length_c);
+      Vec3<DualDI> offset2;
+      Vec3<DualI> offset_cd;
+      for (int k = 0; k < 3; ++k) {
+        offset2[k] = DualDI(offset[k]);
+        offset_cd[k] = DualI(offset_c[k]);
+      }
+      for (int j = 0; j < par.count; ++j) {
+        length2.d[j] = DualI(par.length_slope[i][j]);
+        length_cd.d[j] = par.length_slope[i][j];
+        for (int k = 0; k < 3; ++k) {
+          offset2[k].d[j] = DualI(par.offset_slope[i][j][k]);
+          offset_cd[k].d[j] = par.offset_slope[i][j][k];
+        }
+      }
+      LegConstants<DualDI>& t = f.taylor[i];
+      t = lifted<DualDI>(d);
+      t.offset = offset2;
+      t.length_sq = sqr(length2);
+      LegConstants<DualI>& cs = f.centre_slopes[i];
+      cs = cdi_[i];
+      cs.offset = offset_cd;
+      cs.length_sq = sqr(length_cd);
       LegConstants<Interval>& c = f.centre[i];
       c = ci_[i];
       c.offset = offset_c;
       c.length_sq = sqr(length_c);
+    }
+    for (int i = 0; i < 3; ++i) {
+      f.box_slopes[i] = lifted<DualDI>(f.slopes[i]);
+      f.centre_box[i] = lifted<DualI>(f.centre[i]);
     }
     family_ = f;
   }
@@ -483,9 +551,29 @@ class LinearPkm {
     return out;
   }
 
+  // Constants as constants of a dual number over their own type (no
+  // derivative in p).
+  template <class D, class S>
+  static LegConstants<D> lifted(const LegConstants<S>& c) {
+    LegConstants<D> d;
+    for (int k = 0; k < 3; ++k) {
+      d.e[k] = D(c.e[k]);
+      d.f1[k] = D(c.f1[k]);
+      d.f2[k] = D(c.f2[k]);
+      d.offset[k] = D(c.offset[k]);
+    }
+    d.length_sq = D(c.length_sq);
+    d.branch = c.branch;
+    return d;
+  }
+
   struct Family {
     std::array<LegConstants<DualI>, 3> slopes;   // derivatives in theta
     std::array<LegConstants<Interval>, 3> centre;  // the machine theta_c
+    std::array<LegConstants<DualDI>, 3> taylor;        // theta with second derivatives
+    std::array<LegConstants<DualI>, 3> centre_slopes;  // theta_c with first derivatives
+    std::array<LegConstants<DualDI>, 3> box_slopes;  // slopes, for duals in p over them
+    std::array<LegConstants<DualI>, 3> centre_box;   // centre, for duals in p
     std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
   };
   std::optional<Family> family_;

@@ -182,6 +182,44 @@ Interval parameter_mean_value(const Interval& natural, const Interval& at_centre
   return is_empty(both) ? natural : both;
 }
 
+// f(theta_c) + grad f(theta_c) delta + 1/2 delta^T H(Theta) delta, the
+// second-order form (mechanism.hpp, ParameterTaylor), intersected with
+// the enclosure already found. delta_i^2 is enclosed by sqr, which knows
+// it is not negative.
+Interval parameter_taylor_form(const Interval& known, const DualI& at_centre, const DualDI& over_family,
+                               const std::array<Interval, 3>& deviation) {
+  Interval r = at_centre.v;
+  Interval q(0.0);
+  for (int i = 0; i < 3; ++i) {
+    r += at_centre.d[i] * deviation[i];
+    for (int j = 0; j < 3; ++j) {
+      q += over_family.d[i].d[j] * (i == j ? sqr(deviation[i]) : deviation[i] * deviation[j]);
+    }
+  }
+  const Interval both = intersect(known, r + Interval(0.5) * q);
+  return is_empty(both) ? known : both;
+}
+
+std::array<Interval, 3> taylor_minors(const Sym3<DualDI>& over_family, const Sym3<DualI>& at_centre,
+                                      const std::array<Interval, 3>& known,
+                                      const std::array<Interval, 3>& deviation) {
+  return {parameter_taylor_form(known[0], minor1(at_centre), minor1(over_family), deviation),
+          parameter_taylor_form(known[1], minor2(at_centre), minor2(over_family), deviation),
+          parameter_taylor_form(known[2], det(at_centre), det(over_family), deviation)};
+}
+
+// An enclosure whose sign is unknown, or known by less than its width: a
+// mean-value form over a box about this centre will add some width, so a
+// tighter centre value may decide what this one cannot.
+bool sign_doubtful(const Interval& x) {
+  if (possibly_zero(x) || is_empty(x)) return true;
+  return std::min(std::fabs(x.inf()), std::fabs(x.sup())) < width(x);
+}
+
+bool some_sign_doubtful(const std::array<Interval, 3>& m) {
+  return sign_doubtful(m[0]) || sign_doubtful(m[1]) || sign_doubtful(m[2]);
+}
+
 // The leading minors m1, m2 and det of a pencil at the centre over a family
 // of machines, each by the mean-value form in the parameters.
 std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3<Interval>& at_centre,
@@ -190,6 +228,31 @@ std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3
   return {parameter_mean_value(natural[0], minor1(at_centre), minor1(over_family), deviation),
           parameter_mean_value(natural[1], minor2(at_centre), minor2(over_family), deviation),
           parameter_mean_value(natural[2], det(at_centre), det(over_family), deviation)};
+}
+
+// Over a family of machines: the gradients of both determinants over the
+// box, and their values, also by the mean-value form in the parameters
+// (mechanism.hpp, ParameterGradientSlopes), each intersected with the
+// natural enclosure. The natural gradient over the box and the family is
+// wider than the family's spread by about the tolerance times the number
+// of occurrences of each parameter, however narrow the box; near a contact
+// where a determinant is small and flat, that width alone kept every box
+// undecided. Nothing changes for a machine without parameter slopes.
+void refine_in_parameters(const Mechanism& mech, const Box& box, const Interval& lo, const Interval& hi,
+                          Interval& det_lo, Interval& det_hi, BoxKnowledge& known) {
+  const auto s = mech.parameter_gradient_slopes(box);
+  if (!s) return;
+  const DualI lo_d(lo), hi_d(hi);
+  const DualDI flo = det(lower_pencil(s->legs, s->length_sq, lo_d));
+  const DualDI fhi = det(upper_pencil(s->legs, s->length_sq, hi_d));
+  const DualI clo = det(lower_pencil(s->centre_legs, s->centre_length_sq, lo));
+  const DualI chi = det(upper_pencil(s->centre_legs, s->centre_length_sq, hi));
+  det_lo = parameter_mean_value(det_lo, clo.v, flo.v, s->deviation);
+  det_hi = parameter_mean_value(det_hi, chi.v, fhi.v, s->deviation);
+  for (int k = 0; k < 3; ++k) {
+    known.grad_lo[k] = parameter_mean_value(known.grad_lo[k], clo.d[k], flo.d[k], s->deviation);
+    known.grad_hi[k] = parameter_mean_value(known.grad_hi[k], chi.d[k], fhi.d[k], s->deviation);
+  }
 }
 
 // At a point, in ball arithmetic: a few ulps wide like the thin Interval
@@ -211,6 +274,18 @@ CentreValues centre_values(const Mechanism& mech, const Point& c, const std::arr
                         lower_pencil(s->centre_legs, s->centre_length_sq, lo_i), mlo, s->deviation);
     mhi = family_minors(upper_pencil(s->legs, s->length_sq, hi_d),
                         upper_pencil(s->centre_legs, s->centre_length_sq, hi_i), mhi, s->deviation);
+    // Near a contact the first-order form is often still too wide: its
+    // slopes are natural enclosures over the family. The second-order one
+    // costs several times as much, so only where a sign is doubtful.
+    if (some_sign_doubtful(mlo) || some_sign_doubtful(mhi)) {
+      if (const auto t = mech.parameter_taylor(Vec3<Interval>{Interval(c[0]), Interval(c[1]), Interval(c[2])})) {
+        const DualDI lo_t(lo_d), hi_t(hi_d);
+        mlo = taylor_minors(lower_pencil(t->over_family, t->length_sq, lo_t),
+                            lower_pencil(t->at_centre, t->centre_length_sq, lo_d), mlo, t->deviation);
+        mhi = taylor_minors(upper_pencil(t->over_family, t->length_sq, hi_t),
+                            upper_pencil(t->at_centre, t->centre_length_sq, hi_d), mhi, t->deviation);
+      }
+    }
   }
   v.det_lo = mlo[2];
   v.det_hi = mhi[2];
@@ -439,7 +514,7 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   const Sym3<D> phi = upper_pencil(g, constants<S>().lsq, constants<S>().hi);
   const D det_lo = det(plo);
   const D det_hi = det(phi);
-  const Interval det_lo_v = as_interval(det_lo.v), det_hi_v = as_interval(det_hi.v);
+  Interval det_lo_v = as_interval(det_lo.v), det_hi_v = as_interval(det_hi.v);
 
   // Natural enclosures (over the part of the box inside the cylinders).
   if (certainly_negative(det_lo_v) || certainly_negative(det_hi_v)) return Verdict::Outside;
@@ -447,6 +522,8 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   known.has_gradient = known.in_cylinders = true;
   known.grad_lo = as_interval(det_lo.d);
   known.grad_hi = as_interval(det_hi.d);
+  refine_in_parameters(mech_, box, lo_, hi_, det_lo_v, det_hi_v, known);
+  if (certainly_negative(det_lo_v) || certainly_negative(det_hi_v)) return Verdict::Outside;
   if (mode == Mode::GradientsOnly) return Verdict::Unknown;
 
   const Point c = mid(box);

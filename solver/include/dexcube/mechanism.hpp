@@ -49,6 +49,39 @@ struct ParameterSlopes {
   std::array<Interval, 3> deviation;         // theta_j - theta_c_j lies in deviation[j]
 };
 
+// A second-order form in theta at one platform position p, for where the
+// first-order one of ParameterSlopes is too wide (its slopes, enclosed
+// over the family, carry the dependency of the parameter's occurrences):
+//   f(p, theta) in f(p, theta_c) + grad f(p, theta_c) . delta
+//                  + 1/2 delta^T H f(p, Theta) delta,  delta = theta - theta_c,
+// Taylor's theorem with the Lagrange remainder on the segment from theta_c.
+// `over_family`: dual numbers in theta whose parts are dual numbers in
+// theta (the outer d[i]'s d[j] encloses the second derivative).
+struct ParameterTaylor {
+  LegGram<Dual<DualI, 3>> over_family;
+  std::array<Dual<DualI, 3>, 3> length_sq;
+  LegGram<DualI> at_centre;            // the machine theta_c, with d/dtheta_j there
+  std::array<DualI, 3> centre_length_sq;
+  std::array<Interval, 3> deviation;
+};
+
+// The same over a box of platform positions X, for the gradients in p
+// that the mean-value form over X takes (docs/method.md §7): the legs as
+// dual numbers in p whose parts are themselves dual numbers in theta, so
+// that for every x in X and every machine theta of the family
+//   grad_p f(x, theta) in grad_p f(X, theta_c) + sum_j d(grad_p f)/dtheta_j(X, Theta) (theta_j - theta_c_j).
+// The natural enclosure of grad_p f over X and the family lets each
+// occurrence of a parameter vary on its own, which widens it by about the
+// tolerance however small X is.
+using DualDI = Dual<DualI, 3>;
+struct ParameterGradientSlopes {
+  LegGram<DualDI> legs;                 // over X and the family: d[k] in p_k, its d[j] in theta_j
+  std::array<DualI, 3> length_sq;       // L_i^2 over the family, with d/dtheta_j
+  LegGram<DualI> centre_legs;           // the machine at theta_c over X, with d/dp_k
+  std::array<Interval, 3> centre_length_sq;
+  std::array<Interval, 3> deviation;    // theta_j - theta_c_j lies in deviation[j]
+};
+
 class Mechanism {
  public:
   virtual ~Mechanism() = default;
@@ -91,6 +124,18 @@ class Mechanism {
   // theta). Empty otherwise; the verifier then uses the natural enclosure.
   virtual std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const {
     (void)p;
+    return std::nullopt;
+  }
+  // The second-order form at p, under the same condition as
+  // parameter_slopes; empty otherwise.
+  virtual std::optional<ParameterTaylor> parameter_taylor(const Vec3<Interval>& p) const {
+    (void)p;
+    return std::nullopt;
+  }
+  // The same over a box (every clearance over it certainly positive for
+  // every machine); empty otherwise.
+  virtual std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const {
+    (void)box;
     return std::nullopt;
   }
 };

@@ -15,6 +15,8 @@
 // double, Interval and Dual<Interval, 3>, passive_cosines<S> for the
 // same, and optionally
 //   std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const;
+//   std::optional<ParameterTaylor> parameter_taylor(const Vec3<Interval>& p) const;
+//   std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const;
 // ModelAdapter<Model> is then a Mechanism (mechanism.hpp).
 #pragma once
 
@@ -97,6 +99,23 @@ class ModelAdapter final : public Mechanism {
       return model_.parameter_slopes(p);
     } else {
       (void)p;
+      return std::nullopt;
+    }
+  }
+
+  std::optional<ParameterTaylor> parameter_taylor(const Vec3<Interval>& p) const override {
+    if constexpr (requires { model_.parameter_taylor(p); }) {
+      return model_.parameter_taylor(p);
+    } else {
+      (void)p;
+      return std::nullopt;
+    }
+  }
+  std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const override {
+    if constexpr (requires { model_.parameter_gradient_slopes(box); }) {
+      return model_.parameter_gradient_slopes(box);
+    } else {
+      (void)box;
       return std::nullopt;
     }
   }
