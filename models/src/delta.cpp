@@ -1,6 +1,8 @@
 #include "dexcube/models/delta.hpp"
 
+#include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -18,6 +20,37 @@ struct Constants {
   S r_minus_r;              // r - R
   S a, a_sq, f, f_sq, half;
 };
+
+// An enclosed constant as a constant of S (no derivative).
+template <class S>
+S lift(const Interval& x);
+template <>
+Interval lift<Interval>(const Interval& x) { return x; }
+template <>
+DualI lift<DualI>(const Interval& x) { return DualI(x); }
+template <>
+DualDI lift<DualDI>(const Interval& x) { return DualDI(DualI(x)); }
+
+// The constants from theta = (r - R, a, f) given in S, which may carry
+// derivatives in theta (the design parameters of a family, docs/method.md §7).
+template <class S>
+Constants<S> constants_of(const S& rr, const S& a, const S& f) {
+  const Interval half_sqrt3 = sqrt(Interval(3.0)) / Interval(2.0);
+  const std::array<Interval, 3> cu{Interval(1.0), Interval(-0.5), Interval(-0.5)};
+  const std::array<Interval, 3> su{Interval(0.0), half_sqrt3, -half_sqrt3};
+  Constants<S> k;
+  for (int i = 0; i < 3; ++i) {
+    k.cu[i] = lift<S>(cu[i]);
+    k.su[i] = lift<S>(su[i]);
+  }
+  k.r_minus_r = rr;
+  k.a = a;
+  k.a_sq = a * a;
+  k.f = f;
+  k.f_sq = f * f;
+  k.half = lift<S>(Interval(0.5));
+  return k;
+}
 
 // One leg in its own frame: the radial, tangential and vertical parts of
 // d_i, and the pieces of the closed-form inverse kinematics.
@@ -69,6 +102,7 @@ class Delta {
     const Interval rr = spec.platform_radius - spec.base_radius;
     std::apply([&](auto&... k) { (fill(k, cu, su, rr, spec), ...); }, constants_);
     f_sq_ = sqr(spec.forearm_length);
+    set_family({rr, spec.arm_length, spec.forearm_length});
     // Leg i reaches only points with |d_i| <= a + f: the intersection of
     // three balls about (R - r) u_i, boxed.
     const Interval reach = spec.arm_length + spec.forearm_length;
@@ -89,6 +123,57 @@ class Delta {
   template <class S>
   LegGram<S> legs(const Vec3<S>& p) const {
     return eval(std::get<Constants<S>>(constants_), p);
+  }
+
+  // The legs in the design parameters theta = (r - R, a, f): R and r enter
+  // only through r - R. For a family wider than a literal's enclosure
+  // (model_adapter.hpp, mechanism.hpp); each needs every clearance
+  // a^2 rho^2 - Q^2 certainly positive, so that s = sqrt of it, and rho^2,
+  // by which the legs divide, are positive and the legs smooth in theta.
+  std::optional<ParameterSlopes> parameter_slopes(const Vec3<Interval>& p) const {
+    if (!family_) return std::nullopt;
+    ParameterSlopes s;
+    s.legs = eval(family_->slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    if (!reaches(s.legs)) return std::nullopt;
+    s.centre_legs = eval(family_->centre, p);
+    for (int i = 0; i < 3; ++i) {
+      s.length_sq[i] = family_->slopes.f_sq;
+      s.centre_length_sq[i] = family_->centre.f_sq;
+    }
+    s.deviation = family_->deviation;
+    return s;
+  }
+  std::optional<ParameterTaylor> parameter_taylor(const Vec3<Interval>& p) const {
+    if (!family_) return std::nullopt;
+    ParameterTaylor t;
+    t.over_family = eval(family_->taylor, Vec3<DualDI>{lift<DualDI>(p[0]), lift<DualDI>(p[1]), lift<DualDI>(p[2])});
+    if (!reaches(t.over_family)) return std::nullopt;
+    t.at_centre = eval(family_->centre_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    for (int i = 0; i < 3; ++i) {
+      t.length_sq[i] = family_->taylor.f_sq;
+      t.centre_length_sq[i] = family_->centre_slopes.f_sq;
+    }
+    t.deviation = family_->deviation;
+    return t;
+  }
+  std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const {
+    if (!family_) return std::nullopt;
+    ParameterGradientSlopes s;
+    Vec3<DualDI> p;
+    Vec3<DualI> pc;
+    for (int k = 0; k < 3; ++k) {
+      p[k] = DualDI::variable(DualI(box[k]), k);
+      pc[k] = DualI::variable(box[k], k);
+    }
+    s.legs = eval(family_->box_slopes, p);
+    if (!reaches(s.legs)) return std::nullopt;
+    s.centre_legs = eval(family_->centre_box, pc);
+    for (int i = 0; i < 3; ++i) {
+      s.length_sq[i] = family_->slopes.f_sq;
+      s.centre_length_sq[i] = family_->centre.f_sq;
+    }
+    s.deviation = family_->deviation;
+    return s;
   }
   template <class S>
   Vec3<S> joints(const Vec3<S>& p) const {
@@ -156,6 +241,57 @@ class Delta {
     }
     return t;
   }
+
+  // Every leg certainly reaches: the clearance's value part positive.
+  static bool certainly_reaches(const Interval& c) { return certainly_positive(c); }
+  template <class T, int N>
+  static bool certainly_reaches(const Dual<T, N>& c) { return certainly_reaches(c.v); }
+  template <class S>
+  static bool reaches(const LegGram<S>& g) {
+    for (const S& c : g.clearance) {
+      if (!certainly_reaches(c)) return false;
+    }
+    return true;
+  }
+
+  // Only for a family wider than a literal's enclosure: a single machine's
+  // natural enclosure is already a few ulps wide.
+  void set_family(const std::array<Interval, 3>& theta) {
+    bool wide = false;
+    for (const Interval& x : theta) wide = wide || width(x) > 1e-12 * std::max(1.0, mag(x));
+    if (!wide) return;
+    Family f;
+    std::array<DualI, 3> over, at_centre;
+    std::array<DualDI, 3> second;
+    std::array<Interval, 3> centre;
+    for (int j = 0; j < 3; ++j) {
+      const double c = mid(theta[j]);
+      centre[j] = Interval(c);
+      f.deviation[j] = theta[j] - centre[j];
+      over[j] = DualI::variable(theta[j], j);
+      at_centre[j] = DualI::variable(centre[j], j);
+      second[j] = DualDI(over[j]);
+      second[j].d[j] = DualI(Interval(1.0));
+    }
+    f.slopes = constants_of(over[0], over[1], over[2]);
+    f.centre = constants_of(centre[0], centre[1], centre[2]);
+    f.taylor = constants_of(second[0], second[1], second[2]);
+    f.centre_slopes = constants_of(at_centre[0], at_centre[1], at_centre[2]);
+    f.box_slopes = constants_of(DualDI(over[0]), DualDI(over[1]), DualDI(over[2]));
+    f.centre_box = constants_of(DualI(centre[0]), DualI(centre[1]), DualI(centre[2]));
+    family_ = f;
+  }
+
+  struct Family {
+    Constants<DualI> slopes;         // theta over the family, d/dtheta_j
+    Constants<Interval> centre;      // the machine theta_c
+    Constants<DualDI> taylor;        // theta with second derivatives
+    Constants<DualI> centre_slopes;  // theta_c with d/dtheta_j
+    Constants<DualDI> box_slopes;    // slopes, for duals in p over them
+    Constants<DualI> centre_box;     // centre, for duals in p
+    std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
+  };
+  std::optional<Family> family_;
 
   std::string name_;
   std::tuple<Constants<double>, Constants<Interval>, Constants<DualD>, Constants<DualI>, Constants<Ball>,

@@ -775,6 +775,11 @@ dexcube_cli_test(solve_orthoglide_tolerance_corner_bound JSON
          robust.corners==2 robust.machine_cap==8 robust.machines.1.parameters.0.value==1.001
          edge_upper<0.6445 nominal_edge_upper>0.6448 robust.upper_machine.edge_upper<0.6445
          robust.machines.0.termination==converged)
+# The Delta with 1e-3 on its arm: its forms in (r - R, a, f) certify a
+# cube within 0.007 m of the shorter arm's bound (0.2655 m before them).
+dexcube_cli_test(solve_delta_tolerance_arm JSON
+  ARGS solve ${SCN}/delta.toml "--set" "mechanism.arm_length=0.35 ± 0.001"
+  CHECKS edge>0.345 edge_upper<0.3548 robust.upper_machine.parameters.0.value==0.349 robust.searched==ON)
 # A verify cube proven for every machine within tolerance.
 dexcube_cli_test(verify_tolerance_inside JSON
   ARGS verify ${SCN}/uranesx.toml --center 0,0 --edge 0.3 "--set" "mechanism.leg_length=1+-0.0001"

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
+#include "dexcube/models/delta.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
 
@@ -166,4 +167,85 @@ TEST_CASE("the forms in the parameters certify the Orthoglide's cube almost as o
   const CertifyResult r = certify_inside(*family, cube, kPaper, options);
   CHECK(r.verdict == Verdict::Inside);
   CHECK(r.boxes < 20'000);
+}
+
+namespace {
+
+// The Delta of scenarios/delta.toml with tolerance t on every length, and
+// one of its machines.
+std::unique_ptr<Mechanism> delta_family(double ta, double t_rest) {
+  const Interval A(-ta, ta), T(-t_rest, t_rest);
+  return make_delta({"delta", Interval::enclose("0.2") + T, Interval::enclose("0.05") + T,
+                     Interval::enclose("0.35") + A, Interval::enclose("0.8") + T});
+}
+std::unique_ptr<Mechanism> delta_machine(const std::array<double, 4>& th) {
+  return make_delta({"delta", Interval(th[0]), Interval(th[1]), Interval(th[2]), Interval(th[3])});
+}
+
+}  // namespace
+
+TEST_CASE("the Delta's forms in its parameters hold for sampled machines", "[verify][tolerance][delta]") {
+  // (arm tolerance, others): the two cases of docs/method.md §7.
+  for (const auto [ta, tr] : {std::pair{1e-3, 0.0}, std::pair{1e-4, 1e-4}}) {
+    const auto family = delta_family(ta, tr);
+    std::mt19937_64 rng(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto drawn = [&](double t) { return (2 * unit(rng) - 1) * 0.999 * t; };
+    std::vector<std::unique_ptr<Mechanism>> machines;
+    for (int c = 0; c < 16; ++c) {  // corners (those the tolerance allows), then random machines
+      const double s0 = (c & 1) ? 0.999 : -0.999, s1 = (c & 2) ? 0.999 : -0.999;
+      const double s2 = (c & 4) ? 0.999 : -0.999, s3 = (c & 8) ? 0.999 : -0.999;
+      machines.push_back(delta_machine({0.2 + s0 * tr, 0.05 + s1 * tr, 0.35 + s2 * ta, 0.8 + s3 * tr}));
+    }
+    for (int m = 0; m < 6; ++m) machines.push_back(delta_machine({0.2 + drawn(tr), 0.05 + drawn(tr), 0.35 + drawn(ta), 0.8 + drawn(tr)}));
+    // The parts: the family's legs hold every machine's at sampled points.
+    for (int n = 0; n < 50; ++n) {
+      const Point p{0.3 * (unit(rng) - 0.5), 0.3 * (unit(rng) - 0.5), -0.55 - 0.35 * unit(rng)};
+      const auto s = family->parameter_slopes(thin_box(p));
+      const auto t = family->parameter_taylor(thin_box(p));
+      REQUIRE(s);
+      REQUIRE(t);
+      for (const auto& m : machines) {
+        const LegGram<double> g = m->legs(p);
+        for (int q = 0; q < 6; ++q) {
+          CHECK(contains(part(s->legs, q).v, part(g, q)));
+          CHECK(contains(part(t->over_family, q).v.v, part(g, q)));
+        }
+      }
+    }
+    // Verdicts about the faces of the robust cube (centre (0, 0, -0.713),
+    // edge about 0.35) hold for every machine at sampled points.
+    const BoxVerifier verifier(*family, Criteria{Interval::enclose("0.15"), Interval::enclose("0.6")});
+    const Criteria criteria{Interval::enclose("0.15"), Interval::enclose("0.6")};
+    int inside = 0, outside = 0;
+    for (int n = 0; n < 1200; ++n) {
+      const double w = std::pow(10.0, -3.5 + 2.0 * unit(rng));
+      Box b;
+      const Point c{0.0, 0.0, -0.713};
+      for (int k = 0; k < 3; ++k) {
+        const double lo = c[k] + (unit(rng) < 0.5 ? -1 : 1) * (0.15 + 0.06 * unit(rng)) * (k == n % 3 ? 1.0 : unit(rng));
+        b[k] = Interval(lo, lo + w);
+      }
+      const Verdict v = verifier(b);
+      if (v == Verdict::Unknown) continue;
+      (v == Verdict::Inside ? inside : outside) += 1;
+      for (int s = 0; s < 4; ++s) {
+        const Point p{b[0].inf() + width(b[0]) * unit(rng), b[1].inf() + width(b[1]) * unit(rng),
+                      b[2].inf() + width(b[2]) * unit(rng)};
+        for (const auto& m : machines) {
+          const double margin = point_margins(*m, p, criteria).margin();
+          if (std::fabs(margin) < 1e-9) continue;
+          INFO("tolerances " << ta << ", " << tr << ": box from " << b[0].inf() << ", " << b[1].inf() << ", "
+                             << b[2].inf() << " wide " << w);
+          CHECK((margin > 0) == (v == Verdict::Inside));
+        }
+      }
+    }
+    INFO("tolerances " << ta << ", " << tr);
+    CHECK(inside > 100);
+    CHECK(outside > 20);
+  }
+  // A single machine reports none: its natural enclosure is a few ulps wide.
+  CHECK_FALSE(delta_machine({0.2, 0.05, 0.35, 0.8})->parameter_slopes(thin_box({0.0, 0.0, -0.7})));
+  CHECK_FALSE(delta_machine({0.2, 0.05, 0.35, 0.8})->parameter_taylor(thin_box({0.0, 0.0, -0.7})));
 }
