@@ -384,7 +384,22 @@ class Search {
       }
       CertifyResult r = certify_split(cube, criteria_, budget, record_);
       verifications += r.boxes;
-      if (r.verdict == Verdict::Inside) return {c, try_h, true, std::move(r.leaves), r.boxes};
+      if (r.verdict == Verdict::Inside) {
+        Candidate proven{c, try_h, true, std::move(r.leaves), r.boxes};
+        // Between the proven try and the one that failed before it.
+        double failed_h = attempt > 0 ? h - step / 4.0 : try_h;
+        for (int b = 0; b < options_.certificate_bisections && attempt > 0 && !deadline_.passed(); ++b) {
+          const double mid_h = 0.5 * (proven.half_edge + failed_h);
+          CertifyResult m = certify_split(cube_box(c, mid_h, dim_), criteria_, budget, record_);
+          verifications += m.boxes;
+          if (m.verdict == Verdict::Inside) {
+            proven = {c, mid_h, true, std::move(m.leaves), m.boxes};
+          } else {
+            failed_h = mid_h;
+          }
+        }
+        return proven;
+      }
     }
     return out;
   }
@@ -811,11 +826,14 @@ LargestCubeResult Search::run() {
     if (!open.empty()) u = std::max(u, open.top().ub);
     return u;
   };
+  // What stops the search: its own bound, or one proven elsewhere.
+  const double known_upper = 0.5 * options_.known_edge_upper;
+  auto bound_now = [&]() { return std::min(upper_now(), known_upper); };
   // A guess is worth a local solve and a certificate only when it beats the
   // lower bound by a share of the gap: a bounded number of certificates.
   auto worth = [&](double guess) {
     if (h_lower == -kInf) return guess > 0.0;
-    const double gap = upper_now() - h_lower;
+    const double gap = bound_now() - h_lower;
     return guess > h_lower + std::max(options_.accuracy / 8.0, gap / 16.0);
   };
   // Local solves from different guesses often end at the same optimum (to
@@ -840,7 +858,7 @@ LargestCubeResult Search::run() {
   std::vector<Node> batch;
   std::vector<Outcome> outcomes;
   while (!open.empty()) {
-    if (h_lower > -kInf && upper_now() <= h_lower + half_accuracy_) break;
+    if (h_lower > -kInf && bound_now() <= h_lower + half_accuracy_) break;
     if (out_of_time()) {
       termination = Termination::TimeLimit;
       break;
@@ -939,7 +957,7 @@ LargestCubeResult Search::run() {
   const double upper = upper_now();
   stats.witnesses = witnesses_.size();
   if (h_lower > -kInf && termination == Termination::Converged &&
-      !(upper <= h_lower + half_accuracy_)) {
+      !(std::min(upper, known_upper) <= h_lower + half_accuracy_)) {
     // Boxes too narrow to split kept their bounds: the accuracy was not
     // reached, though both bounds hold.
     termination = Termination::BoxLimit;

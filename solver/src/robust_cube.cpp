@@ -117,11 +117,13 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
   // Every member is a machine of the family: its optimum bounds the robust
   // one, and so does its proven edge_upper.
   out.members = rank_members(options, criteria, out.nominal);
+  double known_upper = out.nominal.edge_upper;
   for (MemberSearch& m : out.members) {
     if (deadline.passed()) break;
     LargestCubeOptions o = with_progress(options, RobustPhase::Member);
     if (deadline.has_time_limit()) o.time_limit = std::max(deadline.seconds_left(), 1e-9);
     m.result = largest_cube(*options.members[m.index], criteria, o);
+    if (m.result.stats.boxes > 0) known_upper = std::min(known_upper, m.result.edge_upper);
   }
   // A search the deadline stopped before it began proves nothing: drop it.
   std::erase_if(out.members, [](const MemberSearch& m) { return m.result.stats.boxes == 0; });
@@ -152,6 +154,12 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
   }
   LargestCubeOptions robust = with_progress(options, RobustPhase::Robust);
   robust.accuracy = out.search_accuracy;
+  // The members' bound closes the bracket the robust search cannot close
+  // itself; and its proposals, cubes of the midpoint machine, are certified
+  // a little smaller, found by bisection rather than the ladder of its
+  // widened accuracy.
+  robust.known_edge_upper = known_upper;
+  robust.certificate_bisections = 4;
   // Its bracket closes only when the widened accuracy covers the spread of
   // the enclosures, which it often does not: a budget of its own.
   out.robust_budget = std::min(options.search.max_boxes, std::max<std::size_t>(2000, 20 * out.nominal.stats.boxes));

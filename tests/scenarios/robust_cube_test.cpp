@@ -189,6 +189,13 @@ TEST_CASE("the corner machines' searches bound the robust cube of the Orthoglide
   // the edge (0.6438 x 0.001), less the two searches' accuracies.
   CHECK(r.edge_upper < r.nominal.edge_upper - 0.0002);
   CHECK(r.edge_upper < r.robust.edge_upper);
+  // The robust search stops once its cube is within its accuracy of the
+  // members' bound (LargestCubeOptions::known_edge_upper), so the bracket
+  // closes; and the cube is within 0.003 of it (0.635 before the
+  // second-order forms, docs/method.md §7).
+  CHECK(r.robust.termination == Termination::Converged);
+  CHECK(r.edge_upper - r.robust.edge <= r.search_accuracy);
+  CHECK(r.robust.edge > r.edge_upper - 0.003);
   // Theorems: the robust cube is a cube of every machine, so its edge is
   // below every bound proven for one of them; the shorter machine's own
   // certified cube is below its optimum, which is below its bound.

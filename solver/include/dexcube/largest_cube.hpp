@@ -24,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -67,6 +68,20 @@ struct LargestCubeOptions {
   // a family of machines whose cubes another search certifies
   // (optimize_design.hpp).
   bool propose = true;
+  // An upper bound on this search's edge proven by another search (in
+  // edge units; +inf: none): robust_cube.hpp bounds the robust cube by
+  // the searches of machines within tolerance, which this search cannot
+  // prove from the interval model. The search then also stops, Converged,
+  // once its certified edge is within `accuracy` of it, and weighs
+  // proposals against it. Its own edge_upper stays what it proves itself.
+  double known_edge_upper = std::numeric_limits<double>::infinity();
+  // A proposal's certificate tries h - tau, h - 4 tau, h - 16 tau (tau =
+  // accuracy / 16) and keeps the first that is proven. With this many
+  // bisections more it also tries between the proven one and the one that
+  // failed before it: for the robust search (robust_cube.hpp), whose
+  // widened accuracy makes that ladder coarse, and whose proposals come
+  // from the midpoint machine, too large for the worst one. 0: none.
+  int certificate_bisections = 0;
   // Called from the calling thread about every 0.2 s; must be cheap.
   std::function<void(const CubeProgress&)> progress{};
   // Keep the proof behind both bounds in LargestCubeResult::evidence (for a
