@@ -238,10 +238,13 @@ std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3
 // of occurrences of each parameter, however narrow the box; near a contact
 // where a determinant is small and flat, that width alone kept every box
 // undecided. Nothing changes for a machine without parameter slopes.
-void refine_in_parameters(const Mechanism& mech, const Box& box, const Interval& lo, const Interval& hi,
+// False (nothing changed) without parameter slopes. It costs several times
+// the natural gradients, so the verifier asks for it only when those leave
+// the box undecided.
+bool refine_in_parameters(const Mechanism& mech, const Box& box, const Interval& lo, const Interval& hi,
                           Interval& det_lo, Interval& det_hi, BoxKnowledge& known) {
   const auto s = mech.parameter_gradient_slopes(box);
-  if (!s) return;
+  if (!s) return false;
   const DualI lo_d(lo), hi_d(hi);
   const DualDI flo = det(lower_pencil(s->legs, s->length_sq, lo_d));
   const DualDI fhi = det(upper_pencil(s->legs, s->length_sq, hi_d));
@@ -253,6 +256,7 @@ void refine_in_parameters(const Mechanism& mech, const Box& box, const Interval&
     known.grad_lo[k] = parameter_mean_value(known.grad_lo[k], clo.d[k], flo.d[k], s->deviation);
     known.grad_hi[k] = parameter_mean_value(known.grad_hi[k], chi.d[k], fhi.d[k], s->deviation);
   }
+  return true;
 }
 
 // At a point, in ball arithmetic: a few ulps wide like the thin Interval
@@ -522,17 +526,24 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   known.has_gradient = known.in_cylinders = true;
   known.grad_lo = as_interval(det_lo.d);
   known.grad_hi = as_interval(det_hi.d);
-  refine_in_parameters(mech_, box, lo_, hi_, det_lo_v, det_hi_v, known);
-  if (certainly_negative(det_lo_v) || certainly_negative(det_hi_v)) return Verdict::Outside;
-  if (mode == Mode::GradientsOnly) return Verdict::Unknown;
+  if (mode == Mode::GradientsOnly) {
+    // only for sub-boxes that will need them
+    refine_in_parameters(mech_, box, lo_, hi_, det_lo_v, det_hi_v, known);
+    return certainly_negative(det_lo_v) || certainly_negative(det_hi_v) ? Verdict::Outside : Verdict::Unknown;
+  }
 
   const Point c = mid(box);
   const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
   known.work.centre = true;
   const std::array<double, 3> d = half_widths(box, c);
-  const Interval dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);
-  const Interval dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);
+  Interval dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);
+  Interval dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);
   Verdict v = decide(dlo, dhi, cv);
+  if (v == Verdict::Unknown && refine_in_parameters(mech_, box, lo_, hi_, det_lo_v, det_hi_v, known)) {
+    dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);
+    dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);
+    v = decide(dlo, dhi, cv);
+  }
   if (v == Verdict::Unknown) {
     if ((cv.neg_lo > 0 && certainly_indefinite(plo, cv.plo, box, c)) ||
         (cv.neg_hi > 0 && certainly_indefinite(phi, cv.phi, box, c))) {
