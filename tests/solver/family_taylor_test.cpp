@@ -186,7 +186,7 @@ std::unique_ptr<Mechanism> delta_machine(const std::array<double, 4>& th) {
 
 TEST_CASE("the Delta's forms in its parameters hold for sampled machines", "[verify][tolerance][delta]") {
   // (arm tolerance, others): the two cases of docs/method.md §7.
-  for (const auto [ta, tr] : {std::pair{1e-3, 0.0}, std::pair{1e-4, 1e-4}}) {
+  for (const auto& [ta, tr] : {std::pair{1e-3, 0.0}, std::pair{1e-4, 1e-4}}) {
     const auto family = delta_family(ta, tr);
     std::mt19937_64 rng(17);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
