@@ -180,12 +180,7 @@ class LinearPkm {
   std::optional<ParameterGradientSlopes> parameter_gradient_slopes(const Box& box) const {
     if (!family_) return std::nullopt;
     ParameterGradientSlopes s;
-    Vec3<DualDI> p;
-    Vec3<DualI> pc;
-    for (int k = 0; k < 3; ++k) {
-      p[k] = DualDI::variable(DualI(box[k]), k);
-      pc[k] = DualI::variable(box[k], k);
-    }
+    const auto [p, pc] = box_variables(box);
     s.legs = eval(family_->box_slopes, p);
     for (int i = 0; i < 3; ++i) {
       // smooth in p and theta only where eta_i = sqrt(clearance) > 0

@@ -82,6 +82,22 @@ struct ParameterGradientSlopes {
   std::array<Interval, 3> deviation;    // theta_j - theta_c_j lies in deviation[j]
 };
 
+// A box of positions as the variables of ParameterGradientSlopes: seeded in
+// p_k over the family (`family`, whose parts are dual in theta) and for the
+// centre machine (`centre`).
+struct BoxVariables {
+  Vec3<DualDI> family;
+  Vec3<DualI> centre;
+};
+inline BoxVariables box_variables(const Box& box) {
+  BoxVariables v;
+  for (int k = 0; k < 3; ++k) {
+    v.family[k] = DualDI::variable(DualI(box[k]), k);
+    v.centre[k] = DualI::variable(box[k], k);
+  }
+  return v;
+}
+
 class Mechanism {
  public:
   virtual ~Mechanism() = default;
