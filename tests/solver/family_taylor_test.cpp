@@ -9,28 +9,12 @@
 #include "dexcube/models/delta.hpp"
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
+#include "uranesx_family.hpp"
 
 using namespace dexcube;
+using namespace dexcube::test;
 
 namespace {
-
-const Criteria kPaper{Interval::enclose("0.5"), Interval::enclose("2")};
-const double kR = 7.0 / 13, kr = 3.0 / 26;
-
-std::unique_ptr<Mechanism> uranesx_family(double t) {
-  const Interval T(-t, t);
-  return make_mechanism(uranesx_spec(Interval::enclose("1") + T, Interval::enclose("7/13") + T,
-                                     Interval::enclose("3/26") + T));
-}
-std::unique_ptr<Mechanism> uranesx_machine(const std::array<double, 3>& th) {
-  return make_mechanism(uranesx_spec(Interval(th[0]), Interval(th[1]), Interval(th[2])));
-}
-
-// (L, R, r) drawn strictly inside the family's box.
-std::array<double, 3> draw(std::mt19937_64& rng, double t) {
-  std::uniform_real_distribution<double> u(-0.999 * t, 0.999 * t);
-  return {1.0 + u(rng), kR + u(rng), kr + u(rng)};
-}
 
 // The legs' quantity n (clearance 0-2, gram 3-5) of a LegGram.
 template <class T>

@@ -8,33 +8,10 @@
 
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/verify.hpp"
+#include "uranesx_family.hpp"
 
 using namespace dexcube;
-
-namespace {
-
-const Criteria kPaper{Interval::enclose("0.5"), Interval::enclose("2")};
-const double kR = 7.0 / 13, kr = 3.0 / 26;
-
-// The UraneSX family with tolerance t on L, R and r, and one of its
-// machines (L, R, r as thin intervals).
-std::unique_ptr<Mechanism> uranesx_family(double t) {
-  const Interval T(-t, t);
-  return make_mechanism(uranesx_spec(Interval::enclose("1") + T, Interval::enclose("7/13") + T,
-                                     Interval::enclose("3/26") + T));
-}
-std::unique_ptr<Mechanism> uranesx_machine(double L, double R, double r) {
-  return make_mechanism(uranesx_spec(Interval(L), Interval(R), Interval(r)));
-}
-
-// A machine strictly inside the family's box (the doubles drawn stay
-// within [value - t, value + t] of the exact values, with room for rounding).
-std::array<double, 3> draw(std::mt19937_64& rng, double t) {
-  std::uniform_real_distribution<double> u(-0.999 * t, 0.999 * t);
-  return {1.0 + u(rng), kR + u(rng), kr + u(rng)};
-}
-
-}  // namespace
+using namespace dexcube::test;
 
 TEST_CASE("parameter slopes enclose the legs of sampled machines and their derivatives", "[verify][tolerance]") {
   const double t = 1e-3;
