@@ -41,7 +41,7 @@ endif()
 
 # Largest-cube robustness over a fixed problem set (issue 9); one child process per problem.
 add_executable(robustness_bench robustness_bench.cpp)
-target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube_warnings)
+target_link_libraries(robustness_bench PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
 
 # The Delta robot against issue 12's time goals (docs/performance.md).
 add_executable(delta_bench delta_bench.cpp)

@@ -32,6 +32,7 @@
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/scenarios/output.hpp"
 #include "robustness_problems.hpp"
 
 using namespace dexcube;
@@ -242,11 +243,16 @@ std::string cell(const Row& r, const char* format, double x) {
   std::snprintf(buf, sizeof buf, format, x);
   return buf;
 }
+// A proven edge (rounded down) or bound (rounded up), as dexcube prints them.
+std::string edge_cell(const Row& r) { return r.report.has_result ? scenarios::fixed_down(r.report.edge, 6) : "-"; }
+std::string upper_cell(const Row& r) {
+  return r.report.has_result ? scenarios::fixed_up(r.report.edge_upper, 6) : "-";
+}
 
 void print_progress(std::size_t i, std::size_t n, const Row& r) {
   std::fprintf(stderr, "[%3zu/%zu] %-24s %-10s edge %-8s upper %-8s gap %-8s %7.2f s %9s boxes %7.1f MB%s%s\n",
                i + 1, n, r.problem->name.c_str(), r.ending.c_str(),
-               cell(r, "%.6f", r.report.edge).c_str(), cell(r, "%.6f", r.report.edge_upper).c_str(),
+               edge_cell(r).c_str(), upper_cell(r).c_str(),
                cell(r, "%.2e", r.gap()).c_str(), r.seconds(),
                cell(r, "%.0f", static_cast<double>(r.report.boxes)).c_str(), r.peak_mb,
                r.message.empty() ? "" : ": ", r.message.c_str());
@@ -299,7 +305,7 @@ void print_summary(const std::vector<Row>& rows, const Settings& s) {
     std::printf("| %s | [%s, %s] | %s%s%s | %s | %s | %s | %.2f | %s | %.0f |\n",
                 r->problem->name.c_str(), r->problem->psi_min.c_str(), r->problem->psi_max.c_str(),
                 r->ending.c_str(), r->message.empty() ? "" : ": ", r->message.c_str(),
-                cell(*r, "%.6f", r->report.edge).c_str(), cell(*r, "%.6f", r->report.edge_upper).c_str(),
+                edge_cell(*r).c_str(), upper_cell(*r).c_str(),
                 cell(*r, "%.2e", r->gap()).c_str(), r->seconds(),
                 cell(*r, "%.0f", static_cast<double>(r->report.boxes)).c_str(), r->peak_mb);
   }
