@@ -12,6 +12,7 @@ pkg_check_modules(CHECK_MPFR REQUIRED IMPORTED_TARGET mpfr)
 add_executable(dexcube-check
   src/main.cpp
   src/machine.cpp
+  src/read.cpp
   src/tiling.cpp
 )
 target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})

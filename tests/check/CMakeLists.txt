@@ -25,13 +25,16 @@ certificate_case(uranesx solve ${SCN}/uranesx.toml)
 certificate_case(orthoglide_psi_0.6 solve ${SCN}/orthoglide.toml --set criteria.psi=[0.6,2])
 certificate_case(uranesx_psi_0.4_2.5 solve ${SCN}/uranesx.toml --set criteria.psi=[0.4,2.5])
 certificate_case(custom_skewed solve ${CMAKE_CURRENT_SOURCE_DIR}/data/custom-skewed.toml)
+# Coarse certificates for the mutation suite below (hundreds of replays each).
+certificate_case(custom_skewed_coarse solve ${CMAKE_CURRENT_SOURCE_DIR}/data/custom-skewed.toml --set task.accuracy=0.08)
+certificate_case(pave_uranesx_coarse pave ${SCN}/uranesx.toml --set task.accuracy=0.08)
 certificate_case(orthoglide_region solve ${SCN}/orthoglide.toml --set "task.region=[[0,0.2],[0,0.2],[-0.1,0.2]]")
 # The checker's summary prints its bounds the safe way: the certified edge
 # 0.64382555... rounded down, edge_upper 0.64482555... rounded up (it
 # printed the edge 0.643826 before).
 add_test(NAME check/summary/bounds_printed_outward
   COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/orthoglide.json -DSTATUS=0
-          "-DMESSAGE=valid: largest cube: edge 0[.]643825 proven inside W by [0-9]+ pieces; edge_upper 0[.]644826 by"
+          "-DMESSAGE=valid: largest cube: edge 0[.]643825 proven inside W by [0-9]+ pieces; edge_upper 0[.]644826 for every centre by"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
 set_tests_properties(check/summary/bounds_printed_outward PROPERTIES FIXTURES_REQUIRED cert_orthoglide TIMEOUT 300)
 
@@ -57,6 +60,75 @@ tamper_case(leg_length_changed orthoglide leg_length_changed 1 "invalid: evidenc
 tamper_case(leg_length_shortened orthoglide leg_length_shortened 1 "invalid: evidence")
 tamper_case(uranesx_edge_upper_lowered uranesx edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(unreadable orthoglide not_json 2 "unreadable")
+
+# ---- forgeries and hostile input (issue 18) ------------------------------------
+# A moving box with a negative step lies far outside W, and its unsigned
+# bound h |s| was negative: "no dextrous cube", or the real cube claimed
+# optimal (edge_upper = edge). The pair proof had the same formula.
+tamper_case(forged_no_cube orthoglide forged_no_cube 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(forged_optimal orthoglide forged_optimal 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(forged_optimal_uranesx uranesx forged_optimal 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(forged_no_cube_uranesx uranesx forged_no_cube 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(forged_pair orthoglide forged_pair 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(forged_pair_uranesx uranesx forged_pair 1 "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+tamper_case(edge_upper_nan orthoglide edge_upper_nan 2 "claims.edge_upper: expected a number")
+tamper_case(edge_upper_negative orthoglide edge_upper_negative 1 "claims.edge_upper: expected a number >= 0")
+# Strict reading: types, arity, unknown and repeated keys.
+tamper_case(duplicate_psi orthoglide duplicate_psi 2 "problem.criteria: the key \"psi\" appears twice")
+tamper_case(version_float orthoglide version_float 2 "format.version: expected an integer")
+tamper_case(dimension_float uranesx dimension_float 2 "claims.dimension: expected an integer")
+tamper_case(proof_index_fraction orthoglide proof_index_fraction 2 "evidence.upper.leaves\\[0\\]: the proof index: expected an integer")
+tamper_case(psi_three_values orthoglide psi_three_values 2 "problem.criteria.psi: expected an array of 2 elements")
+tamper_case(piece_extra_number uranesx piece_extra_number 2 "evidence.lower.inside\\[0\\]: expected 4 numbers")
+tamper_case(criteria_kappa orthoglide criteria_kappa 2 "problem.criteria.kappa: not a key this checker replays")
+tamper_case(mechanism_unknown_key orthoglide mechanism_unknown_key 2 "problem.mechanism.base_radius: not a key this checker replays")
+tamper_case(leg_unknown_key custom_skewed leg_unknown_key 2 "problem.mechanism.leg\\[0\\].stiffness: not a key this checker replays")
+tamper_case(claim_unknown_key orthoglide claim_unknown_key 2 "claims.optimal: not a key this checker replays")
+tamper_case(deep_cbor orthoglide deep_cbor 2 "unreadable: CBOR: .*nested more than 32 deep")
+# The same forgeries in CBOR, which also holds h = -inf and NaN.
+foreach(m forged_optimal forged_optimal_inf edge_upper_nan)
+  if(m STREQUAL "forged_optimal_inf")
+    set(msg "evidence.upper.proofs\\[0\\].h: not a finite number")
+  elseif(m STREQUAL "edge_upper_nan")
+    set(msg "claims.edge_upper: expected a number >= 0")
+  else()
+    set(msg "evidence.upper.proofs\\[0\\].h: expected a number >= 0")
+  endif()
+  add_test(NAME check/tamper/cbor_${m}
+    COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DTAMPER=$<TARGET_FILE:certificate_tamper>
+            -DCERT=${CERT_DIR}/orthoglide.json -DOUT=${CERT_DIR}/orthoglide-${m}.cbor -DMUTATION=${m}
+            -DSTATUS=1 "-DMESSAGE=${msg}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+  set_tests_properties(check/tamper/cbor_${m} PROPERTIES FIXTURES_REQUIRED cert_orthoglide)
+endforeach()
+# Files that are no certificate: a directory, an endless device, a file
+# the kernel refuses to read, a FIFO (open would wait for a writer).
+foreach(f ${CERT_DIR} /dev/zero /proc/self/mem)
+  string(MAKE_C_IDENTIFIER "${f}" id)
+  add_test(NAME check/unreadable/file${id}
+    COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${f} -DSTATUS=2
+            "-DMESSAGE=unreadable: (not a regular file|cannot read the file)" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+endforeach()
+add_test(NAME check/unreadable/fifo
+  COMMAND sh -c "rm -f '${CERT_DIR}/fifo' && mkfifo '${CERT_DIR}/fifo' && '$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/fifo'; rc=$?; rm -f '${CERT_DIR}/fifo'; exit $rc")
+set_tests_properties(check/unreadable/fifo PROPERTIES WILL_FAIL FALSE TIMEOUT 20
+  PASS_REGULAR_EXPRESSION "unreadable: not a regular file")
+# A lost standard output is a failed check, not a silent valid one.
+add_test(NAME check/lost_stdout
+  COMMAND sh -c "'$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/uranesx.json' > /dev/full; test $? -eq 1")
+set_tests_properties(check/lost_stdout PROPERTIES FIXTURES_REQUIRED cert_uranesx)
+
+# The mutation suite: every numeric field of genuine certificates negated,
+# zeroed, halved, doubled, set to +-inf and NaN (CBOR); no mutant may claim
+# more than the genuine certificate and be accepted (tests/check/mutations.cpp).
+add_executable(certificate_mutations mutations.cpp)
+target_link_libraries(certificate_mutations PRIVATE nlohmann_json::nlohmann_json)
+foreach(cert uranesx verify_uranesx pave_uranesx_coarse custom_skewed_coarse)
+  file(MAKE_DIRECTORY ${CERT_DIR}/mutations-${cert})
+  add_test(NAME check/mutations/${cert}
+    COMMAND certificate_mutations $<TARGET_FILE:dexcube-check> ${CERT_DIR}/${cert}.json ${CERT_DIR}/mutations-${cert})
+  set_tests_properties(check/mutations/${cert} PROPERTIES FIXTURES_REQUIRED cert_${cert} TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* mutants replayed, [0-9]+ accepted \\(none claiming more\\), 0 failures")
+endforeach()
 
 # ---- verify certificates: the bisection's leaves, or the witness ------------
 set(PAPER_CUBE --center 0.086,0.086,0.086 --edge 0.64)

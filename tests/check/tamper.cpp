@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -112,7 +113,74 @@ bool mutate_limits(json& c, const std::string& what) {
   return true;
 }
 
+// The region as one leaf proven by `proof`, the only proof: the forgeries
+// of issue 18 replace the whole upper bound's evidence by it.
+void one_leaf(json& c, const json& proof) {
+  json& upper = c.at("evidence").at("upper");
+  json leaf = upper.at("region");
+  leaf.push_back(0);
+  upper["leaves"] = json::array({leaf});
+  upper["proofs"] = json::array({proof});
+}
+
+json steps(const json& c, double x) {
+  return c.at("claims").at("dimension").get<int>() == 2 ? json::array({x, x}) : json::array({x, x, x});
+}
+
+// Forged certificates (issue 18) and fields of the wrong type or arity;
+// false when `what` is none.
+bool forge(json& c, const std::string& what) {
+  json& claims = c.at("claims");
+  const double inf = std::numeric_limits<double>::infinity();
+  if (what == "forged_no_cube") {
+    // "no dextrous cube": nothing certified, upper bound 0 by a step back
+    claims["edge"] = 0.0;
+    claims["edge_upper"] = 0.0;
+    claims["center"] = nullptr;
+    c.at("evidence")["lower"] = {{"cube", json::array()}, {"inside", json::array()}};
+    one_leaf(c, {{"kind", "moving_box"}, {"h", -10.0}, {"s", steps(c, -1.0)}});
+  } else if (what == "forged_optimal" || what == "forged_optimal_inf") {
+    // the real lower bound claimed optimal: edge_upper = edge
+    claims["edge_upper"] = claims.at("edge");
+    one_leaf(c, {{"kind", "moving_box"}, {"h", what == "forged_optimal" ? -10.0 : -inf}, {"s", steps(c, -1.0)}});
+  } else if (what == "forged_pair") {
+    claims["edge_upper"] = claims.at("edge");
+    one_leaf(c, {{"kind", "pair"},
+                 {"h", -10.0},
+                 {"s", json::array({steps(c, -1.0), steps(c, 1.0)})},
+                 {"pencils", json::array({"lo", "lo"})},
+                 {"weights", json::array({1.0, 0.0})}});
+  } else if (what == "version_float") {
+    c.at("format")["version"] = 1.0;
+  } else if (what == "dimension_float") {
+    claims["dimension"] = claims.at("dimension").get<double>();
+  } else if (what == "proof_index_fraction") {
+    json& leaf = c.at("evidence").at("upper").at("leaves").at(0);
+    leaf[leaf.size() - 1] = leaf.back().get<double>() + 0.5;
+  } else if (what == "psi_three_values") {
+    c.at("problem").at("criteria").at("psi").push_back("3");
+  } else if (what == "piece_extra_number") {
+    c.at("evidence").at("lower").at("inside").at(0).push_back(0.5);
+  } else if (what == "criteria_kappa") {
+    c.at("problem").at("criteria")["kappa"] = "2";
+  } else if (what == "mechanism_unknown_key") {
+    c.at("problem").at("mechanism")["base_radius"] = "0.5";
+  } else if (what == "leg_unknown_key") {
+    c.at("problem").at("mechanism").at("leg").at(0)["stiffness"] = "1";
+  } else if (what == "edge_upper_nan") {
+    claims["edge_upper"] = std::numeric_limits<double>::quiet_NaN();
+  } else if (what == "edge_upper_negative") {
+    claims["edge_upper"] = -1.0;
+  } else if (what == "claim_unknown_key") {
+    claims["optimal"] = true;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 void mutate(json& c, const std::string& what) {
+  if (forge(c, what)) return;
   if (what == "psi_narrowed") {
     c.at("problem").at("criteria").at("psi")[0] = "0.52";
     return;
@@ -181,13 +249,30 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (std::string(argv[3]) == "deep_cbor") {
+      // 150,000 arrays nested in one another (150 KB): the CBOR reader
+      // recurses once a level.
+      std::ofstream out(argv[2], std::ios::binary);
+      out << std::string(150000, '\x81') << '\x00';
+      return out ? 0 : 1;
+    }
     // The same format in and out: JSON, or CBOR for a name ending in .cbor.
     std::ifstream in(argv[1], std::ios::binary);
     json c = is_cbor(argv[1]) ? json::from_cbor(in) : json::parse(in);
-    mutate(c, argv[3]);
+    if (std::string(argv[3]) != "duplicate_psi") mutate(c, argv[3]);
     std::ofstream out(argv[2], std::ios::binary);
-    if (std::string(argv[3]) == "not_json") {
+    const std::string what = argv[3];
+    if (what == "not_json") {
       out << (is_cbor(argv[2]) ? "\xa4\x66" : "{\"format\": ");  // truncated
+    } else if (what == "duplicate_psi") {
+      // The last key would win: a certificate that shows one psi range and
+      // is checked against another.
+      std::string text = c.dump();
+      const std::string psi = "\"psi\":" + c.at("problem").at("criteria").at("psi").dump();
+      const auto at = text.find(psi);
+      if (at == std::string::npos) throw std::runtime_error("no psi in the certificate");
+      text.insert(at, "\"psi\":[\"0.1\",\"9\"],");
+      out << text;
     } else if (is_cbor(argv[2])) {
       const std::vector<std::uint8_t> bytes = json::to_cbor(c);
       out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));

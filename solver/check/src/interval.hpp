@@ -55,6 +55,8 @@ class I {
   bool certainly_positive() const { return mpfi_is_strictly_pos(x_) > 0; }
   bool certainly_negative() const { return mpfi_is_strictly_neg(x_) > 0; }
   bool is_empty() const { return mpfi_is_empty(x_) > 0; }
+  // Both ends finite and not NaN (a literal such as "1e999999999" is not).
+  bool is_bounded() const { return mpfi_bounded_p(x_) != 0 && mpfi_nan_p(x_) == 0; }
   // Every element is >= (<=) every element of b; strictly below (above).
   // The mpfr_*_p predicates are false when an end is NaN (mpfr_cmp would
   // return 0, which `>= 0` would take for a proof).

@@ -34,11 +34,17 @@ bool finish_machine(Machine& m, std::string& why) {
   bool all_z = true;
   for (int i = 0; i < 3; ++i) {
     Leg& leg = m.legs[static_cast<std::size_t>(i)];
+    // The actuator's unit vector is the written direction normalised,
+    // enclosed: a direction of 13 decimals, or (60/61, 0, 11/61), is a unit
+    // vector only to within its rounding, and the model's projections need
+    // |e| = 1 exactly. An exact unit vector such as (0, 0, 1) stays exact.
     const I norm = sqr(leg.e[0]) + sqr(leg.e[1]) + sqr(leg.e[2]);
-    if (!(norm.inf_down() <= 1.0 && 1.0 <= norm.sup_up())) {
-      why = "leg " + std::to_string(i + 1) + ": the direction is not a unit vector";
+    if (!(norm - I(0.5)).certainly_positive() || !(I(2.0) - norm).certainly_positive()) {
+      why = "leg " + std::to_string(i + 1) + ": the direction is not a unit vector (|e|^2 not near 1)";
       return false;
     }
+    const I length = sqrt(norm);
+    for (I& x : leg.e) x = x / length;
     if (!leg.length.certainly_positive()) {
       why = "leg " + std::to_string(i + 1) + ": the length is not > 0";
       return false;

@@ -9,8 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <map>
 #include <optional>
@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "machine.hpp"
+#include "read.hpp"
 #include "tiling.hpp"
 
 namespace check {
@@ -31,21 +32,91 @@ using nlohmann::json;
 struct Invalid : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-// The file is not a certificate this checker can read (exit 2).
-struct Unreadable : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 // How often an undecided box may be bisected by the checker's own method.
 constexpr int kInsideDepth = 6;
 constexpr int kOutsideDepth = 6;
 constexpr int kPairDepth = 6;
 
+// Every number is validated against its meaning before it is used
+// (docs/certificate.md, "What the checker refuses"): its type (an integer
+// field holds an integer, 1.0 is not one), finiteness (a CBOR file can hold
+// NaN and infinities), sign where the proof needs one, and each array's
+// length for the dimension.
+
+// A finite number.
+double finite(const json& j, const std::string& where) {
+  if (!j.is_number()) throw Unreadable(where + ": expected a number");
+  const double x = j.get<double>();
+  if (!std::isfinite(x)) throw Invalid(where + ": not a finite number");
+  return x;
+}
+
+// A finite number >= 0.
+double non_negative(const json& j, const std::string& where) {
+  const double x = finite(j, where);
+  if (!(x >= 0.0)) throw Invalid(where + ": expected a number >= 0");
+  return x;
+}
+
+// An integer written as one (1, not 1.0).
+long long integer(const json& j, const std::string& where) {
+  if (!j.is_number_integer()) throw Unreadable(where + ": expected an integer");
+  if (j.is_number_unsigned()) {
+    const auto u = j.get<std::uint64_t>();
+    if (u > static_cast<std::uint64_t>(std::numeric_limits<long long>::max())) throw Unreadable(where + ": too large");
+    return static_cast<long long>(u);
+  }
+  return j.get<long long>();
+}
+
+std::size_t index_of(const json& j, const std::string& where) {
+  const long long i = integer(j, where);
+  if (i < 0) throw Unreadable(where + ": expected an index >= 0");
+  return static_cast<std::size_t>(i);
+}
+
+const json& array_of(const json& j, std::size_t n, const std::string& where) {
+  if (!j.is_array() || j.size() != n) {
+    throw Unreadable(where + ": expected an array of " + std::to_string(n) + (n == 1 ? " element" : " elements"));
+  }
+  return j;
+}
+
+const json& field(const json& object, const char* key, const std::string& where) {
+  if (!object.is_object()) throw Unreadable(where + ": expected an object");
+  const auto it = object.find(key);
+  if (it == object.end()) throw Unreadable(where + "." + key + ": missing");
+  return *it;
+}
+
+std::string text(const json& j, const std::string& where) {
+  if (!j.is_string()) throw Unreadable(where + ": expected a string");
+  return j.get<std::string>();
+}
+
+// Only the keys the checker reads and replays: a key it would ignore (a
+// criterion such as criteria.kappa, a leg parameter) would let a
+// certificate state a problem other than the one checked.
+void only_keys(const json& object, std::initializer_list<const char*> known, const std::string& where) {
+  if (!object.is_object()) throw Unreadable(where + ": expected an object");
+  for (const auto& [key, value] : object.items()) {
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    if (!ok) {
+      std::string list;
+      for (const char* k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      throw Unreadable(where + "." + printable(key) + ": not a key this checker replays (it knows " + list + ")");
+    }
+  }
+}
+
 I literal(const json& j, const std::string& where) {
   I x;
   if (!j.is_string() || !I::from_literal(j.get<std::string>(), x)) {
     throw Unreadable(where + ": not a decimal or rational literal");
   }
+  if (!x.is_bounded()) throw Invalid(where + ": not a finite number");
   return x;
 }
 
@@ -82,13 +153,15 @@ void read_limits(const json& problem, int version, Machine& m) {
   if (!problem.contains("limits")) return;
   if (version < 2) throw Unreadable("problem.limits: a version 1 certificate has no limits");
   const json& limits = problem.at("limits");
+  if (!limits.is_object()) throw Unreadable("problem.limits: expected an object");
   for (const auto& [key, value] : limits.items()) {
     if (key != "rho" && key != "theta" && key != "passive" && key != "angle_units") {
-      throw Unreadable("problem.limits." + key + ": this checker knows only rho, theta and passive limits");
+      throw Unreadable("problem.limits." + printable(key) + ": this checker knows only rho, theta and passive limits");
     }
   }
   const bool angles = limits.contains("theta") || limits.contains("passive");
-  const std::string units = limits.contains("angle_units") ? limits.at("angle_units").get<std::string>() : "";
+  const std::string units =
+      limits.contains("angle_units") ? text(limits.at("angle_units"), "problem.limits.angle_units") : "";
   if (angles && units != "rad" && units != "deg") {
     throw Unreadable("problem.limits.angle_units: expected \"rad\" or \"deg\"");
   }
@@ -128,13 +201,17 @@ void read_limits(const json& problem, int version, Machine& m) {
 // problem.mechanism, problem.criteria and problem.limits, from the literals
 // (docs/method.md §1).
 Machine machine_of(const json& problem, int version) {
-  const json& mech = problem.at("mechanism");
-  const std::string preset = mech.at("preset").get<std::string>();
+  const json& mech = field(problem, "mechanism", "problem");
+  const std::string preset = text(field(mech, "preset", "problem.mechanism"), "problem.mechanism.preset");
+  const auto param = [&](const char* key) {
+    return literal(field(mech, key, "problem.mechanism"), std::string("problem.mechanism.") + key);
+  };
   Machine m;
   const I zero(0.0), one(1.0);
   if (preset == "orthoglide") {
     // e_i the coordinate axes, o_i - a0_i = 0, branch +1
-    const I L = literal(mech.at("leg_length"), "problem.mechanism.leg_length");
+    only_keys(mech, {"preset", "leg_length", "name", "units"}, "problem.mechanism");
+    const I L = param("leg_length");
     for (std::size_t i = 0; i < 3; ++i) {
       Leg& leg = m.legs[i];
       leg.e = {zero, zero, zero};
@@ -151,9 +228,10 @@ Machine machine_of(const json& problem, int version) {
     const bool printer = preset == "linear_delta";
     const char* const keys[3] = {printer ? "rod_length" : "leg_length", printer ? "rail_radius" : "base_radius",
                                  printer ? "effector_offset" : "platform_radius"};
-    const I L = literal(mech.at(keys[0]), std::string("problem.mechanism.") + keys[0]);
-    const I R = literal(mech.at(keys[1]), std::string("problem.mechanism.") + keys[1]);
-    const I r = literal(mech.at(keys[2]), std::string("problem.mechanism.") + keys[2]);
+    only_keys(mech, {"preset", keys[0], keys[1], keys[2], "name", "units"}, "problem.mechanism");
+    const I L = param(keys[0]);
+    const I R = param(keys[1]);
+    const I r = param(keys[2]);
     const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
     const std::array<I, 3> cos_t{one, I(-0.5), I(-0.5)};
     const std::array<I, 3> sin_t{zero, half_sqrt3, -half_sqrt3};
@@ -165,11 +243,13 @@ Machine machine_of(const json& problem, int version) {
     }
   } else if (preset == "delta") {
     // docs/method.md §1, "Delta robot": legs at 0, 120, 240 degrees.
+    only_keys(mech, {"preset", "base_radius", "platform_radius", "arm_length", "forearm_length", "name", "units"},
+              "problem.mechanism");
     DeltaGeometry g;
-    const I R = literal(mech.at("base_radius"), "problem.mechanism.base_radius");
-    const I r = literal(mech.at("platform_radius"), "problem.mechanism.platform_radius");
-    g.a = literal(mech.at("arm_length"), "problem.mechanism.arm_length");
-    g.f = literal(mech.at("forearm_length"), "problem.mechanism.forearm_length");
+    const I R = param("base_radius");
+    const I r = param("platform_radius");
+    g.a = param("arm_length");
+    g.f = param("forearm_length");
     if (!R.certainly_positive() || !r.certainly_positive()) throw Invalid("problem.mechanism: the radii must be > 0");
     g.rr = r - R;
     const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
@@ -177,28 +257,36 @@ Machine machine_of(const json& problem, int version) {
     g.su = {zero, half_sqrt3, -half_sqrt3};
     m.delta = g;
   } else if (preset == "custom") {
-    const json& legs = mech.at("leg");
-    if (legs.size() != 3) throw Unreadable("problem.mechanism.leg: expected three legs");
+    // leg_length, the legs' default length, is echoed beside each leg's own
+    only_keys(mech, {"preset", "leg", "leg_length", "name", "units"}, "problem.mechanism");
+    if (mech.contains("leg_length")) param("leg_length");
+    const json& legs = array_of(field(mech, "leg", "problem.mechanism"), 3, "problem.mechanism.leg");
     for (std::size_t i = 0; i < 3; ++i) {
       const std::string where = "problem.mechanism.leg[" + std::to_string(i) + "]";
+      only_keys(legs[i], {"direction", "offset", "length", "branch"}, where);
+      const json& direction = array_of(field(legs[i], "direction", where), 3, where + ".direction");
+      const json& offset = array_of(field(legs[i], "offset", where), 3, where + ".offset");
       Leg& leg = m.legs[i];
       for (std::size_t k = 0; k < 3; ++k) {
-        leg.e[k] = literal(legs[i].at("direction").at(k), where + ".direction");
-        leg.offset[k] = literal(legs[i].at("offset").at(k), where + ".offset");
+        leg.e[k] = literal(direction[k], where + ".direction");
+        leg.offset[k] = literal(offset[k], where + ".offset");
       }
-      leg.length = literal(legs[i].at("length"), where + ".length");
-      leg.branch = legs[i].at("branch").get<int>();
-      if (leg.branch != 1 && leg.branch != -1) throw Invalid(where + ".branch: not +1 or -1");
+      leg.length = literal(field(legs[i], "length", where), where + ".length");
+      const long long branch = integer(field(legs[i], "branch", where), where + ".branch");
+      if (branch != 1 && branch != -1) throw Invalid(where + ".branch: not +1 or -1");
+      leg.branch = static_cast<int>(branch);
     }
   } else {
-    throw Unreadable("problem.mechanism.preset: unknown preset '" + preset + "'");
+    throw Unreadable("problem.mechanism.preset: unknown preset '" + printable(preset) + "'");
   }
   std::string why;
   if (!finish_machine(m, why)) throw Invalid("problem.mechanism: " + why);
 
-  const json& psi = problem.at("criteria").at("psi");
-  const I psi_min = literal(psi.at(0), "problem.criteria.psi[0]");
-  const I psi_max = literal(psi.at(1), "problem.criteria.psi[1]");
+  const json& criteria = field(problem, "criteria", "problem");
+  only_keys(criteria, {"psi"}, "problem.criteria");
+  const json& psi = array_of(field(criteria, "psi", "problem.criteria"), 2, "problem.criteria.psi");
+  const I psi_min = literal(psi[0], "problem.criteria.psi[0]");
+  const I psi_max = literal(psi[1], "problem.criteria.psi[1]");
   if (!psi_min.certainly_positive() || !(psi_max - psi_min).certainly_positive()) {
     throw Invalid("problem.criteria.psi: expected 0 < psi_min < psi_max");
   }
@@ -208,21 +296,28 @@ Machine machine_of(const json& problem, int version) {
   return m;
 }
 
-Box box_of(const json& j, int dim, const std::string& where) {
-  if (!j.is_array() || j.size() < static_cast<std::size_t>(2 * dim)) throw Unreadable(where + ": not a box");
+// A box of exactly `dim` [inf, sup] pairs of finite numbers, inf <= sup.
+Box box_of(const json& j, int dim, const std::string& where, std::size_t extra = 0) {
+  const auto n = static_cast<std::size_t>(2 * dim);
+  if (!j.is_array() || j.size() != n + extra) {
+    throw Unreadable(where + ": expected " + std::to_string(n) + " numbers [inf, sup] a coordinate" +
+                     (extra ? " and a proof index" : ""));
+  }
   Box b;
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-    b.lo[k] = j.at(2 * k).get<double>();
-    b.hi[k] = j.at(2 * k + 1).get<double>();
+    b.lo[k] = finite(j[2 * k], where);
+    b.hi[k] = finite(j[2 * k + 1], where);
     if (!(b.lo[k] <= b.hi[k])) throw Invalid(where + ": empty box");
   }
   return b;
 }
 
 std::array<double, 3> point_of(const json& j, int dim, const std::string& where) {
-  if (!j.is_array() || j.size() != static_cast<std::size_t>(dim)) throw Unreadable(where + ": not a point");
+  if (!j.is_array() || j.size() != static_cast<std::size_t>(dim)) {
+    throw Unreadable(where + ": expected a point of " + std::to_string(dim) + " coordinates");
+  }
   std::array<double, 3> p{0.0, 0.0, 0.0};
-  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) p[k] = j.at(k).get<double>();
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) p[k] = finite(j[k], where);
   return p;
 }
 
@@ -256,11 +351,13 @@ std::string box_text(const Box& b, int dim) {
 void check_region(const Machine& m, const json& task, const Box& root, const std::string& name) {
   const int dim = m.dim;
   if (task.contains("region")) {
-    const json& rows = task.at("region");
-    if (rows.size() != static_cast<std::size_t>(dim)) throw Unreadable("problem.task.region: expected one row a coordinate");
+    const json& rows = array_of(task.at("region"), static_cast<std::size_t>(dim), "problem.task.region");
     for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-      const I lo = literal(rows[k].at(0), "problem.task.region");
-      const I hi = literal(rows[k].at(1), "problem.task.region");
+      const std::string where = "problem.task.region[" + std::to_string(k) + "]";
+      const json& row = array_of(rows[k], 2, where);
+      const I lo = literal(row[0], where);
+      const I hi = literal(row[1], where);
+      if (!(hi - lo).certainly_at_least(I(0.0))) throw Invalid(where + ": expected min <= max");
       if (!(root.lo[k] <= lo.inf_down() && hi.sup_up() <= root.hi[k])) {
         throw Invalid(name + ": does not contain problem.task.region");
       }
@@ -281,9 +378,13 @@ double farthest(double w, double lo, double hi) {
   return std::max(abs(I(w) - I(lo)).sup_up(), abs(I(w) - I(hi)).sup_up());
 }
 
-double norm_inf_up(const std::array<double, 3>& s, int dim) {
+// max_j |h s_j|_inf rounded up: the farthest the points c + h s_j lie from
+// c, as enclosed (h >= 0 and finite, every s_j finite).
+double step_length_up(double h, std::initializer_list<std::array<double, 3>> steps, int dim) {
   double n = 0.0;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) n = std::max(n, std::fabs(s[k]));
+  for (const auto& s : steps) {
+    for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) n = std::max(n, abs(I(h) * I(s[k])).sup_up());
+  }
   return n;
 }
 
@@ -293,22 +394,91 @@ struct Counts {
   std::size_t leaves = 0;
 };
 
+// One entry of evidence.upper.proofs, every field validated against its
+// meaning when the table is read, whether or not a leaf uses it: steps h
+// and weights finite and >= 0, points and directions finite, one
+// coordinate a dimension.
+struct Proof {
+  enum class Kind { None, Bounds, Witness, MovingBox, Pair, NoDextrousCentre } kind = Kind::None;
+  std::string name;
+  std::array<double, 3> point{0.0, 0.0, 0.0};                  // witness
+  std::array<std::array<double, 3>, 2> s{};                     // moving_box (s[0]), pair
+  double h = 0.0;                                               // moving_box, pair
+  std::array<int, 2> pencils{0, 0};                             // pair: 0 lo, 1 hi
+  std::array<double, 2> weights{0.0, 0.0};                      // pair
+};
+
+Proof proof_of(const json& p, int dim, const std::string& where) {
+  Proof out;
+  out.name = text(field(p, "kind", where), where + ".kind");
+  const std::string& kind = out.name;
+  if (kind == "none" || kind == "bounds" || kind == "no_dextrous_centre") {
+    only_keys(p, {"kind"}, where);
+    out.kind = kind == "none" ? Proof::Kind::None : kind == "bounds" ? Proof::Kind::Bounds : Proof::Kind::NoDextrousCentre;
+  } else if (kind == "witness") {
+    only_keys(p, {"kind", "point"}, where);
+    out.kind = Proof::Kind::Witness;
+    out.point = point_of(field(p, "point", where), dim, where + ".point");
+  } else if (kind == "moving_box") {
+    only_keys(p, {"kind", "s", "h"}, where);
+    out.kind = Proof::Kind::MovingBox;
+    out.s[0] = point_of(field(p, "s", where), dim, where + ".s");
+    out.h = non_negative(field(p, "h", where), where + ".h");
+  } else if (kind == "pair") {
+    only_keys(p, {"kind", "s", "h", "pencils", "weights"}, where);
+    out.kind = Proof::Kind::Pair;
+    const json& steps = array_of(field(p, "s", where), 2, where + ".s");
+    const json& names = array_of(field(p, "pencils", where), 2, where + ".pencils");
+    const json& ws = array_of(field(p, "weights", where), 2, where + ".weights");
+    for (std::size_t j = 0; j < 2; ++j) {
+      out.s[j] = point_of(steps[j], dim, where + ".s[" + std::to_string(j) + "]");
+      const std::string name = text(names[j], where + ".pencils");
+      if (name != "lo" && name != "hi") throw Unreadable(where + ".pencils: expected lo or hi");
+      out.pencils[j] = name == "lo" ? 0 : 1;
+      out.weights[j] = non_negative(ws[j], where + ".weights");
+    }
+    out.h = non_negative(field(p, "h", where), where + ".h");
+    if (!(out.weights[0] + out.weights[1] > 0.0)) throw Invalid(where + ": pair weights must be >= 0 and not both 0");
+  } else {
+    throw Unreadable(where + ": unknown proof kind '" + printable(kind) + "'");
+  }
+  return out;
+}
+
 // The upper bound: every leaf's proof holds, and gives h*(c) <= u for all
 // centres c of the leaf with u <= edge_upper / 2.
-void check_upper(const Machine& m, const json& problem, const json& upper, double half_upper, Counts& counts) {
+void check_upper(const Machine& m, const json& problem, const json& upper, double edge_upper, Counts& counts) {
   const int dim = m.dim;
-  const Box root = box_of(upper.at("region"), dim, "evidence.upper.region");
+  only_keys(upper, {"region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
+  const Box root = box_of(field(upper, "region", "evidence.upper"), dim, "evidence.upper.region");
   check_region(m, problem.at("task"), root, "evidence.upper.region");
-  const json& proofs = upper.at("proofs");
-  const json& rows = upper.at("leaves");
+  // Informative (the checker uses its own), but a box all the same.
+  if (upper.contains("workspace_bounds")) {
+    const json& wb = upper.at("workspace_bounds");
+    if (!wb.is_array() || wb.size() != static_cast<std::size_t>(2 * dim)) {
+      throw Unreadable("evidence.upper.workspace_bounds: expected " + std::to_string(2 * dim) + " numbers");
+    }
+    for (const json& x : wb) {
+      if (!x.is_number()) throw Unreadable("evidence.upper.workspace_bounds: expected numbers");
+      if (std::isnan(x.get<double>())) throw Invalid("evidence.upper.workspace_bounds: NaN");
+    }
+  }
+  const json& table = field(upper, "proofs", "evidence.upper");
+  const json& rows = field(upper, "leaves", "evidence.upper");
+  if (!table.is_array()) throw Unreadable("evidence.upper.proofs: expected an array");
+  if (!rows.is_array()) throw Unreadable("evidence.upper.leaves: expected an array");
+  std::vector<Proof> proofs;
+  proofs.reserve(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    proofs.push_back(proof_of(table[i], dim, "evidence.upper.proofs[" + std::to_string(i) + "]"));
+  }
   std::vector<Box> leaves;
-  std::vector<std::size_t> proof_of;
+  std::vector<std::size_t> leaf_proof;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::string where = "evidence.upper.leaves[" + std::to_string(i) + "]";
-    leaves.push_back(box_of(rows[i], dim, where));
-    if (rows[i].size() != static_cast<std::size_t>(2 * dim + 1)) throw Unreadable(where + ": expected a box and a proof index");
-    proof_of.push_back(rows[i].back().get<std::size_t>());
-    if (proof_of.back() >= proofs.size()) throw Unreadable(where + ": no such proof");
+    leaves.push_back(box_of(rows[i], dim, where, 1));
+    leaf_proof.push_back(index_of(rows[i].back(), where + ": the proof index"));
+    if (leaf_proof.back() >= proofs.size()) throw Unreadable(where + ": no such proof");
   }
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid("evidence.upper.leaves: do not tile the region: " + tiling);
@@ -317,75 +487,81 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
   std::map<std::size_t, bool> witness_outside;  // a witness is proven once
   for (std::size_t i = 0; i < leaves.size(); ++i) {
     const Box& c = leaves[i];
-    const std::size_t pi = proof_of[i];
-    const json& p = proofs.at(pi);
+    const std::size_t pi = leaf_proof[i];
+    const Proof& p = proofs[pi];
     const std::string where = "evidence.upper.leaves[" + std::to_string(i) + "] (proof " + std::to_string(pi) + ")";
-    const std::string kind = p.at("kind").get<std::string>();
+    // Each kind proves h*(c) <= bound for every centre c of the leaf, with
+    // h*(c) the largest half-edge of a closed cube centred at c inside W.
+    // The bound is the checker's own, from what it proved itself;
+    // docs/certificate.md ("The theorem behind each proof") gives each
+    // kind's argument and the checks that establish its hypotheses.
     double bound = std::numeric_limits<double>::infinity();
-    if (kind == "none") {
-      // no bound: only an unbounded claim follows
-    } else if (kind == "bounds") {
-      // cube(c, h) in W lies in the bounds: h <= c_k - lo_k and hi_k - c_k
-      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-        bound = std::min(bound, (I(c.hi[k]) - I(bounds.lo[k])).sup_up());
-        bound = std::min(bound, (I(bounds.hi[k]) - I(c.lo[k])).sup_up());
+    switch (p.kind) {
+      case Proof::Kind::None:  // no bound: only an unbounded claim follows
+        break;
+      case Proof::Kind::Bounds:
+        // cube(c, h) in W lies in the bounds: h <= c_k - lo_k and hi_k - c_k
+        for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+          bound = std::min(bound, (I(c.hi[k]) - I(bounds.lo[k])).sup_up());
+          bound = std::min(bound, (I(bounds.hi[k]) - I(c.lo[k])).sup_up());
+        }
+        break;
+      case Proof::Kind::Witness: {
+        // w is not in W, and cube(c, h) holds w once h >= |w - c|_inf
+        auto known = witness_outside.find(pi);
+        if (known == witness_outside.end()) known = witness_outside.emplace(pi, outside(m, Box{p.point, p.point})).first;
+        if (!known->second) throw Invalid(where + ": the witness is not proven outside W");
+        bound = 0.0;
+        for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+          bound = std::max(bound, farthest(p.point[k], c.lo[k], c.hi[k]));
+        }
+        break;
       }
-    } else if (kind == "witness") {
-      const auto w = point_of(p.at("point"), dim, where + ".point");
-      auto known = witness_outside.find(pi);
-      if (known == witness_outside.end()) known = witness_outside.emplace(pi, outside(m, Box{w, w})).first;
-      if (!known->second) throw Invalid(where + ": the witness is not proven outside W");
-      bound = 0.0;
-      for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) bound = std::max(bound, farthest(w[k], c.lo[k], c.hi[k]));
-    } else if (kind == "moving_box") {
-      const auto s = point_of(p.at("s"), dim, where + ".s");
-      const double h = p.at("h").get<double>();
-      if (!outside_by_bisection(m, shifted(c, h, s, dim), kOutsideDepth)) {
-        throw Invalid(where + ": the moving box is not proven outside W");
-      }
-      bound = (I(h) * I(norm_inf_up(s, dim))).sup_up();
-    } else if (kind == "pair") {
-      const std::array<std::array<double, 3>, 2> s{point_of(p.at("s").at(0), dim, where + ".s"),
-                                                   point_of(p.at("s").at(1), dim, where + ".s")};
-      const double h = p.at("h").get<double>();
-      std::array<int, 2> pencils{0, 0};
-      std::array<double, 2> weights{0.0, 0.0};
-      for (std::size_t j = 0; j < 2; ++j) {
-        const std::string name = p.at("pencils").at(j).get<std::string>();
-        if (name != "lo" && name != "hi") throw Unreadable(where + ".pencils: expected lo or hi");
-        pencils[j] = name == "lo" ? 0 : 1;
-        weights[j] = p.at("weights").at(j).get<double>();
-      }
-      if (!(weights[0] >= 0.0 && weights[1] >= 0.0 && weights[0] + weights[1] > 0.0)) {
-        throw Invalid(where + ": pair weights must be >= 0 and not both 0");
-      }
-      if (!pair_holds(m, c, s, h, pencils, weights, kPairDepth)) throw Invalid(where + ": the pair certificate does not hold");
-      bound = (I(h) * I(std::max(norm_inf_up(s[0], dim), norm_inf_up(s[1], dim)))).sup_up();
-    } else if (kind == "no_dextrous_centre") {
-      if (!outside_by_bisection(m, c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
-      bound = -std::numeric_limits<double>::infinity();
-    } else {
-      throw Unreadable(where + ": unknown proof kind '" + kind + "'");
+      case Proof::Kind::MovingBox:
+        // c + h s is not in W for any c in C, and cube(c, h') holds c + h s
+        // once h' >= |h s|_inf: the bound is the length of the step taken
+        if (!outside_by_bisection(m, shifted(c, p.h, p.s[0], dim), kOutsideDepth)) {
+          throw Invalid(where + ": the moving box is not proven outside W");
+        }
+        bound = step_length_up(p.h, {p.s[0]}, dim);
+        break;
+      case Proof::Kind::Pair:
+        // a f_1(c) + b f_2(c) < 0 with a, b >= 0 makes some f_j(c) < 0: the
+        // point c + h s_j is outside W, and cube(c, h') holds both points
+        // once h' >= max_j |h s_j|_inf
+        if (!pair_holds(m, c, p.s, p.h, p.pencils, p.weights, kPairDepth)) {
+          throw Invalid(where + ": the pair certificate does not hold");
+        }
+        bound = step_length_up(p.h, {p.s[0], p.s[1]}, dim);
+        break;
+      case Proof::Kind::NoDextrousCentre:
+        // no centre of C is in W, so no cube centred in C is
+        if (!outside_by_bisection(m, c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
+        bound = -std::numeric_limits<double>::infinity();
+        break;
     }
-    if (!(bound <= half_upper)) {
+    // 2 * bound is exact (or +inf), where edge_upper / 2 could round up
+    // for a subnormal edge_upper.
+    if (!(2.0 * bound <= edge_upper)) {
       char buf[160];
       std::snprintf(buf, sizeof buf, ": its bound %.17g on the half-edge exceeds claims.edge_upper / 2 = %.17g", bound,
-                    half_upper);
+                    0.5 * edge_upper);
       throw Invalid(where + buf);
     }
-    ++counts.proofs[kind];
+    ++counts.proofs[p.name];
   }
   counts.leaves = leaves.size();
 }
 
 void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside, const std::string& where);
+std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where);
 
 // The lower bound: the cube(center, edge / 2) lies in evidence.lower.cube,
 // which the leaves tile, each proven inside W.
 void check_lower(const Machine& m, const json& claims, const json& lower, Counts& counts) {
   const int dim = m.dim;
   const auto c = point_of(claims.at("center"), dim, "claims.center");
-  const double edge = claims.at("edge").get<double>();
+  const double edge = finite(claims.at("edge"), "claims.edge");
   if (!(edge > 0.0)) throw Invalid("claims.edge: a certified cube needs an edge > 0");
   const I h = I(edge) * I(0.5);
   const Box root = box_of(lower.at("cube"), dim, "evidence.lower.cube");
@@ -394,38 +570,55 @@ void check_lower(const Machine& m, const json& claims, const json& lower, Counts
       throw Invalid("evidence.lower.cube: does not contain the claimed cube (claims.center, claims.edge)");
     }
   }
-  const json& rows = lower.at("inside");
-  std::vector<Box> leaves;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    leaves.push_back(box_of(rows[i], dim, "evidence.lower.inside[" + std::to_string(i) + "]"));
-  }
+  const std::vector<Box> leaves = boxes_of(lower.at("inside"), dim, "evidence.lower.inside");
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid("evidence.lower.inside: do not tile the cube: " + tiling);
   check_all(m, leaves, true, "evidence.lower.inside");
   counts.inside = leaves.size();
 }
 
+// The dimension the claims are stated in: the machine's (2 for a planar one).
+void check_dimension(const Machine& m, const json& claims) {
+  if (integer(field(claims, "dimension", "claims"), "claims.dimension") != m.dim) {
+    throw Invalid("claims.dimension: the machine of problem.mechanism has dimension " + std::to_string(m.dim));
+  }
+}
+
+// What the summary says the upper bound is about.
+std::string centres_text(const json& problem) {
+  const json& task = problem.at("task");
+  if (!task.contains("region")) return "every centre";
+  std::string out = "centres in problem.task.region";
+  for (const json& row : task.at("region")) {
+    out += (out.back() == 'n' ? " [" : " x [") + row.at(0).get<std::string>() + ", " + row.at(1).get<std::string>() +
+           "]";
+  }
+  return printable(out);
+}
+
 std::string check_largest_cube(const Machine& m, const json& cert) {
   const json& claims = cert.at("claims");
   const json& evidence = cert.at("evidence");
-  if (claims.at("dimension").get<int>() != m.dim) {
-    throw Invalid("claims.dimension: the machine of problem.mechanism has dimension " + std::to_string(m.dim));
-  }
+  only_keys(claims, {"task", "dimension", "center", "edge", "edge_upper", "termination"}, "claims");
+  check_dimension(m, claims);
   Counts counts;
-  const double edge_upper = claims.at("edge_upper").get<double>();
-  const bool has_cube = !claims.at("center").is_null();
+  // edge_upper may be +inf (a leaf without a bound), never NaN or < 0.
+  const json& upper_field = field(claims, "edge_upper", "claims");
+  if (!upper_field.is_number()) throw Unreadable("claims.edge_upper: expected a number");
+  const double edge_upper = upper_field.get<double>();
+  if (!(edge_upper >= 0.0)) throw Invalid("claims.edge_upper: expected a number >= 0");
+  const double edge = non_negative(field(claims, "edge", "claims"), "claims.edge");
+  const bool has_cube = !field(claims, "center", "claims").is_null();
   if (has_cube) {
     check_lower(m, claims, evidence.at("lower"), counts);
-  } else if (claims.at("edge").get<double>() != 0.0) {
+  } else if (edge != 0.0) {
     throw Invalid("claims.edge: an edge without a centre");
   }
-  check_upper(m, cert.at("problem"), evidence.at("upper"), edge_upper * 0.5, counts);
-  // Implied by the two checks above (the certified cube's centre lies in
-  // some leaf or outside the region); kept as a plain statement.
-  if (!(claims.at("edge").get<double>() <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
-  std::string out = "largest cube: edge " + lower_text(claims.at("edge").get<double>()) + " proven inside W by " +
-                    std::to_string(counts.inside) + " pieces; edge_upper " + upper_text(edge_upper) + " by " +
-                    std::to_string(counts.leaves) + " centre boxes (";
+  check_upper(m, cert.at("problem"), evidence.at("upper"), edge_upper, counts);
+  if (!(edge <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
+  std::string out = "largest cube: edge " + lower_text(edge) + " proven inside W by " +
+                    std::to_string(counts.inside) + " pieces; edge_upper " + upper_text(edge_upper) + " for " +
+                    centres_text(cert.at("problem")) + " by " + std::to_string(counts.leaves) + " centre boxes (";
   bool first = true;
   for (const auto& [kind, n] : counts.proofs) {
     out += (first ? "" : ", ") + kind + " " + std::to_string(n);
@@ -460,11 +653,7 @@ std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where) {
   if (!rows.is_array()) throw Unreadable(where + ": not a list of boxes");
   std::vector<Box> out;
   out.reserve(rows.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const std::string at = where + "[" + std::to_string(i) + "]";
-    if (rows[i].size() != static_cast<std::size_t>(2 * dim)) throw Unreadable(at + ": not a box");
-    out.push_back(box_of(rows[i], dim, at));
-  }
+  for (std::size_t i = 0; i < rows.size(); ++i) out.push_back(box_of(rows[i], dim, where + "[" + std::to_string(i) + "]"));
   return out;
 }
 
@@ -481,12 +670,6 @@ void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside
   }
 }
 
-void check_dimension(const Machine& m, const json& claims) {
-  if (claims.at("dimension").get<int>() != m.dim) {
-    throw Invalid("claims.dimension: the machine of problem.mechanism has dimension " + std::to_string(m.dim));
-  }
-}
-
 // verify: the real cube of the literals claims.center and claims.edge
 // (which must be problem.task's) is inside W, outside W, or holds a point
 // outside W; an unknown verdict claims nothing.
@@ -495,12 +678,15 @@ std::string check_verify(const Machine& m, const json& cert) {
   const json& claims = cert.at("claims");
   const json& task = cert.at("problem").at("task");
   const json& evidence = cert.at("evidence");
+  only_keys(claims, {"task", "dimension", "center", "edge", "verdict", "termination"}, "claims");
   check_dimension(m, claims);
   if (claims.at("center") != task.at("center") || claims.at("edge") != task.at("edge")) {
     throw Invalid("claims: the cube is not problem.task's center and edge");
   }
   const json& centre = claims.at("center");
-  if (centre.size() != static_cast<std::size_t>(dim)) throw Unreadable("claims.center: expected one literal a coordinate");
+  if (!centre.is_array() || centre.size() != static_cast<std::size_t>(dim)) {
+    throw Unreadable("claims.center: expected one literal a coordinate");
+  }
   const I edge = literal(claims.at("edge"), "claims.edge");
   if (!edge.certainly_positive()) throw Invalid("claims.edge: not > 0");
   const I h = edge * I(0.5);
@@ -510,7 +696,7 @@ std::string check_verify(const Machine& m, const json& cert) {
     lo[k] = c - h;
     hi[k] = c + h;
   }
-  const std::string verdict = claims.at("verdict").get<std::string>();
+  const std::string verdict = text(field(claims, "verdict", "claims"), "claims.verdict");
   if (verdict == "unknown") return "verify: the verdict is unknown; the certificate claims nothing";
 
   if (verdict == "not_inside") {
@@ -535,7 +721,7 @@ std::string check_verify(const Machine& m, const json& cert) {
     return "verify: not_inside, the witness is proven outside W";
   }
   if (verdict != "inside" && verdict != "outside") {
-    throw Unreadable("claims.verdict: '" + verdict + "' is not inside, outside, not_inside or unknown");
+    throw Unreadable("claims.verdict: '" + printable(verdict) + "' is not inside, outside, not_inside or unknown");
   }
   const bool in = verdict == "inside";
   const Box root = box_of(evidence.at("cube"), dim, "evidence.cube");
@@ -546,7 +732,7 @@ std::string check_verify(const Machine& m, const json& cert) {
   }
   const std::string key = in ? "inside" : "outside", other = in ? "outside" : "inside";
   const std::string name = "evidence." + key;
-  if (!evidence.at(other).empty()) throw Invalid("evidence." + other + ": an " + verdict + " verdict has no such leaves");
+  if (!evidence.at(other).is_array() || !evidence.at(other).empty()) throw Invalid("evidence." + other + ": an " + verdict + " verdict has no such leaves");
   const std::vector<Box> leaves = boxes_of(evidence.at(key), dim, name);
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid(name + ": do not tile the cube: " + tiling);
@@ -593,8 +779,8 @@ struct VolumeSum {
 // The claim [a, b] encloses the checker's own sum of the boxes' volumes.
 void check_volume(const json& claim, const std::vector<Box>& boxes, int dim, const std::string& where) {
   if (!claim.is_array() || claim.size() != 2) throw Unreadable(where + ": expected [inf, sup]");
-  const double a = claim.at(0).get<double>(), b = claim.at(1).get<double>();
-  if (!(a <= b)) throw Invalid(where + ": not an interval");  // NaN, a CBOR file may hold one
+  const double a = finite(claim[0], where), b = finite(claim[1], where);
+  if (!(a <= b)) throw Invalid(where + ": not an interval");
   VolumeSum sum;
   for (const Box& box : boxes) sum.add(box, dim);
   if (!(mpfr_cmp_d(sum.lo, a) >= 0 && mpfr_cmp_d(sum.hi, b) <= 0)) {
@@ -613,6 +799,7 @@ std::string check_pave(const Machine& m, const json& cert) {
   const int dim = m.dim;
   const json& claims = cert.at("claims");
   const json& evidence = cert.at("evidence");
+  only_keys(claims, {"task", "dimension", "inner_volume", "outer_volume", "termination"}, "claims");
   check_dimension(m, claims);
   const Box root = box_of(evidence.at("region"), dim, "evidence.region");
   check_region(m, cert.at("problem").at("task"), root, "evidence.region");
@@ -643,62 +830,58 @@ std::string check_pave(const Machine& m, const json& cert) {
   return buf;
 }
 
-// JSON, or CBOR (the compact twin) when the file does not start with '{'.
-json read_certificate(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Unreadable("cannot open the file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t first = bytes.find_first_not_of(" \t\r\n");
-  if (first != std::string::npos && bytes[first] == '{') return json::parse(bytes);
-  return json::from_cbor(bytes);
-}
-
 int run(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
-  json cert;
-  int version = 0;
+  const std::string name = printable(path, 4096);
+  const auto unreadable = [&](const std::string& why) {
+    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", name.c_str(), why.c_str());
+    return 2;
+  };
   try {
-    cert = read_certificate(path);
-    const json& format = cert.at("format");
-    version = format.at("version").get<int>();
-    if (format.at("name").get<std::string>() != "dexcube-certificate" || (version != 1 && version != 2)) {
+    const json cert = read_certificate(path);
+    if (!cert.is_object()) throw Unreadable("expected a JSON object");
+    const json& format = field(cert, "format", "the certificate");
+    const long long version = integer(field(format, "version", "format"), "format.version");
+    if (text(field(format, "name", "format"), "format.name") != "dexcube-certificate" || (version != 1 && version != 2)) {
       throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
     }
-  } catch (const json::exception& e) {
-    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
-    return 2;
-  } catch (const Unreadable& e) {
-    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
-    return 2;
-  }
-  try {
-    const Machine m = machine_of(cert.at("problem"), version);
-    const std::string task = cert.at("claims").at("task").get<std::string>();
-    std::string summary;
-    if (task == "largest_cube") {
-      summary = check_largest_cube(m, cert);
-    } else if (task == "verify") {
-      summary = check_verify(m, cert);
-    } else if (task == "pave") {
-      summary = check_pave(m, cert);
-    } else {
-      throw Unreadable("claims.task: '" + task + "' is not a task this checker knows");
+    try {
+      const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
+      const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
+      std::string summary;
+      if (task == "largest_cube") {
+        summary = check_largest_cube(m, cert);
+      } else if (task == "verify") {
+        summary = check_verify(m, cert);
+      } else if (task == "pave") {
+        summary = check_pave(m, cert);
+      } else {
+        throw Unreadable("claims.task: '" + printable(task) + "' is not a task this checker knows");
+      }
+      if (m.rho) summary += " (with the rho limits of problem.limits)";
+      if (m.theta) summary += " (with the theta limits of problem.limits)";
+      if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("dexcube-check: %s: valid: %s; %.3g s\n", name.c_str(), summary.c_str(), seconds);
+      // A verdict nobody received is not given: a lost standard output
+      // (a full disk, a closed descriptor) fails.
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::fprintf(stderr, "dexcube-check: %s: cannot write the verdict to standard output\n", name.c_str());
+        return 1;
+      }
+      return 0;
+    } catch (const Invalid& e) {
+      std::fprintf(stderr, "dexcube-check: %s: invalid: %s\n", name.c_str(), e.what());
+      return 1;
     }
-    if (m.rho) summary += " (with the rho limits of problem.limits)";
-    if (m.theta) summary += " (with the theta limits of problem.limits)";
-    if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("dexcube-check: %s: valid: %s; %.3g s\n", path.c_str(), summary.c_str(), seconds);
-    return 0;
-  } catch (const Invalid& e) {
-    std::fprintf(stderr, "dexcube-check: %s: invalid: %s\n", path.c_str(), e.what());
-    return 1;
-  } catch (const json::exception& e) {
-    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
-    return 2;
   } catch (const Unreadable& e) {
-    std::fprintf(stderr, "dexcube-check: %s: unreadable: %s\n", path.c_str(), e.what());
-    return 2;
+    return unreadable(e.what());
+  } catch (const json::exception& e) {
+    return unreadable(e.what());
+  } catch (const std::bad_alloc&) {
+    return unreadable("the memory ran out while reading or checking it");
+  } catch (const std::exception& e) {
+    return unreadable(std::string("unexpected error: ") + e.what());
   }
 }
 
@@ -712,5 +895,10 @@ int main(int argc, char** argv) {
                          "Exit status: 0 valid, 1 invalid, 2 unreadable.\n");
     return 2;
   }
-  return check::run(argv[1]);
+  try {
+    return check::run(argv[1]);
+  } catch (...) {
+    std::fprintf(stderr, "dexcube-check: unexpected error\n");
+    return 2;
+  }
 }
