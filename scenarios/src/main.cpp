@@ -408,7 +408,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
 // The scenario's echo as "key = value" lines, every real as its literal
 // ("mechanism.base_radius = 7/13", "criteria.psi = [0.5, 2.0]").
 std::string echo_value(const nlohmann::json& v) {
-  if (v.is_string()) return v.get<std::string>();
+  if (v.is_string()) return shown(v.get<std::string>(), std::string_view::npos);  // no raw control characters
   if (!v.is_array()) return v.dump();
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + echo_value(v[i]);
@@ -437,19 +437,23 @@ int check(const CommonOptions& common) {
   nlohmann::json out = result_header(s, "check");
   if (file) file->commit(out);
   std::FILE* report = common.json == "-" ? stderr : stdout;
-  std::fprintf(report, "%s: %s, task %s: ok\n", s.file.c_str(), machine_text(s).c_str(), to_string(s.task.kind));
+  std::fprintf(report, "%s: %s, task %s: ok\n", shown(s.file, std::string_view::npos).c_str(), machine_text(s).c_str(),
+               to_string(s.task.kind));
   nlohmann::json parsed = scenario_json(s);
   parsed.erase("file");
   echo(report, parsed, "");
   return 0;
 }
 
+// An error message as one terminal line: CLI11's line breaks as spaces,
+// any other control character (a user's ESC or CR) escaped, and at most
+// 8192 characters (a ScenarioError is shorter already).
 std::string one_line(std::string text) {
   for (char& c : text) {
     if (c == '\n') c = ' ';
   }
   while (!text.empty() && text.back() == ' ') text.pop_back();
-  return text;
+  return shown(text, 8192);
 }
 
 // Options that would do nothing are refused, each by name: an empty
@@ -610,7 +614,7 @@ int main_impl(int argc, char** argv) {
       std::find(command_names().begin(), command_names().end(), first) == command_names().end()) {
     const std::string near = closest(first, command_names());
     std::fprintf(stderr, "dexcube: error: unknown command '%s'; %sexpected verify, eval, pave, solve or check%s\n",
-                 first.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str(),
+                 shown(first).c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str(),
                  see_help("").c_str());
     return 2;
   }
@@ -628,7 +632,7 @@ int main_impl(int argc, char** argv) {
     }
     const std::string near = closest(topic, command_names());
     std::fprintf(stderr, "dexcube: error: help: no command '%s'; %sexpected verify, eval, pave, solve or check\n",
-                 topic.c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str());
+                 shown(topic).c_str(), near.empty() ? "" : ("did you mean '" + near + "'? ").c_str());
     return 2;
   }
   try {

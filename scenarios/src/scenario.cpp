@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -31,16 +33,112 @@
 
 namespace dexcube::scenarios {
 
+namespace {
+
+// The length of the UTF-8 sequence at s[i] and its code point, or 0 when
+// the byte starts no valid sequence (a stray continuation byte, an
+// overlong form, a surrogate, beyond U+10FFFF, a sequence cut short).
+std::size_t utf8_unit(std::string_view s, std::size_t i, char32_t& cp) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned char b = byte(i);
+  if (b < 0x80) {
+    cp = b;
+    return 1;
+  }
+  std::size_t n = 0;
+  char32_t min = 0;
+  if ((b & 0xE0) == 0xC0) {
+    n = 2, cp = b & 0x1F, min = 0x80;
+  } else if ((b & 0xF0) == 0xE0) {
+    n = 3, cp = b & 0x0F, min = 0x800;
+  } else if ((b & 0xF8) == 0xF0) {
+    n = 4, cp = b & 0x07, min = 0x10000;
+  } else {
+    return 0;
+  }
+  if (i + n > s.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (byte(i + k) & 0x3F);
+  }
+  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+
+// Code points a terminal acts on rather than shows: C0, DEL, C1, and the
+// line separators and bidirectional overrides that can make one line look
+// like two or reorder what it says.
+bool terminal_control(char32_t cp) {
+  return cp < 0x20 || (cp >= 0x7F && cp < 0xA0) || cp == 0x2028 || cp == 0x2029 ||
+         (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069);
+}
+
+void append_escaped(std::string& out, std::string_view s) {
+  char buf[16];
+  for (std::size_t i = 0; i < s.size();) {
+    char32_t cp = 0;
+    const std::size_t n = utf8_unit(s, i, cp);
+    if (n == 0) {
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(s[i])));
+      out += buf;
+      ++i;
+      continue;
+    }
+    if (!terminal_control(cp)) {
+      out.append(s.substr(i, n));
+    } else if (cp == '\n') {
+      out += "\\n";
+    } else if (cp == '\r') {
+      out += "\\r";
+    } else if (cp == '\t') {
+      out += "\\t";
+    } else if (cp < 0x80) {
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(cp));
+      out += buf;
+    } else {
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(cp));
+      out += buf;
+    }
+    i += n;
+  }
+}
+
+}  // namespace
+
+std::string shown(std::string_view text, std::size_t max) {
+  // Units: code points, or single bytes that start none.
+  std::vector<std::size_t> starts;
+  if (max != std::string_view::npos) {
+    for (std::size_t i = 0; i < text.size();) {
+      starts.push_back(i);
+      char32_t cp = 0;
+      const std::size_t n = utf8_unit(text, i, cp);
+      i += n == 0 ? 1 : n;
+    }
+  }
+  std::string out;
+  if (max == std::string_view::npos || starts.size() <= max || max < 8) {
+    append_escaped(out, text);
+    return out;
+  }
+  const std::size_t keep = (max - 4) / 2;
+  append_escaped(out, text.substr(0, starts[keep]));
+  out += "...";
+  append_escaped(out, text.substr(starts[starts.size() - keep]));
+  out += " (" + std::to_string(starts.size()) + " characters)";
+  return out;
+}
+
 ScenarioError::ScenarioError(std::string file, std::string key, std::string message)
-    : std::runtime_error([&] {
-        std::string line;
-        if (!file.empty()) line += file + ": ";
-        if (!key.empty()) line += key + ": ";
-        return line + message;
-      }()),
-      file_(std::move(file)),
-      key_(std::move(key)),
-      message_(std::move(message)) {}
+    : std::runtime_error(""),
+      file_(shown(file, 4096)),
+      key_(shown(key, 160)),
+      message_(shown(message, 2048)) {
+  std::string line;
+  if (!file_.empty()) line += file_ + ": ";
+  if (!key_.empty()) line += key_ + ": ";
+  static_cast<std::runtime_error&>(*this) = std::runtime_error(line + message_);
+}
 
 const char* to_string(TaskKind kind) {
   switch (kind) {
@@ -259,6 +357,106 @@ class Reader {
   std::vector<std::pair<std::string, std::string>> origins_;
 };
 
+// ---- bounds checked before toml++ reads a text ---------------------------------
+
+// toml++ descends recursively into tables, arrays, inline tables and the
+// segments of a dotted key: a key 50,000 segments deep overflows the stack
+// (issue 18). A scenario needs at most 5 (sweep.axes[1].values.from), so
+// the text is refused beyond this many, before it is parsed.
+constexpr std::size_t kMaxNesting = 32;
+
+// The largest scenario file read (docs/scenarios.md, "Limits").
+constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
+
+// Where a text first nests deeper than kMaxNesting: 1-based line and
+// column (in code points, as toml++ counts them). One pass over the text
+// that skips comments and all four kinds of TOML string (whose dots and
+// brackets are text), and counts the open [ and { (a [table] header's
+// brackets too) plus the dots of the key being read.
+struct NestingExcess {
+  std::size_t line = 0, column = 0;
+};
+
+std::optional<NestingExcess> excess_nesting(std::string_view text) {
+  enum class Open : char { Header, Array, Inline };
+  std::vector<Open> open;
+  std::size_t line = 1, line_start = 0, dots = 0;
+  bool key = true;  // at a key (or a header's name), where dots nest
+  const auto at = [&](std::size_t i) {
+    std::size_t column = 1;
+    for (std::size_t k = line_start; k < i; ++k) column += (static_cast<unsigned char>(text[k]) & 0xC0) != 0x80;
+    return NestingExcess{line, column};
+  };
+  const std::size_t n = text.size();
+  std::size_t i = 0;
+  while (i < n) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      line_start = ++i;
+      if (open.empty()) key = true, dots = 0;
+      continue;
+    }
+    if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
+    if (c == '"' || c == '\'') {
+      const bool basic = c == '"';
+      if (text.substr(i, 3) == std::string_view(basic ? "\"\"\"" : "'''")) {
+        i += 3;
+        while (i < n) {
+          if (basic && text[i] == '\\') {
+            if (i + 1 < n && text[i + 1] == '\n') ++line, line_start = i + 2;
+            i += 2;
+            continue;
+          }
+          if (text[i] == '\n') ++line, line_start = i + 1;
+          if (text[i] != c) {
+            ++i;
+            continue;
+          }
+          std::size_t run = 0;
+          while (i + run < n && text[i + run] == c) ++run;
+          // Up to two quotes of the content may touch the closing three.
+          i += std::min<std::size_t>(run, 5);
+          if (run >= 3) break;
+        }
+      } else {
+        ++i;
+        while (i < n && text[i] != c && text[i] != '\n') i += basic && text[i] == '\\' ? 2 : 1;
+        if (i < n && text[i] == c) ++i;
+      }
+      continue;
+    }
+    if (key && c == '.') {
+      ++dots;
+    } else if (key && c == '=') {
+      key = false, dots = 0;
+    } else if (c == '[') {
+      const bool header = key && dots == 0 && (open.empty() || open.back() == Open::Header);
+      open.push_back(header ? Open::Header : Open::Array);
+      if (!header) key = false;
+    } else if (c == '{') {
+      open.push_back(Open::Inline);
+      key = true, dots = 0;
+    } else if (c == ']' || c == '}') {
+      if (!open.empty()) open.pop_back();
+      if (open.empty() || open.back() != Open::Header) key = false, dots = 0;
+    } else if (c == ',' && !open.empty() && open.back() == Open::Inline) {
+      key = true, dots = 0;
+    }
+    if (open.size() + dots > kMaxNesting) return at(i);
+    ++i;
+  }
+  return std::nullopt;
+}
+
+std::string nesting_message() {
+  return "nested more than " + std::to_string(kMaxNesting) +
+         " deep (each open [ or {, and each segment of a dotted key, counts one); a scenario needs at most 5";
+}
+
 // ---- typed reads -------------------------------------------------------------
 
 void check_keys(const Reader& r, const toml::table& table, const std::string& schema_name,
@@ -333,7 +531,7 @@ std::string read_label(const Reader& r, const toml::node& n, const std::string& 
   if (trim(s).empty() || s.size() > kMax || !printable || trim(s) != s) {
     r.fail(key, "expected 1 to " + std::to_string(kMax) +
                     " printable characters on one line, without leading or trailing spaces, got \"" +
-                    one_line(s) + "\"");
+                    shown(one_line(s)) + "\"");
   }
   return s;
 }
@@ -349,6 +547,15 @@ const toml::array& read_array(const Reader& r, const toml::node& n, const std::s
   r.fail(key, "expected " + what + ", got " + type_name(n));
 }
 
+// The exact value of a literal the loader has already read (so it parses).
+Rational exact_value(const std::string& literal) { return Rational(parse_number(literal)); }
+
+// a < b for the values the literals denote (neither carries a tolerance).
+bool exactly_less(const Real& a, const Real& b) {
+  if (certainly_less(a.value, b.value)) return true;  // no GMP for the usual case
+  return (exact_value(b.literal) - exact_value(a.literal)).sign() > 0;
+}
+
 // Whether a value may carry a tolerance ("7/13 ± 0.001"): mechanism
 // lengths, radii and offsets may; a criterion, an accuracy, a region, a
 // direction (held to unit length) or a result to compare with may not.
@@ -356,12 +563,7 @@ enum class Tolerance { Refused, Allowed };
 
 // A literal as an error message shows it: at most 40 characters, the
 // middle elided.
-std::string short_text(const std::string& literal) {
-  constexpr std::size_t kMax = 40;
-  if (literal.size() <= kMax) return literal;
-  return literal.substr(0, 18) + "..." + literal.substr(literal.size() - 18) + " (" +
-         std::to_string(literal.size()) + " characters)";
-}
+std::string short_text(const std::string& literal) { return shown(literal, 40); }
 
 // The enclosure of one number of a parsed literal, refused beyond the doubles.
 Interval enclose_number(const Reader& r, const NumberLiteral& number, const std::string& key) {
@@ -390,7 +592,7 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
                       short_text(literal) + "\"");
     }
     r.fail(key, std::string("expected VALUE \u00b1 TOLERANCE (a decimal or rational literal each, the tolerance >= 0): ") +
-                    e.what() + ", in \"" + literal + "\"");
+                    e.what() + ", in \"" + short_text(literal) + "\"");
   }
   Real out;
   if (!parsed.tolerance) {
@@ -401,7 +603,7 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
   }
   if (tolerance == Tolerance::Refused) {
     r.fail(key, "expected a number without a tolerance (only mechanism lengths, radii and leg offsets may carry "
-                "one), got \"" + literal + "\"");
+                "one), got \"" + short_text(literal) + "\"");
   }
   (void)enclose_number(r, parsed.value, key);  // the value itself must be finite
   // The exact ends, written as literals, are enclosed like any literal.
@@ -430,9 +632,22 @@ Real read_real(const Reader& r, const toml::node& n, const std::string& key,
                   type_name(n));
 }
 
-std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
-                             Tolerance tolerance = Tolerance::Refused) {
+// The most points a sweep axis may have, as an explicit list of values or
+// offsets or as a range's steps (docs/scenarios.md, "Limits").
+constexpr std::size_t kMaxSweepPoints = 10000;
+// The most coordinates a point has (task.center, reference.center, a row
+// of sweep.paper_centers): refused beyond this before any is read; the
+// exact dimension is checked once the model is built.
+constexpr std::size_t kMaxCoordinates = 3;
+
+// An array of reals, refused when it holds more than `most` elements
+// before any element is converted (`why` says where the cap comes from).
+std::vector<Real> read_reals_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
+                                     const std::string& why, Tolerance tolerance = Tolerance::Refused) {
   const toml::array& a = read_array(r, n, key, "an array of numbers");
+  if (a.size() > most) {
+    r.fail(key, "expected at most " + std::to_string(most) + " " + why + ", got " + std::to_string(a.size()));
+  }
   std::vector<Real> out;
   for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_real(r, a[i], indexed(key, i), tolerance));
   return out;
@@ -446,7 +661,7 @@ std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::st
   if (a.size() != count) {
     r.fail(key, "expected " + what + ", got " + count_of(a.size(), "element"));
   }
-  return read_reals(r, n, key, tolerance);
+  return read_reals_at_most(r, n, key, count, what, tolerance);
 }
 
 void require_positive(const Reader& r, const Real& x, const std::string& key) {
@@ -475,7 +690,7 @@ std::string choose(const Reader& r, const toml::node& n, const std::string& key,
   const std::string value = read_string(r, n, key);
   if (std::find(names.begin(), names.end(), value) != names.end()) return value;
   const std::string hint = closest(value, names);
-  r.fail(key, "unknown value \"" + value + "\"; expected " + quoted_list(names) +
+  r.fail(key, "unknown value \"" + shown(value) + "\"; expected " + quoted_list(names) +
                   (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
 }
 
@@ -527,12 +742,15 @@ std::vector<Segment> split_key(const Reader& r, const std::string& key) {
         r.fail(key, "malformed key: expected an element index such as leg[0]");
       }
       if (res.ec != std::errc()) {
-        r.fail(key, "malformed key: element index " + std::string(first, last) + " is too large");
+        r.fail(key, "malformed key: element index " + shown(std::string_view(first, last)) + " is too large");
       }
       seg.indices.push_back(index);
       i = close + 1;
     }
     out.push_back(std::move(seg));
+    if (out.size() > kMaxNesting) {
+      r.fail(key, "malformed key: more than " + std::to_string(kMaxNesting) + " segments; no scenario key has more than 4");
+    }
     if (i == key.size()) break;
     if (key[i] != '.') r.fail(key, "malformed key: expected '.' after ']'");
     ++i;
@@ -553,16 +771,16 @@ void place(const Reader& r, toml::table& root, const std::string& key, toml::nod
     }
     toml::node* node = table->get(seg.name);
     if (node == nullptr) {
-      if (!seg.indices.empty()) r.fail(key, "no array '" + seg.name + "' to index");
+      if (!seg.indices.empty()) r.fail(key, "no array '" + shown(seg.name) + "' to index");
       table->insert(seg.name, toml::table{});
       node = table->get(seg.name);
     }
     for (std::size_t k = 0; k < seg.indices.size(); ++k) {
       toml::array* array = node->as_array();
       const std::size_t index = seg.indices[k];
-      if (array == nullptr) r.fail(key, "'" + seg.name + "' is not an array");
+      if (array == nullptr) r.fail(key, "'" + shown(seg.name) + "' is not an array");
       if (index >= array->size()) {
-        r.fail(key, "'" + seg.name + "' has " + count_of(array->size(), "element") + ", no element " +
+        r.fail(key, "'" + shown(seg.name) + "' has " + count_of(array->size(), "element") + ", no element " +
                         std::to_string(index));
       }
       if (last && k + 1 == seg.indices.size()) {
@@ -572,7 +790,7 @@ void place(const Reader& r, toml::table& root, const std::string& key, toml::nod
       node = array->get(index);
     }
     table = node->as_table();
-    if (table == nullptr) r.fail(key, "'" + seg.name + "' is " + type_name(*node) + ", not a table");
+    if (table == nullptr) r.fail(key, "'" + shown(seg.name) + "' is " + type_name(*node) + ", not a table");
   }
 }
 
@@ -581,19 +799,20 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
   r.add_origin(ov.key, origin);
   const std::string source = "\x1f override " + std::to_string(index);
   std::string text = "v = " + ov.value;
+  if (excess_nesting(text)) r.fail(ov.key, "the value is " + nesting_message());
   toml::table parsed;
   try {
     parsed = toml::parse(std::string_view(text), std::string_view(source));
   } catch (const toml::parse_error& e) {
     if (!bare_word(ov.value) && !tolerance_word(ov.value)) {
-      r.fail(ov.key, "cannot read '" + ov.value + "' as a TOML value (" +
+      r.fail(ov.key, "cannot read '" + shown(ov.value) + "' as a TOML value (" +
                          one_line(e.description()) + "); quote strings: KEY='\"text\"'");
     }
     text = "v = \"" + ov.value + "\"";
     parsed = toml::parse(std::string_view(text), std::string_view(source));
   }
   if (parsed.size() != 1 || !parsed.contains("v")) {
-    r.fail(ov.key, "expected a single TOML value, got '" + ov.value + "'");
+    r.fail(ov.key, "expected a single TOML value, got '" + shown(ov.value) + "'");
   }
   r.add_buffer(source, text);
   place(r, root, ov.key, *parsed.get("v"));
@@ -760,11 +979,15 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
   const std::vector<Real> bounds = read_reals(r, *psi, "criteria.psi", 2, what);
   CriteriaParams c{bounds[0], bounds[1]};
   if (!certainly_positive(c.psi_min.value)) {
-    r.fail("criteria.psi", "expected psi_min > 0, got " + c.psi_min.literal);
+    r.fail("criteria.psi", "expected psi_min > 0, got " + short_text(c.psi_min.literal));
   }
-  if (!certainly_less(c.psi_min.value, c.psi_max.value)) {
-    r.fail("criteria.psi", "expected psi_min < psi_max, got [" + c.psi_min.literal + ", " +
-                               c.psi_max.literal + "]");
+  // Compared as the exact values the literals denote, not as doubles:
+  // ["0.5", "0.50000000000000000000000001"] is ordered although both
+  // enclosures hold 0.5. Such a criterion is accepted; the certifier works
+  // with the enclosures and so proves nothing inside where they overlap.
+  if (!exactly_less(c.psi_min, c.psi_max)) {
+    r.fail("criteria.psi", "expected psi_min < psi_max, got [" + short_text(c.psi_min.literal) + ", " +
+                               short_text(c.psi_max.literal) + "]");
   }
   return c;
 }
@@ -784,8 +1007,8 @@ LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const s
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string row_key = one_row ? key : indexed(key, i);
     const std::vector<Real> row = read_reals(r, one_row ? n : a[i], row_key, 2, "a row [min, max]");
-    if (!certainly_less(row[0].value, row[1].value)) {
-      r.fail(row_key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+    if (!exactly_less(row[0], row[1])) {
+      r.fail(row_key, "expected min < max, got [" + short_text(row[0].literal) + ", " + short_text(row[1].literal) + "]");
     }
     rows[i] = {row[0], row[1]};
   }
@@ -877,11 +1100,17 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
       r.fail("task.region", "expected an array of " + what +
                                 ", got an empty array (leave task.region out for the workspace bounds)");
     }
+    // Before any row is read: the exact count (the machine's dimension) is
+    // checked once the model is built.
+    if (rows.size() > kMaxCoordinates) {
+      r.fail("task.region", "expected an array of " + what + ", at most " + std::to_string(kMaxCoordinates) +
+                                ", got " + std::to_string(rows.size()) + " rows");
+    }
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const std::string key = indexed("task.region", i);
       const std::vector<Real> row = read_reals(r, rows[i], key, 2, "a row [min, max]");
-      if (!certainly_less(row[0].value, row[1].value)) {
-        r.fail(key, "expected min < max, got [" + row[0].literal + ", " + row[1].literal + "]");
+      if (!exactly_less(row[0], row[1])) {
+        r.fail(key, "expected min < max, got [" + short_text(row[0].literal) + ", " + short_text(row[1].literal) + "]");
       }
       task.region.push_back({row[0], row[1]});
     }
@@ -921,7 +1150,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   }
   if (const toml::node* v = t.get("refresh_final")) task.refresh_final = read_bool(r, *v, "task.refresh_final");
   if (const toml::node* v = t.get("forecast")) task.forecast = read_bool(r, *v, "task.forecast");
-  if (const toml::node* v = t.get("center")) task.center = read_reals(r, *v, "task.center");
+  if (const toml::node* v = t.get("center")) task.center = read_reals_at_most(r, *v, "task.center", kMaxCoordinates, "coordinates");
   if (const toml::node* v = t.get("edge")) {
     task.edge = read_real(r, *v, "task.edge");
     require_positive(r, *task.edge, "task.edge");
@@ -952,7 +1181,8 @@ std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const s
       r.fail(key, std::string("expected an array of numbers or a range {from = A, to = B, steps = N}, got ") +
                       type_name(n));
     }
-    return read_reals(r, n, key, tolerance);
+    return read_reals_at_most(r, n, key, kMaxSweepPoints, "values (the most a sweep axis may have, as a range's steps)",
+                      tolerance);
   }
   check_keys(r, *range, "sweep.range", key);
   for (const char* part : {"from", "to", "steps"}) {
@@ -961,13 +1191,13 @@ std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const s
   const Real from = read_real(r, *range->get("from"), join(key, "from"));
   const Real to = read_real(r, *range->get("to"), join(key, "to"));
   const std::int64_t steps = read_integer(r, *range->get("steps"), join(key, "steps"));
-  constexpr std::int64_t kMaxSteps = 10000;
+  constexpr auto kMaxSteps = static_cast<std::int64_t>(kMaxSweepPoints);
   if (steps < 2 || steps > kMaxSteps) {
     r.fail(join(key, "steps"), "expected an integer from 2 to " + std::to_string(kMaxSteps) +
                                    " (the number of points, both ends included), got " + std::to_string(steps));
   }
   if (!certainly_positive(to.value - from.value)) {
-    r.fail(join(key, "to"), "expected to > from, got from = " + from.literal + ", to = " + to.literal);
+    r.fail(join(key, "to"), "expected to > from, got from = " + short_text(from.literal) + ", to = " + short_text(to.literal));
   }
   std::vector<Real> out;
   for (std::int64_t i = 0; i < steps; ++i) {
@@ -1087,11 +1317,11 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
   }
   const std::size_t n = s.point_count();
   if (const toml::node* v = t->get("paper")) {
-    s.paper = read_reals(r, *v, "sweep.paper");
-    if (s.paper.size() != n) {
-      r.fail("sweep.paper", "expected " + count_of(n, "value") + ", one per sweep point, got " +
-                                std::to_string(s.paper.size()));
+    const std::size_t given = read_array(r, *v, "sweep.paper", "an array of numbers").size();
+    if (given != n) {
+      r.fail("sweep.paper", "expected " + count_of(n, "value") + ", one per sweep point, got " + std::to_string(given));
     }
+    s.paper = read_reals(r, *v, "sweep.paper", n, "values, one per sweep point");
   }
   if (const toml::node* v = t->get("paper_centers")) {
     const toml::array& a = read_array(r, *v, "sweep.paper_centers", "an array of centres");
@@ -1100,7 +1330,7 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
                                         std::to_string(a.size()));
     }
     for (std::size_t i = 0; i < a.size(); ++i) {
-      s.paper_centers.push_back(read_reals(r, a[i], indexed("sweep.paper_centers", i)));
+      s.paper_centers.push_back(read_reals_at_most(r, a[i], indexed("sweep.paper_centers", i), kMaxCoordinates, "coordinates"));
     }
   }
   return s;
@@ -1140,10 +1370,9 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
   }
   o.offsets = offsets != nullptr;
   const std::string key = o.offsets ? "optimize.offsets" : "optimize.values";
-  const std::vector<Real> given = read_reals(r, o.offsets ? *offsets : *values, key);
-  if (given.size() != 2) {
-    r.fail(key, "expected [min, max], two numbers, got " + std::to_string(given.size()));
-  }
+  const std::size_t count = read_array(r, o.offsets ? *offsets : *values, key, "an array [min, max]").size();
+  if (count != 2) r.fail(key, "expected [min, max], two numbers, got " + std::to_string(count));
+  const std::vector<Real> given = read_reals(r, o.offsets ? *offsets : *values, key, 2, "numbers [min, max]");
   for (std::size_t i = 0; i < 2; ++i) {
     o.given[i] = given[i];
     Real x = given[i];
@@ -1187,7 +1416,7 @@ std::optional<Reference> read_reference(const Reader& r, const toml::table& root
     ref.edge = read_real(r, *v, "reference.edge");
     require_positive(r, *ref.edge, "reference.edge");
   }
-  if (const toml::node* v = t->get("center")) ref.center = read_reals(r, *v, "reference.center");
+  if (const toml::node* v = t->get("center")) ref.center = read_reals_at_most(r, *v, "reference.center", kMaxCoordinates, "coordinates");
   return ref;
 }
 
@@ -1327,6 +1556,48 @@ void check_dimensions(const Reader& r, const Scenario& s) {
   }
 }
 
+// The finest task.accuracy accepted: 2^-40 times the largest magnitude of
+// a coordinate in the search region (task.region, or the workspace
+// bounds). Doubles there are 2^-52 of it apart, so a bound on an edge or
+// a box width cannot come within 4096 of their spacings of the exact
+// value: a finer accuracy is never reached, and the run would go on to its
+// limits (5e-324 kept a UraneSX solve at a gap of 1.2e-7 past 90 s).
+// Exact: a power of two times a double.
+constexpr int kAccuracyBits = 40;
+
+// x > 0 rounded up to two significant digits ("9.1e-13" for 2^-40), so
+// that the value printed is accepted.
+std::string decimal_at_least(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.1e", x);  // "9.1e-13": rounded to nearest
+  double back = 0.0;
+  std::from_chars(buf, buf + std::strlen(buf), back);
+  if (back >= x) return buf;
+  // One unit up in the second digit: "9.1" -> "9.2", "9.9" -> "1.0e+1".
+  int first = buf[0] - '0', second = buf[2] - '0';
+  int exponent = std::atoi(buf + 4);
+  if (++second == 10) second = 0, ++first;
+  if (first == 10) first = 1, ++exponent;
+  std::snprintf(buf, sizeof buf, "%d.%de%+03d", first, second, exponent);
+  return buf;
+}
+
+void check_accuracy(const Reader& r, const Scenario& s) {
+  const Box region = task_region(s);
+  double magnitude = 0.0;
+  for (int k = 0; k < s.dimension; ++k) {
+    const Interval& row = region[static_cast<std::size_t>(k)];
+    magnitude = std::max({magnitude, std::fabs(row.inf()), std::fabs(row.sup())});
+  }
+  if (!(magnitude > 0.0) || !std::isfinite(magnitude)) return;
+  const double floor = std::ldexp(magnitude, -kAccuracyBits);
+  if (s.task.accuracy->value.sup() >= floor) return;
+  r.fail("task.accuracy", "expected at least " + decimal_at_least(floor) + " (2^-" + std::to_string(kAccuracyBits) +
+                              " times " + shortest_decimal(magnitude) +
+                              ", the largest coordinate of the region: doubles cannot resolve finer), got " +
+                              short_text(s.task.accuracy->literal));
+}
+
 // ---- the problem a reference belongs to --------------------------------------
 
 // A value as text that compares equal exactly when the values are equal:
@@ -1409,8 +1680,8 @@ std::vector<std::string> problem_differences(const Reader& r, const toml::table&
   std::vector<std::string> out;
   for (const auto& [k, v] : all) {
     if (v.first == v.second) continue;
-    out.push_back(k + " differs: " + (v.first.empty() ? "unset" : v.first) + " vs " +
-                  (v.second.empty() ? "unset" : v.second));
+    out.push_back(k + " differs: " + (v.first.empty() ? "unset" : shown(v.first)) + " vs " +
+                  (v.second.empty() ? "unset" : shown(v.second)));
   }
   return out;
 }
@@ -1437,8 +1708,17 @@ std::string read_file(const std::string& path) {
                 (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device" : "a socket") +
                 ")");
   }
-  // Scenarios are a few kilobytes; this bounds what a wrong path costs.
-  constexpr std::size_t kMaxBytes = std::size_t{64} << 20;
+  // Scenarios are a few kilobytes, a sweep of 10,000 explicit values some
+  // 100 KB: the cap bounds what toml++ builds (a 49 MB file of region
+  // rows took 5 GB before its refusal) and what a wrong path costs. The
+  // size is checked before reading, and again while reading (a file that
+  // grows, or a /proc file whose size reads 0).
+  const auto too_large = [&](const std::string& size) {
+    return fail(size + ", more than " + std::to_string(kMaxScenarioBytes) + " (1 MiB), the most a scenario may hold");
+  };
+  if (st.st_size > static_cast<off_t>(kMaxScenarioBytes)) {
+    return too_large(std::to_string(st.st_size) + " bytes");
+  }
   std::string text;
   char buf[65536];
   while (true) {
@@ -1447,7 +1727,7 @@ std::string read_file(const std::string& path) {
     if (n < 0) return fail(std::strerror(errno));
     if (n == 0) break;
     text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > kMaxBytes) return fail("larger than 64 MiB; not a scenario");
+    if (text.size() > kMaxScenarioBytes) return too_large("at least " + std::to_string(text.size()) + " bytes");
   }
   return text;
 }
@@ -1513,6 +1793,10 @@ Prepared prepare(const std::shared_ptr<const std::string>& text, const std::stri
   Prepared p{Reader(file), {}, {}};
   const std::string source = "\x1f file";
   p.reader.add_buffer(source, text);
+  if (const auto excess = excess_nesting(*text)) {
+    throw ScenarioError(file, "line " + std::to_string(excess->line) + ", column " + std::to_string(excess->column),
+                        nesting_message());
+  }
   try {
     p.root = toml::parse(std::string_view(*text), std::string_view(source));
   } catch (const toml::parse_error& e) {
@@ -1578,6 +1862,7 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   }
   build_model(r, s, model_key);
   check_dimensions(r, s);
+  if (s.task.accuracy) check_accuracy(r, s);
   return s;
 }
 

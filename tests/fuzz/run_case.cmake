@@ -8,7 +8,9 @@
 # file); @SCN@ the shipped scenarios; @FUZZ@ tests/fuzz/scenarios; @COPY@ a
 # copy of scenarios/orthoglide.toml (which must be unchanged afterwards);
 # @FIFO@ a named pipe with no writer; @SWEEP10000@ a sweep of 10,000
-# values; @EMPTY@ an empty argument. A status 2 message must be one line.
+# values; @DEEPKEY@, @DEEPHEADER@, @DEEPARRAY@, @BIGFILE@, @REGION50001@,
+# @VALUES100000@, @OFFSETS10001@ the big inputs below; @EMPTY@ an empty
+# argument. A status 2 message must be one line.
 cmake_minimum_required(VERSION 3.20)
 math(EXPR last "${CMAKE_ARGC} - 1")
 set(dexcube "")
@@ -32,13 +34,51 @@ if(ARGS MATCHES "@FIFO@")
 endif()
 if(ARGS MATCHES "@SWEEP10000@")
   set(values "")
-  foreach(i RANGE 1 10000)
+  foreach(i RANGE 1 9999)
     string(APPEND values "${i}e-5, ")
   endforeach()
   file(WRITE "${WORK}/sweep10000.toml"
     "[mechanism]\npreset = \"uranesx\"\nleg_length = 1\nbase_radius = \"7/13\"\nplatform_radius = \"3/26\"\n"
     "[criteria]\npsi = [0.5, 2.0]\n[task]\nkind = \"sweep\"\naccuracy = 0.001\n"
     "[sweep]\nparameter = \"mechanism.base_radius\"\noffsets = [${values}0]\n")
+endif()
+
+# Big inputs (issue 18), generated here rather than committed: a key and a
+# [table] header 50,000 segments deep, an array 50,000 deep, a 1.6 MB file,
+# a region of 50,001 rows, a sweep of 100,000 explicit values and one of
+# 10,001 offsets.
+set(orthoglide_head "[mechanism]\npreset = \"orthoglide\"\nleg_length = 1\n[criteria]\npsi = [0.5, 2.0]\n")
+set(uranesx_head
+  "[mechanism]\npreset = \"uranesx\"\nleg_length = 1\nbase_radius = \"7/13\"\nplatform_radius = \"3/26\"\n"
+  "[criteria]\npsi = [0.5, 2.0]\n[task]\nkind = \"sweep\"\naccuracy = 0.001\n[sweep]\nparameter = \"mechanism.base_radius\"\n")
+if(ARGS MATCHES "@DEEPKEY@")
+  string(REPEAT ".a" 50000 segments)
+  file(WRITE "${WORK}/deep-key.toml" "a${segments} = 1\n")
+endif()
+if(ARGS MATCHES "@DEEPHEADER@")
+  string(REPEAT "a." 50000 segments)
+  file(WRITE "${WORK}/deep-header.toml" "# a header\n[${segments}a]\n")
+endif()
+if(ARGS MATCHES "@DEEPARRAY@")
+  string(REPEAT "[" 50000 open)
+  string(REPEAT "]" 50000 close)
+  file(WRITE "${WORK}/deep-array.toml" "${orthoglide_head}[task]\nkind = \"pave\"\naccuracy = 0.01\nregion = ${open}${close}\n")
+endif()
+if(ARGS MATCHES "@BIGFILE@")
+  string(REPEAT "[0, 1], " 200000 rows)
+  file(WRITE "${WORK}/big.toml" "${orthoglide_head}[task]\nkind = \"pave\"\naccuracy = 0.01\nregion = [${rows}[0, 1]]\n")
+endif()
+if(ARGS MATCHES "@REGION50001@")
+  string(REPEAT "[0, 1], " 50000 rows)
+  file(WRITE "${WORK}/region50001.toml" "${orthoglide_head}[task]\nkind = \"pave\"\naccuracy = 0.01\nregion = [${rows}[0, 1]]\n")
+endif()
+if(ARGS MATCHES "@VALUES100000@")
+  string(REPEAT "0.5, " 99999 values)
+  file(WRITE "${WORK}/values100000.toml" ${uranesx_head} "values = [${values}0.5]\n")
+endif()
+if(ARGS MATCHES "@OFFSETS10001@")
+  string(REPEAT "0, " 10000 values)
+  file(WRITE "${WORK}/offsets10001.toml" ${uranesx_head} "offsets = [${values}0]\n")
 endif()
 
 foreach(var ARGS MESSAGE)
@@ -48,6 +88,14 @@ foreach(var ARGS MESSAGE)
   string(REPLACE "@COPY@" "${copy}" ${var} "${${var}}")
   string(REPLACE "@FIFO@" "${WORK}/fifo.toml" ${var} "${${var}}")
   string(REPLACE "@SWEEP10000@" "${WORK}/sweep10000.toml" ${var} "${${var}}")
+  foreach(big DEEPKEY deep-key DEEPHEADER deep-header DEEPARRAY deep-array BIGFILE big REGION50001 region50001
+          VALUES100000 values100000 OFFSETS10001 offsets10001)
+    if(big MATCHES "^[A-Z]")
+      set(token "${big}")
+    else()
+      string(REPLACE "@${token}@" "${WORK}/${big}.toml" ${var} "${${var}}")
+    endif()
+  endforeach()
 endforeach()
 separate_arguments(words UNIX_COMMAND "${ARGS}")
 # @EMPTY@: an empty argument (a CMake list cannot hold one).

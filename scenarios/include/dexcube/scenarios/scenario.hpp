@@ -25,9 +25,20 @@
 
 namespace dexcube::scenarios {
 
+// User text (a key, a value, a file name) as a message may show it on a
+// terminal: every control character escaped (newline as \n, ESC as \x1b,
+// DEL and the C1 controls too), a byte that is not UTF-8 as \xNN, and
+// when it has more than `max` characters (code points) only its first and
+// last ones, "abc...xyz (1048576 characters)". shown(text, npos) only
+// escapes. Idempotent on its own output when nothing is cut.
+std::string shown(std::string_view text, std::size_t max = 80);
+
 // A scenario that cannot be used. `file` is the scenario path, `key` the
 // dotted key at fault (or `--set KEY` when an override put it there), and
-// what() is the single line "FILE: KEY: message".
+// what() is the single line "FILE: KEY: message". All three are stored
+// through shown(): the file cut beyond 4096 characters (PATH_MAX), the key
+// beyond 160, the message beyond 2048 (each echo site cuts its value to
+// fewer already), so no input can spread over lines or spoof one.
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, std::string key, std::string message);
