@@ -715,3 +715,104 @@ TEST_CASE("angle limits become enclosures of tan(theta/2) and cos(passive)", "[s
     CHECK(angle_function_in("50", true, false, *s.limits->passive_cos));
   }
 }
+
+// ---- hostile input (issue 18) -----------------------------------------------------
+
+TEST_CASE("shown() escapes what a terminal would act on and cuts long text", "[scenario][messages]") {
+  CHECK(shown("plain 7/13 \u00b1 0.001") == "plain 7/13 \u00b1 0.001");  // printable UTF-8 kept
+  CHECK(shown("a\x1b[2J\r\nb\tc\x7f") == "a\\x1b[2J\\r\\nb\\tc\\x7f");
+  CHECK(shown("\xc2\x9b" "31m") == "\\u009b31m");            // C1 CSI
+  CHECK(shown("x\u202ey") == "x\\u202ey");                  // bidi override
+  CHECK(shown("\xff\xc3") == "\\xff\\xc3");                // not UTF-8
+  CHECK(shown("\xe0\x80\x80") == "\\xe0\\x80\\x80");       // overlong
+  CHECK(shown(shown("a\x1b")) == shown("a\x1b"));          // idempotent
+  const std::string long_text(1 << 20, 'x');
+  const std::string cut = shown(long_text);
+  CHECK(cut == std::string(38, 'x') + "..." + std::string(38, 'x') + " (1048576 characters)");
+  CHECK(shown(long_text, std::string_view::npos).size() == long_text.size());
+  // Cut at code points, never inside one.
+  std::string accents;
+  for (int i = 0; i < 100; ++i) accents += "\u00e9";
+  std::string eighteen;
+  for (int i = 0; i < 18; ++i) eighteen += "\u00e9";
+  CHECK(shown(accents, 40) == eighteen + "..." + eighteen + " (100 characters)");
+}
+
+TEST_CASE("a ScenarioError is one bounded, printable line", "[scenario][messages]") {
+  const ScenarioError e("f\nx.toml", std::string(10000, 'k') + "\x1b", std::string(1 << 20, 'm') + "\r");
+  const std::string line = e.what();
+  CHECK(line.find_first_of("\n\r\x1b") == std::string::npos);
+  CHECK(line.size() < 4096 + 160 + 2048 + 200);
+  CHECK(e.file() == "f\\nx.toml");
+  // The unknown value of a file is echoed escaped and cut.
+  const std::string text = with(kOrthoglide, "mechanism", "preset = \"" + std::string(5000, 'p') + "\\u001b\"");
+  const std::string message = error_of(text).what();
+  CHECK(message.find("(5001 characters)") != std::string::npos);
+  CHECK(message.find("\\x1b") != std::string::npos);
+  CHECK(message.size() < 400);
+}
+
+TEST_CASE("nesting beyond 32 is refused before toml++ parses it", "[scenario][limits]") {
+  std::string deep = "a";
+  for (int i = 0; i < 50000; ++i) deep += ".a";
+  CHECK(std::string(error_of(deep + " = 1\n").what()) ==
+        "test.toml: line 1, column 66: nested more than 32 deep (each open [ or {, and each segment of a dotted "
+        "key, counts one); a scenario needs at most 5");
+  CHECK(error_of("# c\n[" + deep + "]\n").key() == "line 2, column 65");
+  CHECK(error_of(std::string(40, '[') + "\n").key() == "line 1, column 33");
+  // 32 levels are fine for the scanner (toml++ then reads them; the keys are unknown).
+  std::string ok = "a";
+  for (int i = 0; i < 31; ++i) ok += ".a";
+  CHECK(error_of(ok + " = 1\n").message().find("unknown key") != std::string::npos);
+  // Dots and brackets in strings and comments do not count.
+  const std::string strings = with(kOrthoglide, "task", "description = \"" + std::string(100, '.') + "\"") +
+                              "# " + std::string(100, '[') + "\nx = '''" + std::string(100, '{') + "'''\n";
+  CHECK(error_of(strings).message().find("unknown key") != std::string::npos);
+  // A --set value and a --set key.
+  CHECK(error_of(kOrthoglide, {set("task.region=" + std::string(40, '[') + std::string(40, ']'))}).message() ==
+        "the value is nested more than 32 deep (each open [ or {, and each segment of a dotted key, counts one); "
+        "a scenario needs at most 5");
+  CHECK(error_of(kOrthoglide, {set(deep + "=1")}).message().find("more than 32 segments") != std::string::npos);
+}
+
+TEST_CASE("lists are capped before their elements are read", "[scenario][limits]") {
+  std::string values;
+  for (int i = 0; i < 10001; ++i) values += "0.5, ";
+  const std::string sweep = with(kUranesx, "task", "kind = \"sweep\"") +
+                            "[sweep]\nparameter = \"mechanism.base_radius\"\nvalues = [" + values + "]\n";
+  CHECK(error_of(sweep).message() ==
+        "expected at most 10000 values (the most a sweep axis may have, as a range's steps), got 10001");
+  std::string rows;
+  for (int i = 0; i < 100000; ++i) rows += "[0, 1], ";
+  CHECK(error_of(with(kOrthoglide, "task", "region = [" + rows + "]")).message() ==
+        "expected an array of rows [min, max], one per coordinate, at most 3, got 100000 rows");
+  CHECK(error_of(kOrthoglide, {set("task.center=[0,0,0,0]")}).message() == "expected at most 3 coordinates, got 4");
+}
+
+TEST_CASE("an accuracy the doubles near the region cannot reach is refused", "[scenario][limits]") {
+  const ScenarioError e = error_of(kOrthoglide, {set("task.accuracy=5e-324")});
+  CHECK(e.key() == "--set task.accuracy");
+  CHECK(e.message() ==
+        "expected at least 9.1e-13 (2^-40 times 1, the largest coordinate of the region: doubles cannot resolve "
+        "finer), got 5e-324");
+  // The value printed is accepted, and the floor follows the region.
+  CHECK_NOTHROW(parse_scenario(kOrthoglide, "test.toml", {set("task.accuracy=9.1e-13")}));
+  CHECK(error_of(kOrthoglide, {set("task.region=[[-1000,1],[0,1],[0,1]]"), set("task.accuracy=9e-10")}).message() ==
+        "expected at least 9.1e-10 (2^-40 times 1000, the largest coordinate of the region: doubles cannot "
+        "resolve finer), got 9e-10");
+  CHECK_NOTHROW(parse_scenario(kOrthoglide, "test.toml",
+                               {set("task.region=[[-1000,1],[0,1],[0,1]]"), set("task.accuracy=9.1e-10")}));
+}
+
+TEST_CASE("psi, region and limit rows compare the literals exactly", "[scenario][literal]") {
+  const Scenario s = parse_scenario(kOrthoglide, "test.toml", {set("criteria.psi=[\"0.5\", \"0.50000000000000000000000001\"]")});
+  // Both enclosures hold 0.5: nothing is certified inside, soundly.
+  CHECK(s.criteria.psi_min.value.sup() >= s.criteria.psi_max.value.inf());
+  CHECK(error_of(kOrthoglide, {set("criteria.psi=[\"0.50000000000000000000000001\", \"0.5\"]")}).message() ==
+        "expected psi_min < psi_max, got [0.50000000000000000000000001, 0.5]");
+  CHECK(error_of(kOrthoglide, {set("criteria.psi=[\"1/2\", \"0.5\"]")}).message() ==
+        "expected psi_min < psi_max, got [1/2, 0.5]");
+  CHECK_NOTHROW(parse_scenario(kOrthoglide, "test.toml",
+                               {set("task.region=[[\"0.1\", \"0.10000000000000000000001\"], [0, 1], [0, 1]]")}));
+  CHECK(error_of(kOrthoglide, {set("limits.rho=[\"-0.5\", \"-1/2\"]")}).message() == "expected min < max, got [-0.5, -1/2]");
+}
