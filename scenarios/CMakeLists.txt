@@ -7,6 +7,7 @@ find_package(fmt REQUIRED)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
+  src/parameters.cpp
   src/literal.cpp
   src/spelling.cpp
   src/output.cpp

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures/figure_files.hpp"
 #include "spelling.hpp"
@@ -435,6 +436,17 @@ int check(const CommonOptions& common) {
   }
   const Scenario s = load_scenario(common.scenario, overrides(common));
   nlohmann::json out = result_header(s, "check");
+  // The parameter table: what a sweep, a map, optimize or a tolerance may vary.
+  nlohmann::json table = nlohmann::json::array();
+  std::string names;
+  for (const Parameter& p : parameters(s)) {
+    const char* quantity = p.quantity == Quantity::Length ? "length" : p.quantity == Quantity::Psi ? "psi" : "angle";
+    const char* sign = p.sign == Sign::Positive ? "> 0" : p.sign == Sign::NonNegative ? ">= 0" : "any";
+    table.push_back({{"name", p.name}, {"key", p.key}, {"symbol", p.symbol}, {"quantity", quantity},
+                     {"values", sign}, {"machine", p.machine}, {"tolerance", p.tolerance}, {"literal", p.value.literal}});
+    names += (names.empty() ? "" : ", ") + p.name;
+  }
+  out["parameters"] = table;
   if (file) file->commit(out);
   std::FILE* report = common.json == "-" ? stderr : stdout;
   std::fprintf(report, "%s: %s, task %s: ok\n", shown(s.file, std::string_view::npos).c_str(), machine_text(s).c_str(),
@@ -442,6 +454,7 @@ int check(const CommonOptions& common) {
   nlohmann::json parsed = scenario_json(s);
   parsed.erase("file");
   echo(report, parsed, "");
+  std::fprintf(report, "  parameters = [%s]\n", names.c_str());
   return 0;
 }
 

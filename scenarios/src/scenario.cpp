@@ -1,5 +1,7 @@
 #include "dexcube/scenarios/scenario.hpp"
 
+#include "dexcube/scenarios/parameters.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -697,10 +699,15 @@ std::string choose(const Reader& r, const toml::node& n, const std::string& key,
 // ---- overrides -------------------------------------------------------------
 
 // A word that is not TOML but clearly meant as a string: uranesx, 7/13.
+// A word that starts with a letter may hold brackets: a parameter's key
+// path, mechanism.leg[0].length (no TOML value starts with a letter but
+// true, false, inf and nan, which parse).
 bool bare_word(std::string_view v) {
   if (v.empty()) return false;
-  return std::all_of(v.begin(), v.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_+-./", c) != nullptr;
+  const bool path = std::isalpha(static_cast<unsigned char>(v.front())) != 0;
+  return std::all_of(v.begin(), v.end(), [path](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_+-./", c) != nullptr ||
+           (path && (c == '[' || c == ']'));
   });
 }
 
@@ -797,6 +804,9 @@ void place(const Reader& r, toml::table& root, const std::string& key, toml::nod
 void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_t index) {
   const std::string origin = ov.origin.empty() ? "--set " + ov.key : ov.origin;
   r.add_origin(ov.key, origin);
+  // An error about the array an alias writes into (criteria.psi for
+  // criteria.psi_max) names the override too.
+  if (const std::string key = parameter_key(ov.key); key != ov.key) r.add_origin(key.substr(0, key.find('[')), origin);
   const std::string source = "\x1f override " + std::to_string(index);
   std::string text = "v = " + ov.value;
   if (excess_nesting(text)) r.fail(ov.key, "the value is " + nesting_message());
@@ -815,18 +825,15 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
     r.fail(ov.key, "expected a single TOML value, got '" + shown(ov.value) + "'");
   }
   r.add_buffer(source, text);
-  place(r, root, ov.key, *parsed.get("v"));
+  // A parameter's name from the table where the file has no such key:
+  // criteria.psi_max is criteria.psi[1].
+  place(r, root, parameter_key(ov.key), *parsed.get("v"));
 }
 
 // ---- sections ----------------------------------------------------------------
 
 const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta", "linear_delta"};
 const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize"};
-// Parameters a sweep may vary, and the presets that have them.
-const std::vector<std::string> kSweepable = {"mechanism.leg_length", "mechanism.base_radius",
-                                             "mechanism.platform_radius", "mechanism.arm_length",
-                                             "mechanism.forearm_length", "mechanism.rail_radius",
-                                             "mechanism.effector_offset", "mechanism.rod_length"};
 
 LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
                    const std::optional<Real>& default_length) {
@@ -1158,16 +1165,24 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   return task;
 }
 
-std::optional<Real> base_value(const MechanismParams& m, const std::string& parameter) {
-  if (parameter == "mechanism.leg_length") return m.leg_length;
-  if (parameter == "mechanism.base_radius") return m.base_radius;
-  if (parameter == "mechanism.platform_radius") return m.platform_radius;
-  if (parameter == "mechanism.arm_length") return m.arm_length;
-  if (parameter == "mechanism.forearm_length") return m.forearm_length;
-  if (parameter == "mechanism.rail_radius") return m.rail_radius;
-  if (parameter == "mechanism.effector_offset") return m.effector_offset;
-  if (parameter == "mechanism.rod_length") return m.rod_length;
-  return std::nullopt;
+// The parameter a sweep axis, a map axis or optimize names, from the
+// parameter table of the scenario read so far (parameters.hpp).
+Parameter choose_parameter(const Reader& r, const toml::node* n, const std::string& key, const Scenario& s) {
+  const std::vector<std::string> names = parameter_names(s);
+  if (n == nullptr) r.fail(key, "missing; expected a parameter: " + quoted_list(names));
+  const std::string name = read_string(r, *n, key);
+  if (auto p = find_parameter(s, name)) return *p;
+  const std::string why = why_not_a_parameter(s, name);
+  if (!why.empty()) r.fail(key, why);
+  const std::string hint = closest(name, names);
+  r.fail(key, "unknown parameter \"" + shown(name) + "\"; expected " + quoted_list(names) +
+                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+}
+
+// A value the parameter may take.
+void require_sign(const Reader& r, const Parameter& p, const Real& x, const std::string& key) {
+  if (p.sign == Sign::Positive) require_positive(r, x, key);
+  if (p.sign == Sign::NonNegative) require_nonnegative(r, x, key);
 }
 
 // The given points of a sweep axis: an array (`values = [0.9, 1.1]`) or an
@@ -1210,16 +1225,12 @@ std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const s
 
 // One swept parameter, from the [sweep] table itself or one [[sweep.axes]]
 // entry (`prefix` names it in errors: "sweep" or "sweep.axes[1]").
-SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::string& prefix,
-                          const MechanismParams& m) {
+SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::string& prefix, const Scenario& scenario) {
   SweepAxis s;
-  const toml::node* p = t.get("parameter");
-  if (p == nullptr) r.fail(join(prefix, "parameter"), "missing; expected " + quoted_list(kSweepable));
-  s.parameter = choose(r, *p, join(prefix, "parameter"), kSweepable);
-  const std::optional<Real> base = base_value(m, s.parameter);
-  if (!base) {
-    r.fail(join(prefix, "parameter"), "preset \"" + m.preset + "\" has no " + s.parameter);
-  }
+  const Parameter parameter = choose_parameter(r, t.get("parameter"), join(prefix, "parameter"), scenario);
+  s.parameter = parameter.name;
+  s.key = parameter.key;
+  const std::optional<Real> base = parameter.value;
   const toml::node* values = t.get("values");
   const toml::node* offsets = t.get("offsets");
   if ((values == nullptr) == (offsets == nullptr)) {
@@ -1232,7 +1243,7 @@ SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::stri
   // Values are the parameter itself, so they may carry a tolerance; offsets
   // are exact.
   s.given = read_sweep_given(r, s.offsets ? *offsets : *values, key,
-                             s.offsets ? Tolerance::Refused : Tolerance::Allowed);
+                             s.offsets || !parameter.tolerance ? Tolerance::Refused : Tolerance::Allowed);
   if (s.given.empty()) r.fail(key, "expected at least one value");
   for (std::size_t i = 0; i < s.given.size(); ++i) {
     Real x = s.given[i];
@@ -1249,18 +1260,14 @@ SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::stri
       x = enclose_literal(r, sum, indexed(key, i), Tolerance::Allowed);
       x.value = intersect(x.value, base->value + s.given[i].value);
     }
-    if (s.parameter == "mechanism.platform_radius" || s.parameter == "mechanism.effector_offset") {
-      require_nonnegative(r, x, indexed(key, i));
-    } else {
-      require_positive(r, x, indexed(key, i));
-    }
+    require_sign(r, parameter, x, indexed(key, i));
     s.values.push_back(std::move(x));
   }
   return s;
 }
 
 // A design map: the axes of [[sweep.axes]], two or more distinct parameters.
-std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, const MechanismParams& m) {
+std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, const Scenario& scenario) {
   const toml::array& a = read_array(r, n, "sweep.axes", "an array of tables ([[sweep.axes]])");
   if (a.size() < 2) {
     r.fail("sweep.axes", "expected two or more axes, got " + std::to_string(a.size()) +
@@ -1275,7 +1282,7 @@ std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, con
     const std::string prefix = indexed("sweep.axes", i);
     const toml::table& t = as_table(r, a[i], prefix);
     check_keys(r, t, "sweep.axes", prefix);
-    axes.push_back(read_sweep_axis(r, t, prefix, m));
+    axes.push_back(read_sweep_axis(r, t, prefix, scenario));
     for (std::size_t k = 0; k < i; ++k) {
       if (axes[k].parameter == axes[i].parameter) {
         r.fail(join(prefix, "parameter"), axes[i].parameter + " is already swept by " + indexed("sweep.axes", k));
@@ -1289,8 +1296,8 @@ std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, con
   return axes;
 }
 
-std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
-                                      const MechanismParams& m, TaskKind kind) {
+std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, const Scenario& scenario,
+                                      TaskKind kind) {
   const toml::table* t = optional_table(r, root, "", "sweep");
   if (t == nullptr) {
     if (kind == TaskKind::Sweep) {
@@ -1307,10 +1314,11 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
                                           std::string(single) + " or sweep.axes");
       }
     }
-    s.axes = read_sweep_axes(r, *axes, m);
+    s.axes = read_sweep_axes(r, *axes, scenario);
   } else {
-    SweepAxis axis = read_sweep_axis(r, *t, "sweep", m);
+    SweepAxis axis = read_sweep_axis(r, *t, "sweep", scenario);
     s.parameter = std::move(axis.parameter);
+    s.key = std::move(axis.key);
     s.offsets = axis.offsets;
     s.given = std::move(axis.given);
     s.values = std::move(axis.values);
@@ -1337,8 +1345,9 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root,
 }
 
 // [optimize]: like [sweep], with the two ends of an interval.
-std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& root, const MechanismParams& m,
+std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& root, const Scenario& scenario,
                                             TaskKind kind) {
+  const MechanismParams& m = scenario.mechanism;
   const toml::table* t = optional_table(r, root, "", "optimize");
   if (t == nullptr) {
     if (kind == TaskKind::Optimize) r.fail("optimize", "missing; task kind \"optimize\" needs an [optimize] table");
@@ -1346,17 +1355,28 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
   }
   check_keys(r, *t, "optimize", "optimize");
   OptimizeParams o;
-  const toml::node* p = t->get("parameter");
-  if (p == nullptr) r.fail("optimize.parameter", "missing; expected " + quoted_list(kSweepable));
-  o.parameter = choose(r, *p, "optimize.parameter", kSweepable);
-  const std::optional<Real> base = base_value(m, o.parameter);
-  if (!base) r.fail("optimize.parameter", "preset \"" + m.preset + "\" has no " + o.parameter);
-  // A custom machine's legs copy leg_length when read, and the Delta's
-  // default region depends on its mode: neither is rebuilt per piece yet.
-  // Checked only when optimizing: like [sweep], the table may sit in a
-  // scenario run as another kind.
-  if (kind == TaskKind::Optimize && (m.preset == "custom" || m.preset == "delta")) {
-    r.fail("optimize.parameter", "preset \"" + m.preset + "\" cannot be optimized yet (orthoglide, uranesx or linear_delta)");
+  const Parameter parameter = choose_parameter(r, t->get("parameter"), "optimize.parameter", scenario);
+  o.parameter = parameter.name;
+  const std::optional<Real> base = parameter.value;
+  // optimize varies the machine: each piece of the interval is a family of
+  // machines, whose model is built over it.
+  if (kind == TaskKind::Optimize && !parameter.machine) {
+    r.fail("optimize.parameter", parameter.name + " is not a parameter of the machine; optimize varies the machine "
+                                 "(a criterion or a limit is swept: task.kind = \"sweep\")");
+  }
+  // A custom machine's legs copy leg_length when read, so a piece's model
+  // would not see it (a leg's own length is a parameter: vary that); the
+  // Delta's default region depends on its working mode, which a piece's
+  // workspace bounds do not know, so it needs task.region. Checked only
+  // when optimizing: like [sweep], the table may sit in a scenario run as
+  // another kind.
+  if (kind == TaskKind::Optimize && m.preset == "custom" && o.parameter == "mechanism.leg_length") {
+    r.fail("optimize.parameter", "a custom machine's legs copy mechanism.leg_length when read; optimize one leg's "
+                                 "length (mechanism.leg[0].length, ...) instead");
+  }
+  if (kind == TaskKind::Optimize && m.preset == "delta" && scenario.task.region.empty()) {
+    r.fail("task.region", "missing; optimizing a Delta needs a region below the base plane (its default region "
+                          "depends on the working mode, which each machine of the interval has its own)");
   }
   if (kind == TaskKind::Optimize && base->has_tolerance()) {
     r.fail(o.parameter, "an optimized parameter takes no tolerance (got " + short_text(base->literal) + ")");
@@ -1384,11 +1404,7 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
       }
       x.value = intersect(x.value, base->value + given[i].value);
     }
-    if (o.parameter == "mechanism.platform_radius" || o.parameter == "mechanism.effector_offset") {
-      require_nonnegative(r, x, indexed(key, i));
-    } else {
-      require_positive(r, x, indexed(key, i));
-    }
+    require_sign(r, parameter, x, indexed(key, i));
     o.range[i] = std::move(x);
   }
   if (!(o.range[0].value.sup() < o.range[1].value.inf())) {
@@ -1845,8 +1861,8 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   s.criteria = read_criteria(r, root);
   s.limits = read_limits(r, root, s.mechanism);
   s.task = read_task(r, root);
-  s.sweep = read_sweep(r, root, s.mechanism, s.task.kind);
-  s.optimize = read_optimize(r, root, s.mechanism, s.task.kind);
+  s.sweep = read_sweep(r, root, s, s.task.kind);
+  s.optimize = read_optimize(r, root, s, s.task.kind);
   s.reference = read_reference(r, root);
   if (point != nullptr && (point->paper || !point->paper_center.empty())) {
     Reference ref;
@@ -1869,7 +1885,7 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
 SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
   SweepPoint p;
   if (!sweep.is_map()) {
-    p.settings.push_back({sweep.parameter, sweep.values[i], indexed(sweep.offsets ? "sweep.offsets" : "sweep.values", i)});
+    p.settings.push_back({sweep.key, sweep.values[i], indexed(sweep.offsets ? "sweep.offsets" : "sweep.values", i)});
   } else {
     // Grid order: the last axis fastest.
     std::vector<std::size_t> at(sweep.axes.size());
@@ -1880,7 +1896,7 @@ SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
     }
     for (std::size_t k = 0; k < sweep.axes.size(); ++k) {
       const SweepAxis& axis = sweep.axes[k];
-      p.settings.push_back({axis.parameter, axis.values[at[k]],
+      p.settings.push_back({axis.key, axis.values[at[k]],
                             indexed(indexed("sweep.axes", k) + (axis.offsets ? ".offsets" : ".values"), at[k])});
     }
   }
@@ -1987,18 +2003,14 @@ Scenario corner_scenario(const Scenario& scenario, unsigned long corner) {
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
                                             const Interval& value) {
   Scenario out = scenario;
-  MechanismParams& m = out.mechanism;
-  std::optional<Real>* slot = parameter == "mechanism.leg_length"          ? &m.leg_length
-                              : parameter == "mechanism.base_radius"     ? &m.base_radius
-                              : parameter == "mechanism.platform_radius" ? &m.platform_radius
-                              : parameter == "mechanism.rail_radius"     ? &m.rail_radius
-                              : parameter == "mechanism.effector_offset" ? &m.effector_offset
-                              : parameter == "mechanism.rod_length"      ? &m.rod_length
-                                                                         : nullptr;
-  if (slot == nullptr || !*slot || m.preset == "custom" || m.preset == "delta") {
-    throw ScenarioError(scenario.file, parameter, "not a parameter of preset \"" + m.preset + "\" that can be varied");
+  const std::optional<Parameter> p = find_parameter(scenario, parameter);
+  Real* slot = parameter_slot(out, parameter);
+  if (!p || !p->machine || slot == nullptr) {
+    const std::string why = why_not_a_parameter(scenario, parameter);
+    throw ScenarioError(scenario.file, parameter,
+                        why.empty() ? "not a parameter of the machine that can be varied" : why);
   }
-  (*slot)->value = value;
+  slot->value = value;
   build_model(Reader(scenario.file), out, parameter);
   return out.model;
 }

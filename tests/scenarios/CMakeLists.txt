@@ -540,6 +540,57 @@ set(SMALL_MAP ${SCN}/uranesx-map.toml "--set" "sweep.axes[0].offsets={from = 0, 
 dexcube_sweep_equality_test(map_equals_set_uranesx ${SMALL_MAP})
 dexcube_sweep_equality_test(map_equals_set_delta ${SCN}/delta.toml --set task.kind=sweep
   "--set" "sweep={axes = [{parameter = 'mechanism.arm_length', values = [0.33, 0.37]}, {parameter = 'mechanism.forearm_length', values = [0.75, 0.85]}]}")
+# ---- the parameter table (issue 19): any parameter by its --set key path -----
+# A criterion's bound (criteria.psi_min is criteria.psi[0] for --set), one
+# leg of a custom machine, and a map over two legs' offsets: each point the
+# solve with the same --set.
+set(SKEWED ${PROJECT_SOURCE_DIR}/tests/check/data/custom-skewed.toml --set task.accuracy=0.01)
+dexcube_sweep_equality_test(sweep_equals_set_psi_min ${SCN}/uranesx.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'criteria.psi_min', values = [0.5, 0.55]}")
+dexcube_sweep_equality_test(sweep_equals_set_custom_leg ${SKEWED}
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg[0].length', values = [0.9, 1.0]}")
+dexcube_sweep_equality_test(map_equals_set_custom_offsets ${SKEWED} --set task.kind=sweep
+  "--set" "sweep={axes = [{parameter = 'mechanism.leg[0].offset[1]', values = [0, 0.05]}, {parameter = 'mechanism.leg[1].offset[0]', offsets = [0, 0.05]}]}")
+dexcube_cli_test(check_lists_parameters JSON
+  ARGS check ${SKEWED}
+  STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..length, mechanism.leg.0..offset.0.,"
+  CHECKS parameters.1.symbol==L1 parameters.2.values==any parameters.13.name==criteria.psi_min
+         parameters.13.key==criteria.psi[0] parameters.13.machine==OFF parameters.14.quantity==psi)
+dexcube_cli_test(sweep_psi_max_rows JSON
+  ARGS solve ${SCN}/uranesx.toml --set task.kind=sweep --set sweep.parameter=criteria.psi_max "--set" "sweep.values=[1.5, 2]"
+  CHECKS parameter==criteria.psi_max rows.0.termination==empty rows.1.edge>0.519 rows.1.edge<0.52)
+dexcube_cli_test(set_psi_max_alias JSON
+  ARGS solve ${SCN}/uranesx.toml --set criteria.psi_max=3
+  CHECKS scenario.criteria.psi.1==3 edge>0.519 edge<0.52)
+dexcube_cli_test(error_set_psi_max_alias STATUS 2
+  ARGS check ${SCN}/uranesx.toml --set criteria.psi_max=0.4
+  STDERR "--set criteria.psi_max: expected psi_min < psi_max, got .0.5, 0.4.")
+dexcube_cli_test(error_sweep_unknown_parameter STATUS 2
+  ARGS check ${SCN}/uranesx.toml --set task.kind=sweep --set sweep.parameter=mechanism.lge_length "--set" "sweep.values=[1]"
+  STDERR "unknown parameter .mechanism.lge_length.; expected .mechanism.leg_length., .mechanism.base_radius., .mechanism.platform_radius., .criteria.psi_min. or .criteria.psi_max. [(]did you mean .mechanism.leg_length.[?][)]")
+dexcube_cli_test(error_sweep_direction STATUS 2
+  ARGS check ${SKEWED} --set task.kind=sweep "--set" "sweep.parameter=mechanism.leg[0].direction[0]" "--set" "sweep.values=[1]"
+  STDERR "a leg's direction is a unit vector, not a number")
+dexcube_cli_test(error_sweep_psi_tolerance STATUS 2
+  ARGS check ${SCN}/uranesx.toml --set task.kind=sweep --set sweep.parameter=criteria.psi_max "--set" "sweep.values=['2 ± 0.1']"
+  STDERR "sweep.values")
+# optimize varies the machine: a Delta's forearm (with a region below the
+# base), not a criterion, not a custom machine's shared leg_length. The
+# bracket's upper end is a theorem (f = 0.8 has a cube of 0.3538).
+dexcube_cli_test(optimize_delta_forearm JSON TIMEOUT 300
+  ARGS solve ${SCN}/delta.toml --set task.kind=optimize --set optimize.parameter=mechanism.forearm_length
+       "--set" "optimize.values=[0.79, 0.81]" "--set" "task.region=[[-0.5,0.5],[-0.5,0.5],[-1.1,-0.3]]"
+       --set task.accuracy=0.02
+  CHECKS termination==converged edge_upper>0.3538 edge>0.33)
+dexcube_cli_test(error_optimize_delta_no_region STATUS 2
+  ARGS check ${SCN}/delta.toml --set task.kind=optimize --set optimize.parameter=mechanism.arm_length "--set" "optimize.values=[0.34, 0.36]"
+  STDERR "task.region: missing; optimizing a Delta needs a region below the base plane")
+dexcube_cli_test(error_optimize_criterion STATUS 2
+  ARGS check ${SCN}/uranesx-optimize.toml --set optimize.parameter=criteria.psi_max
+  STDERR "optimize.parameter: criteria.psi_max is not a parameter of the machine")
+dexcube_cli_test(error_optimize_custom_shared_length STATUS 2
+  ARGS check ${SKEWED} --set task.kind=optimize "--set" "optimize={parameter = 'mechanism.leg_length', values = [0.9, 1.1]}"
+  STDERR "a custom machine's legs copy mechanism.leg_length when read")
 # The table, JSON and exact range points: R = 7/13 + {0, 0.1, 0.2}, grid
 # order with the last axis fastest, the grid's optimum proven.
 dexcube_cli_test(map_uranesx JSON

@@ -17,6 +17,7 @@
 #include "../figures/figures.hpp"
 #include "../literal.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "solve_parts.hpp"
 #include "sweep_points_run.hpp"
 
@@ -61,16 +62,12 @@ AxisView axis_view(const Scenario& s, const SweepParams& sweep, std::size_t k) {
   }
   if (r_minus) {
     v.label = "R \u2212 r (r = " + m.platform_radius->nominal + ")";
-  } else if (axis.parameter == "mechanism.leg_length") {
-    v.label = "L";
-  } else if (axis.parameter == "mechanism.base_radius") {
-    v.label = "R";
-  } else if (axis.parameter == "mechanism.platform_radius") {
-    v.label = "r";
   } else {
-    v.label = axis.parameter;
+    const std::optional<Parameter> p = find_parameter(s, axis.parameter);
+    v.label = p ? p->symbol : axis.parameter;
   }
-  const std::string unit = length_unit(s);
+  const std::optional<Parameter> p = find_parameter(s, axis.parameter);
+  const std::string unit = p && p->quantity == Quantity::Length ? length_unit(s) : "";
   if (!unit.empty()) v.label += " [" + unit.substr(1) + "]";
   return v;
 }
@@ -125,9 +122,10 @@ nlohmann::json run_map(const TaskContext& ctx) {
     over += fmt::format("{}{} ({} {})", over.empty() ? "" : " \u00d7 ", a.parameter, a.values.size(),
                         a.offsets ? "offsets" : "values");
   }
-  fmt::print(ctx.report, "dexcube sweep: {} over {} = {} points, psi in [{}, {}], accuracy {}\n", machine_text(s),
-             over, points.size(), s.criteria.psi_min.literal, s.criteria.psi_max.literal,
-             s.task.accuracy ? s.task.accuracy->literal : "?");
+  std::vector<std::string> varied;
+  for (const SweepAxis& a : sweep.axes) varied.push_back(a.parameter);
+  fmt::print(ctx.report, "dexcube sweep: {} over {} = {} points, {}, accuracy {}\n", machine_text(s), over,
+             points.size(), psi_range_text(s, varied), s.task.accuracy ? s.task.accuracy->literal : "?");
   std::vector<std::size_t> widths;
   std::string header = " ";
   for (const SweepAxis& a : sweep.axes) {

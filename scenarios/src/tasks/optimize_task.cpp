@@ -10,6 +10,7 @@
 
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
@@ -48,16 +49,7 @@ struct Axis {
   }
 };
 
-const Real& base_of(const Scenario& s, const std::string& parameter) {
-  const MechanismParams& m = s.mechanism;
-  const std::optional<Real>& x = parameter == "mechanism.leg_length"          ? m.leg_length
-                                 : parameter == "mechanism.base_radius"     ? m.base_radius
-                                 : parameter == "mechanism.platform_radius" ? m.platform_radius
-                                 : parameter == "mechanism.rail_radius"     ? m.rail_radius
-                                 : parameter == "mechanism.effector_offset" ? m.effector_offset
-                                                                            : m.rod_length;
-  return *x;
-}
+Real base_of(const Scenario& s, const std::string& parameter) { return find_parameter(s, parameter)->value; }
 
 }  // namespace
 

@@ -16,6 +16,7 @@
 #include "dexcube/robust_cube.hpp"
 #include "dexcube/sampling.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "certificate.hpp"
 #include "corner_machines.hpp"
 #include "exact_step.hpp"
@@ -588,14 +589,11 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
 // The swept parameter in the paper's symbols: "λ (R′ = 7/13 + λ)" for
 // offsets, "R" for values; with the units when they are not normalized.
 std::string sweep_axis_label(const Scenario& s, const SweepParams& sweep) {
-  const MechanismParams& m = s.mechanism;
-  const bool leg = sweep.parameter == "mechanism.leg_length";
-  const bool base = sweep.parameter == "mechanism.base_radius";
-  const std::string symbol = leg ? "L" : base ? "R" : "r";
-  const std::optional<Real>& value = leg ? m.leg_length : base ? m.base_radius : m.platform_radius;
+  const std::optional<Parameter> p = find_parameter(s, sweep.parameter);
+  const std::string symbol = p ? p->symbol : sweep.parameter;
   std::string label = symbol;
-  if (sweep.offsets && value) label = "\u03bb (" + symbol + "\u2032 = " + value->nominal + " + \u03bb)";
-  const std::string unit = length_unit(s);
+  if (sweep.offsets && p) label = "\u03bb (" + symbol + "\u2032 = " + p->value.nominal + " + \u03bb)";
+  const std::string unit = p && p->quantity == Quantity::Length ? length_unit(s) : "";
   return unit.empty() ? label : label + " [" + unit.substr(1) + "]";
 }
 
@@ -653,9 +651,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     }
   }
   const SweepParams& sweep = *s.sweep;
-  fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), psi in [{}, {}], accuracy {}\n",
-             machine_text(s), sweep.parameter, points.size(), s.criteria.psi_min.literal,
-             s.criteria.psi_max.literal, s.task.accuracy ? s.task.accuracy->literal : "?");
+  fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), {}, accuracy {}\n", machine_text(s),
+             sweep.parameter, points.size(), psi_range_text(s, {sweep.parameter}),
+             s.task.accuracy ? s.task.accuracy->literal : "?");
   const char* given_name = sweep.offsets ? "offset" : "value";  // the JSON key of the given column
   // The columns: the offset and the parameter it gives, or the parameter
   // as written and the decimal nearest it (the literal may be "7/13").

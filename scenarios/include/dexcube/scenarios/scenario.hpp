@@ -121,7 +121,8 @@ struct TaskParams {
 
 // One swept parameter and its points.
 struct SweepAxis {
-  std::string parameter;    // "mechanism.base_radius", ...
+  std::string parameter;    // "mechanism.base_radius", "criteria.psi_max", ... (parameters.hpp)
+  std::string key;          // where each point's --set writes it: "criteria.psi[1]" for criteria.psi_max
   bool offsets = false;     // `given` are offsets added to the scenario's value
   std::vector<Real> given;  // the values or offsets as written (or made by from/to/steps)
   std::vector<Real> values; // the parameter at each point (exact sums for offsets)
@@ -129,7 +130,8 @@ struct SweepAxis {
 
 struct SweepParams {
   // A one-parameter sweep (sweep.parameter): its only axis.
-  std::string parameter;    // "mechanism.base_radius", ...
+  std::string parameter;    // "mechanism.base_radius", "criteria.psi_max", ... (parameters.hpp)
+  std::string key;          // where each point's --set writes it
   bool offsets = false;     // `given` are offsets added to the scenario's value
   std::vector<Real> given;  // the values or offsets as written
   std::vector<Real> values; // the parameter at each point (exact sums for offsets)

@@ -1,0 +1,62 @@
+// The parameter table: every numeric input of a scenario that a sweep, a
+// design map, a tolerance or optimize may vary, named by the key path that
+// --set writes (docs/scenarios.md, "Parameters"). Written once here; the
+// loader's sweep and optimize tables, the tolerances' corner machines,
+// optimize's machine family and the figures' axis labels read it.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dexcube/scenarios/scenario.hpp"
+
+namespace dexcube::scenarios {
+
+// What a parameter measures, for its unit: a length in the scenario's
+// units, a psi bound (psi's unit), or an angle in limits.angle_units.
+enum class Quantity { Length, Psi, Angle };
+
+// The values a parameter may take.
+enum class Sign { Positive, NonNegative, Any };
+
+struct Parameter {
+  std::string name;    // "mechanism.leg_length", "mechanism.leg[0].offset[1]", "criteria.psi_max"
+  std::string key;     // where --set writes it: the name, or "criteria.psi[1]" for criteria.psi_max
+  std::string symbol;  // in figures and summaries: "L", "R", "r", "L1", "psi_max"
+  Quantity quantity = Quantity::Length;
+  Sign sign = Sign::Positive;
+  bool machine = true;     // of the machine: its model is rebuilt from it (optimize varies only these)
+  bool tolerance = true;   // may carry a tolerance ("1 ± 0.001")
+  Real value;              // in the scenario
+};
+
+// Every parameter of the scenario, machine first (per preset: the keys it
+// has; per leg of a custom machine its length and offsets), then the
+// criteria (psi_min, psi_max) and the limits (passive).
+std::vector<Parameter> parameters(const Scenario& scenario);
+
+// The parameter named `name`, or nullopt.
+std::optional<Parameter> find_parameter(const Scenario& scenario, const std::string& name);
+
+// Why `name` cannot be varied, when it names an input that is not in the
+// table (a direction, a row of limits, a key of another preset), or "".
+std::string why_not_a_parameter(const Scenario& scenario, const std::string& name);
+
+// The value of `name` in `scenario`, to change in place; nullptr when the
+// scenario has no such parameter.
+Real* parameter_slot(Scenario& scenario, const std::string& name);
+
+// Where --set writes the parameter `name`: the TOML key path
+// ("criteria.psi[1]" for criteria.psi_max), or `name` itself. --set
+// takes either.
+std::string parameter_key(const std::string& name);
+
+// The names, for messages: "mechanism.leg_length", "criteria.psi_min", ...
+std::vector<std::string> parameter_names(const Scenario& scenario);
+
+// "psi in [0.5, 2.0]" for summaries, a bound that `varied` names (a sweep's
+// parameters) shown as "swept": "psi in [0.5, swept]".
+std::string psi_range_text(const Scenario& scenario, const std::vector<std::string>& varied);
+
+}  // namespace dexcube::scenarios

@@ -1,0 +1,157 @@
+#include "dexcube/scenarios/parameters.hpp"
+
+#include <array>
+
+namespace dexcube::scenarios {
+namespace {
+
+// The machine's scalar keys: each preset has the ones the loader requires
+// of it (docs/scenarios.md, "Machines"), so the table lists those present.
+struct MachineKey {
+  const char* key;
+  const char* symbol;
+  Sign sign;
+  std::optional<Real> MechanismParams::*slot;
+};
+constexpr std::array<MachineKey, 8> kMachineKeys{{
+    {"leg_length", "L", Sign::Positive, &MechanismParams::leg_length},
+    {"base_radius", "R", Sign::Positive, &MechanismParams::base_radius},
+    {"platform_radius", "r", Sign::NonNegative, &MechanismParams::platform_radius},
+    {"arm_length", "a", Sign::Positive, &MechanismParams::arm_length},
+    {"forearm_length", "f", Sign::Positive, &MechanismParams::forearm_length},
+    {"rail_radius", "R", Sign::Positive, &MechanismParams::rail_radius},
+    {"effector_offset", "r", Sign::NonNegative, &MechanismParams::effector_offset},
+    {"rod_length", "L", Sign::Positive, &MechanismParams::rod_length},
+}};
+
+std::string indexed(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+
+// Calls f(parameter, slot) for every parameter of s, in the table's order;
+// S is Scenario or const Scenario. The one place the names are written.
+template <class S, class F>
+void each_parameter(S& s, F&& f) {
+  auto& m = s.mechanism;
+  for (const MachineKey& k : kMachineKeys) {
+    auto& slot = m.*k.slot;
+    if (!slot) continue;
+    Parameter p;
+    p.name = p.key = std::string("mechanism.") + k.key;
+    p.symbol = k.symbol;
+    p.sign = k.sign;
+    p.value = *slot;
+    f(p, *slot);
+  }
+  for (std::size_t i = 0; i < m.legs.size(); ++i) {
+    const std::string leg = indexed("mechanism.leg", i);
+    Parameter length;
+    length.name = length.key = leg + ".length";
+    length.symbol = "L" + std::to_string(i + 1);
+    length.value = m.legs[i].length;
+    f(length, m.legs[i].length);
+    for (std::size_t k = 0; k < 3; ++k) {
+      Parameter offset;
+      offset.name = offset.key = indexed(leg + ".offset", k);
+      offset.symbol = "o" + std::to_string(i + 1) + "xyz"[k];
+      offset.sign = Sign::Any;
+      offset.value = m.legs[i].offset[k];
+      f(offset, m.legs[i].offset[k]);
+    }
+  }
+  const auto criterion = [&](const char* name, const char* key, const char* symbol, auto& slot) {
+    Parameter p;
+    p.name = name;
+    p.key = key;
+    p.symbol = symbol;
+    p.quantity = Quantity::Psi;
+    p.machine = false;
+    p.tolerance = false;
+    p.value = slot;
+    f(p, slot);
+  };
+  criterion("criteria.psi_min", parameter_key("criteria.psi_min").c_str(), "psi_min", s.criteria.psi_min);
+  criterion("criteria.psi_max", parameter_key("criteria.psi_max").c_str(), "psi_max", s.criteria.psi_max);
+  if (s.limits && s.limits->passive) {
+    Parameter p;
+    p.name = p.key = "limits.passive";
+    p.symbol = "passive";
+    p.quantity = Quantity::Angle;
+    p.machine = false;
+    p.tolerance = false;
+    p.value = *s.limits->passive;
+    f(p, *s.limits->passive);
+  }
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+std::string parameter_key(const std::string& name) {
+  // criteria.psi is one array [psi_min, psi_max] in the file
+  if (name == "criteria.psi_min") return "criteria.psi[0]";
+  if (name == "criteria.psi_max") return "criteria.psi[1]";
+  return name;
+}
+
+std::vector<Parameter> parameters(const Scenario& scenario) {
+  std::vector<Parameter> out;
+  each_parameter(scenario, [&](const Parameter& p, const Real&) { out.push_back(p); });
+  return out;
+}
+
+std::optional<Parameter> find_parameter(const Scenario& scenario, const std::string& name) {
+  std::optional<Parameter> out;
+  each_parameter(scenario, [&](const Parameter& p, const Real&) {
+    if (!out && p.name == name) out = p;
+  });
+  return out;
+}
+
+Real* parameter_slot(Scenario& scenario, const std::string& name) {
+  Real* out = nullptr;
+  each_parameter(scenario, [&](const Parameter& p, Real& slot) {
+    if (out == nullptr && p.name == name) out = &slot;
+  });
+  return out;
+}
+
+std::vector<std::string> parameter_names(const Scenario& scenario) {
+  std::vector<std::string> out;
+  for (const Parameter& p : parameters(scenario)) out.push_back(p.name);
+  return out;
+}
+
+std::string psi_range_text(const Scenario& scenario, const std::vector<std::string>& varied) {
+  const auto shown = [&](const char* name, const Real& x) {
+    for (const std::string& v : varied) {
+      if (v == name) return std::string("swept");
+    }
+    return x.literal;
+  };
+  return "psi in [" + shown("criteria.psi_min", scenario.criteria.psi_min) + ", " +
+         shown("criteria.psi_max", scenario.criteria.psi_max) + "]";
+}
+
+std::string why_not_a_parameter(const Scenario& scenario, const std::string& name) {
+  if (find_parameter(scenario, name)) return "";
+  const std::string& preset = scenario.mechanism.preset;
+  if (starts_with(name, "mechanism.leg[") && preset != "custom") {
+    return "preset \"" + preset + "\" has no mechanism.leg tables (only preset \"custom\" does)";
+  }
+  if (starts_with(name, "mechanism.leg[") && name.find(".direction") != std::string::npos) {
+    return "a leg's direction is a unit vector, not a number: it cannot be varied one component at a time";
+  }
+  if (name == "criteria.psi" || starts_with(name, "criteria.psi[")) {
+    return "vary criteria.psi_min or criteria.psi_max, one bound at a time";
+  }
+  if (starts_with(name, "limits.rho") || starts_with(name, "limits.theta")) {
+    return "the rows of limits.rho and limits.theta are not parameters yet";
+  }
+  if (name == "limits.passive") return "the scenario has no [limits] passive";
+  for (const MachineKey& k : kMachineKeys) {
+    if (name == std::string("mechanism.") + k.key) return "preset \"" + preset + "\" has no " + name;
+  }
+  return "";
+}
+
+}  // namespace dexcube::scenarios
