@@ -52,13 +52,16 @@ class HelpFormatter : public CLI::Formatter {
   std::string make_help(const CLI::App* app, std::string, CLI::AppFormatMode) const override {
     std::string out;
     if (app->get_parent() == nullptr) {
-      out += "usage: dexcube COMMAND SCENARIO [OPTIONS]\n       dexcube help COMMAND\n       "
-             "dexcube --version\n\n" + app->get_description() + "\n\nCommands:\n";
+      out += "usage: dexcube [--quiet] [--json FILE|-] [--set KEY=VALUE]... COMMAND SCENARIO [OPTIONS]\n"
+             "       dexcube help COMMAND\n       dexcube --version\n\n" + app->get_description() +
+             "\n\nCommands:\n";
       for (const CLI::App* cmd : app->get_subcommands({})) {
         out += row(cmd->get_name(), cmd->get_description());
       }
       out += row("help COMMAND", "Print a command's options and exit statuses");
       out += "\nOptions:\n" + row("-h, --help", "Print this help") + row("--version", "Print the version");
+      out += "\nThe options every command shares (--quiet, --json, --set, and --threads and --time-limit\n"
+             "where the command takes them) may come before the command, as after it.\n";
     } else {
       std::string positionals;
       for (const CLI::Option* opt : app->get_options()) {
@@ -522,7 +525,66 @@ std::string not_for(const std::string& command, const std::string& option) {
                    (near.empty() ? "" : "; did you mean '" + near + "'?") + see_help(cmd.get_name()));
 }
 
-int main_impl(int argc, char** argv) {
+// The options every command shares, and whether each takes a value. Given
+// before the command (`dexcube --quiet solve f.toml`, as git and cargo take
+// theirs) they are moved after it, so each command checks them exactly as
+// its own; --threads and --time-limit then get the command's own answer
+// (verify and eval say why they take no --threads).
+std::optional<bool> global_option_takes_value(const std::string& name) {
+  if (name == "--quiet") return false;
+  if (name == "--json" || name == "--set" || name == "--threads" || name == "--time-limit") return true;
+  return std::nullopt;
+}
+
+// argv with the options before the command moved after the command word;
+// argv itself when the first argument is no option (or --help, --version).
+std::vector<char*> command_first(int argc, char** argv) {
+  std::vector<char*> out(argv, argv + argc);
+  std::vector<char*> moved;
+  int i = 1;
+  for (; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.empty() || arg[0] != '-') break;
+    if (arg == "-h" || arg == "--help" || arg == "--version") {
+      if (i == 1) return out;  // CLI11 answers them
+      throw UsageError(arg + ": give it first (dexcube " + arg + ") or after a command (dexcube help COMMAND)");
+    }
+    const std::string name = arg.substr(0, arg.find('='));
+    const std::optional<bool> takes_value = global_option_takes_value(name);
+    if (!takes_value) {
+      throw UsageError("option '" + arg.substr(0, 40) + "' before the command: only --quiet, --json, --set, " +
+                       "--threads and --time-limit may come before it; put the others after the command "
+                       "(dexcube COMMAND SCENARIO " + name + " ...)" + see_help(""));
+    }
+    moved.push_back(argv[i]);
+    if (*takes_value && arg.find('=') == std::string::npos) {
+      const bool is_command = i + 1 < argc && std::find(command_names().begin(), command_names().end(),
+                                                        std::string(argv[i + 1])) != command_names().end();
+      if (i + 1 >= argc || is_command) {
+        throw UsageError(name + ": needs a value before the command (" + name + " VALUE COMMAND ...)" + see_help(""));
+      }
+      moved.push_back(argv[++i]);
+    }
+  }
+  if (moved.empty()) return out;
+  if (i >= argc) {
+    throw UsageError("no command after " + std::string(moved.front()) + "; expected verify, eval, pave, solve or "
+                     "check" + see_help(""));
+  }
+  if (std::string(argv[i]) == "help") {
+    throw UsageError("help takes no options; dexcube help COMMAND lists a command's options");
+  }
+  out.assign(argv, argv + 1);
+  out.push_back(argv[i]);
+  out.insert(out.end(), moved.begin(), moved.end());
+  out.insert(out.end(), argv + i + 1, argv + argc);
+  return out;
+}
+
+int main_impl(int argc_in, char** argv_in) {
+  std::vector<char*> reordered = command_first(argc_in, argv_in);
+  const int argc = static_cast<int>(reordered.size());
+  char** argv = reordered.data();
   CLI::App app{"Certified dextrous workspace and largest cube of three-axis parallel kinematic "
                "machines (interval analysis).",
                "dexcube"};

@@ -2044,10 +2044,13 @@ Box task_region(const Scenario& scenario) {
 Box task_cube(const Scenario& scenario) {
   const std::string file = scenario.file;
   if (scenario.task.center.empty()) {
-    throw ScenarioError(file, "task.center", "missing; verifying a cube needs its centre");
+    throw ScenarioError(file, "task.center",
+                        "missing; verify needs the cube's centre: give --center X,Y,Z (X,Y for a planar machine), "
+                        "or task.center in the scenario");
   }
   if (!scenario.task.edge) {
-    throw ScenarioError(file, "task.edge", "missing; verifying a cube needs its edge length");
+    throw ScenarioError(file, "task.edge",
+                        "missing; verify needs the cube's edge length: give --edge E, or task.edge in the scenario");
   }
   // cube_box() takes a double centre; a decimal centre such as 0.086 is not
   // one, so the box is built from the enclosures to contain the real cube.
