@@ -1,8 +1,54 @@
 #include "figure_files.hpp"
 
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace dexcube::scenarios::figures {
+
+namespace {
+
+// ".svg" for --svg: the extension a file of that format carries.
+const char* extension_of(FigureFormat f) {
+  switch (f) {
+    case FigureFormat::Svg: return ".svg";
+    case FigureFormat::Vtk: return ".vtk";  // the legacy VTK format (mesh.cpp)
+    case FigureFormat::Obj: return ".obj";
+  }
+  return ".svg";
+}
+
+// The last extension of the file name, lower-cased ("" for none, or for a
+// name such as ".svg" or "a." that is all stem or all dot).
+std::string extension(const std::string& path) {
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  const auto dot = name.find_last_of('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == name.size()) return "";
+  std::string ext = name.substr(dot);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// A figure is written in one format whatever its name says: a name whose
+// extension promises another (--svg out.png) is refused, before any file
+// is made. A name without an extension, and a device or a pipe
+// (/dev/stdout), are taken as they are.
+void check_extension(const std::string& path, FigureFormat f) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return;
+  const std::string ext = extension(path);
+  if (ext.empty() || ext == extension_of(f)) return;
+  throw std::runtime_error(std::string(flag_name(f)) + " " + path + ": writes " +
+                           (f == FigureFormat::Svg   ? "SVG"
+                            : f == FigureFormat::Vtk ? "a legacy VTK file"
+                                                     : "Wavefront OBJ") +
+                           ", so the file name must end in " + extension_of(f) + ", not " + ext +
+                           " (dexcube converts to no other format)");
+}
+
+}  // namespace
 
 const char* flag_name(FigureFormat f) {
   switch (f) {
@@ -19,7 +65,10 @@ FigureFiles::FigureFiles(const FigurePaths& paths) {
     if (p[i]->empty()) continue;
     const char* flag = flag_name(static_cast<FigureFormat>(i));
     if (*p[i] == "-") throw std::runtime_error(std::string(flag) + ": a figure needs a file name, not -");
-    files_[i].emplace(*p[i], flag);
+    check_extension(*p[i], static_cast<FigureFormat>(i));
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!p[i]->empty()) files_[i].emplace(*p[i], flag_name(static_cast<FigureFormat>(i)));
   }
 }
 
