@@ -62,6 +62,50 @@ std::string margin_text(double x) {
   return x != 0.0 && six == fixed(0.0, 6) ? fmt::format("{:.3g}", x) : six;
 }
 
+// The joint limits' margins at one point, each in its own unit (the
+// solver's single margin mixes ρ, t = tan(θ/2) and passive cosines, whose
+// sign alone means something): >= 0 when every such joint is within.
+struct LimitMargins {
+  std::optional<double> actuators;  // min over i of ρᵢ − min, max − ρᵢ (lengths), or of θ (angle unit)
+  int actuator_leg = 0;             // the leg of that minimum, from 1
+  std::optional<double> passive;    // the limit − the largest passive angle (angle unit)
+  double passive_angle = 0.0;       // that largest angle (angle unit)
+  int passive_leg = 0;
+};
+
+LimitMargins limit_margins(const Scenario& s, const Point& at) {
+  LimitMargins out;
+  const LimitsParams& limits = *s.limits;
+  const double per_radian = limits.angle_units == "deg" ? 180.0 / M_PI : 1.0;
+  const std::optional<LimitsParams::Rows>& rows = limits.rho ? limits.rho : limits.theta;
+  if (rows) {
+    const Vec3<double> q = s.model->joints(at);
+    for (std::size_t i = 0; i < 3; ++i) {
+      // theta = 2 atan t (models/delta.hpp), in the limits' angle unit
+      const double v = limits.rho ? q[i] : per_radian * 2.0 * std::atan(q[i]);
+      const double m = std::min(v - nearest_double((*rows)[i][0]), nearest_double((*rows)[i][1]) - v);
+      if (!out.actuators || m < *out.actuators) {
+        out.actuators = m;
+        out.actuator_leg = static_cast<int>(i) + 1;
+      }
+    }
+  }
+  if (limits.passive) {
+    const Vec3<double> c = s.model->passive_cosines(at);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const double angle = per_radian * std::acos(std::clamp(c[i], -1.0, 1.0));
+      if (!out.passive || angle > out.passive_angle) {
+        out.passive_angle = angle;
+        out.passive_leg = static_cast<int>(i) + 1;
+        out.passive = nearest_double(*limits.passive) - angle;
+      }
+    }
+  }
+  return out;
+}
+
+const char* within(double margin) { return margin >= 0.0 ? ">= 0: within its limits" : "< 0: beyond its limits"; }
+
 }  // namespace
 
 nlohmann::json run_eval(const TaskContext& ctx) {
@@ -75,6 +119,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
       m.in_cylinders && s.machine.determinants ? s.machine.determinants(p.at) : std::nullopt;
   const Verdict verdict = verify(*s.model, p.box, criteria);
   const std::string psi_min = s.criteria.psi_min.literal, psi_max = s.criteria.psi_max.literal;
+  const LimitMargins lm = s.limits && m.in_cylinders ? limit_margins(s, p.at) : LimitMargins{};
 
   std::string at;
   for (const Real& x : p.literals) at += (at.empty() ? "" : ", ") + x.literal;
@@ -99,15 +144,26 @@ nlohmann::json run_eval(const TaskContext& ctx) {
                !s.limits ? (psi_ok ? "both >= 0: dextrous" : "one < 0: not dextrous")
                          : (psi_ok ? "both >= 0: ψ within range" : "one < 0: not dextrous"));
     if (s.limits) {
-      fmt::print(out, "    joint limits: margin {:.6g} ({})\n", m.joints,
-                 m.joints >= 0.0 ? ">= 0: every joint within its limits" : "< 0: a joint beyond its limits");
-    }
-    if (s.limits && s.limits->passive) {
-      const Vec3<double> c = s.model->passive_cosines(p.at);
-      const double unit = s.limits->angle_units == "deg" ? 180.0 / M_PI : 1.0;
-      fmt::print(out, "    passive joint angles: ({:.4f}, {:.4f}, {:.4f}) {}\n", unit * std::acos(std::min(c[0], 1.0)),
-                 unit * std::acos(std::min(c[1], 1.0)), unit * std::acos(std::min(c[2], 1.0)),
-                 s.limits->angle_units);
+      const std::string unit = s.limits->angle_units == "deg" ? "°" : " rad";
+      if (lm.actuators && s.limits->rho) {
+        fmt::print(out, "    actuator limits: margin {}{} (the smallest of ρᵢ − ρmin and ρmax − ρᵢ, at ρ{}; {})\n",
+                   margin_text(*lm.actuators), length_unit(s), lm.actuator_leg, within(*lm.actuators));
+      } else if (lm.actuators) {
+        fmt::print(out, "    actuator limits: margin {}{} (the smallest of θᵢ − θmin and θmax − θᵢ, at θ{}; {})\n",
+                   margin_text(*lm.actuators), unit, lm.actuator_leg, within(*lm.actuators));
+      }
+      if (s.limits->passive) {
+        const Vec3<double> c = s.model->passive_cosines(p.at);
+        const double per_radian = s.limits->angle_units == "deg" ? 180.0 / M_PI : 1.0;
+        const auto angle = [&](double x) { return per_radian * std::acos(std::clamp(x, -1.0, 1.0)); };
+        fmt::print(out, "    passive joint angles: ({:.4f}, {:.4f}, {:.4f}) {}\n", angle(c[0]), angle(c[1]),
+                   angle(c[2]), s.limits->angle_units);
+        fmt::print(out, "    passive joint limit: margin {}{} (the limit {}{} − the largest angle, leg {}'s; {})\n",
+                   margin_text(*lm.passive), unit, s.limits->passive->literal, unit, lm.passive_leg,
+                   within(*lm.passive));
+      }
+      fmt::print(out, "    joint limits: {}\n",
+                 m.joints >= 0.0 ? "every joint within its limits" : "a joint beyond its limits: not dextrous");
     }
     if (revolute) {
       const auto degrees = [](double t) { return fixed(360.0 / M_PI * std::atan(t), 4); };
@@ -138,7 +194,13 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     result["condition_number"] = m.psi[2] / m.psi[0];
     result["margin_psi_min"] = m.lower;
     result["margin_psi_max"] = m.upper;
-    if (s.limits) result["margin_joint_limits"] = m.joints;
+    if (s.limits) {
+      // The sign of the solver's own margin (mixed units) decides; the
+      // margins in units say by how much.
+      result["margin_joint_limits"] = m.joints;
+      if (lm.actuators) result["margin_actuator_limits"] = *lm.actuators;
+      if (lm.passive) result["margin_passive_limit"] = *lm.passive;
+    }
     result["rho"] = {number_or_null(rho[0]), number_or_null(rho[1]), number_or_null(rho[2])};
     if (jac) {
       result["det_a"] = jac->det_a;
