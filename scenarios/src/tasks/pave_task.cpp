@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,11 +29,13 @@ nlohmann::json box_list(const std::vector<Box>& boxes, int dim) {
   return out;
 }
 
-std::string region_text(const Box& region, int dim) {
-  std::string out;
+// A region row as JSON: an empty one (the workspace is empty) as IEEE 1788
+// writes the empty interval, ["inf", "-inf"], since JSON has no infinity.
+nlohmann::json region_json(const Box& region, int dim) {
+  nlohmann::json out = nlohmann::json::array();
   for (int k = 0; k < dim; ++k) {
     const Interval& x = region[static_cast<std::size_t>(k)];
-    out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
+    out.push_back(nlohmann::json::array({bound_json(x.inf()), bound_json(x.sup())}));
   }
   return out;
 }
@@ -83,14 +86,30 @@ nlohmann::json run_pave(const TaskContext& ctx) {
                                 p.inner_volume, p.boundary_volume));
     };
   }
-  const PaveResult r = pave(*s.model, solver_criteria(s), options);
+  const std::optional<UnreachableRegion> unreachable = unreachable_region(s);
+  const bool workspace_empty = unreachable && unreachable->workspace_empty;
+  refuse_outputs_of_empty_workspace(ctx, unreachable);
+  // An empty workspace has nothing to pave: no box, no volume, nothing
+  // left undecided (the paver would see one unbounded box).
+  PaveResult r;
+  if (workspace_empty) {
+    r.dimension = dim;
+    r.termination = Termination::Empty;
+  } else {
+    r = pave(*s.model, solver_criteria(s), options);
+  }
   progress.clear();
   if (ctx.certificate != nullptr) *ctx.certificate = pave_certificate(s, options.region, r);
 
   fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], epsilon {}\n", machine_text(s),
              s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
-  fmt::print(ctx.report, "  region {}\n", region_text(options.region, dim));
+  if (workspace_empty) {
+    fmt::print(ctx.report, "  region: none; {}\n", unreachable->why);
+  } else {
+    fmt::print(ctx.report, "  region {}\n", box_text(options.region, dim));
+    if (unreachable) fmt::print(ctx.report, "  note: {}\n", unreachable->why);
+  }
   fmt::print(ctx.report, "  inner {:<9} {}  (enclosure [{:.17g}, {:.17g}])\n", measure,
              lower_bound_text(r.inner_volume.inf()), r.inner_volume.inf(), r.inner_volume.sup());
   fmt::print(ctx.report, "  boundary {:<6} {:.6g}  (enclosure [{:.17g}, {:.17g}])\n", measure,
@@ -104,20 +123,24 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   fmt::print(ctx.report, "  boxes: {} inner, {} boundary (no wider than {}), {} outer{}\n", r.inner.size(),
              r.boundary.size(), s.task.accuracy->literal, r.outer.size(),
              r.unfinished.empty() ? std::string() : fmt::format(", {} unfinished", r.unfinished.size()));
-  fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}{}\n",
-             to_string(r.termination), r.verifications, r.seconds, r.threads,
-             r.threads == 1 ? "" : "s",
-             r.termination == Termination::BoxLimit
-                 ? fmt::format(" (the budget task.max_boxes = {} is spent)", options.max_boxes)
-             : r.termination == Termination::MemoryLimit
-                 ? fmt::format(" (the budget task.max_memory = {} bytes is spent: {} bytes per box)",
-                               options.max_memory, kPaveBytesPerBox)
-                 : std::string());
+  if (workspace_empty) {
+    fmt::print(ctx.report, "  empty: nothing paved (the workspace is empty)\n");
+  } else {
+    fmt::print(ctx.report, "  {}: {} verifications in {:.3g} s on {} thread{}{}\n", to_string(r.termination),
+               r.verifications, r.seconds, r.threads, r.threads == 1 ? "" : "s",
+               r.termination == Termination::BoxLimit
+                   ? fmt::format(" (the budget task.max_boxes = {} is spent)", options.max_boxes)
+               : r.termination == Termination::MemoryLimit
+                   ? fmt::format(" (the budget task.max_memory = {} bytes is spent: {} bytes per box)",
+                                 options.max_memory, kPaveBytesPerBox)
+                   : std::string());
+  }
 
   nlohmann::json out = result_header(s, "pave");
   out["dimension"] = dim;
   out["epsilon"] = options.epsilon;
-  out["region"] = box_list({options.region}, dim)[0];
+  out["region"] = region_json(options.region, dim);
+  if (unreachable) out["region_unreachable"] = {{"workspace_empty", workspace_empty}, {"why", unreachable->why}};
   // Volumes for every dimension (for a planar machine they are areas), so
   // scripts can read one key; the enclosures are outward rounded sums.
   out["inner_volume"] = r.inner_volume.inf();

@@ -239,6 +239,9 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
   out["gap"] = bound_json(r.edge_upper - r.edge);
   out["accuracy"] = nearest_double(*s.task.accuracy);  // the literal's value; the run stops at its enclosure's inf
   out["accuracy_literal"] = s.task.accuracy->literal;
+  if (const std::optional<UnreachableRegion> u = unreachable_region(s)) {
+    out["region_unreachable"] = {{"workspace_empty", u->workspace_empty}, {"why", u->why}};
+  }
   if (found) {
     nlohmann::json joints = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();
@@ -276,12 +279,7 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
 namespace {
 
 std::string region_text(const Scenario& s) {
-  const Box region = task_region(s);
-  std::string out;
-  for (int k = 0; k < s.dimension; ++k) {
-    const Interval& x = region[static_cast<std::size_t>(k)];
-    out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
-  }
+  const std::string out = box_text(task_region(s), s.dimension);
   if (!s.task.region.empty()) return out + " (task.region)";
   return out + (s.machine.below_base ? " (the workspace bounds below the base)" : " (the workspace bounds)");
 }
@@ -298,20 +296,39 @@ std::size_t max_boxes_of(const Scenario& s) {
 // "limited by" says for which machine the point is proven outside W.
 enum class Machine { Only, Family, Nominal };
 
+// `closing_upper`: a tighter bound than the search's own, proven by other
+// searches (the robust search's bracket is closed by the machines'
+// bounds), said beside the search's own so that "converged" is true.
 void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, const std::string& accuracy,
-                std::optional<std::size_t> own_budget = std::nullopt, Machine machine = Machine::Only) {
+                std::optional<std::size_t> own_budget = std::nullopt, Machine machine = Machine::Only,
+                std::optional<double> closing_upper = std::nullopt) {
   const LargestCubeResult& r = solved.search;
   const int dim = r.dimension;
   const char* shape = dim == 2 ? "square" : "cube";
   const std::string units = length_unit(s);
+  const std::optional<UnreachableRegion> unreachable = unreachable_region(s);
   if (!std::isfinite(r.center[0])) {
-    fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
+    if (unreachable) {
+      fmt::print(report, "  no certified {}: {}\n", shape, unreachable->why);
+    } else {
+      fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
+    }
   } else {
     fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(r.center, dim),
                fixed_down(r.edge, 6), units);
   }
-  fmt::print(report, "  proven: no {} centred in {} has an edge above {}{} (gap {:.2g}, accuracy {})\n",
-             shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge, accuracy);
+  // An empty workspace has no region of centres to name.
+  const bool closed_by_others = closing_upper && *closing_upper < r.edge_upper;
+  if (closed_by_others) {
+    fmt::print(report, "  proven by this search: no {} centred in {} has an edge above {}{} for every machine "
+               "(gap {:.2g}: the interval model's own bound, loose); the machines within tolerance prove the "
+               "tighter bound {}{} (gap {:.2g}, accuracy {})\n",
+               shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge,
+               fixed_up(*closing_upper, 6), units, *closing_upper - r.edge, accuracy);
+  } else if (!unreachable || !unreachable->workspace_empty) {
+    fmt::print(report, "  proven: no {} centred in {} has an edge above {}{} (gap {:.2g}, accuracy {})\n",
+               shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge, accuracy);
+  }
   if (std::isfinite(r.center[0])) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
@@ -343,8 +360,14 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
       const char* outside = machine == Machine::Family    ? "outside W for every machine within tolerance"
                             : machine == Machine::Nominal ? "outside the nominal machine's W"
                                                           : "outside W";
-      fmt::print(report, "  limited by: {}{} at {}, a point proven {} at distance {:.6f}{} from the centre\n",
-                 solved.binding->text, whose, point_text(*r.binding_point, dim), outside, r.binding_distance, units);
+      // The nearest witness bounds the cube about this centre (a cube of
+      // half-edge >= its distance holds it), not the edge certified: the
+      // two differ by what the search left undecided between them.
+      fmt::print(report, "  limited by: {}{} at {}, the nearest point proven {}: {:.6f}{} from the centre (max "
+                 "norm), so no {} about this centre with an edge of {}{} or more is inside W{}\n",
+                 solved.binding->text, whose, point_text(*r.binding_point, dim), outside, r.binding_distance, units,
+                 shape, fixed_up(2.0 * r.binding_distance, 6), units,
+                 machine == Machine::Family ? " for any of them" : "");
     }
     if (solved.exact) fmt::print(report, "  {}\n", exact_step_text(*solved.exact, units));
   }
@@ -352,9 +375,14 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
   const bool budget_spent = r.termination == Termination::BoxLimit && r.stats.boxes >= budget;
   const std::string budget_text = own_budget ? fmt::format(" (its own budget of {} centre boxes is spent)", budget)
                                              : fmt::format(" (the budget task.max_boxes = {} is spent)", budget);
+  const std::string stopped =
+      closed_by_others && r.termination == Termination::Converged
+          ? fmt::format("converged (its edge is within its accuracy of the machines' bound {}{}, not of its own)",
+                        fixed_up(*closing_upper, 6), units)
+          : to_string(r.termination);
   fmt::print(report, "  {}: {} centre boxes, {} verifications, {}/{} proposals accepted, {} witnesses, "
              "{:.3g} s on {} thread{}{}\n",
-             to_string(r.termination), r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
+             stopped, r.stats.boxes, r.stats.verifications, r.stats.proposals_accepted,
              r.stats.proposals_tried, r.stats.witnesses, r.stats.seconds, r.stats.threads,
              r.stats.threads == 1 ? "" : "s",
              budget_spent ? budget_text : std::string());
@@ -419,6 +447,8 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   if (std::isfinite(r.center[0])) {
     fmt::print(ctx.report, "  estimated {}: centre {}, edge {:.6f} (an estimate: nothing is proven)\n",
                dim == 2 ? "square" : "cube", point_text(r.center, dim), r.edge);
+  } else if (const std::optional<UnreachableRegion> u = unreachable_region(s)) {
+    fmt::print(ctx.report, "  no dextrous sample: {}\n", u->why);
   } else {
     fmt::print(ctx.report, "  no dextrous sample\n");
   }
@@ -438,7 +468,7 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
                     {"evaluated", r.samples_evaluated},
                     {"dextrous", r.dextrous_samples},
                     {"pattern", to_string(ctx.flags.pattern)},
-                    {"spacing", r.spacing}};
+                    {"spacing", bound_json(r.spacing)}};  // "inf" over an empty region
   out["stats"] = {{"seconds", r.seconds}, {"threads", r.threads}};
   return out;
 }
@@ -492,7 +522,8 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
     print_cube(ctx.report, s, robust, fmt::format("{:.6f}, widened from {}", rr.search_accuracy,
-                                                  s.task.accuracy->literal), rr.robust_budget, Machine::Family);
+                                                  s.task.accuracy->literal), rr.robust_budget, Machine::Family,
+               rr.edge_upper);
   } else {
     fmt::print(ctx.report, "robust: no {} proven for every machine, not even of edge {:.2g} at the nominal centre: "
                "the tolerances are too wide for the interval enclosures (each occurrence of a parameter varies on "
@@ -508,10 +539,20 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
           ? "the bound of the machine " + corner_text(corner_values(s, rr.members[static_cast<std::size_t>(rr.upper_member)].index))
           : rr.edge_upper == n.edge_upper ? std::string("the nominal machine's bound")
                                           : std::string("the robust search's own bound");
+  const double gap = rr.edge_upper - r.edge;
+  const std::string gap_text =
+      gap <= accuracy_of(s) ? fmt::format("gap {:.2g}, within task.accuracy = {}", gap, s.task.accuracy->literal)
+      : rr.robust_searched && gap <= rr.search_accuracy
+          ? fmt::format("gap {:.2g}: wider than task.accuracy = {}, within the robust search's widened accuracy "
+                        "{:.6f}", gap, s.task.accuracy->literal, rr.search_accuracy)
+      : rr.robust_searched
+          ? fmt::format("gap {:.2g}: wider than the robust search's accuracy {:.6f}, not converged (it stopped: {})",
+                        gap, rr.search_accuracy, to_string(r.termination))
+          : fmt::format("gap {:.2g}: not converged, the robust search was skipped", gap);
   fmt::print(ctx.report, "  robust {}: edge {}{} certified for every machine within tolerance; no {} with an "
-             "edge above {}{} is inside W for all of them ({})\n",
+             "edge above {}{} is inside W for all of them ({}; {})\n",
              shape, fixed_down(r.edge, 6), units, shape, fixed_up(rr.edge_upper, 6), units,
-             upper_source);
+             upper_source, gap_text);
   if (!corners.empty()) {
     fmt::print(ctx.report, "  machines within tolerance searched for the bound: {} of {} corners (at most {}):\n",
                rr.members.size(), corners.size(), options.max_members);
@@ -606,6 +647,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
     throw ScenarioError(ctx.scenario.file, "--certificate", "--method sampling proves nothing to certify");
   }
   if (ctx.flags.sampling) return run_sampling(ctx);
+  refuse_outputs_of_empty_workspace(ctx, unreachable_region(ctx.scenario));
   if (!toleranced_parameters(ctx.scenario).empty()) return run_robust_cube(ctx);
   const Scenario& s = ctx.scenario;
   const SolvedCube solved = finish_solve(s, solve_certified(ctx, s, "solve: "));

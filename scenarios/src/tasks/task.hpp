@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 #include <string>
 #include <vector>
@@ -67,5 +68,25 @@ nlohmann::json run_optimize(const TaskContext& ctx);  // tasks/optimize_task.cpp
 
 // The function for a task kind, or nullptr while it is not implemented.
 TaskFunction find_task(TaskKind kind);
+
+// What is known before any search about the region a task searches
+// (task_region): either the geometric workspace is empty (the leg
+// cylinders, or the Delta's reach balls, do not meet: the box the model
+// proves to hold their intersection is empty), or task.region does not
+// meet that box. `why` says so in plain words; std::nullopt: neither is
+// known (the region may still hold no dextrous point).
+struct UnreachableRegion {
+  bool workspace_empty = false;  // false: task.region misses the workspace bounds
+  std::string why;
+};
+std::optional<UnreachableRegion> unreachable_region(const Scenario& s);
+
+// An empty workspace has no region to certify or draw: --certificate and
+// the figures are refused (a ScenarioError naming the option) before the
+// task runs, rather than written unreadable.
+void refuse_outputs_of_empty_workspace(const TaskContext& ctx, const std::optional<UnreachableRegion>& u);
+
+// "[-0.5, 0.5] x [0, 1]", each end to 6 significant digits.
+std::string box_text(const Box& box, int dim);
 
 }  // namespace dexcube::scenarios
