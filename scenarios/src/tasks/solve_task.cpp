@@ -573,8 +573,8 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   const nlohmann::json fields = cube_json(s, robust, ctx.flags.local);
   for (const auto& [k, v] : fields.items()) out[k] = v;
   // The best proven bound on the robust cube: the nominal machine's is one.
-  out["edge_upper"] = rr.edge_upper;
-  out["gap"] = rr.edge_upper - r.edge;
+  out["edge_upper"] = bound_json(rr.edge_upper);  // "inf" before any bound is proven
+  out["gap"] = bound_json(rr.edge_upper - r.edge);
   // The nominal search decides the bound's accuracy; the robust one has a
   // budget of its own (robust.termination), and only a time limit or an
   // interrupt that stopped it makes the run stop early.
@@ -599,13 +599,13 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
     for (const auto& [key, v] : corner_values(s, m.index)) values.push_back({{"key", key}, {"value", v}});
     machines.push_back({{"parameters", values},
                         {"edge", m.result.edge},
-                        {"edge_upper", m.result.edge_upper},
+                        {"edge_upper", bound_json(m.result.edge_upper)},
                         {"termination", to_string(m.result.termination)}});
   }
   const nlohmann::json upper_machine =
       rr.upper_member >= 0 ? machines[static_cast<std::size_t>(rr.upper_member)] : nlohmann::json(nullptr);
   out["robust"] = {{"edge", r.edge},
-                   {"edge_upper", r.edge_upper},
+                   {"edge_upper", bound_json(r.edge_upper)},
                    {"search_accuracy", rr.search_accuracy},
                    {"center_edge", rr.center_edge},
                    {"searched", rr.robust_searched},
@@ -617,9 +617,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                    {"upper_machine", upper_machine}};
   out["nominal"] = cube_json(nominal, nominal_cube, ctx.flags.local);
   out["nominal_edge"] = n.edge;
-  out["nominal_edge_upper"] = n.edge_upper;
+  out["nominal_edge_upper"] = bound_json(n.edge_upper);
   out["tolerance_cost"] = nominal_found && robust_found ? nlohmann::json(n.edge - r.edge) : nlohmann::json(nullptr);
-  out["tolerance_cost_upper"] = robust_found ? nlohmann::json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
+  out["tolerance_cost_upper"] = robust_found ? bound_json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
   add_reference(out, s, r.edge, rr.edge_upper);
   if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
   draw_figures(ctx, nullptr, cube_to_draw(robust));
