@@ -403,7 +403,7 @@ dexcube_cli_test(eval_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
   ARGS eval ${SCN}/uranesx.toml --at 0,0 --json /dev/full)
 dexcube_cli_test(check_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
   ARGS check ${SCN}/uranesx.toml --json /dev/full)
-dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
+dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube [[]--quiet[]] [^\n]*COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
   ARGS --help)
 dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)
 dexcube_cli_test(error_command_did_you_mean STATUS 2
@@ -853,3 +853,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)
 
 # Issue 10's follow-ups: common options, and printed claims (verify's witness, ...).
 include(${CMAKE_CURRENT_SOURCE_DIR}/honest_cli.cmake)
+
+# Issue 18's messages as a new user meets them: empty workspaces, options
+# before the command, figure names, joint-limit margins, robust summaries.
+include(${CMAKE_CURRENT_SOURCE_DIR}/plain_messages.cmake)

@@ -72,7 +72,7 @@ dexcube_cli_test(verify_one_piece_singular STDOUT "2 verifications in [^\n]* [(]
 set(URANESX_TOLERANCED "--set" "mechanism.base_radius=7/13 ± 0.0001" "--set" "mechanism.platform_radius=3/26+-0.0001"
     "--set" "mechanism.leg_length=1+-0.0001")
 dexcube_cli_test(robust_limited_by_says_machine
-  STDOUT "robust [^\n]*\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 [(]the nominal machine's, in double precision[)] at [(][-0-9., ]+[)], a point proven outside W for every machine within tolerance at distance [^\n]*\n([^\n]*\n)*nominal [(]every tolerance 0[)]:\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 at [(][-0-9., ]+[)], a point proven outside the nominal machine's W at distance"
+  STDOUT "robust [^\n]*\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 [(]the nominal machine's, in double precision[)] at [(][-0-9., ]+[)], the nearest point proven outside W for every machine within tolerance: [^\n]*\n([^\n]*\n)*nominal [(]every tolerance 0[)]:\n([^\n]*\n)*  limited by: ψ₁ = [0-9.]+ < ψmin = 0[.]5 at [(][-0-9., ]+[)], the nearest point proven outside the nominal machine's W: "
   ARGS solve ${SCN}/uranesx.toml ${URANESX_TOLERANCED} --quiet)
 
 # ---- verify stopped by its budget: exit status 3, like pave and solve ---------
