@@ -765,7 +765,7 @@ dexcube_cli_test(solve_uranesx_tolerance_1e-3 JSON
 # The bound from the machines within tolerance: the shorter legs' corner
 # (0.999 W) bounds the robust cube below the nominal machine's 0.644826.
 dexcube_cli_test(solve_orthoglide_tolerance_corner_bound JSON
-  STDOUT "the bound of the machine mechanism[.]leg_length = 0[.]999[)].*searched for the bound: 2 of 2 corners [(]at most 8[)]"
+  STDOUT "the bound of the machine mechanism[.]leg_length = 0[.]999. gap [0-9.]+: wider than task[.]accuracy = 0[.]001, within the robust search.s widened accuracy 0[.][0-9]+[)].*searched for the bound: 2 of 2 corners [(]at most 8[)]"
   ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
   CHECKS robust.upper_machine.parameters.0.key==mechanism.leg_length robust.upper_machine.parameters.0.value==0.999
          robust.corners==2 robust.machine_cap==8 robust.machines.1.parameters.0.value==1.001
