@@ -403,7 +403,7 @@ dexcube_cli_test(eval_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
   ARGS eval ${SCN}/uranesx.toml --at 0,0 --json /dev/full)
 dexcube_cli_test(check_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
   ARGS check ${SCN}/uranesx.toml --json /dev/full)
-dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
+dexcube_cli_test(cli_help_top STDOUT "^usage: dexcube [[]--quiet[]] [^\n]*COMMAND.*\n  solve +Run the scenario's task.*help COMMAND"
   ARGS --help)
 dexcube_cli_test(error_no_command STATUS 2 STDERR "^dexcube: error: no command; expected verify.*see 'dexcube help'" ARGS)
 dexcube_cli_test(error_command_did_you_mean STATUS 2
@@ -816,7 +816,7 @@ dexcube_cli_test(solve_uranesx_tolerance_1e-3 JSON
 # The bound from the machines within tolerance: the shorter legs' corner
 # (0.999 W) bounds the robust cube below the nominal machine's 0.644826.
 dexcube_cli_test(solve_orthoglide_tolerance_corner_bound JSON
-  STDOUT "the bound of the machine mechanism[.]leg_length = 0[.]999[)].*searched for the bound: 2 of 2 corners [(]at most 8[)]"
+  STDOUT "the bound of the machine mechanism[.]leg_length = 0[.]999. gap [0-9.]+: wider than task[.]accuracy = 0[.]001, within the robust search.s widened accuracy 0[.][0-9]+[)].*searched for the bound: 2 of 2 corners [(]at most 8[)]"
   ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
   CHECKS robust.upper_machine.parameters.0.key==mechanism.leg_length robust.upper_machine.parameters.0.value==0.999
          robust.corners==2 robust.machine_cap==8 robust.machines.1.parameters.0.value==1.001
@@ -904,3 +904,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)
 
 # Issue 10's follow-ups: common options, and printed claims (verify's witness, ...).
 include(${CMAKE_CURRENT_SOURCE_DIR}/honest_cli.cmake)
+
+# Issue 18's messages as a new user meets them: empty workspaces, options
+# before the command, figure names, joint-limit margins, robust summaries.
+include(${CMAKE_CURRENT_SOURCE_DIR}/plain_messages.cmake)
