@@ -149,10 +149,15 @@ json mechanism_literals(const MechanismParams& m) {
   if (!m.legs.empty()) {
     json legs = json::array();
     for (const LegParams& leg : m.legs) {
-      legs.push_back({{"direction", literals(leg.direction)},
-                      {"offset", literals(leg.offset)},
-                      {"length", leg.length.literal},
-                      {"branch", leg.branch}});
+      json out_leg = {{"offset", literals(leg.offset)}, {"length", leg.length.literal}, {"branch", leg.branch}};
+      if (leg.azimuth) {
+        out_leg["azimuth"] = leg.azimuth->literal;
+        out_leg["elevation"] = leg.elevation->literal;
+        out_leg["angle_units"] = leg.angle_units;
+      } else {
+        out_leg["direction"] = literals(leg.direction);
+      }
+      legs.push_back(out_leg);
     }
     out["leg"] = legs;
   }

@@ -1,6 +1,7 @@
 #include "dexcube/scenarios/parameters.hpp"
 
 #include <array>
+#include <string_view>
 
 namespace dexcube::scenarios {
 namespace {
@@ -48,6 +49,18 @@ void each_parameter(S& s, F&& f) {
     length.symbol = "L" + std::to_string(i + 1);
     length.value = m.legs[i].length;
     f(length, m.legs[i].length);
+    if (m.legs[i].azimuth) {
+      for (const char* name : {"azimuth", "elevation"}) {
+        Parameter angle;
+        angle.name = angle.key = leg + "." + name;
+        angle.symbol = std::string(name).substr(0, 2) + std::to_string(i + 1);
+        angle.quantity = Quantity::Angle;
+        angle.sign = Sign::Any;
+        auto& slot = std::string_view(name) == "azimuth" ? *m.legs[i].azimuth : *m.legs[i].elevation;
+        angle.value = slot;
+        f(angle, slot);
+      }
+    }
     for (std::size_t k = 0; k < 3; ++k) {
       Parameter offset;
       offset.name = offset.key = indexed(leg + ".offset", k);
@@ -139,7 +152,8 @@ std::string why_not_a_parameter(const Scenario& scenario, const std::string& nam
     return "preset \"" + preset + "\" has no mechanism.leg tables (only preset \"custom\" does)";
   }
   if (starts_with(name, "mechanism.leg[") && name.find(".direction") != std::string::npos) {
-    return "a leg's direction is a unit vector, not a number: it cannot be varied one component at a time";
+    return "a leg's direction is a unit vector, not a number: it cannot be varied one component at a time; "
+           "give it as azimuth and elevation (angles), which can";
   }
   if (name == "criteria.psi" || starts_with(name, "criteria.psi[")) {
     return "vary criteria.psi_min or criteria.psi_max, one bound at a time";

@@ -166,7 +166,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"limits", {"rho", "theta", "passive", "angle_units"}},
       {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
                      "forearm_length", "rail_radius", "effector_offset", "rod_length", "units", "leg"}},
-      {"mechanism.leg", {"direction", "offset", "length", "branch"}},
+      {"mechanism.leg", {"direction", "azimuth", "elevation", "angle_units", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
                 "refresh_final", "forecast"}},
@@ -832,6 +832,12 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
 
 // ---- sections ----------------------------------------------------------------
 
+// An angle literal in radians, enclosed: from degrees through an enclosure
+// of pi (trig.hpp).
+Interval radians(const Real& angle, const std::string& units) {
+  return units == "deg" ? radians_from_degrees(angle.value) : angle.value;
+}
+
 const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta", "linear_delta"};
 const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize"};
 
@@ -841,10 +847,37 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
   check_keys(r, t, "mechanism.leg", key);
   LegParams leg;
   const std::string vec = "an array of 3 numbers [x, y, z]";
+  const bool angles = t.get("azimuth") != nullptr || t.get("elevation") != nullptr;
+  if (angles) {
+    // The direction as two angles: (cos e cos a, cos e sin a, sin e),
+    // enclosed, so it is a unit vector within its enclosure and may carry
+    // a tolerance like any angle.
+    if (t.get("direction") != nullptr) {
+      r.fail(join(key, "direction"), "give the direction or its azimuth and elevation, not both");
+    }
+    for (const char* name : {"azimuth", "elevation"}) {
+      if (t.get(name) == nullptr) {
+        r.fail(join(key, name), "missing; a direction given as angles needs azimuth and elevation");
+      }
+    }
+    if (const toml::node* u = t.get("angle_units")) {
+      leg.angle_units = choose(r, *u, join(key, "angle_units"), {"rad", "deg"});
+    }
+    leg.azimuth = read_real(r, *t.get("azimuth"), join(key, "azimuth"), Tolerance::Allowed);
+    leg.elevation = read_real(r, *t.get("elevation"), join(key, "elevation"), Tolerance::Allowed);
+    const Vec3<Interval> e = leg_direction(leg);
+    for (std::size_t k = 0; k < 3; ++k) leg.direction[k].value = e[k];
+  } else if (t.get("angle_units") != nullptr) {
+    r.fail(join(key, "angle_units"), "only used with azimuth and elevation");
+  }
   for (const char* name : {"direction", "offset"}) {
+    if (angles && std::string_view(name) == "direction") continue;
     const std::string k = join(key, name);
     const toml::node* v = t.get(name);
-    if (v == nullptr) r.fail(k, std::string("missing; every leg needs a ") + name + " " + vec);
+    if (v == nullptr) {
+      r.fail(k, std::string("missing; every leg needs a ") + name + " " + vec +
+                    (std::string_view(name) == "direction" ? " (or azimuth and elevation)" : ""));
+    }
     const std::vector<Real> xyz = read_reals(r, *v, k, 3, vec,
                                              std::string_view(name) == "offset" ? Tolerance::Allowed
                                                                                 : Tolerance::Refused);
@@ -853,14 +886,14 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
   }
   const Interval norm_sq =
       sqr(leg.direction[0].value) + sqr(leg.direction[1].value) + sqr(leg.direction[2].value);
-  if (!contains(norm_sq, 1.0) && !(std::fabs(mid(norm_sq) - 1.0) < kUnitTolerance)) {
+  if (!angles && !contains(norm_sq, 1.0) && !(std::fabs(mid(norm_sq) - 1.0) < kUnitTolerance)) {
     std::ostringstream got;
     got.precision(17);
     got << mid(norm_sq);
     r.fail(join(key, "direction"),
            "expected a unit vector (|e|^2 = 1 within 1e-12), got |e|^2 = " + got.str() +
-               "; write the components with at least 13 significant digits or as exact "
-               "values such as \"3/5\"");
+               "; write the components with at least 13 significant digits, as exact "
+               "values such as \"3/5\", or as azimuth and elevation");
   }
   if (const toml::node* v = t.get("length")) {
     leg.length = read_real(r, *v, join(key, "length"), Tolerance::Allowed);
@@ -999,11 +1032,6 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
   return c;
 }
 
-// An angle literal in radians, enclosed: from degrees through an enclosure
-// of pi (trig.hpp).
-Interval radians(const Real& angle, const std::string& units) {
-  return units == "deg" ? radians_from_degrees(angle.value) : angle.value;
-}
 
 LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const std::string& key) {
   const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
@@ -1489,17 +1517,15 @@ PkmSpec build_spec(const MechanismParams& m) {
   for (std::size_t i = 0; i < 3; ++i) {
     const LegParams& leg = m.legs[i];
     LegSpec& out = spec.legs[i];
-    for (std::size_t k = 0; k < 3; ++k) {
-      out.direction[k] = leg.direction[k].value;
-      out.offset[k] = leg.offset[k].value;
-    }
+    out.direction = leg_direction(leg);
+    for (std::size_t k = 0; k < 3; ++k) out.offset[k] = leg.offset[k].value;
     out.length = leg.length.value;
     out.branch = leg.branch;
     // Exact cylinders exist when e_i is a signed coordinate axis; the axis
     // passes through p = -offset (clearance = L^2 - |(p + offset) perp|^2).
     int axis = -1;
     for (int k = 0; k < 3; ++k) {
-      const Interval& e = leg.direction[static_cast<std::size_t>(k)].value;
+      const Interval& e = out.direction[static_cast<std::size_t>(k)];
       if (is_thin(e) && std::fabs(e.inf()) == 1.0) axis = k;
     }
     if (axis < 0) {
@@ -1907,6 +1933,14 @@ SweepPoint sweep_point(const SweepParams& sweep, std::size_t i) {
 
 }  // namespace
 
+Vec3<Interval> leg_direction(const LegParams& leg) {
+  if (!leg.azimuth) return {leg.direction[0].value, leg.direction[1].value, leg.direction[2].value};
+  const Interval a = radians(*leg.azimuth, leg.angle_units);
+  const Interval e = radians(*leg.elevation, leg.angle_units);
+  const Interval ce = cos_enclosure(e);
+  return {ce * cos_enclosure(a), ce * sin_enclosure(a), sin_enclosure(e)};
+}
+
 Scenario parse_scenario(std::string_view text, const std::string& file,
                         const std::vector<Override>& overrides) {
   const auto shared = std::make_shared<const std::string>(text);
@@ -1941,6 +1975,10 @@ std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& 
     const std::string leg = indexed("mechanism.leg", i);
     for (std::size_t k = 0; k < 3; ++k) {
       if (m.legs[i].offset[k].has_tolerance()) out.emplace_back(indexed(leg + ".offset", k), m.legs[i].offset[k]);
+    }
+    if (m.legs[i].azimuth && m.legs[i].azimuth->has_tolerance()) out.emplace_back(leg + ".azimuth", *m.legs[i].azimuth);
+    if (m.legs[i].elevation && m.legs[i].elevation->has_tolerance()) {
+      out.emplace_back(leg + ".elevation", *m.legs[i].elevation);
     }
     // A leg without its own length takes mechanism.leg_length, listed above.
     if (m.legs[i].length.has_tolerance() && !(m.leg_length && m.leg_length->literal == m.legs[i].length.literal)) {
@@ -1977,6 +2015,8 @@ Scenario with_parameters(const Scenario& scenario,
     const bool shared = m.leg_length && scenario.mechanism.leg_length->literal == m.legs[i].length.literal;
     set(m.legs[i].length, shared ? "mechanism.leg_length" : leg + ".length");
     for (std::size_t k = 0; k < 3; ++k) set(m.legs[i].offset[k], indexed(leg + ".offset", k));
+    if (m.legs[i].azimuth) set(*m.legs[i].azimuth, leg + ".azimuth");
+    if (m.legs[i].elevation) set(*m.legs[i].elevation, leg + ".elevation");
   }
   build_model(r, out, "mechanism");
   return out;

@@ -61,6 +61,13 @@ tamper_case(leg_length_shortened orthoglide leg_length_shortened 1 "invalid: evi
 tamper_case(uranesx_edge_upper_lowered uranesx edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(unreadable orthoglide not_json 2 "unreadable")
 
+# Rails given as azimuth and elevation (issue 19), tilted 10 degrees: the
+# checker encloses (cos e cos a, cos e sin a, sin e) with MPFI and
+# normalises; a moving box there needs more than 6 bisections of the
+# checker's outside test.
+certificate_case(custom_angles solve ${PROJECT_SOURCE_DIR}/tests/scenarios/data/custom-angles.toml)
+tamper_case(custom_angles_elevation_changed custom_angles elevation_changed 1 "invalid: evidence")
+
 # ---- forgeries and hostile input (issue 18) ------------------------------------
 # A moving box with a negative step lies far outside W, and its unsigned
 # bound h |s| was negative: "no dextrous cube", or the real cube claimed

@@ -171,6 +171,8 @@ bool forge(json& c, const std::string& what) {
     claims["edge_upper"] = std::numeric_limits<double>::quiet_NaN();
   } else if (what == "edge_upper_negative") {
     claims["edge_upper"] = -1.0;
+  } else if (what == "elevation_changed") {  // a rail tilted 11 degrees instead of 10
+    c.at("problem").at("mechanism").at("leg").at(0)["elevation"] = "11";
   } else if (what == "claim_unknown_key") {
     claims["optimal"] = true;
   } else {

@@ -551,6 +551,21 @@ dexcube_sweep_equality_test(sweep_equals_set_custom_leg ${SKEWED}
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.leg[0].length', values = [0.9, 1.0]}")
 dexcube_sweep_equality_test(map_equals_set_custom_offsets ${SKEWED} --set task.kind=sweep
   "--set" "sweep={axes = [{parameter = 'mechanism.leg[0].offset[1]', values = [0, 0.05]}, {parameter = 'mechanism.leg[1].offset[0]', offsets = [0, 0.05]}]}")
+# Rails given as angles: a map over two of them, each point the --set
+# solve; a tolerance on one (every machine within it; the robust edge at
+# most the nominal's, the corner machines' bound a theorem above it).
+set(ANGLES ${DATA}/custom-angles.toml)
+dexcube_sweep_equality_test(map_equals_set_rail_angles ${ANGLES} --set task.kind=sweep
+  "--set" "sweep={axes = [{parameter = 'mechanism.leg[0].elevation', values = [5, 10]}, {parameter = 'mechanism.leg[1].azimuth', values = [85, 90]}]}")
+dexcube_cli_test(rail_angle_tolerance JSON
+  ARGS solve ${ANGLES} "--set" "mechanism.leg[0].elevation=10 ± 0.5"
+  CHECKS robust.edge>0.5 robust.edge<0.708070 edge_upper>0.707)
+dexcube_cli_test(error_direction_and_angles STATUS 2
+  ARGS check ${ANGLES} "--set" "mechanism.leg[0].direction=[1, 0, 0]"
+  STDERR "mechanism.leg.0..direction: give the direction or its azimuth and elevation, not both")
+dexcube_cli_test(error_azimuth_alone STATUS 2
+  ARGS check ${DATA}/custom-orthoglide.toml "--set" "mechanism.leg[0].azimuth=3"
+  STDERR "mechanism.leg.0..direction: give the direction or its azimuth and elevation, not both")
 dexcube_cli_test(check_lists_parameters JSON
   ARGS check ${SKEWED}
   STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..length, mechanism.leg.0..offset.0.,"

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "literal.hpp"
 #include "scenario_errors.hpp"
@@ -815,4 +816,73 @@ TEST_CASE("psi, region and limit rows compare the literals exactly", "[scenario]
   CHECK_NOTHROW(parse_scenario(kOrthoglide, "test.toml",
                                {set("task.region=[[\"0.1\", \"0.10000000000000000000001\"], [0, 1], [0, 1]]")}));
   CHECK(error_of(kOrthoglide, {set("limits.rho=[\"-0.5\", \"-1/2\"]")}).message() == "expected min < max, got [-0.5, -1/2]");
+}
+
+// A rail given as azimuth and elevation (issue 19): the loader's unit vector
+// (cos e cos a, cos e sin a, sin e) holds the exact one, computed by MPFR at
+// 256 bits, for degrees and radians, and is narrow.
+TEST_CASE("a leg's direction from azimuth and elevation encloses the exact unit vector", "[scenario][parameters]") {
+  const struct {
+    const char* azimuth;
+    const char* elevation;
+    const char* units;
+  } cases[] = {{"30", "20", "deg"}, {"-135", "-45", "deg"}, {"1/3", "0.7", "rad"}, {"0", "90", "deg"}};
+  for (const auto& c : cases) {
+    std::string text = R"(
+[mechanism]
+preset = "custom"
+leg_length = 1
+[[mechanism.leg]]
+direction = [1, 0, 0]
+offset = [0, 0, 0]
+[[mechanism.leg]]
+direction = [0, 1, 0]
+offset = [0, 0, 0]
+[[mechanism.leg]]
+offset = [0, 0, 0]
+)";
+    text += std::string("azimuth = \"") + c.azimuth + "\"\nelevation = \"" + c.elevation + "\"\nangle_units = \"" +
+            c.units + "\"\n[criteria]\npsi = [0.5, 2.0]\n[task]\nkind = \"pave\"\naccuracy = 0.1\n";
+    CAPTURE(c.azimuth, c.elevation, c.units);
+    const Scenario s = parse_scenario(text, "angles.toml");
+    const Vec3<Interval> e = leg_direction(s.mechanism.legs[2]);
+    mpfr_t a, el, pi, x, y, z, ce;
+    mpfr_inits2(256, a, el, pi, x, y, z, ce, static_cast<mpfr_ptr>(nullptr));
+    const auto read = [&](mpfr_t out, const char* literal) {
+      const std::string t = literal;
+      const auto slash = t.find('/');
+      if (slash == std::string::npos) {
+        mpfr_set_str(out, literal, 10, MPFR_RNDN);
+      } else {
+        mpfr_set_str(out, t.substr(0, slash).c_str(), 10, MPFR_RNDN);
+        mpfr_div_si(out, out, std::stol(t.substr(slash + 1)), MPFR_RNDN);
+      }
+      if (std::string(c.units) == "deg") {
+        mpfr_const_pi(pi, MPFR_RNDN);
+        mpfr_mul(out, out, pi, MPFR_RNDN);
+        mpfr_div_ui(out, out, 180, MPFR_RNDN);
+      }
+    };
+    read(a, c.azimuth);
+    read(el, c.elevation);
+    mpfr_cos(ce, el, MPFR_RNDN);
+    mpfr_cos(x, a, MPFR_RNDN);
+    mpfr_mul(x, x, ce, MPFR_RNDN);
+    mpfr_sin(y, a, MPFR_RNDN);
+    mpfr_mul(y, y, ce, MPFR_RNDN);
+    mpfr_sin(z, el, MPFR_RNDN);
+    const mpfr_ptr exact[3] = {x, y, z};
+    for (std::size_t k = 0; k < 3; ++k) {
+      CAPTURE(k, e[k].inf(), e[k].sup());
+      CHECK(mpfr_cmp_d(exact[k], e[k].inf()) >= 0);
+      CHECK(mpfr_cmp_d(exact[k], e[k].sup()) <= 0);
+      CHECK(e[k].sup() - e[k].inf() < 1e-14);
+    }
+    mpfr_clears(a, el, pi, x, y, z, ce, static_cast<mpfr_ptr>(nullptr));
+    // the parameter table has the angles, not the direction
+    const auto names = parameter_names(s);
+    CHECK(std::find(names.begin(), names.end(), "mechanism.leg[2].azimuth") != names.end());
+    CHECK(std::find(names.begin(), names.end(), "mechanism.leg[2].elevation") != names.end());
+    CHECK(std::find(names.begin(), names.end(), "mechanism.leg[0].azimuth") == names.end());
+  }
 }

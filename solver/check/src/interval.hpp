@@ -50,6 +50,7 @@ class I {
   friend I intersect(const I& a, const I& b) { I r; mpfi_intersect(r.x_, a.x_, b.x_); return r; }
   friend I tan(const I& a) { I r; mpfi_tan(r.x_, a.x_); return r; }
   friend I cos(const I& a) { I r; mpfi_cos(r.x_, a.x_); return r; }
+  friend I sin(const I& a) { I r; mpfi_sin(r.x_, a.x_); return r; }
   static I pi() { I r; mpfi_const_pi(r.x_); return r; }
 
   bool certainly_positive() const { return mpfi_is_strictly_pos(x_) > 0; }

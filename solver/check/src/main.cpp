@@ -34,8 +34,12 @@ struct Invalid : std::runtime_error {
 };
 
 // How often an undecided box may be bisected by the checker's own method.
+// Outside gets deeper: the checker's outside test is weaker than the
+// solver's on oblique rails (a moving box of a machine with rails tilted
+// 10 degrees needs 7 to 12 bisections), and an undecided box costs the
+// depth only where it is undecided.
 constexpr int kInsideDepth = 6;
-constexpr int kOutsideDepth = 6;
+constexpr int kOutsideDepth = 12;
 constexpr int kPairDepth = 6;
 
 // Every number is validated against its meaning before it is used
@@ -263,14 +267,26 @@ Machine machine_of(const json& problem, int version) {
     const json& legs = array_of(field(mech, "leg", "problem.mechanism"), 3, "problem.mechanism.leg");
     for (std::size_t i = 0; i < 3; ++i) {
       const std::string where = "problem.mechanism.leg[" + std::to_string(i) + "]";
-      only_keys(legs[i], {"direction", "offset", "length", "branch"}, where);
-      const json& direction = array_of(field(legs[i], "direction", where), 3, where + ".direction");
       const json& offset = array_of(field(legs[i], "offset", where), 3, where + ".offset");
       Leg& leg = m.legs[i];
-      for (std::size_t k = 0; k < 3; ++k) {
-        leg.e[k] = literal(direction[k], where + ".direction");
-        leg.offset[k] = literal(offset[k], where + ".offset");
+      if (legs[i].contains("azimuth")) {
+        // docs/scenarios.md: the direction (cos e cos a, cos e sin a, sin e)
+        // of azimuth a and elevation e, in angle_units
+        only_keys(legs[i], {"azimuth", "elevation", "angle_units", "offset", "length", "branch"}, where);
+        const std::string units = text(field(legs[i], "angle_units", where), where + ".angle_units");
+        if (units != "rad" && units != "deg") throw Unreadable(where + ".angle_units: expected \"rad\" or \"deg\"");
+        const auto radians = [&](const char* key) {
+          const I angle = literal(field(legs[i], key, where), where + "." + key);
+          return units == "deg" ? angle * I::pi() / I(180.0) : angle;
+        };
+        const I a = radians("azimuth"), e = radians("elevation");
+        leg.e = {cos(e) * cos(a), cos(e) * sin(a), sin(e)};
+      } else {
+        only_keys(legs[i], {"direction", "offset", "length", "branch"}, where);
+        const json& direction = array_of(field(legs[i], "direction", where), 3, where + ".direction");
+        for (std::size_t k = 0; k < 3; ++k) leg.e[k] = literal(direction[k], where + ".direction");
       }
+      for (std::size_t k = 0; k < 3; ++k) leg.offset[k] = literal(offset[k], where + ".offset");
       leg.length = literal(field(legs[i], "length", where), where + ".length");
       const long long branch = integer(field(legs[i], "branch", where), where + ".branch");
       if (branch != 1 && branch != -1) throw Invalid(where + ".branch: not +1 or -1");
@@ -593,7 +609,7 @@ std::string centres_text(const json& problem) {
     out += (out.back() == 'n' ? " [" : " x [") + row.at(0).get<std::string>() + ", " + row.at(1).get<std::string>() +
            "]";
   }
-  return printable(out);
+  return printable(out, 400);
 }
 
 std::string check_largest_cube(const Machine& m, const json& cert) {

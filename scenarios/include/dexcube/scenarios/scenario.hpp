@@ -77,11 +77,20 @@ enum class TaskKind { Verify, Pave, LargestCube, Sweep, Optimize };
 const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep", "optimize"
 
 struct LegParams {
-  Vec3<Real> direction;
+  Vec3<Real> direction;  // as written, or (with azimuth) the enclosure of the angles' unit vector, no literal
   Vec3<Real> offset;
   Real length;
   int branch = +1;
+  // The direction given as angles instead (docs/scenarios.md, "Machines"):
+  // (cos e cos a, cos e sin a, sin e) for azimuth a and elevation e.
+  std::optional<Real> azimuth;
+  std::optional<Real> elevation;
+  std::string angle_units = "rad";  // of azimuth and elevation: "rad" or "deg"
 };
+
+// A leg's unit vector, enclosed: the direction as written, or the one its
+// azimuth and elevation give, through the trig enclosures.
+Vec3<Interval> leg_direction(const LegParams& leg);
 
 struct MechanismParams {
   std::string preset;                   // "orthoglide", "uranesx", "custom" or "delta"
