@@ -1,14 +1,20 @@
 #include "dexcube/scenarios/output.hpp"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <chrono>
+#include <climits>
+#include <thread>
 
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -360,6 +366,49 @@ void remove_stale_temps(const fs::path& dir, const std::string& prefix) {
   }
 }
 
+// The longest file name the directory takes (NAME_MAX, 255 bytes on
+// Linux's file systems).
+std::size_t name_max(const fs::path& dir) {
+  const long n = ::pathconf(dir.empty() ? "." : dir.c_str(), _PC_NAME_MAX);
+  return n > 0 ? static_cast<std::size_t>(n) : std::size_t{NAME_MAX};
+}
+
+// The part of the temporary file's name that stands for `name`: the name
+// itself, or, when ".NAME.dexcube-tmp.PID" would not fit the directory's
+// NAME_MAX (a name of 237 bytes or more), its first 32 bytes, "~" and a
+// 64-bit FNV-1a hash of the whole name, so that two long names sharing
+// their first bytes still get two temporary files.
+std::string temp_stem(const std::string& name, std::size_t limit) {
+  constexpr std::size_t kFixed = 1 + sizeof ".dexcube-tmp." - 1 + 10;  // ".", the suffix, a pid
+  if (name.size() + kFixed <= limit) return name;
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const unsigned char c : name) h = (h ^ c) * 1099511628211ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return name.substr(0, 32) + "~" + hex;
+}
+
+// Whether the permission bits of an existing file let this process write
+// it, judged as for an ordinary user even when running as root: a file
+// made read-only (0444), or another user's file without a group or other
+// write bit that covers us, is not one to replace.
+bool mode_lets_us_write(const struct stat& st) {
+  if (st.st_uid == ::geteuid()) return (st.st_mode & S_IWUSR) != 0;
+  bool in_group = st.st_gid == ::getegid();
+  if (!in_group) {
+    gid_t groups[256];
+    const int n = ::getgroups(256, groups);
+    for (int i = 0; i < n && !in_group; ++i) in_group = groups[i] == st.st_gid;
+  }
+  return (st.st_mode & (in_group ? S_IWGRP : S_IWOTH)) != 0;
+}
+
+std::string octal_mode(mode_t mode) {
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "%04o", static_cast<unsigned>(mode & 07777));
+  return buf;
+}
+
 }  // namespace
 
 std::string file_identity(const std::string& path) {
@@ -400,15 +449,33 @@ OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(pat
     if (!S_ISREG(st.st_mode)) {
       throw std::runtime_error(named + ": not a regular file, character device or FIFO; refused");
     }
-  } else if (errno != ENOENT) {
+    // The rename would replace a file that the shell's > could not write
+    // (and give it our owner and the umask's mode): refused, so that a
+    // read-only result or another user's file is never lost.
+    if (::access(path_.c_str(), W_OK) != 0 || !mode_lets_us_write(st)) {
+      throw std::runtime_error(named + ": the file exists and is not writable by this user (mode " +
+                               octal_mode(st.st_mode) + ", owner uid " + std::to_string(st.st_uid) +
+                               "); refusing to replace it (make it writable, remove it or choose another name)");
+    }
+    replaces_ = true;
+    mode_ = st.st_mode & 0777;
+    uid_ = st.st_uid;
+    gid_ = st.st_gid;
+  } else if (errno != ENOENT && errno != ENAMETOOLONG) {  // a name too long is said below
     io_error(named, "cannot write");
   }
   const fs::path target = resolved(path_);
   target_ = target.string();
   const fs::path dir = target.parent_path();
+  const std::size_t longest = name_max(dir);
+  if (target.filename().string().size() > longest) {
+    throw std::runtime_error(named + ": the file name is " + std::to_string(target.filename().string().size()) +
+                             " bytes long; expected at most " + std::to_string(longest) +
+                             " (the directory's NAME_MAX)");
+  }
   // (built by append: GCC 12 warns falsely about "." + std::string)
   std::string prefix(1, '.');
-  prefix.append(target.filename().string()).append(".dexcube-tmp.");
+  prefix.append(temp_stem(target.filename().string(), longest)).append(".dexcube-tmp.");
   remove_stale_temps(dir, prefix);
   temp_ = (dir / (prefix + std::to_string(::getpid()))).string();
   if (temp_.size() >= sizeof g_temp_path[0]) throw std::runtime_error(named + ": path too long");
@@ -416,13 +483,15 @@ OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(pat
     if (g_temp_path[i][0] == '\0') slot_ = i;
   }
   if (slot_ < 0) throw std::runtime_error(named + ": too many output files");
-  // The mode a new file gets from the umask, as the shell's > would.
-  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  // A new file gets its mode from the umask, as the shell's > would give
+  // it; a replaced one keeps its mode (set below, from a private 0600).
+  const mode_t create_mode = replaces_ ? 0600 : 0666;
+  fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, create_mode);
   if (fd_ < 0 && errno == EEXIST) {
     // Left by an earlier process with this process's id (this one never
     // has two outputs of one name): stale.
     ::unlink(temp_.c_str());
-    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    fd_ = ::open(temp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, create_mode);
   }
   if (fd_ < 0) {
     const int err = errno;
@@ -430,6 +499,24 @@ OutputFile::OutputFile(std::string path, std::string flag) : path_(std::move(pat
     temp_.clear();
     errno = err;
     io_error(named, "cannot create the result file in " + where);
+  }
+  if (replaces_) {
+    // The owner too, where the system lets us (root, or a group we are
+    // in); then the mode, which fchown may have cleared bits of.
+    const auto uid = static_cast<uid_t>(uid_);
+    const auto gid = static_cast<gid_t>(gid_);
+    if ((uid != ::geteuid() || gid != ::getegid()) && ::fchown(fd_, uid, gid) != 0) {
+      [[maybe_unused]] const int r = ::fchown(fd_, static_cast<uid_t>(-1), gid);
+    }
+    if (::fchmod(fd_, static_cast<mode_t>(mode_)) != 0) {
+      const int err = errno;
+      ::close(fd_);
+      fd_ = -1;
+      ::unlink(temp_.c_str());
+      temp_.clear();
+      errno = err;
+      io_error(named, "cannot keep the mode of the file it replaces");
+    }
   }
   std::strcpy(g_temp_path[slot_], temp_.c_str());
   install_handlers();
@@ -452,13 +539,66 @@ void OutputFile::commit_text(std::string_view text) {
 
 namespace {
 
+// A write error, said plainly for a pipe whose reader is gone (SIGPIPE is
+// ignored, main.cpp: the write fails with EPIPE instead of killing us).
+[[noreturn]] void write_error(const std::string& named) {
+  if (errno == EPIPE) {
+    throw std::runtime_error(named + ": cannot write: the reading end was closed before the result was written "
+                             "(Broken pipe)");
+  }
+  io_error(named, "cannot write");
+}
+
+// Whether an interrupt arrived after `before` was read: a first Ctrl-C or
+// SIGTERM while an output waits ends the wait (a later one kills the run,
+// catch_interrupts).
+bool interrupted_since(bool before) { return !before && g_interrupted.load(); }
+
+// Writes all of `text` to `fd`, which may be non-blocking (a FIFO or a
+// device opened with O_NONBLOCK): a full pipe is waited for with poll, so
+// that an interrupt still ends the run.
 void write_all(int fd, std::string_view text, const std::string& named) {
+  const bool before = g_interrupted.load();
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) io_error(named, "cannot write");
+    if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) {
+      if (interrupted_since(before)) throw std::runtime_error(named + ": interrupted while writing the result");
+      if (errno != EINTR) {
+        pollfd p{fd, POLLOUT, 0};
+        ::poll(&p, 1, 100);
+      }
+      continue;
+    }
+    if (n <= 0) write_error(named);
     done += static_cast<std::size_t>(n);
+  }
+}
+
+// How long a FIFO output waits, when the result is ready, for a process to
+// open it for reading (README.md, "--json FILE").
+constexpr std::chrono::seconds kFifoReaderWait{5};
+
+// Opens a character device or FIFO for writing without ever blocking in
+// open: a FIFO with no reader (ENXIO) is retried every 10 ms for
+// kFifoReaderWait, then refused; an interrupt ends the wait.
+int open_direct(const std::string& path, const std::string& named) {
+  const bool before = g_interrupted.load();
+  const auto until = std::chrono::steady_clock::now() + kFifoReaderWait;
+  while (true) {
+    const int fd = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+    if (fd >= 0) return fd;
+    if (errno == EINTR) continue;
+    if (errno != ENXIO) io_error(named, "cannot open");
+    if (interrupted_since(before)) {
+      throw std::runtime_error(named + ": interrupted while waiting for a reader of the FIFO; nothing written");
+    }
+    if (std::chrono::steady_clock::now() >= until) {
+      throw std::runtime_error(named + ": no process opened the FIFO for reading within " +
+                               std::to_string(kFifoReaderWait.count()) +
+                               " s of the result being ready; nothing written (start the reader first)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
 
@@ -482,8 +622,13 @@ void OutputFile::publish() {
   if (!staged_) throw std::logic_error("OutputFile::publish before stage");
   const std::string named = flag_ + " " + path_;
   if (to_stdout()) {
+    errno = 0;
     std::cout << pending_ << std::flush;
-    if (!std::cout) throw std::runtime_error(flag_ + " -: cannot write to standard output");
+    if (!std::cout) {
+      const int err = errno;
+      throw std::runtime_error(flag_ + " -: cannot write to standard output" +
+                               (err != 0 ? std::string(": ") + std::strerror(err) : std::string()));
+    }
     return;
   }
   if (direct_ && direct_fd_ >= 0) {
@@ -492,8 +637,7 @@ void OutputFile::publish() {
     return;
   }
   if (direct_) {
-    const int fd = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) io_error(named, "cannot open");
+    const int fd = open_direct(path_, named);
     try {
       write_all(fd, pending_, named);
     } catch (...) {

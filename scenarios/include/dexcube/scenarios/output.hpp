@@ -72,14 +72,23 @@ const std::atomic<bool>& interrupt_flag();
 // Where --json (and --certificate, --csv, --svg, --vtk, --obj) write. The
 // path "-" is standard output. Any other path is checked at construction,
 // before the run: a directory, a missing or unwritable directory, a block
-// device or a socket is refused (std::runtime_error naming the flag). A
+// device or a socket, a name longer than NAME_MAX, and an existing file
+// this user could not write (access(W_OK), and its permission bits judged
+// as for an ordinary user: a 0444 file, or another user's file without a
+// write bit for us) are refused (std::runtime_error naming the flag). A
 // regular file (or a path not there yet) gets a temporary file beside it,
-// ".NAME.dexcube-tmp.PID" in the same directory, that commit renames into
-// place; a symbolic link is followed, so the result replaces its target
-// and the link stays. A character device or a FIFO (/dev/stdout, /dev/null,
-// a pipe) is written directly at commit, never replaced; /dev/stdout and
-// /dev/stderr (and /dev/fd/1, /proc/self/fd/1, ...) are written through
-// the process's own descriptor, after what it already holds.
+// ".NAME.dexcube-tmp.PID" in the same directory (NAME shortened to its
+// first 32 bytes, "~" and a hash when that would exceed NAME_MAX), that
+// commit renames into place; a replaced file keeps its mode (and its owner
+// and group where the system allows: root, or a group we are in). A
+// symbolic link is followed, so the result replaces its target and the
+// link stays. A character device or a FIFO (/dev/stdout, /dev/null, a
+// pipe) is written directly at commit, never replaced, and never blocks in
+// open: a FIFO that no process opens for reading within 5 s, or an
+// interrupt while waiting for one or for a full pipe, fails the commit;
+// /dev/stdout and /dev/stderr (and /dev/fd/1, /proc/self/fd/1, ...) are
+// written through the process's own descriptor, after what it already
+// holds.
 // Destroyed without commit, it removes the temporary file, and a signal
 // that kills the process (SIGINT, SIGTERM, SIGHUP; see catch_interrupts)
 // removes it too: a failed run leaves no result file behind. A run killed
@@ -118,6 +127,9 @@ class OutputFile {
   bool direct_ = false;  // a character device or FIFO: written directly
   int direct_fd_ = -1;   // /dev/stdout or /dev/stderr: through descriptor 1 or 2
   bool staged_ = false;
+  bool replaces_ = false;  // an existing regular file: its mode (and owner) are kept
+  unsigned mode_ = 0;
+  unsigned uid_ = 0, gid_ = 0;
   int fd_ = -1;
   int slot_ = -1;  // which signal-cleanup slot holds temp_
 };
