@@ -1,20 +1,29 @@
 // The dexcube command: reads a scenario, runs one task, prints a summary
 // and optionally writes a JSON result. Exit status: 0 success, 1 a failure
-// while solving (or a task not implemented yet), 2 a usage or scenario
-// error, reported as one line "dexcube: error: FILE: KEY: message", 3 a
-// verify, solve, sweep or pave stopped by task.time_limit, task.max_boxes or the
-// first Ctrl-C (its valid bounds written; a second Ctrl-C kills it).
+// while solving, writing an output or standard output (or a task not
+// implemented yet), 2 a usage or scenario error, reported as one line
+// "dexcube: error: FILE: KEY: message", 3 a verify, solve, sweep or pave
+// stopped by task.time_limit, task.max_boxes, task.max_memory or the first
+// Ctrl-C (its valid bounds written; a second Ctrl-C kills it), or out of
+// memory before task.max_memory was reached (nothing written).
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
+#include <new>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "dexcube/scenarios/output.hpp"
@@ -34,6 +43,31 @@ namespace {
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// std::bad_alloc while a task ran, said with the scenario's memory budget
+// (exit status 3, like the limits).
+struct OutOfMemory : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Why what was printed to standard output did not all reach it (a full
+// disk, /dev/full, a pipe whose reader exited), or "" when it did.
+std::string standard_output_lost() {
+  errno = 0;
+  std::cout.flush();
+  const bool cout_failed = !std::cout;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  const int err = errno;
+  if (!cout_failed && !flush_failed && std::ferror(stdout) == 0) return "";
+  std::string why = "standard output: cannot write the summary";
+  if (err == EPIPE) return why + ": the reading end was closed (Broken pipe)";
+  return err != 0 ? why + ": " + std::strerror(err) : why;
+}
+
+// Thrown before any output is published: the summary is part of the run.
+void require_standard_output() {
+  if (std::string why = standard_output_lost(); !why.empty()) throw std::runtime_error(why + "; nothing written");
+}
 
 const std::vector<std::string>& command_names() {
   static const std::vector<std::string> names = {"verify", "eval", "pave", "solve", "check", "help"};
@@ -378,8 +412,33 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   if (task != run_eval && !flags.sampling) catch_interrupts(progress);
   const TaskContext ctx{scenario, output && output->to_stdout() ? stderr : stdout, progress, task_flags,
                         &*figure_files, certificate_file ? &certificate : nullptr, csv_file ? &csv : nullptr};
-  const nlohmann::json result = task(ctx);
-  std::fflush(ctx.report);
+  nlohmann::json result;
+  try {
+    result = task(ctx);
+  } catch (const std::system_error& e) {
+    // fmt::print throws when the summary cannot be written (a full disk,
+    // a pipe whose reader exited): said as standard output's failure.
+    if (ctx.report == stdout && std::ferror(stdout) != 0) {
+      throw std::runtime_error("standard output: cannot write the summary: " + e.code().message() +
+                               "; nothing written");
+    }
+    throw;
+  } catch (const std::bad_alloc&) {
+    const std::size_t budget = max_memory_of(scenario);
+    throw OutOfMemory(scenario.file + ": out of memory (std::bad_alloc) while running the task, within task.max_memory = " +
+                      std::to_string(budget) + " bytes" +
+                      (scenario.task.max_memory ? std::string() : std::string(" (the default, half the physical memory)")) +
+                      "; this machine (or ulimit -v) gives less: lower task.max_memory (pave, the figure paving) or "
+                      "task.max_boxes (the largest-cube search) so that the run stops at its limit and writes what "
+                      "it proved; nothing was written");
+  }
+  // A summary that did not reach standard output fails the run before any
+  // output appears (flushed there, so that the error's cause is known).
+  if (ctx.report == stdout) {
+    require_standard_output();
+  } else {
+    std::fflush(ctx.report);
+  }
   // Every output is written to its temporary file first (a figure the task
   // could not draw fails the run before any file appears), then the
   // devices and standard output are written, then the files renamed into
@@ -435,12 +494,16 @@ int check(const CommonOptions& common) {
   }
   const Scenario s = load_scenario(common.scenario, overrides(common));
   nlohmann::json out = result_header(s, "check");
-  if (file) file->commit(out);
+  if (file) file->stage(out.dump(2) + "\n");
   std::FILE* report = common.json == "-" ? stderr : stdout;
   std::fprintf(report, "%s: %s, task %s: ok\n", s.file.c_str(), machine_text(s).c_str(), to_string(s.task.kind));
   nlohmann::json parsed = scenario_json(s);
   parsed.erase("file");
   echo(report, parsed, "");
+  // As for a run: the echo is the answer, so losing it fails the check
+  // before the JSON appears.
+  if (report == stdout) require_standard_output();
+  if (file) file->publish();
   return 0;
 }
 
@@ -529,7 +592,8 @@ int main_impl(int argc, char** argv) {
   const std::string statuses =
       "Exit status: 0 success (converged, or an empty region), 1 a failure while solving,\n"
       "2 a usage or scenario error, 3 stopped by task.time_limit, task.max_boxes,\n"
-      "task.max_memory or an interrupt (the valid bounds proven so far are written).";
+      "task.max_memory or an interrupt (the valid bounds proven so far are written), or out\n"
+      "of memory before task.max_memory (nothing written).";
   app.footer(statuses + "\nScenario format: docs/scenarios.md; a command's options: dexcube help COMMAND");
 
   CommonOptions verify_common, pave_common, solve_common, check_common;
@@ -559,8 +623,8 @@ int main_impl(int argc, char** argv) {
   eval_cmd->add_option("--at", eval_at, "The platform position (X,Y for a planar machine)")
       ->type_name("X,Y[,Z]")
       ->required();
-  eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 1 a failure (writing the JSON),\n"
-                   "2 a usage or scenario error.\n"
+  eval_cmd->footer("Exit status: 0 evaluated (whatever the verdict), 1 a failure (writing the JSON or\n"
+                   "standard output), 2 a usage or scenario error.\n"
                    "eval evaluates one point at once, so it takes no --threads or --time-limit.");
 
   CLI::App* pave_cmd = app.add_subcommand(
@@ -599,7 +663,8 @@ int main_impl(int argc, char** argv) {
   // here too (checked and echoed like --set task.threads=N).
   add_threads(*check_cmd, check_common, "Check and echo task.threads = N, as a run would use it");
   add_time_limit(*check_cmd, check_common, "Check and echo task.time_limit = S, as a run would use it");
-  check_cmd->footer("Exit status: 0 valid, 1 a failure (writing the JSON), 2 a usage or scenario error.");
+  check_cmd->footer("Exit status: 0 valid, 1 a failure (writing the JSON or standard output), 2 a usage\n"
+                    "or scenario error.");
 
   std::vector<CLI::App*> commands = {verify_cmd, eval_cmd, pave_cmd, solve_cmd, check_cmd};
   for (CLI::App* cmd : commands) cmd->allow_extras();
@@ -707,6 +772,28 @@ int main_impl(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace dexcube::scenarios;
+  // A pipe whose reader exits makes a write fail with EPIPE, reported as
+  // an error (status 1, the temporary files removed), not a silent death.
+  std::signal(SIGPIPE, SIG_IGN);
+  // A closed standard descriptor (">&-") is taken by /dev/null, so that no
+  // output file opened later becomes descriptor 1 or 2 and receives the
+  // summary or the messages; a closed standard output fails the run before
+  // any work, since its summary would be lost.
+  bool stdout_closed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int got = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (got >= 0 && got != fd) {
+      ::dup2(got, fd);
+      ::close(got);
+    }
+    if (fd == 1) stdout_closed = true;
+  }
+  if (stdout_closed) {
+    std::fprintf(stderr, "dexcube: error: standard output is closed; the summary would be lost (redirect it to "
+                         "/dev/null to discard it)\n");
+    return 1;
+  }
   const mpi::Session mpi_session(&argc, &argv);  // only under mpirun
   // Under mpirun a process that fails ends them all: the others may be
   // waiting for it (rank 0's output checks come after the workers start).
@@ -719,11 +806,28 @@ int main(int argc, char** argv) {
     return status;
   };
   try {
-    return main_impl(argc, argv);
+    const int status = main_impl(argc, argv);
+    // What a command printed last (help, --version, check's echo, a
+    // summary) must have reached standard output too.
+    if (status == 0 || status == 3) {
+      if (const std::string why = standard_output_lost(); !why.empty()) {
+        std::fprintf(stderr, "dexcube: error: %s\n", why.c_str());
+        return 1;
+      }
+    }
+    return status;
   } catch (const ScenarioError& e) {
     return fail(e, 2);
   } catch (const UsageError& e) {
     return fail(e, 2);
+  } catch (const OutOfMemory& e) {
+    return fail(e, 3);
+  } catch (const std::bad_alloc&) {
+    // Outside a task (loading a scenario, writing a result): no budget
+    // to name but the limit itself.
+    const std::runtime_error e("out of memory (std::bad_alloc) before the run's own limits (task.max_memory, "
+                               "task.max_boxes) could stop it; nothing was written");
+    return fail(e, 3);
   } catch (const std::exception& e) {
     return fail(e, 1);
   }

@@ -394,9 +394,10 @@ dexcube_cli_test(cli_help_top_exit_3_names_max_memory
   STDOUT "3 stopped by task[.]time_limit, task[.]max_boxes,[ \n]+task[.]max_memory" ARGS --help)
 dexcube_cli_test(pave_memory_limit_exit_3 STATUS 3 STDOUT "memory_limit: .*task[.]max_memory = 3000000 bytes is spent"
   ARGS pave ${SCN}/orthoglide-pave.toml --quiet --set task.max_memory=3000000)
-# eval and check exit with 1 when their JSON cannot be written, and say so.
+# eval and check exit with 1 when their JSON or standard output cannot be
+# written, and say so.
 foreach(cmd eval check)
-  dexcube_cli_test(cli_help_${cmd}_exit_1 STDOUT "Exit status: 0 [^\n]*, 1 a failure [(]writing the JSON[)]"
+  dexcube_cli_test(cli_help_${cmd}_exit_1 STDOUT "Exit status: 0 [^\n]*, 1 a failure [(]writing the JSON or\n?[ ]?standard output[)]"
     ARGS help ${cmd})
 endforeach()
 dexcube_cli_test(eval_unwritable_json_exit_1 STATUS 1 STDERR "cannot write"
@@ -499,6 +500,12 @@ dexcube_interrupt_test(interrupt_twice_pave INT 2 pave ${SCN}/orthoglide-pave.to
 add_test(NAME cli/outputs
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs.sh ${DEXCUBE_CLI_DIR}/outputs ${SCN} -- $<TARGET_FILE:dexcube>)
 set_tests_properties(cli/outputs PROPERTIES LABELS cli TIMEOUT 120)
+# Outputs that cannot be written fail plainly (issue 18): FIFOs without a
+# reader, pipes whose reader exited, lost standard output, read-only and
+# other users' files, names up to NAME_MAX, out of memory.
+add_test(NAME cli/output_streams
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_streams.sh ${DEXCUBE_CLI_DIR}/output_streams ${SCN} -- $<TARGET_FILE:dexcube>)
+set_tests_properties(cli/output_streams PROPERTIES LABELS cli TIMEOUT 180)
 
 # On a terminal the progress line is drawn and cleared; --quiet silences it.
 foreach(mode loud quiet)
