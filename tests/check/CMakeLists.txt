@@ -123,6 +123,13 @@ set_tests_properties(check/unreadable/fifo PROPERTIES WILL_FAIL FALSE TIMEOUT 20
 add_test(NAME check/lost_stdout
   COMMAND sh -c "'$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/uranesx.json' > /dev/full; test $? -eq 1")
 set_tests_properties(check/lost_stdout PROPERTIES FIXTURES_REQUIRED cert_uranesx)
+add_test(NAME check/closed_stdout
+  COMMAND sh -c "'$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/uranesx.json' >&-; test $? -eq 1")
+set_tests_properties(check/closed_stdout PROPERTIES FIXTURES_REQUIRED cert_uranesx)
+# A reader that goes away: exit 1 with a message, not SIGPIPE (141).
+add_test(NAME check/broken_pipe
+  COMMAND bash -c "'$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/uranesx.json' | true; rc=\${PIPESTATUS[0]}; test $rc -eq 0 -o $rc -eq 1")
+set_tests_properties(check/broken_pipe PROPERTIES FIXTURES_REQUIRED cert_uranesx)
 
 # The mutation suite: every numeric field of genuine certificates negated,
 # zeroed, halved, doubled, set to +-inf and NaN (CBOR); no mutant may claim

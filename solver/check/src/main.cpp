@@ -2,7 +2,11 @@
 // with its own arithmetic and model, and says whether the claims follow.
 // Exit status: 0 valid, 1 invalid (the first item that failed is named),
 // 2 unreadable (not a certificate this checker reads).
+#include <fcntl.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <atomic>
@@ -905,6 +909,20 @@ int run(const std::string& path) {
 }  // namespace check
 
 int main(int argc, char** argv) {
+  // A reader that goes away is a write error (reported), not a signal; and
+  // a closed standard descriptor is taken by /dev/null, so that no file
+  // the checker opens can become its standard output.
+  std::signal(SIGPIPE, SIG_IGN);
+  bool stdout_closed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1) continue;
+    stdout_closed = stdout_closed || fd == 1;
+    if (::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY) != fd) return 2;
+  }
+  if (stdout_closed) {  // the verdict would reach nobody
+    std::fprintf(stderr, "dexcube-check: standard output is closed: the verdict would be lost\n");
+    return 1;
+  }
   if (argc != 2 || std::string(argv[1]) == "--help") {
     std::fprintf(stderr, "usage: dexcube-check CERTIFICATE (.json, or its CBOR twin)\n"
                          "Replays a dexcube certificate (docs/certificate.md).\n"
