@@ -189,6 +189,8 @@ class Search {
   Search(const Mechanism& mech, const Criteria& criteria, const LargestCubeOptions& options)
       : mech_(mech),
         criteria_(criteria),
+        model_(local::model_criteria(criteria)),
+        model_differs_(!(mid(model_.psi_max) == mid(criteria.psi_max))),
         options_(options),
         dim_(mech.dimension()),
         bounds_(mech.workspace_bounds()),
@@ -368,7 +370,7 @@ class Search {
       // past such pieces often finds a piece proven outside instead. Its
       // centre is then a witness that bounds the boxes near it, so that
       // their guesses stop crossing the wall.
-      const local::WorstPoint worst = local::worst_point(mech_, criteria_, cube, local::Backend::Nlopt, true, 0.0, 4);
+      const local::WorstPoint worst = local::worst_point(mech_, model_, cube, local::Backend::Nlopt, true, 0.0, 4);
       if (worst.margin < 0.0) {
         Point w = worst.point;
         if (prove_witness(c, w, verifications)) {
@@ -410,7 +412,7 @@ class Search {
     lo.backend = backend_;
     lo.region = region_;
     lo.deadline = deadline_;
-    local::LocalCube cube = local::local_largest_cube(mech_, criteria_, start, lo);
+    local::LocalCube cube = local::local_largest_cube(mech_, model_, start, lo);
     // The certified centre must lie in the region that edge_upper is about
     // (Ipopt may relax bounds by ~1e-8).
     for (int k = 0; k < dim_; ++k) {
@@ -422,8 +424,8 @@ class Search {
   // Does cube(m, h) hold a non-dextrous point? A worst-point search: the
   // grid of the cube's corners, edge and face points (5 per axis in the
   // plane), then one local descent.
-  bool violated(const Point& m, double h, Point& w) const {
-    const local::WorstPoint wp = local::worst_point(mech_, criteria_, cube_box(m, h, dim_), local::Backend::Nlopt,
+  bool violated(const Criteria& criteria, const Point& m, double h, Point& w) const {
+    const local::WorstPoint wp = local::worst_point(mech_, criteria, cube_box(m, h, dim_), local::Backend::Nlopt,
                                                     dim_ == 2, 0.0, 1);
     if (wp.margin < 0.0) {
       w = wp.point;
@@ -434,8 +436,8 @@ class Search {
 
   // Brackets h*(m) to within tol, starting from the parent's bracket and
   // never above the box's proven bound `ub`.
-  Estimate estimate(const Point& m, double hint_lo, double hint_hi, double ub, double tol,
-                    int max_tests) const {
+  Estimate estimate(const Criteria& criteria, const Point& m, double hint_lo, double hint_hi, double ub,
+                    double tol, int max_tests) const {
     Estimate e;
     e.hi = ub;
     int tests = 0;
@@ -443,7 +445,7 @@ class Search {
       if (!(h > e.lo && h < e.hi)) return;
       ++tests;
       Point w{};
-      if (violated(m, h, w)) {
+      if (violated(criteria, m, h, w)) {
         e.hi = h;
         e.w = w;
         e.has_w = true;
@@ -646,8 +648,22 @@ class Search {
       const int k = widest_coordinate(node.box, dim_);
       const double split_at = mid(node.box[k]);
       const bool splittable = node.box[k].inf() < split_at && split_at < node.box[k].sup();
-      e = estimate(m, hint_lo, hint_hi, ub, tol, splittable ? 12 : 80);
+      e = estimate(criteria_, m, hint_lo, hint_hi, ub, tol, splittable ? 12 : 80);
       estimated = true;
+    }
+    // With psi_max clamped in the model, the scenario's bracket may hold
+    // cubes across a singularity's thin wall (the witness side needs
+    // them: only points of the true wall are proven outside); the guess
+    // comes from the model's own bracket, below it, when it could be
+    // worth a proposal.
+    double guess = estimated ? e.lo : 0.0;
+    if (estimated && model_differs_ && e.lo > 0.0 && (!have_lower || e.lo > h_lower + options_.accuracy / 8.0)) {
+      // The model's W lies in the scenario's: its h*(m) is below e.hi.
+      Point w{};
+      if (violated(model_, m, e.lo, w)) {
+        const double tol = std::max(0.5 * r, std::min(options_.accuracy / 16.0, 0.125 * ub));
+        guess = estimate(model_, m, kNaN, kNaN, e.lo, tol, 12).lo;
+      }
     }
     if (e.has_w && prove_witness(m, e.w, out.verifications)) {
       out.witnesses.push_back(e.w);
@@ -706,9 +722,9 @@ class Search {
         }
       }
     }
-    if (estimated && e.lo > 0.0) {
+    if (estimated && guess > 0.0) {
       out.guess_center = m;
-      out.guess_half_edge = e.lo;
+      out.guess_half_edge = guess;
     }
     out.ub = ub;
     if (ub <= drop_at) return out;
@@ -746,6 +762,12 @@ class Search {
 
   const Mechanism& mech_;
   const Criteria& criteria_;
+  // The criteria of proposals (local solves, guesses, the refutations'
+  // worst points): psi_max clamped to local::kModelPsiMax, where the local
+  // model sees the wall of points beyond psi_max along a parallel
+  // singularity. Witnesses and every verdict use criteria_.
+  Criteria model_;
+  bool model_differs_ = false;
   const LargestCubeOptions& options_;
   int dim_;
   Box bounds_;

@@ -16,6 +16,7 @@ constexpr double kOutside = -50.0;
 // few 1e-9 outside); certification starts well below the local optimum.
 constexpr double kFeasible = 1e-8;
 
+
 NlpSolution solve(const NlpProblem& problem, std::vector<double> x0, Backend backend) {
   return backend == Backend::Ipopt ? solve_with_ipopt(problem, std::move(x0))
                                    : solve_with_nlopt(problem, std::move(x0));
@@ -39,6 +40,31 @@ std::vector<Point> grid(int dim, int per_axis) {
 }
 
 }  // namespace
+
+namespace {
+
+// psi_max / psi_min above which the searches look for the thin wall of
+// points beyond psi_max along a parallel singularity (about psi_min /
+// psi_max thick, relative to the workspace): a descent of g_lo alone in
+// worst_point(), and a worst-point search besides the grid in the local
+// solve's test of a cube. Below it (the shipped scenarios have 4) the grid
+// and the usual descents see the wall, and the extra descents would only
+// cost time (3x for the Delta under a 40 degree passive limit).
+constexpr double kThinWallRatio = 100.0;
+
+bool thin_walls(const Criteria& criteria) {
+  return mid(criteria.psi_max) > kThinWallRatio * mid(criteria.psi_min);
+}
+
+}  // namespace
+
+Criteria model_criteria(const Criteria& criteria) {
+  Criteria out = criteria;
+  // Well above psi_min, whatever its scale.
+  const double cap = std::max(kModelPsiMax, 16.0 * mid(criteria.psi_min));
+  if (mid(criteria.psi_max) > cap) out.psi_max = Interval(cap);
+  return out;
+}
 
 SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
   SmoothMargins out;
@@ -136,10 +162,20 @@ JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, cons
   return out;
 }
 
-double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+namespace {
+
+// margin_value() and, apart, the psi_max log-margin alone (g_lo of
+// smooth_margins, or the outside value): where it dips, a parallel
+// singularity may be near.
+struct Margins {
+  double all = 0.0;
+  double lower = 0.0;
+};
+
+Margins margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
   const LegGram<double> legs = mech.legs(p);
   const double c_min = std::min({legs.clearance[0], legs.clearance[1], legs.clearance[2]});
-  if (!(c_min > 0.0)) return kOutside + c_min;
+  if (!(c_min > 0.0)) return {kOutside + c_min, kOutside + c_min};
   const auto lsq = mech.length_squared();
   Eigen::Matrix3d m;
   const Eigen::Vector3d inv_eta(1.0 / std::sqrt(legs.clearance[0]), 1.0 / std::sqrt(legs.clearance[1]),
@@ -151,14 +187,21 @@ double margin_value(const Mechanism& mech, const Criteria& criteria, const Point
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(m, Eigen::EigenvaluesOnly);
   const double l0 = eig.eigenvalues()[0], l2 = eig.eigenvalues()[2];
-  if (!(l0 > 0.0)) return kOutside;
+  if (!(l0 > 0.0)) return {kOutside, kOutside};
   const double log_lo = -2.0 * std::log(mid(criteria.psi_max));
   const double log_hi = -2.0 * std::log(mid(criteria.psi_min));
-  const double psi_margin = std::min(std::log(l0) - log_lo, log_hi - std::log(l2));
+  const double lower = std::log(l0) - log_lo;
+  const double psi_margin = std::min(lower, log_hi - std::log(l2));
   // Joint limits, relative to the first leg's length (only the sign and a
   // rough scale matter to the worst-point searches).
   const double joints = joint_margin(mech, p, criteria);
-  return std::isfinite(joints) ? std::min(psi_margin, joints / std::sqrt(mid(lsq[0]))) : psi_margin;
+  return {std::isfinite(joints) ? std::min(psi_margin, joints / std::sqrt(mid(lsq[0]))) : psi_margin, lower};
+}
+
+}  // namespace
+
+double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  return margins(mech, criteria, p).all;
 }
 
 PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p) {
@@ -217,6 +260,7 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
   struct Start {
     double value;
     Point p;
+    double lower;  // the psi_max log-margin alone
   };
   std::vector<Start> starts;
   for (const Point& s : grid(dim, fine ? 5 : 3)) {
@@ -225,29 +269,30 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
       // the faces exactly, so that corners are the box's own corners
       p[k] = s[k] == -1.0 ? box[k].inf() : (s[k] == 1.0 ? box[k].sup() : c[k] + s[k] * r[k]);
     }
-    const double v = margin_value(mech, criteria, p);
+    const Margins v = margins(mech, criteria, p);
     ++best.evaluations;
-    starts.push_back({v, p});
-    if (v < best.margin) best = {p, v, best.evaluations};
+    starts.push_back({v.all, p, v.lower});
+    if (v.all < best.margin) best = {p, v.all, best.evaluations};
   }
   bool flat = true;
   for (int k = 0; k < dim; ++k) flat = flat && r[k] > 0.0;
   // A thin box, or a start already good enough, or already outside.
   if (!flat || best.margin < good_enough || best.margin <= kOutside + 1.0) return best;
 
-  std::stable_sort(starts.begin(), starts.end(),
-                   [](const Start& a, const Start& b) { return a.value < b.value; });
-  const int count = std::min<int>(descents, static_cast<int>(starts.size()));
-  for (int t = 0; t < count; ++t) {
-    const SmoothMargins at = smooth_margins(mech, criteria, starts[t].p);
+  // One local descent of the margin that fails first at `start` (pencil j,
+  // or the joint limit closest to failing), or of g_lo when `lower_only`.
+  auto descend = [&](const Point& start, bool lower_only) {
+    const SmoothMargins at = smooth_margins(mech, criteria, start);
     ++best.evaluations;
-    const int j = at.g[0] < at.g[1] ? 0 : 1;
+    const int j = lower_only || at.g[0] < at.g[1] ? 0 : 1;
     // A joint limit that is closer to failing than the pencils is descended
     // instead (joint index >= 0).
     int joint = -1;
-    const JointMargins jm = joint_margins(mech, criteria, starts[t].p);
-    for (int n = 0; n < jm.count; ++n) {
-      if (jm.g[n] < (joint < 0 ? at.g[j] : jm.g[joint])) joint = n;
+    if (!lower_only) {
+      const JointMargins jm = joint_margins(mech, criteria, start);
+      for (int n = 0; n < jm.count; ++n) {
+        if (jm.g[n] < (joint < 0 ? at.g[j] : jm.g[joint])) joint = n;
+      }
     }
     NlpProblem nlp;
     nlp.n = dim;
@@ -276,7 +321,7 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
       }
       return g.g[j];
     };
-    std::vector<double> x0(starts[t].p.begin(), starts[t].p.begin() + dim);
+    std::vector<double> x0(start.begin(), start.begin() + dim);
     const NlpSolution sol = solve(nlp, x0, backend);
     best.evaluations += evals;
     Point p = base;
@@ -287,7 +332,30 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
       best.point = p;
       best.margin = value;
     }
+    return j == 0 && joint < 0;
+  };
+
+  // The start where psi_max is closest to failing, before the sort.
+  std::size_t lowest = 0;
+  for (std::size_t i = 1; i < starts.size(); ++i) {
+    if (starts[i].lower < starts[lowest].lower) lowest = i;
   }
+  const Point lowest_point = starts[lowest].p;
+  std::stable_sort(starts.begin(), starts.end(),
+                   [](const Start& a, const Start& b) { return a.value < b.value; });
+  const int count = std::min<int>(descents, static_cast<int>(starts.size()));
+  bool lowest_done = count == 0;  // the grid alone was asked for
+  for (int t = 0; t < count; ++t) {
+    const bool lower = descend(starts[t].p, false);
+    lowest_done = lowest_done || (lower && starts[t].p == lowest_point);
+  }
+  // A cube across a parallel singularity (det A = 0) holds a wall of
+  // points beyond psi_max, thin when psi_max is large, that the grid steps
+  // over and that the descents from the lowest starts (often where psi_min
+  // is nearly active) never reach. log lambda_min falls into the singular
+  // surface from afar, so one descent of g_lo alone from the start where it
+  // is lowest finds the wall when the cube crosses it.
+  if (thin_walls(criteria) && !lowest_done && !(best.margin < good_enough)) descend(lowest_point, true);
   return best;
 }
 
@@ -426,41 +494,61 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
     if (!zero) relative.push_back(s);
   }
 
-  // A feasible start for h: the grid points of the cube stay dextrous.
-  double h_ok = 0.0, h_bad = h_max;
-  for (int it = 0; it < 12; ++it) {
-    const double h = 0.5 * (h_ok + h_bad);
-    bool ok = true;
+  // A cube is taken as dextrous when its grid points are and a worst-point
+  // search finds nothing: the grid alone steps over the thin wall of
+  // points beyond psi_max along a parallel singularity, and a start or a
+  // result across it is a cube that the certifier can neither prove nor
+  // refute (beyond the singularity psi is in range again).
+  const bool thin = thin_walls(criteria);
+  auto dextrous = [&](const Point& centre, double h) {
     for (const Point& s : relative) {
-      Point p = c;
-      for (int k = 0; k < dim; ++k) p[k] = c[k] + h * s[k];
+      Point p = centre;
+      for (int k = 0; k < dim; ++k) p[k] = centre[k] + h * s[k];
       ++out.evaluations;
-      if (margin_value(mech, criteria, p) < 0.0) {
-        ok = false;
-        break;
-      }
+      if (margin_value(mech, criteria, p) < 0.0) return false;
     }
-    (ok ? h_ok : h_bad) = h;
-  }
+    if (!thin) return true;
+    const WorstPoint worst = worst_point(mech, criteria, cube_box(centre, h, dim), Backend::Nlopt, false, 0.0, 1);
+    out.evaluations += worst.evaluations;
+    return worst.margin >= -kFeasible;
+  };
+  // The largest dextrous h <= h_bad about `centre`, by bisection.
+  auto largest_dextrous = [&](const Point& centre, double h_bad, int steps) {
+    double h_ok = 0.0;
+    for (int it = 0; it < steps && !options.deadline.passed(); ++it) {
+      const double h = 0.5 * (h_ok + h_bad);
+      (dextrous(centre, h) ? h_ok : h_bad) = h;
+    }
+    return h_ok;
+  };
+  // An exchange that ended with its worst point outside W proposes the
+  // largest cube about its centre that looks dextrous, not the cube itself.
+  auto settle = [&](LocalCube cube) {
+    if (!thin || cube.converged || !(cube.half_edge > 0.0)) return cube;
+    cube.half_edge = largest_dextrous(cube.center, cube.half_edge, 16);
+    cube.converged = cube.half_edge > 0.0;
+    return cube;
+  };
+
+  // A feasible start for h.
+  const double h_ok = largest_dextrous(c, h_max, 12);
 
   // The eigenvalue margins first (fast where the optimum is smooth), then
   // the invariants from where they stopped: at a non-smooth optimum, where
   // SLSQP's linearisation of an eigenvalue at a multiple one is wrong and
   // the first solve stalls, the polynomial form moves on.
-  LocalCube first = exchange_from(mech, criteria, c, h_ok, relative, h_max, options, Formulation::Eigenvalues);
-  first.evaluations += out.evaluations;
-  if (!(first.half_edge > 0.0) || options.deadline.passed()) return first;
-  LocalCube second =
-      exchange_from(mech, criteria, first.center, first.half_edge, relative, h_max, options, Formulation::Invariants);
-  second.evaluations += first.evaluations;
-  // The larger cube, even when the exchange ended before its worst point
-  // was dextrous (it is only a proposal: the certifier steps it down).
-  const bool better = second.half_edge > first.half_edge;
-  if (!better) {
-    first.evaluations = second.evaluations;
+  LocalCube first = settle(exchange_from(mech, criteria, c, h_ok, relative, h_max, options, Formulation::Eigenvalues));
+  if (!(first.half_edge > 0.0) || options.deadline.passed()) {
+    first.evaluations += out.evaluations;
     return first;
   }
-  return second;
+  LocalCube second = settle(
+      exchange_from(mech, criteria, first.center, first.half_edge, relative, h_max, options, Formulation::Invariants));
+  const std::size_t evaluations = first.evaluations + second.evaluations + out.evaluations;
+  // The larger cube.
+  LocalCube& better = second.half_edge > first.half_edge ? second : first;
+  better.evaluations = evaluations;
+  return better;
 }
 
 }  // namespace dexcube::local

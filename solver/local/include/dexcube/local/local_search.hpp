@@ -19,6 +19,20 @@ namespace dexcube::local {
 
 enum class Backend { Nlopt, Ipopt };
 
+// The largest psi_max a proposal model should use (or 16 psi_min, when
+// larger), and the criteria with psi_max clamped to it. Near a parallel singularity (det A = 0, psi_3
+// unbounded) the points beyond psi_max form a wall about 1/psi_max thick.
+// Much beyond 1e3 the functions below cannot see it: the invariant
+// det(D P_lo D) is negative there by at most about 1/psi_max^2, under the
+// subproblems' feasibility tolerance, and near DBL_MAX the log-margin
+// log lambda_min + 2 log psi_max is positive at every point that double
+// can tell from the singularity. A cube across the wall is not dextrous
+// (beyond it psi is in range again), and the certifier can neither prove
+// nor refute it. A smaller psi_max only makes proposals more cautious;
+// the certifier, which uses the scenario's enclosure, decides.
+inline constexpr double kModelPsiMax = 1e3;
+Criteria model_criteria(const Criteria& criteria);
+
 // The criterion as two functions that are smooth where the extreme
 // eigenvalues of M = (J J^T)^{-1} are simple (criterion.hpp):
 //   g_lo = log lambda_min(M) - log(1/psi_max^2)   (>= 0: psi_max respected)
