@@ -848,6 +848,9 @@ dexcube_cli_test(optimize_time_limit JSON STATUS 3
 # ---- task.time_limit holds for the whole run ----------------------------------
 include(${CMAKE_CURRENT_SOURCE_DIR}/time_limits.cmake)
 
+# A huge psi_max behaves like a large one (issue 18).
+include(${CMAKE_CURRENT_SOURCE_DIR}/huge_psi.cmake)
+
 # Printed lines that say what was run (sweep headers, accuracies, ...).
 include(${CMAKE_CURRENT_SOURCE_DIR}/printed_claims.cmake)
 

@@ -227,3 +227,53 @@ TEST_CASE("actuator limits: verdicts hold at sampled points", "[verify][limits]"
   CHECK(inside > 100);
   CHECK(outside > 100);
 }
+
+TEST_CASE("a huge psi_max: the proposal model keeps off the parallel singularity", "[largest_cube][local]") {
+  // The Orthoglide's legs are coplanar (det A = 0, psi_3 unbounded) at
+  // (t, t, t) with t = -1/sqrt(6) = -0.408248; beyond it psi is in range
+  // again, so a cube across it is dextrous at every grid point but not in
+  // W for any finite psi_max (docs/method.md §6, "Huge psi_max").
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  const Criteria huge = psi_between("0.5", "1e300");
+  const Criteria model = local::model_criteria(huge);
+  CHECK(mid(model.psi_max) == local::kModelPsiMax);
+  CHECK(mid(model.psi_min) == 0.5);
+  // An ordinary range is left as it is; a psi_min near the cap keeps the
+  // model's range open.
+  CHECK(mid(local::model_criteria(psi_between("0.5", "2")).psi_max) == 2.0);
+  CHECK(mid(local::model_criteria(psi_between("100", "1e300")).psi_max) == 1600.0);
+  // From the centre (-0.25)^3 with half-edge 0.238 the cube's lower corner
+  // (-0.488)^3 lies beyond the singularity: the model's worst point finds
+  // the wall between; with psi_max = 1e300 itself the log-margin is
+  // positive at every point double can tell from the singularity.
+  const Box across = cube_box({-0.25, -0.25, -0.25}, 0.238, 3);
+  CHECK(local::worst_point(*mech, model, across, local::Backend::Nlopt, true, 0.0, 4).margin < 0.0);
+  CHECK(local::worst_point(*mech, huge, across, local::Backend::Nlopt, true, 0.0, 4).margin > 0.0);
+  // The local solve from there proposes a cube on the near side, which the
+  // scenario's criterion certifies a little smaller.
+  local::LocalCubeOptions options;
+  options.region = mech->workspace_bounds();
+  const local::LocalCube cube = local::local_largest_cube(*mech, model, {-0.25, -0.25, 0.25}, options);
+  REQUIRE(cube.converged);
+  CHECK(cube.half_edge > 0.4);  // 0.4081 about (0.0001)^3
+  for (int k = 0; k < 3; ++k) CHECK(cube.center[k] - cube.half_edge > -1.0 / std::sqrt(6.0));
+  CHECK(certify_inside(*mech, cube_box(cube.center, cube.half_edge - 1e-3, 3), huge).verdict == Verdict::Inside);
+}
+
+TEST_CASE("a huge psi_max certifies a cube at least as large as psi_max = 100", "[largest_cube]") {
+  // Before: no cube at psi_max >= 1e4 within 5 s (issue 18). psi_max = 100
+  // gives 0.813636, the first proposal here 0.816099 (the singularity and
+  // psi_min hold it). Near the singularity no point can be proven outside
+  // at 1e8, so only the lower bound and the bracket are checked (1e4,
+  // 1e300 and DBL_MAX: tests/scenarios/huge_psi.cmake).
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  LargestCubeOptions options;
+  options.accuracy = 1e-3;
+  options.threads = 2;
+  options.time_limit = 2.0;
+  const LargestCubeResult r = largest_cube(*mech, psi_between("0.5", "1e8"), options);
+  CHECK(r.edge > 0.8136);
+  CHECK(r.edge_upper > 0.816099);
+  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), psi_between("0.5", "1e8")).verdict ==
+        Verdict::Inside);
+}
