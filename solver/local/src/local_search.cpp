@@ -16,7 +16,6 @@ constexpr double kOutside = -50.0;
 // few 1e-9 outside); certification starts well below the local optimum.
 constexpr double kFeasible = 1e-8;
 
-
 NlpSolution solve(const NlpProblem& problem, std::vector<double> x0, Backend backend) {
   return backend == Backend::Ipopt ? solve_with_ipopt(problem, std::move(x0))
                                    : solve_with_nlopt(problem, std::move(x0));
@@ -39,13 +38,9 @@ std::vector<Point> grid(int dim, int per_axis) {
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // psi_max / psi_min above which the searches look for the thin wall of
-// points beyond psi_max along a parallel singularity (about psi_min /
-// psi_max thick, relative to the workspace): a descent of g_lo alone in
+// points beyond psi_max along a parallel singularity (about 1/psi_max
+// thick, relative to the workspace): a descent of g_lo alone in
 // worst_point(), and a worst-point search besides the grid in the local
 // solve's test of a cube. Below it (the shipped scenarios have 4) the grid
 // and the usual descents see the wall, and the extra descents would only
