@@ -115,7 +115,10 @@ TEST_CASE("largest_cube: the time limit holds through certificates, with valid b
   Box region = mech->workspace_bounds();
   region[2] = Interval(region[2].inf(), 0.0);  // below the base, as the scenario loader gives it
   LargestCubeOptions options;
-  options.accuracy = 1e-6;  // not reached in 1.5 s on any machine
+  // Not reached in 10 s on the project's 2-core machine (1e-6 converged in
+  // 1.34 s there once the search got faster, and 1e-8 in 1.7 s), so the
+  // 1.5 s limit is what stops the search.
+  options.accuracy = 1e-10;
   options.region = region;
   options.threads = 2;
   options.time_limit = 1.5;

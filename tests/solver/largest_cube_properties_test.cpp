@@ -269,8 +269,11 @@ TEST_CASE("a huge psi_max certifies a cube at least as large as psi_max = 100", 
   const auto mech = make_mechanism(orthoglide_spec("1"));
   LargestCubeOptions options;
   options.accuracy = 1e-3;
-  options.threads = 2;
-  options.time_limit = 2.0;
+  // A box budget on one thread, not a time limit: the same stop on any
+  // machine, so the case checks the search rather than the machine's speed.
+  options.threads = 1;
+  options.max_boxes = 1000;
+  options.time_limit = 60.0;  // a safety net only
   const LargestCubeResult r = largest_cube(*mech, psi_between("0.5", "1e8"), options);
   CHECK(r.edge > 0.8136);
   CHECK(r.edge_upper > 0.816099);
