@@ -1,6 +1,7 @@
 #include "dexcube/scenarios/parameters.hpp"
 
 #include <array>
+#include <functional>
 #include <string_view>
 
 namespace dexcube::scenarios {
@@ -27,6 +28,14 @@ constexpr std::array<MachineKey, 8> kMachineKeys{{
 
 std::string indexed(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
 
+// "L1", "o2y": a leg's parameter by its letter, the leg numbered from 1.
+std::string symbol_of(std::string_view letter, std::size_t leg, char axis = '\0') {
+  std::string out(letter);
+  out.append(std::to_string(leg + 1));
+  if (axis != '\0') out.push_back(axis);
+  return out;
+}
+
 // Calls f(parameter, slot) for every parameter of s, in the table's order;
 // S is Scenario or const Scenario. The one place the names are written.
 template <class S, class F>
@@ -44,30 +53,30 @@ void each_parameter(S& s, F&& f) {
   }
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     const std::string leg = indexed("mechanism.leg", i);
+    for (std::size_t k = 0; k < 3; ++k) {
+      Parameter offset;
+      offset.name = offset.key = indexed(leg + ".offset", k);
+      offset.symbol = symbol_of("o", i, "xyz"[k]);
+      offset.sign = Sign::Any;
+      offset.value = m.legs[i].offset[k];
+      f(offset, m.legs[i].offset[k]);
+    }
     Parameter length;
     length.name = length.key = leg + ".length";
-    length.symbol = "L" + std::to_string(i + 1);
+    length.symbol = symbol_of("L", i);
     length.value = m.legs[i].length;
     f(length, m.legs[i].length);
     if (m.legs[i].azimuth) {
       for (const char* name : {"azimuth", "elevation"}) {
         Parameter angle;
         angle.name = angle.key = leg + "." + name;
-        angle.symbol = std::string(name).substr(0, 2) + std::to_string(i + 1);
+        angle.symbol = symbol_of(std::string_view(name).substr(0, 2), i);
         angle.quantity = Quantity::Angle;
         angle.sign = Sign::Any;
         auto& slot = std::string_view(name) == "azimuth" ? *m.legs[i].azimuth : *m.legs[i].elevation;
         angle.value = slot;
         f(angle, slot);
       }
-    }
-    for (std::size_t k = 0; k < 3; ++k) {
-      Parameter offset;
-      offset.name = offset.key = indexed(leg + ".offset", k);
-      offset.symbol = "o" + std::to_string(i + 1) + "xyz"[k];
-      offset.sign = Sign::Any;
-      offset.value = m.legs[i].offset[k];
-      f(offset, m.legs[i].offset[k]);
     }
   }
   const auto criterion = [&](const char* name, const char* key, const char* symbol, auto& slot) {
@@ -126,6 +135,10 @@ Real* parameter_slot(Scenario& scenario, const std::string& name) {
     if (out == nullptr && p.name == name) out = &slot;
   });
   return out;
+}
+
+void for_each_parameter(Scenario& scenario, const std::function<void(const Parameter&, Real&)>& f) {
+  each_parameter(scenario, f);
 }
 
 std::vector<std::string> parameter_names(const Scenario& scenario) {

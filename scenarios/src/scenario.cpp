@@ -1956,34 +1956,24 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   return parse_scenario(read_file(path), path, overrides);
 }
 
+namespace {
+
+// A custom leg without a length of its own copies mechanism.leg_length
+// when read: its length is that parameter, listed once, under that name.
+bool copies_leg_length(const MechanismParams& m, const std::string& parameter, const Real& x) {
+  return m.leg_length && parameter.rfind("mechanism.leg[", 0) == 0 &&
+         parameter.size() > 7 && parameter.compare(parameter.size() - 7, 7, ".length") == 0 &&
+         m.leg_length->literal == x.literal;
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, Real>> toleranced_parameters(const Scenario& scenario) {
   std::vector<std::pair<std::string, Real>> out;
-  const MechanismParams& m = scenario.mechanism;
-  const std::pair<const char*, const std::optional<Real>*> named[] = {
-      {"mechanism.leg_length", &m.leg_length},
-      {"mechanism.base_radius", &m.base_radius},
-      {"mechanism.platform_radius", &m.platform_radius},
-      {"mechanism.arm_length", &m.arm_length},
-      {"mechanism.forearm_length", &m.forearm_length},
-      {"mechanism.rail_radius", &m.rail_radius},
-      {"mechanism.effector_offset", &m.effector_offset},
-      {"mechanism.rod_length", &m.rod_length}};
-  for (const auto& [key, x] : named) {
-    if (*x && (*x)->has_tolerance()) out.emplace_back(key, **x);
-  }
-  for (std::size_t i = 0; i < m.legs.size(); ++i) {
-    const std::string leg = indexed("mechanism.leg", i);
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (m.legs[i].offset[k].has_tolerance()) out.emplace_back(indexed(leg + ".offset", k), m.legs[i].offset[k]);
-    }
-    if (m.legs[i].azimuth && m.legs[i].azimuth->has_tolerance()) out.emplace_back(leg + ".azimuth", *m.legs[i].azimuth);
-    if (m.legs[i].elevation && m.legs[i].elevation->has_tolerance()) {
-      out.emplace_back(leg + ".elevation", *m.legs[i].elevation);
-    }
-    // A leg without its own length takes mechanism.leg_length, listed above.
-    if (m.legs[i].length.has_tolerance() && !(m.leg_length && m.leg_length->literal == m.legs[i].length.literal)) {
-      out.emplace_back(leg + ".length", m.legs[i].length);
-    }
+  for (const Parameter& p : parameters(scenario)) {
+    if (!p.machine || !p.value.has_tolerance()) continue;
+    if (copies_leg_length(scenario.mechanism, p.name, p.value)) continue;
+    out.emplace_back(p.name, p.value);
   }
   return out;
 }
@@ -1997,27 +1987,13 @@ Scenario with_parameters(const Scenario& scenario,
                          const std::function<std::string(const std::string&, const Real&)>& pick) {
   Scenario out = scenario;
   const Reader r(scenario.file);
-  const auto set = [&](Real& x, const std::string& key) {
-    if (x.has_tolerance()) x = enclose_literal(r, pick(key, x), key);
-  };
-  MechanismParams& m = out.mechanism;
-  if (m.leg_length) set(*m.leg_length, "mechanism.leg_length");
-  if (m.base_radius) set(*m.base_radius, "mechanism.base_radius");
-  if (m.platform_radius) set(*m.platform_radius, "mechanism.platform_radius");
-  if (m.arm_length) set(*m.arm_length, "mechanism.arm_length");
-  if (m.forearm_length) set(*m.forearm_length, "mechanism.forearm_length");
-  if (m.rail_radius) set(*m.rail_radius, "mechanism.rail_radius");
-  if (m.effector_offset) set(*m.effector_offset, "mechanism.effector_offset");
-  if (m.rod_length) set(*m.rod_length, "mechanism.rod_length");
-  for (std::size_t i = 0; i < m.legs.size(); ++i) {
-    const std::string leg = indexed("mechanism.leg", i);
-    // A leg without a length of its own takes mechanism.leg_length's end.
-    const bool shared = m.leg_length && scenario.mechanism.leg_length->literal == m.legs[i].length.literal;
-    set(m.legs[i].length, shared ? "mechanism.leg_length" : leg + ".length");
-    for (std::size_t k = 0; k < 3; ++k) set(m.legs[i].offset[k], indexed(leg + ".offset", k));
-    if (m.legs[i].azimuth) set(*m.legs[i].azimuth, leg + ".azimuth");
-    if (m.legs[i].elevation) set(*m.legs[i].elevation, leg + ".elevation");
-  }
+  const MechanismParams& given = scenario.mechanism;
+  for_each_parameter(out, [&](const Parameter& p, Real& x) {
+    if (!p.machine || !x.has_tolerance()) return;
+    // A leg that copies mechanism.leg_length takes that parameter's end.
+    const std::string key = copies_leg_length(given, p.name, x) ? "mechanism.leg_length" : p.name;
+    x = enclose_literal(r, pick(key, x), key);
+  });
   build_model(r, out, "mechanism");
   return out;
 }

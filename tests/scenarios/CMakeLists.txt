@@ -575,8 +575,8 @@ dexcube_cli_test(error_azimuth_alone STATUS 2
   STDERR "mechanism.leg.0..direction: give the direction or its azimuth and elevation, not both")
 dexcube_cli_test(check_lists_parameters JSON
   ARGS check ${SKEWED}
-  STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..length, mechanism.leg.0..offset.0.,"
-  CHECKS parameters.1.symbol==L1 parameters.2.values==any parameters.13.name==criteria.psi_min
+  STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..offset.0., mechanism.leg.0..offset.1., mechanism.leg.0..offset.2., mechanism.leg.0..length,"
+  CHECKS parameters.4.symbol==L1 parameters.1.values==any parameters.13.name==criteria.psi_min
          parameters.13.key==criteria.psi[0] parameters.13.machine==OFF parameters.14.quantity==psi)
 dexcube_cli_test(sweep_psi_max_rows JSON
   ARGS solve ${SCN}/uranesx.toml --set task.kind=sweep --set sweep.parameter=criteria.psi_max "--set" "sweep.values=[1.5, 2]"

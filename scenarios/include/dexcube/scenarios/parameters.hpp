@@ -5,6 +5,7 @@
 // optimize's machine family and the figures' axis labels read it.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,10 @@ Real* parameter_slot(Scenario& scenario, const std::string& name);
 // ("criteria.psi[1]" for criteria.psi_max), or `name` itself. --set
 // takes either.
 std::string parameter_key(const std::string& name);
+
+// Calls f(parameter, its value in the scenario) for every parameter, in
+// the order of parameters(), so that a caller may change the values.
+void for_each_parameter(Scenario& scenario, const std::function<void(const Parameter&, Real&)>& f);
 
 // The names, for messages: "mechanism.leg_length", "criteria.psi_min", ...
 std::vector<std::string> parameter_names(const Scenario& scenario);
