@@ -1,5 +1,7 @@
 #include "dexcube/scenarios/output.hpp"
 
+#include "dexcube/scenarios/parameters.hpp"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -142,14 +144,9 @@ json literals(const Vec3<Real>& xs) { return json::array({xs[0].literal, xs[1].l
 
 json mechanism_literals(const MechanismParams& m) {
   json out = {{"preset", m.preset}};
-  if (m.leg_length) out["leg_length"] = m.leg_length->literal;
-  if (m.base_radius) out["base_radius"] = m.base_radius->literal;
-  if (m.platform_radius) out["platform_radius"] = m.platform_radius->literal;
-  if (m.arm_length) out["arm_length"] = m.arm_length->literal;
-  if (m.forearm_length) out["forearm_length"] = m.forearm_length->literal;
-  if (m.rail_radius) out["rail_radius"] = m.rail_radius->literal;
-  if (m.effector_offset) out["effector_offset"] = m.effector_offset->literal;
-  if (m.rod_length) out["rod_length"] = m.rod_length->literal;
+  for (const MachineKey& k : machine_keys()) {
+    if (const std::optional<Real>& x = m.*k.slot) out[k.key] = x->literal;
+  }
   if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
   if (!m.legs.empty()) {

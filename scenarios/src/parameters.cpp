@@ -1,30 +1,11 @@
 #include "dexcube/scenarios/parameters.hpp"
 
-#include <array>
 #include <functional>
+#include <stdexcept>
 #include <string_view>
 
 namespace dexcube::scenarios {
 namespace {
-
-// The machine's scalar keys: each preset has the ones the loader requires
-// of it (docs/scenarios.md, "Machines"), so the table lists those present.
-struct MachineKey {
-  const char* key;
-  const char* symbol;
-  Sign sign;
-  std::optional<Real> MechanismParams::*slot;
-};
-constexpr std::array<MachineKey, 8> kMachineKeys{{
-    {"leg_length", "L", Sign::Positive, &MechanismParams::leg_length},
-    {"base_radius", "R", Sign::Positive, &MechanismParams::base_radius},
-    {"platform_radius", "r", Sign::NonNegative, &MechanismParams::platform_radius},
-    {"arm_length", "a", Sign::Positive, &MechanismParams::arm_length},
-    {"forearm_length", "f", Sign::Positive, &MechanismParams::forearm_length},
-    {"rail_radius", "R", Sign::Positive, &MechanismParams::rail_radius},
-    {"effector_offset", "r", Sign::NonNegative, &MechanismParams::effector_offset},
-    {"rod_length", "L", Sign::Positive, &MechanismParams::rod_length},
-}};
 
 std::string indexed(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
 
@@ -41,7 +22,7 @@ std::string symbol_of(std::string_view letter, std::size_t leg, char axis = '\0'
 template <class S, class F>
 void each_parameter(S& s, F&& f) {
   auto& m = s.mechanism;
-  for (const MachineKey& k : kMachineKeys) {
+  for (const MachineKey& k : machine_keys()) {
     auto& slot = m.*k.slot;
     if (!slot) continue;
     Parameter p;
@@ -107,6 +88,50 @@ void each_parameter(S& s, F&& f) {
 bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
+
+const std::vector<MachineKey>& machine_keys() {
+  static const std::vector<MachineKey> keys = {
+      {"leg_length", "the leg length L", "L", Sign::Positive, &MechanismParams::leg_length},
+      {"base_radius", "the base radius R", "R", Sign::Positive, &MechanismParams::base_radius},
+      {"platform_radius", "the platform radius r", "r", Sign::NonNegative, &MechanismParams::platform_radius},
+      {"arm_length", "the arm length a", "a", Sign::Positive, &MechanismParams::arm_length},
+      {"forearm_length", "the forearm length f", "f", Sign::Positive, &MechanismParams::forearm_length},
+      {"rail_radius", "the rail radius", "R", Sign::Positive, &MechanismParams::rail_radius},
+      {"effector_offset", "the effector offset", "r", Sign::NonNegative, &MechanismParams::effector_offset},
+      {"rod_length", "the rod length", "L", Sign::Positive, &MechanismParams::rod_length},
+  };
+  return keys;
+}
+
+// docs/scenarios.md, "Machines". A new preset adds its line here, its
+// model in build_model, and nothing else of the loader.
+const std::vector<PresetKeys>& preset_keys() {
+  static const std::vector<PresetKeys> presets = {
+      {"orthoglide", {"leg_length"}, {}},
+      {"uranesx", {"leg_length", "base_radius", "platform_radius"}, {}},
+      {"custom", {}, {"leg_length"}},  // the legs' default length
+      {"delta", {"base_radius", "platform_radius", "arm_length", "forearm_length"}, {}},
+      // the UraneSX in a printer's terms: three vertical rails at 0, 120, 240 degrees
+      {"linear_delta", {"rod_length", "rail_radius", "effector_offset"}, {}},
+  };
+  return presets;
+}
+
+const PresetKeys& keys_of_preset(const std::string& preset) {
+  for (const PresetKeys& p : preset_keys()) {
+    if (preset == p.preset) return p;
+  }
+  throw std::invalid_argument("unknown preset " + preset);
+}
+
+bool preset_reads(const PresetKeys& preset, const std::string& key) {
+  for (const auto* list : {&preset.required, &preset.optional}) {
+    for (const char* k : *list) {
+      if (key == k) return true;
+    }
+  }
+  return false;
+}
 
 std::string parameter_key(const std::string& name) {
   // criteria.psi is one array [psi_min, psi_max] in the file
@@ -175,7 +200,7 @@ std::string why_not_a_parameter(const Scenario& scenario, const std::string& nam
     return "the rows of limits.rho and limits.theta are not parameters yet";
   }
   if (name == "limits.passive") return "the scenario has no [limits] passive";
-  for (const MachineKey& k : kMachineKeys) {
+  for (const MachineKey& k : machine_keys()) {
     if (name == std::string("mechanism.") + k.key) return "preset \"" + preset + "\" has no " + name;
   }
   return "";

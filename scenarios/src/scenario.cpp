@@ -923,75 +923,36 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   }
   if (const toml::node* v = t.get("name")) m.name = read_label(r, *v, "mechanism.name");
 
-  auto optional_real = [&](const char* name) -> std::optional<Real> {
-    if (const toml::node* v = t.get(name)) {
-      return read_real(r, *v, join("mechanism", name), Tolerance::Allowed);
-    }
-    return std::nullopt;
-  };
-  m.leg_length = optional_real("leg_length");
-  m.base_radius = optional_real("base_radius");
-  m.platform_radius = optional_real("platform_radius");
-  m.arm_length = optional_real("arm_length");
-  m.forearm_length = optional_real("forearm_length");
-  m.rail_radius = optional_real("rail_radius");
-  m.effector_offset = optional_real("effector_offset");
-  m.rod_length = optional_real("rod_length");
-  // A linear Delta printer is the UraneSX in a printer's terms (three
-  // vertical rails at 0, 120 and 240 degrees): its keys or the UraneSX's.
-  const bool printer = m.preset == "linear_delta";
-  if (printer) {
-    if (!m.rail_radius) r.fail("mechanism.rail_radius", "missing; preset \"linear_delta\" needs the rail radius");
-    if (!m.effector_offset) {
-      r.fail("mechanism.effector_offset", "missing; preset \"linear_delta\" needs the effector offset");
-    }
-    if (!m.rod_length) r.fail("mechanism.rod_length", "missing; preset \"linear_delta\" needs the rod length");
-    require_positive(r, *m.rail_radius, "mechanism.rail_radius");
-    require_nonnegative(r, *m.effector_offset, "mechanism.effector_offset");
-    require_positive(r, *m.rod_length, "mechanism.rod_length");
-    for (const char* k : {"leg_length", "base_radius", "platform_radius"}) {
-      if (t.get(k) != nullptr) {
-        r.fail(join("mechanism", k), "not used by preset \"linear_delta\" (rod_length, rail_radius, effector_offset)");
+  // The scalars, each from the table of machine keys (parameters.cpp):
+  // read where the preset reads it, required where it needs it, refused
+  // where it does not, with the presets that do.
+  const PresetKeys& preset_table = keys_of_preset(m.preset);
+  for (const MachineKey& k : machine_keys()) {
+    const std::string key = join("mechanism", k.key);
+    const toml::node* v = t.get(k.key);
+    const bool reads = preset_reads(preset_table, k.key);
+    if (v != nullptr && !reads) {
+      std::vector<std::string> users, own;
+      for (const PresetKeys& p : preset_keys()) {
+        if (preset_reads(p, k.key)) users.push_back(p.preset);
       }
+      for (const char* own_key : preset_table.required) own.push_back(own_key);
+      for (const char* own_key : preset_table.optional) own.push_back(own_key);
+      std::string list;
+      for (std::size_t i = 0; i < own.size(); ++i) list += (i ? ", " : "") + own[i];
+      r.fail(key, std::string("only used by preset") + (users.size() == 1 ? " " : "s ") + quoted_list(users) +
+                      "; preset \"" + m.preset + "\" reads " + (list.empty() ? "its legs" : list));
     }
-  } else {
-    for (const char* k : {"rail_radius", "effector_offset", "rod_length"}) {
-      if (t.get(k) != nullptr) r.fail(join("mechanism", k), "only used by preset \"linear_delta\"");
+    if (v == nullptr) {
+      for (const char* needed : preset_table.required) {
+        if (std::string_view(needed) == k.key) r.fail(key, "missing; preset \"" + m.preset + "\" needs " + k.what);
+      }
+      continue;
     }
-  }
-  if (m.arm_length) require_positive(r, *m.arm_length, "mechanism.arm_length");
-  if (m.forearm_length) require_positive(r, *m.forearm_length, "mechanism.forearm_length");
-  if (m.leg_length) require_positive(r, *m.leg_length, "mechanism.leg_length");
-  if (m.base_radius) require_positive(r, *m.base_radius, "mechanism.base_radius");
-  if (m.platform_radius) require_nonnegative(r, *m.platform_radius, "mechanism.platform_radius");
-
-  const std::string only_for = "only used by preset ";
-  const bool delta = m.preset == "delta";
-  if (m.preset != "custom" && !delta && !printer && !m.leg_length) {
-    r.fail("mechanism.leg_length", "missing; preset \"" + m.preset + "\" needs the leg length L");
-  }
-  if (delta && m.leg_length) {
-    r.fail("mechanism.leg_length", "not used by preset \"delta\" (its legs are arm_length and forearm_length)");
-  }
-  if (printer) {
-    // checked above
-  } else if (m.preset == "uranesx" || delta) {
-    if (!m.base_radius) r.fail("mechanism.base_radius", "missing; preset \"" + m.preset + "\" needs R");
-    if (!m.platform_radius) {
-      r.fail("mechanism.platform_radius", "missing; preset \"" + m.preset + "\" needs r");
-    }
-  } else {
-    if (m.base_radius) r.fail("mechanism.base_radius", "only used by presets \"uranesx\" and \"delta\"");
-    if (m.platform_radius) r.fail("mechanism.platform_radius", "only used by presets \"uranesx\" and \"delta\"");
-  }
-  if (delta) {
-    if (!m.arm_length) r.fail("mechanism.arm_length", "missing; preset \"delta\" needs the arm length a");
-    if (!m.forearm_length) {
-      r.fail("mechanism.forearm_length", "missing; preset \"delta\" needs the forearm length f");
-    }
-  } else {
-    if (m.arm_length) r.fail("mechanism.arm_length", only_for + "\"delta\"");
-    if (m.forearm_length) r.fail("mechanism.forearm_length", only_for + "\"delta\"");
+    Real x = read_real(r, *v, key, Tolerance::Allowed);
+    if (k.sign == Sign::Positive) require_positive(r, x, key);
+    if (k.sign == Sign::NonNegative) require_nonnegative(r, x, key);
+    m.*k.slot = std::move(x);
   }
   const toml::node* legs = t.get("leg");
   if (m.preset == "custom") {
@@ -1005,7 +966,7 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
       m.legs.push_back(read_leg(r, a[i], indexed("mechanism.leg", i), m.leg_length));
     }
   } else if (legs != nullptr) {
-    r.fail("mechanism.leg", only_for + "\"custom\"");
+    r.fail("mechanism.leg", "only used by preset \"custom\"");
   }
   return m;
 }

@@ -718,7 +718,7 @@ dexcube_cli_test(eval_delta
   STDOUT "reachable by every leg: yes")
 dexcube_cli_test(error_delta_leg_length
   ARGS check ${SCN}/delta.toml --set mechanism.leg_length=1
-  STATUS 2 STDERR "mechanism.leg_length: not used by preset")
+  STATUS 2 STDERR "mechanism.leg_length: only used by presets .orthoglide., .uranesx. or .custom.; preset .delta. reads base_radius, platform_radius, arm_length, forearm_length")
 dexcube_cli_test(error_delta_missing_arm
   ARGS check ${SCN}/delta.toml --set mechanism.preset=orthoglide --set mechanism.leg_length=1
   STATUS 2 STDERR "mechanism.base_radius: only used by presets")
@@ -793,7 +793,7 @@ dexcube_cli_test(solve_linear_delta_as_uranesx JSON
   CHECKS edge>98.70 edge<98.73)
 dexcube_cli_test(error_linear_delta_leg_length
   ARGS check ${SCN}/linear-delta.toml --set mechanism.leg_length=200
-  STATUS 2 STDERR "mechanism.leg_length: not used by preset \"linear_delta\"")
+  STATUS 2 STDERR "mechanism.leg_length: only used by presets .*; preset \"linear_delta\" reads rod_length, rail_radius, effector_offset")
 dexcube_cli_test(error_rod_length_elsewhere
   ARGS check ${SCN}/orthoglide.toml --set mechanism.rod_length=200
   STATUS 2 STDERR "mechanism.rod_length: only used by preset \"linear_delta\"")

@@ -32,6 +32,29 @@ struct Parameter {
   Real value;              // in the scenario
 };
 
+// A machine's scalar key ("leg_length") and the presets that read it: the
+// loader reads every mechanism scalar through this table (required by
+// some presets, optional for others, refused by the rest), the JSON echo
+// writes it, and parameters() lists it.
+struct MachineKey {
+  const char* key;     // in [mechanism]
+  const char* what;    // in messages: "the leg length L"
+  const char* symbol;  // "L"
+  Sign sign;
+  std::optional<Real> MechanismParams::*slot;
+};
+const std::vector<MachineKey>& machine_keys();
+
+// A preset's scalar keys: those it needs and those it may take.
+struct PresetKeys {
+  const char* preset;
+  std::vector<const char*> required;
+  std::vector<const char*> optional;
+};
+const std::vector<PresetKeys>& preset_keys();
+const PresetKeys& keys_of_preset(const std::string& preset);  // one of preset_keys()
+bool preset_reads(const PresetKeys& preset, const std::string& key);
+
 // Every parameter of the scenario, machine first (per preset: the keys it
 // has; per leg of a custom machine its length and offsets), then the
 // criteria (psi_min, psi_max) and the limits (passive).
