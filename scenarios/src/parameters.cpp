@@ -73,6 +73,28 @@ void each_parameter(S& s, F&& f) {
   };
   criterion("criteria.psi_min", parameter_key("criteria.psi_min").c_str(), "psi_min", s.criteria.psi_min);
   criterion("criteria.psi_max", parameter_key("criteria.psi_max").c_str(), "psi_max", s.criteria.psi_max);
+  if (s.limits) {
+    // limits.rho[i][j], limits.theta[i][j]: actuator i's min (j = 0) or max;
+    // --set writes a one-row form as three rows first (apply_override).
+    for (const bool theta : {false, true}) {
+      auto& rows = theta ? s.limits->theta : s.limits->rho;
+      if (!rows) continue;
+      const std::string table = theta ? "limits.theta" : "limits.rho";
+      for (std::size_t i = 0; i < 3; ++i) {
+        for (std::size_t j = 0; j < 2; ++j) {
+          Parameter p;
+          p.name = p.key = indexed(indexed(table, i), j);
+          p.symbol = symbol_of(theta ? "theta" : "rho", i) + (j == 0 ? "_min" : "_max");
+          p.quantity = theta ? Quantity::Angle : Quantity::Length;
+          p.sign = Sign::Any;
+          p.machine = false;
+          p.tolerance = false;
+          p.value = (*rows)[i][j];
+          f(p, (*rows)[i][j]);
+        }
+      }
+    }
+  }
   if (s.limits && s.limits->passive) {
     Parameter p;
     p.name = p.key = "limits.passive";
@@ -197,7 +219,11 @@ std::string why_not_a_parameter(const Scenario& scenario, const std::string& nam
     return "vary criteria.psi_min or criteria.psi_max, one bound at a time";
   }
   if (starts_with(name, "limits.rho") || starts_with(name, "limits.theta")) {
-    return "the rows of limits.rho and limits.theta are not parameters yet";
+    const std::string table = starts_with(name, "limits.rho") ? "limits.rho" : "limits.theta";
+    if (!scenario.limits || !(table == "limits.rho" ? scenario.limits->rho : scenario.limits->theta)) {
+      return "the scenario has no " + table;
+    }
+    return "vary one bound of one actuator, " + table + "[i][0] (its min) or " + table + "[i][1] (its max)";
   }
   if (name == "limits.passive") return "the scenario has no [limits] passive";
   for (const MachineKey& k : machine_keys()) {

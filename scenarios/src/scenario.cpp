@@ -801,6 +801,22 @@ void place(const Reader& r, toml::table& root, const std::string& key, toml::nod
   }
 }
 
+// limits.rho = [min, max] is one row for every actuator: before a --set of
+// one actuator's bound (limits.rho[1][0]) it becomes three rows, the same
+// limits, so that the bound set is that actuator's alone.
+void expand_limit_rows(toml::table& root, const std::string& key) {
+  for (const char* name : {"rho", "theta"}) {
+    const std::string prefix = std::string("limits.") + name + "[";
+    if (key.rfind(prefix, 0) != 0 || key.find("][") == std::string::npos) continue;
+    toml::table* limits = root.get_as<toml::table>("limits");
+    toml::array* rows = limits == nullptr ? nullptr : limits->get_as<toml::array>(name);
+    if (rows == nullptr || rows->empty() || rows->get(0)->is_array()) continue;
+    toml::array three;
+    for (int i = 0; i < 3; ++i) three.push_back(*rows);
+    limits->insert_or_assign(name, std::move(three));
+  }
+}
+
 void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_t index) {
   const std::string origin = ov.origin.empty() ? "--set " + ov.key : ov.origin;
   r.add_origin(ov.key, origin);
@@ -827,7 +843,9 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
   r.add_buffer(source, text);
   // A parameter's name from the table where the file has no such key:
   // criteria.psi_max is criteria.psi[1].
-  place(r, root, parameter_key(ov.key), *parsed.get("v"));
+  const std::string key = parameter_key(ov.key);
+  expand_limit_rows(root, key);
+  place(r, root, key, *parsed.get("v"));
 }
 
 // ---- sections ----------------------------------------------------------------

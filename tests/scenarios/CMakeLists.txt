@@ -573,6 +573,13 @@ dexcube_cli_test(error_direction_and_angles STATUS 2
 dexcube_cli_test(error_azimuth_alone STATUS 2
   ARGS check ${DATA}/custom-orthoglide.toml "--set" "mechanism.leg[0].azimuth=3"
   STDERR "mechanism.leg.0..direction: give the direction or its azimuth and elevation, not both")
+# One actuator's stroke limit: the file's one row becomes three for the
+# --set of limits.rho[0][1] (tightened to -0.5, the cube shrinks).
+dexcube_sweep_equality_test(sweep_equals_set_rho_limit ${DATA}/orthoglide-limits.toml
+  --set task.kind=sweep "--set" "sweep={parameter = 'limits.rho[0][1]', values = [-0.45, -0.5]}")
+dexcube_cli_test(error_sweep_limit_rows STATUS 2
+  ARGS check ${DATA}/orthoglide-limits.toml --set task.kind=sweep --set sweep.parameter=limits.rho "--set" "sweep.values=[1]"
+  STDERR "vary one bound of one actuator, limits.rho.i..0. .its min. or limits.rho.i..1. .its max.")
 dexcube_cli_test(check_lists_parameters JSON
   ARGS check ${SKEWED}
   STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..offset.0., mechanism.leg.0..offset.1., mechanism.leg.0..offset.2., mechanism.leg.0..length,"
