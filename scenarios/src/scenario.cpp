@@ -164,8 +164,14 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
       {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "optimize", "reference"}},
       {"limits", {"rho", "theta", "passive", "angle_units"}},
-      {"mechanism", {"preset", "name", "leg_length", "base_radius", "platform_radius", "arm_length",
-                     "forearm_length", "rail_radius", "effector_offset", "rod_length", "units", "leg"}},
+      {"mechanism", [] {
+         // the scalars from the table of machine keys (parameters.cpp)
+         std::vector<std::string> keys = {"preset", "name"};
+         for (const MachineKey& k : machine_keys()) keys.emplace_back(k.key);
+         keys.emplace_back("units");
+         keys.emplace_back("leg");
+         return keys;
+       }()},
       {"mechanism.leg", {"direction", "azimuth", "elevation", "angle_units", "offset", "length", "branch"}},
       {"criteria", {"psi"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
@@ -856,7 +862,15 @@ Interval radians(const Real& angle, const std::string& units) {
   return units == "deg" ? radians_from_degrees(angle.value) : angle.value;
 }
 
-const std::vector<std::string> kPresets = {"orthoglide", "uranesx", "custom", "delta", "linear_delta"};
+// The presets, from their table (parameters.cpp).
+const std::vector<std::string>& presets() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const PresetKeys& p : preset_keys()) out.push_back(p.preset);
+    return out;
+  }();
+  return names;
+}
 const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize"};
 
 LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
@@ -934,8 +948,8 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
   check_keys(r, t, "mechanism", "mechanism");
   MechanismParams m;
   const toml::node* preset = t.get("preset");
-  if (preset == nullptr) r.fail("mechanism.preset", "missing; expected " + quoted_list(kPresets));
-  m.preset = choose(r, *preset, "mechanism.preset", kPresets);
+  if (preset == nullptr) r.fail("mechanism.preset", "missing; expected " + quoted_list(presets()));
+  m.preset = choose(r, *preset, "mechanism.preset", presets());
   if (const toml::node* v = t.get("units")) {
     m.units = read_label(r, *v, "mechanism.units");
   }
