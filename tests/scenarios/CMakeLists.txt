@@ -580,6 +580,12 @@ dexcube_sweep_equality_test(sweep_equals_set_rho_limit ${DATA}/orthoglide-limits
 dexcube_cli_test(error_sweep_limit_rows STATUS 2
   ARGS check ${DATA}/orthoglide-limits.toml --set task.kind=sweep --set sweep.parameter=limits.rho "--set" "sweep.values=[1]"
   STDERR "vary one bound of one actuator, limits.rho.i..0. .its min. or limits.rho.i..1. .its max.")
+# A psi range that leaves no dextrous point (a length in mm where m was
+# meant, say) says which psi_i were seen: the search proves it empty.
+dexcube_cli_test(empty_says_psi_seen JSON
+  ARGS solve ${SCN}/uranesx.toml "--set" "criteria.psi=[500,2000]"
+  STDOUT "sampled points inside the leg cylinders .double precision, not proven.: ψ₁ in .0[.][0-9]+, 0[.][0-9]+., .*against psi in .500, 2000."
+  CHECKS termination==empty psi_seen.points>50 psi_seen.psi.0.0>0.1 psi_seen.psi.2.1<2)
 dexcube_cli_test(check_lists_parameters JSON
   ARGS check ${SKEWED}
   STDOUT "parameters = .mechanism.leg_length, mechanism.leg.0..offset.0., mechanism.leg.0..offset.1., mechanism.leg.0..offset.2., mechanism.leg.0..length,"

@@ -242,6 +242,11 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
   out["accuracy_literal"] = s.task.accuracy->literal;
   if (const std::optional<UnreachableRegion> u = unreachable_region(s)) {
     out["region_unreachable"] = {{"workspace_empty", u->workspace_empty}, {"why", u->why}};
+  } else if (r.termination == Termination::Empty) {
+    const PsiSeen seen = psi_seen(s, 12);
+    nlohmann::json ranges = nlohmann::json::array();
+    for (std::size_t q = 0; q < 3 && seen.points > 0; ++q) ranges.push_back({seen.lo[q], seen.hi[q]});
+    out["psi_seen"] = {{"points", seen.points}, {"psi", ranges}};
   }
   if (found) {
     nlohmann::json joints = nlohmann::json::array();
@@ -313,6 +318,8 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
       fmt::print(report, "  no certified {}: {}\n", shape, unreachable->why);
     } else {
       fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
+      // Proven empty of dextrous points: say how far psi was from the range.
+      if (r.termination == Termination::Empty) fmt::print(report, "  {}\n", psi_seen(s, 12).text(s));
     }
   } else {
     fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(r.center, dim),

@@ -86,6 +86,18 @@ std::optional<UnreachableRegion> unreachable_region(const Scenario& s);
 // task runs, rather than written unreadable.
 void refuse_outputs_of_empty_workspace(const TaskContext& ctx, const std::optional<UnreachableRegion>& u);
 
+// The psi_i seen at a grid of points of the region (per_axis points a
+// coordinate, those inside every leg cylinder), in double precision: not
+// a proof, a diagnosis. When no point is dextrous it shows how far the
+// criterion is from the machine: psi in [0.5, 2] against psi_1 in
+// [480, 2100] is a length in mm where m was meant.
+struct PsiSeen {
+  std::size_t points = 0;  // in the cylinders
+  std::array<double, 3> lo{}, hi{};
+  std::string text(const Scenario& s) const;  // "at 1000 sampled points ... psi_1 in [...], ..."
+};
+PsiSeen psi_seen(const Scenario& s, int per_axis);
+
 // "[-0.5, 0.5] x [0, 1]", each end to 6 significant digits.
 std::string box_text(const Box& box, int dim);
 

@@ -2,6 +2,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "../figures/figure_files.hpp"
 
 namespace dexcube::scenarios {
@@ -24,6 +27,48 @@ std::string box_text(const Box& box, int dim) {
     out += fmt::format("{}[{:.6g}, {:.6g}]", k ? " x " : "", x.inf(), x.sup());
   }
   return out;
+}
+
+PsiSeen psi_seen(const Scenario& s, int per_axis) {
+  PsiSeen out;
+  out.lo.fill(std::numeric_limits<double>::infinity());
+  out.hi.fill(-std::numeric_limits<double>::infinity());
+  const Box region = task_region(s);
+  for (int k = 0; k < s.dimension; ++k) {
+    if (is_empty(region[static_cast<std::size_t>(k)])) return out;
+  }
+  const Criteria criteria = solver_criteria(s);
+  const int nz = s.dimension == 3 ? per_axis : 1;
+  for (int i = 0; i < per_axis; ++i) {
+    for (int j = 0; j < per_axis; ++j) {
+      for (int l = 0; l < nz; ++l) {
+        const std::array<int, 3> at{i, j, l};
+        Point p{0.0, 0.0, 0.0};
+        for (int k = 0; k < s.dimension; ++k) {
+          const Interval& x = region[static_cast<std::size_t>(k)];
+          // cell centres, so no point sits on the region's boundary
+          p[static_cast<std::size_t>(k)] = x.inf() + (x.sup() - x.inf()) * (at[static_cast<std::size_t>(k)] + 0.5) / per_axis;
+        }
+        const PointMargins m = point_margins(*s.model, p, criteria);
+        if (!m.in_cylinders) continue;
+        ++out.points;
+        for (std::size_t q = 0; q < 3; ++q) {
+          out.lo[q] = std::min(out.lo[q], m.psi[q]);
+          out.hi[q] = std::max(out.hi[q], m.psi[q]);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::string PsiSeen::text(const Scenario& s) const {
+  if (points == 0) return "no sampled point lies inside every leg cylinder";
+  return fmt::format("at {} sampled points inside the leg cylinders (double precision, not proven): "
+                     "\u03c8\u2081 in [{:.4g}, {:.4g}], \u03c8\u2082 in [{:.4g}, {:.4g}], \u03c8\u2083 in "
+                     "[{:.4g}, {:.4g}], against psi in [{}, {}]",
+                     points, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], s.criteria.psi_min.literal,
+                     s.criteria.psi_max.literal);
 }
 
 std::optional<UnreachableRegion> unreachable_region(const Scenario& s) {
