@@ -10,8 +10,12 @@ add_library(dexcube_local
 )
 add_library(dexcube::local ALIAS dexcube_local)
 # Uses only the header-only parts of the solver's vocabulary (Mechanism,
-# Box, Dual, Criteria), so it needs dexcube_solver's headers but not the
-# library: dexcube_solver links this one.
+# Box, Dual, Criteria, joint_margin), so it needs dexcube_solver's headers
+# but not the library: dexcube_solver links this one, and the graph is
+# dexcube_solver -> dexcube_local -> headers. A call into a function
+# defined in solver/src/ would close a cycle; tests/ builds
+# local_links_alone, which links this library without dexcube_solver, so
+# that such a call fails the build.
 target_include_directories(dexcube_local
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(dexcube_local

@@ -12,22 +12,6 @@ double PointMargins::margin() const {
   return std::min({lower, upper, joints});
 }
 
-double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria) {
-  double m = std::numeric_limits<double>::infinity();
-  if (criteria.joint_lo || criteria.joint_hi) {
-    const Vec3<double> q = mech.joints(p);
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (criteria.joint_lo) m = std::min(m, q[i] - mid((*criteria.joint_lo)[i]));
-      if (criteria.joint_hi) m = std::min(m, mid((*criteria.joint_hi)[i]) - q[i]);
-    }
-  }
-  if (criteria.passive_cos_min) {
-    const Vec3<double> c = mech.passive_cosines(p);
-    for (std::size_t i = 0; i < 3; ++i) m = std::min(m, c[i] - mid(*criteria.passive_cos_min));
-  }
-  return m;
-}
-
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria) {
   PointMargins m;
   const LegGram<double> g = mech.legs(p);

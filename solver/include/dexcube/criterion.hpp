@@ -17,7 +17,9 @@
 // rejects it: no separate case for the geometric workspace is needed there.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <limits>
 #include <optional>
 
@@ -124,6 +126,23 @@ struct PointMargins {
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
 
 // The joint-limit part alone, in double precision: +inf without limits.
-double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria);
+// Inline, like the rest of the point vocabulary dexcube::local uses: that
+// library sits below dexcube_solver (which links it) and must not call
+// into it (solver/local/CMakeLists.txt).
+inline double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria) {
+  double m = std::numeric_limits<double>::infinity();
+  if (criteria.joint_lo || criteria.joint_hi) {
+    const Vec3<double> q = mech.joints(p);
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (criteria.joint_lo) m = std::min(m, q[i] - mid((*criteria.joint_lo)[i]));
+      if (criteria.joint_hi) m = std::min(m, mid((*criteria.joint_hi)[i]) - q[i]);
+    }
+  }
+  if (criteria.passive_cos_min) {
+    const Vec3<double> c = mech.passive_cosines(p);
+    for (std::size_t i = 0; i < 3; ++i) m = std::min(m, c[i] - mid(*criteria.passive_cos_min));
+  }
+  return m;
+}
 
 }  // namespace dexcube
