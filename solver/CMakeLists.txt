@@ -7,6 +7,7 @@ add_library(dexcube_solver
   src/criterion.cpp
   src/verify.cpp
   src/pave.cpp
+  src/huge_pages.cpp
   src/prove_cube.cpp
   src/largest_cube.cpp
   src/robust_cube.cpp

@@ -5,20 +5,15 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
-#include <cstdint>
-#include <cstdlib>
-#include <memory>
 #include <mutex>
-#include <new>
 #include <utility>
 
 #include "dexcube/verify.hpp"
+#include "huge_pages.hpp"
 
 namespace dexcube {
 namespace {
@@ -34,56 +29,13 @@ struct Item {
   BoxKnowledge known;
 };
 
-// Fresh memory costs a page fault per 4 KiB page on first write, which is
-// slow on some virtual machines (this project's among them): an epsilon =
-// 0.01 paving writes about 50 MB of boxes, 19k faults in 4 KiB pages.
-// Large blocks are therefore asked for huge pages (2 MiB, where Linux gives
-// them; docs/performance.md has the counts and times); the contents and
-// the results are the same without.
-constexpr std::size_t kHugePage = std::size_t{1} << 21;
-
-void advise_huge_pages(void* p, std::size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  (void)madvise(p, bytes, MADV_HUGEPAGE);
-#else
-  (void)p;
-  (void)bytes;
-#endif
-}
-
-// std::allocator, but blocks of 1 MiB and more are 2 MiB aligned, rounded up
-// to whole 2 MiB pages, and asked for huge pages.
-template <class T>
-struct HugePageAllocator {
-  using value_type = T;
-  HugePageAllocator() = default;
-  template <class U>
-  HugePageAllocator(const HugePageAllocator<U>&) {}
-
-  static bool huge(std::size_t n) { return n * sizeof(T) >= kHugePage / 2; }
-  static std::size_t rounded(std::size_t n) { return (n * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage; }
-
-  T* allocate(std::size_t n) {
-    if (!huge(n)) return std::allocator<T>().allocate(n);
-    void* p = std::aligned_alloc(kHugePage, rounded(n));
-    if (!p) throw std::bad_alloc();
-    advise_huge_pages(p, rounded(n));
-    return static_cast<T*>(p);
-  }
-  void deallocate(T* p, std::size_t n) {
-    if (!huge(n)) std::allocator<T>().deallocate(p, n);
-    else std::free(p);
-  }
-  template <class U>
-  bool operator==(const HugePageAllocator<U>&) const { return true; }
-};
-
 using BoxStore = std::vector<Box, HugePageAllocator<Box>>;
 
 // Where one thread writes the boxes it settles, in the order it settles them.
 struct Journal {
   std::array<BoxStore, 4> boxes;  // by Kind
-  // Starts at one huge page per kind rather than growing through small ones.
+  // Starts at one huge page per kind rather than growing through small ones
+  // (huge_pages.hpp).
   Journal() {
     for (BoxStore& b : boxes) b.reserve(kHugePage / sizeof(Box));
   }
@@ -384,34 +336,13 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, std::size_t i
   return out;
 }
 
-// The final storage is populated in parallel 2 MiB chunks before it is
-// written (Linux; its contents are not changed), so that its page faults
-// are not taken one by one in the serial resize below.
-void prefault(Box* data, std::size_t n) {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  constexpr std::uintptr_t kPage = 4096;
-  const auto first = reinterpret_cast<std::uintptr_t>(data), last = reinterpret_cast<std::uintptr_t>(data + n);
-  const std::uintptr_t begin = (first + kPage - 1) & ~(kPage - 1), end = last & ~(kPage - 1);
-  if (end <= begin) return;
-  const std::uintptr_t huge_begin = (first + kHugePage - 1) & ~(kHugePage - 1), huge_end = last & ~(kHugePage - 1);
-  if (huge_end > huge_begin) advise_huge_pages(reinterpret_cast<void*>(huge_begin), huge_end - huge_begin);
-  const std::size_t chunks = (end - begin + kHugePage - 1) / kHugePage;
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t i) {
-    const std::uintptr_t a = begin + i * kHugePage, b = std::min(end, a + kHugePage);
-    (void)madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
-  });
-#else
-  (void)data;
-  (void)n;
-#endif
-}
-
 // The boxes of one kind of all parts, in the parts' order, copied in parallel.
 void gather(const std::vector<const Pieces*>& parts, Kind kind, std::vector<Box>& to) {
   std::vector<std::size_t> offset{0};
   for (const Pieces* p : parts) offset.push_back(offset.back() + p->size(kind));
   to.reserve(offset.back());
-  prefault(to.data(), offset.back());
+  // Its page faults taken in parallel, not one by one in the serial resize below.
+  prefault(to.data(), offset.back() * sizeof(Box));
   to.resize(offset.back());
   tbb::parallel_for(std::size_t{0}, parts.size(), [&](std::size_t i) {
     const Box* from = parts[i]->data(kind);
