@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <string>
 
-#include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/format.hpp"
 
 namespace dexcube::bench {
 

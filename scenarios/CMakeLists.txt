@@ -11,6 +11,8 @@ add_library(dexcube_scenarios
   src/literal.cpp
   src/spelling.cpp
   src/output.cpp
+  src/format.cpp
+  src/output_file.cpp
   src/figures/svg.cpp
   src/figures/paving_svg.cpp
   src/figures/sweep_svg.cpp

@@ -29,7 +29,7 @@
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/trig.hpp"
 #include "dexcube/rational.hpp"
-#include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/format.hpp"
 #include "literal.hpp"
 #include "spelling.hpp"
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/format.hpp"
 
 using dexcube::scenarios::fixed;
 using dexcube::scenarios::fixed_down;

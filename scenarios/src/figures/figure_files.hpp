@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/output_file.hpp"
 
 namespace dexcube::scenarios::figures {
 

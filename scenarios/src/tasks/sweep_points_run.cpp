@@ -11,7 +11,7 @@
 #include <optional>
 #include <thread>
 
-#include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/output_file.hpp"
 #include "mpi_session.hpp"
 #include "progress.hpp"
 #include "result_codec.hpp"
