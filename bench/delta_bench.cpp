@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   const Times cube_t = timed(runs, [&] { r = largest_cube(*mech, criteria, cube); });
 
   PaveOptions paving;
-  paving.epsilon = 0.01;
+  paving.accuracy = 0.01;
   paving.region = region;
   paving.threads = threads;
   PaveResult p;

@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   const Box cube{Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
   if (only_eps > 0.0) {
     PaveOptions opt;
-    opt.epsilon = only_eps;
+    opt.accuracy = only_eps;
     opt.region = cube;
     opt.threads = only_threads;
     opt.peel = only_peel;
@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
     for (int threads : {1, 2}) {
       PaveResult r;
       PaveOptions opt;
-      opt.epsilon = c.eps;
+      opt.accuracy = c.eps;
       opt.region = c.region;
       opt.threads = threads;
       opt.peel = c.peel;

@@ -707,7 +707,7 @@ int main_impl(int argc_in, char** argv_in) {
                    "eval evaluates one point at once, so it takes no --threads or --time-limit.");
 
   CLI::App* pave_cmd = app.add_subcommand(
-      "pave", "Pave the dextrous workspace with boxes (epsilon task.accuracy), whatever task.kind says");
+      "pave", "Pave the dextrous workspace with boxes (boundary boxes no wider than task.accuracy), whatever task.kind says");
   add_common(*pave_cmd, pave_common, true);
   pave_cmd->add_flag("--boxes", write_boxes, "List every inner, boundary and outer box in the JSON");
   add_certificate_option(*pave_cmd, pave_common);

@@ -266,7 +266,7 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
          std::array<Item, 2>& children) {
   // A box that would end as a boundary box gets fresh gradients before it
   // is given up on.
-  const bool last = max_width(item.box, dim) <= options.epsilon;
+  const bool last = max_width(item.box, dim) <= options.accuracy;
   const Verdict v = verifier(item.box, item.known, last && options.refresh_final ? 0 : 3, last);
   out.count(item.known.work);
   if (v != Verdict::Unknown) {
@@ -300,7 +300,7 @@ Pieces pave_subtree(const BoxVerifier& verifier, const Item& root, std::size_t i
   bool cut = false;
   while (!stack.empty()) {
     if (budget.stopped()) {
-      // Not paved yet, so wider than epsilon in general: not boundary boxes.
+      // Not paved yet, so wider than the accuracy in general: not boundary boxes.
       for (const Item& item : stack) out.add_unfinished(item.box);
       break;
     }

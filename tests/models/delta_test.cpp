@@ -141,7 +141,7 @@ TEST_CASE("Delta: the paving brackets a Monte Carlo estimate of the dextrous vol
   Box region = m->workspace_bounds();
   region[2] = Interval(region[2].inf(), 0.0);  // below the base
   PaveOptions options;
-  options.epsilon = 0.02;
+  options.accuracy = 0.02;
   options.region = region;
   options.threads = 2;
   const PaveResult r = pave(*m, criteria, options);

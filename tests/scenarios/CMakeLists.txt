@@ -175,7 +175,7 @@ dexcube_cli_test(pave_orthoglide JSON STDOUT "inner volume"
   ARGS pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 --threads 2
   CHECKS task==pave dimension==3 termination==converged "inner_volume>0.5"
          "boundary_volume>0" "inner_volume_enclosure.0>0" "boxes.inner>0" "boxes.boundary>0"
-         "boxes.outer>0" "epsilon<0.05" "epsilon>0.049" stats.threads==2 "stats.verifications>0"
+         "boxes.outer>0" "accuracy<0.05" "accuracy>0.049" stats.threads==2 "stats.verifications>0"
          "stats.seconds>0" scenario.task.accuracy==0.05 scenario.overrides.0==task.accuracy=0.05)
 # The paver's settings reach it (peel 0: plain bisection, no forecast).
 dexcube_cli_test(pave_settings JSON

@@ -348,7 +348,7 @@ TEST_CASE("VTK and OBJ of a real planar paving are extruded and counted", "[figu
   const auto mech = dexcube::make_mechanism(dexcube::uranesx_spec("1", "7/13", "3/26"));
   const dexcube::Criteria criteria{Interval(0.5), Interval(2.0)};
   dexcube::PaveOptions o;
-  o.epsilon = 0.05;
+  o.accuracy = 0.05;
   o.region = mech->workspace_bounds();
   o.threads = 1;
   const PaveResult p = dexcube::pave(*mech, criteria, o);

@@ -209,7 +209,7 @@ TEST_CASE("a box far outside the cylinders is Outside, a tiny box at the origin 
 TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[pave]") {
   const auto ortho = make_mechanism(orthoglide_spec("1"));
   PaveOptions opt;
-  opt.epsilon = 0.05;
+  opt.accuracy = 0.05;
   opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
   opt.threads = 1;
   const PaveResult one = pave(*ortho, kPaper, opt);
@@ -227,7 +227,7 @@ TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[
   const double mc = monte_carlo_measure(*ortho, kPaper, opt.region, 200000, sigma);
   CHECK(one.inner_volume.sup() <= mc + 4 * sigma);
   CHECK(mc - 4 * sigma <= (one.inner_volume + one.boundary_volume).sup());
-  for (const Box& b : one.boundary) CHECK(max_width(b, 3) <= opt.epsilon);
+  for (const Box& b : one.boundary) CHECK(max_width(b, 3) <= opt.accuracy);
   CHECK(one.termination == Termination::Converged);
   // The cheaper settings bracket it too, with a larger boundary.
   opt.peel = 0;
@@ -250,7 +250,7 @@ TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[
 TEST_CASE("planar paving of the UraneSX brackets its dextrous area", "[pave]") {
   const auto urane = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
   PaveOptions opt;
-  opt.epsilon = 0.01;
+  opt.accuracy = 0.01;
   opt.region = urane->workspace_bounds();
   const PaveResult r = pave(*urane, kPaper, opt);
   CHECK(r.dimension == 2);
@@ -264,7 +264,7 @@ TEST_CASE("planar paving of the UraneSX brackets its dextrous area", "[pave]") {
 TEST_CASE("a time limit still returns a sound paving", "[pave]") {
   const auto ortho = make_mechanism(orthoglide_spec("1"));
   PaveOptions opt;
-  opt.epsilon = 0.001;
+  opt.accuracy = 0.001;
   opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
   opt.max_boxes = 20000;
   const PaveResult r = pave(*ortho, kPaper, opt);
@@ -277,11 +277,11 @@ TEST_CASE("a time limit still returns a sound paving", "[pave]") {
   // limit left unpaved is reported apart (issue 10, item 5).
   double widest_boundary = 0.0;
   for (const Box& b : r.boundary) widest_boundary = std::max(widest_boundary, max_width(b, 3));
-  CHECK(widest_boundary <= opt.epsilon);
+  CHECK(widest_boundary <= opt.accuracy);
   CHECK_FALSE(r.unfinished.empty());
   double widest_unfinished = 0.0;
   for (const Box& b : r.unfinished) widest_unfinished = std::max(widest_unfinished, max_width(b, 3));
-  CHECK(widest_unfinished > opt.epsilon);
+  CHECK(widest_unfinished > opt.accuracy);
   // inner, boundary, outer and unfinished boxes tile the region.
   Interval total = r.inner_volume + r.boundary_volume + r.unfinished_volume;
   for (const Box& b : r.outer) total = total + measure_enclosure(b, 3);
@@ -306,7 +306,7 @@ TEST_CASE("a paving stopped by the box or memory limit does not depend on the th
   for (const bool by_memory : {false, true}) {
     INFO((by_memory ? "max_memory" : "max_boxes"));
     PaveOptions opt;
-    opt.epsilon = 0.002;
+    opt.accuracy = 0.002;
     opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
     if (by_memory) {
       opt.max_memory = 30000 * kPaveBytesPerBox;

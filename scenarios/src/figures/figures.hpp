@@ -38,7 +38,7 @@ struct CubeFigure {
 // What every paving figure says about the machine.
 struct FigureInfo {
   std::string title;                // e.g. "uranesx: dextrous workspace, psi in [0.5, 2]"
-  std::string subtitle;             // e.g. "paving epsilon 0.02; square edge in [0.51, 0.511]"
+  std::string subtitle;             // e.g. "paving accuracy 0.02; square edge in [0.51, 0.511]"
   std::vector<Cylinder> cylinders;  // drawn as their traces
   std::string unit;                 // of the axes: "mm", or empty for normalized lengths
 };

@@ -65,7 +65,7 @@ std::string binding_line(const CubeFigure& cube, int dimension) {
 PaveResult figure_paving(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   PaveOptions options;
-  options.epsilon = ctx.flags.figure_accuracy;
+  options.accuracy = ctx.flags.figure_accuracy;
   options.region = task_region(s);
   options.threads = s.task.threads;
   options.max_memory = max_memory_of(s);
@@ -84,8 +84,8 @@ PaveResult figure_paving(const TaskContext& ctx) {
   }
   PaveResult r = pave(*s.model, solver_criteria(s), options);
   progress.clear();
-  fmt::print(ctx.report, "  figures: paved at epsilon {} ({} inner, {} boundary, {} outer boxes, {:.3g} s)\n",
-             options.epsilon, r.inner.size(), r.boundary.size(), r.outer.size(), r.seconds);
+  fmt::print(ctx.report, "  figures: paved at accuracy {} ({} inner, {} boundary, {} outer boxes, {:.3g} s)\n",
+             options.accuracy, r.inner.size(), r.boundary.size(), r.outer.size(), r.seconds);
   if (!r.unfinished.empty()) {
     fmt::print(ctx.report, "  figures: the paving stopped ({}): its {} unfinished boxes are drawn as boundary boxes\n",
                to_string(r.termination), r.unfinished.size());
@@ -110,9 +110,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   const bool planar = s.dimension == 2;
   // A pave task's own paving was made at task.accuracy; one made here for
   // the figures at --figure-accuracy.
-  const std::string epsilon = own || !s.task.accuracy ? fmt::format("{:.4g}", ctx.flags.figure_accuracy)
+  const std::string accuracy = own || !s.task.accuracy ? fmt::format("{:.4g}", ctx.flags.figure_accuracy)
                                                       : s.task.accuracy->literal;
-  std::string sub = fmt::format("paving \u03b5 = {}: {} inner, {} boundary, {} outer boxes", epsilon,
+  std::string sub = fmt::format("paving \u03b5 = {}: {} inner, {} boundary, {} outer boxes", accuracy,
                                 paving->inner.size(), paving->boundary.size(), paving->outer.size());
   if (cube) {
     sub += fmt::format("; certified {} edge {}", planar ? "square" : "cube", down4(cube->edge));

@@ -67,7 +67,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   PaveOptions options;
   // The enclosure's lower end: boundary boxes are then no wider than the
   // literal the user wrote, whatever its binary rounding.
-  options.epsilon = s.task.accuracy->value.inf();
+  options.accuracy = s.task.accuracy->value.inf();
   options.region = task_region(s);
   options.threads = s.task.threads;
   options.time_limit = s.task.time_limit;
@@ -101,7 +101,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   progress.clear();
   if (ctx.certificate != nullptr) *ctx.certificate = pave_certificate(s, options.region, r);
 
-  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], epsilon {}\n", machine_text(s),
+  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], accuracy {}\n", machine_text(s),
              s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
   if (workspace_empty) {
@@ -138,7 +138,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
 
   nlohmann::json out = result_header(s, "pave");
   out["dimension"] = dim;
-  out["epsilon"] = options.epsilon;
+  out["accuracy"] = options.accuracy;
   out["region"] = region_json(options.region, dim);
   if (unreachable) out["region_unreachable"] = {{"workspace_empty", workspace_empty}, {"why", unreachable->why}};
   // Volumes for every dimension (for a planar machine they are areas), so

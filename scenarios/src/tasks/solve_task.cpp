@@ -675,7 +675,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   }
   if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_to_draw(solved))) {
     // The figure's own paving: a limit that stopped it is exit status 3.
-    out["figure_paving"] = {{"termination", to_string(*t)}, {"epsilon", ctx.flags.figure_accuracy}};
+    out["figure_paving"] = {{"termination", to_string(*t)}, {"accuracy", ctx.flags.figure_accuracy}};
   }
   if (ctx.certificate != nullptr) *ctx.certificate = largest_cube_certificate(s, r);
   return out;

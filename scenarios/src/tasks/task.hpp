@@ -26,7 +26,7 @@ class FigureFiles;
 struct TaskFlags {
   bool single = false;       // verify: one verify() rather than the bisection prove_cube()
   bool write_boxes = false;  // pave: list every box in the JSON result
-  double figure_accuracy = 0.02;  // solve: epsilon of the paving drawn around the cube
+  double figure_accuracy = 0.02;  // solve: the accuracy of the paving drawn around the cube
   LocalSolver local = LocalSolver::Nlopt;  // solve: --local nlopt|ipopt
   bool sampling = false;                   // solve: --method sampling (not certified)
   std::size_t samples = 100'000;           // solve: --samples N

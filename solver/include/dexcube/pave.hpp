@@ -1,6 +1,6 @@
 // Paving of the dextrous workspace (paper §4.2): a set inversion that splits
 // a region into boxes proven inside, proven outside, and boundary boxes
-// narrower than epsilon.
+// narrower than the accuracy.
 #pragma once
 
 #include <atomic>
@@ -24,7 +24,7 @@ struct PaveProgress {
 };
 
 struct PaveOptions {
-  double epsilon = 0.01;        // boundary boxes are no wider than this
+  double accuracy = 0.01;       // boundary boxes are no wider than this (task.accuracy)
   Box region{};                 // where to pave
   int threads = 0;              // 0: all cores
   // Verifications. A paving stopped by it is deterministic: the frontier
@@ -37,7 +37,7 @@ struct PaveOptions {
   // 0: none. It bounds the boxes, not the caller's later use of them.
   std::size_t max_memory = 0;
   double time_limit = 0.0;      // seconds; 0: none
-  // A box that is still undecided at width epsilon is halved up to this
+  // A box that is still undecided at width accuracy is halved up to this
   // many times, keeping only the undecided half as the boundary box; the
   // decided halves join the inner or outer boxes. 0: plain bisection paving.
   int peel = 2;
@@ -65,7 +65,7 @@ struct PaveResult {
   std::vector<Box> boundary;
   std::vector<Box> outer;
   // Boxes a time or box limit left unpaved (empty when Converged): any
-  // width, undecided, so neither boundary boxes (no wider than epsilon)
+  // width, undecided, so neither boundary boxes (no wider than the accuracy)
   // nor decided. The dextrous set lies in inner + boundary + unfinished.
   std::vector<Box> unfinished;
   Interval inner_volume;       // sum of inner boxes, outward rounded
