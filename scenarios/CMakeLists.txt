@@ -7,6 +7,15 @@ find_package(fmt REQUIRED)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
+  src/reader.cpp
+  src/nesting.cpp
+  src/read_numbers.cpp
+  src/overrides.cpp
+  src/read_mechanism.cpp
+  src/read_criteria.cpp
+  src/read_task.cpp
+  src/read_sweep.cpp
+  src/read_reference.cpp
   src/parameters.cpp
   src/literal.cpp
   src/spelling.cpp
