@@ -26,6 +26,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -245,9 +246,11 @@ std::string figure_svg(const std::vector<PlotRecord>& records, const std::vector
 // ---- tables -----------------------------------------------------------------------
 
 // Through the CLI's fixed(): a centre of -1e-9 is "0.0000", not "-0.0000".
-std::string centre_text(const Point& c, int dim) {
+// "(nan, nan)" without a certified cube, as docs/certifier_vs_sampling.md
+// shows it.
+std::string centre_text(const std::optional<Point>& c, int dim) {
   std::string out = "(";
-  for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + scenarios::fixed(c[static_cast<std::size_t>(k)], 4);
+  for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + (c ? scenarios::fixed((*c)[static_cast<std::size_t>(k)], 4) : "nan");
   return out + ")";
 }
 
@@ -378,13 +381,13 @@ int main(int argc, char** argv) {
           row.r = largest_cube_sampling(*c.mech, c.criteria,
                                         {.samples = n, .pattern = pattern, .threads = threads});
         });
-        if (row.r.termination != Termination::Empty) {
+        if (row.r.center) {
           const CertifyResult v = certify_inside(
-              *c.mech, cube_box(row.r.center, 0.5 * row.r.edge, c.mech->dimension()), c.criteria);
+              *c.mech, cube_box(*row.r.center, 0.5 * row.r.edge, c.mech->dimension()), c.criteria);
           row.verdict = v.verdict;
           row.verdict_boxes = v.boxes;
           std::tie(row.centre_lower, row.centre_upper) =
-              proven_edge_at(c, row.r.center, 0.5 * row.r.edge, row.verdict);
+              proven_edge_at(c, *row.r.center, 0.5 * row.r.edge, row.verdict);
         }
         res.samples.push_back(row);
       }

@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     std::printf("| %s | %.3f | (%.4f, %.4f) | [%s, %s] | (%s, %s) | %.3f | %.3f | %zu |\n",
                 row.lambda, row.paper_edge, row.paper_center[0], row.paper_center[1],
                 scenarios::fixed_down(r.edge, 5).c_str(), scenarios::fixed_up(r.edge_upper, 5).c_str(),
-                scenarios::fixed(r.center[0], 5).c_str(), scenarios::fixed(r.center[1], 5).c_str(),
+                scenarios::fixed(r.center.value()[0], 5).c_str(), scenarios::fixed(r.center.value()[1], 5).c_str(),
                 t1.median_seconds, t2.median_seconds, r.stats.boxes);
   }
   std::printf("\nAll five rows: %.3f s with 1 thread, %.3f s with 2 threads.\n", total1, total2);
@@ -238,7 +238,7 @@ int main(int argc, char** argv) {
   {
     const LargestCubeResult r = largest_cube(*orthoglide, kPsi, {.accuracy = 1e-5});
     std::printf("orthoglide: certified edge %.7f at (%.7f, %.7f, %.7f), edge_upper %.7f, %s, %.3f s\n",
-                r.edge, r.center[0], r.center[1], r.center[2], r.edge_upper, to_string(r.termination),
+                r.edge, r.center.value()[0], r.center.value()[1], r.center.value()[2], r.edge_upper, to_string(r.termination),
                 r.stats.seconds);
     std::printf("  joint ranges: [%.6f, %.6f] [%.6f, %.6f] [%.6f, %.6f]\n", r.joint_ranges[0].inf(),
                 r.joint_ranges[0].sup(), r.joint_ranges[1].inf(), r.joint_ranges[1].sup(),
@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
                 r.psi_range[2].sup());
     paper_check(*orthoglide, {0.086, 0.086, 0.086}, 0.644);
     std::printf("  the paper's edge at the certified centre:\n");
-    print_witness(*orthoglide, r.center, 0.5 * 0.644);
+    print_witness(*orthoglide, r.center.value(), 0.5 * 0.644);
     // The paper's first step: the cube grown about the origin alone.
     const LargestCubeResult origin =
         largest_cube(*orthoglide, kPsi, {.accuracy = 1e-4, .region = thin_box({0.0, 0.0, 0.0})});
@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
     const LargestCubeResult r = largest_cube(*mech, kPsi, {.accuracy = 1e-5});
     std::printf("uranesx lambda %s: certified edge %.6f at (%s, %s), edge_upper %.6f, %s, %.3f s; "
                 "strokes %.5f %.5f %.5f\n",
-                row.lambda, r.edge, scenarios::fixed(r.center[0], 6).c_str(), scenarios::fixed(r.center[1], 6).c_str(),
+                row.lambda, r.edge, scenarios::fixed(r.center.value()[0], 6).c_str(), scenarios::fixed(r.center.value()[1], 6).c_str(),
                 r.edge_upper, to_string(r.termination),
                 r.stats.seconds, r.strokes[0], r.strokes[1], r.strokes[2]);
     std::printf("  psi ranges: [%.6f, %.6f] [%.6f, %.6f] [%.6f, %.6f]\n", r.psi_range[0].inf(),

@@ -57,6 +57,7 @@ struct Report {
   int termination = 0;
   double edge = 0.0;
   double edge_upper = 0.0;
+  int has_center = 0;  // 0: no certified cube, `center` unset
   double center[3] = {0.0, 0.0, 0.0};
   double seconds = 0.0;
   std::uint64_t boxes = 0;
@@ -137,7 +138,10 @@ Settings parse(int argc, char** argv) {
     r.termination = static_cast<int>(res.termination);
     r.edge = res.edge;
     r.edge_upper = res.edge_upper;
-    for (int k = 0; k < 3; ++k) r.center[k] = res.center[k];
+    if (res.center) {
+      r.has_center = 1;
+      for (int k = 0; k < 3; ++k) r.center[k] = (*res.center)[k];
+    }
     r.seconds = res.stats.seconds;
     r.boxes = res.stats.boxes;
     r.witnesses = res.stats.witnesses;
@@ -328,12 +332,18 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
-// JSON has no NaN: the centre of a run with no certified cube is null.
+// JSON has no NaN or infinity: null.
 std::string json_number(double x) {
   if (!std::isfinite(x)) return "null";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
+}
+
+// The centre of a run with no certified cube: [null, null, null].
+std::string center_json(const Report& p) {
+  if (!p.has_center) return "[null, null, null]";
+  return "[" + json_number(p.center[0]) + ", " + json_number(p.center[1]) + ", " + json_number(p.center[2]) + "]";
 }
 
 void write_json(const std::string& path, const std::vector<Row>& rows, const Settings& s) {
@@ -353,8 +363,7 @@ void write_json(const std::string& path, const std::vector<Row>& rows, const Set
         << ", \"converged\": " << (r.complete ? "true" : "false");
       if (p.has_result) {
         f << ", \"edge\": " << json_number(p.edge) << ", \"edge_upper\": " << json_number(p.edge_upper)
-          << ", \"center\": [" << json_number(p.center[0]) << ", " << json_number(p.center[1]) << ", "
-          << json_number(p.center[2]) << "], \"seconds\": " << json_number(p.seconds)
+          << ", \"center\": " << center_json(p) << ", \"seconds\": " << json_number(p.seconds)
           << ", \"boxes\": " << p.boxes << ", \"witnesses\": " << p.witnesses
           << ", \"local_solves\": " << p.local_solves;
       }

@@ -794,7 +794,6 @@ LargestCubeResult Search::run() {
   deadline_ = Deadline::after(options_.time_limit, t0, options_.stop);
   LargestCubeResult result;
   result.dimension = dim_;
-  result.center = {kNaN, kNaN, kNaN};
   region_ = options_.region.value_or(bounds_);
   if (dim_ == 2) region_[2] = Interval(0.0);
   const int threads = threads_;
@@ -803,7 +802,7 @@ LargestCubeResult Search::run() {
   grid_.reset(bounds_, dim_);
 
   double h_lower = -kInf;
-  Point best{kNaN, kNaN, kNaN};
+  Point best{};  // the certified cube's centre once h_lower > -inf
   std::vector<Box> best_leaves;  // with record_: the certificate of `best`
   // A better cube costs about as much to certify as the last one accepted
   // (its pieces are as fine near the same boundary): the budget follows
@@ -1061,8 +1060,9 @@ bool certify_outside(const Mechanism& mech, const Box& box, const Criteria& crit
 }
 
 bool Search::finish_ranges(LargestCubeResult& result) const {
+  const Point center = *result.center;
   const double h = 0.5 * result.edge;
-  const Box cube = cube_box(result.center, h, dim_);
+  const Box cube = cube_box(center, h, dim_);
   std::size_t& verifications = result.stats.verifications;
 
   // rho_i over the cube: natural extension intersected with the mean-value
@@ -1107,10 +1107,10 @@ bool Search::finish_ranges(LargestCubeResult& result) const {
   std::vector<Point> grid;
   std::vector<std::array<double, 2>> grid_psi;  // psi_1, psi_3
   for (int idx = 0; idx < samples; ++idx) {
-    Point p = result.center;
+    Point p = center;
     int r = idx;
     for (int k = 0; k < dim_; ++k) {
-      p[k] = result.center[k] - h + 2.0 * h * (r % kSamples) / (kSamples - 1);
+      p[k] = center[k] - h + 2.0 * h * (r % kSamples) / (kSamples - 1);
       r /= kSamples;
     }
     const PointMargins pm = point_margins(mech_, p, criteria_);
@@ -1131,7 +1131,7 @@ bool Search::finish_ranges(LargestCubeResult& result) const {
       for (int k = 0; k < dim_ && !moved; ++k) {
         for (const double dir : {-1.0, 1.0}) {
           Point q = p;
-          q[k] = std::clamp(p[k] + dir * step, result.center[k] - h, result.center[k] + h);
+          q[k] = std::clamp(p[k] + dir * step, center[k] - h, center[k] + h);
           const double v = point_margins(mech_, q, criteria_).psi[which];
           if (sign * v > sign * best) {
             best = v;
@@ -1153,7 +1153,7 @@ bool Search::finish_ranges(LargestCubeResult& result) const {
     const std::size_t starts = std::min(kStarts, order.size());
     std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(starts), order.end(),
                       [&](int a, int b) { return sign * grid_psi[a][column] > sign * grid_psi[b][column]; });
-    double best = compass(which, sign, result.center);
+    double best = compass(which, sign, center);
     for (std::size_t i = 0; i < starts; ++i) {
       const double v = compass(which, sign, grid[order[i]]);
       if (sign * v > sign * best) best = v;

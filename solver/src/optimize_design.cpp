@@ -27,7 +27,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Open {
   DesignPiece piece;
@@ -52,7 +51,6 @@ class DesignSearch {
   OptimizeDesignResult run(const Interval& range) {
     OptimizeDesignResult out;
     out.edge_piece = range;
-    out.center = {kNaN, kNaN, kNaN};
     const double min_width = options_.min_width > 0.0 ? options_.min_width : width(range) / 1024;
     std::priority_queue<Open, std::vector<Open>, LargestUpperFirst> open;
     std::vector<DesignPiece> narrow;  // evaluated, too narrow to split
@@ -150,8 +148,8 @@ class DesignSearch {
       out.bracket = out.edge_piece;
     }
     // Not after a time limit or an interrupt: the bisection is more work.
-    if (std::isfinite(out.center[0]) && termination_ == DesignTermination::Converged) {
-      out.bracket_edge = bracket_edge(out.bracket, out.center, out.edge);
+    if (out.center && termination_ == DesignTermination::Converged) {
+      out.bracket_edge = bracket_edge(out.bracket, *out.center, out.edge);
       if (deadline_.passed()) {
         // The bisection may have been cut short: its edge is certified, but
         // it is not the largest one to accuracy / 4.

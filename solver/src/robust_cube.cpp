@@ -21,7 +21,6 @@ const char* to_string(RobustPhase p) {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Bisection on the edge at a fixed centre: only an edge certify_inside()
 // proves for every machine is returned (0 when none is). A try the
@@ -93,8 +92,8 @@ std::vector<MemberSearch> rank_members(const RobustCubeOptions& options, const C
   for (std::size_t i = 0; i < options.members.size(); ++i) {
     MemberSearch m;
     m.index = i;
-    m.margin = std::isfinite(nominal.center[0])
-                   ? margin_on_cube(*options.members[i], criteria, nominal.center, nominal.edge / 2, nominal.dimension)
+    m.margin = nominal.center
+                   ? margin_on_cube(*options.members[i], criteria, *nominal.center, nominal.edge / 2, nominal.dimension)
                    : 0.0;
     if (std::isnan(m.margin)) m.margin = -std::numeric_limits<double>::infinity();
     out.push_back(std::move(m));
@@ -127,12 +126,12 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
   }
   // A search the deadline stopped before it began proves nothing: drop it.
   std::erase_if(out.members, [](const MemberSearch& m) { return m.result.stats.boxes == 0; });
-  if (std::isfinite(out.nominal.center[0])) {
+  if (out.nominal.center) {
     // A cube a little too large for some machine is rarely proven Outside
     // (its corner is outside only for some machines): a small budget per
     // try keeps those tries short; they count as too large.
     const std::size_t budget = std::min<std::size_t>(options.search.certify_budget, 20'000);
-    out.center_edge = robust_edge_at(machines, criteria, out.nominal.center, out.nominal.dimension,
+    out.center_edge = robust_edge_at(machines, criteria, *out.nominal.center, out.nominal.dimension,
                                      out.nominal.edge, accuracy, budget, deadline);
   }
   out.search_accuracy = accuracy + 2 * std::max(0.0, out.nominal.edge - out.center_edge);
@@ -144,7 +143,7 @@ RobustCubeResult robust_largest_cube(const Mechanism& machines, const Mechanism&
     // enclosures (each occurrence of a parameter varies on its own), and a
     // search on them would run to its box limit without certifying a cube.
     out.robust.dimension = out.nominal.dimension;
-    out.robust.center = {kNaN, kNaN, kNaN};
+    out.robust.center.reset();
     out.robust.edge = 0.0;
     out.robust.edge_upper = out.nominal.edge_upper;
     out.robust.termination = out.nominal.termination;

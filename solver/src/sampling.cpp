@@ -260,9 +260,7 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
     }
   }
   result.dextrous_samples = good.size();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   if (good.empty()) {
-    result.center = {nan, nan, nan};
     if (result.termination == Termination::Converged) result.termination = Termination::Empty;
     result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return result;
@@ -308,8 +306,9 @@ SamplingResult largest_cube_sampling(const Mechanism& mech, const Criteria& crit
   for (std::size_t i = 1; i < k; ++i) {
     if (refined[i].second > refined[best].second) best = i;
   }
-  result.center = refined[best].first;
-  if (dim == 2) result.center[2] = 0.0;
+  Point center = refined[best].first;
+  if (dim == 2) center[2] = 0.0;
+  result.center = center;
   result.edge = 2.0 * refined[best].second;
   result.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;

@@ -49,7 +49,7 @@ TEST_CASE("optimize brackets the best base radius of a fine sweep and bounds eve
   INFO("bracket [" << r.bracket.inf() << ", " << r.bracket.sup() << "], edge " << r.edge << ", upper "
                    << r.edge_upper);
   REQUIRE(r.termination == DesignTermination::Converged);
-  REQUIRE(std::isfinite(r.center[0]));
+  REQUIRE(r.center);
   CHECK(r.edge > 0.5);
   CHECK(r.edge <= r.edge_upper);
   CHECK(r.edge_upper - r.edge <= accuracy);
@@ -59,12 +59,12 @@ TEST_CASE("optimize brackets the best base radius of a fine sweep and bounds eve
 
   // The certified cube, again, on its machine built on its own.
   REQUIRE(is_thin(r.edge_piece));
-  const Box cube = cube_box(r.center, r.edge / 2, r.dimension);
+  const Box cube = cube_box(r.center.value(), r.edge / 2, r.dimension);
   CHECK(certify_inside(*model_with(s, parameter, r.edge_piece), cube, criteria).verdict == Verdict::Inside);
   // The bracket's cube, on machines at its ends and inside it.
   REQUIRE(r.bracket_edge > 0.0);
   CHECK(r.bracket_edge <= r.edge);
-  const Box robust = cube_box(r.center, r.bracket_edge / 2, r.dimension);
+  const Box robust = cube_box(r.center.value(), r.bracket_edge / 2, r.dimension);
   for (double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
     const double x = r.bracket.inf() + t * width(r.bracket);
     INFO("machine at " << x);

@@ -46,7 +46,8 @@ TEST_CASE("a result survives encoding bit for bit", "[codec]") {
   const LargestCubeResult r = sample();
   const LargestCubeResult d = decode_result(encode_result(r));
   CHECK(d.dimension == 2);
-  for (std::size_t k = 0; k < 3; ++k) CHECK(same_bits(d.center[k], r.center[k]));
+  REQUIRE(d.center);
+  for (std::size_t k = 0; k < 3; ++k) CHECK(same_bits((*d.center)[k], (*r.center)[k]));
   CHECK(same_bits(d.edge, r.edge));
   CHECK(same_bits(d.edge_upper, r.edge_upper));
   CHECK(d.termination == Termination::BoxLimit);
@@ -65,13 +66,12 @@ TEST_CASE("a result survives encoding bit for bit", "[codec]") {
   CHECK(same_bits(d.stats.seconds, r.stats.seconds));
 }
 
-TEST_CASE("a result without a cube keeps its NaN centre, infinite bound and no binding point", "[codec]") {
+TEST_CASE("a result without a cube keeps its absent centre, infinite bound and no binding point", "[codec]") {
   LargestCubeResult r;
-  r.center = {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0};
   r.edge_upper = std::numeric_limits<double>::infinity();
   r.termination = Termination::TimeLimit;
   const LargestCubeResult d = decode_result(encode_result(r));
-  CHECK(std::isnan(d.center[0]));
+  CHECK(!d.center);
   CHECK(d.edge_upper == std::numeric_limits<double>::infinity());
   CHECK(d.termination == Termination::TimeLimit);
   CHECK(!d.binding_point);
@@ -82,7 +82,10 @@ TEST_CASE("malformed result data is refused", "[codec]") {
   data.pop_back();
   CHECK_THROWS(decode_result(data));
   data = encode_result(sample());
-  data[6] = 17.0;  // the termination: no such enumerator
+  data[7] = 17.0;  // the termination: no such enumerator
+  CHECK_THROWS(decode_result(data));
+  data = encode_result(sample());
+  data[1] = 2.0;  // the centre's flag: neither absent nor present
   CHECK_THROWS(decode_result(data));
   data = encode_result(sample());
   data[0] = 0.5;  // the dimension: not a count

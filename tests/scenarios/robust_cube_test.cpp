@@ -72,8 +72,8 @@ Robust solve_robust(const std::string& text, const std::vector<Override>& overri
 // machines built from literals sampled within every tolerance.
 void check_certified_within(const Robust& r, int samples) {
   const LargestCubeResult& cube = r.result.robust;
-  REQUIRE(std::isfinite(cube.center[0]));
-  const Box box = cube_box(cube.center, cube.edge / 2, cube.dimension);
+  REQUIRE(cube.center);
+  const Box box = cube_box(cube.center.value(), cube.edge / 2, cube.dimension);
   const Criteria criteria = solver_criteria(r.scenario);
   const Scenario nominal = nominal_scenario(r.scenario);
   CHECK(certify_inside(*nominal.model, box, criteria).verdict == Verdict::Inside);
@@ -141,7 +141,7 @@ void check_robust_family(const std::string& text, const std::vector<std::string>
   CHECK(runs[1].result.robust.edge <= runs[0].result.robust.edge + accuracy);
   CHECK(runs[2].result.robust.edge < runs[1].result.robust.edge);
   const LargestCubeResult& wide = runs[2].result.robust;
-  CHECK(certify_inside(*runs[1].scenario.model, cube_box(wide.center, wide.edge / 2, wide.dimension),
+  CHECK(certify_inside(*runs[1].scenario.model, cube_box(wide.center.value(), wide.edge / 2, wide.dimension),
                        solver_criteria(runs[1].scenario))
             .verdict == Verdict::Inside);
 }
@@ -210,7 +210,7 @@ TEST_CASE("the corner machines' searches bound the robust cube of the Orthoglide
   CHECK(alone.edge_upper == bounding.edge_upper);  // the same machine, the same search
   // The robust cube is one of the shorter machine's cubes.
   const LargestCubeResult& cube = r.robust;
-  CHECK(certify_inside(*plain.model, cube_box(cube.center, cube.edge / 2, cube.dimension), solver_criteria(plain))
+  CHECK(certify_inside(*plain.model, cube_box(cube.center.value(), cube.edge / 2, cube.dimension), solver_criteria(plain))
             .verdict == Verdict::Inside);
 }
 

@@ -140,7 +140,7 @@ TEST_CASE("largest_cube: the time limit holds through certificates, with valid b
   if (r.edge > 0.0) {
     // The certificate's pieces, kept from the certification itself: each
     // is inside W and together they have the cube's volume.
-    const Box cube = cube_box(r.center, 0.5 * r.edge, 3);
+    const Box cube = cube_box(r.center.value(), 0.5 * r.edge, 3);
     REQUIRE_FALSE(r.evidence->cube_leaves.empty());
     double volume = 0.0;
     for (const Box& b : r.evidence->cube_leaves) {

@@ -105,7 +105,7 @@ TEST_CASE("Delta under an arm-angle limit: a smaller cube, certified, within the
   REQUIRE(r.edge_upper - r.edge <= 1e-3);
   CHECK(r.edge > 0.1);
   CHECK(r.edge < 0.3538 - 0.005);  // 0.3438
-  const Box cube = cube_box(r.center, 0.5 * r.edge, 3);
+  const Box cube = cube_box(r.center.value(), 0.5 * r.edge, 3);
   CHECK(certify_inside(*mech, cube, limited).verdict == Verdict::Inside);
   // The arm angles at sampled points of the cube, in double precision (the
   // search's joint_ranges enclose t over the whole cube at once and are
@@ -113,8 +113,8 @@ TEST_CASE("Delta under an arm-angle limit: a smaller cube, certified, within the
   std::mt19937_64 rng(41);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int s = 0; s < 2000; ++s) {
-    const Point p{r.center[0] + 0.5 * r.edge * unit(rng), r.center[1] + 0.5 * r.edge * unit(rng),
-                  r.center[2] + 0.5 * r.edge * unit(rng)};
+    const Point p{r.center.value()[0] + 0.5 * r.edge * unit(rng), r.center.value()[1] + 0.5 * r.edge * unit(rng),
+                  r.center.value()[2] + 0.5 * r.edge * unit(rng)};
     const Vec3<double> t = mech->joints(p);
     for (int i = 0; i < 3; ++i) {
       REQUIRE(degrees(t[i]) >= -40.0 - 1e-9);
@@ -173,12 +173,12 @@ TEST_CASE("a passive limit shrinks the Orthoglide's cube, certified", "[largest_
   REQUIRE(r.termination == Termination::Converged);
   CHECK(r.edge > 0.2);
   CHECK(r.edge < 0.6438 - 0.05);
-  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), c).verdict == Verdict::Inside);
+  CHECK(certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 3), c).verdict == Verdict::Inside);
   // In the cube no point has |q_i perp| > L sin 30 = 1/2: the corner
   // farthest from each axis is within 1/2 of it.
   for (int i = 0; i < 3; ++i) {
-    const double far = std::hypot(std::fabs(r.center[(i + 1) % 3]) + 0.5 * r.edge,
-                                  std::fabs(r.center[(i + 2) % 3]) + 0.5 * r.edge);
+    const double far = std::hypot(std::fabs(r.center.value()[(i + 1) % 3]) + 0.5 * r.edge,
+                                  std::fabs(r.center.value()[(i + 2) % 3]) + 0.5 * r.edge);
     CHECK(far <= 0.5 + 1e-9);
   }
 }

@@ -112,7 +112,7 @@ TEST_CASE("relabelling the axes keeps the cube", "[largest_cube][properties]") {
   CHECK(rb.edge <= ra.edge_upper);
   CHECK(ra.edge <= rb.edge_upper);
   // The relabelled centre's cube is certified for the relabelled machine.
-  const Point moved_center{ra.center[2], ra.center[0], ra.center[1]};
+  const Point moved_center{ra.center.value()[2], ra.center.value()[0], ra.center.value()[1]};
   CHECK(certify_inside(*b, cube_box(moved_center, 0.5 * ra.edge, 3), criteria).verdict == Verdict::Inside);
 }
 
@@ -126,7 +126,7 @@ TEST_CASE("a search that starts outside W still finds the square", "[largest_cub
     const LargestCubeResult r = solve(*mech, criteria, 1e-3);
     require_converged(r, 1e-3);
     CHECK(r.edge > 0.05);
-    CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 2), criteria).verdict == Verdict::Inside);
+    CHECK(certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 2), criteria).verdict == Verdict::Inside);
   }
 }
 
@@ -165,16 +165,16 @@ TEST_CASE("the largest cube of a Delta robot is certified", "[largest_cube][delt
   const LargestCubeResult r = largest_cube(*mech, criteria, options);
   require_converged(r, 1e-4);
   CHECK(r.edge > 0.3);  // 0.3539 m, centred on the axis at z = -0.713 m
-  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), criteria).verdict == Verdict::Inside);
+  CHECK(certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 3), criteria).verdict == Verdict::Inside);
   std::mt19937_64 rng(9);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int s = 0; s < 2000; ++s) {
-    const Point p{r.center[0] + 0.5 * r.edge * unit(rng), r.center[1] + 0.5 * r.edge * unit(rng),
-                  r.center[2] + 0.5 * r.edge * unit(rng)};
+    const Point p{r.center.value()[0] + 0.5 * r.edge * unit(rng), r.center.value()[1] + 0.5 * r.edge * unit(rng),
+                  r.center.value()[2] + 0.5 * r.edge * unit(rng)};
     REQUIRE(point_margins(*mech, p, criteria).margin() >= 0.0);
   }
   // A cube a little larger about the same centre holds a non-dextrous point.
-  CHECK(local::worst_point(*mech, criteria, cube_box(r.center, 0.5 * r.edge_upper + 2e-3, 3),
+  CHECK(local::worst_point(*mech, criteria, cube_box(r.center.value(), 0.5 * r.edge_upper + 2e-3, 3),
                            local::Backend::Nlopt, true)
             .margin < 0.0);
 }
@@ -191,7 +191,7 @@ TEST_CASE("actuator limits: the cube under a stroke limit is smaller and certifi
   require_converged(r, 1e-3);
   CHECK(r.edge < 0.6438 - 0.1);
   CHECK(r.edge > 0.45);
-  const Box cube = cube_box(r.center, 0.5 * r.edge, 3);
+  const Box cube = cube_box(r.center.value(), 0.5 * r.edge, 3);
   CHECK(certify_inside(*mech, cube, limited).verdict == Verdict::Inside);
   for (int i = 0; i < 3; ++i) {
     CHECK(r.joint_ranges[i].inf() >= -1.1);
@@ -277,6 +277,6 @@ TEST_CASE("a huge psi_max certifies a cube at least as large as psi_max = 100", 
   const LargestCubeResult r = largest_cube(*mech, psi_between("0.5", "1e8"), options);
   CHECK(r.edge > 0.8136);
   CHECK(r.edge_upper > 0.816099);
-  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), psi_between("0.5", "1e8")).verdict ==
+  CHECK(certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 3), psi_between("0.5", "1e8")).verdict ==
         Verdict::Inside);
 }

@@ -76,17 +76,17 @@ void check_solution(const Mechanism& mech, const Criteria& criteria, const Large
   CHECK(r.edge <= r.edge_upper);
   CHECK(r.edge_upper - r.edge <= accuracy);
   // The claimed cube is a proof that can be checked again.
-  const Box cube = cube_box(r.center, 0.5 * r.edge, dim);
+  const Box cube = cube_box(r.center.value(), 0.5 * r.edge, dim);
   CHECK(certify_inside(mech, cube, criteria).verdict == Verdict::Inside);
-  for (const Point& p : samples(r.center, 0.5 * r.edge, dim, 2000)) {
+  for (const Point& p : samples(r.center.value(), 0.5 * r.edge, dim, 2000)) {
     INFO("p = " << p[0] << " " << p[1] << " " << p[2]);
     REQUIRE(point_margins(mech, p, criteria).margin() >= 0.0);
   }
   // A cube a little larger than the upper bound is not in W.
   const double bigger = 0.5 * r.edge_upper + 2e-3;
-  CHECK(lowest_surface_margin(mech, criteria, r.center, bigger) < 0.0);
+  CHECK(lowest_surface_margin(mech, criteria, r.center.value(), bigger) < 0.0);
   // Ranges are enclosures consistent with the samples.
-  for (const Point& p : samples(r.center, 0.5 * r.edge, dim, 300)) {
+  for (const Point& p : samples(r.center.value(), 0.5 * r.edge, dim, 300)) {
     const auto rho = mech.joints(p);
     const PointMargins pm = point_margins(mech, p, criteria);
     for (int i = 0; i < 3; ++i) {
@@ -113,7 +113,7 @@ TEST_CASE("largest cube of the Orthoglide to 1e-3", "[largest_cube]") {
   check_solution(*mech, criteria, r, 1e-3);
   // The paper's cube (§4.4): centre (0.086, 0.086, 0.086), edge 0.644.
   CHECK(std::fabs(r.edge - 0.644) < 2e-3);
-  for (int k = 0; k < 3; ++k) CHECK(std::fabs(r.center[k] - 0.086) < 2e-3);
+  for (int k = 0; k < 3; ++k) CHECK(std::fabs(r.center.value()[k] - 0.086) < 2e-3);
   CHECK(r.stats.witnesses > 0);
   CHECK(r.stats.proposals_accepted >= 1);
   // The cube holds the isotropic point (psi = 1, 1, 1) and touches psi_min
@@ -138,7 +138,7 @@ TEST_CASE("psi_3's least value on a UraneSX square is found away from the grid",
   double least = 10.0;
   for (int a = 0; a <= 200; ++a) {
     for (int b = 0; b <= 200; ++b) {
-      const Point p{r.center[0] + r.edge * (a / 200.0 - 0.5), r.center[1] + r.edge * (b / 200.0 - 0.5), 0.0};
+      const Point p{r.center.value()[0] + r.edge * (a / 200.0 - 0.5), r.center.value()[1] + r.edge * (b / 200.0 - 0.5), 0.0};
       least = std::min(least, point_margins(*mech, p, criteria).psi[2]);
     }
   }
@@ -152,9 +152,9 @@ TEST_CASE("largest square of the UraneSX, lambda = 0, to 1e-3", "[largest_cube]"
   const LargestCubeResult r = largest_cube(*mech, criteria, {.accuracy = 1e-3, .threads = 1});
   REQUIRE(mech->dimension() == 2);
   check_solution(*mech, criteria, r, 1e-3);
-  CHECK(r.center[2] == 0.0);
+  CHECK(r.center.value()[2] == 0.0);
   // The geometry is symmetric in y, and so is the optimum found.
-  CHECK(std::fabs(r.center[1]) < 1e-3);
+  CHECK(std::fabs(r.center.value()[1]) < 1e-3);
 }
 
 TEST_CASE("tight accuracy 1e-5 for the Orthoglide", "[largest_cube]") {
@@ -163,7 +163,7 @@ TEST_CASE("tight accuracy 1e-5 for the Orthoglide", "[largest_cube]") {
   const LargestCubeResult r = largest_cube(*mech, criteria, {.accuracy = 1e-5, .threads = 2});
   CHECK(r.termination == Termination::Converged);
   CHECK(r.edge_upper - r.edge <= 1e-5);
-  CHECK(certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), criteria).verdict ==
+  CHECK(certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 3), criteria).verdict ==
         Verdict::Inside);
   // The paper's edge 0.644 exceeds the proven upper bound.
   CHECK(r.edge_upper < 0.644);
@@ -190,7 +190,7 @@ TEST_CASE("a region without dextrous points ends Empty", "[largest_cube]") {
         largest_cube(*mech, psi_between("0.5", "2"), {.accuracy = 1e-3, .region = far});
     CHECK(r.termination == Termination::Empty);
     CHECK(r.edge == 0.0);
-    CHECK(std::isnan(r.center[0]));
+    CHECK(!r.center);
   }
   SECTION("a narrow criterion away from the isotropic point") {
     const Box away{Interval(0.3, 0.4), Interval(0.3, 0.4), Interval(0.3, 0.4)};

@@ -32,7 +32,7 @@ std::size_t check_samples_inside_are_dextrous(const Mechanism& mech, const Sampl
   if (dim == 2) region[2] = Interval(0.0);
   std::size_t inside = 0;
   for (const Point& p : sample_points(region, dim, o.samples, o.pattern)) {
-    if (linf(p, r.center, dim) < 0.5 * r.edge) {
+    if (linf(p, r.center.value(), dim) < 0.5 * r.edge) {
       ++inside;
       INFO("sample " << p[0] << ", " << p[1] << ", " << p[2]);
       REQUIRE(point_margins(mech, p, kPaper).margin() >= 0.0);
@@ -121,7 +121,7 @@ TEST_CASE("the sampling cube is no proof: the certifier refutes or cannot prove 
           "[sampling]") {
   const auto mech = make_mechanism(orthoglide_spec("1"));
   const SamplingResult r = largest_cube_sampling(*mech, kPaper, {.samples = 5000});
-  const CertifyResult c = certify_inside(*mech, cube_box(r.center, 0.5 * r.edge, 3), kPaper);
+  const CertifyResult c = certify_inside(*mech, cube_box(r.center.value(), 0.5 * r.edge, 3), kPaper);
   CHECK(c.verdict != Verdict::Inside);
 }
 
@@ -133,11 +133,11 @@ TEST_CASE("a planar machine: the UraneSX square in x-y", "[sampling]") {
     const SamplingOptions o{.samples = 40'000, .pattern = pattern};
     const SamplingResult r = largest_cube_sampling(*mech, kPaper, o);
     CHECK(r.dimension == 2);
-    CHECK(r.center[2] == 0.0);
+    CHECK(r.center.value()[2] == 0.0);
     CHECK(r.samples_evaluated == 40'000);  // 200 x 200 for the grid
     // Table 1, lambda = 0: edge 0.510 about (-0.0178, -0.0045).
     CHECK(std::abs(r.edge - 0.51) < 0.02);
-    CHECK(std::abs(r.center[0] + 0.0178) < 0.05);
+    CHECK(std::abs(r.center.value()[0] + 0.0178) < 0.05);
     check_samples_inside_are_dextrous(*mech, o, r);
   }
 }
@@ -155,6 +155,6 @@ TEST_CASE("sampling: threads do not change the result; no dextrous sample is Emp
   const SamplingResult e = largest_cube_sampling(*mech, kPaper, {.samples = 1000, .region = far});
   CHECK(e.termination == Termination::Empty);
   CHECK(e.edge == 0.0);
-  CHECK(std::isnan(e.center[0]));
+  CHECK(!e.center);
   CHECK(e.dextrous_samples == 0);
 }

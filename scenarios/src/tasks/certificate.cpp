@@ -73,11 +73,11 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
   if (!r.evidence) throw std::logic_error("largest_cube_certificate: the result carries no evidence");
   const LargestCubeEvidence& ev = *r.evidence;
   const int dim = r.dimension;
-  const bool found = std::isfinite(r.center[0]);
+  const bool found = r.center.has_value();
 
   json claims = {{"task", "largest_cube"},
                  {"dimension", dim},
-                 {"center", found ? point_json(r.center, dim) : json(nullptr)},
+                 {"center", found ? point_json(*r.center, dim) : json(nullptr)},
                  {"edge", r.edge},
                  {"edge_upper", r.edge_upper},
                  {"termination", to_string(r.termination)}};

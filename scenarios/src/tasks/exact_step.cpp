@@ -9,9 +9,9 @@
 namespace dexcube::scenarios {
 
 std::optional<ExactStep> exact_cylinder_step(const Scenario& s, const LargestCubeResult& r) {
-  if (!s.machine.exact || !std::isfinite(r.center[0])) return std::nullopt;
+  if (!s.machine.exact || !r.center) return std::nullopt;
   const int dim = r.dimension;
-  ExactStep step{exact_box_in_cylinders(*s.machine.exact, cube_box(r.center, r.edge / 2, dim), dim),
+  ExactStep step{exact_box_in_cylinders(*s.machine.exact, cube_box(*r.center, r.edge / 2, dim), dim),
                  s.machine.exact_is_nominal};
   if (!step.result.inside) {
     throw std::runtime_error("CGAL exact check: the certified cube leaves cylinder " +

@@ -29,8 +29,8 @@ std::optional<CubeFigure> reference_cube(const Scenario& s) {
 }
 
 std::optional<CubeFigure> cube_figure(const LargestCubeResult& r) {
-  if (!(r.edge > 0) || std::isnan(r.center[0])) return std::nullopt;
-  return CubeFigure{r.center, r.edge, r.edge_upper, r.binding_point, {}};
+  if (!(r.edge > 0) || !r.center) return std::nullopt;
+  return CubeFigure{*r.center, r.edge, r.edge_upper, r.binding_point, {}};
 }
 
 namespace {

@@ -27,7 +27,7 @@ void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepP
                        const std::string& xlabel);
 
 // The certified cube of a largest_cube() result with its proven upper
-// bound; nullopt when none was certified (the centre is NaN).
+// bound; nullopt when none was certified (no centre).
 std::optional<figures::CubeFigure> cube_figure(const LargestCubeResult& result);
 
 // The scenario's [reference] cube, when it gives both edge and centre.

@@ -167,13 +167,13 @@ nlohmann::json run_map(const TaskContext& ctx) {
     row["value_literals"] = literals;
     row["given_literals"] = given;
     const std::optional<double> paper = add_paper_edge(row, p, n < sweep.paper.size(), not_applicable);
-    const bool found = std::isfinite(r.center[0]);
+    const std::optional<Point>& c = r.center;
     fmt::print(ctx.report, "{}  {:>24}  {:>9}  {:>10}  {:>8.3g}  {}\n", line,
-               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               point_text(c, r.dimension), fixed_down(r.edge, 6),
                fixed_up(r.edge_upper, 6), r.stats.seconds, to_string(r.termination));
     if (limited(r.termination)) ++not_converged;
-    csv += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", found ? csv_number(r.center[0]) : "",
-                       found ? csv_number(r.center[1]) : "", found && r.dimension == 3 ? csv_number(r.center[2]) : "",
+    csv += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", c ? csv_number((*c)[0]) : "",
+                       c ? csv_number((*c)[1]) : "", c && r.dimension == 3 ? csv_number((*c)[2]) : "",
                        csv_number(r.edge), csv_number(r.edge_upper), paper ? fmt::format("{}", *paper) : "",
                        to_string(r.termination), r.stats.seconds);
     rows.push_back(std::move(row));
@@ -194,7 +194,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
   for (std::size_t n = 0; n < run.results.size(); ++n) {
     const LargestCubeResult& r = run.results[n];
     max_upper = std::max(max_upper, r.edge_upper);
-    if (std::isfinite(r.center[0]) && (!best || r.edge > run.results[*best].edge)) best = n;
+    if (r.center && (!best || r.edge > run.results[*best].edge)) best = n;
   }
   nlohmann::json out = result_header(s, "sweep");
   out["parameters"] = sweep_parameters(sweep);
@@ -226,7 +226,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     out["best"] = {{"point", *best},
                    {"index", rows[*best]["index"]},
                    {"value_literals", rows[*best]["value_literals"]},
-                   {"center", point_json(b.center, b.dimension)},
+                   {"center", point_json(*b.center, b.dimension)},
                    {"edge", b.edge},
                    {"edge_upper", bound_json(b.edge_upper)},
                    {"proven_optimum", decided}};

@@ -11,16 +11,11 @@
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
+#include "solve_parts.hpp"
 #include "task.hpp"
 
 namespace dexcube::scenarios {
 namespace {
-
-nlohmann::json point_json(const Point& p, int dim) {
-  nlohmann::json out = nlohmann::json::array();
-  for (int k = 0; k < dim; ++k) out.push_back(p[static_cast<std::size_t>(k)] + 0.0);
-  return out;
-}
 
 // What the summary and the JSON call the parameter: lambda = value - base
 // for offsets (enclosed outward from the piece's ends), the value itself
@@ -90,14 +85,14 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
              machine_text(s), range_text, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
              s.task.accuracy->literal);
   const OptimizeDesignResult r = optimize_design(family, range, solver_criteria(s), options);
-  const bool found = std::isfinite(r.center[0]);
+  const bool found = r.center.has_value();
   const std::string unit = length_unit(s);
 
   fmt::print(ctx.report, "  optimum: {} (the hull of the {} pieces left: every maximiser lies in it)\n",
              axis.text(r.bracket), r.pieces.size());
   if (found) {
     std::string centre;
-    for (int k = 0; k < r.dimension; ++k) centre += (k ? ", " : "") + fixed(r.center[static_cast<std::size_t>(k)], 6);
+    for (int k = 0; k < r.dimension; ++k) centre += (k ? ", " : "") + fixed((*r.center)[static_cast<std::size_t>(k)], 6);
     fmt::print(ctx.report, "  certified {}: edge {}{} at centre ({}) for the machine with {}\n", shape,
                fixed_down(r.edge, 6), unit, centre, axis.text(r.edge_piece));
     fmt::print(ctx.report, "  certified for every machine with {}: edge {}{} at the same centre\n",
@@ -121,7 +116,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   out["gap"] = bound_json(r.edge_upper - r.edge);
   out["edge_piece"] = axis.json(r.edge_piece);
   out["bracket_edge"] = r.bracket_edge;
-  out["center"] = found ? point_json(r.center, r.dimension) : nlohmann::json(nullptr);
+  out["center"] = point_json(r.center, r.dimension);
   out["termination"] = to_string(r.termination);
   nlohmann::json pieces = nlohmann::json::array();
   for (const DesignPiece& p : r.pieces) {

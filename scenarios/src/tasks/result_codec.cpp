@@ -2,13 +2,15 @@
 
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 
 namespace dexcube::scenarios {
 namespace {
 
-// The layout, in order; the length of the whole is checked on decoding.
-constexpr std::size_t kLength = 1 + 3 + 2 + 1 + 6 + 3 + 6 + 1 + 3 + 1 + 8;
+// The layout, in order; the length of the whole is checked on decoding. An
+// optional point is a flag (1: present) and three coordinates (0 when absent).
+constexpr std::size_t kLength = 1 + 1 + 3 + 2 + 1 + 6 + 3 + 6 + 1 + 3 + 1 + 8;
 
 class Reader {
  public:
@@ -18,6 +20,18 @@ class Reader {
     const double x = next();
     if (!(x >= 0.0) || x != std::trunc(x) || x > 9007199254740992.0) throw std::runtime_error("bad count in a result");
     return static_cast<std::size_t>(x);
+  }
+  bool flag() {
+    const std::size_t x = count();
+    if (x > 1) throw std::runtime_error("bad flag in a result");
+    return x == 1;
+  }
+  std::optional<Point> point() {
+    const bool present = flag();
+    Point p{};
+    for (double& x : p) x = next();
+    if (!present) return std::nullopt;
+    return p;
   }
   Interval interval() {
     const double lo = next(), hi = next();
@@ -29,21 +43,25 @@ class Reader {
   std::size_t at_ = 0;
 };
 
+void push_point(std::vector<double>& d, const std::optional<Point>& p) {
+  d.push_back(p ? 1.0 : 0.0);
+  for (double x : p.value_or(Point{})) d.push_back(x);
+}
+
 }  // namespace
 
 std::vector<double> encode_result(const LargestCubeResult& r) {
   std::vector<double> d;
   d.reserve(kLength);
   d.push_back(r.dimension);
-  for (double x : r.center) d.push_back(x);
+  push_point(d, r.center);
   d.push_back(r.edge);
   d.push_back(r.edge_upper);
   d.push_back(static_cast<double>(static_cast<int>(r.termination)));
   for (const Interval& j : r.joint_ranges) d.push_back(j.inf()), d.push_back(j.sup());
   for (double s : r.strokes) d.push_back(s);
   for (const Interval& p : r.psi_range) d.push_back(p.inf()), d.push_back(p.sup());
-  d.push_back(r.binding_point ? 1.0 : 0.0);
-  for (double x : r.binding_point.value_or(Point{})) d.push_back(x);
+  push_point(d, r.binding_point);
   d.push_back(r.binding_distance);
   const LargestCubeStats& s = r.stats;
   for (std::size_t n : {s.boxes, s.verifications, s.local_solves, s.proposals_tried, s.proposals_accepted,
@@ -60,7 +78,7 @@ LargestCubeResult decode_result(const std::vector<double>& data) {
   Reader in(data);
   LargestCubeResult r;
   r.dimension = static_cast<int>(in.count());
-  for (double& x : r.center) x = in.next();
+  r.center = in.point();
   r.edge = in.next();
   r.edge_upper = in.next();
   const std::size_t t = in.count();
@@ -69,10 +87,7 @@ LargestCubeResult decode_result(const std::vector<double>& data) {
   for (Interval& j : r.joint_ranges) j = in.interval();
   for (double& s : r.strokes) s = in.next();
   for (Interval& p : r.psi_range) p = in.interval();
-  const bool binding = in.count() == 1;
-  Point b{};
-  for (double& x : b) x = in.next();
-  if (binding) r.binding_point = b;
+  r.binding_point = in.point();
   r.binding_distance = in.next();
   LargestCubeStats& s = r.stats;
   for (std::size_t* n : {&s.boxes, &s.verifications, &s.local_solves, &s.proposals_tried, &s.proposals_accepted,

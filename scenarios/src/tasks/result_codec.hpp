@@ -14,7 +14,7 @@ namespace dexcube::scenarios {
 std::vector<double> encode_result(const LargestCubeResult& r);
 
 // Throws std::runtime_error for data that encode_result() did not make
-// (a wrong length or an out-of-range enumerator).
+// (a wrong length, an out-of-range enumerator or a presence flag not 0 or 1).
 LargestCubeResult decode_result(const std::vector<double>& data);
 
 }  // namespace dexcube::scenarios

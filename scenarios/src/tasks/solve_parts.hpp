@@ -15,7 +15,9 @@
 namespace dexcube::scenarios {
 
 nlohmann::json point_json(const Point& p, int dim);
+nlohmann::json point_json(const std::optional<Point>& p, int dim);  // null when absent
 std::string point_text(const Point& p, int dim);  // "(0.123456, -0.012345)"
+std::string point_text(const std::optional<Point>& p, int dim);  // "-" when absent
 std::string short_key(const std::string& parameter);  // "base_radius" for "mechanism.base_radius"
 
 // The search as the scenario asks for it (accuracy, region, threads,

@@ -37,11 +37,17 @@ nlohmann::json point_json(const Point& p, int dim) {
   return out;
 }
 
+nlohmann::json point_json(const std::optional<Point>& p, int dim) {
+  return p ? point_json(*p, dim) : nlohmann::json(nullptr);
+}
+
 std::string point_text(const Point& p, int dim) {
   std::string out = "(";
   for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + fixed(p[static_cast<std::size_t>(k)], 6);
   return out + ")";
 }
+
+std::string point_text(const std::optional<Point>& p, int dim) { return p ? point_text(*p, dim) : "-"; }
 
 std::string short_key(const std::string& parameter) {
   const std::string prefix = "mechanism.";
@@ -207,7 +213,7 @@ std::optional<figures::CubeFigure> cube_to_draw(const SolvedCube& solved) {
 
 SolvedCube finish_solve(const Scenario& s, LargestCubeResult r) {
   SolvedCube out;
-  if (std::isfinite(r.center[0]) && r.binding_point) out.binding = classify_binding(s, *r.binding_point);
+  if (r.center && r.binding_point) out.binding = classify_binding(s, *r.binding_point);
   out.exact = exact_cylinder_step(s, r);
   out.search = std::move(r);
   return out;
@@ -233,8 +239,7 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
   out["certified"] = true;
   out["dimension"] = dim;
   out["termination"] = to_string(r.termination);
-  const bool found = std::isfinite(r.center[0]);
-  out["center"] = found ? point_json(r.center, dim) : nlohmann::json(nullptr);
+  out["center"] = point_json(r.center, dim);
   out["edge"] = r.edge;
   out["edge_upper"] = bound_json(r.edge_upper);  // "inf" before any bound is proven
   out["gap"] = bound_json(r.edge_upper - r.edge);
@@ -248,7 +253,7 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
     for (std::size_t q = 0; q < 3 && seen.points > 0; ++q) ranges.push_back({seen.lo[q], seen.hi[q]});
     out["psi_seen"] = {{"points", seen.points}, {"psi", ranges}};
   }
-  if (found) {
+  if (r.center) {
     nlohmann::json joints = nlohmann::json::array();
     nlohmann::json strokes = nlohmann::json::array();
     for (int i = 0; i < 3; ++i) {
@@ -313,7 +318,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
   const char* shape = dim == 2 ? "square" : "cube";
   const std::string units = length_unit(s);
   const std::optional<UnreachableRegion> unreachable = unreachable_region(s);
-  if (!std::isfinite(r.center[0])) {
+  if (!r.center) {
     if (unreachable) {
       fmt::print(report, "  no certified {}: {}\n", shape, unreachable->why);
     } else {
@@ -322,7 +327,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
       if (r.termination == Termination::Empty) fmt::print(report, "  {}\n", psi_seen(s, 12).text(s));
     }
   } else {
-    fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(r.center, dim),
+    fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(*r.center, dim),
                fixed_down(r.edge, 6), units);
   }
   // An empty workspace has no region of centres to name.
@@ -337,7 +342,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
     fmt::print(report, "  proven: no {} centred in {} has an edge above {}{} (gap {:.2g}, accuracy {})\n",
                shape, region_text(s), fixed_up(r.edge_upper, 6), units, r.edge_upper - r.edge, accuracy);
   }
-  if (std::isfinite(r.center[0])) {
+  if (r.center) {
     for (int i = 0; i < 3; ++i) {
       const Interval j = joint_range(s, r, i);
       if (s.machine.actuation == Actuation::Revolute) {
@@ -452,9 +457,9 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
              machine_text(s), s.criteria.psi_min.literal, s.criteria.psi_max.literal);
   fmt::print(ctx.report, "  {} {} samples ({} dextrous), spacing {:.3g}\n", r.samples_evaluated,
              to_string(ctx.flags.pattern), r.dextrous_samples, r.spacing);
-  if (std::isfinite(r.center[0])) {
+  if (r.center) {
     fmt::print(ctx.report, "  estimated {}: centre {}, edge {:.6f} (an estimate: nothing is proven)\n",
-               dim == 2 ? "square" : "cube", point_text(r.center, dim), r.edge);
+               dim == 2 ? "square" : "cube", point_text(*r.center, dim), r.edge);
   } else if (const std::optional<UnreachableRegion> u = unreachable_region(s)) {
     fmt::print(ctx.report, "  no dextrous sample: {}\n", u->why);
   } else {
@@ -470,7 +475,7 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   out["certified"] = false;
   out["dimension"] = dim;
   out["termination"] = to_string(r.termination);
-  out["center"] = std::isfinite(r.center[0]) ? point_json(r.center, dim) : nlohmann::json(nullptr);
+  out["center"] = point_json(r.center, dim);
   out["edge"] = r.edge;
   out["samples"] = {{"requested", ctx.flags.samples},
                     {"evaluated", r.samples_evaluated},
@@ -540,8 +545,8 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   }
   fmt::print(ctx.report, "nominal (every tolerance 0):\n");
   print_cube(ctx.report, nominal, nominal_cube, nominal.task.accuracy->literal, std::nullopt, Machine::Nominal);
-  const bool robust_found = std::isfinite(r.center[0]);
-  const bool nominal_found = std::isfinite(n.center[0]);
+  const bool robust_found = r.center.has_value();
+  const bool nominal_found = n.center.has_value();
   const std::string upper_source =
       rr.upper_member >= 0
           ? "the bound of the machine " + corner_text(corner_values(s, rr.members[static_cast<std::size_t>(rr.upper_member)].index))
@@ -732,10 +737,10 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       for (const Real& x : sweep.paper_centers[n]) c.push_back(nearest_double(x));
       row["paper_center"] = c;
     }
-    const bool found = std::isfinite(r.center[0]);
+    const std::optional<Point>& c = r.center;
     fmt::print(ctx.report, "  {:>{}}  {:>{}.6g}  {:>24}  {:>9}  {:>10}  {:>7}  {:>8.3g}  {}\n",
                sweep.given[n].literal, given_width, nearest_double(sweep.values[n]), value_width,
-               found ? point_text(r.center, r.dimension) : std::string("-"), fixed_down(r.edge, 6),
+               point_text(c, r.dimension), fixed_down(r.edge, 6),
                fixed_up(r.edge_upper, 6),
                paper ? fmt::format("{:.3f}", *paper) : std::string("-"), r.stats.seconds,
                to_string(r.termination));
@@ -744,9 +749,9 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
       ++limited;
     }
     csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
-                       sweep.values[n].literal, found ? fmt::format("{:.17g}", r.center[0] + 0.0) : "",
-                       found ? fmt::format("{:.17g}", r.center[1] + 0.0) : "",
-                       found && r.dimension == 3 ? fmt::format("{:.17g}", r.center[2] + 0.0) : "", r.edge,
+                       sweep.values[n].literal, c ? fmt::format("{:.17g}", (*c)[0] + 0.0) : "",
+                       c ? fmt::format("{:.17g}", (*c)[1] + 0.0) : "",
+                       c && r.dimension == 3 ? fmt::format("{:.17g}", (*c)[2] + 0.0) : "", r.edge,
                        r.edge_upper, paper ? fmt::format("{}", *paper) : "", to_string(r.termination),
                        r.stats.seconds);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});

@@ -64,7 +64,7 @@ struct LargestCubeOptions {
   // Verifications one certify_inside() call of a proposal may spend.
   std::size_t certify_budget = 400'000;
   // Off: no cube is proposed or certified, and only the upper bound is
-  // searched for (edge 0 with a NaN centre; the run ends at a limit). For
+  // searched for (edge 0 and no centre; the run ends at a limit). For
   // a family of machines whose cubes another search certifies
   // (optimize_design.hpp).
   bool propose = true;
@@ -149,10 +149,10 @@ struct LargestCubeStats {
 
 struct LargestCubeResult {
   int dimension = 3;
-  // Centre of the certified cube (NaN when none was certified: Empty, or a
-  // limit struck before the first certificate); z = 0 for dimension 2.
-  Point center{};
-  // Certified: cube(center, edge / 2) lies in W (0 with a NaN centre when
+  // Centre of the certified cube (absent when none was certified: Empty, or
+  // a limit struck before the first certificate); z = 0 for dimension 2.
+  std::optional<Point> center;
+  // Certified: cube(*center, edge / 2) lies in W (0 without a centre when
   // nothing was certified).
   double edge = 0.0;
   // Proven: no cube centred in the region with a larger edge lies in W

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "dexcube/box.hpp"
@@ -58,9 +59,9 @@ const char* to_string(DesignTermination t);  // "converged", "width_limit", ...
 struct DesignPiece {
   Interval parameter;  // the piece (its ends are doubles)
   // Certified for the one machine at mid(parameter): the cube of this edge
-  // at point_center lies in its W.
+  // at point_center lies in its W (no centre when none was certified).
   double point_edge = 0.0;
-  Point point_center{};
+  std::optional<Point> point_center;
   // Proven: no machine of the piece has a cube with a larger edge centred
   // in the region (the smaller of its family search's bound and its
   // parent's).
@@ -80,10 +81,11 @@ struct OptimizeDesignResult {
   // the interval lies in it.
   Interval bracket{};
   // The best certified edge, the one machine it holds for (a thin
-  // interval: the midpoint of a piece) and its centre.
+  // interval: the midpoint of a piece) and its centre (absent when no
+  // cube was certified).
   double edge = 0.0;
   Interval edge_piece{};
-  Point center{};
+  std::optional<Point> center;
   // Certified: the cube of this edge at `center` lies in W for every
   // machine of `bracket` (the largest such edge to accuracy / 4; 0 when
   // none was proven, or not tried after a time limit or an interrupt), so

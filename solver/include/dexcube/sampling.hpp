@@ -56,7 +56,7 @@ inline constexpr std::size_t kSamplingBytesPerSample = 2 * sizeof(Point) + 3 * s
 
 struct SamplingResult {
   int dimension = 3;
-  Point center{};        // NaN when no sample is dextrous (Empty)
+  std::optional<Point> center;  // absent when no sample is dextrous (Empty)
   double edge = 0.0;     // an ESTIMATE: 2 h_N(center), nothing is proven
   bool certified = false;
   Termination termination = Termination::Converged;  // or Empty, TimeLimit
