@@ -6,10 +6,12 @@
 # overrun is a few hundredths of a second (docs/method.md §6, "Limits");
 # the 3 s are for a loaded 2-core machine, so that these do not flake.
 # Each result must still bracket the optimum: its edge below a bound proven
-# by a longer run and its edge_upper above a cube certified by one. An
-# accuracy of 1e-5 keeps every case from converging before its limit on a
-# fast machine.
-set(DELTA_PASSIVE "--set" "task.accuracy=1e-5" "--set" "limits.angle_units=deg" "--set")
+# by a longer run and its edge_upper above a cube certified by one. The
+# accuracies keep every case from converging before its limit on a fast
+# machine: the Delta's, 1e-10, is not reached in 10 s on the project's
+# 2-core machine (1e-5 converged in 1.7 s there once the search got
+# faster, and the 2 s case then ended converged).
+set(DELTA_PASSIVE "--set" "task.accuracy=1e-10" "--set" "limits.angle_units=deg" "--set")
 
 # Stopped inside a certificate of 300k verifications (35°: the cube
 # 0.135492 certified, none above 0.136462, by the solve at accuracy 1e-3).
