@@ -152,8 +152,7 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
       continue;
     }
     Real x = read_real(r, *v, key, Tolerance::Allowed);
-    if (k.sign == Sign::Positive) require_positive(r, x, key);
-    if (k.sign == Sign::NonNegative) require_nonnegative(r, x, key);
+    require_sign(r, k.sign, x, key);
     m.*k.slot = std::move(x);
   }
   const toml::node* legs = t.get("leg");

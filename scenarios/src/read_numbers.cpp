@@ -137,4 +137,9 @@ void require_nonnegative(const Reader& r, const Real& x, const std::string& key)
   if (!certainly_nonnegative(x.value)) r.fail(key, "expected a number >= 0, got " + short_text(x.literal));
 }
 
+void require_sign(const Reader& r, Sign sign, const Real& x, const std::string& key) {
+  if (sign == Sign::Positive) require_positive(r, x, key);
+  if (sign == Sign::NonNegative) require_nonnegative(r, x, key);
+}
+
 }  // namespace dexcube::scenarios::detail

@@ -33,12 +33,6 @@ Parameter choose_parameter(const Reader& r, const toml::node* n, const std::stri
                   (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
 }
 
-// A value the parameter may take.
-void require_sign(const Reader& r, const Parameter& p, const Real& x, const std::string& key) {
-  if (p.sign == Sign::Positive) require_positive(r, x, key);
-  if (p.sign == Sign::NonNegative) require_nonnegative(r, x, key);
-}
-
 // The given points of a sweep axis: an array (`values = [0.9, 1.1]`) or an
 // evenly spaced range (`values = {from = 0.9, to = 1.1, steps = 3}`),
 // whose points are exact literals (0.9, 1, 1.1), never rounded doubles.
@@ -114,7 +108,7 @@ SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::stri
       x = enclose_literal(r, sum, indexed(key, i), Tolerance::Allowed);
       x.value = intersect(x.value, base->value + s.given[i].value);
     }
-    require_sign(r, parameter, x, indexed(key, i));
+    require_sign(r, parameter.sign, x, indexed(key, i));
     s.values.push_back(std::move(x));
   }
   return s;
@@ -260,7 +254,7 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
       }
       x.value = intersect(x.value, base->value + given[i].value);
     }
-    require_sign(r, parameter, x, indexed(key, i));
+    require_sign(r, parameter.sign, x, indexed(key, i));
     o.range[i] = std::move(x);
   }
   if (!(o.range[0].value.sup() < o.range[1].value.inf())) {

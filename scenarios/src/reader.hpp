@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 
 namespace dexcube::scenarios::detail {
@@ -143,5 +144,7 @@ std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::st
                              Tolerance tolerance = Tolerance::Refused);
 void require_positive(const Reader& r, const Real& x, const std::string& key);
 void require_nonnegative(const Reader& r, const Real& x, const std::string& key);
+// A value a parameter of that sign may take (parameters.hpp): > 0, >= 0 or any.
+void require_sign(const Reader& r, Sign sign, const Real& x, const std::string& key);
 
 }  // namespace dexcube::scenarios::detail

@@ -117,7 +117,7 @@ foreach(f ${CERT_DIR} /dev/zero /proc/self/mem)
 endforeach()
 add_test(NAME check/unreadable/fifo
   COMMAND sh -c "rm -f '${CERT_DIR}/fifo' && mkfifo '${CERT_DIR}/fifo' && '$<TARGET_FILE:dexcube-check>' '${CERT_DIR}/fifo'; rc=$?; rm -f '${CERT_DIR}/fifo'; exit $rc")
-set_tests_properties(check/unreadable/fifo PROPERTIES WILL_FAIL FALSE TIMEOUT 20
+set_tests_properties(check/unreadable/fifo PROPERTIES TIMEOUT 20
   PASS_REGULAR_EXPRESSION "unreadable: not a regular file")
 # A lost standard output is a failed check, not a silent valid one.
 add_test(NAME check/lost_stdout

@@ -60,13 +60,12 @@ AxisView axis_view(const Scenario& s, const SweepParams& sweep, std::size_t k) {
       v.plotted.push_back(nearest_double(x));
     }
   }
+  const std::optional<Parameter> p = find_parameter(s, axis.parameter);
   if (r_minus) {
     v.label = "R \u2212 r (r = " + m.platform_radius->nominal + ")";
   } else {
-    const std::optional<Parameter> p = find_parameter(s, axis.parameter);
     v.label = p ? p->symbol : axis.parameter;
   }
-  const std::optional<Parameter> p = find_parameter(s, axis.parameter);
   const std::string unit = p && p->quantity == Quantity::Length ? length_unit(s) : "";
   if (!unit.empty()) v.label += " [" + unit.substr(1) + "]";
   return v;

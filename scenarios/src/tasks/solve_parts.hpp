@@ -48,6 +48,9 @@ struct SolvedCube {
   LargestCubeResult search;
   std::optional<Binding> binding;
   std::optional<ExactStep> exact;
+  // A search proven empty of dextrous points in a reachable region: the
+  // psi_i seen at sampled points, for the summary and the JSON.
+  std::optional<PsiSeen> psi_seen;
 };
 
 // The steps after a search (throws when the exact check disagrees).

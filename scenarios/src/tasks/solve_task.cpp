@@ -215,6 +215,7 @@ SolvedCube finish_solve(const Scenario& s, LargestCubeResult r) {
   SolvedCube out;
   if (r.center && r.binding_point) out.binding = classify_binding(s, *r.binding_point);
   out.exact = exact_cylinder_step(s, r);
+  if (r.termination == Termination::Empty && !unreachable_region(s)) out.psi_seen = psi_seen(s, 12);
   out.search = std::move(r);
   return out;
 }
@@ -247,8 +248,8 @@ nlohmann::json cube_json(const Scenario& s, const SolvedCube& solved, LocalSolve
   out["accuracy_literal"] = s.task.accuracy->literal;
   if (const std::optional<UnreachableRegion> u = unreachable_region(s)) {
     out["region_unreachable"] = {{"workspace_empty", u->workspace_empty}, {"why", u->why}};
-  } else if (r.termination == Termination::Empty) {
-    const PsiSeen seen = psi_seen(s, 12);
+  } else if (solved.psi_seen) {
+    const PsiSeen& seen = *solved.psi_seen;
     nlohmann::json ranges = nlohmann::json::array();
     for (std::size_t q = 0; q < 3 && seen.points > 0; ++q) ranges.push_back({seen.lo[q], seen.hi[q]});
     out["psi_seen"] = {{"points", seen.points}, {"psi", ranges}};
@@ -324,7 +325,7 @@ void print_cube(std::FILE* report, const Scenario& s, const SolvedCube& solved, 
     } else {
       fmt::print(report, "  no certified {} ({})\n", shape, to_string(r.termination));
       // Proven empty of dextrous points: say how far psi was from the range.
-      if (r.termination == Termination::Empty) fmt::print(report, "  {}\n", psi_seen(s, 12).text(s));
+      if (solved.psi_seen) fmt::print(report, "  {}\n", solved.psi_seen->text(s));
     }
   } else {
     fmt::print(report, "  certified {}: centre {}, edge {}{}\n", shape, point_text(*r.center, dim),
