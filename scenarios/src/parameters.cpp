@@ -4,10 +4,12 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "reader.hpp"
+
 namespace dexcube::scenarios {
 namespace {
 
-std::string indexed(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+using detail::indexed;  // reader.hpp: "key[i]"
 
 // "L1", "o2y": a leg's parameter by its letter, the leg numbered from 1.
 std::string symbol_of(std::string_view letter, std::size_t leg, char axis = '\0') {
