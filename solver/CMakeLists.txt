@@ -1,10 +1,24 @@
 # dexcube::solver - pure mathematics: intervals, AD, verdicts, paving, search.
 # No file or terminal I/O, no models/, no TOML or JSON.
-add_library(dexcube_solver
+# dexcube::core - the vocabulary below everything else: literals,
+# intervals, trig, and the criteria of W (criterion.hpp, constraint.hpp,
+# one file per criterion under src/criteria/). dexcube::local and
+# dexcube::solver both link it; it links neither.
+add_library(dexcube_core
   src/literal.cpp
   src/interval.cpp
   src/trig.cpp
   src/criterion.cpp
+  src/criteria/registry.cpp
+  src/criteria/joint_limits.cpp
+  src/criteria/passive_limit.cpp
+  src/criteria/kappa.cpp
+)
+add_library(dexcube::core ALIAS dexcube_core)
+target_include_directories(dexcube_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dexcube_core PUBLIC dexcube::flags Eigen3::Eigen PRIVATE dexcube_warnings)
+
+add_library(dexcube_solver
   src/verify.cpp
   src/pave.cpp
   src/huge_pages.cpp
@@ -17,7 +31,7 @@ add_library(dexcube_solver
 add_library(dexcube::solver ALIAS dexcube_solver)
 target_include_directories(dexcube_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dexcube_solver
-  PUBLIC dexcube::flags Eigen3::Eigen
+  PUBLIC dexcube::core dexcube::flags Eigen3::Eigen
   PRIVATE dexcube_warnings TBB::tbb Threads::Threads)
 add_subdirectory(local)
 add_subdirectory(rational)

@@ -65,13 +65,14 @@ add_executable(largest_cube_tests
   solver/largest_cube_test.cpp
   solver/largest_cube_properties_test.cpp
   solver/joint_limits_test.cpp
+  solver/kappa_test.cpp
   solver/deadline_test.cpp
 )
 target_link_libraries(largest_cube_tests PRIVATE dexcube::solver dexcube::models dexcube::local Catch2::Catch2 dexcube_warnings)
 catch_discover_tests(largest_cube_tests TEST_PREFIX "solver/")
 
 # dexcube::local links without dexcube_solver (the graph stays acyclic:
-# dexcube_solver -> dexcube_local -> headers only); a failure is a link error.
+# dexcube_solver -> dexcube_local -> dexcube_core); a failure is a link error.
 add_executable(local_links_alone solver/local_links_alone.cpp)
 target_link_libraries(local_links_alone PRIVATE dexcube::local dexcube_warnings)
 add_test(NAME solver/local_links_alone COMMAND local_links_alone)

@@ -502,7 +502,9 @@ int check(const CommonOptions& common) {
   nlohmann::json table = nlohmann::json::array();
   std::string names;
   for (const Parameter& p : parameters(s)) {
-    const char* quantity = p.quantity == Quantity::Length ? "length" : p.quantity == Quantity::Psi ? "psi" : "angle";
+    const char* quantity = p.quantity == Quantity::Length ? "length" : p.quantity == Quantity::Psi   ? "psi"
+                                                                                   : p.quantity == Quantity::Ratio ? "ratio"
+                                                                                                                   : "angle";
     const char* sign = p.sign == Sign::Positive ? "> 0" : p.sign == Sign::NonNegative ? ">= 0" : "any";
     table.push_back({{"name", p.name}, {"key", p.key}, {"symbol", p.symbol}, {"quantity", quantity},
                      {"values", sign}, {"machine", p.machine}, {"tolerance", p.tolerance}, {"literal", p.value.literal}});

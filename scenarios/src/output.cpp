@@ -97,7 +97,9 @@ json mechanism_literals(const MechanismParams& m) {
 }
 
 json criteria_json(const CriteriaParams& c) {
-  return {{"psi", json::array({c.psi_min.literal, c.psi_max.literal})}};
+  json out = {{"psi", json::array({c.psi_min.literal, c.psi_max.literal})}};
+  if (c.kappa) out["kappa"] = c.kappa->literal;
+  return out;
 }
 
 json task_json(const TaskParams& t) {

@@ -62,12 +62,13 @@ void each_parameter(S& s, F&& f) {
       }
     }
   }
-  const auto criterion = [&](const char* name, const char* key, const char* symbol, auto& slot) {
+  const auto criterion = [&](const char* name, const char* key, const char* symbol, auto& slot,
+                             Quantity quantity = Quantity::Psi) {
     Parameter p;
     p.name = name;
     p.key = key;
     p.symbol = symbol;
-    p.quantity = Quantity::Psi;
+    p.quantity = quantity;
     p.machine = false;
     p.tolerance = false;
     p.value = slot;
@@ -75,6 +76,7 @@ void each_parameter(S& s, F&& f) {
   };
   criterion("criteria.psi_min", parameter_key("criteria.psi_min").c_str(), "psi_min", s.criteria.psi_min);
   criterion("criteria.psi_max", parameter_key("criteria.psi_max").c_str(), "psi_max", s.criteria.psi_max);
+  if (s.criteria.kappa) criterion("criteria.kappa", "criteria.kappa", "kappa_max", *s.criteria.kappa, Quantity::Ratio);
   if (s.limits) {
     // limits.rho[i][j], limits.theta[i][j]: actuator i's min (j = 0) or max;
     // --set writes a one-row form as three rows first (apply_override).
@@ -203,8 +205,10 @@ std::string psi_range_text(const Scenario& scenario, const std::vector<std::stri
     }
     return x.literal;
   };
-  return "psi in [" + shown("criteria.psi_min", scenario.criteria.psi_min) + ", " +
-         shown("criteria.psi_max", scenario.criteria.psi_max) + "]";
+  std::string text = "psi in [" + shown("criteria.psi_min", scenario.criteria.psi_min) + ", " +
+                     shown("criteria.psi_max", scenario.criteria.psi_max) + "]";
+  if (scenario.criteria.kappa) text += ", kappa <= " + shown("criteria.kappa", *scenario.criteria.kappa);
+  return text;
 }
 
 std::string why_not_a_parameter(const Scenario& scenario, const std::string& name) {

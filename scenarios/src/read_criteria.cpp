@@ -29,6 +29,15 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
     r.fail("criteria.psi", "expected psi_min < psi_max, got [" + short_text(c.psi_min.literal) + ", " +
                                short_text(c.psi_max.literal) + "]");
   }
+  if (const toml::node* kappa = t.get("kappa")) {
+    c.kappa = read_real(r, *kappa, "criteria.kappa");
+    // kappa >= 1 always; kappa_max = 1 asks for isotropy alone, a set with
+    // no interior the certifier can prove nothing inside.
+    if (!certainly_less(Interval(1.0), c.kappa->value)) {
+      r.fail("criteria.kappa", "expected a condition number bound > 1 (kappa = psi_3 / psi_1 >= 1), got " +
+                                   short_text(c.kappa->literal));
+    }
+  }
   return c;
 }
 

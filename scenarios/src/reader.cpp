@@ -29,7 +29,7 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
          return keys;
        }()},
       {"mechanism.leg", {"direction", "azimuth", "elevation", "angle_units", "offset", "length", "branch"}},
-      {"criteria", {"psi"}},
+      {"criteria", {"psi", "kappa"}},
       {"task", {"kind", "accuracy", "region", "threads", "time_limit", "max_boxes", "max_memory", "center", "edge", "peel",
                 "refresh_final", "forecast"}},
       {"sweep", {"parameter", "values", "offsets", "axes", "paper", "paper_centers"}},

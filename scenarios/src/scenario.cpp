@@ -425,6 +425,7 @@ Criteria solver_criteria(const Scenario& scenario) {
     c.joint_hi = hi;
   }
   if (scenario.limits) c.passive_cos_min = scenario.limits->passive_cos;
+  if (scenario.criteria.kappa) c.kappa_max = scenario.criteria.kappa->value;
   return c;
 }
 

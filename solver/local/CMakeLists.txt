@@ -9,17 +9,17 @@ add_library(dexcube_local
   src/ipopt_backend.cpp
 )
 add_library(dexcube::local ALIAS dexcube_local)
-# Uses only the header-only parts of the solver's vocabulary (Mechanism,
-# Box, Dual, Criteria, joint_margin), so it needs dexcube_solver's headers
-# but not the library: dexcube_solver links this one, and the graph is
-# dexcube_solver -> dexcube_local -> headers. A call into a function
-# defined in solver/src/ would close a cycle; tests/ builds
-# local_links_alone, which links this library without dexcube_solver, so
-# that such a call fails the build.
+# Uses the solver's vocabulary (Mechanism, Box, Dual, Criteria and the
+# criteria's margins), which lives in dexcube::core, and nothing of
+# dexcube_solver: dexcube_solver links this one, and the graph is
+# dexcube_solver -> dexcube_local -> dexcube_core. A call into a function
+# of dexcube_solver would close a cycle; tests/ builds local_links_alone,
+# which links this library without dexcube_solver, so that such a call
+# fails the build.
 target_include_directories(dexcube_local
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(dexcube_local
-  PUBLIC dexcube::flags Eigen3::Eigen
+  PUBLIC dexcube::core dexcube::flags Eigen3::Eigen
   PRIVATE dexcube_warnings NLopt::nlopt PkgConfig::IPOPT)
 
 target_link_libraries(dexcube_solver PRIVATE dexcube::local)

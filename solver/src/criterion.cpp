@@ -1,5 +1,7 @@
 #include "dexcube/criterion.hpp"
 
+#include "dexcube/constraint.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -9,7 +11,7 @@ namespace dexcube {
 
 double PointMargins::margin() const {
   if (!in_cylinders) return std::min({clearance[0], clearance[1], clearance[2]});
-  return std::min({lower, upper, joints});
+  return std::min({lower, upper, joints, kappa});
 }
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria) {
@@ -36,7 +38,16 @@ PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria
   for (int i = 0; i < 3; ++i) m.psi[i] = 1.0 / std::sqrt(std::max(lambda[2 - i], 0.0));
   m.lower = m.psi[0] - mid(criteria.psi_min);
   m.upper = mid(criteria.psi_max) - m.psi[2];
-  m.joints = joint_margin(mech, p, criteria);
+  // Every other criterion through its type (constraint.hpp); kappa apart,
+  // for the reader of the joint limits' margin.
+  for_each_constraint(criteria, [&](const Constraint& c) {
+    const double v = c.margin(mech, criteria, p);
+    if (c.name() == "kappa") {
+      m.kappa = v;
+    } else {
+      m.joints = std::min(m.joints, v);
+    }
+  });
   return m;
 }
 

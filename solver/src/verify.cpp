@@ -7,15 +7,6 @@
 
 namespace dexcube {
 
-const char* to_string(Verdict v) {
-  switch (v) {
-    case Verdict::Inside: return "inside";
-    case Verdict::Outside: return "outside";
-    case Verdict::Unknown: return "unknown";
-  }
-  return "unknown";
-}
-
 namespace {
 
 // Number of negative eigenvalues of a symmetric matrix known only as an
@@ -60,86 +51,24 @@ BoxVerifier::Constants<Ball> BoxVerifier::constants<Ball>() const {
 
 Verdict BoxVerifier::operator()(const Box& box) const {
   BoxKnowledge scratch;
-  return apply_joint_limits(mech_, box, criteria_, full(box, scratch, nullptr, Mode::Decide));
+  return apply_constraints(mech_, box, criteria_, full(box, scratch, nullptr, Mode::Decide));
 }
 
 Verdict BoxVerifier::operator()(const Box& box, BoxKnowledge& known, int max_age, bool final) const {
-  return apply_joint_limits(mech_, box, criteria_, pencils(box, known, max_age, final));
+  return apply_constraints(mech_, box, criteria_, pencils(box, known, max_age, final));
 }
 
-namespace {
-
-// The passive cosines over a box: the natural extension, intersected with
-// the mean-value form c(m) + grad c(X) (X - m) where every leg reaches
-// the whole box (then c is smooth on the convex box and the form holds).
-// The Delta's cosine, a quotient of square roots, is enclosed far too
-// widely by the natural extension alone for a cube's faces to be proven.
-Vec3<Interval> passive_enclosure(const Mechanism& mech, const Box& box, const Interval& lo) {
-  Vec3<Interval> out = mech.passive_cosines(box);
-  // The mean-value form costs several times the pencils' whole test (a dual
-  // quotient of square roots). It only narrows the natural enclosure, so
-  // when that already decides every leg against the limit `lo` it would
-  // decide each the same way: skip it.
-  bool decided = true;
-  for (const Interval& c : out) {
-    decided = decided && !is_empty(c) && (c.sup() < lo.inf() || c.inf() >= lo.sup());
-  }
-  if (decided) return out;
-  const LegGram<Interval> legs = mech.legs(box);
-  for (const Interval& c : legs.clearance) {
-    if (!certainly_positive(c)) return out;
-  }
-  const Point m = mid(box);
-  const Vec3<Interval> at_m = mech.passive_cosines(thin_box(m));
-  const Vec3<DualI> d = mech.passive_cosines(
-      Vec3<DualI>{DualI::variable(box[0], 0), DualI::variable(box[1], 1), DualI::variable(box[2], 2)});
-  for (std::size_t i = 0; i < 3; ++i) {
-    Interval mv = at_m[i];
-    for (int k = 0; k < 3; ++k) mv = mv + d[i].d[k] * (box[k] - Interval(m[k]));
-    // an empty or disjoint form would mean an evaluation failed: keep the natural one
-    const Interval both = intersect(out[i], mv);
-    if (!is_empty(both)) out[i] = both;
-  }
-  return out;
-}
-
-}  // namespace
-
-Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict v) {
-  if (v == Verdict::Outside || !criteria.has_joint_limits()) return v;
+Verdict apply_constraints(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict v) {
+  if (v == Verdict::Outside || !criteria.has_constraints()) return v;
   bool within = true;
-  if (criteria.passive_cos_min) {
-    // the same rule for cos of the passive angles, bounded below only
-    const Interval& lo = *criteria.passive_cos_min;
-    const Vec3<Interval> c = passive_enclosure(mech, box, lo);
-    for (std::size_t i = 0; i < 3; ++i) {
-      // no point of the box reachable: the pencils decide (and cannot have
-      // said Inside, which needs every clearance certainly positive)
-      if (is_empty(c[i])) return v == Verdict::Inside ? Verdict::Unknown : v;
-      if (c[i].sup() < lo.inf()) return Verdict::Outside;
-      within = within && c[i].inf() >= lo.sup();
-    }
-  }
-  if (!criteria.joint_lo && !criteria.joint_hi) return v == Verdict::Inside && !within ? Verdict::Unknown : v;
-  const Vec3<Interval> q = mech.joints(box);
-  for (std::size_t i = 0; i < 3; ++i) {
-    // no point of the box inside the cylinders: the pencils decide, but an
-    // Inside cannot stand without the joints' enclosures
-    if (is_empty(q[i])) return v == Verdict::Inside ? Verdict::Unknown : v;
-    if (criteria.joint_lo) {
-      const Interval& lo = (*criteria.joint_lo)[i];
-      if (q[i].sup() < lo.inf()) return Verdict::Outside;
-      within = within && q[i].inf() >= lo.sup();
-    }
-    if (criteria.joint_hi) {
-      const Interval& hi = (*criteria.joint_hi)[i];
-      if (q[i].inf() > hi.sup()) return Verdict::Outside;
-      within = within && q[i].sup() <= hi.inf();
-    }
+  for (const Constraint* c : registered_constraints()) {
+    if (!c->active(criteria)) continue;
+    const Verdict cv = c->verdict(mech, criteria, box);
+    if (cv == Verdict::Outside) return Verdict::Outside;
+    within = within && cv == Verdict::Inside;
   }
   return v == Verdict::Inside && !within ? Verdict::Unknown : v;
 }
-
 
 // The pencils at a box centre, enclosed, with their determinants and the
 // number of negative eigenvalues of each (-1: not known).

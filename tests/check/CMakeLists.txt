@@ -87,7 +87,8 @@ tamper_case(dimension_float uranesx dimension_float 2 "claims.dimension: expecte
 tamper_case(proof_index_fraction orthoglide proof_index_fraction 2 "evidence.upper.leaves\\[0\\]: the proof index: expected an integer")
 tamper_case(psi_three_values orthoglide psi_three_values 2 "problem.criteria.psi: expected an array of 2 elements")
 tamper_case(piece_extra_number uranesx piece_extra_number 2 "evidence.lower.inside\\[0\\]: expected 4 numbers")
-tamper_case(criteria_kappa orthoglide criteria_kappa 2 "problem.criteria.kappa: not a key this checker replays")
+tamper_case(criteria_unknown_key orthoglide criteria_unknown_key 2 "problem.criteria.isotropy: not a key this checker replays")
+tamper_case(criteria_kappa orthoglide criteria_kappa 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(mechanism_unknown_key orthoglide mechanism_unknown_key 2 "problem.mechanism.base_radius: not a key this checker replays")
 tamper_case(leg_unknown_key custom_skewed leg_unknown_key 2 "problem.mechanism.leg\\[0\\].stiffness: not a key this checker replays")
 tamper_case(claim_unknown_key orthoglide claim_unknown_key 2 "claims.optimal: not a key this checker replays")
@@ -278,6 +279,14 @@ certificate_case(passive_orthoglide solve ${SCN}/orthoglide.toml ${PASSIVE}=30) 
 certificate_case(passive_delta solve ${SCN}/delta.toml ${PASSIVE}=60)            # edge 0.3430
 certificate_case(passive_uranesx solve ${SCN}/uranesx.toml ${PASSIVE}=40)
 certificate_case(passive_pave pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 ${PASSIVE}=30)
+# The conditioning criterion kappa (issue 20): the checker's own test
+# (solver/check/src/machine.cpp, kappa_within and kappa_beyond).
+certificate_case(kappa_orthoglide solve ${SCN}/orthoglide-kappa.toml)
+certificate_case(kappa_verify_not_inside verify ${SCN}/orthoglide-kappa.toml ${PAPER_CUBE})
+certificate_case(kappa_pave pave ${SCN}/orthoglide-kappa.toml --set task.accuracy=0.05)
+certificate_case(kappa_delta_verify verify ${SCN}/delta.toml --set criteria.kappa=2 --center 0,0,-0.65 --edge 0.1)
+tamper_case(kappa_loosened kappa_orthoglide kappa_loosened 1 "invalid: evidence.upper")
+tamper_case(kappa_dropped kappa_orthoglide kappa_dropped 1 "invalid: evidence.upper")
 certificate_case(passive_verify_not_inside verify ${SCN}/orthoglide.toml ${PAPER_CUBE} ${PASSIVE}=30)
 # A narrower limit: a piece of the cube is beyond it; a wider one: boxes
 # outside W only by the limit are no longer.

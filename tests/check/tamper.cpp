@@ -161,8 +161,16 @@ bool forge(json& c, const std::string& what) {
     c.at("problem").at("criteria").at("psi").push_back("3");
   } else if (what == "piece_extra_number") {
     c.at("evidence").at("lower").at("inside").at(0).push_back(0.5);
+  } else if (what == "criteria_unknown_key") {
+    c.at("problem").at("criteria")["isotropy"] = "2";
   } else if (what == "criteria_kappa") {
+    // kappa <= 2 added to a psi-only certificate: the cube is not inside
     c.at("problem").at("criteria")["kappa"] = "2";
+  } else if (what == "kappa_loosened") {
+    // the upper bound's witnesses fail kappa <= 2 only: not outside W under 3
+    c.at("problem").at("criteria")["kappa"] = "3";
+  } else if (what == "kappa_dropped") {
+    c.at("problem").at("criteria").erase("kappa");
   } else if (what == "mechanism_unknown_key") {
     c.at("problem").at("mechanism")["base_radius"] = "0.5";
   } else if (what == "leg_unknown_key") {

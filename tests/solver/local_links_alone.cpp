@@ -11,7 +11,7 @@ int main() {
       reinterpret_cast<const void*>(&dexcube::local::model_criteria),
       reinterpret_cast<const void*>(&dexcube::local::smooth_margins),
       reinterpret_cast<const void*>(&dexcube::local::pencil_invariants),
-      reinterpret_cast<const void*>(&dexcube::local::joint_margins),
+      reinterpret_cast<const void*>(&dexcube::local::constraint_rows),
       reinterpret_cast<const void*>(&dexcube::local::margin_value),
       reinterpret_cast<const void*>(&dexcube::local::worst_point),
       reinterpret_cast<const void*>(&dexcube::local::local_largest_cube)};

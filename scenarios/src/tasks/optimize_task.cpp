@@ -81,9 +81,8 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
       o.offsets ? fmt::format("{} = {} + λ, λ in [{}, {}]", o.parameter, base_of(s, o.parameter).literal,
                               o.given[0].literal, o.given[1].literal)
                 : fmt::format("{} in [{}, {}]", o.parameter, o.given[0].literal, o.given[1].literal);
-  fmt::print(ctx.report, "dexcube optimize: largest {} of {} over {}, psi in [{}, {}], accuracy {}\n", shape,
-             machine_text(s), range_text, s.criteria.psi_min.literal, s.criteria.psi_max.literal,
-             s.task.accuracy->literal);
+  fmt::print(ctx.report, "dexcube optimize: largest {} of {} over {}, {}, accuracy {}\n", shape,
+             machine_text(s), range_text, psi_range_text(s, {}), s.task.accuracy->literal);
   const OptimizeDesignResult r = optimize_design(family, range, solver_criteria(s), options);
   const bool found = r.center.has_value();
   const std::string unit = length_unit(s);

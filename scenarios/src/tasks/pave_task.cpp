@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dexcube/pave.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "../figures/figure_files.hpp"
 #include "certificate.hpp"
@@ -101,8 +102,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   progress.clear();
   if (ctx.certificate != nullptr) *ctx.certificate = pave_certificate(s, options.region, r);
 
-  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], accuracy {}\n", machine_text(s),
-             s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+  fmt::print(ctx.report, "dexcube pave: {}, {}, accuracy {}\n", machine_text(s), psi_range_text(s, {}),
              s.task.accuracy->literal);
   if (workspace_empty) {
     fmt::print(ctx.report, "  region: none; {}\n", unreachable->why);

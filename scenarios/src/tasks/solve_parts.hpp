@@ -30,7 +30,7 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).
 struct Binding {
-  // "psi_min", "psi_max", "rho_limit", "theta_limit", "passive_limit" or "reach"
+  // "psi_min", "psi_max", "kappa", "rho_limit", "theta_limit", "passive_limit" or "reach"
   std::string constraint;
   std::string text;        // for the summary
   PointMargins margins;

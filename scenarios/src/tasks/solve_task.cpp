@@ -176,6 +176,10 @@ Binding classify_binding(const Scenario& s, const Point& w) {
                                            : fmt::format("it is outside leg {}'s cylinder", leg + 1);
   } else if (s.limits && m.joints < 0.0 && m.lower >= 0.0 && m.upper >= 0.0) {
     classify_limit(s, w, b);
+  } else if (s.criteria.kappa && m.kappa < 0.0 && m.lower >= 0.0 && m.upper >= 0.0) {
+    b.constraint = "kappa";
+    b.text = fmt::format("κ = ψ₃/ψ₁ = {} > κmax = {}",
+                         beyond(m.psi[2] / m.psi[0], nearest_double(*s.criteria.kappa), false), s.criteria.kappa->literal);
   } else if (m.lower < 0.0 && (m.lower <= m.upper)) {
     b.constraint = "psi_min";
     b.text = fmt::format("ψ₁ = {} < ψmin = {}", beyond(m.psi[0], nearest_double(s.criteria.psi_min), true),
@@ -454,8 +458,8 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   }
   const SamplingResult r = largest_cube_sampling(*s.model, solver_criteria(s), options);
   const int dim = r.dimension;
-  fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {}, psi in [{}, {}]\n",
-             machine_text(s), s.criteria.psi_min.literal, s.criteria.psi_max.literal);
+  fmt::print(ctx.report, "dexcube solve (sampling, NOT certified): {}, {}\n",
+             machine_text(s), psi_range_text(s, {}));
   fmt::print(ctx.report, "  {} {} samples ({} dextrous), spacing {:.3g}\n", r.samples_evaluated,
              to_string(ctx.flags.pattern), r.dextrous_samples, r.spacing);
   if (r.center) {
@@ -528,10 +532,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   const LargestCubeResult& n = nominal_cube.search;
   const char* shape = r.dimension == 2 ? "square" : "cube";
   const std::string units = length_unit(s);
-  fmt::print(ctx.report, "dexcube solve: largest {} of {} for every machine within tolerance ({}), psi in [{}, {}], "
+  fmt::print(ctx.report, "dexcube solve: largest {} of {} for every machine within tolerance ({}), {}, "
              "local solver {}\n",
-             shape, machine_text(s), tolerance_list(params), s.criteria.psi_min.literal, s.criteria.psi_max.literal,
-             to_string(ctx.flags.local));
+             shape, machine_text(s), tolerance_list(params), psi_range_text(s, {}), to_string(ctx.flags.local));
   if (rr.robust_searched) {
     fmt::print(ctx.report, "robust (the search on the interval model, accuracy widened to {:.6f}):\n",
                rr.search_accuracy);
@@ -663,9 +666,8 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   const SolvedCube solved = finish_solve(s, solve_certified(ctx, s, "solve: "));
   const LargestCubeResult& r = solved.search;
-  fmt::print(ctx.report, "dexcube solve: largest {} of {}, psi in [{}, {}], local solver {}\n",
-             r.dimension == 2 ? "square" : "cube", machine_text(s), s.criteria.psi_min.literal,
-             s.criteria.psi_max.literal, to_string(ctx.flags.local));
+  fmt::print(ctx.report, "dexcube solve: largest {} of {}, {}, local solver {}\n",
+             r.dimension == 2 ? "square" : "cube", machine_text(s), psi_range_text(s, {}), to_string(ctx.flags.local));
   print_cube(ctx.report, s, solved, s.task.accuracy->literal);
   nlohmann::json out = result_header(s, "largest_cube");
   const nlohmann::json fields = cube_json(s, solved, ctx.flags.local);

@@ -10,6 +10,7 @@
 
 #include "certificate.hpp"
 #include "dexcube/prove_cube.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
 #include "solve_parts.hpp"
@@ -123,8 +124,7 @@ nlohmann::json run_verify(const TaskContext& ctx) {
   }
   if (ctx.certificate != nullptr) *ctx.certificate = verify_certificate(s, box, r);
 
-  fmt::print(ctx.report, "dexcube verify: {}, psi in [{}, {}]\n", machine_text(s),
-             s.criteria.psi_min.literal, s.criteria.psi_max.literal);
+  fmt::print(ctx.report, "dexcube verify: {}, {}\n", machine_text(s), psi_range_text(s, {}));
   fmt::print(ctx.report, "  {} centred at ({}), edge {}\n", shape, literal_list(s.task.center),
              s.task.edge->literal);
   fmt::print(ctx.report, "  verdict: {} ({})\n", to_string(r.verdict), verdict_meaning(r.verdict, shape));

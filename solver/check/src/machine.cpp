@@ -210,10 +210,10 @@ bool positive_definite(const std::array<std::array<I, 3>, 3>& a) {
          det3(a).certainly_positive();
 }
 
-// A unit eigenvector of the least eigenvalue of the symmetric matrix a
-// (double precision, cyclic Jacobi rotations). Any vector would do for
-// the test below; a good one makes it succeed.
-std::array<double, 3> least_eigenvector(std::array<std::array<double, 3>, 3> a) {
+// Diagonalises the symmetric matrix a in place (double precision, cyclic
+// Jacobi rotations): a's diagonal becomes the eigenvalues, and the result's
+// columns the unit eigenvectors.
+std::array<std::array<double, 3>, 3> jacobi_eigen(std::array<std::array<double, 3>, 3>& a) {
   std::array<std::array<double, 3>, 3> v{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   for (int sweep = 0; sweep < 30; ++sweep) {
     for (std::size_t p = 0; p < 2; ++p) {
@@ -240,6 +240,13 @@ std::array<double, 3> least_eigenvector(std::array<std::array<double, 3>, 3> a) 
       }
     }
   }
+  return v;
+}
+
+// A unit eigenvector of the least eigenvalue of the symmetric matrix a.
+// Any vector would do for the test below; a good one makes it succeed.
+std::array<double, 3> least_eigenvector(std::array<std::array<double, 3>, 3> a) {
+  const std::array<std::array<double, 3>, 3> v = jacobi_eigen(a);
   std::size_t least = 0;
   for (std::size_t k = 1; k < 3; ++k) {
     if (a[k][k] < a[least][least]) least = k;
@@ -349,6 +356,115 @@ bool passive_beyond(const Machine& m, const Box& x) {
     if (!g.is_empty() && g.certainly_negative()) return true;
   }
   return false;
+}
+
+// [criteria] kappa (docs/method.md §3, "Conditioning"): with lambda_i the
+// eigenvalues of M = C^-1/2 G C^-1/2 (G = (u_i . u_j), C = diag(c)),
+// kappa^2 = lambda_max / lambda_min. Below, the spectrum of M at the box's
+// midpoint in double precision (cyclic Jacobi): any value gives valid
+// tests, a good one makes them succeed. Empty outside the cylinders.
+struct MidSpectrum {
+  bool defined = false;
+  std::array<double, 3> lambda{};                 // unsorted
+  std::array<std::array<double, 3>, 3> vectors{}; // columns
+  std::array<double, 3> inv_sqrt_c{};
+  std::size_t least = 0, largest = 0;
+};
+
+MidSpectrum mid_spectrum(const Machine& m, const Box& x) {
+  MidSpectrum s;
+  const Legs<I> legs = legs_at(m, interval_point(thin(midpoint(x))));
+  const auto mid_of = [](const I& v) { return 0.5 * (v.inf_down() + v.sup_up()); };
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double ci = mid_of(legs.c[i]);
+    if (!(ci > 0.0)) return s;
+    s.inv_sqrt_c[i] = 1.0 / std::sqrt(ci);
+  }
+  std::array<std::array<double, 3>, 3> a;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) {
+      const double g = i == j ? mid_of(legs.length_sq[i])
+                              : mid_of(legs.u[i][0] * legs.u[j][0] + legs.u[i][1] * legs.u[j][1] +
+                                       legs.u[i][2] * legs.u[j][2]);
+      a[i][j] = g * s.inv_sqrt_c[i] * s.inv_sqrt_c[j];
+    }
+  }
+  s.vectors = jacobi_eigen(a);
+  for (std::size_t k = 0; k < 3; ++k) s.lambda[k] = a[k][k];
+  for (std::size_t k = 1; k < 3; ++k) {
+    if (s.lambda[k] < s.lambda[s.least]) s.least = k;
+    if (s.lambda[k] > s.lambda[s.largest]) s.largest = k;
+  }
+  s.defined = s.lambda[s.least] > 0.0 && std::isfinite(s.lambda[s.largest]);
+  return s;
+}
+
+// kappa certainly at most kappa_max on the box (true without): for
+// mu = sqrt(lambda_min lambda_max) / kappa_max at the midpoint, every
+// eigenvalue of M lies in [mu, kappa_max^2 mu], i.e. the pencils
+// P_lo = G - mu C and P_hi = kappa_max^2 mu C - G are positive definite on
+// the whole box, proven as for psi: both determinants certainly positive
+// on the (connected) box and both pencils positive definite at its
+// midpoint.
+bool kappa_within(const Machine& m, const Box& x) {
+  if (!m.kappa_sq) return true;
+  const MidSpectrum s = mid_spectrum(m, x);
+  if (!s.defined) return false;
+  const double kappa_sq_mid = 0.5 * (m.kappa_sq->inf_down() + m.kappa_sq->sup_up());
+  const double mu = std::sqrt(s.lambda[s.least] * s.lambda[s.largest] / kappa_sq_mid);
+  if (!(mu > 0.0) || !std::isfinite(mu)) return false;
+  Machine mk = m;
+  mk.lo = I(mu);
+  mk.hi = *m.kappa_sq * I(mu);
+  const Box c = thin(midpoint(x));
+  return all_clear(clearances(m, interval_point(x))) && det_enclosure(mk, x, 0).certainly_positive() &&
+         det_enclosure(mk, x, 1).certainly_positive() && positive_definite(pencil(mk, interval_point(c), 0)) &&
+         positive_definite(pencil(mk, interval_point(c), 1));
+}
+
+// kappa certainly above kappa_max at every point of the box inside the
+// cylinders: for the fixed v_j = C^-1/2 w_j (w_1, w_3 the extreme
+// eigenvectors of M at the midpoint), the Rayleigh quotients
+// R(v) = v^T G v / v^T C v lie in [lambda_min, lambda_max] wherever C is
+// positive definite, so R(v_3) - kappa_max^2 R(v_1) > 0 on the box proves
+// lambda_max / lambda_min > kappa_max^2 there. Each quadratic form is the
+// natural extension intersected with the mean-value form.
+bool kappa_beyond(const Machine& m, const Box& x) {
+  if (!m.kappa_sq) return false;
+  const MidSpectrum s = mid_spectrum(m, x);
+  if (!s.defined) return false;
+  const std::array<double, 3> mid = midpoint(x);
+  const Legs<D> over = legs_at(m, dual_point(x));
+  const Legs<I> at = legs_at(m, interval_point(thin(mid)));
+  I ratio[2];
+  for (int j = 0; j < 2; ++j) {
+    const std::size_t col = j == 0 ? s.least : s.largest;
+    std::array<double, 3> v;
+    for (std::size_t i = 0; i < 3; ++i) v[i] = s.vectors[i][col] * s.inv_sqrt_c[i];
+    D num = constant(I(0.0)), den = constant(I(0.0));
+    I num_c(0.0), den_c(0.0);
+    for (std::size_t i = 0; i < 3; ++i) {
+      const I vi2 = I(v[i]) * I(v[i]);
+      num = num + constant(vi2 * over.length_sq[i]);
+      num_c = num_c + vi2 * at.length_sq[i];
+      den = den + vi2 * over.c[i];
+      den_c = den_c + vi2 * at.c[i];
+      for (std::size_t k = i + 1; k < 3; ++k) {
+        const I w = I(2.0) * I(v[i]) * I(v[k]);
+        num = num + w * (over.u[i][0] * over.u[k][0] + over.u[i][1] * over.u[k][1] + over.u[i][2] * over.u[k][2]);
+        num_c = num_c + w * (at.u[i][0] * at.u[k][0] + at.u[i][1] * at.u[k][1] + at.u[i][2] * at.u[k][2]);
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const I dx = box_interval(x, k) - I(mid[static_cast<std::size_t>(k)]);
+      num_c = num_c + num.d[static_cast<std::size_t>(k)] * dx;
+      den_c = den_c + den.d[static_cast<std::size_t>(k)] * dx;
+    }
+    const I n = intersect(num.v, num_c), d = intersect(den.v, den_c);
+    if (n.is_empty() || d.is_empty() || !d.certainly_positive()) return false;
+    ratio[j] = n / d;
+  }
+  return (ratio[1] - *m.kappa_sq * ratio[0]).certainly_positive();
 }
 
 // The Delta's working mode on the whole box: at or below the base plane,
@@ -477,12 +593,12 @@ bool inside(const Machine& m, const Box& x) {
   }
   const Box c = thin(midpoint(x));
   return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1)) &&
-         rho_within(m, x) && theta_within(m, x) && passive_within(m, x);
+         rho_within(m, x) && theta_within(m, x) && passive_within(m, x) && kappa_within(m, x);
 }
 
 bool outside(const Machine& m, const Box& x) {
   if (m.delta && x.lo[2] > 0.0) return true;  // above the base: not the working mode
-  if (rho_beyond(m, x) || theta_beyond(m, x) || passive_beyond(m, x)) return true;
+  if (rho_beyond(m, x) || theta_beyond(m, x) || passive_beyond(m, x) || kappa_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i

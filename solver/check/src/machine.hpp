@@ -61,6 +61,9 @@ struct Machine {
   // against its actuator axis, cos gamma_i = -u_i[2] / f for the Delta's
   // forearm against the platform normal.
   std::optional<I> passive_cos;
+  // [criteria] kappa: an enclosure of kappa_max^2. W is then also
+  // restricted to kappa(J) = psi_3 / psi_1 <= kappa_max (docs/method.md §3).
+  std::optional<I> kappa_sq;
 };
 
 // An axis-aligned box; for dim 2 only x and y are used (z is 0).

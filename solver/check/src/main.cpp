@@ -303,7 +303,7 @@ Machine machine_of(const json& problem, int version) {
   if (!finish_machine(m, why)) throw Invalid("problem.mechanism: " + why);
 
   const json& criteria = field(problem, "criteria", "problem");
-  only_keys(criteria, {"psi"}, "problem.criteria");
+  only_keys(criteria, {"psi", "kappa"}, "problem.criteria");
   const json& psi = array_of(field(criteria, "psi", "problem.criteria"), 2, "problem.criteria.psi");
   const I psi_min = literal(psi[0], "problem.criteria.psi[0]");
   const I psi_max = literal(psi[1], "problem.criteria.psi[1]");
@@ -312,6 +312,11 @@ Machine machine_of(const json& problem, int version) {
   }
   m.lo = I(1.0) / sqr(psi_max);
   m.hi = I(1.0) / sqr(psi_min);
+  if (criteria.contains("kappa")) {
+    const I kappa = literal(criteria.at("kappa"), "problem.criteria.kappa");
+    if (!(kappa - I(1.0)).certainly_positive()) throw Invalid("problem.criteria.kappa: expected kappa > 1");
+    m.kappa_sq = sqr(kappa);
+  }
   read_limits(problem, version, m);
   return m;
 }

@@ -40,8 +40,13 @@ struct Criteria {
   // every leg (the passive angle at most the limit whose cosine this
   // encloses). Absent: no limit.
   std::optional<Interval> passive_cos_min{};
+  // Conditioning: W also requires kappa(J) = psi_3 / psi_1 <= this, an
+  // enclosure of the scenario's literal (criteria/kappa.cpp). Absent: no
+  // bound.
+  std::optional<Interval> kappa_max{};
 
-  bool has_joint_limits() const { return joint_lo || joint_hi || passive_cos_min; }
+  // Whether W has criteria besides the psi pencils (constraint.hpp).
+  bool has_constraints() const { return joint_lo || joint_hi || passive_cos_min || kappa_max; }
 
   // Bounds on the eigenvalues of M = (J J^T)^{-1}, enclosed.
   Interval lambda_lo() const { return Interval(1.0) / sqr(psi_max); }
@@ -118,31 +123,14 @@ struct PointMargins {
   // and passive cosine_i - passive_cos_min (>= 0 required); +inf without
   // limits.
   double joints = std::numeric_limits<double>::infinity();
-  // min(lower, upper), or the most negative clearance (negated
-  // distance-like) outside the cylinders: >= 0 iff the point is dextrous.
+  // With kappa_max: 2 log(kappa_max / kappa) (>= 0 required); +inf without.
+  double kappa = std::numeric_limits<double>::infinity();
+  // min(lower, upper, joints, kappa), or the most negative clearance
+  // (negated distance-like) outside the cylinders: >= 0 iff the point is
+  // dextrous.
   double margin() const;
 };
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
-
-// The joint-limit part alone, in double precision: +inf without limits.
-// Inline, like the rest of the point vocabulary dexcube::local uses: that
-// library sits below dexcube_solver (which links it) and must not call
-// into it (solver/local/CMakeLists.txt).
-inline double joint_margin(const Mechanism& mech, const Point& p, const Criteria& criteria) {
-  double m = std::numeric_limits<double>::infinity();
-  if (criteria.joint_lo || criteria.joint_hi) {
-    const Vec3<double> q = mech.joints(p);
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (criteria.joint_lo) m = std::min(m, q[i] - mid((*criteria.joint_lo)[i]));
-      if (criteria.joint_hi) m = std::min(m, mid((*criteria.joint_hi)[i]) - q[i]);
-    }
-  }
-  if (criteria.passive_cos_min) {
-    const Vec3<double> c = mech.passive_cosines(p);
-    for (std::size_t i = 0; i < 3; ++i) m = std::min(m, c[i] - mid(*criteria.passive_cos_min));
-  }
-  return m;
-}
 
 }  // namespace dexcube

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dexcube/box.hpp"
+#include "dexcube/constraint.hpp"
 #include "dexcube/criterion.hpp"
 #include "dexcube/deadline.hpp"
 #include "dexcube/mechanism.hpp"
@@ -13,15 +14,6 @@
 namespace dexcube {
 
 struct CentreValues;
-
-// Three-valued answer; deliberately not convertible to bool.
-enum class Verdict {
-  Inside,   // every point of the box is dextrous
-  Outside,  // no point of the box is dextrous
-  Unknown,  // neither could be proven
-};
-
-const char* to_string(Verdict v);
 
 // Proves a box Inside or Outside the dextrous workspace.
 //
@@ -37,15 +29,12 @@ const char* to_string(Verdict v);
 // mean-value form f(c) + grad f(X) (X - c), gradients by forward-mode AD.
 Verdict verify(const Mechanism& mech, const Box& box, const Criteria& criteria);
 
-// Applies the joint limits of `criteria` to a verdict of the pencil test
-// over `box`: Outside when some q_i (or passive cosine) is certainly beyond
-// a limit on the box, Unknown instead of Inside when some q_i is not
-// certainly within both (or some passive cosine not certainly above its
-// bound).
-// Interval arithmetic on joints() over the box, which encloses q over the
-// part of the box inside the cylinders (the other points are not dextrous
-// anyway), so both answers are sound. Without limits: `pencils` as is.
-Verdict apply_joint_limits(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict pencils);
+// Applies the criteria of `criteria` besides the psi pencils
+// (constraint.hpp: actuator limits, passive limits, kappa) to a verdict of
+// the pencil test over `box`: Outside when one of them is proven violated
+// on the whole box, Unknown instead of Inside when one is not proven met
+// on the whole box. Without such criteria: `pencils` as is.
+Verdict apply_constraints(const Mechanism& mech, const Box& box, const Criteria& criteria, Verdict pencils);
 
 // What a verification learnt about a box that stays true on its sub-boxes:
 // that it lies inside the cylinders, and enclosures of the gradients of

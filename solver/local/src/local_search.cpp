@@ -126,34 +126,9 @@ SmoothMargins smooth_margins(const Mechanism& mech, const Criteria& criteria, co
   return out;
 }
 
-JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p) {
-  JointMargins out;
-  if (!criteria.has_joint_limits()) return out;
-  // Derivatives by the dual arithmetic over a thin box: the midpoints are
-  // the double-precision values (nothing here is trusted).
-  const Vec3<DualI> x{DualI::variable(Interval(p[0]), 0), DualI::variable(Interval(p[1]), 1),
-                      DualI::variable(Interval(p[2]), 2)};
-  const Vec3<DualI> q = mech.joints(x);
-  const double scale = 1.0 / std::sqrt(mid(mech.length_squared()[0]));
-  const int dim = mech.dimension();
-  auto add = [&](double value, const DualI& d, double sign, double unit) {
-    const int n = out.count++;
-    out.g[n] = std::isfinite(value) ? value * unit : -1.0;
-    for (int k = 0; k < dim; ++k) out.gradient[n][k] = std::isfinite(value) ? sign * mid(d.d[k]) * unit : 0.0;
-  };
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double qi = is_empty(q[i].v) ? std::numeric_limits<double>::quiet_NaN() : mid(q[i].v);
-    if (criteria.joint_lo) add(qi - mid((*criteria.joint_lo)[i]), q[i], 1.0, scale);
-    if (criteria.joint_hi) add(mid((*criteria.joint_hi)[i]) - qi, q[i], -1.0, scale);
-  }
-  if (criteria.passive_cos_min) {
-    // cosines are dimensionless already, like rho / L
-    const Vec3<DualI> c = mech.passive_cosines(x);
-    for (std::size_t i = 0; i < 3; ++i) {
-      const double ci = is_empty(c[i].v) ? std::numeric_limits<double>::quiet_NaN() : mid(c[i].v);
-      add(ci - mid(*criteria.passive_cos_min), c[i], 1.0, 1.0);
-    }
-  }
+MarginRows constraint_rows(const Mechanism& mech, const Criteria& criteria, const Point& p) {
+  MarginRows out;
+  for_each_constraint(criteria, [&](const Constraint& c) { c.rows(mech, criteria, p, out); });
   return out;
 }
 
@@ -189,7 +164,7 @@ Margins margins(const Mechanism& mech, const Criteria& criteria, const Point& p)
   const double psi_margin = std::min(lower, log_hi - std::log(l2));
   // Joint limits, relative to the first leg's length (only the sign and a
   // rough scale matter to the worst-point searches).
-  const double joints = joint_margin(mech, p, criteria);
+  const double joints = constraint_margin(mech, criteria, p);
   return {std::isfinite(joints) ? std::min(psi_margin, joints / std::sqrt(mid(lsq[0]))) : psi_margin, lower};
 }
 
@@ -284,7 +259,7 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
     // instead (joint index >= 0).
     int joint = -1;
     if (!lower_only) {
-      const JointMargins jm = joint_margins(mech, criteria, start);
+      const MarginRows jm = constraint_rows(mech, criteria, start);
       for (int n = 0; n < jm.count; ++n) {
         if (jm.g[n] < (joint < 0 ? at.g[j] : jm.g[joint])) joint = n;
       }
@@ -304,7 +279,7 @@ WorstPoint worst_point(const Mechanism& mech, const Criteria& criteria, const Bo
       for (int k = 0; k < dim; ++k) p[k] = x[k];
       ++evals;
       if (joint >= 0) {
-        const JointMargins g = joint_margins(mech, criteria, p);
+        const MarginRows g = constraint_rows(mech, criteria, p);
         if (grad != nullptr) {
           for (int k = 0; k < dim; ++k) grad[k] = g.gradient[joint][k];
         }
@@ -368,7 +343,7 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
                         Formulation form) {
   const int dim = mech.dimension();
   const int pencil_rows = form == Formulation::Eigenvalues ? 2 : 6;
-  const int joint_rows = joint_margins(mech, criteria, c).count;
+  const int joint_rows = constraint_rows(mech, criteria, c).count;
   const int per_point = pencil_rows + joint_rows;
   LocalCube out;
   for (int exchange = 0; exchange < options.max_exchanges; ++exchange) {
@@ -414,7 +389,7 @@ LocalCube exchange_from(const Mechanism& mech, const Criteria& criteria, Point c
           }
         }
         if (joint_rows > 0) {
-          const JointMargins jm = joint_margins(mech, criteria, p);
+          const MarginRows jm = constraint_rows(mech, criteria, p);
           for (int j = 0; j < joint_rows; ++j) {
             value[pencil_rows + j] = jm.g[j];
             gradient[pencil_rows + j] = jm.gradient[j];

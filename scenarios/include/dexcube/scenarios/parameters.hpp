@@ -16,7 +16,7 @@ namespace dexcube::scenarios {
 
 // What a parameter measures, for its unit: a length in the scenario's
 // units, a psi bound (psi's unit), or an angle in limits.angle_units.
-enum class Quantity { Length, Psi, Angle };
+enum class Quantity { Length, Psi, Angle, Ratio };
 
 // The values a parameter may take.
 enum class Sign { Positive, NonNegative, Any };

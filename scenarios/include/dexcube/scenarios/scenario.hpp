@@ -110,6 +110,8 @@ struct MechanismParams {
 struct CriteriaParams {
   Real psi_min;
   Real psi_max;
+  // [criteria] kappa: kappa(J) = psi_3 / psi_1 at most this (> 1).
+  std::optional<Real> kappa{};
 };
 
 struct TaskParams {

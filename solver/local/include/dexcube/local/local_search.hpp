@@ -11,6 +11,7 @@
 #include <cstddef>
 
 #include "dexcube/box.hpp"
+#include "dexcube/constraint.hpp"
 #include "dexcube/criterion.hpp"
 #include "dexcube/deadline.hpp"
 #include "dexcube/mechanism.hpp"
@@ -60,18 +61,11 @@ struct PencilInvariants {
 
 PencilInvariants pencil_invariants(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
-// The actuator limits of `criteria` as smooth functions >= 0 at p:
-// (q_i - lo_i) / L and (hi_i - q_i) / L for the joints() coordinates q_i,
-// L the first leg's length; count = 0 without limits. Outside a cylinder
-// the values are -1 (and the pencil margins say more).
-struct JointMargins {
-  int count = 0;
-  // two per actuator limit, one per passive joint
-  std::array<double, 9> g{};
-  std::array<Point, 9> gradient{};
-};
-
-JointMargins joint_margins(const Mechanism& mech, const Criteria& criteria, const Point& p);
+// The criteria of `criteria` besides the psi pencils (actuator and passive
+// limits, kappa: constraint.hpp) as smooth functions >= 0 at p, with
+// their gradients, each type's rows in the registry's order; count = 0
+// without such criteria. The count does not depend on p.
+MarginRows constraint_rows(const Mechanism& mech, const Criteria& criteria, const Point& p);
 
 // min(g_lo, g_hi) alone, without derivatives.
 double margin_value(const Mechanism& mech, const Criteria& criteria, const Point& p);
