@@ -207,8 +207,10 @@ std::string psi_range_text(const Scenario& scenario, const std::vector<std::stri
   };
   std::string text = "psi in [" + shown("criteria.psi_min", scenario.criteria.psi_min) + ", " +
                      shown("criteria.psi_max", scenario.criteria.psi_max) + "]";
-  if (scenario.criteria.kappa) text += ", kappa <= " + shown("criteria.kappa", *scenario.criteria.kappa);
-  return text;
+  if (!scenario.criteria.kappa) return text;
+  const std::string kappa = "kappa <= " + shown("criteria.kappa", *scenario.criteria.kappa);
+  return scenario.criteria.psi_defaulted ? kappa + " alone (" + text + " kept: the pencils need finite bounds)"
+                                         : text + ", " + kappa;
 }
 
 std::string why_not_a_parameter(const Scenario& scenario, const std::string& name) {

@@ -15,9 +15,15 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
   check_keys(r, t, "criteria", "criteria");
   const toml::node* psi = t.get("psi");
   const std::string what = "[psi_min, psi_max]";
-  if (psi == nullptr) r.fail("criteria.psi", "missing; expected " + what);
-  const std::vector<Real> bounds = read_reals(r, *psi, "criteria.psi", 2, what);
+  if (psi == nullptr && t.get("kappa") == nullptr) r.fail("criteria.psi", "missing; expected " + what + " (or kappa)");
+  // kappa alone: psi in the wide range kKappaAlonePsi, stated wherever the
+  // criteria are (the verifier's pencils need finite bounds).
+  const std::vector<Real> bounds =
+      psi != nullptr ? read_reals(r, *psi, "criteria.psi", 2, what)
+                     : std::vector<Real>{enclose_literal(r, kKappaAlonePsi[0], "criteria.psi[0]"),
+                                         enclose_literal(r, kKappaAlonePsi[1], "criteria.psi[1]")};
   CriteriaParams c{bounds[0], bounds[1]};
+  c.psi_defaulted = psi == nullptr;
   if (!certainly_positive(c.psi_min.value)) {
     r.fail("criteria.psi", "expected psi_min > 0, got " + short_text(c.psi_min.literal));
   }

@@ -886,3 +886,36 @@ offset = [0, 0, 0]
     CHECK(std::find(names.begin(), names.end(), "mechanism.leg[0].azimuth") == names.end());
   }
 }
+
+// ---- the conditioning criterion (issue 20) -------------------------------------
+
+TEST_CASE("criteria.kappa: read, echoed, a parameter, and refused when not above 1", "[scenario][kappa]") {
+  const Scenario s = load_scenario(shipped("orthoglide-kappa.toml"));
+  REQUIRE(s.criteria.kappa.has_value());
+  CHECK(s.criteria.kappa->literal == "2");
+  CHECK_FALSE(s.criteria.psi_defaulted);
+  REQUIRE(solver_criteria(s).kappa_max.has_value());
+  CHECK(contains_rational(*solver_criteria(s).kappa_max, 2, 1));
+  CHECK(find_parameter(s, "criteria.kappa").has_value());
+  CHECK(psi_range_text(s, {}) == "psi in [0.5, 2.0], kappa <= 2");
+  for (const char* bad : {"1", "0.5", "\"-3\""}) {
+    const ScenarioError e = error_of(with(kOrthoglide, "criteria", std::string("kappa = ") + bad));
+    CHECK(e.key() == "criteria.kappa");
+    CHECK_THAT(e.message(), Catch::Contains("expected a condition number bound > 1"));
+  }
+}
+
+TEST_CASE("criteria.kappa alone keeps psi in a wide range, and says so", "[scenario][kappa]") {
+  std::string text = kOrthoglide;
+  text.replace(text.find("psi = [0.5, 2]"), 14, "kappa = \"3/2\"");
+  const Scenario s = parse_scenario(text, "test.toml");
+  CHECK(s.criteria.psi_defaulted);
+  CHECK(s.criteria.psi_min.literal == kKappaAlonePsi[0]);
+  CHECK(s.criteria.psi_max.literal == kKappaAlonePsi[1]);
+  CHECK_THAT(psi_range_text(s, {}), Catch::StartsWith("kappa <= 3/2 alone (psi in [1e-9, 1e9]"));
+  // neither psi nor kappa: psi is missing
+  text.replace(text.find("kappa = \"3/2\""), 13, "");
+  const ScenarioError e = error_of(text);
+  CHECK(e.key() == "criteria.psi");
+  CHECK_THAT(e.message(), Catch::Contains("missing"));
+}

@@ -145,3 +145,20 @@ TEST_CASE("kappa: the Orthoglide's largest cube with kappa <= 2, certified and r
   CHECK((*psi)[0] < 2.0L);
   CHECK(orthoglide_kappa(*refuted.witness) > 2.0L);
 }
+
+TEST_CASE("kappa alone (psi kept in [1e-9, 1e9]) gives the cube kappa binds with psi in [0.5, 2]",
+          "[largest_cube][kappa]") {
+  const auto mech = make_mechanism(orthoglide_spec("1"));
+  Criteria alone{Interval::enclose("1e-9"), Interval::enclose("1e9")};
+  alone.kappa_max = Interval::enclose("2");
+  LargestCubeOptions options;
+  options.accuracy = 1e-3;
+  options.threads = 2;
+  const LargestCubeResult a = largest_cube(*mech, alone, options);
+  const LargestCubeResult b = largest_cube(*mech, kappa_criteria("2"), options);
+  REQUIRE(a.termination == Termination::Converged);
+  REQUIRE(b.termination == Termination::Converged);
+  // both brackets hold the same optimum: they overlap
+  CHECK(a.edge <= b.edge_upper);
+  CHECK(b.edge <= a.edge_upper);
+}

@@ -112,7 +112,13 @@ struct CriteriaParams {
   Real psi_max;
   // [criteria] kappa: kappa(J) = psi_3 / psi_1 at most this (> 1).
   std::optional<Real> kappa{};
+  // kappa without psi: psi_min, psi_max are kKappaAlonePsi.
+  bool psi_defaulted = false;
 };
+
+// The psi range of a scenario that bounds kappa alone: wide enough to
+// bound nothing on a machine of ordinary scale, finite for the pencils.
+inline constexpr const char* kKappaAlonePsi[2] = {"1e-9", "1e9"};
 
 struct TaskParams {
   TaskKind kind = TaskKind::Pave;
