@@ -3,6 +3,7 @@ add_library(dexcube_models
   src/linear_pkm.cpp
   src/linear_pkm_machine.cpp
   src/delta.cpp
+  src/tsai_3upu.cpp
 )
 add_library(dexcube::models ALIAS dexcube_models)
 target_include_directories(dexcube_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

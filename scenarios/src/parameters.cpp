@@ -137,6 +137,8 @@ const std::vector<PresetKeys>& preset_keys() {
       {"delta", {"base_radius", "platform_radius", "arm_length", "forearm_length"}, {}},
       // the UraneSX in a printer's terms: three vertical rails at 0, 120, 240 degrees
       {"linear_delta", {"rod_length", "rail_radius", "effector_offset"}, {}},
+      // Tsai's translational 3-UPU: legs of variable length (models/tsai_3upu.hpp)
+      {"tsai_3upu", {"base_radius", "platform_radius"}, {}},
   };
   return presets;
 }

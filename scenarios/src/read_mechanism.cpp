@@ -8,6 +8,7 @@
 
 #include "dexcube/models/delta.hpp"
 #include "dexcube/models/linear_pkm.hpp"
+#include "dexcube/models/tsai_3upu.hpp"
 #include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/trig.hpp"
 #include "literal.hpp"
@@ -256,6 +257,31 @@ PkmSpec build_spec(const MechanismParams& m) {
   return spec;
 }
 
+// Tsai's 3-UPU (models/tsai_3upu.hpp): its workspace is bounded by the
+// legs' strokes alone, so [limits] rho is required, with rho_min > 0 (a leg
+// of length zero has no direction).
+TsaiSpec tsai_spec(const Reader& r, const Scenario& s) {
+  const MechanismParams& m = s.mechanism;
+  if (!s.limits || !s.limits->rho) {
+    r.fail("limits.rho", "missing; preset \"tsai_3upu\" needs the legs' strokes [min, max] (or three rows "
+                         "[[min, max], ...]): they bound its workspace");
+  }
+  TsaiSpec spec;
+  spec.name = m.name.empty() ? "tsai_3upu" : m.name;
+  spec.base_radius = m.base_radius->value;
+  spec.platform_radius = m.platform_radius->value;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Real& lo = (*s.limits->rho)[i][0];
+    if (!certainly_positive(lo.value)) {
+      r.fail(indexed(indexed("limits.rho", i), 0),
+             "expected a stroke min > 0 for preset \"tsai_3upu\" (a leg of length 0 has no direction), got " +
+                 short_text(lo.literal));
+    }
+    spec.stroke_max[i] = (*s.limits->rho)[i][1].value;
+  }
+  return spec;
+}
+
 }  // namespace
 
 void build_model(const Reader& r, Scenario& s, const std::string& key) {
@@ -266,6 +292,8 @@ void build_model(const Reader& r, Scenario& s, const std::string& key) {
       // Revolute actuators (models/delta.hpp).
       machine = make_machine(DeltaSpec{m.name.empty() ? "delta" : m.name, m.base_radius->value,
                                        m.platform_radius->value, m.arm_length->value, m.forearm_length->value});
+    } else if (m.preset == "tsai_3upu") {
+      machine = make_machine(tsai_spec(r, s));
     } else {
       PkmSpec spec = build_spec(m);
       if (!m.name.empty()) spec.name = m.name;
