@@ -22,6 +22,10 @@ bool I::from_literal(const std::string& text, I& out) {
 }
 
 bool finish_machine(Machine& m, std::string& why) {
+  if (m.tsai) {
+    m.dim = 3;
+    return true;
+  }
   if (m.delta) {
     const DeltaGeometry& g = *m.delta;
     if (!g.a.certainly_positive() || !g.f.certainly_positive()) {
@@ -113,6 +117,10 @@ std::array<T, 3> clearances(const Machine& m, const std::array<T, 3>& p) {
       c[i] = delta_leg(*m.delta, i, p).clearance;
       continue;
     }
+    if (m.tsai) {
+      c[i] = tsai_rho_sq(tsai_leg(*m.tsai, i, p));
+      continue;
+    }
     const Leg& leg = m.legs[i];
     std::array<T, 3> q{plus_constant(p[0], leg.offset[0]), plus_constant(p[1], leg.offset[1]),
                        plus_constant(p[2], leg.offset[2])};
@@ -133,6 +141,12 @@ Legs<T> legs_at(const Machine& m, const std::array<T, 3>& p) {
       out.c[i] = l.clearance;
       out.u[i] = delta_forearm(*m.delta, i, l);
       out.length_sq[i] = sqr(m.delta->f);
+      continue;
+    }
+    if (m.tsai) {
+      // the unscaled rows w_i, B_ii^2 = rho_i^2 = |w_i|^2 (tsai.hpp)
+      out.u[i] = tsai_leg(*m.tsai, i, p);
+      out.c[i] = tsai_rho_sq(out.u[i]);
       continue;
     }
     const Leg& leg = m.legs[i];
@@ -159,8 +173,13 @@ std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>&
   std::array<std::array<T, 3>, 3> P;
   for (std::size_t i = 0; i < 3; ++i) {
     const I& L2 = legs.length_sq[i];
-    // diagonal: |u_i|^2 = L_i^2 exactly
-    P[i][i] = which == 0 ? minus_from_constant(L2, times(c[i], m.lo)) : plus_constant(times(c[i], m.hi), -L2);
+    if (m.tsai) {
+      // diagonal: |w_i|^2 = c_i, so c_i (1 - lo) and c_i (hi - 1)
+      P[i][i] = which == 0 ? times(c[i], I(1.0) - m.lo) : times(c[i], m.hi - I(1.0));
+    } else {
+      // diagonal: |u_i|^2 = L_i^2 exactly
+      P[i][i] = which == 0 ? minus_from_constant(L2, times(c[i], m.lo)) : plus_constant(times(c[i], m.hi), -L2);
+    }
     for (std::size_t j = i + 1; j < 3; ++j) {
       T g = u[i][0] * u[j][0] + u[i][1] * u[j][1];
       g = g + u[i][2] * u[j][2];
@@ -370,6 +389,11 @@ std::array<I, 3> rho_enclosure(const Machine& m, const Box& x) {
   const std::array<I, 3> c = clearances(m, p);
   const I nonnegative(0.0, std::numeric_limits<double>::infinity());
   std::array<I, 3> out;
+  if (m.tsai) {
+    // rho_i = sqrt(c_i), c_i = |w_i|^2 enclosed exactly (tsai.hpp)
+    for (std::size_t i = 0; i < 3; ++i) out[i] = sqrt(intersect(c[i], nonnegative));
+    return out;
+  }
   for (std::size_t i = 0; i < 3; ++i) {
     const Leg& leg = m.legs[i];
     // rho_i is defined where c_i >= 0: enclose it over that part only
@@ -430,6 +454,9 @@ template <class T>
 T passive_margin(const Machine& m, std::size_t i, const std::array<T, 3>& p, const T& clearance, const T& root) {
   const I& k = *m.passive_cos;
   if (m.delta) return -delta_forearm_z(delta_leg(*m.delta, i, p), root) - lift(m.delta->f * k, root);
+  // the 3-UPU's leg against the downward vertical: cos = -w_i[2] / rho_i,
+  // root = rho_i (tsai.hpp)
+  if (m.tsai) return -p[2] - times(root, k);
   return clearance - lift(sqr(m.legs[i].length) * sqr(k), root);
 }
 
@@ -471,6 +498,7 @@ I det_pencil_enclosure(const Machine& m, const Box& x, int which) { return det_e
 
 bool inside(const Machine& m, const Box& x) {
   if (m.delta && !delta_mode_holds(*m.delta, x)) return false;
+  if (m.tsai && !(x.hi[2] <= 0.0)) return false;  // the working mode (machine.hpp)
   if (!all_clear(clearances(m, interval_point(x)))) return false;
   for (int which = 0; which < 2; ++which) {
     if (!det_enclosure(m, x, which).certainly_positive()) return false;
@@ -481,13 +509,18 @@ bool inside(const Machine& m, const Box& x) {
 }
 
 bool outside(const Machine& m, const Box& x) {
-  if (m.delta && x.lo[2] > 0.0) return true;  // above the base: not the working mode
+  if ((m.delta || m.tsai) && x.lo[2] > 0.0) return true;  // above the base: not the working mode
   if (rho_beyond(m, x) || theta_beyond(m, x) || passive_beyond(m, x)) return true;
   const std::array<I, 3> c = clearances(m, interval_point(x));
   for (std::size_t i = 0; i < 3; ++i) {
     if (c[i].certainly_negative()) return true;  // outside cylinder i
     // P_hi's diagonal entry: negative means P_hi is not semidefinite (and
     // holds outside the cylinder as well)
+    if (m.tsai) {
+      // P_hi's diagonal c_i (hi - 1): psi_min > 1 leaves no dextrous point
+      if ((c[i] * (m.hi - I(1.0))).certainly_negative()) return true;
+      continue;
+    }
     const I L2 = m.delta ? sqr(m.delta->f) : sqr(m.legs[i].length);
     if ((c[i] * m.hi - L2).certainly_negative()) return true;
   }
@@ -601,6 +634,22 @@ Box workspace_bounds(const Machine& m) {
       }
     }
     b.lo[2] = (-reach).inf_down();
+    b.hi[2] = 0.0;
+    return b;
+  }
+  if (m.tsai) {
+    // rho_i <= rho_max_i: p lies in the ball of that radius about
+    // -(r - R) u_i; the working mode adds z <= 0.
+    const TsaiGeometry& g = *m.tsai;
+    for (std::size_t i = 0; i < 3 && m.rho; ++i) {
+      const I& reach = m.rho->hi[i];
+      const std::array<I, 2> centre{-g.rr * g.cu[i], -g.rr * g.su[i]};
+      for (std::size_t k = 0; k < 2; ++k) {
+        b.lo[k] = std::max(b.lo[k], (centre[k] - reach).inf_down());
+        b.hi[k] = std::min(b.hi[k], (centre[k] + reach).sup_up());
+      }
+      b.lo[2] = std::max(b.lo[2], (-reach).inf_down());
+    }
     b.hi[2] = 0.0;
     return b;
   }

@@ -18,6 +18,7 @@
 
 #include "delta.hpp"
 #include "interval.hpp"
+#include "tsai.hpp"
 
 namespace check {
 
@@ -51,6 +52,11 @@ struct Machine {
   // to its working mode: the elbow-out solution, at or below the base
   // plane (z <= 0), where that solution is the elbow-out one.
   std::optional<DeltaGeometry> delta;
+  // Tsai's 3-UPU (tsai.hpp) instead of legs. Its W is also restricted to
+  // its working mode below the base (z <= 0; at z = 0 every w_i is
+  // horizontal, A is singular and no point is dextrous), and it needs rho
+  // limits with rho_min > 0 (they bound its workspace).
+  std::optional<TsaiGeometry> tsai;
   int dim = 3;  // 2 when every e_i = +-z: nothing depends on z (boxes have z = 0)
   I lo, hi;     // 1 / psi_max^2, 1 / psi_min^2
   std::optional<RhoLimits> rho;

@@ -264,6 +264,20 @@ Machine machine_of(const json& problem, int version) {
     g.cu = {one, I(-0.5), I(-0.5)};
     g.su = {zero, half_sqrt3, -half_sqrt3};
     m.delta = g;
+  } else if (preset == "tsai_3upu") {
+    // docs/method.md §1, "Tsai's 3-UPU": legs at 0, 120, 240 degrees.
+    only_keys(mech, {"preset", "base_radius", "platform_radius", "name", "units"}, "problem.mechanism");
+    const I R = param("base_radius");
+    const I r = param("platform_radius");
+    if (!R.certainly_positive() || !r.certainly_at_least(zero)) {
+      throw Invalid("problem.mechanism: expected base_radius > 0 and platform_radius >= 0");
+    }
+    TsaiGeometry g;
+    g.rr = r - R;
+    const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
+    g.cu = {one, I(-0.5), I(-0.5)};
+    g.su = {zero, half_sqrt3, -half_sqrt3};
+    m.tsai = g;
   } else if (preset == "custom") {
     // leg_length, the legs' default length, is echoed beside each leg's own
     only_keys(mech, {"preset", "leg", "leg_length", "name", "units"}, "problem.mechanism");
@@ -313,6 +327,13 @@ Machine machine_of(const json& problem, int version) {
   m.lo = I(1.0) / sqr(psi_max);
   m.hi = I(1.0) / sqr(psi_min);
   read_limits(problem, version, m);
+  if (m.tsai) {
+    // the strokes bound the 3-UPU's workspace; a leg of length 0 has no direction
+    if (!m.rho) throw Invalid("problem.limits.rho: missing; the 3-UPU's workspace is bounded by its strokes");
+    for (const I& lo : m.rho->lo) {
+      if (!lo.certainly_positive()) throw Invalid("problem.limits.rho: expected every stroke's min > 0");
+    }
+  }
   return m;
 }
 
