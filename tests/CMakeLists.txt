@@ -27,6 +27,7 @@ add_executable(models_tests
   main.cpp
   models/linear_pkm_test.cpp
   models/delta_test.cpp
+  models/tsai_3upu_test.cpp
   models/passive_joints_test.cpp
 )
 target_link_libraries(models_tests PRIVATE dexcube::models Catch2::Catch2 Eigen3::Eigen dexcube_warnings)
