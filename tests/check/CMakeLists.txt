@@ -232,6 +232,21 @@ tamper_case(delta_pave_outer_box_in_w delta_pave inner_box_called_outer 1 "evide
 tamper_case(delta_pave_psi_max_lowered delta_pave psi_max_lowered 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
 tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
 
+# ---- Tsai's 3-UPU: legs of variable length, the checker's own model (tsai.hpp) ----
+certificate_case(tsai solve ${SCN}/tsai-3upu.toml)
+certificate_case(tsai_verify_inside verify ${SCN}/tsai-3upu.toml --center 0,0,-0.225 --edge 0.08)
+certificate_case(tsai_pave pave ${SCN}/tsai-3upu.toml --set task.kind=pave --set task.accuracy=0.02)
+tamper_case(tsai_edge_raised tsai edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tsai_edge_upper_lowered tsai edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(tsai_witness_into_w tsai witness_into_w 1 "the witness is not proven outside W")
+tamper_case(tsai_base_radius_raised tsai tsai_base_radius_raised 1 "invalid: evidence")
+tamper_case(tsai_psi_min_raised tsai tsai_psi_min=0.851 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_stroke_shortened tsai tsai_rho_max=0.449 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_strokes_removed tsai tsai_strokes_removed 1 "problem.limits.rho: missing")
+tamper_case(tsai_verify_psi_min_raised tsai_verify_inside tsai_psi_min=0.9 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_pave_outer_box_in_w tsai_pave inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(tsai_pave_stroke_shortened tsai_pave tsai_rho_max=0.4 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+
 # ---- rho limits (format version 2): problem.limits.rho replayed by the checker ----
 set(LIMITS ${PROJECT_SOURCE_DIR}/tests/scenarios/data/orthoglide-limits.toml)  # rho in [-1.1, -0.45]
 certificate_case(rho_limits solve ${LIMITS})

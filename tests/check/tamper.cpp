@@ -207,6 +207,25 @@ void mutate(json& c, const std::string& what) {
     c.at("problem").at("criteria").at("psi")[1] = "0.3";
     return;
   }
+  // Tsai's 3-UPU (scenarios/tsai-3upu.toml): R = 0.4, psi in [0.85, 1.2],
+  // strokes [0.3, 0.45]
+  if (what == "tsai_base_radius_raised") {
+    c.at("problem").at("mechanism")["base_radius"] = "0.401";
+    return;
+  }
+  if (what.rfind("tsai_psi_min=", 0) == 0) {  // tsai_psi_min=VALUE
+    c.at("problem").at("criteria").at("psi")[0] = what.substr(13);
+    return;
+  }
+  if (what.rfind("tsai_rho_max=", 0) == 0) {  // tsai_rho_max=VALUE: every stroke's max
+    const std::string hi = what.substr(13);
+    c.at("problem").at("limits")["rho"] = rho_rows("0.3", hi.c_str());
+    return;
+  }
+  if (what == "tsai_strokes_removed") {
+    c.at("problem").erase("limits");
+    return;
+  }
   if (what == "rod_length_shortened") {  // the linear Delta printer's rods, 215 mm
     c.at("problem").at("mechanism")["rod_length"] = "214";
     return;

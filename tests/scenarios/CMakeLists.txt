@@ -711,6 +711,58 @@ dexcube_cli_test(sweep_custom_leg_length JSON
   CHECKS rows.0.value_literal==0.8 rows.0.edge>0.5145 rows.0.edge<0.5160
          rows.1.value_literal==1.2 rows.1.edge>0.7721 rows.1.edge<0.7735)
 
+# Tsai's 3-UPU (preset "tsai_3upu", models/tsai_3upu.hpp): legs of variable
+# length, psi dimensionless. The cube 0.08866 m below the base touches
+# psi_min and both ends of the strokes [0.3, 0.45].
+set(TSAI ${SCN}/tsai-3upu.toml)
+dexcube_cli_test(solve_tsai JSON
+  ARGS solve ${TSAI}
+  CHECKS task==largest_cube dimension==3 termination==converged edge>0.0885 edge<0.0888
+         edge_upper>0.0886 edge_upper<0.0898 center.2<-0.22 center.2>-0.23 mechanism.preset==tsai_3upu
+         binding.constraint==psi_min criteria.rho_limits.2.1==0.45 joint_ranges.1.0>0.2999 joint_ranges.1.1<0.4501)
+dexcube_cli_test(verify_tsai_inside JSON
+  ARGS verify ${TSAI} --center 0,0,-0.225 --edge 0.08
+  CHECKS verdict==inside)
+dexcube_cli_test(verify_tsai_not_inside JSON
+  ARGS verify ${TSAI} --center 0,0,-0.225 --edge 0.1
+  CHECKS verdict==not_inside)
+dexcube_cli_test(pave_tsai JSON
+  ARGS pave ${TSAI} --set task.kind=pave --set task.accuracy=0.01
+  CHECKS termination==converged inner_volume>0.0019 inner_volume<0.00202)
+# psi = 1 at the isotropic point (0, 0, -(R - r) / sqrt(2)).
+dexcube_cli_test(eval_tsai_isotropic
+  ARGS eval ${TSAI} --at 0,0,-0.21213203435596
+  STDOUT "inside [(]proven.*1[.]000000 ≤ 1[.]000000 ≤ 1[.]000000.*ρ = [(]0[.]367423, 0[.]367423, 0[.]367423[)]")
+dexcube_cli_test(error_tsai_no_strokes
+  ARGS check ${DATA}/tsai-no-strokes.toml
+  STATUS 2 STDERR "tsai-no-strokes[.]toml: limits[.]rho: missing; preset .tsai_3upu. needs the legs' strokes")
+dexcube_cli_test(error_tsai_stroke_min_zero
+  ARGS check ${TSAI} "--set" "limits.rho=[0, 0.45]"
+  STATUS 2 STDERR "tsai-3upu[.]toml: --set limits[.]rho [(]limits[.]rho[[]0[]][[]0[]][)]: expected a stroke min > 0 for preset .tsai_3upu.")
+dexcube_cli_test(error_tsai_theta_limits
+  ARGS check ${TSAI} "--set" "limits.theta=[-1, 1]"
+  STATUS 2 STDERR "limits[.]theta: only for revolute actuators")
+dexcube_cli_test(error_tsai_leg_length
+  ARGS check ${TSAI} --set mechanism.leg_length=1
+  STATUS 2 STDERR "mechanism.leg_length: only used by presets .*; preset .tsai_3upu. reads base_radius, platform_radius")
+dexcube_sweep_equality_test(sweep_equals_set_tsai_base_radius ${TSAI}
+  --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.base_radius', values = [0.38, 0.42]}")
+dexcube_sweep_equality_test(sweep_equals_set_tsai_stroke ${TSAI}
+  --set task.kind=sweep "--set" "sweep={parameter = 'limits.rho[1][1]', values = [0.44, 0.46]}")
+dexcube_sweep_equality_test(map_equals_set_tsai ${TSAI} --set task.kind=sweep
+  "--set" "sweep={axes = [{parameter = 'mechanism.base_radius', values = [0.39, 0.41]}, {parameter = 'mechanism.platform_radius', values = [0.09, 0.12]}]}")
+# The bracket's upper end is a theorem: r = 0.1 has a cube of 0.08866.
+dexcube_cli_test(optimize_tsai_platform_radius JSON
+  ARGS solve ${TSAI} --set task.kind=optimize --set optimize.parameter=mechanism.platform_radius
+       "--set" "optimize.values=[0.095, 0.105]" --set task.accuracy=0.01
+  CHECKS termination==converged edge_upper>0.08866 edge>0.08)
+# A tolerance on R, through the model's parameter slopes in r - R: the
+# robust cube below the nominal one (0.08866).
+dexcube_cli_test(solve_tsai_tolerance JSON
+  ARGS solve ${TSAI} "--set" "mechanism.base_radius=0.4 ± 0.001"
+  CHECKS termination==converged nominal_edge>0.0885 nominal_edge<0.0888 edge>0.085 edge<0.08866
+         tolerances.0.key==mechanism.base_radius)
+
 # The Delta robot (preset "delta", models/delta.hpp): revolute actuators, psi
 # in m/rad. The cube is 0.3539 m centred on the axis at z = -0.713 m.
 dexcube_cli_test(solve_delta JSON
