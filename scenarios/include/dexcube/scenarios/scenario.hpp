@@ -93,10 +93,10 @@ struct LegParams {
 Vec3<Interval> leg_direction(const LegParams& leg);
 
 struct MechanismParams {
-  std::string preset;                   // "orthoglide", "uranesx", "custom", "delta", "linear_delta", "tsai_3upu"
+  std::string preset;                   // "orthoglide", "uranesx", "custom" or "delta"
   std::optional<Real> leg_length;       // L; required by both presets
-  std::optional<Real> base_radius;      // uranesx, delta, tsai_3upu: R
-  std::optional<Real> platform_radius;  // uranesx, delta, tsai_3upu: r
+  std::optional<Real> base_radius;      // uranesx, delta: R
+  std::optional<Real> platform_radius;  // uranesx, delta: r
   std::optional<Real> arm_length;       // delta: the actuated link a
   std::optional<Real> forearm_length;   // delta: the parallelogram f
   std::optional<Real> rail_radius;      // linear_delta: radius of the carriages' joints (R)
