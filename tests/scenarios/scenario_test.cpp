@@ -339,7 +339,7 @@ TEST_CASE("bad scenarios name the key and what was expected", "[scenario][errors
       {"mechanism = 3\n", "mechanism", "expected a table"},
       {"", "mechanism", "missing"},
       {with(kOrthoglide, "mechanism", "base_radius = 1"), "mechanism.base_radius",
-       "only used by presets \"uranesx\" or \"delta\"; preset \"orthoglide\" reads leg_length"},
+       "only used by presets \"uranesx\", \"delta\" or \"tsai_3upu\"; preset \"orthoglide\" reads leg_length"},
       {"[mechanism]\npreset = \"uranesx\"\nleg_length = 1\nbase_radius = 0.5\n",
        "mechanism.platform_radius", "missing"},
       {no_task, "task", "missing"},
