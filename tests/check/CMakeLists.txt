@@ -299,6 +299,7 @@ certificate_case(passive_pave pave ${SCN}/orthoglide-pave.toml --set task.accura
 certificate_case(kappa_orthoglide solve ${SCN}/orthoglide-kappa.toml)
 certificate_case(kappa_verify_not_inside verify ${SCN}/orthoglide-kappa.toml ${PAPER_CUBE})
 certificate_case(kappa_pave pave ${SCN}/orthoglide-kappa.toml --set task.accuracy=0.05)
+certificate_case(kappa_tsai solve ${SCN}/tsai-3upu.toml --set criteria.kappa=1.3)
 certificate_case(kappa_delta_verify verify ${SCN}/delta.toml --set criteria.kappa=2 --center 0,0,-0.65 --edge 0.1)
 tamper_case(kappa_loosened kappa_orthoglide kappa_loosened 1 "invalid: evidence.upper")
 tamper_case(kappa_dropped kappa_orthoglide kappa_dropped 1 "invalid: evidence.upper")
