@@ -39,8 +39,13 @@ target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus dexcube::rational dexcube_warnings)
 
-add_executable(dexcube
-  src/main.cpp
+# The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
+# that the dexcube command and the Python module (python/) both call, each
+# task returning the JSON result the command writes (dexcube/scenarios/tasks.hpp).
+# The MPI calls of a sweep (tasks/mpi_session.hpp) are left to the program
+# that links it: the command links mpi_session.cpp or mpi_session_none.cpp
+# (below), the Python module always the latter (one process).
+add_library(dexcube_tasks STATIC
   src/tasks/tasks.cpp
   src/tasks/progress.cpp
   src/tasks/verify_task.cpp
@@ -55,7 +60,11 @@ add_executable(dexcube
   src/tasks/sweep_points_run.cpp
   src/tasks/corner_machines.cpp
 )
-target_link_libraries(dexcube PRIVATE dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
+add_library(dexcube::tasks ALIAS dexcube_tasks)
+target_link_libraries(dexcube_tasks PUBLIC dexcube::scenarios PRIVATE dexcube::exact fmt::fmt dexcube_warnings)
+
+add_executable(dexcube src/main.cpp)
+target_link_libraries(dexcube PRIVATE dexcube::tasks dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)
 
 # MPI (OpenMPI from Debian) distributes a sweep's points over processes
 # (`mpirun -np N dexcube solve map.toml`); without it dexcube is the same

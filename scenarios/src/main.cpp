@@ -358,11 +358,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
   // largest-cube solve refuses it itself, listing every tolerance
   // (run_robust_cube), before it runs.
-  if (!common.certificate.empty() && !toleranced_parameters(scenario).empty() && task != run_largest_cube) {
-    throw ScenarioError(scenario.file, toleranced_parameters(scenario).front().first,
-                        "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
-                        "its literals (docs/certificate.md)");
-  }
+  if (!common.certificate.empty() && task != run_largest_cube) refuse_certificate_of_tolerances(scenario);
   if (!common.certificate.empty() && !(task == run_verify || task == run_pave ||
                                        (task == run_largest_cube && !flags.sampling))) {
     throw UsageError("--certificate: only verify, pave and a certified largest_cube solve write a certificate "

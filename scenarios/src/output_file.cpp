@@ -72,6 +72,10 @@ void catch_interrupts(bool progress_line) {
 
 const std::atomic<bool>& interrupt_flag() { return g_interrupted; }
 
+void request_interrupt() { g_interrupted.store(true); }
+
+void clear_interrupt() { g_interrupted.store(false); }
+
 namespace {
 
 namespace fs = std::filesystem;

@@ -11,6 +11,7 @@
 #include "dexcube/pave.hpp"
 #include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/scenario.hpp"
+#include "dexcube/scenarios/tasks.hpp"
 
 namespace dexcube::scenarios {
 
@@ -31,8 +32,6 @@ nlohmann::json verify_certificate(const Scenario& s, const Box& cube, const Prov
 // A pave certificate of the paving `r` of `region`.
 nlohmann::json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r);
 
-// The file's contents: CBOR (nlohmann-json's to_cbor) when `path` ends in
-// ".cbor", else compact JSON with a final newline.
-std::string certificate_bytes(const nlohmann::json& certificate, const std::string& path);
+// certificate_bytes() is declared in dexcube/scenarios/tasks.hpp.
 
 }  // namespace dexcube::scenarios

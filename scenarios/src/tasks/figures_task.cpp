@@ -75,7 +75,7 @@ PaveResult figure_paving(const TaskContext& ctx) {
     // Already spent: stop at once (a time limit of 0 would mean none).
     options.time_limit = std::max(s.task.time_limit - spent, 1e-9);
   }
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress](const PaveProgress& p) {
       progress.show(fmt::format("figures: paving, {:.1f} s, {} boxes done, {} pending", p.seconds,

@@ -77,7 +77,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
   if (s.task.forecast) options.forecast = *s.task.forecast;
   options.stop = &interrupt_flag();
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress, measure](const PaveProgress& p) {
       progress.show(fmt::format("pave: {:.1f} s, {} boxes done, {} pending, inner {} {:.6g}, "

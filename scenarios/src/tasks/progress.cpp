@@ -6,6 +6,10 @@ namespace dexcube::scenarios {
 
 void ProgressLine::show(const std::string& text) {
   if (!enabled_) return;
+  if (sink_) {
+    sink_(text);
+    return;
+  }
   // \r and "erase to end of line": the line shrinks as well as grows.
   std::fprintf(stderr, "\r%s\033[K", text.c_str());
   std::fflush(stderr);

@@ -77,7 +77,7 @@ LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s) {
 
 LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
   LargestCubeOptions options = search_options(ctx, s);
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress, &label](const CubeProgress& p) {
       progress.show(fmt::format("{}{:.1f} s, {} centre boxes, {} open, edge in [{}, {}]", label, p.seconds,
@@ -512,7 +512,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   // Without task.region each search takes its own machine's workspace
   // bounds, so the nominal search is exactly the solve without tolerances.
   if (s.task.region.empty()) options.search.region.reset();
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress](RobustPhase phase, const CubeProgress& p) {
       progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{}, {}]",

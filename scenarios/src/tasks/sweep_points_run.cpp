@@ -167,7 +167,7 @@ SweepRun run_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& p
   }
   const int workers = run.processes - 1;
   int stopped = 0;
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   Clock::time_point shown = start;
   std::size_t emitted = 0;
   try {

@@ -110,4 +110,12 @@ void refuse_outputs_of_empty_workspace(const TaskContext& ctx, const std::option
   }
 }
 
+void refuse_certificate_of_tolerances(const Scenario& s) {
+  const auto tolerances = toleranced_parameters(s);
+  if (tolerances.empty()) return;
+  throw ScenarioError(s.file, tolerances.front().first,
+                      "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
+                      "its literals (docs/certificate.md)");
+}
+
 }  // namespace dexcube::scenarios

@@ -18,6 +18,12 @@ namespace dexcube::scenarios {
 // first does when catch_interrupts() was not called.
 void catch_interrupts(bool progress_line);
 const std::atomic<bool>& interrupt_flag();
+// The same stop without a signal, and its reset, for a caller that runs
+// several tasks in one process and catches interrupts its own way (the
+// Python module: Ctrl-C is Python's KeyboardInterrupt). One flag for the
+// process: it stops every task running at the time.
+void request_interrupt();
+void clear_interrupt();
 
 // Where --json (and --certificate, --csv, --svg, --vtk, --obj) write. The
 // path "-" is standard output. Any other path is checked at construction,
