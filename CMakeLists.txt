@@ -38,6 +38,32 @@ add_library(dexcube_warnings INTERFACE)
 target_compile_options(dexcube_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${DEXCUBE_WERROR}>:-Werror>)
 
+# The Python module (python/, docs/python.md) for Debian's /usr/bin/python3,
+# found by path so that another python3 earlier in PATH (pyenv) is not
+# taken. AUTO (the default) builds it when python3-dev, python3-numpy and
+# pybind11-dev are there. It is a shared object that links the static
+# libraries, so they are compiled as position-independent code then, with
+# -fno-semantic-interposition so that the dexcube command's code stays as
+# fast as without (calls inside a library are not made interposable).
+set(DEXCUBE_PYTHON AUTO CACHE STRING "Build the Python module: AUTO (if found), ON or OFF")
+set_property(CACHE DEXCUBE_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(DEXCUBE_WITH_PYTHON OFF)
+if(NOT DEXCUBE_PYTHON STREQUAL "OFF")
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy QUIET)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    set(DEXCUBE_WITH_PYTHON ON)
+  elseif(DEXCUBE_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "DEXCUBE_PYTHON is ON but python3-dev, python3-numpy or pybind11-dev is missing (scripts/install-deps)")
+  endif()
+endif()
+message(STATUS "dexcube: Python module ${DEXCUBE_WITH_PYTHON}")
+if(DEXCUBE_WITH_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(dexcube_flags INTERFACE -fno-semantic-interposition)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
@@ -51,6 +77,9 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 add_subdirectory(bench)
+if(DEXCUBE_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # A libFuzzer harness for the scenario loader (make fuzz; clang only).
 option(DEXCUBE_FUZZ "Build the libFuzzer harness tests/fuzz/scenario_fuzz.cpp (needs clang)" OFF)
