@@ -42,13 +42,15 @@ def evaluate(scenario_dict, points, psi_min, psi_max):
     perp = q - along[:, :, None] * e[None, :, :]
     clearance = L[None, :] ** 2 - np.einsum("nij,nij->ni", perp, perp)
     inside = np.all(clearance > 0.0, axis=1)
-    eta = np.sqrt(np.where(clearance > 0.0, clearance, np.nan))
+    # outside a cylinder any value keeps the SVD defined; masked below
+    eta = np.sqrt(np.where(inside[:, None], np.abs(clearance), 1.0))
     u = perp + eta[:, :, None] * e[None, :, :]            # rows of A
     rho = along - eta
     J = np.linalg.solve(u, eta[:, :, None] * np.eye(3)[None, :, :])  # A^-1 B
     psi = np.sort(np.linalg.svd(J, compute_uv=False), axis=1)
     psi[~inside] = np.nan
     rho[~inside] = np.nan
+    rho = np.where(inside[:, None], rho, np.nan)
     return {
         "psi": psi,
         "kappa": psi[:, 2] / psi[:, 0],
