@@ -24,6 +24,7 @@ add_library(dexcube_solver
   src/huge_pages.cpp
   src/prove_cube.cpp
   src/largest_cube.cpp
+  src/cube_ranges.cpp
   src/robust_cube.cpp
   src/optimize_design.cpp
   src/sampling.cpp

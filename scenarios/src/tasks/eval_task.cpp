@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/verify.hpp"
 #include "task.hpp"
 
@@ -118,17 +119,21 @@ nlohmann::json run_eval(const TaskContext& ctx) {
   const std::optional<VelocityDeterminants> jac =
       m.in_cylinders && s.machine.determinants ? s.machine.determinants(p.at) : std::nullopt;
   const Verdict verdict = verify(*s.model, p.box, criteria);
-  const std::string psi_min = s.criteria.psi_min.literal, psi_max = s.criteria.psi_max.literal;
   const LimitMargins lm = s.limits && m.in_cylinders ? limit_margins(s, p.at) : LimitMargins{};
 
   std::string at;
   for (const Real& x : p.literals) at += (at.empty() ? "" : ", ") + x.literal;
   std::FILE* out = ctx.report;
-  fmt::print(out, "dexcube eval: {}, psi in [{}, {}], at ({})\n", machine_text(s), psi_min, psi_max, at);
+  fmt::print(out, "dexcube eval: {}, {}, at ({})\n", machine_text(s), psi_range_text(s, {}), at);
   fmt::print(out, "  thin box at the point: {} ({})\n", to_string(verdict), verdict_meaning(verdict));
   const bool revolute = s.machine.actuation == Actuation::Revolute;
   if (revolute) {
     fmt::print(out, "  reachable by every leg: {} (B_ii^2 = a^2 rho^2 - Q^2: {:.6g}, {:.6g}, {:.6g})\n",
+               m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
+  } else if (s.machine.cylinders.empty()) {
+    // legs of variable length (the 3-UPU): no cylinders, each leg's
+    // direction defined wherever its length is not 0
+    fmt::print(out, "  every leg's direction defined: {} (clearances {:.6g}, {:.6g}, {:.6g})\n",
                m.in_cylinders ? "yes" : "no", m.clearance[0], m.clearance[1], m.clearance[2]);
   } else {
     fmt::print(out, "  in every leg cylinder: {} (clearances L_i^2 - |q_i perp|^2: {:.6g}, {:.6g}, {:.6g})\n",
@@ -138,11 +143,16 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     fmt::print(out, "  in double precision (not proven):\n");
     fmt::print(out, "    ψ₁ ≤ ψ₂ ≤ ψ₃: {:.6f} ≤ {:.6f} ≤ {:.6f}\n", m.psi[0], m.psi[1], m.psi[2]);
     fmt::print(out, "    condition number ψ₃/ψ₁: {:.6f}\n", m.psi[2] / m.psi[0]);
-    // With [limits], W also needs every joint within them: said apart.
+    // With [limits] or kappa, W also needs those: said apart.
     const bool psi_ok = m.lower >= 0.0 && m.upper >= 0.0;
     fmt::print(out, "    margins: ψ₁ − ψmin = {}, ψmax − ψ₃ = {} ({})\n", margin_text(m.lower), margin_text(m.upper),
-               !s.limits ? (psi_ok ? "both >= 0: dextrous" : "one < 0: not dextrous")
-                         : (psi_ok ? "both >= 0: ψ within range" : "one < 0: not dextrous"));
+               !s.limits && !s.criteria.kappa ? (psi_ok ? "both >= 0: dextrous" : "one < 0: not dextrous")
+                                              : (psi_ok ? "both >= 0: ψ within range" : "one < 0: not dextrous"));
+    if (s.criteria.kappa) {
+      fmt::print(out, "    conditioning: κ = ψ₃/ψ₁ against κmax = {}: margin 2 log(κmax/κ) = {} ({})\n",
+                 s.criteria.kappa->literal, margin_text(m.kappa),
+                 m.kappa >= 0.0 ? ">= 0: within" : "< 0: beyond: not dextrous");
+    }
     if (s.limits) {
       const std::string unit = s.limits->angle_units == "deg" ? "°" : " rad";
       if (lm.actuators && s.limits->rho) {
@@ -194,6 +204,7 @@ nlohmann::json run_eval(const TaskContext& ctx) {
     result["condition_number"] = m.psi[2] / m.psi[0];
     result["margin_psi_min"] = m.lower;
     result["margin_psi_max"] = m.upper;
+    if (s.criteria.kappa) result["margin_kappa"] = m.kappa;
     if (s.limits) {
       // The sign of the solver's own margin (mixed units) decides; the
       // margins in units say by how much.
