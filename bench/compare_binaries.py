@@ -39,7 +39,7 @@ def main():
     parser.add_argument("scenarios", nargs="*")
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--threads", type=int, default=2)
-    args = parser.parse_args()
+    args = parser.parse_intermixed_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     scenarios = args.scenarios or [os.path.join(root, "scenarios", s) for s in DEFAULT]
     print(f"{'scenario':<22} {'old (s)':>9} {'new (s)':>9} {'new/old':>8}  answers")
