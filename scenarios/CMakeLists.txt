@@ -16,6 +16,7 @@ add_library(dexcube_scenarios
   src/read_task.cpp
   src/read_sweep.cpp
   src/read_reference.cpp
+  src/read_compare.cpp
   src/parameters.cpp
   src/literal.cpp
   src/spelling.cpp
@@ -30,6 +31,7 @@ add_library(dexcube_scenarios
   src/figures/log_plot.cpp
   src/figures/mesh.cpp
   src/figures/figure_files.cpp
+  src/figures/compare_svg.cpp
   src/tasks/result_codec.cpp
 )
 add_library(dexcube::scenarios ALIAS dexcube_scenarios)
@@ -48,6 +50,7 @@ add_executable(dexcube
   src/tasks/pave_task.cpp
   src/tasks/solve_task.cpp
   src/tasks/optimize_task.cpp
+  src/tasks/compare_task.cpp
   src/tasks/exact_step.cpp
   src/tasks/figures_task.cpp
   src/tasks/certificate.cpp

@@ -55,6 +55,19 @@ struct SweepPoint {
 
 SweepPoint sweep_point(const SweepParams& sweep, std::size_t i);
 
+// read_compare.cpp: [compare], read before [mechanism] (a comparison has
+// none of its own; the first machine's stands in for the loader's checks).
+std::optional<CompareParams> read_compare(const Reader& r, const toml::table& root);
+// The root machine i's scenario is read from: `root` without [compare]
+// and [reference], with the machine's [mechanism]; r learns the buffers
+// of the machine's file and of its overrides (numbered from
+// `first_override`), and names the entry in errors about [mechanism].
+toml::table machine_root(Reader& r, const toml::table& root, const CompareParams& compare, std::size_t i,
+                         std::size_t first_override);
+
+// scenario.cpp: a scenario file's text (a regular file, at most 1 MiB).
+std::string read_scenario_text(const std::string& path);
+
 // read_reference.cpp
 std::optional<Reference> read_reference(const Reader& r, const toml::table& root);
 std::vector<std::string> problem_differences(const Reader& r, const toml::table& run,

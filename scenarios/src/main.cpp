@@ -267,6 +267,12 @@ int exit_status(const nlohmann::json& result) {
                                         result.value("termination", "") == "width_limit"
                                     ? kLimitStatus
                                     : 0;
+  if (task == "compare") {
+    if (stopped_by_limit(result)) return kLimitStatus;
+    for (const nlohmann::json& m : result["machines"]) {
+      if (stopped_by_limit(m) || stopped_by_limit(m["paving"])) return kLimitStatus;
+    }
+  }
   if (task == "sweep") {
     // "interrupted": an interrupt stopped the handing out of points (the
     // rows run may all have converged).
@@ -283,11 +289,12 @@ int exit_status(const nlohmann::json& result) {
 void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFlags& flags,
                          const figures::FigurePaths& fp) {
   const std::string kind = std::string("this scenario's task.kind is \"") + to_string(s.task.kind) + "\"";
-  if (solve.count("--csv") > 0 && s.task.kind != TaskKind::Sweep) {
-    throw UsageError("--csv: only a sweep (task.kind = \"sweep\") writes a table; " + kind + see_help("solve"));
+  if (solve.count("--csv") > 0 && s.task.kind != TaskKind::Sweep && s.task.kind != TaskKind::Compare) {
+    throw UsageError("--csv: only a sweep (task.kind = \"sweep\") or a comparison writes a table; " + kind +
+                     see_help("solve"));
   }
   if (solve.count("--local") > 0 && s.task.kind != TaskKind::LargestCube && s.task.kind != TaskKind::Sweep &&
-      s.task.kind != TaskKind::Optimize) {
+      s.task.kind != TaskKind::Optimize && s.task.kind != TaskKind::Compare) {
     throw UsageError("--local: only the largest-cube search uses a local solver; " + kind + see_help("solve"));
   }
   if (solve.count("--figure-accuracy") > 0) {
@@ -349,6 +356,16 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       (!common.figures.vtk.empty() || !common.figures.obj.empty())) {
     throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                      ": a sweep draws no 3D figure (only --svg, the edge against the parameter)" + see_help("solve"));
+  }
+  if (by_kind && scenario.task.kind == TaskKind::Compare) {
+    if (!common.figures.vtk.empty() || !common.figures.obj.empty()) {
+      throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
+                       ": a comparison draws no 3D figure (only --svg, the machines side by side)" + see_help("solve"));
+    }
+    if (!common.certificate.empty()) {
+      throw UsageError("--certificate: a comparison writes no certificate; certify each machine with `dexcube solve` "
+                       "of its own scenario and --certificate (docs/certificate.md)");
+    }
   }
   if (by_kind && scenario.task.kind == TaskKind::Optimize &&
       (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {

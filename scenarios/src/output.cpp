@@ -150,6 +150,23 @@ json optimize_json(const OptimizeParams& o) {
   return out;
 }
 
+// [compare]: each machine's own mechanism is in the compare result's
+// "mechanism" list, not here.
+json compare_json(const CompareParams& c) {
+  json machines = json::array();
+  for (const CompareMachine& m : c.machines) {
+    json entry = {{"key", m.key}};
+    if (!m.scenario.empty()) {
+      entry["scenario"] = m.scenario;
+      json sets = json::array();
+      for (const Override& o : m.sets) sets.push_back(o.key + "=" + o.value);
+      entry["set"] = sets;
+    }
+    machines.push_back(entry);
+  }
+  return {{"normalise", c.normalise}, {"pave_accuracy", c.pave_accuracy.literal}, {"machines", machines}};
+}
+
 json reference_json(const Reference& r) {
   json out = json::object();
   if (r.edge) out["edge"] = r.edge->literal;
@@ -186,6 +203,10 @@ json scenario_json(const Scenario& s) {
   if (!s.description.empty()) out["description"] = s.description;
   if (s.sweep) out["sweep"] = sweep_json(*s.sweep);
   if (s.optimize) out["optimize"] = optimize_json(*s.optimize);
+  if (s.compare) {
+    out.erase("mechanism");  // the first machine's, which stands in for the loader's checks
+    out["compare"] = compare_json(*s.compare);
+  }
   if (s.reference) out["reference"] = reference_json(*s.reference);
   if (s.limits) out["limits"] = limits_json(*s.limits);
   return out;

@@ -17,7 +17,7 @@ namespace dexcube::scenarios::detail {
 
 namespace {
 
-const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize"};
+const std::vector<std::string> kKinds = {"verify", "pave", "largest_cube", "sweep", "optimize", "compare"};
 
 }  // namespace
 
@@ -32,6 +32,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
               : k == "pave"         ? TaskKind::Pave
               : k == "largest_cube" ? TaskKind::LargestCube
               : k == "optimize"     ? TaskKind::Optimize
+              : k == "compare"      ? TaskKind::Compare
                                     : TaskKind::Sweep;
 
   if (const toml::node* v = t.get("accuracy")) {

@@ -18,7 +18,7 @@ namespace dexcube::scenarios::detail {
 // Keys per table, in the order docs/scenarios.md lists them.
 const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
   static const std::vector<std::pair<std::string, std::vector<std::string>>> tables = {
-      {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "optimize", "reference"}},
+      {"", {"description", "mechanism", "criteria", "limits", "task", "sweep", "optimize", "compare", "reference"}},
       {"limits", {"rho", "theta", "passive", "angle_units"}},
       {"mechanism", [] {
          // the scalars from the table of machine keys (parameters.cpp)
@@ -37,6 +37,15 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
       {"sweep.range", {"from", "to", "steps"}},
       {"optimize", {"parameter", "values", "offsets", "min_width", "max_pieces"}},
       {"reference", {"edge", "center"}},
+      {"compare", {"machines", "normalise", "pave_accuracy"}},
+      // a machine: a [mechanism] table inline, or a scenario file's with overrides
+      {"compare.machines", [] {
+         std::vector<std::string> keys = {"scenario", "set", "preset", "name"};
+         for (const MachineKey& k : machine_keys()) keys.emplace_back(k.key);
+         keys.emplace_back("units");
+         keys.emplace_back("leg");
+         return keys;
+       }()},
   };
   return tables;
 }

@@ -38,6 +38,8 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
+  const std::string& file() const { return file_; }
+
   void add_buffer(std::string source_path, std::string text) {
     buffers_[std::move(source_path)] = std::make_shared<const std::string>(std::move(text));
   }

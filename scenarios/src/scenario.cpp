@@ -135,6 +135,7 @@ const char* to_string(TaskKind kind) {
     case TaskKind::LargestCube: return "largest_cube";
     case TaskKind::Sweep: return "sweep";
     case TaskKind::Optimize: return "optimize";
+    case TaskKind::Compare: return "compare";
   }
   return "unknown";
 }
@@ -147,9 +148,11 @@ namespace {
 // The largest scenario file read (docs/scenarios.md, "Limits").
 constexpr std::size_t kMaxScenarioBytes = std::size_t{1} << 20;
 
+}  // namespace
+
 // Only a regular file is read: a FIFO with no writer would block forever
 // and a device may never end. Read errors are reported as such.
-std::string read_file(const std::string& path) {
+std::string detail::read_scenario_text(const std::string& path) {
   const auto fail = [&](const std::string& why) -> std::string {
     throw ScenarioError(path, "", "cannot read the scenario: " + why);
   };
@@ -192,8 +195,6 @@ std::string read_file(const std::string& path) {
   }
   return text;
 }
-
-}  // namespace
 
 Real parse_real(std::string_view literal, const std::string& key) {
   return enclose_literal(Reader(""), std::string(trim(literal)), key);
@@ -288,6 +289,8 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   s.source = text;
   s.overrides = overrides;
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
+  s.compare = read_compare(r, root);
+  if (s.compare) root = machine_root(r, root, *s.compare, 0, overrides.size());
   s.mechanism = read_mechanism(r, root);
   s.criteria = read_criteria(r, root);
   s.limits = read_limits(r, root, s.mechanism);
@@ -329,13 +332,15 @@ Scenario parse_scenario(std::string_view text, const std::string& file,
   Prepared p = prepare(shared, file, overrides);
   Scenario s = read_scenario(std::move(p.reader), std::move(p.root), std::move(p.reference_root), shared, file,
                              overrides, nullptr);
-  // Every point is checked now, not when the sweep reaches it.
+  // Every point (every machine compared) is checked now, not when the run
+  // reaches it.
   (void)sweep_points(s);
+  (void)compare_machines(s);
   return s;
 }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
-  return parse_scenario(read_file(path), path, overrides);
+  return parse_scenario(read_scenario_text(path), path, overrides);
 }
 
 namespace {
@@ -396,6 +401,20 @@ Scenario corner_scenario(const Scenario& scenario, unsigned long corner) {
     }
     return x.nominal;  // not reached: every toleranced parameter is listed
   });
+}
+
+std::vector<Scenario> compare_machines(const Scenario& scenario) {
+  std::vector<Scenario> machines;
+  if (!scenario.compare) return machines;
+  Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
+  for (std::size_t i = 0; i < scenario.compare->machines.size(); ++i) {
+    Reader r = p.reader;
+    toml::table root = machine_root(r, p.root, *scenario.compare, i, scenario.overrides.size());
+    root.get_as<toml::table>("task")->insert_or_assign("kind", "largest_cube");
+    machines.push_back(read_scenario(std::move(r), root, root, scenario.source, scenario.file, scenario.overrides,
+                                     nullptr));
+  }
+  return machines;
 }
 
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,

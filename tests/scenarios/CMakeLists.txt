@@ -946,3 +946,64 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/honest_cli.cmake)
 # Issue 18's messages as a new user meets them: empty workspaces, options
 # before the command, figure names, joint-limit margins, robust summaries.
 include(${CMAKE_CURRENT_SOURCE_DIR}/plain_messages.cmake)
+
+# ---- task.kind = "compare" (issue 24) ------------------------------------------------
+# The paper's comparison end to end (compare_checks.py): brackets present,
+# winners only where they separate, each machine's edge that of its solve
+# alone, the CSV read by Python's csv module, the SVG well-formed.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME cli/compare_paper_checks
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/paper-comparison.toml ${DEXCUBE_CLI_DIR}/compare_paper ${SCN}/orthoglide.toml ${SCN}/uranesx.toml)
+set_tests_properties(cli/compare_paper_checks PROPERTIES LABELS cli TIMEOUT 300)
+# §4.4's claims as the run proves them: the Orthoglide's cube is larger at
+# the same leg length, the volumes are not compared (a volume against an
+# area), the UraneSX's strokes add the square's edge.
+dexcube_cli_test(compare_paper JSON
+  STDOUT "edge / L +[[]0[.]643[0-9]+, 0[.]64[0-9]+[]] +[[]0[.]519[0-9]+, 0[.]520[0-9]+[]] +orthoglide\n.*not comparable [(]a volume against an area[)]"
+  ARGS solve ${SCN}/paper-comparison.toml
+  CHECKS task==compare normalise==leg_length machines.0.name==orthoglide machines.0.preset==orthoglide
+         machines.1.name==uranesx machines.1.dimension==2 "machines.0.edge>0.6438" "machines.0.edge_upper<0.6449"
+         "machines.1.edge>0.5193" "machines.1.edge_upper<0.5204" rows.1.row==edge_over_L rows.1.winner==orthoglide
+         rows.2.verdict=~^not\ comparable "machines.1.cube.z_stroke_added>0.5193" "machines.0.det_a_min.0>0.27"
+         "machines.1.det_b_min.0>0.5" scenario.compare.machines.1.scenario==uranesx.toml termination==converged)
+dexcube_cli_test(compare_inline JSON
+  ARGS solve ${DATA}/compare-inline.toml
+  CHECKS task==compare normalise==none machines.1.name==uranesx-wide machines.1.preset==uranesx
+         "machines.0.edge>0.64" machines.0.normalised_by.0==1)
+# A machine's `set` and the comparing scenario's --set reach each machine.
+dexcube_cli_test(compare_set_machine JSON
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[1].set={base_radius = '0.6'}"
+  CHECKS "machines.1.edge<0.47" "machines.1.edge>0.46" scenario.compare.machines.1.set.0=~base_radius)
+dexcube_cli_test(compare_check_echo
+  STDOUT "task compare: ok\n.*compare[.]machines[[]1[]][.]scenario = uranesx[.]toml\n.*compare[.]pave_accuracy = 0[.]02"
+  ARGS check ${SCN}/paper-comparison.toml)
+dexcube_cli_test(error_compare_unknown_machine_key NO_OUTPUT STATUS 2
+  STDERR "compare-unknown-key[.]toml: compare[.]machines[[]1[]][.]platfrom_radius: unknown key; did you mean 'compare[.]machines[[]1[]][.]platform_radius'[?]"
+  ARGS solve ${DATA}/compare-unknown-key.toml)
+dexcube_cli_test(error_compare_scenario_entry_key NO_OUTPUT STATUS 2
+  STDERR "compare[.]machines[[]0[]][.]leg_length: a machine given by scenario = \"orthoglide[.]toml\" takes only `name` and `set`"
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[0].leg_length=2")
+dexcube_cli_test(error_compare_set_outside_mechanism NO_OUTPUT STATUS 2
+  STDERR "compare[.]machines[[]1[]][.]set[.]criteria[.]psi[)]?: a machine's set changes its [[]mechanism[]] only"
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[1].set={\"criteria.psi\" = [0.5, 1.5]}")
+dexcube_cli_test(error_compare_missing_file NO_OUTPUT STATUS 2
+  STDERR "compare[.]machines[[]1[]][.]scenario: .*nowhere[.]toml: cannot read the scenario: no such file"
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[1].scenario=nowhere.toml")
+dexcube_cli_test(error_compare_bad_machine_value NO_OUTPUT STATUS 2
+  STDERR "compare[.]machines[[]1[]][.]scenario[)]?: .*uranesx[.]toml: compare[.]machines[[]1[]][.]set[.]base_radius: expected a number > 0, got -1"
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[1].set={base_radius = -1}")
+dexcube_cli_test(error_compare_one_machine NO_OUTPUT STATUS 2 STDERR "compare[.]machines: expected 2 to 8 machines, got 1"
+  ARGS solve ${DATA}/compare-inline.toml "--set" "compare.machines=[{preset = 'orthoglide', leg_length = 1}]")
+dexcube_cli_test(error_compare_normalise NO_OUTPUT STATUS 2 STDERR "compare[.]normalise: "
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.normalise=volume")
+dexcube_cli_test(error_compare_no_pave_accuracy NO_OUTPUT STATUS 2 STDERR "compare[.]pave_accuracy[)]?: missing"
+  ARGS solve ${DATA}/compare-inline.toml "--set" "compare={machines = [{preset = 'orthoglide', leg_length = 1}, {preset = 'orthoglide', leg_length = 2}]}")
+dexcube_cli_test(error_compare_mechanism_table NO_OUTPUT STATUS 2 STDERR "mechanism[)]?: a comparison takes its machines from"
+  ARGS solve ${SCN}/paper-comparison.toml "--set" "mechanism.preset=orthoglide")
+dexcube_cli_test(error_compare_table_without_kind NO_OUTPUT STATUS 2 STDERR "compare: only task[.]kind = \"compare\" reads"
+  ARGS solve ${SCN}/orthoglide.toml "--set" "compare.normalise=none")
+dexcube_cli_test(error_compare_certificate NO_OUTPUT STATUS 2 STDERR "--certificate: a comparison writes no certificate"
+  ARGS solve ${SCN}/paper-comparison.toml --certificate ${DEXCUBE_CLI_DIR}/compare.cert.json)
+dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
+  ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)

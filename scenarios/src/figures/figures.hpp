@@ -114,6 +114,22 @@ struct MapFigure {
 // solved are grey, designs whose search did not converge are hatched.
 std::string map_svg(const MapFigure& map);
 
+// One machine of a comparison: its paving and certified cube.
+struct ComparePanel {
+  std::string title;
+  const PaveResult* paving = nullptr;
+  int dimension = 3;
+  std::optional<CubeFigure> cube{};
+  std::vector<Cylinder> cylinders{};
+  std::string unit{};
+};
+
+// The machines side by side at one scale (the same data window in every
+// panel): the x-y section through the cube's centre (a planar machine's
+// whole x-y paving), inner and boundary boxes, the cube's square and the
+// cylinders along z.
+std::string compare_svg(const std::vector<ComparePanel>& panels, const std::string& title);
+
 // VTK legacy ASCII unstructured grid: every inner and boundary box as a
 // hexahedron (shared corners written once), then the cube, with the cell
 // field "kind": 1 inner, 2 boundary, 3 cube. A planar paving (dimension 2)

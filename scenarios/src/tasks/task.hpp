@@ -65,6 +65,7 @@ nlohmann::json run_pave(const TaskContext& ctx);
 nlohmann::json run_largest_cube(const TaskContext& ctx);
 nlohmann::json run_sweep(const TaskContext& ctx);
 nlohmann::json run_optimize(const TaskContext& ctx);  // tasks/optimize_task.cpp
+nlohmann::json run_compare(const TaskContext& ctx);   // tasks/compare_task.cpp
 
 // The function for a task kind, or nullptr while it is not implemented.
 TaskFunction find_task(TaskKind kind);

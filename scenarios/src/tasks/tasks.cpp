@@ -16,6 +16,7 @@ TaskFunction find_task(TaskKind kind) {
     case TaskKind::LargestCube: return run_largest_cube;
     case TaskKind::Sweep: return run_sweep;
     case TaskKind::Optimize: return run_optimize;
+    case TaskKind::Compare: return run_compare;
   }
   return nullptr;
 }

@@ -72,9 +72,9 @@ struct Real {
 // `key` when it is not a finite decimal or rational literal.
 Real parse_real(std::string_view literal, const std::string& key);
 
-enum class TaskKind { Verify, Pave, LargestCube, Sweep, Optimize };
+enum class TaskKind { Verify, Pave, LargestCube, Sweep, Optimize, Compare };
 
-const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep", "optimize"
+const char* to_string(TaskKind kind);  // "verify", "pave", "largest_cube", "sweep", "optimize", "compare"
 
 struct LegParams {
   Vec3<Real> direction;  // as written, or (with azimuth) the enclosure of the angles' unit vector, no literal
@@ -220,6 +220,25 @@ Override parse_override(std::string_view assignment);
 // The TOML keys the loader knows, "table.key" (for --help and suggestions).
 const std::vector<std::string>& known_keys();
 
+// [compare]: the machines task.kind = "compare" solves side by side, under
+// the comparing scenario's [criteria], [limits] and [task]
+// (docs/scenarios.md, "Comparing machines").
+struct CompareMachine {
+  std::string key;       // "compare.machines[1]": how errors and results name the entry
+  std::string scenario;  // a scenario file whose [mechanism] is taken (as written), or empty: an inline table
+  std::string path;      // that file, relative to the comparing scenario's directory
+  std::vector<Override> sets;  // set = {KEY = VALUE}: mechanism.* overrides of that file
+};
+
+struct CompareParams {
+  // "leg_length": every ratio is taken to the machine's leg length L
+  // (edge/L, volume/L^3, stroke/L, det/L^3), which is the machine scaled to
+  // L = 1 (psi does not change with scale); "none": raw lengths.
+  std::string normalise = "leg_length";
+  Real pave_accuracy;  // the paving behind each volume bracket
+  std::vector<CompareMachine> machines;
+};
+
 struct Scenario {
   std::string file;
   std::shared_ptr<const std::string> source;  // the text parsed (sweep points are read from it again)
@@ -231,6 +250,7 @@ struct Scenario {
   std::optional<OptimizeParams> optimize;
   std::optional<Reference> reference;
   std::optional<LimitsParams> limits;
+  std::optional<CompareParams> compare;  // task.kind = "compare"
   std::vector<Override> overrides;  // as applied, in order
 
   std::shared_ptr<const Mechanism> model;   // never null in a loaded scenario
@@ -284,6 +304,14 @@ Box task_cube(const Scenario& scenario);
 // "sweep" becomes "largest_cube", and the point's `paper` and
 // `paper_centers` become its reference.
 std::vector<Scenario> sweep_points(const Scenario& scenario);
+
+// One scenario per machine of a comparison ([[compare.machines]]), in
+// their order: the comparing scenario with [mechanism] replaced by the
+// machine's (an inline table, or the [mechanism] of the file it names with
+// its `set` overrides), task.kind "largest_cube" and no [compare]; so each
+// is exactly the solve of that machine alone under the same criteria,
+// limits and task. Empty for a scenario that compares nothing.
+std::vector<Scenario> compare_machines(const Scenario& scenario);
 
 // The scenario's model with one mechanism parameter (an [optimize]
 // parameter) replaced by `value`, an interval: the family of machines whose

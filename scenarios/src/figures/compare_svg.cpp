@@ -1,0 +1,123 @@
+// The machines of a comparison side by side: each one's x-y section of
+// its paving (a planar machine's whole paving) with its certified cube's
+// square, every panel at the same scale.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "figures.hpp"
+#include "svg.hpp"
+
+namespace dexcube::scenarios::figures {
+
+namespace {
+
+const char* const kInnerColour = "#8dcbef";
+const char* const kBoundaryColour = "#e69f00";
+const char* const kCylinderColour = "#555555";
+const char* const kCubeColour = "#000000";
+
+struct Rect {
+  double x0, x1, y0, y1;
+};
+
+// The boxes whose z range [inf, sup) holds the plane (all of a planar
+// paving's), as x-y rectangles; runs along x that share their y range are
+// joined, so that a section of a fine paving stays a small file.
+std::vector<Rect> section(const std::vector<Box>& boxes, int dim, double z) {
+  std::vector<Rect> out;
+  for (const Box& b : boxes) {
+    if (dim == 3 && !(b[2].inf() <= z && z < b[2].sup())) continue;
+    out.push_back({b[0].inf(), b[0].sup(), b[1].inf(), b[1].sup()});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Rect& a, const Rect& b) { return std::tie(a.y0, a.y1, a.x0) < std::tie(b.y0, b.y1, b.x0); });
+  std::vector<Rect> merged;
+  for (const Rect& r : out) {
+    if (!merged.empty() && merged.back().y0 == r.y0 && merged.back().y1 == r.y1 && merged.back().x1 == r.x0) {
+      merged.back().x1 = r.x1;
+    } else {
+      merged.push_back(r);
+    }
+  }
+  return merged;
+}
+
+double plane_of(const ComparePanel& p) { return p.dimension == 3 && p.cube ? p.cube->center[2] : 0.0; }
+
+}  // namespace
+
+std::string compare_svg(const std::vector<ComparePanel>& panels, const std::string& title) {
+  constexpr double kPanel = 380.0, kMargin = 60.0, kTop = 70.0, kGap = 70.0, kLegend = 60.0;
+  // One data window for every panel: the hull of the sections drawn.
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  std::vector<std::array<std::vector<Rect>, 2>> layers;
+  for (const ComparePanel& p : panels) {
+    const double z = plane_of(p);
+    layers.push_back({section(p.paving->inner, p.dimension, z), section(p.paving->boundary, p.dimension, z)});
+    for (const auto& layer : layers.back()) {
+      for (const Rect& r : layer) {
+        xmin = std::min(xmin, r.x0), xmax = std::max(xmax, r.x1);
+        ymin = std::min(ymin, r.y0), ymax = std::max(ymax, r.y1);
+      }
+    }
+    if (p.cube) {
+      const double h = p.cube->edge / 2;
+      xmin = std::min(xmin, p.cube->center[0] - h), xmax = std::max(xmax, p.cube->center[0] + h);
+      ymin = std::min(ymin, p.cube->center[1] - h), ymax = std::max(ymax, p.cube->center[1] + h);
+    }
+  }
+  if (!(xmin < xmax) || !(ymin < ymax)) xmin = ymin = -1.0, xmax = ymax = 1.0;
+  const double pad = 0.05 * std::max(xmax - xmin, ymax - ymin);
+  xmin -= pad, xmax += pad, ymin -= pad, ymax += pad;
+
+  const double n = static_cast<double>(panels.size());
+  Svg svg(kMargin + n * kPanel + (n - 1) * kGap + kMargin / 2, kTop + kPanel + kMargin + kLegend);
+  svg.text(kMargin, 28, title, R"(font-size="16" font-weight="bold")");
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    const ComparePanel& p = panels[i];
+    const Frame f = equal_aspect_frame(kMargin + static_cast<double>(i) * (kPanel + kGap), kTop, kPanel, kPanel, xmin,
+                                       xmax, ymin, ymax);
+    const std::string clip = "panel" + std::to_string(i);
+    svg.clip_to(f, clip);
+    svg.text(f.left, kTop - 12, p.title + (p.dimension == 3 ? ", section z = " + num(plane_of(p), 4) : ""),
+             R"(font-size="13")");
+    svg.open_group("clip-path=\"url(#" + clip + ")\"");
+    for (int kind = 0; kind < 2; ++kind) {
+      const std::string fill = std::string("fill=\"") + (kind == 0 ? kInnerColour : kBoundaryColour) + "\"";
+      for (const Rect& r : layers[i][static_cast<std::size_t>(kind)]) {
+        svg.rect(f.px(r.x0), f.py(r.y1), (r.x1 - r.x0) * f.sx(), (r.y1 - r.y0) * f.sy(), fill);
+      }
+    }
+    // The cylinders along z are circles in this plane; the others cut it
+    // in lines or ellipses, which the section's boxes already show.
+    for (const Cylinder& c : p.cylinders) {
+      if (std::fabs(std::fabs(c.direction[2]) - 1.0) > 1e-12) continue;
+      svg.circle(f.px(c.axis_point[0]), f.py(c.axis_point[1]), c.radius * f.sx(),
+                 std::string("fill=\"none\" stroke=\"") + kCylinderColour + "\" stroke-dasharray=\"2 3\"");
+    }
+    if (p.cube) {
+      const double h = p.cube->edge / 2;
+      svg.rect(f.px(p.cube->center[0] - h), f.py(p.cube->center[1] + h), p.cube->edge * f.sx(), p.cube->edge * f.sy(),
+               std::string("fill=\"none\" stroke=\"") + kCubeColour + "\" stroke-width=\"2\"");
+    }
+    svg.close_group();
+    const std::string unit = p.unit.empty() ? "" : " [" + p.unit + "]";
+    svg.axes(f, "x" + unit, "y" + unit);
+    if (p.cube) {
+      svg.text(f.left, f.top + f.height + 42,
+               (p.dimension == 2 ? "square (extruded to the cube) edge " : "cube edge ") + num(p.cube->edge, 4),
+               R"(font-size="12")");
+    }
+  }
+  svg.legend(kMargin, kTop + kPanel + kMargin,
+             {{LegendEntry::Symbol::Fill, kInnerColour, "proven dextrous"},
+              {LegendEntry::Symbol::Fill, kBoundaryColour, "boundary (undecided)"},
+              {LegendEntry::Symbol::Outline, kCubeColour, "certified cube (square)", "", 2.0}});
+  return svg.str();
+}
+
+}  // namespace dexcube::scenarios::figures
