@@ -51,7 +51,7 @@ double plane_of(const ComparePanel& p) { return p.dimension == 3 && p.cube ? p.c
 }  // namespace
 
 std::string compare_svg(const std::vector<ComparePanel>& panels, const std::string& title) {
-  constexpr double kPanel = 380.0, kMargin = 60.0, kTop = 70.0, kGap = 70.0, kLegend = 60.0;
+  constexpr double kPanel = 380.0, kMargin = 60.0, kTop = 84.0, kGap = 70.0, kLegend = 100.0;
   // One data window for every panel: the hull of the sections drawn.
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   std::vector<std::array<std::vector<Rect>, 2>> layers;
@@ -83,8 +83,14 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
                                        xmax, ymin, ymax);
     const std::string clip = "panel" + std::to_string(i);
     svg.clip_to(f, clip);
-    svg.text(f.left, kTop - 12, p.title + (p.dimension == 3 ? ", section z = " + num(plane_of(p), 4) : ""),
+    svg.text(f.left, kTop - 26, p.title + (p.dimension == 3 ? ", section z = " + num(plane_of(p), 4) : ""),
              R"(font-size="13")");
+    if (p.cube) {
+      svg.text(f.left, kTop - 10,
+               (p.dimension == 2 ? "certified square (extruded to the cube), edge " : "certified cube, edge ") +
+                   num(p.cube->edge, 4),
+               R"(font-size="12")");
+    }
     svg.open_group("clip-path=\"url(#" + clip + ")\"");
     for (int kind = 0; kind < 2; ++kind) {
       const std::string fill = std::string("fill=\"") + (kind == 0 ? kInnerColour : kBoundaryColour) + "\"";
@@ -107,13 +113,8 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
     svg.close_group();
     const std::string unit = p.unit.empty() ? "" : " [" + p.unit + "]";
     svg.axes(f, "x" + unit, "y" + unit);
-    if (p.cube) {
-      svg.text(f.left, f.top + f.height + 42,
-               (p.dimension == 2 ? "square (extruded to the cube) edge " : "cube edge ") + num(p.cube->edge, 4),
-               R"(font-size="12")");
-    }
   }
-  svg.legend(kMargin, kTop + kPanel + kMargin,
+  svg.legend(kMargin, kTop + kPanel + kMargin + 4,
              {{LegendEntry::Symbol::Fill, kInnerColour, "proven dextrous"},
               {LegendEntry::Symbol::Fill, kBoundaryColour, "boundary (undecided)"},
               {LegendEntry::Symbol::Outline, kCubeColour, "certified cube (square)", "", 2.0}});
