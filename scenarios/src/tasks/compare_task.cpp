@@ -171,7 +171,9 @@ Bracket psi_margin(const Scenario& s, const MachineResult& m, const Box& inner, 
   const LargestCubeResult& r = m.solved.search;
   const Interval& pmin = s.criteria.psi_min.value;
   const Interval& pmax = s.criteria.psi_max.value;
-  const double lo = std::min((Interval(r.psi_range[0].inf()) - pmin).inf(), (pmax - Interval(r.psi_range[2].sup())).inf());
+  // The cube is certified inside W, where psi_min <= psi_1 <= psi_3 <= psi_max: the margin is >= 0.
+  const double lo = std::max(0.0, std::min((Interval(r.psi_range[0].inf()) - pmin).inf(),
+                                           (pmax - Interval(r.psi_range[2].sup())).inf()));
   // psi_1 <= psi_3 on the cube: the margin is at most half the range.
   double hi = ((pmax - pmin) / Interval(2.0)).sup();
   const Extremes e = psi_extremes(s, inner, dim);
