@@ -35,6 +35,10 @@ struct RobustnessProblem {
   std::string psi_min;  // literals, as a scenario file would hold them
   std::string psi_max;
   std::optional<Box> region{};  // absent: the machine's workspace bounds
+  // The machine as a scenario's [mechanism] table (TOML), every parameter
+  // as its literal, so that the same problem can be run through the
+  // dexcube command (tests/check/certificate_corpus.cpp).
+  std::string mechanism_toml{};
 
   Criteria criteria() const { return {Interval::enclose(psi_min), Interval::enclose(psi_max)}; }
 };
@@ -75,6 +79,21 @@ struct RandomMachine {
   std::array<Vec3<double>, 3> direction;
   std::array<std::array<std::string, 3>, 3> offset;
   std::array<std::string, 3> length;
+
+  // Each direction component as the shortest decimal that reads back to
+  // its double (the loader encloses it and normalises the direction).
+  std::string toml() const {
+    std::string out = "[mechanism]\npreset = \"custom\"\n";
+    const auto quoted = [](const std::string& x) { return "\"" + x + "\""; };
+    for (int i = 0; i < 3; ++i) {
+      char d[3][32];
+      for (int k = 0; k < 3; ++k) std::snprintf(d[k], sizeof d[k], "%.17g", direction[i][k]);
+      out += "[[mechanism.leg]]\ndirection = [\"" + std::string(d[0]) + "\", \"" + d[1] + "\", \"" + d[2] +
+             "\"]\noffset = [" + quoted(offset[i][0]) + ", " + quoted(offset[i][1]) + ", " + quoted(offset[i][2]) +
+             "]\nlength = " + quoted(length[i]) + "\n";
+    }
+    return out;
+  }
 
   PkmSpec spec(const std::string& name) const {
     PkmSpec s;
@@ -149,7 +168,8 @@ inline std::vector<RobustnessProblem> make_robustness_problems() {
   for (const char* lo : {"0.3", "0.4", "0.5", "0.6", "2/3", "0.8", "0.9", "0.95"}) {
     for (const char* hi : {"1.1", "1.25", "1.5", "1.75", "2", "2.5", "3", "4", "5"}) {
       out.push_back({std::string("og-psi") + lo + "-" + hi, "orthoglide psi",
-                     [] { return orthoglide_spec("1"); }, lo, hi});
+                     [] { return orthoglide_spec("1"); }, lo, hi, std::nullopt,
+                     "[mechanism]\npreset = \"orthoglide\"\nleg_length = \"1\"\n"});
     }
   }
 
@@ -158,7 +178,8 @@ inline std::vector<RobustnessProblem> make_robustness_problems() {
   for (const auto& [lo, hi] : {std::pair{"0.5", "2"}, std::pair{"0.6", "1.5"}}) {
     for (const char* L : {"0.01", "0.1", "0.5", "0.8", "1.5", "2", "3", "10", "100"}) {
       out.push_back({std::string("og-L") + L + "-psi" + lo + "-" + hi, "orthoglide leg",
-                     [L = std::string(L)] { return orthoglide_spec(L); }, lo, hi});
+                     [L = std::string(L)] { return orthoglide_spec(L); }, lo, hi, std::nullopt,
+                     "[mechanism]\npreset = \"orthoglide\"\nleg_length = \"" + std::string(L) + "\"\n"});
     }
   }
 
@@ -167,7 +188,9 @@ inline std::vector<RobustnessProblem> make_robustness_problems() {
   // of R = 127/260 at r = 3/26; both stay, as the issue lists them.
   const auto uranesx = [&out](const std::string& L, const std::string& R, const std::string& r) {
     const std::string name = "ux-" + (L == "1" ? "" : "L" + L + "-") + "R" + R + "-r" + r;
-    out.push_back({name, "uranesx", [=] { return uranesx_spec(L, R, r); }, "0.5", "2"});
+    out.push_back({name, "uranesx", [=] { return uranesx_spec(L, R, r); }, "0.5", "2", std::nullopt,
+                   "[mechanism]\npreset = \"uranesx\"\nleg_length = \"" + L + "\"\nbase_radius = \"" + R +
+                       "\"\nplatform_radius = \"" + r + "\"\n"});
   };
   for (const char* R :
        {"7/13", "127/260", "153/260", "83/130", "179/260", "48/65", "231/260", "244/260"}) {
@@ -192,7 +215,7 @@ inline std::vector<RobustnessProblem> make_robustness_problems() {
     const auto mech = make_mechanism(spec);
     const Criteria criteria{Interval::enclose(lo), Interval::enclose(hi)};
     if (!has_dextrous_point(*mech, criteria, mech->workspace_bounds())) continue;
-    out.push_back({name, "custom", [m, n = std::string(name)] { return m.spec(n); }, lo, hi});
+    out.push_back({name, "custom", [m, n = std::string(name)] { return m.spec(n); }, lo, hi, std::nullopt, m.toml()});
     ++kept;
   }
   if (kept < kRandom) throw std::logic_error("robustness problems: too few dextrous random machines");

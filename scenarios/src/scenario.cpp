@@ -316,7 +316,19 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
 }  // namespace
 
 Vec3<Interval> leg_direction(const LegParams& leg) {
-  if (!leg.azimuth) return {leg.direction[0].value, leg.direction[1].value, leg.direction[2].value};
+  if (!leg.azimuth) {
+    // The unit vector d / |d| of the written direction, enclosed: a
+    // direction of 13 decimals, or ("60/61", "0", "11/61"), is a unit
+    // vector only to within its rounding, and the model needs |e| = 1. The
+    // certificate's checker normalises the same literals the same way
+    // (docs/certificate.md), so both read one machine. An exact unit vector
+    // such as (0, 0, 1) stays exact.
+    const Vec3<Interval> d{leg.direction[0].value, leg.direction[1].value, leg.direction[2].value};
+    const Interval norm_sq = sqr(d[0]) + sqr(d[1]) + sqr(d[2]);
+    if (is_thin(norm_sq) && norm_sq.inf() == 1.0) return d;
+    const Interval norm = sqrt(norm_sq);
+    return {d[0] / norm, d[1] / norm, d[2] / norm};
+  }
   const Interval a = radians(*leg.azimuth, leg.angle_units);
   const Interval e = radians(*leg.elevation, leg.angle_units);
   const Interval ce = cos_enclosure(e);

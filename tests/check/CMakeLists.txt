@@ -56,10 +56,20 @@ tamper_case(witness_into_w orthoglide witness_into_w 1 "the witness is not prove
 tamper_case(centre_leaf_removed orthoglide centre_leaf_removed 1 "evidence.upper.leaves: do not tile the region")
 tamper_case(cube_leaf_removed orthoglide cube_leaf_removed 1 "evidence.lower.inside: do not tile the cube")
 tamper_case(psi_narrowed orthoglide psi_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
-tamper_case(leg_length_changed orthoglide leg_length_changed 1 "invalid: evidence.upper.region: does not contain the workspace")
+# The legs lengthened to 1.01: the cylinders reach beyond the region, but the
+# checker proves the slabs between them outside W (issue 21: its own box of
+# the workspace, and what the region leaves out of it proven empty of W), so
+# the tampering is caught further on, by a witness that is now in W.
+tamper_case(leg_length_changed orthoglide leg_length_changed 1 "invalid: evidence.upper.leaves\\[[0-9]+\\] \\(proof [0-9]+\\): the witness is not proven outside W")
+# A region that leaves out part of W: the slab is not proven outside W.
+tamper_case(region_shrunk orthoglide region_shrunk 1 "invalid: evidence.upper.region: does not contain the workspace")
 tamper_case(leg_length_shortened orthoglide leg_length_shortened 1 "invalid: evidence")
 tamper_case(uranesx_edge_upper_lowered uranesx edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(unreadable orthoglide not_json 2 "unreadable")
+# Moved by one ulp (issue 21): the tiling has a gap and an overlap.
+tamper_case(centre_leaf_moved_ulp orthoglide centre_leaf_moved_ulp 1 "evidence.upper.leaves: do not tile the region")
+tamper_case(cube_leaf_moved_ulp orthoglide cube_leaf_moved_ulp 1 "evidence.lower.inside: do not tile the cube")
+tamper_case(witness_coordinate_changed orthoglide witness_coordinate_changed 1 "the witness is not proven outside W")
 
 # Rails given as azimuth and elevation (issue 19), tilted 10 degrees: the
 # checker encloses (cos e cos a, cos e sin a, sin e) with MPFI and
@@ -172,6 +182,8 @@ tamper_case(verify_edge_raised verify_inside edge_literal_raised 1 "evidence.cub
 tamper_case(verify_psi_narrowed verify_inside psi_narrowed 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(verify_leg_length_shortened verify_inside leg_length_0.95 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(verify_witness_to_centre verify_not_inside witness_to_centre 1 "the witness is not proven outside W")
+tamper_case(verify_leaf_moved_ulp verify_inside verify_leaf_moved_ulp 1 "evidence.inside: do not tile the cube")
+tamper_case(verify_witness_coordinate_changed verify_not_inside witness_coordinate_changed 1 "the witness is not proven outside W")
 
 # ---- pave certificates: every box with its kind --------------------------------
 certificate_case(pave_uranesx pave ${SCN}/uranesx.toml)
@@ -187,6 +199,7 @@ set_tests_properties(check/valid/pave_uranesx_cbor PROPERTIES FIXTURES_REQUIRED 
 
 tamper_case(pave_box_moved pave_orthoglide_coarse pave_box_moved 1 "evidence: the boxes do not tile the region")
 tamper_case(pave_box_removed pave_orthoglide_coarse pave_box_removed 1 "evidence: the boxes do not tile the region")
+tamper_case(pave_box_moved_ulp pave_orthoglide_coarse pave_box_moved_ulp 1 "evidence: the boxes do not tile the region")
 tamper_case(pave_outer_box_in_w pave_orthoglide_coarse inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
 tamper_case(pave_inner_volume_raised pave_orthoglide_coarse inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
 tamper_case(pave_outer_volume_raised pave_uranesx outer_volume_raised 1 "claims.outer_volume: .* does not enclose")
@@ -336,3 +349,19 @@ target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/sol
 target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
 target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic)
 catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
+
+# ---- the rule of issue 21: every certified result replayable ------------------
+# The same command with --certificate writes a certificate that dexcube-check
+# accepts, over a corpus: the robustness benchmark's problems, random tilted
+# custom machines, Deltas and joint limits, for solve, verify and pave
+# (tests/check/certificate_corpus.cpp). Label "corpus": ctest -L corpus.
+add_executable(certificate_corpus certificate_corpus.cpp)
+target_include_directories(certificate_corpus PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+target_link_libraries(certificate_corpus PRIVATE dexcube::models dexcube::solver nlohmann_json::nlohmann_json)
+foreach(family robustness tilted delta limits)
+  file(MAKE_DIRECTORY ${CERT_DIR}/corpus-${family})
+  add_test(NAME check/corpus/${family}
+    COMMAND certificate_corpus $<TARGET_FILE:dexcube> $<TARGET_FILE:dexcube-check> ${CERT_DIR}/corpus-${family} ${family})
+  set_tests_properties(check/corpus/${family} PROPERTIES LABELS corpus TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "[1-9][0-9]* certificates replayed, 0 invalid, 0 refused")
+endforeach()

@@ -2,6 +2,7 @@
 // the tests that dexcube-check catches it (tests/check/CMakeLists.txt).
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -29,6 +30,13 @@ void shift_box(json& box) {
   box[1] = box.at(1).get<double>() + shift;
 }
 
+// The box moved up by one ulp along x: both ends the next double above.
+void nudge_box(json& box) {
+  const double inf = std::numeric_limits<double>::infinity();
+  box[0] = std::nextafter(box.at(0).get<double>(), inf);
+  box[1] = std::nextafter(box.at(1).get<double>(), inf);
+}
+
 // Mutations of a verify or pave certificate; false when `what` is none.
 bool mutate_verify_or_pave(json& c, const std::string& what) {
   json& claims = c.at("claims");
@@ -51,6 +59,17 @@ bool mutate_verify_or_pave(json& c, const std::string& what) {
   } else if (what == "pave_box_moved") {
     json& boxes = evidence.at("inner");
     shift_box(boxes.at(boxes.size() / 2));
+  } else if (what == "pave_box_moved_ulp") {
+    json& boxes = evidence.at("inner");
+    nudge_box(boxes.at(boxes.size() / 2));
+  } else if (what == "verify_leaf_moved_ulp") {
+    json& leaves = evidence.at("inside");
+    nudge_box(leaves.at(leaves.size() / 2));
+  } else if (what == "witness_coordinate_changed") {
+    // One coordinate of the witness set to the cube centre's: the point no
+    // longer lies outside W.
+    evidence.at("witness").at("point")[0] = std::stod(claims.at("center").at(0).get<std::string>());
+    evidence.at("witness")["piece"] = nullptr;
   } else if (what == "pave_box_removed") {
     json& boxes = evidence.at("outer");
     boxes.erase(boxes.size() / 2);
@@ -257,6 +276,32 @@ void mutate(json& c, const std::string& what) {
   } else if (what == "centre_leaf_moved" || what == "cube_leaf_moved") {
     json& leaves = what == "centre_leaf_moved" ? upper.at("leaves") : lower.at("inside");
     shift_box(leaves.at(leaves.size() / 2));
+  } else if (what == "centre_leaf_moved_ulp" || what == "cube_leaf_moved_ulp") {
+    json& leaves = what == "centre_leaf_moved_ulp" ? upper.at("leaves") : lower.at("inside");
+    nudge_box(leaves.at(leaves.size() / 2));
+  } else if (what == "witness_coordinate_changed") {
+    // One coordinate of a witness (the one farthest from the centre) set
+    // to the certified centre's: the point moves into W.
+    json& point = upper.at("proofs").at(first_witness_leaf_proof(upper)).at("point");
+    const json& centre = claims.at("center");
+    std::size_t far = 0;
+    for (std::size_t k = 1; k < point.size(); ++k) {
+      if (std::fabs(point[k].get<double>() - centre[k].get<double>()) >
+          std::fabs(point[far].get<double>() - centre[far].get<double>())) {
+        far = k;
+      }
+    }
+    point[far] = centre[far];
+  } else if (what == "region_shrunk") {
+    // The root of the upper bound's search narrowed to x <= 0.5 (the
+    // leaves beyond it dropped): the dextrous points with x > 0.5 have
+    // centres nobody bounded.
+    upper.at("region")[1] = 0.5;
+    json kept = json::array();
+    for (const json& leaf : upper.at("leaves")) {
+      if (leaf.at(1).get<double>() <= 0.5) kept.push_back(leaf);
+    }
+    upper["leaves"] = kept;
   } else if (what == "witness_into_w") {
     json& proof = upper.at("proofs").at(first_witness_leaf_proof(upper));
     proof["point"] = claims.at("center");  // the certified cube's centre is dextrous

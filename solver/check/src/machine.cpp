@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace check {
 
@@ -735,6 +736,73 @@ bool pair_holds(const Machine& m, const Box& c, const std::array<std::array<doub
          pair_holds(m, halves[1], s, h, pencils, weights, depth - 1);
 }
 
+namespace {
+
+using Vec = std::array<I, 3>;
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+I dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// A box holding the intersection of the cylinders whatever the rails'
+// directions (written from docs/method.md, "workspace bounds"): a point p
+// of cylinder n has |f . (p + o_n)| <= |f| L_n for every f perpendicular to
+// e_n. For a basis b_m (the three directions, or two of them and their
+// cross product) with dual basis f_m (f_m . b_n = 1 if m = n, else 0),
+// f_m is perpendicular to every b_n, n != m, so f_m . p is bounded by
+// those b_n that are directions; and p = sum_m (f_m . p) b_m. All of it in
+// MPFI with the enclosed unit directions, so the box holds W of the real
+// machine; the bases' boxes are intersected. A basis that is not
+// certainly one (its determinant not certainly away from 0) is skipped.
+Box dual_basis_bounds(const Machine& m) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Box out{{-inf, -inf, -inf}, {inf, inf, inf}};
+  struct Basis {
+    std::array<Vec, 3> b;
+    std::array<int, 3> leg;  // the leg whose direction b_m is, -1 for the cross product
+  };
+  std::vector<Basis> bases;
+  bases.push_back({{m.legs[0].e, m.legs[1].e, m.legs[2].e}, {0, 1, 2}});
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const Vec& a = m.legs[static_cast<std::size_t>(i)].e;
+      const Vec& c = m.legs[static_cast<std::size_t>(j)].e;
+      bases.push_back({{a, c, cross(a, c)}, {i, j, -1}});
+    }
+  }
+  for (const Basis& basis : bases) {
+    const auto& b = basis.b;
+    const std::array<Vec, 3> c{cross(b[1], b[2]), cross(b[2], b[0]), cross(b[0], b[1])};
+    const I det = dot(b[0], c[0]);
+    if (!det.certainly_positive() && !det.certainly_negative()) continue;
+    std::array<I, 3> range;
+    std::array<bool, 3> bounded{false, false, false};
+    for (std::size_t mm = 0; mm < 3; ++mm) {
+      const Vec f{c[mm][0] / det, c[mm][1] / det, c[mm][2] / det};
+      const I norm = sqrt(dot(f, f));
+      for (std::size_t n = 0; n < 3; ++n) {
+        const int leg = basis.leg[n];
+        if (n == mm || leg < 0) continue;
+        const Leg& l = m.legs[static_cast<std::size_t>(leg)];
+        const I reach = norm * l.length;
+        const I r = I(-reach.sup_up(), reach.sup_up()) - dot(f, l.offset);
+        range[mm] = bounded[mm] ? intersect(range[mm], r) : r;
+        bounded[mm] = true;
+      }
+    }
+    if (!bounded[0] || !bounded[1] || !bounded[2]) continue;
+    for (std::size_t k = 0; k < 3; ++k) {
+      const I x = b[0][k] * range[0] + b[1][k] * range[1] + b[2][k] * range[2];
+      if (x.is_empty()) continue;
+      out.lo[k] = std::max(out.lo[k], x.inf_down());
+      out.hi[k] = std::min(out.hi[k], x.sup_up());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 Box workspace_bounds(const Machine& m) {
   const double inf = std::numeric_limits<double>::infinity();
   Box b{{-inf, -inf, -inf}, {inf, inf, inf}};
@@ -779,6 +847,13 @@ Box workspace_bounds(const Machine& m) {
       if (static_cast<int>(k) == leg.axis) continue;
       b.lo[k] = std::max(b.lo[k], (-leg.length - leg.offset[k]).inf_down());
       b.hi[k] = std::min(b.hi[k], (leg.length - leg.offset[k]).sup_up());
+    }
+  }
+  if (m.dim == 3) {
+    const Box d = dual_basis_bounds(m);
+    for (std::size_t k = 0; k < 3; ++k) {
+      b.lo[k] = std::max(b.lo[k], d.lo[k]);
+      b.hi[k] = std::min(b.hi[k], d.hi[k]);
     }
   }
   if (m.dim == 2) b.lo[2] = b.hi[2] = 0.0;

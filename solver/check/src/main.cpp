@@ -410,11 +410,29 @@ void check_region(const Machine& m, const json& task, const Box& root, const std
     }
     return;
   }
+  // W lies in the checker's own box w; where w reaches beyond the root (the
+  // solver's box of W is computed in another arithmetic, and may be tighter
+  // by a rounding), the slabs of w outside the root must be proven outside
+  // W, so that W lies in the root all the same.
   const Box w = workspace_bounds(m);
+  bool bounded = true;
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-    if (!(root.lo[k] <= w.lo[k] && w.hi[k] <= root.hi[k])) {
-      throw Invalid(name + ": does not contain the workspace (no task.region given), " +
-                    box_text(w, dim));
+    bounded = bounded && std::isfinite(w.lo[k]) && std::isfinite(w.hi[k]);
+  }
+  for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
+    bool holds = bounded;
+    if (holds && w.lo[k] < root.lo[k]) {
+      Box slab = w;
+      slab.hi[k] = std::min(root.lo[k], w.hi[k]);
+      holds = outside_by_bisection(m, slab, kOutsideDepth);
+    }
+    if (holds && root.hi[k] < w.hi[k]) {
+      Box slab = w;
+      slab.lo[k] = std::max(root.hi[k], w.lo[k]);
+      holds = outside_by_bisection(m, slab, kOutsideDepth);
+    }
+    if (!holds) {
+      throw Invalid(name + ": does not contain the workspace (no task.region given), " + box_text(w, dim));
     }
   }
 }
