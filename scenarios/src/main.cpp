@@ -360,13 +360,24 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   // (run_robust_cube), before it runs.
   if (!common.certificate.empty() && !toleranced_parameters(scenario).empty() && task != run_largest_cube) {
     throw ScenarioError(scenario.file, toleranced_parameters(scenario).front().first,
-                        "--certificate: a tolerance has no certificate; dexcube-check replays one machine from "
-                        "its literals (docs/certificate.md)");
+                        "--certificate: a tolerance has no certificate yet; dexcube-check replays one machine "
+                        "from its literals (docs/certificate.md, \"Not yet\")");
   }
-  if (!common.certificate.empty() && !(task == run_verify || task == run_pave ||
+  // The bound over the whole interval rests on searches over families of
+  // machines (docs/method.md §8), proven with the mean-value form in the
+  // parameters, which dexcube-check does not have (docs/certificate.md).
+  if (!common.certificate.empty() && task == run_optimize) {
+    throw ScenarioError(scenario.file, "--certificate",
+                        "optimize writes no certificate yet: its bound over the whole interval is proven over "
+                        "families of machines, which dexcube-check does not replay (docs/certificate.md, \"Not "
+                        "yet\"); certify the best design's cube with --set " +
+                            (scenario.optimize ? scenario.optimize->parameter : std::string("PARAMETER")) +
+                            "=VALUE and task.kind=largest_cube");
+  }
+  if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep ||
                                        (task == run_largest_cube && !flags.sampling))) {
-    throw UsageError("--certificate: only verify, pave and a certified largest_cube solve write a certificate "
-                     "(docs/certificate.md)");
+    throw UsageError("--certificate: only verify, pave, a certified largest_cube solve and a sweep write a "
+                     "certificate (docs/certificate.md)");
   }
   const figures::FigurePaths& fp = common.figures;
   if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty())) {

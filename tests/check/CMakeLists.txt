@@ -328,12 +328,28 @@ tamper_case(passive_pave_widened passive_pave passive=35 1 "evidence.outer\\[[0-
 tamper_case(passive_limit_added orthoglide passive_limit_added_deg 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(passive_right_angle passive_orthoglide passive=90 1 "problem.limits.passive: expected an angle above 0 and below a right angle")
 
-# verify, pave and a certified largest-cube solve write certificates; the
-# others are refused before they run (exit 2), and write no file.
-add_test(NAME check/write/refused_for_sweep
-  COMMAND $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-sweep.toml --certificate ${CERT_DIR}/sweep.json)
-set_tests_properties(check/write/refused_for_sweep PROPERTIES
-  PASS_REGULAR_EXPRESSION "--certificate: only verify, pave and a certified largest_cube solve write a certificate")
+# ---- sweeps and design maps: one bundle, a largest-cube certificate a row ----
+certificate_case(sweep solve ${SCN}/uranesx-sweep.toml)
+certificate_case(map solve ${SCN}/uranesx-map.toml --set task.accuracy=0.02)
+add_test(NAME check/summary/sweep_rows
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/sweep.json -DSTATUS=0
+          "-DMESSAGE=valid: sweep: 5 of 5 rows, each valid:.*row 4: largest cube: edge 0[.]32"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/sweep_rows PROPERTIES FIXTURES_REQUIRED cert_sweep)
+tamper_case(sweep_row_edge_raised sweep sweep_row_edge_raised 1 "evidence.rows\\[2\\]: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(sweep_row_edge_upper_lowered sweep sweep_row_edge_upper_lowered 1 "evidence.rows\\[4\\]: evidence.upper.leaves.*exceeds claims.edge_upper / 2")
+tamper_case(sweep_row_radius_changed sweep sweep_row_radius_changed 1 "evidence.rows\\[0\\]: evidence")
+tamper_case(sweep_rows_claimed sweep sweep_rows_claimed 1 "claims.rows: more rows than points")
+tamper_case(sweep_row_removed sweep sweep_row_removed 2 "evidence.rows: expected an array of 5 elements")
+tamper_case(sweep_row_not_a_cube sweep sweep_row_not_a_cube 2 "evidence.rows\\[1\\].claims.task: a sweep's rows are largest-cube certificates")
+
+# verify, pave, a certified largest-cube solve and a sweep write
+# certificates; optimize is refused before it runs (exit 2), and writes no
+# file.
+add_test(NAME check/write/refused_for_optimize
+  COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--certificate: optimize writes no certificate yet: .*--set mechanism[.]"
+          -DNO_OUTPUT=${CERT_DIR}/optimize.json -P ${PROJECT_SOURCE_DIR}/tests/scenarios/run_cli.cmake
+          -- $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-optimize.toml --certificate ${CERT_DIR}/optimize.json)
 
 # The checker shares no code with solver/ or models/.
 add_test(NAME check/independent

@@ -262,6 +262,28 @@ void mutate(json& c, const std::string& what) {
     c = json();  // written truncated
     return;
   }
+  if (c.at("claims").at("task") == "sweep") {
+    json& rows = c.at("evidence").at("rows");
+    if (what == "sweep_row_edge_raised") {
+      json& claims = rows.at(2).at("claims");
+      claims["edge"] = claims.at("edge").get<double>() * 1.01;
+    } else if (what == "sweep_row_edge_upper_lowered") {
+      json& claims = rows.at(4).at("claims");
+      claims["edge_upper"] = claims.at("edge_upper").get<double>() * 0.99;
+    } else if (what == "sweep_row_radius_changed") {  // row 0's base radius 7/13 -> 0.6
+      rows.at(0).at("problem").at("mechanism")["base_radius"] = "0.6";
+    } else if (what == "sweep_rows_claimed") {
+      c.at("claims")["rows"] = c.at("claims").at("points").get<int>() + 1;
+      rows.push_back(rows.at(0));
+    } else if (what == "sweep_row_removed") {
+      rows.erase(rows.size() - 1);
+    } else if (what == "sweep_row_not_a_cube") {
+      rows.at(1).at("claims")["task"] = "pave";
+    } else {
+      throw std::runtime_error("unknown mutation " + what);
+    }
+    return;
+  }
   if (c.at("claims").at("task") != "largest_cube") {
     if (mutate_verify_or_pave(c, what)) return;
     throw std::runtime_error("unknown mutation " + what);

@@ -158,6 +158,16 @@ json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r)
   return out;
 }
 
+json sweep_certificate(const Scenario& s, const std::vector<Scenario>& points,
+                       const std::vector<LargestCubeResult>& results) {
+  json rows = json::array();
+  for (std::size_t n = 0; n < results.size(); ++n) rows.push_back(largest_cube_certificate(points[n], results[n]));
+  json claims = {{"task", "sweep"}, {"rows", results.size()}, {"points", points.size()}};
+  json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};
+  out["evidence"] = {{"rows", std::move(rows)}};
+  return out;
+}
+
 std::string certificate_bytes(const json& certificate, const std::string& path) {
   constexpr std::string_view kCbor = ".cbor";
   if (path.size() >= kCbor.size() && path.compare(path.size() - kCbor.size(), kCbor.size(), kCbor) == 0) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/pave.hpp"
@@ -30,6 +31,14 @@ nlohmann::json verify_certificate(const Scenario& s, const Box& cube, const Prov
 
 // A pave certificate of the paving `r` of `region`.
 nlohmann::json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r);
+
+// A sweep's or a design map's certificate: one largest-cube certificate a
+// row (the point's scenario and its search's evidence), bundled in one
+// file so that one check covers the run; `results` are the rows run, in
+// grid order (fewer than the points after an interrupt), each carrying
+// evidence.
+nlohmann::json sweep_certificate(const Scenario& s, const std::vector<Scenario>& points,
+                                 const std::vector<LargestCubeResult>& results);
 
 // The file's contents: CBOR (nlohmann-json's to_cbor) when `path` ends in
 // ".cbor", else compact JSON with a final newline.

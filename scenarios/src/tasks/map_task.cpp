@@ -18,6 +18,7 @@
 #include "../literal.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
+#include "certificate.hpp"
 #include "solve_parts.hpp"
 #include "sweep_points_run.hpp"
 
@@ -178,6 +179,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     rows.push_back(std::move(row));
   };
   const SweepRun run = run_sweep_points(ctx, points, add_row);
+  if (ctx.certificate != nullptr) *ctx.certificate = sweep_certificate(s, points, run.results);
   fmt::print(ctx.report, "  {} process{}, {} point{} at a time in each, {} thread{} per point, {:.3g} s\n",
              run.processes, run.processes == 1 ? "" : "es", run.parallel, run.parallel == 1 ? "" : "s",
              run.threads_per_point, run.threads_per_point == 1 ? "" : "s", run.seconds);

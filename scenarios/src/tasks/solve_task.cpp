@@ -506,7 +506,9 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   if (ctx.flags.certificate) {
     throw ScenarioError(s.file, "--certificate",
                         "a machine with tolerances (" + tolerance_list(params) +
-                            ") has no certificate: dexcube-check replays one machine from its literals");
+                            ") has no certificate yet: dexcube-check replays one machine from its literals, "
+                            "and the robust cube's pieces are proven with the mean-value form in the "
+                            "parameters, which it does not have (docs/certificate.md, \"Not yet\")");
   }
   const Scenario nominal = nominal_scenario(s);
   const std::vector<Scenario> corners = corner_machines(s);
@@ -694,9 +696,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   if (ctx.flags.sampling) {
     throw ScenarioError(s.file, "task.kind", "sweep runs the certified solver only; drop --method sampling");
   }
-  if (ctx.flags.certificate) {
-    throw ScenarioError(s.file, "--certificate", "a sweep writes no certificate; certify one point with --set");
-  }
+  refuse_certificate_under_mpi(ctx);
   if (s.sweep->is_map()) return run_map(ctx);
   const std::vector<Scenario> points = sweep_points(s);
   for (const Scenario& p : points) {
@@ -761,6 +761,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     rows.push_back(std::move(row));
   };
   const SweepRun run = run_sweep_points(ctx, points, print_row);
+  if (ctx.certificate != nullptr) *ctx.certificate = sweep_certificate(s, points, run.results);
   if (interrupt_flag().load()) {
     fmt::print(ctx.report, "  interrupted: {} of {} rows run\n", rows.size(), points.size());
   }

@@ -216,6 +216,13 @@ nlohmann::json sweep_stats_json(const SweepRun& run, std::size_t points) {
           {"seconds", run.seconds}};
 }
 
+void refuse_certificate_under_mpi(const TaskContext& ctx) {
+  if (ctx.certificate == nullptr || mpi::size() == 1) return;
+  throw ScenarioError(ctx.scenario.file, "--certificate",
+                      "a sweep under mpirun writes no certificate yet (the rows solved by other processes come "
+                      "back without their evidence); run it in one process");
+}
+
 void serve_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& points) {
   // One point at a time with all of this process's threads.
   const int threads = process_threads(ctx.scenario);

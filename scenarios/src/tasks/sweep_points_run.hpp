@@ -53,6 +53,11 @@ nlohmann::json sweep_stats_json(const SweepRun& run, std::size_t points);
 // each with its own termination).
 const char* sweep_termination(const SweepRun& run, std::size_t points);
 
+// A sweep's certificate needs every row's evidence, which the results sent
+// back by other MPI processes do not carry (result_codec.hpp): with
+// --certificate under mpirun, a ScenarioError before anything runs.
+void refuse_certificate_under_mpi(const TaskContext& ctx);
+
 // An MPI worker (rank > 0): solves the points rank 0 hands out until it
 // says there are no more. Prints nothing and writes no file.
 void serve_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& points);

@@ -894,6 +894,69 @@ std::string check_pave(const Machine& m, const json& cert) {
   return buf;
 }
 
+std::string check_sweep(const json& cert);
+
+// One certificate: its format, its problem's machine, and the claims of
+// its task. A sweep's certificate bundles one largest-cube certificate a
+// row (evidence.rows), each checked as a certificate of its own.
+std::string check_certificate(const json& cert) {
+  if (!cert.is_object()) throw Unreadable("expected a JSON object");
+  const json& format = field(cert, "format", "the certificate");
+  const long long version = integer(field(format, "version", "format"), "format.version");
+  if (text(field(format, "name", "format"), "format.name") != "dexcube-certificate" || (version != 1 && version != 2)) {
+    throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
+  }
+  const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
+  if (task == "sweep") return check_sweep(cert);
+  const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
+  std::string summary;
+  if (task == "largest_cube") {
+    summary = check_largest_cube(m, cert);
+  } else if (task == "verify") {
+    summary = check_verify(m, cert);
+  } else if (task == "pave") {
+    summary = check_pave(m, cert);
+  } else {
+    throw Unreadable("claims.task: '" + printable(task) + "' is not a task this checker knows");
+  }
+  if (m.rho) summary += " (with the rho limits of problem.limits)";
+  if (m.theta) summary += " (with the theta limits of problem.limits)";
+  if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
+  return summary;
+}
+
+// A sweep or a design map (claims.task "sweep"): claims.rows rows, each a
+// largest-cube certificate of one point of the grid, whose problem is
+// that point's scenario (the swept parameters as their literals). The
+// bundle proves what each row proves, for its own machine; problem is the
+// sweep's scenario as dexcube echoes it, informative.
+std::string check_sweep(const json& cert) {
+  const json& claims = cert.at("claims");
+  only_keys(claims, {"task", "rows", "points"}, "claims");
+  const std::size_t n = index_of(field(claims, "rows", "claims"), "claims.rows");
+  const std::size_t points = index_of(field(claims, "points", "claims"), "claims.points");
+  if (n > points) throw Invalid("claims.rows: more rows than points");
+  const json& evidence = field(cert, "evidence", "the certificate");
+  only_keys(evidence, {"rows"}, "evidence");
+  const json& rows = array_of(field(evidence, "rows", "evidence"), n, "evidence.rows");
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string where = "evidence.rows[" + std::to_string(i) + "]";
+    const json& row = rows[i];
+    if (text(field(field(row, "claims", where), "task", where + ".claims"), where + ".claims.task") != "largest_cube") {
+      throw Unreadable(where + ".claims.task: a sweep's rows are largest-cube certificates");
+    }
+    try {
+      out += "\n  row " + std::to_string(i) + ": " + check_certificate(row);
+    } catch (const Invalid& e) {
+      throw Invalid(where + ": " + e.what());
+    } catch (const Unreadable& e) {
+      throw Unreadable(where + ": " + e.what());
+    }
+  }
+  return "sweep: " + std::to_string(n) + " of " + std::to_string(points) + " rows, each valid:" + out;
+}
+
 int run(const std::string& path) {
   const auto t0 = std::chrono::steady_clock::now();
   const std::string name = printable(path, 4096);
@@ -903,28 +966,8 @@ int run(const std::string& path) {
   };
   try {
     const json cert = read_certificate(path);
-    if (!cert.is_object()) throw Unreadable("expected a JSON object");
-    const json& format = field(cert, "format", "the certificate");
-    const long long version = integer(field(format, "version", "format"), "format.version");
-    if (text(field(format, "name", "format"), "format.name") != "dexcube-certificate" || (version != 1 && version != 2)) {
-      throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
-    }
     try {
-      const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
-      const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
-      std::string summary;
-      if (task == "largest_cube") {
-        summary = check_largest_cube(m, cert);
-      } else if (task == "verify") {
-        summary = check_verify(m, cert);
-      } else if (task == "pave") {
-        summary = check_pave(m, cert);
-      } else {
-        throw Unreadable("claims.task: '" + printable(task) + "' is not a task this checker knows");
-      }
-      if (m.rho) summary += " (with the rho limits of problem.limits)";
-      if (m.theta) summary += " (with the theta limits of problem.limits)";
-      if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
+      const std::string summary = check_certificate(cert);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("dexcube-check: %s: valid: %s; %.3g s\n", name.c_str(), summary.c_str(), seconds);
       // A verdict nobody received is not given: a lost standard output
