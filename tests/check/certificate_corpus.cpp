@@ -9,8 +9,9 @@
 //               directions written as 13-digit decimals, as rationals and
 //               as azimuth and elevation, with and without task.region
 //   delta       Delta robots of random geometry (seeded)
-//   limits      rho limits (Orthoglide, tilted custom), theta limits
-//               (Delta), passive limits (Orthoglide, Delta, tilted custom)
+//   limits      rho limits (Orthoglide, tilted custom, Tsai's 3-UPU of
+//               random radii and strokes), theta limits (Delta), passive
+//               limits (Orthoglide, Delta, tilted custom)
 //
 // For each machine: solve (largest cube), then verify a cube inside the
 // certified one and a cube wider than edge_upper at the same centre, and
@@ -320,6 +321,21 @@ void limits(const Settings& s, Tally& t) {
   std::vector<std::string> theta_budget = theta;
   for (const char* a : {"--set", "task.max_boxes=300"}) theta_budget.emplace_back(a);
   solve_and_verify(s, t, "limits-delta-theta", d_path, theta_budget, false);
+  // Tsai's 3-UPU, whose strokes (rho limits) bound its workspace, of
+  // random radii and strokes.
+  std::mt19937_64 tsai_gen(3);
+  for (int n = 0; n < 3; ++n) {
+    const auto pick = [&](int lo, int hi) {
+      return decimal((lo + static_cast<int>(tsai_gen() % (hi - lo + 1))) / 100.0, 2);
+    };
+    const std::string name = "limits-tsai-" + std::to_string(n);
+    const std::string text = "[mechanism]\npreset = \"tsai_3upu\"\nbase_radius = " + pick(35, 45) +
+                             "\nplatform_radius = " + pick(8, 12) + "\n[limits]\nrho = [" + pick(28, 32) + ", " +
+                             pick(43, 47) + "]\n" + criteria_task("0.85", "1.2", "0.05");
+    const std::string path = write_scenario(s, name, text);
+    solve_and_verify(s, t, name, path, {}, true);
+    if (n == 0) pave(s, t, name, path, {}, "0.02");
+  }
   const std::vector<std::string> passive{"--set", "limits.angle_units=deg", "--set", "limits.passive=60"};
   for (const auto& [tag, limit] : {std::pair{"theta", theta}, std::pair{"passive", passive}}) {
     for (const char* edge : {"0.1", "0.45"}) {
