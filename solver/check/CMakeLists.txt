@@ -1,6 +1,6 @@
 # dexcube-check: the independent checker of dexcube's certificates
 # (docs/certificate.md). It shares no code with solver/ or models/: its own
-# intervals (MPFI, correctly rounded), its own model of the machines, its
+# intervals (doubles rounded outward, MPFI for literals and trigonometry), its own model of the machines, its
 # own pencil test and mean-value form. tests/check/ fails if it links any
 # dexcube library.
 find_package(nlohmann_json 3 REQUIRED)
@@ -14,6 +14,7 @@ add_executable(dexcube-check
   src/machine.cpp
   src/read.cpp
   src/tiling.cpp
+  src/interval_mpfi.cpp
 )
 target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})
 target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json

@@ -306,7 +306,9 @@ add_test(NAME check/independent
 # The checker's own rho enclosure against MPFR at 256 bits (it is built from
 # the checker's source, like dexcube-check, and links no dexcube library).
 add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp delta_enclosure_test.cpp
-               ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp)
+               interval_test.cpp
+               ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp
+               ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
 target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
 target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic)

@@ -7,20 +7,6 @@ namespace check {
 
 bool operator==(const Box& a, const Box& b) { return a.lo == b.lo && a.hi == b.hi; }
 
-bool I::from_literal(const std::string& text, I& out) {
-  std::string t = text;
-  if (!t.empty() && t[0] == '+') t.erase(0, 1);
-  if (t.empty() || t.find_first_not_of("0123456789+-./eE") != std::string::npos) return false;
-  const auto slash = t.find('/');
-  if (slash == std::string::npos) return mpfi_set_str(out.x_, t.c_str(), 10) == 0;
-  I p, q;
-  if (mpfi_set_str(p.x_, t.substr(0, slash).c_str(), 10) != 0) return false;
-  if (mpfi_set_str(q.x_, t.substr(slash + 1).c_str(), 10) != 0) return false;
-  if (!q.certainly_positive()) return false;
-  out = p / q;
-  return true;
-}
-
 bool finish_machine(Machine& m, std::string& why) {
   if (m.delta) {
     const DeltaGeometry& g = *m.delta;

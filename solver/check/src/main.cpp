@@ -3,6 +3,7 @@
 // Exit status: 0 valid, 1 invalid (the first item that failed is named),
 // 2 unreadable (not a certificate this checker reads).
 #include <fcntl.h>
+#include <mpfr.h>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
