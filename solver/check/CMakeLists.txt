@@ -19,5 +19,11 @@ add_executable(dexcube-check
 target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})
 target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json
                       Threads::Threads)
-target_compile_options(dexcube-check PRIVATE -Wall -Wextra -Wpedantic)
+# The same floating-point flags as dexcube's own targets (CMakeLists.txt),
+# written here so as not to link dexcube_flags: the outward rounding of
+# interval.hpp needs every operation as written (no contraction), and with
+# DEXCUBE_FMA its products' errors take one fma instruction instead of
+# Dekker's split.
+target_compile_options(dexcube-check PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
+                       -fno-finite-math-only -fno-math-errno $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 set_target_properties(dexcube-check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

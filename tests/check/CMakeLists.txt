@@ -172,7 +172,7 @@ tamper_case(verify_psi_narrowed verify_inside psi_narrowed 1 "evidence.inside\\[
 tamper_case(verify_leg_length_shortened verify_inside leg_length_0.95 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(verify_witness_to_centre verify_not_inside witness_to_centre 1 "the witness is not proven outside W")
 
-# ---- pave certificates: every box with its kind --------------------------------
+# ---- pave certificates: the bisection tree and each leaf's verdict --------------------------------
 certificate_case(pave_uranesx pave ${SCN}/uranesx.toml)
 certificate_case(pave_orthoglide_coarse pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05)
 # The CBOR twin of the same paving.
@@ -184,8 +184,18 @@ add_test(NAME check/valid/pave_uranesx_cbor
           "-DMESSAGE=valid: pave: inner volume" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
 set_tests_properties(check/valid/pave_uranesx_cbor PROPERTIES FIXTURES_REQUIRED cert_pave_uranesx_cbor)
 
-tamper_case(pave_box_moved pave_orthoglide_coarse pave_box_moved 1 "evidence: the boxes do not tile the region")
-tamper_case(pave_box_removed pave_orthoglide_coarse pave_box_removed 1 "evidence: the boxes do not tile the region")
+# The bisection tree (issue 21): a leaf dropped, a split read as a leaf,
+# two leaves' verdicts swapped, an outer leaf called inner.
+tamper_case(pave_tree_leaf_dropped pave_orthoglide_coarse tree_leaf_dropped 1
+            "evidence.tree: the tree is not complete after its [0-9]+ nodes")
+tamper_case(pave_tree_split_flipped pave_orthoglide_coarse tree_split_flipped 1
+            "evidence.tree: the tree is complete after [0-9]+ of its [0-9]+ nodes")
+tamper_case(pave_tree_leaves_swapped pave_orthoglide_coarse tree_leaves_swapped 1
+            "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(pave_tree_verdict_changed pave_orthoglide_coarse tree_verdict_changed 1
+            "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(pave_tree_leaf_dropped_uranesx pave_uranesx tree_leaf_dropped 1
+            "evidence.tree: the tree is not complete after its [0-9]+ nodes")
 tamper_case(pave_outer_box_in_w pave_orthoglide_coarse inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
 tamper_case(pave_inner_volume_raised pave_orthoglide_coarse inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
 tamper_case(pave_outer_volume_raised pave_uranesx outer_volume_raised 1 "claims.outer_volume: .* does not enclose")
@@ -227,7 +237,7 @@ tamper_case(delta_psi_min_raised delta psi_min_raised 1 "evidence.lower.inside\\
 tamper_case(delta_verify_leaf_moved delta_verify_inside verify_leaf_moved 1 "evidence.inside: do not tile the cube")
 tamper_case(delta_verify_arm_shortened delta_verify_inside arm_length_shortened 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(delta_witness_to_centre delta_verify_not_inside witness_to_centre 1 "the witness is not proven outside W")
-tamper_case(delta_pave_box_moved delta_pave pave_box_moved 1 "evidence: the boxes do not tile the region")
+tamper_case(delta_pave_split_flipped delta_pave tree_split_flipped 1 "evidence.tree: the tree is complete after")
 tamper_case(delta_pave_outer_box_in_w delta_pave inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
 tamper_case(delta_pave_psi_max_lowered delta_pave psi_max_lowered 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
 tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
@@ -311,5 +321,6 @@ add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_encl
                ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
 target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
-target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic)
+target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
+                       -fno-finite-math-only -fno-math-errno $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 catch_discover_tests(check_machine_tests TEST_PREFIX "check/")

@@ -2,7 +2,9 @@
 // the tests that dexcube-check catches it (tests/check/CMakeLists.txt).
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
 #include <cstdio>
 #include <fstream>
 #include <limits>
@@ -29,6 +31,69 @@ void shift_box(json& box) {
   box[1] = box.at(1).get<double>() + shift;
 }
 
+// The 2-bit codes of a pave certificate's tree or verdicts
+// (docs/certificate.md): base64 of four codes a byte, high bits first.
+const char kBase64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+std::vector<unsigned> unpack(const std::string& text, std::size_t n) {
+  std::vector<std::uint8_t> bytes;
+  std::uint32_t acc = 0;
+  int bits = 0;
+  for (const char c : text) {
+    if (c == '=') break;
+    acc = (acc << 6) | static_cast<std::uint32_t>(std::string(kBase64).find(c));
+    bits += 6;
+    if (bits >= 8) {
+      bits -= 8;
+      bytes.push_back(static_cast<std::uint8_t>(acc >> bits));
+    }
+  }
+  std::vector<unsigned> codes(n);
+  for (std::size_t i = 0; i < n; ++i) codes[i] = (bytes.at(i / 4) >> (6 - 2 * (i % 4))) & 3u;
+  return codes;
+}
+
+std::string pack(const std::vector<unsigned>& codes) {
+  std::vector<std::uint8_t> bytes((codes.size() + 3) / 4, 0);
+  for (std::size_t i = 0; i < codes.size(); ++i) bytes[i / 4] |= static_cast<std::uint8_t>(codes[i] << (6 - 2 * (i % 4)));
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16;
+    if (n > 1) v |= static_cast<std::uint32_t>(bytes[i + 1]) << 8;
+    if (n > 2) v |= bytes[i + 2];
+    out += kBase64[(v >> 18) & 63];
+    out += kBase64[(v >> 12) & 63];
+    out += n > 1 ? kBase64[(v >> 6) & 63] : '=';
+    out += n > 2 ? kBase64[v & 63] : '=';
+  }
+  return out;
+}
+
+// The tree's node codes and the leaves' verdicts of a pave certificate,
+// changed by `change`, written back.
+template <class F>
+void edit_tree(json& evidence, const F& change) {
+  json& tree = evidence.at("tree");
+  std::vector<unsigned> nodes = unpack(tree.at("codes").get<std::string>(), tree.at("nodes").get<std::size_t>());
+  std::size_t leaves = 0;
+  for (const unsigned c : nodes) leaves += c == 0;
+  std::vector<unsigned> verdicts = unpack(evidence.at("verdicts").get<std::string>(), leaves);
+  change(nodes, verdicts);
+  tree["nodes"] = nodes.size();
+  tree["codes"] = pack(nodes);
+  evidence["verdicts"] = pack(verdicts);
+}
+
+// The index of the first code equal to `code` at or after `from` (of a leaf
+// verdict, 0 inner, 1 outer).
+std::size_t find_code(const std::vector<unsigned>& codes, std::size_t from, unsigned code) {
+  for (std::size_t i = from; i < codes.size(); ++i) {
+    if (codes[i] == code) return i;
+  }
+  throw std::runtime_error("no such code in the tree");
+}
+
 // Mutations of a verify or pave certificate; false when `what` is none.
 bool mutate_verify_or_pave(json& c, const std::string& what) {
   json& claims = c.at("claims");
@@ -48,18 +113,43 @@ bool mutate_verify_or_pave(json& c, const std::string& what) {
     // The problem and the claim agree, on a bigger cube than the evidence's.
     c.at("problem").at("task")["edge"] = "0.66";
     claims["edge"] = "0.66";
-  } else if (what == "pave_box_moved") {
-    json& boxes = evidence.at("inner");
-    shift_box(boxes.at(boxes.size() / 2));
-  } else if (what == "pave_box_removed") {
-    json& boxes = evidence.at("outer");
-    boxes.erase(boxes.size() / 2);
+  } else if (what == "tree_leaf_dropped") {
+    // A leaf from the middle of the tree, with its verdict.
+    edit_tree(evidence, [](std::vector<unsigned>& nodes, std::vector<unsigned>& verdicts) {
+      const std::size_t at = find_code(nodes, nodes.size() / 2, 0);
+      std::size_t leaf = 0;
+      for (std::size_t i = 0; i < at; ++i) leaf += nodes[i] == 0;
+      nodes.erase(nodes.begin() + static_cast<std::ptrdiff_t>(at));
+      verdicts.erase(verdicts.begin() + static_cast<std::ptrdiff_t>(leaf));
+    });
+  } else if (what == "tree_leaves_swapped") {
+    // The verdicts of the middle inner leaf and the next outer one swapped.
+    edit_tree(evidence, [](std::vector<unsigned>&, std::vector<unsigned>& verdicts) {
+      const std::size_t in = find_code(verdicts, verdicts.size() / 2, 0);
+      std::swap(verdicts[in], verdicts[find_code(verdicts, in, 1)]);
+    });
+  } else if (what == "tree_split_flipped") {
+    // A split from the middle of the tree read as a leaf.
+    edit_tree(evidence, [](std::vector<unsigned>& nodes, std::vector<unsigned>&) {
+      for (std::size_t i = nodes.size() / 2; i < nodes.size(); ++i) {
+        if (nodes[i] != 0) {
+          nodes[i] = 0;
+          return;
+        }
+      }
+      throw std::runtime_error("no split in the second half of the tree");
+    });
+  } else if (what == "tree_verdict_changed") {
+    // The middle outer leaf called inner.
+    edit_tree(evidence, [](std::vector<unsigned>&, std::vector<unsigned>& verdicts) {
+      verdicts[find_code(verdicts, verdicts.size() / 2, 1)] = 0;
+    });
   } else if (what == "inner_box_called_outer") {
-    // An outer box that lies in W: an inner box moved to the outer list,
-    // so the boxes still tile the region.
-    json& inner = evidence.at("inner");
-    evidence.at("outer").push_back(inner.at(inner.size() / 2));
-    inner.erase(inner.size() / 2);
+    // An outer box that lies in W: the middle inner leaf called outer, so
+    // the boxes still tile the region.
+    edit_tree(evidence, [](std::vector<unsigned>&, std::vector<unsigned>& verdicts) {
+      verdicts[find_code(verdicts, verdicts.size() / 2, 0)] = 1;
+    });
   } else if (what == "inner_volume_raised" || what == "outer_volume_raised") {
     json& v = claims.at(what == "inner_volume_raised" ? "inner_volume" : "outer_volume");
     v[0] = v.at(0).get<double>() * 1.01;

@@ -1,7 +1,10 @@
 #include "certificate.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
@@ -137,6 +140,111 @@ json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r
   return out;
 }
 
+namespace {
+
+// The pave certificate's bisection tree (docs/certificate.md, "The tree of
+// a pave certificate"): node codes in preorder, 0 a leaf, 1 + k a split of
+// coordinate k at mid(); and each leaf's verdict, 0 inner, 1 outer, 2
+// boundary, 3 unfinished. Both are packed four 2-bit codes a byte, the
+// first in the high bits, and written as base64.
+class TreeWriter {
+ public:
+  TreeWriter(const PaveResult& r, int dim) : dim_(dim) {
+    const std::array<const std::vector<Box>*, 4> lists{&r.inner, &r.outer, &r.boundary, &r.unfinished};
+    for (std::uint8_t kind = 0; kind < 4; ++kind) {
+      for (const Box& b : *lists[kind]) leaves_.push_back({b, kind});
+    }
+    ids_.resize(leaves_.size());
+    std::iota(ids_.begin(), ids_.end(), std::size_t{0});
+  }
+
+  // Rebuilds the tree below `region` from the leaves, as the checker's
+  // tiling did: at each box the widest coordinate (the lowest on ties)
+  // whose midpoint no leaf straddles. The paver's bisections and peelings
+  // are such splits, so the tree exists; a failure is a bug.
+  void write(const Box& region) {
+    if (!leaves_.empty()) node(region, 0, ids_.size());
+  }
+
+  json tree_json() const { return {{"nodes", nodes_}, {"codes", base64(codes_)}}; }
+  std::string verdicts_base64() const { return base64(verdicts_); }
+
+ private:
+  struct Leaf {
+    Box box;
+    std::uint8_t kind;
+  };
+
+  static void push(std::vector<std::uint8_t>& bytes, std::size_t index, unsigned code) {
+    if (index % 4 == 0) bytes.push_back(0);
+    bytes.back() = static_cast<std::uint8_t>(bytes.back() | (code << (6 - 2 * (index % 4))));
+  }
+
+  bool same(const Box& a, const Box& b) const {
+    for (int k = 0; k < dim_; ++k) {
+      if (a[k].inf() != b[k].inf() || a[k].sup() != b[k].sup()) return false;
+    }
+    return true;
+  }
+
+  void node(const Box& b, std::size_t first, std::size_t last) {
+    if (last - first == 1 && same(leaves_[ids_[first]].box, b)) {
+      push(codes_, nodes_++, 0);
+      push(verdicts_, leaf_count_++, leaves_[ids_[first]].kind);
+      return;
+    }
+    std::array<int, 3> axes{0, 1, 2};
+    std::stable_sort(axes.begin(), axes.begin() + dim_, [&](int p, int q) { return width(b[p]) > width(b[q]); });
+    for (int a = 0; a < dim_; ++a) {
+      const int k = axes[static_cast<std::size_t>(a)];
+      const auto halves = bisect(b, k);
+      const double m = halves[0][k].sup();
+      if (!(b[k].inf() < m && m < b[k].sup())) continue;
+      bool straddles = false;
+      for (std::size_t i = first; i < last && !straddles; ++i) {
+        const Interval& x = leaves_[ids_[i]].box[k];
+        straddles = !(x.sup() <= m || x.inf() >= m);
+      }
+      if (straddles) continue;
+      const auto split = std::partition(ids_.begin() + static_cast<std::ptrdiff_t>(first),
+                                        ids_.begin() + static_cast<std::ptrdiff_t>(last),
+                                        [&](std::size_t id) { return leaves_[id].box[k].sup() <= m; });
+      const auto middle = static_cast<std::size_t>(split - ids_.begin());
+      if (middle == first || middle == last) continue;  // every leaf on one side: not this split
+      push(codes_, nodes_++, static_cast<unsigned>(1 + k));
+      node(halves[0], first, middle);
+      node(halves[1], middle, last);
+      return;
+    }
+    throw std::logic_error("pave_certificate: the paving's boxes are not the leaves of a bisection of the region");
+  }
+
+  static std::string base64(const std::vector<std::uint8_t>& bytes) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+      const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+      std::uint32_t v = static_cast<std::uint32_t>(bytes[i]) << 16;
+      if (n > 1) v |= static_cast<std::uint32_t>(bytes[i + 1]) << 8;
+      if (n > 2) v |= bytes[i + 2];
+      out += kAlphabet[(v >> 18) & 63];
+      out += kAlphabet[(v >> 12) & 63];
+      out += n > 1 ? kAlphabet[(v >> 6) & 63] : '=';
+      out += n > 2 ? kAlphabet[v & 63] : '=';
+    }
+    return out;
+  }
+
+  int dim_;
+  std::vector<Leaf> leaves_;
+  std::vector<std::size_t> ids_;
+  std::vector<std::uint8_t> codes_, verdicts_;
+  std::size_t nodes_ = 0, leaf_count_ = 0;
+};
+
+}  // namespace
+
 json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r) {
   const int dim = r.dimension;
   // The outer volume is not in PaveResult; summed here with outward rounding.
@@ -147,14 +255,15 @@ json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r)
                        {"inner_volume", to_json(r.inner_volume)},
                        {"outer_volume", to_json(outer_volume)},
                        {"termination", to_string(r.termination)}};
+  TreeWriter tree(r, dim);
+  tree.write(region);
   json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};
-  // Assigned in place, not copied: the lists may hold a million boxes.
   json& evidence = out["evidence"];
   evidence["region"] = box_json(region, dim);
-  evidence["inner"] = box_list(r.inner, dim);
-  evidence["outer"] = box_list(r.outer, dim);
-  evidence["boundary"] = box_list(r.boundary, dim);
-  evidence["unfinished"] = box_list(r.unfinished, dim);
+  evidence["tree"] = tree.tree_json();
+  evidence["verdicts"] = tree.verdicts_base64();
+  // Informative: the paving's wall time, which dexcube-check prints beside its own.
+  out["run"] = {{"seconds", r.seconds}};
   return out;
 }
 

@@ -34,7 +34,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kMax = std::numeric_limits<double>::max();
 
 // The next double above x (x itself for +inf and NaN).
-inline double succ(double x) {
+[[gnu::always_inline]] inline double succ(double x) {
   if (!(x < kInf)) return x;
   if (x == 0.0) return std::numeric_limits<double>::denorm_min();
   std::uint64_t bits;
@@ -52,7 +52,7 @@ inline double sum_error(double a, double b, double s) {
 }
 
 // a * b = p + e exactly, for p = fl(a * b) away from overflow and underflow.
-inline double product_error(double a, double b, double p) {
+[[gnu::always_inline]] inline double product_error(double a, double b, double p) {
 #ifdef __FMA__
   return std::fma(a, b, -p);
 #else
@@ -74,12 +74,12 @@ inline bool tame(double x) { return std::fabs(x) >= 0x1p-900 && std::fabs(x) <= 
 inline double overflow_down(double s) { return s > 0.0 ? kMax : s; }
 inline double overflow_up(double s) { return s < 0.0 ? -kMax : s; }
 
-inline double add_down(double a, double b) {
+[[gnu::always_inline]] inline double add_down(double a, double b) {
   const double s = a + b;
   if (!std::isfinite(s)) return std::isfinite(a) && std::isfinite(b) ? overflow_down(s) : s;
   return sum_error(a, b, s) < 0.0 ? pred(s) : s;
 }
-inline double add_up(double a, double b) {
+[[gnu::always_inline]] inline double add_up(double a, double b) {
   const double s = a + b;
   if (!std::isfinite(s)) return std::isfinite(a) && std::isfinite(b) ? overflow_up(s) : s;
   return sum_error(a, b, s) > 0.0 ? succ(s) : s;
@@ -87,26 +87,27 @@ inline double add_up(double a, double b) {
 
 // The sign of a * b - fl(a * b): -1, 0 or 1; 2 when unknown (then both
 // neighbours are taken). a * b is 0 exactly only when a or b is.
-inline int product_side(double a, double b, double p) {
+[[gnu::always_inline]] inline int product_side(double a, double b, double p) {
   if (a == 0.0 || b == 0.0) return 0;
   if (!tame(p) || !tame(a) || !tame(b)) return 2;
   const double e = product_error(a, b, p);
   return e < 0.0 ? -1 : e > 0.0 ? 1 : 0;
 }
-inline double mul_down(double a, double b) {
+// [down, up] of the product a * b, rounded outward.
+struct Ends {
+  double down, up;
+};
+[[gnu::always_inline]] inline Ends mul(double a, double b) {
   const double p = a * b;
-  if (std::isnan(p)) return p;
-  if (std::isinf(p)) return std::isfinite(a) && std::isfinite(b) ? overflow_down(p) : p;
+  if (std::isnan(p)) return {p, p};
+  if (std::isinf(p)) {
+    return std::isfinite(a) && std::isfinite(b) ? Ends{overflow_down(p), overflow_up(p)} : Ends{p, p};
+  }
   const int side = product_side(a, b, p);
-  return side == -1 || side == 2 ? pred(p) : p;
+  return {side == -1 || side == 2 ? pred(p) : p, side == 1 || side == 2 ? succ(p) : p};
 }
-inline double mul_up(double a, double b) {
-  const double p = a * b;
-  if (std::isnan(p)) return p;
-  if (std::isinf(p)) return std::isfinite(a) && std::isfinite(b) ? overflow_up(p) : p;
-  const int side = product_side(a, b, p);
-  return side == 1 || side == 2 ? succ(p) : p;
-}
+[[gnu::always_inline]] inline double mul_down(double a, double b) { return mul(a, b).down; }
+[[gnu::always_inline]] inline double mul_up(double a, double b) { return mul(a, b).up; }
 
 // The sign of a / b - fl(a / b), b != 0: the remainder a - q b is a double
 // and (a - p) - e computes it exactly (a - p by Sterbenz's lemma).
@@ -194,8 +195,9 @@ class I {
     if (a.hi_ <= 0.0 && b.hi_ <= 0.0) return from_ends(mul_down(a.hi_, b.hi_), mul_up(a.lo_, b.lo_));
     if (a.lo_ >= 0.0 && b.hi_ <= 0.0) return from_ends(mul_down(a.hi_, b.lo_), mul_up(a.lo_, b.hi_));
     if (a.hi_ <= 0.0 && b.lo_ >= 0.0) return from_ends(mul_down(a.lo_, b.hi_), mul_up(a.hi_, b.lo_));
-    const double lo[4] = {mul_down(a.lo_, b.lo_), mul_down(a.lo_, b.hi_), mul_down(a.hi_, b.lo_), mul_down(a.hi_, b.hi_)};
-    const double hi[4] = {mul_up(a.lo_, b.lo_), mul_up(a.lo_, b.hi_), mul_up(a.hi_, b.lo_), mul_up(a.hi_, b.hi_)};
+    const Ends p[4] = {mul(a.lo_, b.lo_), mul(a.lo_, b.hi_), mul(a.hi_, b.lo_), mul(a.hi_, b.hi_)};
+    const double lo[4] = {p[0].down, p[1].down, p[2].down, p[3].down};
+    const double hi[4] = {p[0].up, p[1].up, p[2].up, p[3].up};
     return from_ends(min4(lo), max4(hi));
   }
   // The whole line when b may be 0 (the model divides only where it is not).
@@ -212,7 +214,7 @@ class I {
     if (a.lo_ >= 0.0) return from_ends(mul_down(a.lo_, a.lo_), mul_up(a.hi_, a.hi_));
     if (a.hi_ <= 0.0) return from_ends(mul_down(a.hi_, a.hi_), mul_up(a.lo_, a.lo_));
     if (std::isnan(a.lo_) || std::isnan(a.hi_)) return nan();
-    const double l = mul_up(a.lo_, a.lo_), h = mul_up(a.hi_, a.hi_);
+    const double l = mul(a.lo_, a.lo_).up, h = mul(a.hi_, a.hi_).up;
     return from_ends(0.0, l > h ? l : h);
   }
   // NaN unless a >= 0 (the model takes roots only of positive enclosures,

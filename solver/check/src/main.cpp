@@ -812,10 +812,111 @@ void check_volume(const json& claim, const std::vector<Box>& boxes, int dim, con
   }
 }
 
+// Base64 (RFC 4648, with '=' padding) to bytes; unreadable otherwise.
+std::vector<std::uint8_t> base64_bytes(const json& j, const std::string& where) {
+  const std::string t = text(j, where);
+  if (t.size() % 4 != 0) throw Unreadable(where + ": not base64 (its length is not a multiple of 4)");
+  const auto value = [&](char c) -> int {
+    if (c >= 'A' && c <= 'Z') return c - 'A';
+    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
+    if (c >= '0' && c <= '9') return c - '0' + 52;
+    if (c == '+') return 62;
+    if (c == '/') return 63;
+    return -1;
+  };
+  std::vector<std::uint8_t> out;
+  out.reserve(t.size() / 4 * 3);
+  for (std::size_t i = 0; i < t.size(); i += 4) {
+    const bool last = i + 4 == t.size();
+    const int pad = last ? (t[i + 3] == '=') + (t[i + 2] == '=' && t[i + 3] == '=') : 0;
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const int d = k >= 4 - static_cast<std::size_t>(pad) ? 0 : value(t[i + k]);
+      if (d < 0) throw Unreadable(where + ": not base64 (character " + std::to_string(i + k) + ")");
+      v = (v << 6) | static_cast<std::uint32_t>(d);
+    }
+    out.push_back(static_cast<std::uint8_t>(v >> 16));
+    if (pad < 2) out.push_back(static_cast<std::uint8_t>(v >> 8));
+    if (pad < 1) out.push_back(static_cast<std::uint8_t>(v));
+  }
+  return out;
+}
+
+// Code `i` of four 2-bit codes a byte, the first in the high bits.
+unsigned code_at(const std::vector<std::uint8_t>& bytes, std::size_t i) {
+  return (bytes[i / 4] >> (6 - 2 * (i % 4))) & 3u;
+}
+
+// `n` codes fill exactly the bytes they need, the unused codes of the
+// last byte 0.
+void require_packed(const std::vector<std::uint8_t>& bytes, std::size_t n, const std::string& what,
+                    const std::string& where) {
+  if (bytes.size() != (n + 3) / 4) {
+    throw Invalid(where + ": " + std::to_string(bytes.size()) + " bytes, where " + std::to_string(n) + " " + what +
+                  " take " + std::to_string((n + 3) / 4));
+  }
+  for (std::size_t i = n; i < 4 * bytes.size(); ++i) {
+    if (code_at(bytes, i) != 0) throw Invalid(where + ": the unused codes of the last byte are not 0");
+  }
+}
+
+// The leaves of the pave certificate's bisection tree (docs/certificate.md,
+// "The tree of a pave certificate"), by kind (inner, outer, boundary,
+// unfinished) in the tree's preorder. The checker halves each box itself
+// by the split rule, so the leaves tile the region by construction; what
+// it checks is that the codes describe one complete tree and nothing else.
+std::array<std::vector<Box>, 4> tree_leaves(const json& evidence, const Box& root, int dim, std::size_t& nodes) {
+  const json& tree = field(evidence, "tree", "evidence");
+  only_keys(tree, {"nodes", "codes"}, "evidence.tree");
+  const long long count = integer(field(tree, "nodes", "evidence.tree"), "evidence.tree.nodes");
+  if (count < 1) throw Invalid("evidence.tree.nodes: expected at least one node");
+  nodes = static_cast<std::size_t>(count);
+  const std::vector<std::uint8_t> codes = base64_bytes(field(tree, "codes", "evidence.tree"), "evidence.tree.codes");
+  require_packed(codes, nodes, "nodes", "evidence.tree.codes");
+  const std::vector<std::uint8_t> verdicts = base64_bytes(field(evidence, "verdicts", "evidence"), "evidence.verdicts");
+
+  std::array<std::vector<Box>, 4> out;
+  std::vector<Box> stack{root};
+  std::size_t next = 0, leaves = 0;
+  while (!stack.empty()) {
+    if (next == nodes) {
+      throw Invalid("evidence.tree: the tree is not complete after its " + std::to_string(nodes) + " nodes");
+    }
+    const std::size_t at = next++;
+    const unsigned code = code_at(codes, at);
+    const Box b = stack.back();
+    stack.pop_back();
+    if (code == 0) {
+      if (leaves / 4 >= verdicts.size()) throw Invalid("evidence.verdicts: fewer verdicts than the tree has leaves");
+      out[code_at(verdicts, leaves++)].push_back(b);
+      continue;
+    }
+    const int k = static_cast<int>(code) - 1;
+    if (k >= dim) {
+      throw Invalid("evidence.tree: node " + std::to_string(at) + " splits coordinate " + std::to_string(k) +
+                    " of a box of dimension " + std::to_string(dim));
+    }
+    const auto halves = bisect(b, k);
+    const auto kk = static_cast<std::size_t>(k);
+    if (!(b.lo[kk] < halves[0].hi[kk] && halves[0].hi[kk] < b.hi[kk])) {
+      throw Invalid("evidence.tree: node " + std::to_string(at) + " halves a box too thin to halve, " + box_text(b, dim));
+    }
+    stack.push_back(halves[1]);
+    stack.push_back(halves[0]);  // preorder: the lower half first
+  }
+  if (next != nodes) {
+    throw Invalid("evidence.tree: the tree is complete after " + std::to_string(next) + " of its " +
+                  std::to_string(nodes) + " nodes");
+  }
+  require_packed(verdicts, leaves, "leaves' verdicts", "evidence.verdicts");
+  return out;
+}
+
 // pave: the inner, outer, boundary and unfinished boxes tile the region,
 // which holds problem.task.region (or, without one, the workspace); every
 // inner box is inside W, every outer box outside, and the claimed volumes
-// enclose the sums of the inner and of the outer boxes.
+// enclose the sums of the inner and of the outer boxes. The boxes are the
+// leaves of the bisection tree evidence.tree, so they tile the region.
 std::string check_pave(const Machine& m, const json& cert) {
   const int dim = m.dim;
   const json& claims = cert.at("claims");
@@ -824,31 +925,34 @@ std::string check_pave(const Machine& m, const json& cert) {
   check_dimension(m, claims);
   const Box root = box_of(evidence.at("region"), dim, "evidence.region");
   check_region(m, cert.at("problem").at("task"), root, "evidence.region");
-  const char* kinds[] = {"inner", "outer", "boundary", "unfinished"};
-  std::array<std::vector<Box>, 4> boxes;
-  std::vector<Box> all;
-  std::string legend;
-  for (std::size_t j = 0; j < 4; ++j) {
-    const std::string name = std::string("evidence.") + kinds[j];
-    boxes[j] = boxes_of(evidence.at(kinds[j]), dim, name);
-    legend += (j ? ", " : "") + std::string(kinds[j]) + " from " + std::to_string(all.size());
-    all.insert(all.end(), boxes[j].begin(), boxes[j].end());
-  }
-  const std::string tiling = tiling_error(root, all, dim);
-  if (!tiling.empty()) {
-    throw Invalid("evidence: the boxes do not tile the region: " + tiling + " (leaves numbered " + legend + ")");
-  }
+  only_keys(evidence, {"region", "tree", "verdicts"}, "evidence");
+  std::size_t nodes = 0;
+  const std::array<std::vector<Box>, 4> boxes = tree_leaves(evidence, root, dim, nodes);
+  const std::string tiling_text = " (a bisection tree of " + std::to_string(nodes) + " nodes)";
   check_all(m, boxes[0], true, "evidence.inner");
   check_all(m, boxes[1], false, "evidence.outer");
   check_volume(claims.at("inner_volume"), boxes[0], dim, "claims.inner_volume");
   check_volume(claims.at("outer_volume"), boxes[1], dim, "claims.outer_volume");
-  char buf[200];
+  char buf[240];
   std::snprintf(buf, sizeof buf, "pave: inner volume >= %s (%zu boxes inside W), outer volume >= %s (%zu boxes "
                 "outside W), tiling the region with %zu boundary and %zu unfinished boxes",
                 bound_text(claims.at("inner_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[0].size(),
                 bound_text(claims.at("outer_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[1].size(),
                 boxes[2].size(), boxes[3].size());
-  return buf;
+  return buf + tiling_text;
+}
+
+// The wall time of the run that wrote the certificate (informative), when
+// it carries one: run.seconds, a finite number >= 0.
+std::optional<double> writer_seconds(const json& cert) {
+  if (!cert.contains("run")) return std::nullopt;
+  const json& run = cert.at("run");
+  only_keys(run, {"seconds"}, "run");
+  const json& s = field(run, "seconds", "run");
+  if (!s.is_number() || !std::isfinite(s.get<double>()) || !(s.get<double>() >= 0.0)) {
+    throw Unreadable("run.seconds: expected a finite number >= 0");
+  }
+  return s.get<double>();
 }
 
 int run(const std::string& path) {
@@ -866,6 +970,7 @@ int run(const std::string& path) {
     if (text(field(format, "name", "format"), "format.name") != "dexcube-certificate" || (version != 1 && version != 2)) {
       throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
     }
+    const std::optional<double> writer = writer_seconds(cert);
     try {
       const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
       const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
@@ -883,7 +988,14 @@ int run(const std::string& path) {
       if (m.theta) summary += " (with the theta limits of problem.limits)";
       if (m.passive_cos) summary += " (with the passive limit of problem.limits)";
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("dexcube-check: %s: valid: %s; %.3g s\n", name.c_str(), summary.c_str(), seconds);
+      std::string timing;
+      if (writer) {
+        char buf[120];
+        std::snprintf(buf, sizeof buf, " (the run that wrote it: %.3g s, %.3gx)", *writer,
+                      *writer > 0.0 ? seconds / *writer : 0.0);
+        timing = buf;
+      }
+      std::printf("dexcube-check: %s: valid: %s; %.3g s%s\n", name.c_str(), summary.c_str(), seconds, timing.c_str());
       // A verdict nobody received is not given: a lost standard output
       // (a full disk, a closed descriptor) fails.
       if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
