@@ -103,8 +103,9 @@ struct Pieces {
 // Halves a final boundary box across the boundary's normal up to `times`
 // times, keeping the undecided half, so that the boundary shrinks towards
 // the surface; the inherited gradients make each try one point evaluation.
+// With `peel_both`, two undecided halves are each peeled the times left.
 void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known, int dim, int times,
-          Pieces& out) {
+          bool peel_both, Pieces& out) {
   Box rest = box;
   for (int t = 0; t < times; ++t) {
     const int axis = known.normal_axis < dim ? known.normal_axis : widest_coordinate(rest, dim);
@@ -120,7 +121,12 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
     if (d0) out.add(v0, halves[0]);
     if (d1) out.add(v1, halves[1]);
     if (d0 && d1) return;
-    if (!d0 && !d1) break;
+    if (!d0 && !d1) {
+      if (!peel_both) break;
+      peel(verifier, halves[0], k0, dim, times - t - 1, true, out);
+      peel(verifier, halves[1], k1, dim, times - t - 1, true, out);
+      return;
+    }
     rest = d0 ? halves[1] : halves[0];
   }
   out.add_boundary(rest);
@@ -260,6 +266,20 @@ class PartLimits {
 
 constexpr std::size_t kCheckEvery = 256;
 
+// The coordinate an undecided box is halved along: the widest, and among
+// equally wide ones (a cube of the bisection of a cube) the boundary's
+// normal, so that one half may be decided a level earlier: 5% fewer
+// verifications of the default Orthoglide paving, the same boundary
+// volume to 1e-5 (docs/performance.md). Halving the normal of a box up to
+// twice as wide as it is thin gives thinner boundary boxes (0.057 instead
+// of 0.074) for a third more verifications; peel_both does better.
+int split_axis(const Box& box, const BoxKnowledge& known, int dim) {
+  const int widest = widest_coordinate(box, dim);
+  const int normal = known.normal_axis;
+  if (normal >= 0 && normal < dim && width(box[normal]) >= width(box[widest])) return normal;
+  return widest;
+}
+
 // Verifies one box and either settles it into `out` or returns its halves.
 // Returns the number of children pushed (0 or 2).
 int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& options, Pieces& out,
@@ -275,13 +295,13 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
   }
   if (last) {
     if (options.peel > 0) {
-      peel(verifier, item.box, item.known, dim, options.peel, out);
+      peel(verifier, item.box, item.known, dim, options.peel, options.peel_both, out);
     } else {
       out.add_boundary(item.box);
     }
     return 0;
   }
-  const auto halves = bisect(item.box, widest_coordinate(item.box, dim));
+  const auto halves = bisect(item.box, split_axis(item.box, item.known, dim));
   BoxKnowledge known = item.known;
   ++known.age;
   children = {Item{halves[0], known}, Item{halves[1], known}};
