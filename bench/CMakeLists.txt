@@ -3,6 +3,9 @@
 # Certifier throughput and paving (docs/performance.md).
 add_executable(pave_bench pave_bench.cpp)
 target_link_libraries(pave_bench PRIVATE dexcube::solver dexcube::models)
+# The same paving against the IBEX peer of ../shared/peers/ibex (docs/performance.md).
+add_executable(peer_pave_bench peer_pave_bench.cpp)
+target_link_libraries(peer_pave_bench PRIVATE dexcube::solver dexcube::models)
 
 # Certifier versus sampling (docs/certifier_vs_sampling.md); writes into docs/.
 add_executable(certifier_vs_sampling certifier_vs_sampling.cpp)

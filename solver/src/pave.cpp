@@ -388,31 +388,51 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   // joined in the frontier's order. Neither the frontier (a fixed size) nor
   // the order depends on the number of threads, so neither do the boxes.
   constexpr std::size_t kFrontier = 4096;
+  tbb::enumerable_thread_specific<Journal> journals;
+  tbb::task_arena arena(threads);
+  // The head, level by level: each level's boxes are verified in parallel,
+  // each into pieces of its own, then taken in the level's order, so that
+  // the boxes and the limits' verdicts are those of a serial head. (Serial,
+  // its large boxes were about a tenth of a 2-thread paving's time.)
   Journal head_journal;
-  Pieces head(head_journal);
+  std::vector<Pieces> head;
+  std::size_t head_verifications = 0, head_stored = 0;
   std::vector<Item> frontier{{options.region, {}}};
   while (!frontier.empty() && frontier.size() < kFrontier && !budget.stopped()) {
+    const std::size_t n = frontier.size();
+    std::vector<Pieces> level(n, Pieces(head_journal));
+    std::vector<std::array<Item, 2>> children(n);
+    std::vector<int> split(n, 0);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        Journal& journal = journals.local();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          level[i] = Pieces(journal);
+          split[i] = step(verifier, frontier[i], dim, options, level[i], children[i]);
+          level[i].finish(dim);
+          budget.spend(level[i].verifications);
+        }
+      });
+    });
     std::vector<Item> next;
-    std::array<Item, 2> children;
-    for (Item& item : frontier) {
-      const std::size_t before = head.verifications;
-      if (step(verifier, item, dim, options, head, children) == 2) {
-        next.push_back(children[0]);
-        next.push_back(children[1]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (split[i] == 2) {
+        next.push_back(children[i][0]);
+        next.push_back(children[i][1]);
       }
-      budget.spend(head.verifications - before);
-      // Serial, so deterministic; a part's limits are PartLimits'.
-      const Termination over = over_limit(options, head.verifications, head.stored());
+      head_verifications += level[i].verifications;
+      for (int k = 0; k < 4; ++k) head_stored += level[i].size(static_cast<Kind>(k));
+      // In the level's order, as a serial head would: which limit struck first.
+      const Termination over = over_limit(options, head_verifications, head_stored);
       if (over != Termination::Converged) budget.stop(over);
+      head.push_back(level[i]);
     }
     frontier = std::move(next);
   }
 
-  PartLimits limits(options, frontier.size(), head.verifications, head.stored());
-  tbb::enumerable_thread_specific<Journal> journals;
+  PartLimits limits(options, frontier.size(), head_verifications, head_stored);
   std::vector<Pieces> parts(frontier.size(), Pieces(head_journal));
   std::atomic<std::size_t> finished{0};
-  tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frontier.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -435,8 +455,8 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
 
   // Each part's volumes were summed in its own thread; the parts are added
   // in a fixed order, so the enclosures do not depend on the thread count.
-  head.finish(dim);
-  std::vector<const Pieces*> all{&head};
+  std::vector<const Pieces*> all;
+  for (const Pieces& p : head) all.push_back(&p);
   for (const Pieces& p : parts) all.push_back(&p);
   Interval inner_volume(0.0), boundary_volume(0.0), unfinished_volume(0.0);
   for (const Pieces* p : all) {
