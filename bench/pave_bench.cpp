@@ -1,7 +1,7 @@
 // Certifier throughput and paving benchmark (docs/performance.md).
 //
 //   build/bench/pave_bench [--runs N] [--quick]
-//   build/bench/pave_bench --only EPS PEEL REFRESH THREADS [--runs N]
+//   build/bench/pave_bench --only EPS PEEL REFRESH THREADS [--runs N] [--one-half]
 //
 // Prints markdown tables: box verifications per second on one core, the
 // proof of the paper's Orthoglide cube, and pavings of the Orthoglide over
@@ -53,9 +53,11 @@ int main(int argc, char** argv) {
   // --only: one Orthoglide paving over [-1, 1]^3 (for profiling and A/B runs)
   double only_eps = 0.0;
   int only_peel = 0, only_refresh = 0, only_threads = 1;
+  bool only_peel_both = true;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
     if (!std::strcmp(argv[i], "--quick")) quick = true;
+    if (!std::strcmp(argv[i], "--one-half")) only_peel_both = false;  // peel_both off
     if (!std::strcmp(argv[i], "--only") && i + 4 < argc) {
       only_eps = std::atof(argv[++i]);
       only_peel = std::atoi(argv[++i]);
@@ -76,11 +78,12 @@ int main(int argc, char** argv) {
     opt.threads = only_threads;
     opt.peel = only_peel;
     opt.refresh_final = only_refresh != 0;
+    opt.peel_both = only_peel_both;
     PaveResult r;
     const double t = median_seconds(runs, [&] { r = pave(*ortho, paper, opt); });
-    std::printf("orthoglide [-1,1]^3 eps %g peel %d refresh %d threads %d: %.3f s  inner %.4f  boundary "
+    std::printf("orthoglide [-1,1]^3 eps %g peel %d%s refresh %d threads %d: %.3f s  inner %.4f  boundary "
                 "%.4f  boxes %zu/%zu/%zu  verifications %zu (centre %zu, gradients %zu)\n",
-                only_eps, only_peel, only_refresh, only_threads, t, r.inner_volume.inf(),
+                only_eps, only_peel, only_peel_both ? "" : " (one half)", only_refresh, only_threads, t, r.inner_volume.inf(),
                 r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications,
                 r.centre_evaluations, r.gradient_evaluations);
     return 0;

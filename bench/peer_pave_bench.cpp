@@ -9,7 +9,7 @@
 // prints (its paving, without start-up) for one process, and the wall time
 // of two processes (`--part 0/2`, `--part 1/2`, IBEX has no threads) run
 // at once; dexcube's is that of pave() in this process on 2 threads, for
-// the default options and for peel_both with and without refresh_final.
+// the default options, without refresh_final, and without peel_both.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -92,9 +92,9 @@ int main(int argc, char** argv) {
     const char* name;
     bool peel_both, refresh_final;
   };
-  const std::vector<Config> configs{{"default (peel 2, refresh_final)", false, true},
-                                    {"peel_both", true, true},
-                                    {"peel_both, no refresh_final", true, false}};
+  const std::vector<Config> configs{{"default (peel 2, peel_both, refresh_final)", true, true},
+                                    {"peel_both, no refresh_final", true, false},
+                                    {"one half peeled (before issue 21)", false, true}};
   std::vector<std::vector<double>> times(configs.size());
   std::vector<PaveResult> results(configs.size());
   std::vector<double> peer_one, peer_two;
@@ -107,7 +107,10 @@ int main(int argc, char** argv) {
     }
     peer_one.push_back(peer_last.seconds);
     peer_two.push_back(run_peer_pair(peer));
-    for (std::size_t c = 0; c < configs.size(); ++c) {
+    // The configurations in turn, starting one later each run, so that
+    // none always comes first after the peer.
+    for (std::size_t j = 0; j < configs.size(); ++j) {
+      const std::size_t c = (j + static_cast<std::size_t>(r)) % configs.size();
       PaveOptions opt;
       opt.accuracy = 0.01;
       opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};

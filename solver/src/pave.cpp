@@ -103,7 +103,8 @@ struct Pieces {
 // Halves a final boundary box across the boundary's normal up to `times`
 // times, keeping the undecided half, so that the boundary shrinks towards
 // the surface; the inherited gradients make each try one point evaluation.
-// With `peel_both`, two undecided halves are each peeled the times left.
+// With `peel_both`, two undecided halves are each peeled the times left
+// (while any is left).
 void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known, int dim, int times,
           bool peel_both, Pieces& out) {
   Box rest = box;
@@ -122,7 +123,9 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
     if (d1) out.add(v1, halves[1]);
     if (d0 && d1) return;
     if (!d0 && !d1) {
-      if (!peel_both) break;
+      // With no step left the halves would be two boundary boxes of the
+      // same volume as their parent: it stays whole.
+      if (!peel_both || t + 1 == times) break;
       peel(verifier, halves[0], k0, dim, times - t - 1, true, out);
       peel(verifier, halves[1], k1, dim, times - t - 1, true, out);
       return;

@@ -145,6 +145,15 @@ TEST_CASE("the checker's interval operations enclose the exact results at sample
       mpfr_sqrt(r, x, MPFR_RNDN);
       CHECK(inside(sqrt(a)));
     }
+    // the gradients' looser operations enclose too, and stay within a
+    // few doubles of the tight ones
+    mpfr_mul(r, x, y, MPFR_RNDN);
+    CHECK(inside(check::mul_loose(a, b)));
+    CHECK(check::mul_loose(a, b).inf_down() >= rounding::pred(rounding::pred((a * b).inf_down())));
+    mpfr_add(r, x, y, MPFR_RNDN);
+    CHECK(inside(check::add_loose(a, b)));
+    mpfr_sub(r, x, y, MPFR_RNDN);
+    CHECK(inside(check::sub_loose(a, b)));
     mpfr_cos(r, x, MPFR_RNDN);
     CHECK(inside(cos(a)));
     mpfr_sin(r, x, MPFR_RNDN);
@@ -153,6 +162,32 @@ TEST_CASE("the checker's interval operations enclose the exact results at sample
   }
   mpfr_clears(x, y, r, static_cast<mpfr_ptr>(nullptr));
   CHECK(checked > 19000);
+}
+
+TEST_CASE("the gradients' loose operations enclose the exact ends of thin operands", "[check][interval]") {
+  std::mt19937_64 rng(99);
+  std::size_t n = 0;
+  for (int i = 0; i < 40000; ++i) {
+    const double a = random_double(rng), b = random_double(rng);
+    const double down = mpfr_result([](mpfr_t r, const mpfr_t x, const mpfr_t y, mpfr_rnd_t d) { mpfr_mul(r, x, y, d); },
+                                    a, b, MPFR_RNDD);
+    const double up = mpfr_result([](mpfr_t r, const mpfr_t x, const mpfr_t y, mpfr_rnd_t d) { mpfr_mul(r, x, y, d); },
+                                  a, b, MPFR_RNDU);
+    if (std::isnan(down) || std::isinf(down) || std::isinf(up)) continue;
+    const I p = check::mul_loose(I(a), I(b));
+    CHECK(p.inf_down() <= down);
+    CHECK(p.sup_up() >= up);
+    const double sd = mpfr_result([](mpfr_t r, const mpfr_t x, const mpfr_t y, mpfr_rnd_t d) { mpfr_add(r, x, y, d); },
+                                  a, b, MPFR_RNDD);
+    const double su = mpfr_result([](mpfr_t r, const mpfr_t x, const mpfr_t y, mpfr_rnd_t d) { mpfr_add(r, x, y, d); },
+                                  a, b, MPFR_RNDU);
+    if (std::isinf(sd) || std::isinf(su)) continue;
+    const I s = check::add_loose(I(a), I(b));
+    CHECK(s.inf_down() <= sd);
+    CHECK(s.sup_up() >= su);
+    ++n;
+  }
+  CHECK(n > 35000);
 }
 
 TEST_CASE("the checker's intervals: exact cases, literals and NaN", "[check][interval]") {

@@ -121,12 +121,14 @@ TEST_CASE("inner boxes of a paving are dextrous and outer ones are not, at sampl
   }
 }
 
-TEST_CASE("peel_both leaves a thinner boundary than peeling one half", "[pave]") {
+TEST_CASE("peel_both (the default) leaves a thinner boundary than peeling one half", "[pave]") {
+  CHECK(PaveOptions{}.peel_both);
   const auto ortho = make_mechanism(orthoglide_spec("1"));
   const Criteria paper{Interval::enclose("0.5"), Interval::enclose("2")};
   PaveOptions opt;
   opt.accuracy = 0.04;
   opt.region = {Interval(-1, 1), Interval(-1, 1), Interval(-1, 1)};
+  opt.peel_both = false;
   const PaveResult one = pave(*ortho, paper, opt);
   opt.peel_both = true;
   const PaveResult both = pave(*ortho, paper, opt);

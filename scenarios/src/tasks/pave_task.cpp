@@ -165,7 +165,8 @@ nlohmann::json run_pave(const TaskContext& ctx) {
                   {"outer", r.outer.size()},
                   {"unfinished", r.unfinished.size()}};
   out["termination"] = to_string(r.termination);
-  out["settings"] = {{"peel", options.peel}, {"refresh_final", options.refresh_final}, {"forecast", options.forecast}};
+  out["settings"] = {{"peel", options.peel}, {"peel_both", options.peel_both}, {"refresh_final", options.refresh_final},
+                     {"forecast", options.forecast}};
   out["stats"] = {{"seconds", r.seconds},
                   {"threads", r.threads},
                   {"verifications", r.verifications},

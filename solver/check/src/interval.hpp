@@ -19,6 +19,7 @@
 // cos, sin and tan.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -250,6 +251,9 @@ class I {
   bool certainly_at_most(const I& b) const { return hi_ <= b.lo_; }
   bool certainly_below(const I& b) const { return hi_ < b.lo_; }
   bool certainly_above(const I& b) const { return lo_ > b.hi_; }
+  // The ends as stored (NaN possible), for the loose operations below.
+  double inf_raw() const { return lo_; }
+  double sup_raw() const { return hi_; }
   // The ends, already rounded outward (-inf and +inf for NaN ends).
   double inf_down() const { return std::isnan(lo_) ? -rounding::kInf : lo_; }
   double sup_up() const { return std::isnan(hi_) ? rounding::kInf : hi_; }
@@ -273,6 +277,37 @@ class I {
   double lo_ = 0.0, hi_ = 0.0;
 };
 
+// Looser and cheaper products and sums, for the gradients of the dual
+// numbers below (only the mean-value form uses them, where an end one or
+// two doubles wider changes nothing): the ends are computed rounded to
+// nearest and then moved outward by e = fl(2^-52 |c|) + 2^-1074, without
+// branches. For c in [2^k, 2^(k+1)) the double ulp(c) = 2^(k-52) <= 2^-52
+// |c| <= e (and e >= 2^-1074, the spacing of subnormals), so c + e >= the
+// next double above c and c - e <= the next below: rounding to nearest
+// keeps both beyond those neighbours, which bound the exact result of the
+// operation whose rounded value c is. A NaN or infinite end stays NaN or
+// becomes NaN (inf - inf): it then reads as unbounded.
+namespace rounding {
+[[gnu::always_inline]] inline double spread(double c) { return 0x1p-52 * std::fabs(c) + 0x1p-1074; }
+}  // namespace rounding
+
+[[gnu::always_inline]] inline I add_loose(const I& a, const I& b) {
+  const double lo = a.inf_raw() + b.inf_raw(), hi = a.sup_raw() + b.sup_raw();
+  return I::from_ends(lo - rounding::spread(lo), hi + rounding::spread(hi));
+}
+[[gnu::always_inline]] inline I sub_loose(const I& a, const I& b) {
+  const double lo = a.inf_raw() - b.sup_raw(), hi = a.sup_raw() - b.inf_raw();
+  return I::from_ends(lo - rounding::spread(lo), hi + rounding::spread(hi));
+}
+[[gnu::always_inline]] inline I mul_loose(const I& a, const I& b) {
+  const double p0 = a.inf_raw() * b.inf_raw(), p1 = a.inf_raw() * b.sup_raw();
+  const double p2 = a.sup_raw() * b.inf_raw(), p3 = a.sup_raw() * b.sup_raw();
+  if (std::isnan(p0) || std::isnan(p1) || std::isnan(p2) || std::isnan(p3)) return I::nan();
+  const double lo = std::min(std::min(p0, p1), std::min(p2, p3));
+  const double hi = std::max(std::max(p0, p1), std::max(p2, p3));
+  return I::from_ends(lo - rounding::spread(lo), hi + rounding::spread(hi));
+}
+
 // f and its gradient with respect to the three coordinates.
 struct D {
   I v;
@@ -286,23 +321,32 @@ inline D variable(const I& x, int k) {
 }
 inline D constant(const I& x) { return {x, {I(0.0), I(0.0), I(0.0)}}; }
 
-inline D operator+(const D& a, const D& b) { return {a.v + b.v, {a.d[0] + b.d[0], a.d[1] + b.d[1], a.d[2] + b.d[2]}}; }
-inline D operator-(const D& a, const D& b) { return {a.v - b.v, {a.d[0] - b.d[0], a.d[1] - b.d[1], a.d[2] - b.d[2]}}; }
-inline D operator-(const D& a) { return {-a.v, {-a.d[0], -a.d[1], -a.d[2]}}; }
-inline D operator*(const D& a, const D& b) {
-  return {a.v * b.v, {a.d[0] * b.v + a.v * b.d[0], a.d[1] * b.v + a.v * b.d[1], a.d[2] * b.v + a.v * b.d[2]}};
+// The values exactly rounded, the gradients by the loose operations.
+inline std::array<I, 3> add_d(const std::array<I, 3>& a, const std::array<I, 3>& b) {
+  return {add_loose(a[0], b[0]), add_loose(a[1], b[1]), add_loose(a[2], b[2])};
 }
-inline D operator*(const I& c, const D& a) { return {c * a.v, {c * a.d[0], c * a.d[1], c * a.d[2]}}; }
+inline std::array<I, 3> scale_d(const I& c, const std::array<I, 3>& a) {
+  return {mul_loose(c, a[0]), mul_loose(c, a[1]), mul_loose(c, a[2])};
+}
+
+inline D operator+(const D& a, const D& b) { return {a.v + b.v, add_d(a.d, b.d)}; }
+inline D operator-(const D& a, const D& b) {
+  return {a.v - b.v, {sub_loose(a.d[0], b.d[0]), sub_loose(a.d[1], b.d[1]), sub_loose(a.d[2], b.d[2])}};
+}
+inline D operator-(const D& a) { return {-a.v, {-a.d[0], -a.d[1], -a.d[2]}}; }
+inline D operator*(const D& a, const D& b) { return {a.v * b.v, add_d(scale_d(b.v, a.d), scale_d(a.v, b.d))}; }
+inline D operator*(const I& c, const D& a) { return {c * a.v, scale_d(c, a.d)}; }
 // sqr of the value, not v * v: an interval's square is >= 0 (x in [-1, 2]
 // gives [0, 4], not [-2, 4]).
 inline D sqr(const D& a) {
   const I twice = a.v + a.v;
-  return {sqr(a.v), {twice * a.d[0], twice * a.d[1], twice * a.d[2]}};
+  return {sqr(a.v), scale_d(twice, a.d)};
 }
 // Only where b.v excludes 0: d (a / b) = (d a - (a / b) d b) / b.
 inline D operator/(const D& a, const D& b) {
   const I r = a.v / b.v;
-  return {r, {(a.d[0] - r * b.d[0]) / b.v, (a.d[1] - r * b.d[1]) / b.v, (a.d[2] - r * b.d[2]) / b.v}};
+  const std::array<I, 3> rb = scale_d(r, b.d);
+  return {r, {sub_loose(a.d[0], rb[0]) / b.v, sub_loose(a.d[1], rb[1]) / b.v, sub_loose(a.d[2], rb[2]) / b.v}};
 }
 // Only where a.v > 0: d sqrt(a) = d a / (2 sqrt(a)).
 inline D sqrt(const D& a) {

@@ -138,8 +138,7 @@ Legs<T> legs_at(const Machine& m, const std::array<T, 3>& p) {
 
 // P_lo (which 0) or P_hi (1); every c_i must be > 0 on p.
 template <class T>
-std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>& p, int which) {
-  const Legs<T> legs = legs_at(m, p);
+std::array<std::array<T, 3>, 3> pencil_of(const Machine& m, const Legs<T>& legs, int which) {
   const auto& u = legs.u;
   const auto& c = legs.c;
   std::array<std::array<T, 3>, 3> P;
@@ -155,6 +154,11 @@ std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>&
     }
   }
   return P;
+}
+
+template <class T>
+std::array<std::array<T, 3>, 3> pencil(const Machine& m, const std::array<T, 3>& p, int which) {
+  return pencil_of(m, legs_at(m, p), which);
 }
 
 template <class T>
@@ -180,14 +184,20 @@ bool all_clear(const std::array<I, 3>& c) {
 
 // det P over the box: natural extension intersected with the mean-value
 // form f(mid) + grad f(X) . (X - mid).
-I det_enclosure(const Machine& m, const Box& x, int which) {
-  const D d = det3(pencil(m, dual_point(x), which));
+// The same from the pencil over the box (duals) and at its midpoint.
+I det_enclosure_of(const Box& x, const std::array<std::array<D, 3>, 3>& P,
+                   const std::array<std::array<I, 3>, 3>& Pc) {
+  const D d = det3(P);
   const std::array<double, 3> c = midpoint(x);
-  I mv = det3(pencil(m, interval_point(thin(c)), which));
+  I mv = det3(Pc);
   for (int k = 0; k < 3; ++k) {
     mv = mv + d.d[static_cast<std::size_t>(k)] * (box_interval(x, k) - I(c[static_cast<std::size_t>(k)]));
   }
   return intersect(d.v, mv);
+}
+
+I det_enclosure(const Machine& m, const Box& x, int which) {
+  return det_enclosure_of(x, pencil(m, dual_point(x), which), pencil(m, interval_point(thin(midpoint(x))), which));
 }
 
 bool positive_definite(const std::array<std::array<I, 3>, 3>& a) {
@@ -236,15 +246,14 @@ std::array<double, 3> least_eigenvector(std::array<std::array<double, 3>, 3> a) 
 // v^T P v over the box for a fixed v, natural extension intersected with
 // the mean-value form: certainly negative means P is not semidefinite
 // anywhere in the box.
-bool quadratic_form_negative(const Machine& m, const Box& x, int which) {
+bool quadratic_form_negative(const Box& x, const std::array<std::array<D, 3>, 3>& P,
+                             const std::array<std::array<I, 3>, 3>& Pc) {
   const std::array<double, 3> c = midpoint(x);
-  const auto Pc = pencil(m, interval_point(thin(c)), which);
   std::array<std::array<double, 3>, 3> a;
   for (std::size_t i = 0; i < 3; ++i) {
     for (std::size_t j = 0; j < 3; ++j) a[i][j] = 0.5 * (Pc[i][j].inf_down() + Pc[i][j].sup_up());
   }
   const std::array<double, 3> v = least_eigenvector(a);
-  const auto P = pencil(m, dual_point(x), which);
   D q = constant(I(0.0));
   I qc(0.0);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -458,12 +467,19 @@ I det_pencil_enclosure(const Machine& m, const Box& x, int which) { return det_e
 bool inside(const Machine& m, const Box& x) {
   if (m.delta && !delta_mode_holds(*m.delta, x)) return false;
   if (!all_clear(clearances(m, interval_point(x)))) return false;
+  // The legs over the box (duals) and at its midpoint, once for both pencils.
+  const Legs<D> over = legs_at(m, dual_point(x));
+  const Legs<I> centre = legs_at(m, interval_point(thin(midpoint(x))));
+  std::array<std::array<std::array<I, 3>, 3>, 2> at_centre;
   for (int which = 0; which < 2; ++which) {
-    if (!det_enclosure(m, x, which).certainly_positive()) return false;
+    at_centre[static_cast<std::size_t>(which)] = pencil_of(m, centre, which);
+    if (!det_enclosure_of(x, pencil_of(m, over, which), at_centre[static_cast<std::size_t>(which)])
+             .certainly_positive()) {
+      return false;
+    }
   }
-  const Box c = thin(midpoint(x));
-  return positive_definite(pencil(m, interval_point(c), 0)) && positive_definite(pencil(m, interval_point(c), 1)) &&
-         rho_within(m, x) && theta_within(m, x) && passive_within(m, x);
+  return positive_definite(at_centre[0]) && positive_definite(at_centre[1]) && rho_within(m, x) &&
+         theta_within(m, x) && passive_within(m, x);
 }
 
 bool outside(const Machine& m, const Box& x) {
@@ -479,16 +495,25 @@ bool outside(const Machine& m, const Box& x) {
   }
   if (!all_clear(c)) return false;
   // A symmetric matrix with a negative principal minor is not semidefinite.
+  const Legs<I> natural = legs_at(m, interval_point(x));
   for (int which = 0; which < 2; ++which) {
-    const auto P = pencil(m, interval_point(x), which);
+    const auto P = pencil_of(m, natural, which);
     for (std::size_t i = 0; i < 3; ++i) {
       if (P[i][i].certainly_negative()) return true;
       for (std::size_t j = i + 1; j < 3; ++j) {
         if ((P[i][i] * P[j][j] - P[i][j] * P[i][j]).certainly_negative()) return true;
       }
     }
-    if (det_enclosure(m, x, which).certainly_negative()) return true;
-    if (quadratic_form_negative(m, x, which)) return true;
+  }
+  // The legs over the box (duals) and at its midpoint, once for both
+  // pencils and both remaining tests.
+  const Legs<D> over = legs_at(m, dual_point(x));
+  const Legs<I> centre = legs_at(m, interval_point(thin(midpoint(x))));
+  for (int which = 0; which < 2; ++which) {
+    const auto PD = pencil_of(m, over, which);
+    const auto Pc = pencil_of(m, centre, which);
+    if (det_enclosure_of(x, PD, Pc).certainly_negative()) return true;
+    if (quadratic_form_negative(x, PD, Pc)) return true;
   }
   return false;
 }

@@ -42,11 +42,12 @@ struct PaveOptions {
   // decided halves join the inner or outer boxes. 0: plain bisection paving.
   int peel = 2;
   // When both halves of a peeling step are undecided, peel each of them
-  // (the steps left) instead of stopping: the Orthoglide's boundary volume
-  // at accuracy 0.01 falls from 0.074 to 0.065 (0.067 without
-  // refresh_final) for about 30% more verifications, cheap ones
-  // (docs/performance.md). Off by default.
-  bool peel_both = false;
+  // (the steps left; with none left the box stays whole) instead of
+  // stopping: the Orthoglide's boundary volume at accuracy 0.01 falls from
+  // 0.0743 to 0.0651 for about the same time, the extra verifications
+  // being point evaluations with inherited gradients (docs/performance.md).
+  // false: peel one half only, as before issue 21.
+  bool peel_both = true;
   // A box about to end as a boundary box gets fresh gradient enclosures
   // (automatic differentiation over it) before it is given up on: about 6%
   // less boundary volume for about 20% more time. false: inherited ones only.
