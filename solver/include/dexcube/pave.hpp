@@ -44,9 +44,9 @@ struct PaveOptions {
   // When both halves of a peeling step are undecided, peel each of them
   // (the steps left; with none left the box stays whole) instead of
   // stopping: the Orthoglide's boundary volume at accuracy 0.01 falls from
-  // 0.0743 to 0.0651 for about the same time, the extra verifications
-  // being point evaluations with inherited gradients (docs/performance.md).
-  // false: peel one half only, as before issue 21.
+  // 0.0743 to 0.0651 for 36% more verifications, point evaluations with
+  // inherited gradients, which cost 8 to 20% more wall time in the runs of
+  // docs/performance.md. false: peel one half only, as before issue 21.
   bool peel_both = true;
   // A box about to end as a boundary box gets fresh gradient enclosures
   // (automatic differentiation over it) before it is given up on: about 6%
