@@ -4,8 +4,9 @@
 //
 // Why doubles and not MPFI (docs/certificate.md, "How the checker
 // decides"): an MPFI temporary allocates its limbs, and the checker's
-// model evaluates thousands of temporaries a box; these intervals cost
-// about a twentieth. They stay as rigorous: every end is the correctly
+// model evaluates thousands of temporaries a box; the checks cost about a
+// twentieth with these. They stay as rigorous: every end of I's
+// operations is the correctly
 // rounded directed result (the same double MPFR gives at 53 bits with
 // MPFR_RNDD or MPFR_RNDU), obtained in the default round-to-nearest mode
 // from error-free transformations (TwoSum; the product's error by fma or
@@ -16,7 +17,8 @@
 // never wrong. The build uses -ffp-contract=off (a contracted a * b - p
 // would break the transformations). MPFI is kept where it is needed: the
 // literals (decimal or p/q, read at 128 bits, then rounded outward), pi,
-// cos, sin and tan.
+// cos, sin and tan. The gradients of the dual numbers D take cheaper,
+// looser operations (add_loose, mul_loose below: a double or two wider).
 #pragma once
 
 #include <algorithm>
