@@ -87,7 +87,8 @@ tamper_case(dimension_float uranesx dimension_float 2 "claims.dimension: expecte
 tamper_case(proof_index_fraction orthoglide proof_index_fraction 2 "evidence.upper.leaves\\[0\\]: the proof index: expected an integer")
 tamper_case(psi_three_values orthoglide psi_three_values 2 "problem.criteria.psi: expected an array of 2 elements")
 tamper_case(piece_extra_number uranesx piece_extra_number 2 "evidence.lower.inside\\[0\\]: expected 4 numbers")
-tamper_case(criteria_kappa orthoglide criteria_kappa 2 "problem.criteria.kappa: not a key this checker replays")
+tamper_case(criteria_unknown_key orthoglide criteria_unknown_key 2 "problem.criteria.isotropy: not a key this checker replays")
+tamper_case(criteria_kappa orthoglide criteria_kappa 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
 tamper_case(mechanism_unknown_key orthoglide mechanism_unknown_key 2 "problem.mechanism.base_radius: not a key this checker replays")
 tamper_case(leg_unknown_key custom_skewed leg_unknown_key 2 "problem.mechanism.leg\\[0\\].stiffness: not a key this checker replays")
 tamper_case(claim_unknown_key orthoglide claim_unknown_key 2 "claims.optimal: not a key this checker replays")
@@ -242,6 +243,21 @@ tamper_case(delta_pave_outer_box_in_w delta_pave inner_box_called_outer 1 "evide
 tamper_case(delta_pave_psi_max_lowered delta_pave psi_max_lowered 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
 tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "claims.inner_volume: .* does not enclose")
 
+# ---- Tsai's 3-UPU: legs of variable length, the checker's own model (tsai.hpp) ----
+certificate_case(tsai solve ${SCN}/tsai-3upu.toml)
+certificate_case(tsai_verify_inside verify ${SCN}/tsai-3upu.toml --center 0,0,-0.225 --edge 0.08)
+certificate_case(tsai_pave pave ${SCN}/tsai-3upu.toml --set task.kind=pave --set task.accuracy=0.02)
+tamper_case(tsai_edge_raised tsai edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tsai_edge_upper_lowered tsai edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(tsai_witness_into_w tsai witness_into_w 1 "the witness is not proven outside W")
+tamper_case(tsai_base_radius_raised tsai tsai_base_radius_raised 1 "invalid: evidence")
+tamper_case(tsai_psi_min_raised tsai tsai_psi_min=0.851 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_stroke_shortened tsai tsai_rho_max=0.449 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_strokes_removed tsai tsai_strokes_removed 1 "problem.limits.rho: missing")
+tamper_case(tsai_verify_psi_min_raised tsai_verify_inside tsai_psi_min=0.9 1 "evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tsai_pave_outer_box_in_w tsai_pave inner_box_called_outer 1 "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(tsai_pave_stroke_shortened tsai_pave tsai_rho_max=0.4 1 "evidence.inner\\[[0-9]+\\]: not proven inside W")
+
 # ---- rho limits (format version 2): problem.limits.rho replayed by the checker ----
 set(LIMITS ${PROJECT_SOURCE_DIR}/tests/scenarios/data/orthoglide-limits.toml)  # rho in [-1.1, -0.45]
 certificate_case(rho_limits solve ${LIMITS})
@@ -288,6 +304,15 @@ certificate_case(passive_orthoglide solve ${SCN}/orthoglide.toml ${PASSIVE}=30) 
 certificate_case(passive_delta solve ${SCN}/delta.toml ${PASSIVE}=60)            # edge 0.3430
 certificate_case(passive_uranesx solve ${SCN}/uranesx.toml ${PASSIVE}=40)
 certificate_case(passive_pave pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 ${PASSIVE}=30)
+# The conditioning criterion kappa (issue 20): the checker's own test
+# (solver/check/src/machine.cpp, kappa_within and kappa_beyond).
+certificate_case(kappa_orthoglide solve ${SCN}/orthoglide-kappa.toml)
+certificate_case(kappa_verify_not_inside verify ${SCN}/orthoglide-kappa.toml ${PAPER_CUBE})
+certificate_case(kappa_pave pave ${SCN}/orthoglide-kappa.toml --set task.accuracy=0.05)
+certificate_case(kappa_tsai solve ${SCN}/tsai-3upu.toml --set criteria.kappa=1.3)
+certificate_case(kappa_delta_verify verify ${SCN}/delta.toml --set criteria.kappa=2 --center 0,0,-0.65 --edge 0.1)
+tamper_case(kappa_loosened kappa_orthoglide kappa_loosened 1 "invalid: evidence.upper")
+tamper_case(kappa_dropped kappa_orthoglide kappa_dropped 1 "invalid: evidence.upper")
 certificate_case(passive_verify_not_inside verify ${SCN}/orthoglide.toml ${PAPER_CUBE} ${PASSIVE}=30)
 # A narrower limit: a piece of the cube is beyond it; a wider one: boxes
 # outside W only by the limit are no longer.
@@ -316,7 +341,7 @@ add_test(NAME check/independent
 # The checker's own rho enclosure against MPFR at 256 bits (it is built from
 # the checker's source, like dexcube-check, and links no dexcube library).
 add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp delta_enclosure_test.cpp
-               interval_test.cpp
+               interval_test.cpp tsai_enclosure_test.cpp
                ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp
                ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})

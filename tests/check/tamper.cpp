@@ -251,8 +251,16 @@ bool forge(json& c, const std::string& what) {
     c.at("problem").at("criteria").at("psi").push_back("3");
   } else if (what == "piece_extra_number") {
     c.at("evidence").at("lower").at("inside").at(0).push_back(0.5);
+  } else if (what == "criteria_unknown_key") {
+    c.at("problem").at("criteria")["isotropy"] = "2";
   } else if (what == "criteria_kappa") {
+    // kappa <= 2 added to a psi-only certificate: the cube is not inside
     c.at("problem").at("criteria")["kappa"] = "2";
+  } else if (what == "kappa_loosened") {
+    // the upper bound's witnesses fail kappa <= 2 only: not outside W under 3
+    c.at("problem").at("criteria")["kappa"] = "3";
+  } else if (what == "kappa_dropped") {
+    c.at("problem").at("criteria").erase("kappa");
   } else if (what == "mechanism_unknown_key") {
     c.at("problem").at("mechanism")["base_radius"] = "0.5";
   } else if (what == "leg_unknown_key") {
@@ -295,6 +303,25 @@ void mutate(json& c, const std::string& what) {
   }
   if (what == "psi_max_lowered") {  // the Delta's psi in [0.15, 0.6]
     c.at("problem").at("criteria").at("psi")[1] = "0.3";
+    return;
+  }
+  // Tsai's 3-UPU (scenarios/tsai-3upu.toml): R = 0.4, psi in [0.85, 1.2],
+  // strokes [0.3, 0.45]
+  if (what == "tsai_base_radius_raised") {
+    c.at("problem").at("mechanism")["base_radius"] = "0.401";
+    return;
+  }
+  if (what.rfind("tsai_psi_min=", 0) == 0) {  // tsai_psi_min=VALUE
+    c.at("problem").at("criteria").at("psi")[0] = what.substr(13);
+    return;
+  }
+  if (what.rfind("tsai_rho_max=", 0) == 0) {  // tsai_rho_max=VALUE: every stroke's max
+    const std::string hi = what.substr(13);
+    c.at("problem").at("limits")["rho"] = rho_rows("0.3", hi.c_str());
+    return;
+  }
+  if (what == "tsai_strokes_removed") {
+    c.at("problem").erase("limits");
     return;
   }
   if (what == "rod_length_shortened") {  // the linear Delta printer's rods, 215 mm

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dexcube/pave.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "../figures/figure_files.hpp"
 #include "certificate.hpp"
@@ -77,7 +78,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   if (s.task.refresh_final) options.refresh_final = *s.task.refresh_final;
   if (s.task.forecast) options.forecast = *s.task.forecast;
   options.stop = &interrupt_flag();
-  ProgressLine progress(ctx.show_progress);
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress, measure](const PaveProgress& p) {
       progress.show(fmt::format("pave: {:.1f} s, {} boxes done, {} pending, inner {} {:.6g}, "
@@ -101,8 +102,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   progress.clear();
   if (ctx.certificate != nullptr) *ctx.certificate = pave_certificate(s, options.region, r);
 
-  fmt::print(ctx.report, "dexcube pave: {}, psi in [{}, {}], accuracy {}\n", machine_text(s),
-             s.criteria.psi_min.literal, s.criteria.psi_max.literal,
+  fmt::print(ctx.report, "dexcube pave: {}, {}, accuracy {}\n", machine_text(s), psi_range_text(s, {}),
              s.task.accuracy->literal);
   if (workspace_empty) {
     fmt::print(ctx.report, "  region: none; {}\n", unreachable->why);
