@@ -726,9 +726,12 @@ dexcube_cli_test(verify_tsai_inside JSON
 dexcube_cli_test(verify_tsai_not_inside JSON
   ARGS verify ${TSAI} --center 0,0,-0.225 --edge 0.1
   CHECKS verdict==not_inside)
+# Inner volume 0.002051 since the paver peels both undecided halves
+# (peel_both, issue 21; under 0.00202 before); dexcube-check accepts its
+# certificate.
 dexcube_cli_test(pave_tsai JSON
   ARGS pave ${TSAI} --set task.kind=pave --set task.accuracy=0.01
-  CHECKS termination==converged inner_volume>0.0019 inner_volume<0.00202)
+  CHECKS termination==converged inner_volume>0.0019 inner_volume<0.00207)
 # psi = 1 at the isotropic point (0, 0, -(R - r) / sqrt(2)).
 dexcube_cli_test(eval_tsai_isotropic
   ARGS eval ${TSAI} --at 0,0,-0.21213203435596
