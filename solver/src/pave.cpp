@@ -103,8 +103,10 @@ struct Pieces {
 // Halves a final boundary box across the boundary's normal up to `times`
 // times, keeping the undecided half, so that the boundary shrinks towards
 // the surface; the inherited gradients make each try one point evaluation.
+// With `peel_both`, two undecided halves are each peeled the times left
+// (while any is left).
 void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known, int dim, int times,
-          Pieces& out) {
+          bool peel_both, Pieces& out) {
   Box rest = box;
   for (int t = 0; t < times; ++t) {
     const int axis = known.normal_axis < dim ? known.normal_axis : widest_coordinate(rest, dim);
@@ -120,7 +122,14 @@ void peel(const BoxVerifier& verifier, const Box& box, const BoxKnowledge& known
     if (d0) out.add(v0, halves[0]);
     if (d1) out.add(v1, halves[1]);
     if (d0 && d1) return;
-    if (!d0 && !d1) break;
+    if (!d0 && !d1) {
+      // With no step left the halves would be two boundary boxes of the
+      // same volume as their parent: it stays whole.
+      if (!peel_both || t + 1 == times) break;
+      peel(verifier, halves[0], k0, dim, times - t - 1, true, out);
+      peel(verifier, halves[1], k1, dim, times - t - 1, true, out);
+      return;
+    }
     rest = d0 ? halves[1] : halves[0];
   }
   out.add_boundary(rest);
@@ -260,6 +269,20 @@ class PartLimits {
 
 constexpr std::size_t kCheckEvery = 256;
 
+// The coordinate an undecided box is halved along: the widest, and among
+// equally wide ones (a cube of the bisection of a cube) the boundary's
+// normal, so that one half may be decided a level earlier: 5% fewer
+// verifications of the default Orthoglide paving, the same boundary
+// volume to 1e-5 (docs/performance.md). Halving the normal of a box up to
+// twice as wide as it is thin gives thinner boundary boxes (0.057 instead
+// of 0.074) for a third more verifications; peel_both does better.
+int split_axis(const Box& box, const BoxKnowledge& known, int dim) {
+  const int widest = widest_coordinate(box, dim);
+  const int normal = known.normal_axis;
+  if (normal >= 0 && normal < dim && width(box[normal]) >= width(box[widest])) return normal;
+  return widest;
+}
+
 // Verifies one box and either settles it into `out` or returns its halves.
 // Returns the number of children pushed (0 or 2).
 int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& options, Pieces& out,
@@ -275,13 +298,13 @@ int step(const BoxVerifier& verifier, Item& item, int dim, const PaveOptions& op
   }
   if (last) {
     if (options.peel > 0) {
-      peel(verifier, item.box, item.known, dim, options.peel, out);
+      peel(verifier, item.box, item.known, dim, options.peel, options.peel_both, out);
     } else {
       out.add_boundary(item.box);
     }
     return 0;
   }
-  const auto halves = bisect(item.box, widest_coordinate(item.box, dim));
+  const auto halves = bisect(item.box, split_axis(item.box, item.known, dim));
   BoxKnowledge known = item.known;
   ++known.age;
   children = {Item{halves[0], known}, Item{halves[1], known}};
@@ -368,31 +391,51 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
   // joined in the frontier's order. Neither the frontier (a fixed size) nor
   // the order depends on the number of threads, so neither do the boxes.
   constexpr std::size_t kFrontier = 4096;
+  tbb::enumerable_thread_specific<Journal> journals;
+  tbb::task_arena arena(threads);
+  // The head, level by level: each level's boxes are verified in parallel,
+  // each into pieces of its own, then taken in the level's order, so that
+  // the boxes and the limits' verdicts are those of a serial head. (Serial,
+  // its large boxes were about a tenth of a 2-thread paving's time.)
   Journal head_journal;
-  Pieces head(head_journal);
+  std::vector<Pieces> head;
+  std::size_t head_verifications = 0, head_stored = 0;
   std::vector<Item> frontier{{options.region, {}}};
   while (!frontier.empty() && frontier.size() < kFrontier && !budget.stopped()) {
+    const std::size_t n = frontier.size();
+    std::vector<Pieces> level(n, Pieces(head_journal));
+    std::vector<std::array<Item, 2>> children(n);
+    std::vector<int> split(n, 0);
+    arena.execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        Journal& journal = journals.local();
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+          level[i] = Pieces(journal);
+          split[i] = step(verifier, frontier[i], dim, options, level[i], children[i]);
+          level[i].finish(dim);
+          budget.spend(level[i].verifications);
+        }
+      });
+    });
     std::vector<Item> next;
-    std::array<Item, 2> children;
-    for (Item& item : frontier) {
-      const std::size_t before = head.verifications;
-      if (step(verifier, item, dim, options, head, children) == 2) {
-        next.push_back(children[0]);
-        next.push_back(children[1]);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (split[i] == 2) {
+        next.push_back(children[i][0]);
+        next.push_back(children[i][1]);
       }
-      budget.spend(head.verifications - before);
-      // Serial, so deterministic; a part's limits are PartLimits'.
-      const Termination over = over_limit(options, head.verifications, head.stored());
+      head_verifications += level[i].verifications;
+      for (int k = 0; k < 4; ++k) head_stored += level[i].size(static_cast<Kind>(k));
+      // In the level's order, as a serial head would: which limit struck first.
+      const Termination over = over_limit(options, head_verifications, head_stored);
       if (over != Termination::Converged) budget.stop(over);
+      head.push_back(level[i]);
     }
     frontier = std::move(next);
   }
 
-  PartLimits limits(options, frontier.size(), head.verifications, head.stored());
-  tbb::enumerable_thread_specific<Journal> journals;
+  PartLimits limits(options, frontier.size(), head_verifications, head_stored);
   std::vector<Pieces> parts(frontier.size(), Pieces(head_journal));
   std::atomic<std::size_t> finished{0};
-  tbb::task_arena arena(threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frontier.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
@@ -415,8 +458,8 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
 
   // Each part's volumes were summed in its own thread; the parts are added
   // in a fixed order, so the enclosures do not depend on the thread count.
-  head.finish(dim);
-  std::vector<const Pieces*> all{&head};
+  std::vector<const Pieces*> all;
+  for (const Pieces& p : head) all.push_back(&p);
   for (const Pieces& p : parts) all.push_back(&p);
   Interval inner_volume(0.0), boundary_volume(0.0), unfinished_volume(0.0);
   for (const Pieces* p : all) {

@@ -41,6 +41,13 @@ struct PaveOptions {
   // many times, keeping only the undecided half as the boundary box; the
   // decided halves join the inner or outer boxes. 0: plain bisection paving.
   int peel = 2;
+  // When both halves of a peeling step are undecided, peel each of them
+  // (the steps left; with none left the box stays whole) instead of
+  // stopping: the Orthoglide's boundary volume at accuracy 0.01 falls from
+  // 0.0743 to 0.0651 for 36% more verifications, point evaluations with
+  // inherited gradients, which cost 8 to 20% more wall time in the runs of
+  // docs/performance.md. false: peel one half only, as before issue 21.
+  bool peel_both = true;
   // A box about to end as a boundary box gets fresh gradient enclosures
   // (automatic differentiation over it) before it is given up on: about 6%
   // less boundary volume for about 20% more time. false: inherited ones only.
