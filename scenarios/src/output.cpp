@@ -78,6 +78,12 @@ json mechanism_literals(const MechanismParams& m) {
   }
   if (!m.name.empty()) out["name"] = m.name;
   if (!m.units.empty()) out["units"] = m.units;
+  if (m.azimuths) {
+    json phi = json::array();
+    for (const Real& a : *m.azimuths) phi.push_back(a.literal);
+    out["azimuths"] = phi;
+    out["angle_units"] = m.angle_units;
+  }
   if (!m.legs.empty()) {
     json legs = json::array();
     for (const LegParams& leg : m.legs) {

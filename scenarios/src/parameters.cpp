@@ -34,6 +34,19 @@ void each_parameter(S& s, F&& f) {
     p.value = *slot;
     f(p, *slot);
   }
+  if (m.azimuths) {
+    // the 3-UPU's legs' azimuths (mechanism.azimuths[i], in mechanism.angle_units)
+    for (std::size_t i = 0; i < 3; ++i) {
+      Parameter p;
+      p.name = p.key = indexed("mechanism.azimuths", i);
+      p.symbol = symbol_of("phi", i);
+      p.quantity = Quantity::Angle;
+      p.sign = Sign::Any;
+      p.tolerance = false;
+      p.value = (*m.azimuths)[i];
+      f(p, (*m.azimuths)[i]);
+    }
+  }
   for (std::size_t i = 0; i < m.legs.size(); ++i) {
     const std::string leg = indexed("mechanism.leg", i);
     for (std::size_t k = 0; k < 3; ++k) {

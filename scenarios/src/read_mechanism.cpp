@@ -125,6 +125,18 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
     m.units = read_label(r, *v, "mechanism.units");
   }
   if (const toml::node* v = t.get("name")) m.name = read_label(r, *v, "mechanism.name");
+  if (const toml::node* a = t.get("azimuths")) {
+    if (m.preset != "tsai_3upu") {
+      r.fail("mechanism.azimuths", "only preset \"tsai_3upu\" takes the legs' azimuths (a custom machine gives each "
+                                   "leg's direction in its [[mechanism.leg]] table)");
+    }
+    m.azimuths = read_reals(r, *a, "mechanism.azimuths", 3, "three angles [phi_1, phi_2, phi_3]");
+    const toml::node* u = t.get("angle_units");
+    if (u == nullptr) r.fail("mechanism.angle_units", "missing; mechanism.azimuths needs \"deg\" or \"rad\"");
+    m.angle_units = choose(r, *u, "mechanism.angle_units", {"rad", "deg"});
+  } else if (t.get("angle_units") != nullptr) {
+    r.fail("mechanism.angle_units", "only used with mechanism.azimuths");
+  }
 
   // The scalars, each from the table of machine keys (parameters.cpp):
   // read where the preset reads it, required where it needs it, refused
@@ -278,6 +290,25 @@ TsaiSpec tsai_spec(const Reader& r, const Scenario& s) {
                  short_text(lo.literal));
     }
     spec.stroke_max[i] = (*s.limits->rho)[i][1].value;
+  }
+  if (m.azimuths) {
+    // Reduced to about [-180, 180] degrees first, where the trig's series
+    // hold (trig.hpp: |x| <= 4): by whole turns, exactly in degrees (an
+    // integer multiple of 360 below 2^53), or by an enclosure of 2 pi.
+    std::array<Interval, 3> phi;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const Real& a = (*m.azimuths)[i];
+      const bool degrees = m.angle_units == "deg";
+      const double turn = degrees ? 360.0 : 2.0 * M_PI;
+      const double k = std::nearbyint(mid(a.value) / turn);
+      if (!(std::fabs(k) < 0x1p40)) {
+        r.fail(indexed("mechanism.azimuths", i), "expected an angle of at most 2^40 turns, got " + short_text(a.literal));
+      }
+      Real reduced = a;
+      reduced.value = degrees ? a.value - Interval(360.0 * k) : a.value - Interval(k) * Interval(2.0) * pi_enclosure();
+      phi[i] = radians(reduced, m.angle_units);
+    }
+    spec.azimuth = phi;
   }
   return spec;
 }

@@ -26,6 +26,8 @@ const std::vector<std::pair<std::string, std::vector<std::string>>>& schema() {
          for (const MachineKey& k : machine_keys()) keys.emplace_back(k.key);
          keys.emplace_back("units");
          keys.emplace_back("leg");
+         keys.emplace_back("azimuths");
+         keys.emplace_back("angle_units");
          return keys;
        }()},
       {"mechanism.leg", {"direction", "azimuth", "elevation", "angle_units", "offset", "length", "branch"}},

@@ -259,6 +259,8 @@ tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "cla
 certificate_case(tsai solve ${SCN}/tsai-3upu.toml)
 certificate_case(tsai_verify_inside verify ${SCN}/tsai-3upu.toml --center 0,0,-0.225 --edge 0.08)
 certificate_case(tsai_pave pave ${SCN}/tsai-3upu.toml --set task.kind=pave --set task.accuracy=0.02)
+certificate_case(tsai_azimuths solve ${SCN}/tsai-3upu.toml "--set" "mechanism.azimuths=[10, 130, 250]"
+                 --set mechanism.angle_units=deg)
 tamper_case(tsai_edge_raised tsai edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")
 tamper_case(tsai_edge_upper_lowered tsai edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
 tamper_case(tsai_witness_into_w tsai witness_into_w 1 "the witness is not proven outside W")

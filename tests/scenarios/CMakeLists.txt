@@ -766,6 +766,26 @@ dexcube_cli_test(solve_tsai_tolerance JSON
   CHECKS termination==converged nominal_edge>0.0885 nominal_edge<0.0888 edge>0.085 edge<0.08866
          tolerances.0.key==mechanism.base_radius)
 
+# The legs' azimuths, overridable: the default ones written out give the
+# same cube (exact cosines against enclosed ones: the same to the digits
+# checked). Turned by 10 degrees, the machine turns but the cube stays
+# axis-aligned: it is smaller (0.0869), limited by a stroke.
+dexcube_cli_test(solve_tsai_azimuths_default JSON
+  ARGS solve ${TSAI} "--set" "mechanism.azimuths=[0, 120, 240]" --set mechanism.angle_units=deg
+  CHECKS termination==converged edge>0.0885 edge<0.0888 mechanism.azimuths.1==120 mechanism.angle_units==deg)
+dexcube_cli_test(solve_tsai_azimuths_turned JSON
+  ARGS solve ${TSAI} "--set" "mechanism.azimuths=[10, 130, 250]" --set mechanism.angle_units=deg
+  CHECKS termination==converged edge>0.0865 edge<0.0875 binding.constraint==rho_limit)
+dexcube_sweep_equality_test(sweep_equals_set_tsai_azimuth ${TSAI} "--set" "mechanism.azimuths=[0, 120, 240]"
+  --set mechanism.angle_units=deg --set task.kind=sweep
+  "--set" "sweep={parameter = 'mechanism.azimuths[1]', values = [110, 125]}")
+dexcube_cli_test(error_tsai_azimuths_units
+  ARGS check ${TSAI} "--set" "mechanism.azimuths=[0, 120, 240]"
+  STATUS 2 STDERR "mechanism[.]angle_units: missing; mechanism[.]azimuths needs .deg. or .rad.")
+dexcube_cli_test(error_azimuths_not_tsai
+  ARGS check ${SCN}/orthoglide.toml "--set" "mechanism.azimuths=[0, 120, 240]" --set mechanism.angle_units=deg
+  STATUS 2 STDERR "mechanism[.]azimuths: only preset .tsai_3upu. takes the legs' azimuths")
+
 # The Delta robot (preset "delta", models/delta.hpp): revolute actuators, psi
 # in m/rad. The cube is 0.3539 m centred on the axis at z = -0.713 m.
 dexcube_cli_test(solve_delta JSON

@@ -266,8 +266,10 @@ Machine machine_of(const json& problem, int version) {
     g.su = {zero, half_sqrt3, -half_sqrt3};
     m.delta = g;
   } else if (preset == "tsai_3upu") {
-    // docs/method.md §1, "Tsai's 3-UPU": legs at 0, 120, 240 degrees.
-    only_keys(mech, {"preset", "base_radius", "platform_radius", "name", "units"}, "problem.mechanism");
+    // docs/method.md §1, "Tsai's 3-UPU": legs at 0, 120, 240 degrees, or at
+    // the azimuths given.
+    only_keys(mech, {"preset", "base_radius", "platform_radius", "name", "units", "azimuths", "angle_units"},
+              "problem.mechanism");
     const I R = param("base_radius");
     const I r = param("platform_radius");
     if (!R.certainly_positive() || !r.certainly_at_least(zero)) {
@@ -278,6 +280,20 @@ Machine machine_of(const json& problem, int version) {
     const I half_sqrt3 = sqrt(I(3.0)) / I(2.0);
     g.cu = {one, I(-0.5), I(-0.5)};
     g.su = {zero, half_sqrt3, -half_sqrt3};
+    if (mech.contains("azimuths")) {
+      const json& phi = array_of(mech.at("azimuths"), 3, "problem.mechanism.azimuths");
+      const std::string units = text(field(mech, "angle_units", "problem.mechanism"), "problem.mechanism.angle_units");
+      if (units != "deg" && units != "rad") throw Unreadable("problem.mechanism.angle_units: expected \"deg\" or \"rad\"");
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::string where = "problem.mechanism.azimuths[" + std::to_string(i) + "]";
+        I a = literal(phi[i], where);
+        if (units == "deg") a = a * I::pi() / I(180.0);
+        g.cu[i] = cos(a);
+        g.su[i] = sin(a);
+      }
+    } else if (mech.contains("angle_units")) {
+      throw Unreadable("problem.mechanism.angle_units: only with azimuths");
+    }
     m.tsai = g;
   } else if (preset == "custom") {
     // leg_length, the legs' default length, is echoed beside each leg's own

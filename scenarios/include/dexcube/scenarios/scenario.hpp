@@ -105,6 +105,10 @@ struct MechanismParams {
   std::string name;                     // printed instead of the preset's (optional)
   std::string units;                    // printed and echoed, never interpreted
   std::vector<LegParams> legs;          // custom: exactly three
+  // tsai_3upu: the legs' azimuths (default 0, 120, 240 degrees), in
+  // angle_units, which is then required.
+  std::optional<std::vector<Real>> azimuths;
+  std::string angle_units = "rad";
 };
 
 struct CriteriaParams {
