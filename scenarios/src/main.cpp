@@ -362,10 +362,6 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
       throw UsageError(std::string(common.figures.vtk.empty() ? "--obj" : "--vtk") +
                        ": a comparison draws no 3D figure (only --svg, the machines side by side)" + see_help("solve"));
     }
-    if (!common.certificate.empty()) {
-      throw UsageError("--certificate: a comparison writes no certificate; certify each machine with `dexcube solve` "
-                       "of its own scenario and --certificate (docs/certificate.md)");
-    }
   }
   if (by_kind && scenario.task.kind == TaskKind::Optimize &&
       (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
@@ -387,7 +383,7 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                             (scenario.optimize ? scenario.optimize->parameter : std::string("PARAMETER")) +
                             "=VALUE and task.kind=largest_cube");
   }
-  if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep ||
+  if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep || task == run_compare ||
                                        (task == run_largest_cube && !flags.sampling))) {
     throw UsageError("--certificate: only verify, pave, a certified largest_cube solve and a sweep write a "
                      "certificate (docs/certificate.md)");

@@ -259,6 +259,12 @@ tamper_case(delta_pave_inner_volume_raised delta_pave inner_volume_raised 1 "cla
 certificate_case(tsai solve ${SCN}/tsai-3upu.toml)
 certificate_case(tsai_verify_inside verify ${SCN}/tsai-3upu.toml --center 0,0,-0.225 --edge 0.08)
 certificate_case(tsai_pave pave ${SCN}/tsai-3upu.toml --set task.kind=pave --set task.accuracy=0.02)
+# A comparison (issue 24): one bundle, each machine's largest-cube
+# certificate a row, replayed as a certificate of its own.
+certificate_case(compare_paper solve ${SCN}/paper-comparison.toml)
+tamper_case(compare_row_edge_raised compare_paper compare_row_edge_raised 1
+            "evidence.rows\\[1\\]: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(compare_row_removed compare_paper compare_row_removed 2 "evidence.rows: expected an array of 2 elements")
 certificate_case(tsai_azimuths solve ${SCN}/tsai-3upu.toml "--set" "mechanism.azimuths=[10, 130, 250]"
                  --set mechanism.angle_units=deg)
 tamper_case(tsai_edge_raised tsai edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")

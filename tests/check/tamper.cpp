@@ -349,6 +349,18 @@ void mutate(json& c, const std::string& what) {
     c = json();  // written truncated
     return;
   }
+  if (c.at("claims").at("task") == "compare") {
+    json& rows = c.at("evidence").at("rows");
+    if (what == "compare_row_edge_raised") {  // the last machine's cube
+      json& claims = rows.at(rows.size() - 1).at("claims");
+      claims["edge"] = claims.at("edge").get<double>() * 1.01;
+    } else if (what == "compare_row_removed") {
+      rows.erase(rows.size() - 1);
+    } else {
+      throw std::runtime_error("unknown mutation for a comparison: " + what);
+    }
+    return;
+  }
   if (c.at("claims").at("task") == "sweep") {
     json& rows = c.at("evidence").at("rows");
     if (what == "sweep_row_edge_raised") {

@@ -1078,7 +1078,5 @@ dexcube_cli_test(error_compare_mechanism_table NO_OUTPUT STATUS 2 STDERR "mechan
   ARGS solve ${SCN}/paper-comparison.toml "--set" "mechanism.preset=orthoglide")
 dexcube_cli_test(error_compare_table_without_kind NO_OUTPUT STATUS 2 STDERR "compare: only task[.]kind = \"compare\" reads"
   ARGS solve ${SCN}/orthoglide.toml "--set" "compare.normalise=none")
-dexcube_cli_test(error_compare_certificate NO_OUTPUT STATUS 2 STDERR "--certificate: a comparison writes no certificate"
-  ARGS solve ${SCN}/paper-comparison.toml --certificate ${DEXCUBE_CLI_DIR}/compare.cert.json)
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)

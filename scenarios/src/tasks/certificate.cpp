@@ -269,9 +269,14 @@ json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r)
 
 json sweep_certificate(const Scenario& s, const std::vector<Scenario>& points,
                        const std::vector<LargestCubeResult>& results) {
+  return bundle_certificate(s, "sweep", points, results);
+}
+
+json bundle_certificate(const Scenario& s, const std::string& task, const std::vector<Scenario>& points,
+                        const std::vector<LargestCubeResult>& results) {
   json rows = json::array();
   for (std::size_t n = 0; n < results.size(); ++n) rows.push_back(largest_cube_certificate(points[n], results[n]));
-  json claims = {{"task", "sweep"}, {"rows", results.size()}, {"points", points.size()}};
+  json claims = {{"task", task}, {"rows", results.size()}, {"points", points.size()}};
   json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};
   out["evidence"] = {{"rows", std::move(rows)}};
   return out;

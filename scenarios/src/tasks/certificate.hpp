@@ -41,6 +41,11 @@ nlohmann::json pave_certificate(const Scenario& s, const Box& region, const Pave
 nlohmann::json sweep_certificate(const Scenario& s, const std::vector<Scenario>& points,
                                  const std::vector<LargestCubeResult>& results);
 
+// The same bundle for `task` ("sweep", or "compare": one row a machine of
+// the comparison, its scenario and its cube's evidence).
+nlohmann::json bundle_certificate(const Scenario& s, const std::string& task, const std::vector<Scenario>& points,
+                                  const std::vector<LargestCubeResult>& results);
+
 // certificate_bytes() is declared in dexcube/scenarios/tasks.hpp.
 
 }  // namespace dexcube::scenarios

@@ -18,9 +18,11 @@
 #include "dexcube/pave.hpp"
 #include "dexcube/rounding.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/verify.hpp"
 #include "../figures/figure_files.hpp"
 #include "../figures/figures.hpp"
+#include "certificate.hpp"
 #include "figures_task.hpp"
 #include "progress.hpp"
 #include "solve_parts.hpp"
@@ -504,11 +506,6 @@ nlohmann::json run_compare(const TaskContext& ctx) {
   if (ctx.flags.sampling) {
     throw ScenarioError(s.file, "task.kind", "a comparison runs the certified solver only; drop --method sampling");
   }
-  if (ctx.flags.certificate) {
-    throw ScenarioError(s.file, "--certificate",
-                        "a comparison writes no certificate; certify each machine with `dexcube solve` of its own "
-                        "scenario and --certificate (docs/certificate.md)");
-  }
   const std::vector<Scenario> scenarios = compare_machines(s);
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& m = scenarios[i];
@@ -536,8 +533,8 @@ nlohmann::json run_compare(const TaskContext& ctx) {
   }
   const std::vector<Row> rows = table_rows(machines, c);
 
-  fmt::print(ctx.report, "dexcube compare: {} machines, psi in [{}, {}], accuracy {}, paving accuracy {}, normalise = {}\n",
-             machines.size(), s.criteria.psi_min.literal, s.criteria.psi_max.literal, s.task.accuracy->literal,
+  fmt::print(ctx.report, "dexcube compare: {} machines, {}, accuracy {}, paving accuracy {}, normalise = {}\n",
+             machines.size(), psi_range_text(s, {}), s.task.accuracy->literal,
              c.pave_accuracy.literal, c.normalise);
   for (std::size_t i = 0; i < machines.size(); ++i) {
     const MachineResult& m = machines[i];
@@ -609,6 +606,14 @@ nlohmann::json run_compare(const TaskContext& ctx) {
   out["stats"] = {{"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
   if (ctx.csv != nullptr) *ctx.csv = csv_text(machines, rows);
   draw_compare_figure(ctx, machines);
+  // One bundle: each machine's largest-cube certificate, a row of its own
+  // (the cube rows of the table: edge and edge_upper; the other rows'
+  // brackets are not in it, docs/certificate.md).
+  if (ctx.certificate != nullptr) {
+    std::vector<LargestCubeResult> results;
+    for (const MachineResult& m : machines) results.push_back(m.solved.search);
+    *ctx.certificate = bundle_certificate(s, "compare", scenarios, results);
+  }
   return out;
 }
 
