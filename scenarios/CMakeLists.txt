@@ -62,6 +62,7 @@ add_library(dexcube_tasks STATIC
   src/tasks/map_task.cpp
   src/tasks/sweep_points_run.cpp
   src/tasks/corner_machines.cpp
+  src/tasks/sweep_csv.cpp
 )
 add_library(dexcube::tasks ALIAS dexcube_tasks)
 target_link_libraries(dexcube_tasks PUBLIC dexcube::scenarios PRIVATE dexcube::exact fmt::fmt dexcube_warnings)

@@ -1008,6 +1008,15 @@ add_test(NAME cli/compare_paper_checks
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/paper-comparison.toml ${DEXCUBE_CLI_DIR}/compare_paper ${SCN}/orthoglide.toml ${SCN}/uranesx.toml)
 set_tests_properties(cli/compare_paper_checks PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: the sweep's and the map's --csv in one layout, every value
+# column a number, read by Python's csv module and numpy (csv_checks.py).
+# Debian's /usr/bin/python3, whose numpy (python3-numpy) is installed, not
+# another python3 earlier in PATH.
+set(DEXCUBE_DEBIAN_PYTHON /usr/bin/python3)
+add_test(NAME cli/csv_tables_read_by_python
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/csv_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/uranesx-sweep.toml ${SCN}/uranesx-map.toml ${DEXCUBE_CLI_DIR}/csv_tables)
+set_tests_properties(cli/csv_tables_read_by_python PROPERTIES LABELS cli TIMEOUT 300)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.

@@ -499,10 +499,12 @@ TEST_CASE("dexcube solve on a design map: the heat map and the CSV hold every de
   CHECK(labels == 2);
   CHECK(count(xs, "circle", "optimum") == 2);
   const std::string table = slurp(csv);
-  CHECK(table.rfind("mechanism.base_radius,mechanism.base_radius offset,mechanism.leg_length,center_x,center_y,"
-                    "center_z,edge,edge_upper,paper,termination,seconds\n", 0) == 0);
+  CHECK(table.rfind("base_radius,base_radius_literal,base_radius_offset,base_radius_offset_literal,leg_length,"
+                    "leg_length_literal,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n",
+                    0) == 0);
   CHECK(std::count(table.begin(), table.end(), '\n') == 7);  // the header and one line per design
-  CHECK(table.find("\n83/130,0.1,1.1,") != std::string::npos);
+  // 7/13 + 0.1 = 83/130 exactly, as a number and as its literal, beside the offset.
+  CHECK(table.find("\n0.6384615384615384,83/130,0.1,0.1,1.1,1.1,") != std::string::npos);
   std::size_t converged = 0;
   for (std::size_t at = table.find(",converged,"); at != std::string::npos; at = table.find(",converged,", at + 1)) {
     ++converged;

@@ -19,6 +19,7 @@
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
 #include "solve_parts.hpp"
+#include "sweep_csv.hpp"
 #include "sweep_points_run.hpp"
 
 namespace dexcube::scenarios {
@@ -83,8 +84,6 @@ nlohmann::json sweep_parameters(const SweepParams& sweep) {
   return out;
 }
 
-std::string csv_number(double x) { return fmt::format("{:.17g}", x + 0.0); }
-
 }  // namespace
 
 nlohmann::json run_map(const TaskContext& ctx) {
@@ -134,12 +133,9 @@ nlohmann::json run_map(const TaskContext& ctx) {
   fmt::print(ctx.report, "{}  {:>24}  {:>9}  {:>10}  {:>8}  {}\n", header, "center", "edge", "edge_upper",
              "time (s)", "termination");
 
-  std::string csv;
-  for (const SweepAxis& a : sweep.axes) {
-    csv += a.parameter + ",";
-    if (a.offsets) csv += a.parameter + " offset,";
-  }
-  csv += "center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
+  std::vector<CsvAxis> csv_axes;
+  for (const SweepAxis& a : sweep.axes) csv_axes.push_back({a.parameter, a.offsets});
+  SweepCsv csv(std::move(csv_axes));
   nlohmann::json rows = nlohmann::json::array();
   std::size_t not_converged = 0;
   std::vector<std::string> not_applicable;
@@ -150,6 +146,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     nlohmann::json index = nlohmann::json::array(), values = nlohmann::json::array(),
                    literals = nlohmann::json::array(), given = nlohmann::json::array();
     std::string line = " ";
+    std::vector<const Real*> csv_values, csv_given;
     for (std::size_t k = 0; k < dims; ++k) {
       const SweepAxis& a = sweep.axes[k];
       index.push_back(at[k]);
@@ -157,8 +154,8 @@ nlohmann::json run_map(const TaskContext& ctx) {
       literals.push_back(a.values[at[k]].literal);
       given.push_back(a.given[at[k]].literal);
       line += fmt::format(" {:>{}}", a.values[at[k]].literal, widths[k]);
-      csv += a.values[at[k]].literal + ",";
-      if (a.offsets) csv += a.given[at[k]].literal + ",";
+      csv_values.push_back(&a.values[at[k]]);
+      csv_given.push_back(&a.given[at[k]]);
     }
     row["index"] = index;
     row["parameters"] = sweep_parameters(sweep);
@@ -171,10 +168,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
                point_text(c, r.dimension), fixed_down(r.edge, 6),
                fixed_up(r.edge_upper, 6), r.stats.seconds, to_string(r.termination));
     if (limited(r.termination)) ++not_converged;
-    csv += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", c ? csv_number((*c)[0]) : "",
-                       c ? csv_number((*c)[1]) : "", c && r.dimension == 3 ? csv_number((*c)[2]) : "",
-                       csv_number(r.edge), csv_number(r.edge_upper), paper ? fmt::format("{}", *paper) : "",
-                       to_string(r.termination), r.stats.seconds);
+    csv.add_row(csv_values, csv_given, r, paper);
     rows.push_back(std::move(row));
   };
   const SweepRun run = run_sweep_points(ctx, points, add_row);
@@ -256,7 +250,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
   out["not_converged"] = not_converged;
   out["termination"] = sweep_termination(run, points.size());
   out["stats"] = sweep_stats_json(run, points.size());
-  if (ctx.csv != nullptr) *ctx.csv = csv;
+  if (ctx.csv != nullptr) *ctx.csv = csv.text();
 
   if (heat_map) {
     figures::MapFigure fig;

@@ -24,6 +24,7 @@
 #include "map_task.hpp"
 #include "progress.hpp"
 #include "solve_parts.hpp"
+#include "sweep_csv.hpp"
 #include "sweep_points_run.hpp"
 #include "task.hpp"
 
@@ -724,7 +725,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   nlohmann::json rows = nlohmann::json::array();
   std::vector<figures::SweepPointFigure> plot;
   std::vector<std::string> not_applicable;  // why the paper column does not apply
-  std::string csv = "parameter,given,value,center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
+  SweepCsv csv({{sweep.parameter, sweep.offsets}});
   // Each row is printed as soon as it and the rows before it are done.
   const auto print_row = [&](std::size_t n, const LargestCubeResult& r) {
     const Scenario& p = points[n];
@@ -751,12 +752,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
         r.termination == Termination::Interrupted) {
       ++limited;
     }
-    csv += fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{},{},{:.6g}\n", sweep.parameter, sweep.given[n].literal,
-                       sweep.values[n].literal, c ? fmt::format("{:.17g}", (*c)[0] + 0.0) : "",
-                       c ? fmt::format("{:.17g}", (*c)[1] + 0.0) : "",
-                       c && r.dimension == 3 ? fmt::format("{:.17g}", (*c)[2] + 0.0) : "", r.edge,
-                       r.edge_upper, paper ? fmt::format("{}", *paper) : "", to_string(r.termination),
-                       r.stats.seconds);
+    csv.add_row({&sweep.values[n]}, {&sweep.given[n]}, r, paper);
     plot.push_back({nearest_double(sweep.given[n]), r.edge, r.edge_upper, paper});
     rows.push_back(std::move(row));
   };
@@ -778,7 +774,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   out["rows"] = rows;
   out["termination"] = sweep_termination(run, points.size());
   out["stats"] = sweep_stats_json(run, points.size());
-  if (ctx.csv != nullptr) *ctx.csv = csv;
+  if (ctx.csv != nullptr) *ctx.csv = csv.text();
   draw_sweep_figure(ctx, plot, sweep_axis_label(s, sweep));
   return out;
 }
