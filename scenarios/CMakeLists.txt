@@ -4,6 +4,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)  # the .vtu writer's compressed arrays (src/figures/vtu.cpp)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
@@ -30,6 +31,7 @@ add_library(dexcube_scenarios
   src/figures/layout.cpp
   src/figures/log_plot.cpp
   src/figures/mesh.cpp
+  src/figures/vtu.cpp
   src/figures/figure_files.cpp
   src/figures/compare_svg.cpp
   src/tasks/result_codec.cpp
@@ -39,7 +41,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus dexcube::rational dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB dexcube_warnings)
 
 # The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
 # that the dexcube command and the Python module (python/) both call, each

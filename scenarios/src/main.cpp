@@ -176,7 +176,8 @@ void add_certificate_option(CLI::App& cmd, CommonOptions& o) {
 void add_figure_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--svg", o.figures.svg, "Draw the paving and the cube (or the sweep) as SVG")
       ->type_name("FILE");
-  cmd.add_option("--vtk", o.figures.vtk, "Write the boxes and the cube as a VTK grid, for ParaView")
+  cmd.add_option("--vtk", o.figures.vtk,
+                 "Write the boxes and the cube as a VTK grid, for ParaView (FILE.vtu: binary XML, else ASCII)")
       ->type_name("FILE");
   cmd.add_option("--obj", o.figures.obj, "Write the cube and the inner boxes' surface as Wavefront OBJ")
       ->type_name("FILE");

@@ -1017,6 +1017,12 @@ add_test(NAME cli/csv_tables_read_by_python
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/csv_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/uranesx-sweep.toml ${SCN}/uranesx-map.toml ${DEXCUBE_CLI_DIR}/csv_tables)
 set_tests_properties(cli/csv_tables_read_by_python PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --vtk FILE.vtu opened by VTK itself (python3-vtk9): cell counts,
+# verdicts and the inner volume against the JSON, the legacy file's boxes.
+add_test(NAME cli/vtu_read_by_vtk
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/vtu)
+set_tests_properties(cli/vtu_read_by_vtk PROPERTIES LABELS cli TIMEOUT 300)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.

@@ -37,10 +37,10 @@ def run(name, scenario, *sets):
     args = [dexcube, "solve", scenario, "--quiet", "--threads", "2", "--json", out_json, "--csv", out_csv]
     for s in sets:
         args += ["--set", s]
-    r = subprocess.run(args, capture_output=True, text=True)
+    r = subprocess.run(args, capture_output=True, text=True, encoding="utf-8")
     if r.returncode != 0:
         sys.exit(f"{name}: status {r.returncode}\n{r.stderr}")
-    return json.load(open(out_json)), open(out_csv, newline="").read()
+    return json.load(open(out_json, encoding="utf-8")), open(out_csv, newline="", encoding="utf-8").read()
 
 
 RESULTS = ["center_x", "center_y", "center_z", "edge", "edge_upper", "paper", "termination", "seconds"]

@@ -40,11 +40,13 @@ void check_extension(const std::string& path, FigureFormat f) {
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return;
   const std::string ext = extension(path);
   if (ext.empty() || ext == extension_of(f)) return;
+  if (f == FigureFormat::Vtk && ext == ".vtu") return;  // VTK XML (vtu.cpp)
   throw std::runtime_error(std::string(flag_name(f)) + " " + path + ": writes " +
                            (f == FigureFormat::Svg   ? "SVG"
-                            : f == FigureFormat::Vtk ? "a legacy VTK file"
+                            : f == FigureFormat::Vtk ? "a legacy VTK file (.vtk) or a VTK XML grid (.vtu)"
                                                      : "Wavefront OBJ") +
-                           ", so the file name must end in " + extension_of(f) + ", not " + ext +
+                           ", so the file name must end in " +
+                           (f == FigureFormat::Vtk ? std::string(".vtk or .vtu") : extension_of(f)) + ", not " + ext +
                            " (dexcube converts to no other format)");
 }
 
@@ -67,6 +69,7 @@ FigureFiles::FigureFiles(const FigurePaths& paths) {
     if (*p[i] == "-") throw std::runtime_error(std::string(flag) + ": a figure needs a file name, not -");
     check_extension(*p[i], static_cast<FigureFormat>(i));
   }
+  vtk_xml_ = extension(paths.vtk) == ".vtu";
   for (std::size_t i = 0; i < 3; ++i) {
     if (!p[i]->empty()) files_[i].emplace(*p[i], flag_name(static_cast<FigureFormat>(i)));
   }

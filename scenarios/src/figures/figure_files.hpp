@@ -29,6 +29,8 @@ class FigureFiles {
 
   bool wants(FigureFormat f) const { return files_[index(f)].has_value(); }
   bool any() const;
+  // --vtk FILE.vtu asks for VTK XML; any other name for the legacy format.
+  bool vtk_xml() const { return vtk_xml_; }
   void set(FigureFormat f, std::string text);
   // Writes every figure's temporary file (OutputFile::stage); throws
   // std::runtime_error, before writing any, when one that was asked for
@@ -41,6 +43,7 @@ class FigureFiles {
   static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }
   std::array<std::optional<OutputFile>, 3> files_;
   std::array<std::optional<std::string>, 3> texts_;
+  bool vtk_xml_ = false;
 };
 
 }  // namespace dexcube::scenarios::figures

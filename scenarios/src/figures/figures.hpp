@@ -138,6 +138,14 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
 std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0);
 
+// VTK XML unstructured grid (.vtu, binary appended data compressed with
+// zlib): every inner, boundary and outer box as a hexahedron (shared
+// corners written once), then the cube, with the cell fields "verdict"
+// (1 inner, 2 boundary, 0 outer, 3 cube) and "width" (a box's largest
+// side, the cube's edge). Planar pavings are extruded as for paving_vtk().
+std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                       const std::string& title, double height = 0.0);
+
 // Wavefront OBJ with two objects: "cube", and "inner_union", the outer
 // faces of the union of the inner boxes (exact: on each plane holding box
 // faces, the parts where an inner box meets no inner neighbour, merged into

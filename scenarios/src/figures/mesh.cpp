@@ -8,16 +8,11 @@
 #include <stdexcept>
 
 #include "figures.hpp"
+#include "mesh_blocks.hpp"
 
 namespace dexcube::scenarios::figures {
 
-namespace {
-
-using Corner = std::array<double, 3>;
-// An axis-aligned box as lower and upper corners.
-struct Block {
-  Corner lo, hi;
-};
+namespace detail {
 
 double extrusion_height(const PaveResult& p, const std::optional<CubeFigure>& cube, double height) {
   if (height > 0) return height;
@@ -45,6 +40,16 @@ Block cube_block(const CubeFigure& c, int dim) {
   if (dim == 2) out.lo[2] = 0.0, out.hi[2] = c.edge;
   return out;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::Block;
+using detail::Corner;
+using detail::block;
+using detail::cube_block;
+using detail::extrusion_height;
 
 // VTK_HEXAHEDRON's corner order: the bottom face counter-clockwise, then
 // the top face above it.

@@ -136,7 +136,8 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   }
   const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");
   if (ctx.figures->wants(FigureFormat::Vtk)) {
-    ctx.figures->set(FigureFormat::Vtk, figures::paving_vtk(*paving, cube, title));
+    ctx.figures->set(FigureFormat::Vtk, ctx.figures->vtk_xml() ? figures::paving_vtu(*paving, cube, title)
+                                                               : figures::paving_vtk(*paving, cube, title));
   }
   if (ctx.figures->wants(FigureFormat::Obj)) {
     ctx.figures->set(FigureFormat::Obj, figures::paving_obj(*paving, cube, title));
