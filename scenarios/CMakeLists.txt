@@ -41,7 +41,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB TBB::tbb dexcube_warnings)
 
 # The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
 # that the dexcube command and the Python module (python/) both call, each

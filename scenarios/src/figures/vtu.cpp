@@ -2,6 +2,7 @@
 // a hexahedron, the arrays in one appended block of raw binary, each array
 // compressed with zlib the way VTK's vtkZLibDataCompressor reads it. The
 // legacy ASCII writer (mesh.cpp) stays for .vtk.
+#include <tbb/parallel_for.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -48,23 +49,25 @@ class Appended {
     const std::size_t offset = data_.size();
     const std::size_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
     std::vector<std::uint64_t> header{blocks, kBlockBytes, bytes % kBlockBytes};
-    std::string compressed;
+    std::vector<std::string> compressed(blocks);
+    std::vector<int> status(blocks, Z_OK);
     const auto* in = static_cast<const Bytef*>(data);
-    for (std::size_t b = 0; b < blocks; ++b) {
+    // The blocks are independent: compressed on every core TBB gives us.
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
       const std::size_t n = std::min(kBlockBytes, bytes - b * kBlockBytes);
       uLongf size = compressBound(static_cast<uLong>(n));
-      const std::size_t at = compressed.size();
-      compressed.resize(at + size);
+      compressed[b].resize(size);
       // Level 1: on the shipped Orthoglide paving 8% larger than level 6, in half the time.
-      if (compress2(reinterpret_cast<Bytef*>(compressed.data() + at), &size, in + b * kBlockBytes,
-                    static_cast<uLong>(n), 1) != Z_OK) {
-        throw std::runtime_error("--vtk: zlib could not compress the grid");
-      }
-      compressed.resize(at + size);
-      header.push_back(size);
+      status[b] = compress2(reinterpret_cast<Bytef*>(compressed[b].data()), &size, in + b * kBlockBytes,
+                            static_cast<uLong>(n), 1);
+      compressed[b].resize(size);
+    });
+    if (std::any_of(status.begin(), status.end(), [](int z) { return z != Z_OK; })) {
+      throw std::runtime_error("--vtk: zlib could not compress the grid");
     }
+    for (const std::string& c : compressed) header.push_back(c.size());
     data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
-    data_ += compressed;
+    for (const std::string& c : compressed) data_ += c;
     return offset;
   }
 
@@ -132,52 +135,66 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
     width.push_back(cube->edge);
   }
 
-  // Cells in lexicographic order of their lower corners: a box and the one
-  // stacked on it along z then follow each other, the top face's corner
-  // indices repeat as the next cell's bottom face, and zlib finds them
-  // (on the shipped Orthoglide paving the file is 3% smaller).
-  {
-    std::vector<std::size_t> order(cells.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&cells](std::size_t x, std::size_t y) {
-      return cells[x].lo != cells[y].lo ? cells[x].lo < cells[y].lo : x < y;
-    });
-    std::vector<Block> sorted_cells(cells.size());
-    std::vector<std::uint8_t> sorted_verdict(cells.size());
-    std::vector<double> sorted_width(cells.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      sorted_cells[i] = cells[order[i]];
-      sorted_verdict[i] = verdict[order[i]];
-      sorted_width[i] = width[order[i]];
-    }
-    cells.swap(sorted_cells), verdict.swap(sorted_verdict), width.swap(sorted_width);
+  // Corners shared by neighbouring boxes are written once. Each
+  // coordinate is replaced by its rank among that axis's distinct values
+  // (a paving has few), a corner by its rank triple packed with the slot
+  // it fills, in VTK_HEXAHEDRON's order (the bottom face counter-clockwise,
+  // then the top face); one radix sort of those keys then numbers the
+  // corners in lexicographic order.
+  std::array<std::vector<double>, 3> axis;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double>& v = axis[k];
+    v.reserve(2 * cells.size());
+    for (const Block& b : cells) v.push_back(b.lo[k]), v.push_back(b.hi[k]);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
   }
-
-  // Corners shared by neighbouring boxes are written once: one sort of
-  // every corner with the slot it fills, in VTK_HEXAHEDRON's order (the
-  // bottom face counter-clockwise, then the top face).
-  struct Slot {
-    Corner c;
-    std::uint64_t slot;
+  const auto rank = [&axis](std::size_t k, double x) {
+    return static_cast<std::uint64_t>(std::lower_bound(axis[k].begin(), axis[k].end(), x) - axis[k].begin());
   };
-  std::vector<Slot> slots;
-  slots.reserve(8 * cells.size());
+  const auto bits = [](std::uint64_t n) { return n <= 1 ? 0 : std::bit_width(n - 1); };
+  const int slot_bits = bits(8 * cells.size());
+  const int ny = static_cast<int>(axis[1].size()), nz = static_cast<int>(axis[2].size());
+  const int key_bits = bits(axis[0].size()) + bits(axis[1].size()) + bits(axis[2].size());
+  if (slot_bits + key_bits > 64) {
+    throw std::runtime_error("--vtk: the paving has too many distinct corners for one file");
+  }
+  std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
+  const int zb = bits(static_cast<std::uint64_t>(nz)), yb = bits(static_cast<std::uint64_t>(ny));
   for (std::size_t i = 0; i < cells.size(); ++i) {
     const Block& b = cells[i];
-    const std::array<Corner, 8> corners{
-        Corner{b.lo[0], b.lo[1], b.lo[2]}, Corner{b.hi[0], b.lo[1], b.lo[2]}, Corner{b.hi[0], b.hi[1], b.lo[2]},
-        Corner{b.lo[0], b.hi[1], b.lo[2]}, Corner{b.lo[0], b.lo[1], b.hi[2]}, Corner{b.hi[0], b.lo[1], b.hi[2]},
-        Corner{b.hi[0], b.hi[1], b.hi[2]}, Corner{b.lo[0], b.hi[1], b.hi[2]}};
-    for (std::size_t k = 0; k < 8; ++k) slots.push_back({corners[k], 8 * i + k});
+    const std::uint64_t x0 = rank(0, b.lo[0]), x1 = rank(0, b.hi[0]), y0 = rank(1, b.lo[1]), y1 = rank(1, b.hi[1]),
+                        z0 = rank(2, b.lo[2]), z1 = rank(2, b.hi[2]);
+    const std::array<std::uint64_t, 8> corner{
+        ((x0 << yb | y0) << zb | z0), ((x1 << yb | y0) << zb | z0), ((x1 << yb | y1) << zb | z0),
+        ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
+        ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
+    for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
   }
-  std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) { return x.c < y.c; });
+  // LSD radix sort on the key bits only (the slot bits below need no order).
+  constexpr int kDigit = 11;
+  for (int shift = slot_bits; shift < slot_bits + key_bits; shift += kDigit) {
+    std::vector<std::size_t> count((std::size_t{1} << kDigit) + 1, 0);
+    const std::uint64_t mask = (std::uint64_t{1} << kDigit) - 1;
+    for (const std::uint64_t k : keys) ++count[((k >> shift) & mask) + 1];
+    for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    for (const std::uint64_t k : keys) spare[count[(k >> shift) & mask]++] = k;
+    keys.swap(spare);
+  }
+  spare = {};
   std::vector<double> points;
-  std::vector<std::uint64_t> connectivity(slots.size());
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    if (i == 0 || slots[i].c != slots[i - 1].c) points.insert(points.end(), slots[i].c.begin(), slots[i].c.end());
-    connectivity[slots[i].slot] = points.size() / 3 - 1;
+  std::vector<std::uint64_t> connectivity(keys.size());
+  const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::uint64_t corner = keys[i] >> slot_bits;
+    if (i == 0 || corner != keys[i - 1] >> slot_bits) {
+      points.push_back(axis[0][corner >> (yb + zb)]);
+      points.push_back(axis[1][(corner >> zb) & ((std::uint64_t{1} << yb) - 1)]);
+      points.push_back(axis[2][corner & ((std::uint64_t{1} << zb) - 1)]);
+    }
+    connectivity[keys[i] & slot_mask] = points.size() / 3 - 1;
   }
-  slots = {};
+  keys = {};
 
   Appended a;
   // The corners as they are: Float32 when every coordinate is a float
