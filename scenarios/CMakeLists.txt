@@ -5,6 +5,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(ZLIB REQUIRED)  # the .vtu writer's compressed arrays (src/figures/vtu.cpp)
+find_package(PkgConfig REQUIRED)
+# --png: the SVG figures rendered in-process (src/figures/png.cpp, librsvg2-dev).
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
@@ -32,6 +35,7 @@ add_library(dexcube_scenarios
   src/figures/log_plot.cpp
   src/figures/mesh.cpp
   src/figures/vtu.cpp
+  src/figures/png.cpp
   src/figures/figure_files.cpp
   src/figures/compare_svg.cpp
   src/tasks/result_codec.cpp
@@ -41,7 +45,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB TBB::tbb dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB TBB::tbb PkgConfig::RSVG dexcube_warnings)
 
 # The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
 # that the dexcube command and the Python module (python/) both call, each

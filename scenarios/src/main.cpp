@@ -139,7 +139,7 @@ struct CommonOptions {
   std::vector<std::string> sets;
   std::optional<int> threads;
   std::optional<std::string> time_limit;
-  figures::FigurePaths figures;           // --svg, --vtk, --obj
+  figures::FigurePaths figures;           // --svg, --vtk, --obj, --png
   std::optional<double> figure_accuracy;  // --figure-accuracy
   std::string certificate;                // --certificate
   bool quiet = false;                     // --quiet: no progress line
@@ -181,6 +181,7 @@ void add_figure_options(CLI::App& cmd, CommonOptions& o) {
       ->type_name("FILE");
   cmd.add_option("--obj", o.figures.obj, "Write the cube and the inner boxes' surface as Wavefront OBJ")
       ->type_name("FILE");
+  cmd.add_option("--png", o.figures.png, "Render the --svg figure to PNG (librsvg, in-process)")->type_name("FILE");
 }
 
 void add_figure_accuracy(CLI::App& cmd, CommonOptions& o) {
@@ -303,8 +304,8 @@ void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFla
       throw UsageError("--figure-accuracy: only a certified largest-cube solve paves for its figure; " + kind +
                        see_help("solve"));
     }
-    if (fp.svg.empty() && fp.vtk.empty() && fp.obj.empty()) {
-      throw UsageError("--figure-accuracy: no figure asked for (--svg, --vtk or --obj)" + see_help("solve"));
+    if (fp.svg.empty() && fp.vtk.empty() && fp.obj.empty() && fp.png.empty()) {
+      throw UsageError("--figure-accuracy: no figure asked for (--svg, --png, --vtk or --obj)" + see_help("solve"));
     }
   }
 }
@@ -314,7 +315,8 @@ void check_solve_options(const CLI::App& solve, const Scenario& s, const TaskFla
 void check_distinct_outputs(const CommonOptions& common, const std::string& csv) {
   const std::vector<std::pair<const char*, const std::string*>> named = {
       {"--json", &common.json},       {"--certificate", &common.certificate}, {"--csv", &csv},
-      {"--svg", &common.figures.svg}, {"--vtk", &common.figures.vtk},        {"--obj", &common.figures.obj}};
+      {"--svg", &common.figures.svg}, {"--vtk", &common.figures.vtk},        {"--obj", &common.figures.obj},
+      {"--png", &common.figures.png}};
   const std::string input = file_identity(common.scenario);
   std::vector<std::pair<const char*, std::string>> seen;
   for (const auto& [flag, path] : named) {
@@ -369,8 +371,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
     }
   }
   if (by_kind && scenario.task.kind == TaskKind::Optimize &&
-      (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty())) {
-    throw UsageError("--svg, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
+      (!common.figures.svg.empty() || !common.figures.vtk.empty() || !common.figures.obj.empty() ||
+       !common.figures.png.empty())) {
+    throw UsageError("--svg, --png, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
   // dexcube-check replays one machine from its literals: a toleranced one
   // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
@@ -383,8 +386,11 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
                      "(docs/certificate.md)");
   }
   const figures::FigurePaths& fp = common.figures;
-  if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty())) {
-    throw UsageError(std::string(!fp.svg.empty() ? "--svg" : !fp.vtk.empty() ? "--vtk" : "--obj") +
+  if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty() && fp.png.empty())) {
+    throw UsageError(std::string(!fp.svg.empty()   ? "--svg"
+                                 : !fp.png.empty() ? "--png"
+                                 : !fp.vtk.empty() ? "--vtk"
+                                                   : "--obj") +
                      ": --method sampling proves no cube to draw; figures need the certified solver" +
                      see_help("solve"));
   }
@@ -580,7 +586,7 @@ std::string choice(const CLI::App& cmd, const std::string& option, const std::st
 // Why a command does not take an option that others do (empty: it is
 // simply unknown here).
 std::string not_for(const std::string& command, const std::string& option) {
-  const bool figure = option == "--svg" || option == "--vtk" || option == "--obj";
+  const bool figure = option == "--svg" || option == "--vtk" || option == "--obj" || option == "--png";
   if (option == "--figure-accuracy") {
     return command == "pave" ? "pave draws the boxes it proves (task.accuracy); only solve paves again for a figure"
                              : command + " draws no figure; only solve paves for one";

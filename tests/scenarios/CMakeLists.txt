@@ -976,7 +976,7 @@ dexcube_cli_test(optimize_unknown_key STATUS 2 NO_OUTPUT
   STDERR "--set optimize[.]rang: unknown key; known keys here: parameter values offsets min_width max_pieces"
   ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.rang=1")
 dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
-  STDERR "--svg, --vtk, --obj: optimize draws no figure yet"
+  STDERR "--svg, --png, --vtk, --obj: optimize draws no figure yet"
   ARGS solve ${SCN}/uranesx-optimize.toml --svg ${DEXCUBE_CLI_DIR}/optimize.svg)
 # Stopped before any piece was bounded: nothing claimed above the interval.
 dexcube_cli_test(optimize_time_limit JSON STATUS 3
@@ -1023,6 +1023,11 @@ add_test(NAME cli/vtu_read_by_vtk
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/vtu)
 set_tests_properties(cli/vtu_read_by_vtk PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
+add_test(NAME cli/png_rendered_by_librsvg
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/uranesx.toml ${SCN}/uranesx-sweep.toml ${DEXCUBE_CLI_DIR}/png)
+set_tests_properties(cli/png_rendered_by_librsvg PROPERTIES LABELS cli TIMEOUT 300)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.

@@ -1,4 +1,5 @@
 #include "figure_files.hpp"
+#include "png.hpp"
 
 #include <sys/stat.h>
 
@@ -16,6 +17,7 @@ const char* extension_of(FigureFormat f) {
     case FigureFormat::Svg: return ".svg";
     case FigureFormat::Vtk: return ".vtk";  // the legacy VTK format (mesh.cpp)
     case FigureFormat::Obj: return ".obj";
+    case FigureFormat::Png: return ".png";
   }
   return ".svg";
 }
@@ -44,6 +46,7 @@ void check_extension(const std::string& path, FigureFormat f) {
   throw std::runtime_error(std::string(flag_name(f)) + " " + path + ": writes " +
                            (f == FigureFormat::Svg   ? "SVG"
                             : f == FigureFormat::Vtk ? "a legacy VTK file (.vtk) or a VTK XML grid (.vtu)"
+                            : f == FigureFormat::Png ? "PNG"
                                                      : "Wavefront OBJ") +
                            ", so the file name must end in " +
                            (f == FigureFormat::Vtk ? std::string(".vtk or .vtu") : extension_of(f)) + ", not " + ext +
@@ -57,20 +60,21 @@ const char* flag_name(FigureFormat f) {
     case FigureFormat::Svg: return "--svg";
     case FigureFormat::Vtk: return "--vtk";
     case FigureFormat::Obj: return "--obj";
+    case FigureFormat::Png: return "--png";
   }
   return "--svg";
 }
 
 FigureFiles::FigureFiles(const FigurePaths& paths) {
-  const std::array<const std::string*, 3> p{&paths.svg, &paths.vtk, &paths.obj};
-  for (std::size_t i = 0; i < 3; ++i) {
+  const std::array<const std::string*, 4> p{&paths.svg, &paths.vtk, &paths.obj, &paths.png};
+  for (std::size_t i = 0; i < 4; ++i) {
     if (p[i]->empty()) continue;
     const char* flag = flag_name(static_cast<FigureFormat>(i));
     if (*p[i] == "-") throw std::runtime_error(std::string(flag) + ": a figure needs a file name, not -");
     check_extension(*p[i], static_cast<FigureFormat>(i));
   }
   vtk_xml_ = extension(paths.vtk) == ".vtu";
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     if (!p[i]->empty()) files_[i].emplace(*p[i], flag_name(static_cast<FigureFormat>(i)));
   }
 }
@@ -83,17 +87,18 @@ bool FigureFiles::any() const {
 }
 
 void FigureFiles::set(FigureFormat f, std::string text) {
-  if (wants(f)) texts_[index(f)] = std::move(text);
+  if (f == FigureFormat::Svg && files_[index(FigureFormat::Png)]) texts_[index(FigureFormat::Png)] = svg_to_png(text);
+  if (files_[index(f)]) texts_[index(f)] = std::move(text);
 }
 
 void FigureFiles::stage() {
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < files_.size(); ++i) {
     if (files_[i] && !texts_[i]) {
       throw std::runtime_error(std::string(flag_name(static_cast<FigureFormat>(i))) +
                                ": this task draws no such figure");
     }
   }
-  for (std::size_t i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < files_.size(); ++i) {
     if (files_[i]) files_[i]->stage(*texts_[i]);
   }
 }

@@ -13,12 +13,13 @@
 
 namespace dexcube::scenarios::figures {
 
-enum class FigureFormat { Svg = 0, Vtk = 1, Obj = 2 };
+// Png is the Svg figure rendered (png.cpp): a figure writer sets only Svg.
+enum class FigureFormat { Svg = 0, Vtk = 1, Obj = 2, Png = 3 };
 
-const char* flag_name(FigureFormat f);  // "--svg", "--vtk", "--obj"
+const char* flag_name(FigureFormat f);  // "--svg", "--vtk", "--obj", "--png"
 
 struct FigurePaths {
-  std::string svg, vtk, obj;  // empty: not asked
+  std::string svg, vtk, obj, png;  // empty: not asked
 };
 
 class FigureFiles {
@@ -27,7 +28,10 @@ class FigureFiles {
   // or the path is "-" (figures are files, not standard output).
   explicit FigureFiles(const FigurePaths& paths);
 
-  bool wants(FigureFormat f) const { return files_[index(f)].has_value(); }
+  // Svg is wanted for --png too: the PNG is drawn from the SVG text.
+  bool wants(FigureFormat f) const {
+    return files_[index(f)].has_value() || (f == FigureFormat::Svg && files_[index(FigureFormat::Png)]);
+  }
   bool any() const;
   // --vtk FILE.vtu asks for VTK XML; any other name for the legacy format.
   bool vtk_xml() const { return vtk_xml_; }
@@ -41,8 +45,8 @@ class FigureFiles {
 
  private:
   static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }
-  std::array<std::optional<OutputFile>, 3> files_;
-  std::array<std::optional<std::string>, 3> texts_;
+  std::array<std::optional<OutputFile>, 4> files_;
+  std::array<std::optional<std::string>, 4> texts_;
   bool vtk_xml_ = false;
 };
 

@@ -104,7 +104,8 @@ void refuse_outputs_of_empty_workspace(const TaskContext& ctx, const std::option
     throw ScenarioError(s.file, "--certificate", u->why + "; there is nothing to certify");
   }
   using figures::FigureFormat;
-  for (const FigureFormat f : {FigureFormat::Svg, FigureFormat::Vtk, FigureFormat::Obj}) {
+  // Png first: wants(Svg) also holds for --png alone.
+  for (const FigureFormat f : {FigureFormat::Png, FigureFormat::Svg, FigureFormat::Vtk, FigureFormat::Obj}) {
     if (ctx.figures != nullptr && ctx.figures->wants(f)) {
       throw ScenarioError(s.file, figures::flag_name(f), u->why + "; there is nothing to draw");
     }
