@@ -4,6 +4,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(ZLIB REQUIRED)  # the .vtu writer's compressed arrays (src/figures/vtu.cpp)
+find_package(PkgConfig REQUIRED)
+# --png: the SVG figures rendered in-process (src/figures/png.cpp, librsvg2-dev).
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 
 add_library(dexcube_scenarios
   src/scenario.cpp
@@ -30,6 +34,8 @@ add_library(dexcube_scenarios
   src/figures/layout.cpp
   src/figures/log_plot.cpp
   src/figures/mesh.cpp
+  src/figures/vtu.cpp
+  src/figures/png.cpp
   src/figures/figure_files.cpp
   src/figures/compare_svg.cpp
   src/tasks/result_codec.cpp
@@ -39,7 +45,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus dexcube::rational dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB TBB::tbb PkgConfig::RSVG dexcube_warnings)
 
 # The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
 # that the dexcube command and the Python module (python/) both call, each
@@ -62,6 +68,7 @@ add_library(dexcube_tasks STATIC
   src/tasks/map_task.cpp
   src/tasks/sweep_points_run.cpp
   src/tasks/corner_machines.cpp
+  src/tasks/sweep_csv.cpp
 )
 add_library(dexcube::tasks ALIAS dexcube_tasks)
 target_link_libraries(dexcube_tasks PUBLIC dexcube::scenarios PRIVATE dexcube::exact fmt::fmt dexcube_warnings)

@@ -999,7 +999,7 @@ dexcube_cli_test(optimize_unknown_key STATUS 2 NO_OUTPUT
   STDERR "--set optimize[.]rang: unknown key; known keys here: parameter values offsets min_width max_pieces"
   ARGS solve ${SCN}/uranesx-optimize.toml "--set" "optimize.rang=1")
 dexcube_cli_test(optimize_no_figure STATUS 2 NO_OUTPUT
-  STDERR "--svg, --vtk, --obj: optimize draws no figure yet"
+  STDERR "--svg, --png, --vtk, --obj: optimize draws no figure yet"
   ARGS solve ${SCN}/uranesx-optimize.toml --svg ${DEXCUBE_CLI_DIR}/optimize.svg)
 # Stopped before any piece was bounded: nothing claimed above the interval.
 dexcube_cli_test(optimize_time_limit JSON STATUS 3
@@ -1031,6 +1031,26 @@ add_test(NAME cli/compare_paper_checks
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/paper-comparison.toml ${DEXCUBE_CLI_DIR}/compare_paper ${SCN}/orthoglide.toml ${SCN}/uranesx.toml)
 set_tests_properties(cli/compare_paper_checks PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: the sweep's and the map's --csv in one layout, every value
+# column a number, read by Python's csv module and numpy (csv_checks.py).
+# Debian's /usr/bin/python3, whose numpy (python3-numpy) is installed, not
+# another python3 earlier in PATH.
+set(DEXCUBE_DEBIAN_PYTHON /usr/bin/python3)
+add_test(NAME cli/csv_tables_read_by_python
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/csv_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/uranesx-sweep.toml ${SCN}/uranesx-map.toml ${DEXCUBE_CLI_DIR}/csv_tables)
+set_tests_properties(cli/csv_tables_read_by_python PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --vtk FILE.vtu opened by VTK itself (python3-vtk9): cell counts,
+# verdicts and the inner volume against the JSON, the legacy file's boxes.
+add_test(NAME cli/vtu_read_by_vtk
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/vtu)
+set_tests_properties(cli/vtu_read_by_vtk PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
+add_test(NAME cli/png_rendered_by_librsvg
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/uranesx.toml ${SCN}/uranesx-sweep.toml ${DEXCUBE_CLI_DIR}/png)
+set_tests_properties(cli/png_rendered_by_librsvg PROPERTIES LABELS cli TIMEOUT 300)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.

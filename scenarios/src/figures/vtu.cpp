@@ -1,0 +1,231 @@
+// The paving as a VTK XML unstructured grid (.vtu) for ParaView: every box
+// a hexahedron, the arrays in one appended block of raw binary, each array
+// compressed with zlib the way VTK's vtkZLibDataCompressor reads it. The
+// legacy ASCII writer (mesh.cpp) stays for .vtk.
+#include <tbb/parallel_for.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "figures.hpp"
+#include "mesh_blocks.hpp"
+
+namespace dexcube::scenarios::figures {
+
+namespace {
+
+using detail::Block;
+using detail::Corner;
+
+// Uncompressed bytes per zlib block (VTK's reader takes any block size).
+constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
+
+template <class T>
+const char* vtk_type();
+template <>
+const char* vtk_type<double>() { return "Float64"; }
+template <>
+const char* vtk_type<float>() { return "Float32"; }
+template <>
+const char* vtk_type<std::int32_t>() { return "Int32"; }
+template <>
+const char* vtk_type<std::int64_t>() { return "Int64"; }
+template <>
+const char* vtk_type<std::uint8_t>() { return "UInt8"; }
+
+// The appended data: each array as VTK's compressed layout with a UInt64
+// header, [blocks, block size, last block's size (0 when full),
+// compressed size of each block], then the compressed blocks.
+class Appended {
+ public:
+  // Appends `bytes` bytes and returns the array's offset in the block.
+  std::size_t add(const void* data, std::size_t bytes) {
+    const std::size_t offset = data_.size();
+    const std::size_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
+    std::vector<std::uint64_t> header{blocks, kBlockBytes, bytes % kBlockBytes};
+    std::vector<std::string> compressed(blocks);
+    std::vector<int> status(blocks, Z_OK);
+    const auto* in = static_cast<const Bytef*>(data);
+    // The blocks are independent: compressed on every core TBB gives us.
+    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+      const std::size_t n = std::min(kBlockBytes, bytes - b * kBlockBytes);
+      uLongf size = compressBound(static_cast<uLong>(n));
+      compressed[b].resize(size);
+      // Level 1: on the shipped Orthoglide paving 8% larger than level 6, in half the time.
+      status[b] = compress2(reinterpret_cast<Bytef*>(compressed[b].data()), &size, in + b * kBlockBytes,
+                            static_cast<uLong>(n), 1);
+      compressed[b].resize(size);
+    });
+    if (std::any_of(status.begin(), status.end(), [](int z) { return z != Z_OK; })) {
+      throw std::runtime_error("--vtk: zlib could not compress the grid");
+    }
+    for (const std::string& c : compressed) header.push_back(c.size());
+    data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
+    for (const std::string& c : compressed) data_ += c;
+    return offset;
+  }
+
+  template <class T>
+  std::string array(const std::vector<T>& v, const std::string& name, int components = 1) {
+    const std::size_t offset = add(v.data(), v.size() * sizeof(T));
+    return std::string("<DataArray type=\"") + vtk_type<T>() + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
+           std::to_string(components) + "\" format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
+  }
+
+  const std::string& data() const { return data_; }
+
+ private:
+  std::string data_;
+};
+
+// A comment holds no "--" and does not end in "-".
+std::string comment(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  std::string out;
+  for (char c : s.substr(0, 200)) {
+    if (c == '-' && !out.empty() && out.back() == '-') out += ' ';
+    out += c;
+  }
+  return "<!-- " + out + " -->\n";
+}
+
+// The connectivity and offsets, Int32 when every index fits.
+template <class Index>
+std::string cells_xml(Appended& a, const std::vector<std::uint64_t>& connectivity, std::size_t cells) {
+  std::vector<Index> conn(connectivity.begin(), connectivity.end());
+  std::vector<Index> offsets(cells);
+  for (std::size_t i = 0; i < cells; ++i) offsets[i] = static_cast<Index>(8 * (i + 1));
+  std::string out = a.array(conn, "connectivity");
+  out += a.array(offsets, "offsets");
+  return out;
+}
+
+}  // namespace
+
+std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height) {
+  const int dim = paving.dimension;
+  const double h = detail::extrusion_height(paving, cube, height);
+  std::vector<Block> cells;
+  std::vector<std::uint8_t> verdict;
+  std::vector<double> width;
+  const std::size_t count = paving.inner.size() + paving.boundary.size() + paving.outer.size() + (cube ? 1 : 0);
+  cells.reserve(count), verdict.reserve(count), width.reserve(count);
+  const auto add = [&](const std::vector<Box>& boxes, std::uint8_t v) {
+    for (const Box& b : boxes) {
+      cells.push_back(detail::block(b, dim, h));
+      verdict.push_back(v);
+      width.push_back(max_width(b, dim));
+    }
+  };
+  add(paving.inner, 1);
+  add(paving.boundary, 2);
+  add(paving.outer, 0);
+  if (cube) {
+    cells.push_back(detail::cube_block(*cube, dim));
+    verdict.push_back(3);
+    width.push_back(cube->edge);
+  }
+
+  // Corners shared by neighbouring boxes are written once. Each
+  // coordinate is replaced by its rank among that axis's distinct values
+  // (a paving has few), a corner by its rank triple packed with the slot
+  // it fills, in VTK_HEXAHEDRON's order (the bottom face counter-clockwise,
+  // then the top face); one radix sort of those keys then numbers the
+  // corners in lexicographic order.
+  std::array<std::vector<double>, 3> axis;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double>& v = axis[k];
+    v.reserve(2 * cells.size());
+    for (const Block& b : cells) v.push_back(b.lo[k]), v.push_back(b.hi[k]);
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  const auto rank = [&axis](std::size_t k, double x) {
+    return static_cast<std::uint64_t>(std::lower_bound(axis[k].begin(), axis[k].end(), x) - axis[k].begin());
+  };
+  const auto bits = [](std::uint64_t n) { return n <= 1 ? 0 : std::bit_width(n - 1); };
+  const int slot_bits = bits(8 * cells.size());
+  const int ny = static_cast<int>(axis[1].size()), nz = static_cast<int>(axis[2].size());
+  const int key_bits = bits(axis[0].size()) + bits(axis[1].size()) + bits(axis[2].size());
+  if (slot_bits + key_bits > 64) {
+    throw std::runtime_error("--vtk: the paving has too many distinct corners for one file");
+  }
+  std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
+  const int zb = bits(static_cast<std::uint64_t>(nz)), yb = bits(static_cast<std::uint64_t>(ny));
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const Block& b = cells[i];
+    const std::uint64_t x0 = rank(0, b.lo[0]), x1 = rank(0, b.hi[0]), y0 = rank(1, b.lo[1]), y1 = rank(1, b.hi[1]),
+                        z0 = rank(2, b.lo[2]), z1 = rank(2, b.hi[2]);
+    const std::array<std::uint64_t, 8> corner{
+        ((x0 << yb | y0) << zb | z0), ((x1 << yb | y0) << zb | z0), ((x1 << yb | y1) << zb | z0),
+        ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
+        ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
+    for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
+  }
+  // LSD radix sort on the key bits only (the slot bits below need no order).
+  constexpr int kDigit = 11;
+  for (int shift = slot_bits; shift < slot_bits + key_bits; shift += kDigit) {
+    std::vector<std::size_t> count((std::size_t{1} << kDigit) + 1, 0);
+    const std::uint64_t mask = (std::uint64_t{1} << kDigit) - 1;
+    for (const std::uint64_t k : keys) ++count[((k >> shift) & mask) + 1];
+    for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+    for (const std::uint64_t k : keys) spare[count[(k >> shift) & mask]++] = k;
+    keys.swap(spare);
+  }
+  spare = {};
+  std::vector<double> points;
+  std::vector<std::uint64_t> connectivity(keys.size());
+  const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::uint64_t corner = keys[i] >> slot_bits;
+    if (i == 0 || corner != keys[i - 1] >> slot_bits) {
+      points.push_back(axis[0][corner >> (yb + zb)]);
+      points.push_back(axis[1][(corner >> zb) & ((std::uint64_t{1} << yb) - 1)]);
+      points.push_back(axis[2][corner & ((std::uint64_t{1} << zb) - 1)]);
+    }
+    connectivity[keys[i] & slot_mask] = points.size() / 3 - 1;
+  }
+  keys = {};
+
+  Appended a;
+  // The corners as they are: Float32 when every coordinate is a float
+  // exactly (a bisected region's dyadic ends usually are), else Float64.
+  const bool floats = std::all_of(points.begin(), points.end(), [](double x) {
+    return static_cast<double>(static_cast<float>(x)) == x;
+  });
+  std::string piece = "<Points>\n" +
+                      (floats ? a.array(std::vector<float>(points.begin(), points.end()), "Points", 3)
+                              : a.array(points, "Points", 3)) +
+                      "</Points>\n<Cells>\n";
+  const bool narrow = connectivity.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+  piece += narrow ? cells_xml<std::int32_t>(a, connectivity, cells.size())
+                  : cells_xml<std::int64_t>(a, connectivity, cells.size());
+  piece += a.array(std::vector<std::uint8_t>(cells.size(), 12), "types");  // VTK_HEXAHEDRON
+  piece += "</Cells>\n<CellData Scalars=\"verdict\">\n";
+  piece += a.array(verdict, "verdict");
+  piece += a.array(width, "width");
+  piece += "</CellData>\n";
+
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += comment(title.empty() ? "dexcube paving" : title);
+  out += comment("verdict: 1 inner, 2 boundary, 0 outer, 3 the certified cube; width: a box's largest side");
+  out += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"") +
+         (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
+         "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n";
+  out += "<Piece NumberOfPoints=\"" + std::to_string(points.size() / 3) + "\" NumberOfCells=\"" +
+         std::to_string(cells.size()) + "\">\n" + piece + "</Piece>\n</UnstructuredGrid>\n";
+  out += "<AppendedData encoding=\"raw\">\n_";
+  out += a.data();
+  out += "\n</AppendedData>\n</VTKFile>\n";
+  return out;
+}
+
+}  // namespace dexcube::scenarios::figures
