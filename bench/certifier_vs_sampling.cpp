@@ -110,8 +110,8 @@ struct SamplingRow {
   SamplingResult r;
   Verdict verdict = Verdict::Unknown;  // certify_inside() on the reported cube
   std::size_t verdict_boxes = 0;
-  double centre_lower = 0.0;           // proven: the cube of this edge about r.center is in W
-  double centre_upper = 0.0;           // proven: a cube of this edge about r.center is not
+  double center_lower = 0.0;           // proven: the cube of this edge about r.center is in W
+  double center_upper = 0.0;           // proven: a cube of this edge about r.center is not
 };
 
 // What the certifier proves about the cube sampling reports, with its
@@ -119,12 +119,12 @@ struct SamplingRow {
 // hold a non-dextrous point (certify_inside() says Outside for a piece), by
 // two bisections of the half-edge below the reported one; an undecided
 // probe counts against the bound being sought, so both stay proven.
-std::pair<double, double> proven_edge_at(const Case& c, const Point& centre, double half_edge,
+std::pair<double, double> proven_edge_at(const Case& c, const Point& center, double half_edge,
                                          Verdict at_reported) {
   const int dim = c.mech->dimension();
   const CertifyOptions budget{.max_boxes = 50'000};
   auto verdict = [&](double h) {
-    return certify_inside(*c.mech, cube_box(centre, h, dim), c.criteria, budget).verdict;
+    return certify_inside(*c.mech, cube_box(center, h, dim), c.criteria, budget).verdict;
   };
   if (at_reported == Verdict::Inside) return {2.0 * half_edge, 2.0 * half_edge};
   double lo = 0.0, hi = half_edge;  // lo proven inside (or 0); hi not proven inside
@@ -248,7 +248,7 @@ std::string figure_svg(const std::vector<PlotRecord>& records, const std::vector
 // Through the CLI's fixed(): a centre of -1e-9 is "0.0000", not "-0.0000".
 // "(nan, nan)" without a certified cube, as docs/certifier_vs_sampling.md
 // shows it.
-std::string centre_text(const std::optional<Point>& c, int dim) {
+std::string center_text(const std::optional<Point>& c, int dim) {
   std::string out = "(";
   for (int k = 0; k < dim; ++k) out += (k ? ", " : "") + (c ? scenarios::fixed((*c)[static_cast<std::size_t>(k)], 4) : "nan");
   return out + ")";
@@ -386,7 +386,7 @@ int main(int argc, char** argv) {
               *c.mech, cube_box(*row.r.center, 0.5 * row.r.edge, c.mech->dimension()), c.criteria);
           row.verdict = v.verdict;
           row.verdict_boxes = v.boxes;
-          std::tie(row.centre_lower, row.centre_upper) =
+          std::tie(row.center_lower, row.center_upper) =
               proven_edge_at(c, *row.r.center, 0.5 * row.r.edge, row.verdict);
         }
         res.samples.push_back(row);
@@ -427,7 +427,7 @@ int main(int argc, char** argv) {
     const CertifiedRow& r = results[ci].cert;
     md << "| " << c.label << " | " << c.psi_text << " | "
        << fmt("%s | %s | %s | %.3f | %zu | %zu |\n", scenarios::fixed_down(r.r.edge, 5).c_str(),
-              scenarios::fixed_up(r.r.edge_upper, 5).c_str(), centre_text(r.r.center, r.r.dimension).c_str(),
+              scenarios::fixed_up(r.r.edge_upper, 5).c_str(), center_text(r.r.center, r.r.dimension).c_str(),
               r.seconds, r.r.stats.boxes,
               r.r.stats.verifications);
   }
@@ -477,7 +477,7 @@ int main(int argc, char** argv) {
         }
         ++reported;
         const double excess = s.r.edge - res.cert.r.edge_upper;
-        const double over = s.r.edge - s.centre_upper;
+        const double over = s.r.edge - s.center_upper;
         if (over > 0.0) ++too_big;
         if (excess > 0.0) ++above_upper;
         if (s.verdict == Verdict::Outside) ++refuted;
@@ -489,7 +489,7 @@ int main(int argc, char** argv) {
         // The proven bracket at the centre outward; the differences through
         // fixed() (no "-0.00000").
         md << fmt("%.5f | %s | [%s, %s] | %s | %s |\n", s.r.edge, signed_text(excess, 5).c_str(),
-                  scenarios::fixed_down(s.centre_lower, 5).c_str(), scenarios::fixed_up(s.centre_upper, 5).c_str(),
+                  scenarios::fixed_down(s.center_lower, 5).c_str(), scenarios::fixed_up(s.center_upper, 5).c_str(),
                   scenarios::fixed(over, 5).c_str(), verdict_text(s.verdict));
         last = &s;
       }
@@ -506,7 +506,7 @@ int main(int argc, char** argv) {
                             std::pow(std::max(err / 1e-3, 1.0), c.mech->dimension());
       summary << "| " << c.label << " | " << c.psi_text << " | " << to_string(pattern) << " | "
               << fmt("%s | %s (%zu) | ", scenarios::fixed(worst, 4).c_str(),
-                     scenarios::fixed(last->r.edge - last->centre_upper, 4).c_str(), last->r.samples_evaluated)
+                     scenarios::fixed(last->r.edge - last->center_upper, 4).c_str(), last->r.samples_evaluated)
               << (first_within ? std::to_string(first_within) : std::string("not reached"))
               << fmt(" | %.0e |\n", needed);
     }

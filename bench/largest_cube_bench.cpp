@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     struct Machine {
       const char* name;
       const Mechanism* mech;
-      Point centre;
+      Point center;
     };
     const Machine machines[] = {{"orthoglide", orthoglide.get(), {0.086, 0.086, 0.086}},
                                 {"uranesx", uranesx.get(), {-0.013, 0.0, 0.0}}};
@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
       const int dim = m.mech->dimension();
       std::vector<Point> starts;
       for (int i = 0; i < (dim == 3 ? 27 : 9); ++i) {
-        Point p = m.centre;
+        Point p = m.center;
         int r = i;
         for (int k = 0; k < dim; ++k, r /= 3) p[k] += 0.1 * (r % 3 - 1);
         starts.push_back(p);

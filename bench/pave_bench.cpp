@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
                 "%.4f  boxes %zu/%zu/%zu  verifications %zu (centre %zu, gradients %zu)\n",
                 only_eps, only_peel, only_peel_both ? "" : " (one half)", only_refresh, only_threads, t, r.inner_volume.inf(),
                 r.boundary_volume.sup(), r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications,
-                r.centre_evaluations, r.gradient_evaluations);
+                r.center_evaluations, r.gradient_evaluations);
     return 0;
   }
 
@@ -126,19 +126,19 @@ int main(int argc, char** argv) {
                 mech->name().c_str(), in_cylinders.size(), in_cylinders.size() / t_ball);
     for (bool forecast : {false, true}) {
       verifier.set_forecasting(forecast);
-      std::size_t centres = 0, gradients = 0;
+      std::size_t centers = 0, gradients = 0;
       const double t_inherit = median_seconds(runs, [&] {
-        centres = gradients = 0;
+        centers = gradients = 0;
         for (std::size_t i = 0; i < boxes.size(); ++i) {
           BoxKnowledge k = known[i];
           inside += verifier(boxes[i], k, 1 << 20) == Verdict::Inside;
-          centres += k.work.centre;
+          centers += k.work.center;
           gradients += k.work.gradients;
         }
       });
       std::printf("| %s | inherited gradients%s | %zu | %.0f | %zu / %zu |\n", mech->name().c_str(),
                   forecast ? ", with the forecast (as the paver)" : ", no forecast", boxes.size(),
-                  boxes.size() / t_inherit, centres, gradients);
+                  boxes.size() / t_inherit, centers, gradients);
     }
     if (inside == 0) std::printf("(no box inside?)\n");
   }
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
       std::printf("| %s | %s | %g | %d | %s | %s | %d | %.3f | %.4f | %.4f | %zu/%zu/%zu | %zu | %zu / %zu |\n",
                   c.mech->name().c_str(), c.region_name, c.eps, c.peel, c.refresh_final ? "yes" : "no",
                   c.forecast ? "yes" : "no", threads, t, r.inner_volume.inf(), r.boundary_volume.sup(),
-                  r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications, r.centre_evaluations,
+                  r.inner.size(), r.boundary.size(), r.outer.size(), r.verifications, r.center_evaluations,
                   r.gradient_evaluations);
     }
   }

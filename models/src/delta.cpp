@@ -135,10 +135,10 @@ class Delta {
     ParameterSlopes s;
     s.legs = eval(family_->slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
     if (!reaches(s.legs)) return std::nullopt;
-    s.centre_legs = eval(family_->centre, p);
+    s.center_legs = eval(family_->center, p);
     for (int i = 0; i < 3; ++i) {
       s.length_sq[i] = family_->slopes.f_sq;
-      s.centre_length_sq[i] = family_->centre.f_sq;
+      s.center_length_sq[i] = family_->center.f_sq;
     }
     s.deviation = family_->deviation;
     return s;
@@ -148,10 +148,10 @@ class Delta {
     ParameterTaylor t;
     t.over_family = eval(family_->taylor, Vec3<DualDI>{lift<DualDI>(p[0]), lift<DualDI>(p[1]), lift<DualDI>(p[2])});
     if (!reaches(t.over_family)) return std::nullopt;
-    t.at_centre = eval(family_->centre_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    t.at_center = eval(family_->center_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
     for (int i = 0; i < 3; ++i) {
       t.length_sq[i] = family_->taylor.f_sq;
-      t.centre_length_sq[i] = family_->centre_slopes.f_sq;
+      t.center_length_sq[i] = family_->center_slopes.f_sq;
     }
     t.deviation = family_->deviation;
     return t;
@@ -162,10 +162,10 @@ class Delta {
     const auto [p, pc] = box_variables(box);
     s.legs = eval(family_->box_slopes, p);
     if (!reaches(s.legs)) return std::nullopt;
-    s.centre_legs = eval(family_->centre_box, pc);
+    s.center_legs = eval(family_->center_box, pc);
     for (int i = 0; i < 3; ++i) {
       s.length_sq[i] = family_->slopes.f_sq;
-      s.centre_length_sq[i] = family_->centre.f_sq;
+      s.center_length_sq[i] = family_->center.f_sq;
     }
     s.deviation = family_->deviation;
     return s;
@@ -256,34 +256,34 @@ class Delta {
     for (const Interval& x : theta) wide = wide || width(x) > 1e-12 * std::max(1.0, mag(x));
     if (!wide) return;
     Family f;
-    std::array<DualI, 3> over, at_centre;
+    std::array<DualI, 3> over, at_center;
     std::array<DualDI, 3> second;
-    std::array<Interval, 3> centre;
+    std::array<Interval, 3> center;
     for (int j = 0; j < 3; ++j) {
       const double c = mid(theta[j]);
-      centre[j] = Interval(c);
-      f.deviation[j] = theta[j] - centre[j];
+      center[j] = Interval(c);
+      f.deviation[j] = theta[j] - center[j];
       over[j] = DualI::variable(theta[j], j);
-      at_centre[j] = DualI::variable(centre[j], j);
+      at_center[j] = DualI::variable(center[j], j);
       second[j] = DualDI(over[j]);
       second[j].d[j] = DualI(Interval(1.0));
     }
     f.slopes = constants_of(over[0], over[1], over[2]);
-    f.centre = constants_of(centre[0], centre[1], centre[2]);
+    f.center = constants_of(center[0], center[1], center[2]);
     f.taylor = constants_of(second[0], second[1], second[2]);
-    f.centre_slopes = constants_of(at_centre[0], at_centre[1], at_centre[2]);
+    f.center_slopes = constants_of(at_center[0], at_center[1], at_center[2]);
     f.box_slopes = constants_of(DualDI(over[0]), DualDI(over[1]), DualDI(over[2]));
-    f.centre_box = constants_of(DualI(centre[0]), DualI(centre[1]), DualI(centre[2]));
+    f.center_box = constants_of(DualI(center[0]), DualI(center[1]), DualI(center[2]));
     family_ = f;
   }
 
   struct Family {
     Constants<DualI> slopes;         // theta over the family, d/dtheta_j
-    Constants<Interval> centre;      // the machine theta_c
+    Constants<Interval> center;      // the machine theta_c
     Constants<DualDI> taylor;        // theta with second derivatives
-    Constants<DualI> centre_slopes;  // theta_c with d/dtheta_j
+    Constants<DualI> center_slopes;  // theta_c with d/dtheta_j
     Constants<DualDI> box_slopes;    // slopes, for duals in p over them
-    Constants<DualI> centre_box;     // centre, for duals in p
+    Constants<DualI> center_box;     // centre, for duals in p
     std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
   };
   std::optional<Family> family_;

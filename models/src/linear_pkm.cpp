@@ -152,9 +152,9 @@ class LinearPkm {
       // the legs are smooth in theta only where eta_i = sqrt(clearance) > 0
       if (!certainly_positive(s.legs.clearance[i].v)) return std::nullopt;
       s.length_sq[i] = family_->slopes[i].length_sq;
-      s.centre_length_sq[i] = family_->centre[i].length_sq;
+      s.center_length_sq[i] = family_->center[i].length_sq;
     }
-    s.centre_legs = eval(family_->centre, p);
+    s.center_legs = eval(family_->center, p);
     s.deviation = family_->deviation;
     return s;
   }
@@ -168,9 +168,9 @@ class LinearPkm {
     for (int i = 0; i < 3; ++i) {
       if (!certainly_positive(t.over_family.clearance[i].v.v)) return std::nullopt;
       t.length_sq[i] = family_->taylor[i].length_sq;
-      t.centre_length_sq[i] = family_->centre_slopes[i].length_sq;
+      t.center_length_sq[i] = family_->center_slopes[i].length_sq;
     }
-    t.at_centre = eval(family_->centre_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    t.at_center = eval(family_->center_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
     t.deviation = family_->deviation;
     return t;
   }
@@ -186,9 +186,9 @@ class LinearPkm {
       // smooth in p and theta only where eta_i = sqrt(clearance) > 0
       if (!certainly_positive(s.legs.clearance[i].v.v)) return std::nullopt;
       s.length_sq[i] = family_->slopes[i].length_sq;
-      s.centre_length_sq[i] = family_->centre[i].length_sq;
+      s.center_length_sq[i] = family_->center[i].length_sq;
     }
-    s.centre_legs = eval(family_->centre_box, pc);
+    s.center_legs = eval(family_->center_box, pc);
     s.deviation = family_->deviation;
     return s;
   }
@@ -372,10 +372,10 @@ class LinearPkm {
     }
     if (!wide) return;
     Family f;
-    std::array<double, 3> centre{};
+    std::array<double, 3> center{};
     for (int j = 0; j < par.count; ++j) {
-      centre[j] = mid(par.box[j]);
-      f.deviation[j] = par.box[j] - Interval(centre[j]);
+      center[j] = mid(par.box[j]);
+      f.deviation[j] = par.box[j] - Interval(center[j]);
     }
     for (int i = 0; i < 3; ++i) {
       // theta -> (offset, length) is linear: offset = sum_j theta_j slope_j
@@ -385,10 +385,10 @@ class LinearPkm {
       Vec3<Interval> offset_c{Interval(0.0), Interval(0.0), Interval(0.0)};
       for (int j = 0; j < par.count; ++j) {
         length.d[j] = par.length_slope[i][j];
-        length_c += Interval(centre[j]) * par.length_slope[i][j];
+        length_c += Interval(center[j]) * par.length_slope[i][j];
         for (int k = 0; k < 3; ++k) {
           offset[k].d[j] = par.offset_slope[i][j][k];
-          offset_c[k] += Interval(centre[j]) * par.offset_slope[i][j][k];
+          offset_c[k] += Interval(center[j]) * par.offset_slope[i][j][k];
         }
       }
       // The legs must be the ones the parameters describe (a spec whose legs
@@ -429,18 +429,18 @@ class LinearPkm {
       t = lifted<DualDI>(d);
       t.offset = offset2;
       t.length_sq = sqr(length2);
-      LegConstants<DualI>& cs = f.centre_slopes[i];
+      LegConstants<DualI>& cs = f.center_slopes[i];
       cs = cdi_[i];
       cs.offset = offset_cd;
       cs.length_sq = sqr(length_cd);
-      LegConstants<Interval>& c = f.centre[i];
+      LegConstants<Interval>& c = f.center[i];
       c = ci_[i];
       c.offset = offset_c;
       c.length_sq = sqr(length_c);
     }
     for (int i = 0; i < 3; ++i) {
       f.box_slopes[i] = lifted<DualDI>(f.slopes[i]);
-      f.centre_box[i] = lifted<DualI>(f.centre[i]);
+      f.center_box[i] = lifted<DualI>(f.center[i]);
     }
     family_ = f;
   }
@@ -564,11 +564,11 @@ class LinearPkm {
 
   struct Family {
     std::array<LegConstants<DualI>, 3> slopes;   // derivatives in theta
-    std::array<LegConstants<Interval>, 3> centre;  // the machine theta_c
+    std::array<LegConstants<Interval>, 3> center;  // the machine theta_c
     std::array<LegConstants<DualDI>, 3> taylor;        // theta with second derivatives
-    std::array<LegConstants<DualI>, 3> centre_slopes;  // theta_c with first derivatives
+    std::array<LegConstants<DualI>, 3> center_slopes;  // theta_c with first derivatives
     std::array<LegConstants<DualDI>, 3> box_slopes;  // slopes, for duals in p over them
-    std::array<LegConstants<DualI>, 3> centre_box;   // centre, for duals in p
+    std::array<LegConstants<DualI>, 3> center_box;   // centre, for duals in p
     std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
   };
   std::optional<Family> family_;

@@ -113,9 +113,9 @@ class Tsai3Upu {
     bounds_ = {Interval(-big, big), Interval(-big, big), Interval(-big, big)};
     for (std::size_t i = 0; i < 3; ++i) {
       const Interval& reach = spec.stroke_max[i];
-      const Interval centre[3] = {-rr * cu[i], -rr * su[i], Interval(0.0)};
+      const Interval center[3] = {-rr * cu[i], -rr * su[i], Interval(0.0)};
       for (std::size_t k = 0; k < 3; ++k) {
-        bounds_[k] = intersect(bounds_[k], Interval((centre[k] - reach).inf(), (centre[k] + reach).sup()));
+        bounds_[k] = intersect(bounds_[k], Interval((center[k] - reach).inf(), (center[k] + reach).sup()));
       }
     }
   }
@@ -159,10 +159,10 @@ class Tsai3Upu {
     ParameterSlopes s;
     s.legs = eval(family_->slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
     if (!defined(s.legs)) return std::nullopt;
-    s.centre_legs = eval(family_->centre, p);
+    s.center_legs = eval(family_->center, p);
     for (std::size_t i = 0; i < 3; ++i) {
       s.length_sq[i] = DualI(Interval(1.0));
-      s.centre_length_sq[i] = Interval(1.0);
+      s.center_length_sq[i] = Interval(1.0);
     }
     s.deviation = family_->deviation;
     return s;
@@ -172,10 +172,10 @@ class Tsai3Upu {
     ParameterTaylor t;
     t.over_family = eval(family_->taylor, Vec3<DualDI>{lift<DualDI>(p[0]), lift<DualDI>(p[1]), lift<DualDI>(p[2])});
     if (!defined(t.over_family)) return std::nullopt;
-    t.at_centre = eval(family_->centre_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
+    t.at_center = eval(family_->center_slopes, Vec3<DualI>{DualI(p[0]), DualI(p[1]), DualI(p[2])});
     for (std::size_t i = 0; i < 3; ++i) {
       t.length_sq[i] = Dual<DualI, 3>(DualI(Interval(1.0)));
-      t.centre_length_sq[i] = DualI(Interval(1.0));
+      t.center_length_sq[i] = DualI(Interval(1.0));
     }
     t.deviation = family_->deviation;
     return t;
@@ -186,10 +186,10 @@ class Tsai3Upu {
     const auto [p, pc] = box_variables(box);
     s.legs = eval(family_->box_slopes, p);
     if (!defined(s.legs)) return std::nullopt;
-    s.centre_legs = eval(family_->centre_box, pc);
+    s.center_legs = eval(family_->center_box, pc);
     for (std::size_t i = 0; i < 3; ++i) {
       s.length_sq[i] = DualI(Interval(1.0));
-      s.centre_length_sq[i] = Interval(1.0);
+      s.center_length_sq[i] = Interval(1.0);
     }
     s.deviation = family_->deviation;
     return s;
@@ -242,28 +242,28 @@ class Tsai3Upu {
   void set_family(const Interval& rr, const std::array<Interval, 3>& cu, const std::array<Interval, 3>& su) {
     if (!(width(rr) > 1e-12 * std::max(1.0, mag(rr)))) return;
     Family f;
-    const Interval centre(mid(rr));
-    f.deviation = {rr - centre, Interval(0.0), Interval(0.0)};
+    const Interval center(mid(rr));
+    f.deviation = {rr - center, Interval(0.0), Interval(0.0)};
     const DualI over = DualI::variable(rr, 0);
-    const DualI at_centre = DualI::variable(centre, 0);
+    const DualI at_center = DualI::variable(center, 0);
     DualDI second(over);
     second.d[0] = DualI(Interval(1.0));
     f.slopes = constants_of(over, cu, su);
-    f.centre = constants_of(centre, cu, su);
+    f.center = constants_of(center, cu, su);
     f.taylor = constants_of(second, cu, su);
-    f.centre_slopes = constants_of(at_centre, cu, su);
+    f.center_slopes = constants_of(at_center, cu, su);
     f.box_slopes = constants_of(DualDI(over), cu, su);
-    f.centre_box = constants_of(DualI(centre), cu, su);
+    f.center_box = constants_of(DualI(center), cu, su);
     family_ = f;
   }
 
   struct Family {
     Constants<DualI> slopes;         // theta over the family, d/dtheta_j
-    Constants<Interval> centre;      // the machine theta_c
+    Constants<Interval> center;      // the machine theta_c
     Constants<DualDI> taylor;        // theta with second derivatives
-    Constants<DualI> centre_slopes;  // theta_c with d/dtheta_j
+    Constants<DualI> center_slopes;  // theta_c with d/dtheta_j
     Constants<DualDI> box_slopes;    // slopes, for duals in p over them
-    Constants<DualI> centre_box;     // centre, for duals in p
+    Constants<DualI> center_box;     // centre, for duals in p
     std::array<Interval, 3> deviation{Interval(0.0), Interval(0.0), Interval(0.0)};
   };
   std::optional<Family> family_;

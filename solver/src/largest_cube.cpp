@@ -36,7 +36,7 @@ const char* to_string(BoundProof p) {
     case BoundProof::Witness: return "witness";
     case BoundProof::MovingBox: return "moving_box";
     case BoundProof::Pair: return "pair";
-    case BoundProof::NoDextrousCentre: return "no_dextrous_centre";
+    case BoundProof::NoDextrousCenter: return "no_dextrous_centre";
   }
   return "unknown";
 }
@@ -625,7 +625,7 @@ class Search {
     }
     ++out.verifications;
     if (verifier_(node.box) == Verdict::Outside) {  // no centre is dextrous
-      if (record_) set_proof(out, {BoundProof::NoDextrousCentre});
+      if (record_) set_proof(out, {BoundProof::NoDextrousCenter});
       return out;
     }
 
@@ -837,7 +837,7 @@ LargestCubeResult Search::run() {
 
   // The evidence: proofs_[0] is None, the bound +inf of the root.
   std::vector<BoundEvidence> proofs;
-  std::vector<CentreLeaf> leaves;
+  std::vector<CenterLeaf> leaves;
   if (record_) proofs.push_back({});
 
   if (!is_empty(region_)) {

@@ -50,7 +50,7 @@ struct Pieces {
   std::array<std::size_t, 4> begin{}, end{};
   Interval inner_volume{0.0}, boundary_volume{0.0}, unfinished_volume{0.0};  // filled by finish
   std::size_t verifications = 0;
-  std::size_t centre_evaluations = 0;
+  std::size_t center_evaluations = 0;
   std::size_t gradient_evaluations = 0;
 
   explicit Pieces(Journal& j) : journal(&j) {
@@ -59,7 +59,7 @@ struct Pieces {
 
   void count(const BoxKnowledge::Work& work) {
     ++verifications;
-    centre_evaluations += work.centre;
+    center_evaluations += work.center;
     gradient_evaluations += work.gradients;
   }
 
@@ -467,7 +467,7 @@ PaveResult pave(const Mechanism& mech, const Criteria& criteria, const PaveOptio
     boundary_volume = boundary_volume + p->boundary_volume;
     unfinished_volume = unfinished_volume + p->unfinished_volume;
     result.verifications += p->verifications;
-    result.centre_evaluations += p->centre_evaluations;
+    result.center_evaluations += p->center_evaluations;
     result.gradient_evaluations += p->gradient_evaluations;
   }
   arena.execute([&] {

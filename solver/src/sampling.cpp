@@ -163,14 +163,14 @@ std::pair<Point, double> pattern_search(const LinfTree& failing, const Box& regi
 std::vector<Point> sample_points(const Box& region, int dim, std::size_t samples,
                                  SamplePattern pattern) {
   std::vector<Point> out;
-  const Point centre = mid(region);
+  const Point center = mid(region);
   if (pattern == SamplePattern::Grid) {
     const std::size_t n = grid_side(samples, dim);
     std::size_t total = 1;
     for (int k = 0; k < dim; ++k) total *= n;
     out.reserve(total);
     for (std::size_t i = 0; i < total; ++i) {
-      Point p = centre;
+      Point p = center;
       std::size_t r = i;
       for (int k = 0; k < dim; ++k) {
         const double lo = region[k].inf(), hi = region[k].sup();
@@ -189,7 +189,7 @@ std::vector<Point> sample_points(const Box& region, int dim, std::size_t samples
   for (std::size_t i = 1; i <= samples; ++i) {
     const int c = std::countr_one(static_cast<std::uint64_t>(i - 1));  // rightmost zero bit of i-1
     for (int k = 0; k < dim; ++k) x[k] ^= v[k][std::min(c, 31)];
-    Point p = centre;
+    Point p = center;
     for (int k = 0; k < dim; ++k) {
       const double lo = region[k].inf(), hi = region[k].sup();
       p[k] = lo + (hi - lo) * (static_cast<double>(x[k]) * 0x1p-32);

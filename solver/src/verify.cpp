@@ -72,7 +72,7 @@ Verdict apply_constraints(const Mechanism& mech, const Box& box, const Criteria&
 
 // The pencils at a box centre, enclosed, with their determinants and the
 // number of negative eigenvalues of each (-1: not known).
-struct CentreValues {
+struct CenterValues {
   Sym3<Ball> plo, phi;
   Interval det_lo, det_hi;
   int neg_lo, neg_hi;
@@ -101,9 +101,9 @@ Ball from_interval<Ball>(const Interval& x) { return Ball::enclose(x); }
 
 // f(theta_c) + sum_j f'_j (theta_j - theta_c_j), intersected with the
 // natural enclosure over the family (mechanism.hpp, ParameterSlopes).
-Interval parameter_mean_value(const Interval& natural, const Interval& at_centre, const DualI& slopes,
+Interval parameter_mean_value(const Interval& natural, const Interval& at_center, const DualI& slopes,
                               const std::array<Interval, 3>& deviation) {
-  Interval r = at_centre;
+  Interval r = at_center;
   for (int j = 0; j < 3; ++j) r += slopes.d[j] * deviation[j];
   // Both contain the true values, so they meet; an empty meet could only
   // come from an empty operand, and the verdicts must not read it as a sign.
@@ -115,12 +115,12 @@ Interval parameter_mean_value(const Interval& natural, const Interval& at_centre
 // second-order form (mechanism.hpp, ParameterTaylor), intersected with
 // the enclosure already found. delta_i^2 is enclosed by sqr, which knows
 // it is not negative.
-Interval parameter_taylor_form(const Interval& known, const DualI& at_centre, const DualDI& over_family,
+Interval parameter_taylor_form(const Interval& known, const DualI& at_center, const DualDI& over_family,
                                const std::array<Interval, 3>& deviation) {
-  Interval r = at_centre.v;
+  Interval r = at_center.v;
   Interval q(0.0);
   for (int i = 0; i < 3; ++i) {
-    r += at_centre.d[i] * deviation[i];
+    r += at_center.d[i] * deviation[i];
     for (int j = 0; j < 3; ++j) {
       q += over_family.d[i].d[j] * (i == j ? sqr(deviation[i]) : deviation[i] * deviation[j]);
     }
@@ -129,12 +129,12 @@ Interval parameter_taylor_form(const Interval& known, const DualI& at_centre, co
   return is_empty(both) ? known : both;
 }
 
-std::array<Interval, 3> taylor_minors(const Sym3<DualDI>& over_family, const Sym3<DualI>& at_centre,
+std::array<Interval, 3> taylor_minors(const Sym3<DualDI>& over_family, const Sym3<DualI>& at_center,
                                       const std::array<Interval, 3>& known,
                                       const std::array<Interval, 3>& deviation) {
-  return {parameter_taylor_form(known[0], minor1(at_centre), minor1(over_family), deviation),
-          parameter_taylor_form(known[1], minor2(at_centre), minor2(over_family), deviation),
-          parameter_taylor_form(known[2], det(at_centre), det(over_family), deviation)};
+  return {parameter_taylor_form(known[0], minor1(at_center), minor1(over_family), deviation),
+          parameter_taylor_form(known[1], minor2(at_center), minor2(over_family), deviation),
+          parameter_taylor_form(known[2], det(at_center), det(over_family), deviation)};
 }
 
 // An enclosure whose sign is unknown, or known by less than its width: a
@@ -151,12 +151,12 @@ bool some_sign_doubtful(const std::array<Interval, 3>& m) {
 
 // The leading minors m1, m2 and det of a pencil at the centre over a family
 // of machines, each by the mean-value form in the parameters.
-std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3<Interval>& at_centre,
+std::array<Interval, 3> family_minors(const Sym3<DualI>& over_family, const Sym3<Interval>& at_center,
                                       const std::array<Interval, 3>& natural,
                                       const std::array<Interval, 3>& deviation) {
-  return {parameter_mean_value(natural[0], minor1(at_centre), minor1(over_family), deviation),
-          parameter_mean_value(natural[1], minor2(at_centre), minor2(over_family), deviation),
-          parameter_mean_value(natural[2], det(at_centre), det(over_family), deviation)};
+  return {parameter_mean_value(natural[0], minor1(at_center), minor1(over_family), deviation),
+          parameter_mean_value(natural[1], minor2(at_center), minor2(over_family), deviation),
+          parameter_mean_value(natural[2], det(at_center), det(over_family), deviation)};
 }
 
 // Over a family of machines: the gradients of both determinants over the
@@ -177,8 +177,8 @@ bool refine_in_parameters(const Mechanism& mech, const Box& box, const Interval&
   const DualI lo_d(lo), hi_d(hi);
   const DualDI flo = det(lower_pencil(s->legs, s->length_sq, lo_d));
   const DualDI fhi = det(upper_pencil(s->legs, s->length_sq, hi_d));
-  const DualI clo = det(lower_pencil(s->centre_legs, s->centre_length_sq, lo));
-  const DualI chi = det(upper_pencil(s->centre_legs, s->centre_length_sq, hi));
+  const DualI clo = det(lower_pencil(s->center_legs, s->center_length_sq, lo));
+  const DualI chi = det(upper_pencil(s->center_legs, s->center_length_sq, hi));
   det_lo = parameter_mean_value(det_lo, clo.v, flo.v, s->deviation);
   det_hi = parameter_mean_value(det_hi, chi.v, fhi.v, s->deviation);
   for (int k = 0; k < 3; ++k) {
@@ -195,18 +195,18 @@ bool refine_in_parameters(const Mechanism& mech, const Box& box, const Interval&
 // with 1e-3 on L, R and r, det P_lo is 0.059 wide for a true spread of
 // 0.0018), so they are then also enclosed by a mean-value form in the
 // parameters.
-CentreValues centre_values(const Mechanism& mech, const Point& c, const std::array<Ball, 3>& lsq,
+CenterValues center_values(const Mechanism& mech, const Point& c, const std::array<Ball, 3>& lsq,
                            const Ball& lo, const Ball& hi, const Interval& lo_i, const Interval& hi_i) {
   const LegGram<Ball> gc = mech.legs(Vec3<Ball>{Ball(c[0]), Ball(c[1]), Ball(c[2])});
-  CentreValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}, -1, -1};
+  CenterValues v{lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi), {}, {}, -1, -1};
   std::array<Interval, 3> mlo{as_interval(minor1(v.plo)), as_interval(minor2(v.plo)), as_interval(det(v.plo))};
   std::array<Interval, 3> mhi{as_interval(minor1(v.phi)), as_interval(minor2(v.phi)), as_interval(det(v.phi))};
   if (const auto s = mech.parameter_slopes(Vec3<Interval>{Interval(c[0]), Interval(c[1]), Interval(c[2])})) {
     const DualI lo_d(lo_i), hi_d(hi_i);
     mlo = family_minors(lower_pencil(s->legs, s->length_sq, lo_d),
-                        lower_pencil(s->centre_legs, s->centre_length_sq, lo_i), mlo, s->deviation);
+                        lower_pencil(s->center_legs, s->center_length_sq, lo_i), mlo, s->deviation);
     mhi = family_minors(upper_pencil(s->legs, s->length_sq, hi_d),
-                        upper_pencil(s->centre_legs, s->centre_length_sq, hi_i), mhi, s->deviation);
+                        upper_pencil(s->center_legs, s->center_length_sq, hi_i), mhi, s->deviation);
     // Near a contact the first-order form is often still too wide: its
     // slopes are natural enclosures over the family. The second-order one
     // costs several times as much, so only where a sign is doubtful.
@@ -214,9 +214,9 @@ CentreValues centre_values(const Mechanism& mech, const Point& c, const std::arr
       if (const auto t = mech.parameter_taylor(Vec3<Interval>{Interval(c[0]), Interval(c[1]), Interval(c[2])})) {
         const DualDI lo_t(lo_d), hi_t(hi_d);
         mlo = taylor_minors(lower_pencil(t->over_family, t->length_sq, lo_t),
-                            lower_pencil(t->at_centre, t->centre_length_sq, lo_d), mlo, t->deviation);
+                            lower_pencil(t->at_center, t->center_length_sq, lo_d), mlo, t->deviation);
         mhi = taylor_minors(upper_pencil(t->over_family, t->length_sq, hi_t),
-                            upper_pencil(t->at_centre, t->centre_length_sq, hi_d), mhi, t->deviation);
+                            upper_pencil(t->at_center, t->center_length_sq, hi_d), mhi, t->deviation);
       }
     }
   }
@@ -229,7 +229,7 @@ CentreValues centre_values(const Mechanism& mech, const Point& c, const std::arr
 
 // Both determinants certainly nonzero on the connected box: no eigenvalue of
 // either pencil crosses zero, so the inertia everywhere is the centre's.
-Verdict decide(const Interval& dlo, const Interval& dhi, const CentreValues& cv) {
+Verdict decide(const Interval& dlo, const Interval& dhi, const CenterValues& cv) {
   // An empty enclosure tells no sign (it is neither negative nor does it
   // contain zero), so it must not fall through to the centre's counts.
   if (is_empty(dlo) || is_empty(dhi)) return Verdict::Unknown;
@@ -324,11 +324,11 @@ T quadratic_form(const Sym3<T>& p, const Vec3<double>& v) {
 // even where a second eigenvalue changes sign inside the box (where the
 // determinant vanishes and the inertia argument cannot be used).
 template <class S>
-bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Ball>& at_centre, const Box& box,
+bool certainly_indefinite(const Sym3<Dual<S, 3>>& over_box, const Sym3<Ball>& at_center, const Box& box,
                           const Point& c) {
-  const Vec3<double> v = most_negative_direction(at_centre);
+  const Vec3<double> v = most_negative_direction(at_center);
   const Dual<S, 3> q = quadratic_form<S>(over_box, v);
-  const Interval qc = as_interval(quadratic_form<Ball>(at_centre, v));
+  const Interval qc = as_interval(quadratic_form<Ball>(at_center, v));
   return certainly_negative(
       intersect(mean_value(qc, as_interval(q.d), half_widths(box, c)), as_interval(q.v)));
 }
@@ -403,8 +403,8 @@ Verdict BoxVerifier::pencils(const Box& box, BoxKnowledge& known, int max_age, b
       }
     }
   }
-  const CentreValues cv = centre_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
-  known.work.centre = true;
+  const CenterValues cv = center_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
+  known.work.center = true;
   const Interval dlo = mean_value(cv.det_lo, known.grad_lo, d);
   const Interval dhi = mean_value(cv.det_hi, known.grad_hi, d);
   const Verdict v = decide(dlo, dhi, cv);
@@ -413,16 +413,16 @@ Verdict BoxVerifier::pencils(const Box& box, BoxKnowledge& known, int max_age, b
   return full(box, known, &cv, Mode::Decide);
 }
 
-Verdict BoxVerifier::full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const {
+Verdict BoxVerifier::full(const Box& box, BoxKnowledge& known, const CenterValues* center, Mode mode) const {
   // Ball arithmetic is as tight as Interval on narrow boxes and several
   // times faster; on wide ones, or where a leg may leave its cylinder (ball
   // square roots need a positive argument), Interval is tighter.
-  if (known.in_cylinders && max_width(box, 3) <= kBallWidth) return full_in<Ball>(box, known, centre, mode);
-  return full_in<Interval>(box, known, centre, mode);
+  if (known.in_cylinders && max_width(box, 3) <= kBallWidth) return full_in<Ball>(box, known, center, mode);
+  return full_in<Interval>(box, known, center, mode);
 }
 
 template <class S>
-Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreValues* centre,
+Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CenterValues* center,
                              Mode mode) const {
   using D = Dual<S, 3>;
   const BoxKnowledge::Work work = known.work;
@@ -462,8 +462,8 @@ Verdict BoxVerifier::full_in(const Box& box, BoxKnowledge& known, const CentreVa
   }
 
   const Point c = mid(box);
-  const CentreValues cv = centre ? *centre : centre_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
-  known.work.centre = true;
+  const CenterValues cv = center ? *center : center_values(mech_, c, lsq_b_, lo_b_, hi_b_, lo_, hi_);
+  known.work.center = true;
   const std::array<double, 3> d = half_widths(box, c);
   Interval dlo = intersect(mean_value(cv.det_lo, known.grad_lo, d), det_lo_v);
   Interval dhi = intersect(mean_value(cv.det_hi, known.grad_hi, d), det_hi_v);

@@ -173,9 +173,9 @@ void solve_and_verify(const Settings& s, Tally& t, const std::string& name, cons
   const double edge = r.at("edge").get<double>();
   const double upper = r.at("edge_upper").get<double>();
   if (!(edge > 0.0) || !std::isfinite(upper)) return;
-  const std::string centre = coordinates(r.at("center"), 0.0);
+  const std::string center = coordinates(r.at("center"), 0.0);
   for (const auto& [tag, e] : {std::pair{"verify-in", inside_fraction * edge}, std::pair{"verify-wide", 1.1 * upper}}) {
-    std::vector<std::string> v{"verify", scenario, "--center", centre, "--edge", decimal(e, 9)};
+    std::vector<std::string> v{"verify", scenario, "--center", center, "--edge", decimal(e, 9)};
     v.insert(v.end(), extra.begin(), extra.end());
     certify(s, t, name + "." + tag, v);
   }

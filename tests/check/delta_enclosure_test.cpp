@@ -291,8 +291,8 @@ TEST_CASE("the checker's t_i = tan(theta_i / 2) holds the arm angles' half tange
 TEST_CASE("the theta limit tests: inside needs t within, outside follows from t beyond", "[check][delta][theta]") {
   Machine m = shipped_delta();
   const Box small{{-0.01, -0.01, -0.71}, {0.01, 0.01, -0.69}};
-  const std::array<double, 3> centre{0.0, 0.0, -0.7};
-  const Reference ref = reference(centre);
+  const std::array<double, 3> center{0.0, 0.0, -0.7};
+  const Reference ref = reference(center);
   const double t0 = tan(ref.theta[0] * R(0.5)).d();
   const std::array<I, 3> t = check::half_angle_enclosure(m, small);
   CHECK(within(t[0], t0));
@@ -337,14 +337,14 @@ TEST_CASE("the passive limits' margins hold -u_i[2] - f cos(max) and c_i - L^2 c
   ortho.hi = I(1.0) / sqr(I(0.5));
   ortho.passive_cos = delta.passive_cos;
   std::mt19937_64 rng(40);
-  std::uniform_real_distribution<double> centre(-0.9, 0.9), width(1e-6, 0.3);
+  std::uniform_real_distribution<double> center(-0.9, 0.9), width(1e-6, 0.3);
   int checked = 0, beyond = 0;
   for (int trial = 0; trial < 600; ++trial) {
     const Box bd = random_box(rng, 0.2);
     const std::array<I, 3> gd = check::passive_margin_enclosure(delta, bd);
     Box bo;
     for (std::size_t k = 0; k < 3; ++k) {
-      const double c = centre(rng), w = width(rng);
+      const double c = center(rng), w = width(rng);
       bo.lo[k] = c - w / 2;
       bo.hi[k] = c + w / 2;
     }

@@ -108,12 +108,12 @@ TEST_CASE("rho enclosures hold rho at every sampled point of the box", "[check][
     const Machine m = skewed(oblique);
     const auto text = skewed_text(oblique);
     std::mt19937_64 rng(oblique ? 11 : 7);
-    std::uniform_real_distribution<double> centre(-0.9, 0.9), width(1e-6, 0.4), unit(0.0, 1.0);
+    std::uniform_real_distribution<double> center(-0.9, 0.9), width(1e-6, 0.4), unit(0.0, 1.0);
     int checked = 0, clipped = 0;
     for (int trial = 0; trial < 400; ++trial) {
       Box b;
       for (std::size_t k = 0; k < 3; ++k) {
-        const double c = centre(rng), w = width(rng);
+        const double c = center(rng), w = width(rng);
         b.lo[k] = c - w / 2;
         b.hi[k] = c + w / 2;
       }

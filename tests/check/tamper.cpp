@@ -404,15 +404,15 @@ void mutate(json& c, const std::string& what) {
     // One coordinate of a witness (the one farthest from the centre) set
     // to the certified centre's: the point moves into W.
     json& point = upper.at("proofs").at(first_witness_leaf_proof(upper)).at("point");
-    const json& centre = claims.at("center");
+    const json& center = claims.at("center");
     std::size_t far = 0;
     for (std::size_t k = 1; k < point.size(); ++k) {
-      if (std::fabs(point[k].get<double>() - centre[k].get<double>()) >
-          std::fabs(point[far].get<double>() - centre[far].get<double>())) {
+      if (std::fabs(point[k].get<double>() - center[k].get<double>()) >
+          std::fabs(point[far].get<double>() - center[far].get<double>())) {
         far = k;
       }
     }
-    point[far] = centre[far];
+    point[far] = center[far];
   } else if (what == "region_shrunk") {
     // The root of the upper bound's search narrowed to x <= 0.5 (the
     // leaves beyond it dropped): the dextrous points with x > 0.5 have

@@ -288,7 +288,7 @@ TEST_CASE("UraneSX: a square reaching the meeting point of two cylinders is outs
 
 TEST_CASE("Random boxes agree with a 256-bit MPFR computation away from the boundary", "[exact]") {
   std::mt19937_64 rng(20240613);
-  std::uniform_real_distribution<double> centre(-0.8, 0.8), half(0.0, 0.5);
+  std::uniform_real_distribution<double> center(-0.8, 0.8), half(0.0, 0.5);
   Reference ref;
   const PkmSpec ortho = orthoglide_spec("1");
   const PkmSpec urane = uranesx_spec("1", "7/13", "3/26");
@@ -296,7 +296,7 @@ TEST_CASE("Random boxes agree with a 256-bit MPFR computation away from the boun
   for (int n = 0; n < 2000; ++n) {
     const bool planar = n % 2 == 1;
     const int dim = planar ? 2 : 3;
-    const Box b = cube_box({centre(rng), centre(rng), planar ? 0.0 : centre(rng)}, half(rng), dim);
+    const Box b = cube_box({center(rng), center(rng), planar ? 0.0 : center(rng)}, half(rng), dim);
     const ExactCheckResult r = exact_box_in_cylinders(planar ? urane : ortho, b, dim);
     const double expected = planar ? ref.uranesx(b) : ref.orthoglide(1.0, b);
     INFO("box " << n << ": " << b[0] << " x " << b[1] << " x " << b[2]);

@@ -20,14 +20,14 @@ std::unique_ptr<Mechanism> delta() {
 Eigen::Vector3d vec(const Point& p) { return {p[0], p[1], p[2]}; }
 
 // Every box enclosure holds the point values at sampled points of the box.
-void require_enclosures(const Mechanism& m, const Point& centre, double half, std::mt19937_64& rng) {
+void require_enclosures(const Mechanism& m, const Point& center, double half, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const Box box = cube_box(centre, half, 3);
+  const Box box = cube_box(center, half, 3);
   const Vec3<Interval> c = m.passive_cosines(box);
   const Vec3<DualI> d = m.passive_cosines(Vec3<DualI>{DualI::variable(box[0], 0), DualI::variable(box[1], 1),
                                                       DualI::variable(box[2], 2)});
   for (int s = 0; s < 10; ++s) {
-    const Point p{centre[0] + half * unit(rng), centre[1] + half * unit(rng), centre[2] + half * unit(rng)};
+    const Point p{center[0] + half * unit(rng), center[1] + half * unit(rng), center[2] + half * unit(rng)};
     const Vec3<double> v = m.passive_cosines(p);
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(v[i])) continue;

@@ -246,7 +246,7 @@ TEST_CASE("3-UPU: a family over the base radius has parameter slopes that hold i
       const int i = k == 2 ? 1 : 0, j = k == 0 ? 1 : 2;
       const double gram = ref->w.row(i).dot(ref->w.row(j)) / (ref->rho[i] * ref->rho[j]);
       const auto kk = static_cast<std::size_t>(k);
-      const Interval form = slopes->centre_legs.gram[kk] + slopes->legs.gram[kk].d[0] * dev;
+      const Interval form = slopes->center_legs.gram[kk] + slopes->legs.gram[kk].d[0] * dev;
       REQUIRE(!is_empty(intersect(form, Interval(gram - 1e-12, gram + 1e-12))));
       REQUIRE(!is_empty(intersect(slopes->legs.gram[kk].v, Interval(gram - 1e-12, gram + 1e-12))));
     }

@@ -228,14 +228,14 @@ TEST_CASE("Dual over double: derivatives match finite differences and MPFR", "[d
 
 TEST_CASE("Dual over Interval encloses value and gradient on a box", "[dual][interval]") {
   std::mt19937_64 rng(0x5eed'd0a1'0002ULL);
-  std::uniform_real_distribution<double> centre(-3.0, 3.0), unit(0.0, 1.0);
+  std::uniform_real_distribution<double> center(-3.0, 3.0), unit(0.0, 1.0);
   constexpr std::array<double, 5> radii = {0.0, 1e-9, 1e-4, 0.1, 1.0};
   long points = 0;
   for (const Named& fn : functions()) {
     for (int i = 0; i < 600; ++i) {
       std::array<Interval, 3> box;
       for (auto& b : box) {
-        const double c = centre(rng), r = radii[rng() % radii.size()] * unit(rng);
+        const double c = center(rng), r = radii[rng() % radii.size()] * unit(rng);
         b = Interval(c - r, c + r);
       }
       const Dual<Interval, 3> F = fn.ad_interval(box[0], box[1], box[2]);

@@ -27,7 +27,7 @@ const T& part(const LegGram<T>& g, int n) {
 TEST_CASE("the second-order form's parts hold for sampled machines", "[verify][tolerance]") {
   const double t = 1e-3;
   const auto family = uranesx_family(t);
-  const std::array<double, 3> centre{1.0, kR, kr};  // theta_c, to rounding
+  const std::array<double, 3> center{1.0, kR, kr};  // theta_c, to rounding
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> pos(-0.3, 0.3);
   for (int n = 0; n < 100; ++n) {
@@ -36,11 +36,11 @@ TEST_CASE("the second-order form's parts hold for sampled machines", "[verify][t
     REQUIRE(s);
     const auto th = draw(rng, t);
     const LegGram<double> g = uranesx_machine(th)->legs(p);
-    const LegGram<double> gc = uranesx_machine(centre)->legs(p);
+    const LegGram<double> gc = uranesx_machine(center)->legs(p);
     for (int q = 0; q < 6; ++q) {
       CHECK(contains(part(s->over_family, q).v.v, part(g, q)));
       // the centre machine's value, to the rounding of 7/13 and 3/26
-      CHECK(std::fabs(part(gc, q) - mid(part(s->at_centre, q).v)) < 1e-12);
+      CHECK(std::fabs(part(gc, q) - mid(part(s->at_center, q).v)) < 1e-12);
     }
     // First derivatives at theta_c and second derivatives over the family
     // by central differences in R (j = 1), within their errors.
@@ -48,11 +48,11 @@ TEST_CASE("the second-order form's parts hold for sampled machines", "[verify][t
     auto shifted = [&](const std::array<double, 3>& at, double dr) {
       return uranesx_machine({at[0], at[1] + dr, at[2]})->legs(p);
     };
-    const LegGram<double> cp = shifted(centre, h), cm = shifted(centre, -h);
+    const LegGram<double> cp = shifted(center, h), cm = shifted(center, -h);
     const LegGram<double> tp = shifted(th, h), tm = shifted(th, -h), t0 = shifted(th, 0.0);
     for (int q = 0; q < 6; ++q) {
       const double d1 = (part(cp, q) - part(cm, q)) / (2 * h);
-      const Interval& e1 = part(s->at_centre, q).d[1];
+      const Interval& e1 = part(s->at_center, q).d[1];
       CHECK(d1 >= e1.inf() - 1e-6);
       CHECK(d1 <= e1.sup() + 1e-6);
       const double d2 = (part(tp, q) - 2 * part(t0, q) + part(tm, q)) / (h * h);
@@ -81,10 +81,10 @@ TEST_CASE("the gradient slopes over a box hold for sampled machines and points",
       CHECK(contains(part(s->legs, q).v.v, part(g, q).v));
       for (int k = 0; k < 2; ++k) CHECK(contains(part(s->legs, q).d[k].v, part(g, q).d[k]));
     }
-    const auto centre = uranesx_machine({1.0, kR, kr});
-    const LegGram<double> gc = centre->legs(p);
+    const auto center = uranesx_machine({1.0, kR, kr});
+    const LegGram<double> gc = center->legs(p);
     for (int q = 0; q < 6; ++q) {
-      const Interval& e = part(s->centre_legs, q).v;
+      const Interval& e = part(s->center_legs, q).v;
       CHECK(part(gc, q) >= e.inf() - 1e-12);
       CHECK(part(gc, q) <= e.sup() + 1e-12);
     }

@@ -100,8 +100,8 @@ TEST_CASE("the mean-value form in the parameters decides the UraneSX's centre at
   // The nominal square's centre: with the natural enclosure over the family
   // det P_lo there is [-0.021, 0.039] (the true spread is 0.0018 about
   // 0.009), so the thin box was Unknown.
-  const Box centre{Interval(-0.013288), Interval(0.0), Interval(0.0)};
-  CHECK(verify(*uranesx_family(1e-3), centre, kPaper) == Verdict::Inside);
+  const Box center{Interval(-0.013288), Interval(0.0), Interval(0.0)};
+  CHECK(verify(*uranesx_family(1e-3), center, kPaper) == Verdict::Inside);
   const Box square{Interval(-0.013288 - 0.25, -0.013288 + 0.25), Interval(-0.25, 0.25), Interval(0.0)};
   CHECK(certify_inside(*uranesx_family(1e-3), square, kPaper).verdict == Verdict::Inside);
 }

@@ -207,10 +207,10 @@ TEST_CASE("actuator limits: verdicts hold at sampled points", "[verify][limits]"
   c.joint_lo = std::array<Interval, 3>{Interval::enclose("-1.1"), Interval::enclose("-1.05"), Interval::enclose("-1.2")};
   c.joint_hi = std::array<Interval, 3>{Interval::enclose("-0.45"), Interval::enclose("-0.5"), Interval::enclose("-0.4")};
   std::mt19937_64 rng(17);
-  std::uniform_real_distribution<double> centre(-0.6, 0.6), half(0.0, 0.05), unit(-1.0, 1.0);
+  std::uniform_real_distribution<double> center(-0.6, 0.6), half(0.0, 0.05), unit(-1.0, 1.0);
   int inside = 0, outside = 0;
   for (int b = 0; b < 4000; ++b) {
-    const Point m{centre(rng), centre(rng), centre(rng)};
+    const Point m{center(rng), center(rng), center(rng)};
     const double h = half(rng);
     const Box box = cube_box(m, h, 3);
     const Verdict v = verify(*mech, box, c);

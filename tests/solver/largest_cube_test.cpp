@@ -318,7 +318,7 @@ TEST_CASE("recording the evidence leaves the result bit-identical", "[largest_cu
     const LargestCubeEvidence& ev = *on.evidence;
     CHECK(ev.cube_leaves.size() > 0);
     CHECK(ev.leaves.size() > 0);
-    for (const CentreLeaf& leaf : ev.leaves) {
+    for (const CenterLeaf& leaf : ev.leaves) {
       REQUIRE(leaf.proof < ev.proofs.size());
       CHECK(ev.proofs[leaf.proof].kind != BoundProof::None);
       CHECK(leaf.bound <= on.edge_upper / 2);

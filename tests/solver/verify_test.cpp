@@ -165,7 +165,7 @@ TEST_CASE("the forecast turns decisions into Unknown at most", "[verify]") {
       ++decided_both;
     }
     if (vb != Verdict::Unknown && va == Verdict::Unknown) ++skipped;
-    if (!a.work.centre && !a.work.gradients) CHECK(va == Verdict::Unknown);
+    if (!a.work.center && !a.work.gradients) CHECK(va == Verdict::Unknown);
   }
   CHECK(decided_both > 2000);
   INFO("decisions lost to the forecast: " << skipped);
@@ -243,7 +243,7 @@ TEST_CASE("paving brackets the Monte Carlo volume and is thread-independent", "[
   const PaveResult plain = pave(*ortho, kPaper, opt);
   CHECK(plain.inner_volume.sup() <= mc + 4 * sigma);
   CHECK(mc - 4 * sigma <= (plain.inner_volume + plain.boundary_volume).sup());
-  CHECK(plain.centre_evaluations > one.centre_evaluations + one.centre_evaluations / 2);
+  CHECK(plain.center_evaluations > one.center_evaluations + one.center_evaluations / 2);
   CHECK(std::fabs(mid(plain.boundary_volume) - mid(one.boundary_volume)) < 0.1 * mid(plain.boundary_volume));
 }
 

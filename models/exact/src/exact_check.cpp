@@ -35,7 +35,7 @@ Gmpq parse_literal(std::string_view text, const std::string& what) {
 // sum over k != axis of (p_k - centre_k)^2 <= length_sq.
 struct Cylinder {
   int axis = 2;
-  std::array<Root3Number, 3> centre;
+  std::array<Root3Number, 3> center;
   Gmpq length_sq;
 };
 
@@ -54,7 +54,7 @@ Cylinder read_cylinder(const ExactCylinder& ex, int leg) {
     const Gmpq a = parse_literal(ex.rational[k], where + ": rational[" + std::to_string(k) + "]");
     const Gmpq b = parse_literal(ex.sqrt3[k], where + ": sqrt3[" + std::to_string(k) + "]");
     // centre_k = factor (a + b sqrt 3)
-    c.centre[k] = Root3Number(factor * a, factor * b, Gmpq(3));
+    c.center[k] = Root3Number(factor * a, factor * b, Gmpq(3));
   }
   const Gmpq length = parse_literal(ex.length, where + ": length");
   if (CGAL::sign(length) != CGAL::POSITIVE) throw std::invalid_argument(where + ": length must be > 0");
@@ -67,7 +67,7 @@ Root3Number clearance(const Cylinder& c, const std::array<Gmpq, 3>& p) {
   Root3Number s(c.length_sq);
   for (int k = 0; k < 3; ++k) {
     if (k == c.axis) continue;
-    const Root3Number d = Root3Number(p[k]) - c.centre[k];
+    const Root3Number d = Root3Number(p[k]) - c.center[k];
     s -= d * d;
   }
   return s;

@@ -52,7 +52,7 @@ json proof_json(const BoundEvidence& e, int dim) {
       break;
     case BoundProof::None:
     case BoundProof::Bounds:
-    case BoundProof::NoDextrousCentre: break;
+    case BoundProof::NoDextrousCenter: break;
   }
   return out;
 }
@@ -92,7 +92,7 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
   json proofs = json::array();
   for (const BoundEvidence& e : ev.proofs) proofs.push_back(proof_json(e, dim));
   json leaves = json::array();
-  for (const CentreLeaf& leaf : ev.leaves) {
+  for (const CenterLeaf& leaf : ev.leaves) {
     json row = box_json(leaf.box, dim);
     row.push_back(leaf.proof);
     leaves.push_back(row);

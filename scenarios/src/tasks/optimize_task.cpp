@@ -90,10 +90,10 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   fmt::print(ctx.report, "  optimum: {} (the hull of the {} pieces left: every maximiser lies in it)\n",
              axis.text(r.bracket), r.pieces.size());
   if (found) {
-    std::string centre;
-    for (int k = 0; k < r.dimension; ++k) centre += (k ? ", " : "") + fixed((*r.center)[static_cast<std::size_t>(k)], 6);
+    std::string center;
+    for (int k = 0; k < r.dimension; ++k) center += (k ? ", " : "") + fixed((*r.center)[static_cast<std::size_t>(k)], 6);
     fmt::print(ctx.report, "  certified {}: edge {}{} at centre ({}) for the machine with {}\n", shape,
-               fixed_down(r.edge, 6), unit, centre, axis.text(r.edge_piece));
+               fixed_down(r.edge, 6), unit, center, axis.text(r.edge_piece));
     fmt::print(ctx.report, "  certified for every machine with {}: edge {}{} at the same centre\n",
                axis.text(r.bracket), fixed_down(r.bracket_edge, 6), unit);
   } else {

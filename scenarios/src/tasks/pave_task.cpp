@@ -170,7 +170,7 @@ nlohmann::json run_pave(const TaskContext& ctx) {
   out["stats"] = {{"seconds", r.seconds},
                   {"threads", r.threads},
                   {"verifications", r.verifications},
-                  {"centre_evaluations", r.centre_evaluations},
+                  {"centre_evaluations", r.center_evaluations},
                   {"gradient_evaluations", r.gradient_evaluations}};
   if (ctx.flags.write_boxes) {
     out["inner_boxes"] = box_list(r.inner, dim);

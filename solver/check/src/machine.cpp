@@ -616,16 +616,16 @@ bool inside(const Machine& m, const Box& x) {
   if (!all_clear(clearances(m, interval_point(x)))) return false;
   // The legs over the box (duals) and at its midpoint, once for both pencils.
   const Legs<D> over = legs_at(m, dual_point(x));
-  const Legs<I> centre = legs_at(m, interval_point(thin(midpoint(x))));
-  std::array<std::array<std::array<I, 3>, 3>, 2> at_centre;
+  const Legs<I> center = legs_at(m, interval_point(thin(midpoint(x))));
+  std::array<std::array<std::array<I, 3>, 3>, 2> at_center;
   for (int which = 0; which < 2; ++which) {
-    at_centre[static_cast<std::size_t>(which)] = pencil_of(m, centre, which);
-    if (!det_enclosure_of(x, pencil_of(m, over, which), at_centre[static_cast<std::size_t>(which)])
+    at_center[static_cast<std::size_t>(which)] = pencil_of(m, center, which);
+    if (!det_enclosure_of(x, pencil_of(m, over, which), at_center[static_cast<std::size_t>(which)])
              .certainly_positive()) {
       return false;
     }
   }
-  return positive_definite(at_centre[0]) && positive_definite(at_centre[1]) && rho_within(m, x) &&
+  return positive_definite(at_center[0]) && positive_definite(at_center[1]) && rho_within(m, x) &&
          theta_within(m, x) && passive_within(m, x) && kappa_within(m, x);
 }
 
@@ -660,10 +660,10 @@ bool outside(const Machine& m, const Box& x) {
   // The legs over the box (duals) and at its midpoint, once for both
   // pencils and both remaining tests.
   const Legs<D> over = legs_at(m, dual_point(x));
-  const Legs<I> centre = legs_at(m, interval_point(thin(midpoint(x))));
+  const Legs<I> center = legs_at(m, interval_point(thin(midpoint(x))));
   for (int which = 0; which < 2; ++which) {
     const auto PD = pencil_of(m, over, which);
-    const auto Pc = pencil_of(m, centre, which);
+    const auto Pc = pencil_of(m, center, which);
     if (det_enclosure_of(x, PD, Pc).certainly_negative()) return true;
     if (quadratic_form_negative(x, PD, Pc)) return true;
   }
@@ -824,10 +824,10 @@ Box workspace_bounds(const Machine& m) {
     const DeltaGeometry& g = *m.delta;
     const I reach = g.a + g.f;
     for (std::size_t i = 0; i < 3; ++i) {
-      const std::array<I, 2> centre{-g.rr * g.cu[i], -g.rr * g.su[i]};
+      const std::array<I, 2> center{-g.rr * g.cu[i], -g.rr * g.su[i]};
       for (std::size_t k = 0; k < 2; ++k) {
-        b.lo[k] = std::max(b.lo[k], (centre[k] - reach).inf_down());
-        b.hi[k] = std::min(b.hi[k], (centre[k] + reach).sup_up());
+        b.lo[k] = std::max(b.lo[k], (center[k] - reach).inf_down());
+        b.hi[k] = std::min(b.hi[k], (center[k] + reach).sup_up());
       }
     }
     b.lo[2] = (-reach).inf_down();
@@ -840,10 +840,10 @@ Box workspace_bounds(const Machine& m) {
     const TsaiGeometry& g = *m.tsai;
     for (std::size_t i = 0; i < 3 && m.rho; ++i) {
       const I& reach = m.rho->hi[i];
-      const std::array<I, 2> centre{-g.rr * g.cu[i], -g.rr * g.su[i]};
+      const std::array<I, 2> center{-g.rr * g.cu[i], -g.rr * g.su[i]};
       for (std::size_t k = 0; k < 2; ++k) {
-        b.lo[k] = std::max(b.lo[k], (centre[k] - reach).inf_down());
-        b.hi[k] = std::min(b.hi[k], (centre[k] + reach).sup_up());
+        b.lo[k] = std::max(b.lo[k], (center[k] - reach).inf_down());
+        b.hi[k] = std::min(b.hi[k], (center[k] + reach).sup_up());
       }
       b.lo[2] = std::max(b.lo[2], (-reach).inf_down());
     }

@@ -480,7 +480,7 @@ struct Counts {
 // and weights finite and >= 0, points and directions finite, one
 // coordinate a dimension.
 struct Proof {
-  enum class Kind { None, Bounds, Witness, MovingBox, Pair, NoDextrousCentre } kind = Kind::None;
+  enum class Kind { None, Bounds, Witness, MovingBox, Pair, NoDextrousCenter } kind = Kind::None;
   std::string name;
   std::array<double, 3> point{0.0, 0.0, 0.0};                  // witness
   std::array<std::array<double, 3>, 2> s{};                     // moving_box (s[0]), pair
@@ -495,7 +495,7 @@ Proof proof_of(const json& p, int dim, const std::string& where) {
   const std::string& kind = out.name;
   if (kind == "none" || kind == "bounds" || kind == "no_dextrous_centre") {
     only_keys(p, {"kind"}, where);
-    out.kind = kind == "none" ? Proof::Kind::None : kind == "bounds" ? Proof::Kind::Bounds : Proof::Kind::NoDextrousCentre;
+    out.kind = kind == "none" ? Proof::Kind::None : kind == "bounds" ? Proof::Kind::Bounds : Proof::Kind::NoDextrousCenter;
   } else if (kind == "witness") {
     only_keys(p, {"kind", "point"}, where);
     out.kind = Proof::Kind::Witness;
@@ -615,7 +615,7 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
         }
         bound = step_length_up(p.h, {p.s[0], p.s[1]}, dim);
         break;
-      case Proof::Kind::NoDextrousCentre:
+      case Proof::Kind::NoDextrousCenter:
         // no centre of C is in W, so no cube centred in C is
         if (!outside_by_bisection(m, c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
         bound = -std::numeric_limits<double>::infinity();
@@ -666,7 +666,7 @@ void check_dimension(const Machine& m, const json& claims) {
 }
 
 // What the summary says the upper bound is about.
-std::string centres_text(const json& problem) {
+std::string centers_text(const json& problem) {
   const json& task = problem.at("task");
   if (!task.contains("region")) return "every centre";
   std::string out = "centres in problem.task.region";
@@ -699,7 +699,7 @@ std::string check_largest_cube(const Machine& m, const json& cert) {
   if (!(edge <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
   std::string out = "largest cube: edge " + lower_text(edge) + " proven inside W by " +
                     std::to_string(counts.inside) + " pieces; edge_upper " + upper_text(edge_upper) + " for " +
-                    centres_text(cert.at("problem")) + " by " + std::to_string(counts.leaves) + " centre boxes (";
+                    centers_text(cert.at("problem")) + " by " + std::to_string(counts.leaves) + " centre boxes (";
   bool first = true;
   for (const auto& [kind, n] : counts.proofs) {
     out += (first ? "" : ", ") + kind + " " + std::to_string(n);
@@ -764,8 +764,8 @@ std::string check_verify(const Machine& m, const json& cert) {
   if (claims.at("center") != task.at("center") || claims.at("edge") != task.at("edge")) {
     throw Invalid("claims: the cube is not problem.task's center and edge");
   }
-  const json& centre = claims.at("center");
-  if (!centre.is_array() || centre.size() != static_cast<std::size_t>(dim)) {
+  const json& center = claims.at("center");
+  if (!center.is_array() || center.size() != static_cast<std::size_t>(dim)) {
     throw Unreadable("claims.center: expected one literal a coordinate");
   }
   const I edge = literal(claims.at("edge"), "claims.edge");
@@ -773,7 +773,7 @@ std::string check_verify(const Machine& m, const json& cert) {
   const I h = edge * I(0.5);
   std::array<I, 3> lo, hi;
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
-    const I c = literal(centre.at(k), "claims.center");
+    const I c = literal(center.at(k), "claims.center");
     lo[k] = c - h;
     hi[k] = c + h;
   }

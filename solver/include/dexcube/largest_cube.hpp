@@ -100,7 +100,7 @@ enum class BoundProof {
   Witness,           // `point` is proven outside W: bound max |point - c|_inf
   MovingBox,         // box + h s is proven outside W: bound h |s|_inf
   Pair,              // a f_1 + b f_2 < 0 over the box: bound h (|s_j|_inf = 1)
-  NoDextrousCentre,  // verify(box) == Outside: no cube is centred in it
+  NoDextrousCenter,  // verify(box) == Outside: no cube is centred in it
 };
 
 const char* to_string(BoundProof p);  // "none", "bounds", "witness", ...
@@ -117,7 +117,7 @@ struct BoundEvidence {
 };
 
 // A leaf of the branch and bound's final partition of the region.
-struct CentreLeaf {
+struct CenterLeaf {
   Box box;
   double bound = 0.0;      // the search's proven bound on h* over box (-inf: no dextrous centre)
   std::uint32_t proof = 0;  // index into LargestCubeEvidence::proofs
@@ -129,7 +129,7 @@ struct LargestCubeEvidence {
   Box region{};
   Box bounds{};  // mech.workspace_bounds(), which Bounds proofs use
   std::vector<BoundEvidence> proofs;
-  std::vector<CentreLeaf> leaves;
+  std::vector<CenterLeaf> leaves;
   // Lower bound: cube_box(center, edge / 2) tiled by pieces proven Inside
   // (empty when nothing was certified).
   Box cube{};

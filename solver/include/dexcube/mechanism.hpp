@@ -44,8 +44,8 @@ struct LegGram {
 struct ParameterSlopes {
   LegGram<DualI> legs;                       // over the family; d[j] encloses d/dtheta_j
   std::array<DualI, 3> length_sq;            // L_i^2 over the family, with d/dtheta_j
-  LegGram<Interval> centre_legs;             // the machine at theta_c, a point of the box
-  std::array<Interval, 3> centre_length_sq;  // its L_i^2
+  LegGram<Interval> center_legs;             // the machine at theta_c, a point of the box
+  std::array<Interval, 3> center_length_sq;  // its L_i^2
   std::array<Interval, 3> deviation;         // theta_j - theta_c_j lies in deviation[j]
 };
 
@@ -60,8 +60,8 @@ struct ParameterSlopes {
 struct ParameterTaylor {
   LegGram<Dual<DualI, 3>> over_family;
   std::array<Dual<DualI, 3>, 3> length_sq;
-  LegGram<DualI> at_centre;            // the machine theta_c, with d/dtheta_j there
-  std::array<DualI, 3> centre_length_sq;
+  LegGram<DualI> at_center;            // the machine theta_c, with d/dtheta_j there
+  std::array<DualI, 3> center_length_sq;
   std::array<Interval, 3> deviation;
 };
 
@@ -77,8 +77,8 @@ using DualDI = Dual<DualI, 3>;
 struct ParameterGradientSlopes {
   LegGram<DualDI> legs;                 // over X and the family: d[k] in p_k, its d[j] in theta_j
   std::array<DualI, 3> length_sq;       // L_i^2 over the family, with d/dtheta_j
-  LegGram<DualI> centre_legs;           // the machine at theta_c over X, with d/dp_k
-  std::array<Interval, 3> centre_length_sq;
+  LegGram<DualI> center_legs;           // the machine at theta_c over X, with d/dp_k
+  std::array<Interval, 3> center_length_sq;
   std::array<Interval, 3> deviation;    // theta_j - theta_c_j lies in deviation[j]
 };
 
@@ -87,13 +87,13 @@ struct ParameterGradientSlopes {
 // centre machine (`centre`).
 struct BoxVariables {
   Vec3<DualDI> family;
-  Vec3<DualI> centre;
+  Vec3<DualI> center;
 };
 inline BoxVariables box_variables(const Box& box) {
   BoxVariables v;
   for (int k = 0; k < 3; ++k) {
     v.family[k] = DualDI::variable(DualI(box[k]), k);
-    v.centre[k] = DualI::variable(box[k], k);
+    v.center[k] = DualI::variable(box[k], k);
   }
   return v;
 }

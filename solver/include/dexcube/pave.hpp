@@ -79,7 +79,7 @@ struct PaveResult {
   Interval boundary_volume;    // sum of boundary boxes, outward rounded
   Interval unfinished_volume;  // sum of unfinished boxes, outward rounded
   std::size_t verifications = 0;         // boxes verified
-  std::size_t centre_evaluations = 0;    // of which: rigorous centre values
+  std::size_t center_evaluations = 0;    // of which: rigorous centre values
   std::size_t gradient_evaluations = 0;  //   and gradient enclosures over the box
   double seconds = 0.0;
   int threads = 1;

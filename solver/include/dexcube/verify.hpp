@@ -13,7 +13,7 @@
 
 namespace dexcube {
 
-struct CentreValues;
+struct CenterValues;
 
 // Proves a box Inside or Outside the dextrous workspace.
 //
@@ -53,7 +53,7 @@ struct BoxKnowledge {
   // What the last verification evaluated rigorously (for statistics): the
   // pencils at the box centre, and gradient enclosures over the box.
   struct Work {
-    bool centre = false;
+    bool center = false;
     bool gradients = false;
   } work;
 };
@@ -100,9 +100,9 @@ class BoxVerifier {
   Verdict pencils(const Box& box, BoxKnowledge& known, int max_age, bool final) const;
 
   enum class Mode { Decide, GradientsOnly };
-  Verdict full(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
+  Verdict full(const Box& box, BoxKnowledge& known, const CenterValues* center, Mode mode) const;
   template <class S>
-  Verdict full_in(const Box& box, BoxKnowledge& known, const CentreValues* centre, Mode mode) const;
+  Verdict full_in(const Box& box, BoxKnowledge& known, const CenterValues* center, Mode mode) const;
   Forecast forecast(const Point& c) const;
 
   template <class S>

@@ -470,24 +470,24 @@ LocalCube local_largest_cube(const Mechanism& mech, const Criteria& criteria, co
   // result across it is a cube that the certifier can neither prove nor
   // refute (beyond the singularity psi is in range again).
   const bool thin = thin_walls(criteria);
-  auto dextrous = [&](const Point& centre, double h) {
+  auto dextrous = [&](const Point& center, double h) {
     for (const Point& s : relative) {
-      Point p = centre;
-      for (int k = 0; k < dim; ++k) p[k] = centre[k] + h * s[k];
+      Point p = center;
+      for (int k = 0; k < dim; ++k) p[k] = center[k] + h * s[k];
       ++out.evaluations;
       if (margin_value(mech, criteria, p) < 0.0) return false;
     }
     if (!thin) return true;
-    const WorstPoint worst = worst_point(mech, criteria, cube_box(centre, h, dim), Backend::Nlopt, false, 0.0, 1);
+    const WorstPoint worst = worst_point(mech, criteria, cube_box(center, h, dim), Backend::Nlopt, false, 0.0, 1);
     out.evaluations += worst.evaluations;
     return worst.margin >= -kFeasible;
   };
   // The largest dextrous h <= h_bad about `centre`, by bisection.
-  auto largest_dextrous = [&](const Point& centre, double h_bad, int steps) {
+  auto largest_dextrous = [&](const Point& center, double h_bad, int steps) {
     double h_ok = 0.0;
     for (int it = 0; it < steps && !options.deadline.passed(); ++it) {
       const double h = 0.5 * (h_ok + h_bad);
-      (dextrous(centre, h) ? h_ok : h_bad) = h;
+      (dextrous(center, h) ? h_ok : h_bad) = h;
     }
     return h_ok;
   };

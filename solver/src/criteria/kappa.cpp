@@ -57,8 +57,8 @@ Spectrum spectrum(const Mechanism& mech, const Point& p) {
 }
 
 // f(c) + sum_k f'_k(X) (X_k - c_k) intersected with the natural f(X).
-Interval mean_value(const DualI& over_box, const Interval& at_centre, const Box& box, const Point& c) {
-  Interval r = at_centre;
+Interval mean_value(const DualI& over_box, const Interval& at_center, const Box& box, const Point& c) {
+  Interval r = at_center;
   for (int k = 0; k < 3; ++k) r += over_box.d[k] * (box[k] - Interval(c[k]));
   const Interval both = intersect(over_box.v, r);
   return is_empty(both) ? over_box.v : both;
@@ -151,11 +151,11 @@ class Kappa final : public Constraint {
     const Interval hi = kappa_sq * lo;
     const std::array<DualI, 3> lsq_d{DualI(lsq[0]), DualI(lsq[1]), DualI(lsq[2])};
     const Sym3<DualI> pencils[2] = {lower_pencil(gx, lsq_d, DualI(lo)), upper_pencil(gx, lsq_d, DualI(hi))};
-    const Sym3<Interval> centres[2] = {lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi)};
+    const Sym3<Interval> centers[2] = {lower_pencil(gc, lsq, lo), upper_pencil(gc, lsq, hi)};
     for (int j = 0; j < 2; ++j) {
-      if (!certainly_positive(mean_value(minor1(pencils[j]), minor1(centres[j]), box, c)) ||
-          !certainly_positive(mean_value(minor2(pencils[j]), minor2(centres[j]), box, c)) ||
-          !certainly_positive(mean_value(det(pencils[j]), det(centres[j]), box, c))) {
+      if (!certainly_positive(mean_value(minor1(pencils[j]), minor1(centers[j]), box, c)) ||
+          !certainly_positive(mean_value(minor2(pencils[j]), minor2(centers[j]), box, c)) ||
+          !certainly_positive(mean_value(det(pencils[j]), det(centers[j]), box, c))) {
         return Verdict::Unknown;
       }
     }
