@@ -78,6 +78,12 @@ figures:
 	    --svg $(FIGURES_DIR)/uranesx-sweep.svg
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-map.toml \
 	    --svg $(FIGURES_DIR)/uranesx-map.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide-kappa.toml --figure-accuracy 0.02 \
+	    --svg $(FIGURES_DIR)/orthoglide-kappa.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/tsai-3upu.toml --figure-accuracy 0.005 \
+	    --svg $(FIGURES_DIR)/tsai-3upu.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison.toml \
+	    --svg $(FIGURES_DIR)/paper-comparison.svg
 
 # The figures in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/,
 # to look at them as a reader will before calling one done (librsvg, the

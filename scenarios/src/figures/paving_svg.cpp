@@ -17,6 +17,7 @@ FigureInfo figure_info(const Scenario& s) {
   FigureInfo info;
   info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
                ", " + s.criteria.psi_max.literal + "]";
+  if (s.criteria.kappa) info.title += ", \u03ba \u2264 " + s.criteria.kappa->literal;
   if (s.mechanism.preset == "uranesx" && s.mechanism.base_radius && s.mechanism.platform_radius) {
     info.title += ", R = " + s.mechanism.base_radius->literal + ", r = " +
                   s.mechanism.platform_radius->literal;
