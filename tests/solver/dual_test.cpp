@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "dexcube/dual.hpp"
 #include "dexcube/interval.hpp"
@@ -307,3 +308,11 @@ TEST_CASE("Dual arithmetic rules", "[dual]") {
   CHECK(r.d[0].sup() == std::numeric_limits<double>::infinity());
   CHECK(r.d[0].inf() <= 0.5);
 }
+
+// A dual over intervals is never built from a double by truncating it to
+// an int (Dual(0.7) used to become Dual(0) through the integer
+// constructor): it does not compile, and an int or an Interval does.
+static_assert(!std::is_constructible_v<dexcube::Dual<dexcube::Interval, 3>, double>);
+static_assert(std::is_constructible_v<dexcube::Dual<dexcube::Interval, 3>, int>);
+static_assert(std::is_constructible_v<dexcube::Dual<dexcube::Interval, 3>, dexcube::Interval>);
+static_assert(std::is_constructible_v<dexcube::Dual<double, 3>, double>);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <concepts>
 #include <cmath>
 
 #include "dexcube/interval.hpp"
@@ -23,7 +24,11 @@ struct Dual {
 
   Dual() = default;
   explicit Dual(const T& value) : v(value) {}
-  explicit Dual(int n) : v(T(n)) {}
+  // From an integer only: a double must not reach it by conversion (for
+  // T = Interval, Dual(0.7) would become Dual(0)); it takes the value
+  // constructor above instead.
+  template <std::integral Int>
+  explicit Dual(Int n) : v(T(n)) {}
   // The variable number k (0 <= k < N) with value `value`.
   static Dual variable(const T& value, int k) {
     Dual x(value);
