@@ -55,6 +55,10 @@ std::string machine_text(const Scenario& s) {
   if (s.machine.actuation == Actuation::Revolute) {
     const std::string unit = length_unit(s);
     out += ", psi in " + (unit.empty() ? std::string("lengths") : unit.substr(1)) + "/rad";
+  } else if (!length_unit(s).empty()) {
+    // linear actuators (and the 3-UPU's legs): psi is a ratio of two
+    // velocities in the same length unit, whatever that unit is
+    out += ", psi dimensionless";
   }
   return out + ")";
 }

@@ -306,7 +306,7 @@ dexcube_cli_test(verify_planar_says_square STDOUT "every point of the square is 
 # mechanism.name names a machine (a label: the reference still applies),
 # mechanism.units follows every length.
 dexcube_cli_test(summary_name_and_units JSON
-  STDOUT "largest cube of Orthoglide v2 [(]3D, units: mm[)].*edge 0[.]6[0-9]+ mm\n.*has an edge above 0[.]6[0-9]+ mm .*paper: edge 0[.]644"
+  STDOUT "largest cube of Orthoglide v2 [(]3D, units: mm, psi dimensionless[)].*edge 0[.]6[0-9]+ mm\n.*has an edge above 0[.]6[0-9]+ mm .*paper: edge 0[.]644"
   ARGS solve ${SCN}/orthoglide.toml --set "mechanism.name='Orthoglide v2'" --set mechanism.units=mm
   CHECKS "mechanism.name==Orthoglide v2" "scenario.mechanism.name==Orthoglide v2" reference.applicable==ON)
 dexcube_cli_test(custom_name JSON STDOUT "dexcube verify: my-machine [(]3D[)]"
