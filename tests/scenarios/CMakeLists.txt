@@ -1066,6 +1066,12 @@ dexcube_cli_test(compare_inline JSON
   ARGS solve ${DATA}/compare-inline.toml
   CHECKS task==compare normalise==none machines.1.name==uranesx-wide machines.1.preset==uranesx
          "machines.0.edge>0.64" machines.0.normalised_by.0==1)
+# The 3-UPU in a comparison: its determinant rows are left out (the model's
+# rows are scaled), its cube and strokes compared.
+dexcube_cli_test(compare_tsai JSON
+  STDOUT "min [|]det A[|] / L.3 over the cube +- +- +not comparable.*min [|]det B[|]"
+  ARGS solve ${DATA}/compare-tsai.toml
+  CHECKS task==compare "machines.0.edge>0.0885" "machines.1.edge<0.0701" rows.1.winner==tsai_3upu)
 # A machine's `set` and the comparing scenario's --set reach each machine.
 dexcube_cli_test(compare_set_machine JSON
   ARGS solve ${SCN}/paper-comparison.toml "--set" "compare.machines[1].set={base_radius = '0.6'}"

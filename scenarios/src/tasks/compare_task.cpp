@@ -308,8 +308,14 @@ MachineResult run_machine(const TaskContext& ctx, const Scenario& s, const Compa
   // Over the square for a planar machine: they do not depend on z.
   const auto box_dim = dim;
   constexpr double kDetAccuracy = 1e-4;
-  m.det_a = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_a_over(*s.model, b); }, kDetAccuracy);
-  m.det_b = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_b_over(*s.model, b); }, kDetAccuracy);
+  // The Gram form is A's and B's own rows only for parallelogram legs on
+  // rails (the machines with leg cylinders); the 3-UPU's model scales row
+  // i by 1 / rho_i (models/tsai_3upu.hpp), so its determinants would not
+  // be the velocity equation's: left out, like the Delta's.
+  if (!s.machine.cylinders.empty()) {
+    m.det_a = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_a_over(*s.model, b); }, kDetAccuracy);
+    m.det_b = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_b_over(*s.model, b); }, kDetAccuracy);
+  }
   const double stroke_accuracy = 1e-5 * mid(m.leg_length);
   Bracket most{0.0, 0.0};
   for (int i = 0; i < 3; ++i) {
