@@ -133,4 +133,17 @@ struct PointMargins {
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
 
+// M = |B|^{-1} A A^T |B|^{-1} at p in double precision, whose eigenvalues
+// are 1/psi_i^2 (the matrix point_margins and the kappa criterion take
+// apart): its entries row by row, and 1/sqrt(clearance_i). Only the
+// clearances when p is outside a cylinder.
+struct TransmissionMatrix {
+  bool in_cylinders = false;
+  std::array<double, 3> clearance{};
+  std::array<double, 9> m{};
+  std::array<double, 3> inv_sqrt_clearance{};
+};
+
+TransmissionMatrix transmission_matrix(const Mechanism& mech, const Point& p);
+
 }  // namespace dexcube

@@ -30,7 +30,7 @@ namespace {
 // Outside a cylinder or at a singularity (lambda_min = 0, kappa infinite).
 constexpr double kUndefined = -50.0;
 
-// M = D G D, D = diag(1 / sqrt(clearance)), in double precision.
+// The spectrum of M (transmission_matrix, criterion.hpp) in double precision.
 struct Spectrum {
   bool defined = false;  // inside every cylinder, lambda_min > 0
   Eigen::Vector3d lambda;    // ascending
@@ -40,15 +40,10 @@ struct Spectrum {
 
 Spectrum spectrum(const Mechanism& mech, const Point& p) {
   Spectrum s;
-  const LegGram<double> g = mech.legs(p);
-  if (!(g.clearance[0] > 0.0 && g.clearance[1] > 0.0 && g.clearance[2] > 0.0)) return s;
-  const auto lsq = mech.length_squared();
-  Eigen::Matrix3d G;
-  G << mid(lsq[0]), g.gram[0], g.gram[1],  //
-      g.gram[0], mid(lsq[1]), g.gram[2],   //
-      g.gram[1], g.gram[2], mid(lsq[2]);
-  for (int i = 0; i < 3; ++i) s.inv_sqrt_c[i] = 1.0 / std::sqrt(g.clearance[static_cast<std::size_t>(i)]);
-  const Eigen::Matrix3d M = s.inv_sqrt_c.asDiagonal() * G * s.inv_sqrt_c.asDiagonal();
+  const TransmissionMatrix t = transmission_matrix(mech, p);  // criterion.hpp
+  if (!t.in_cylinders) return s;
+  for (int i = 0; i < 3; ++i) s.inv_sqrt_c[i] = t.inv_sqrt_clearance[static_cast<std::size_t>(i)];
+  const Eigen::Matrix3d M = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t.m.data());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
   s.lambda = eig.eigenvalues();
   s.vectors = eig.eigenvectors();
