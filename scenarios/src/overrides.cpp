@@ -44,6 +44,18 @@ bool tolerance_word(std::string_view v) {
   return bare_word(rest);
 }
 
+// A length with its unit, typed without quotes: 800 mm, 800 ± 0.5 mm (the
+// shell strips the quotes, the space before the unit stays).
+bool unit_word(std::string_view v) {
+  const auto space = v.find_last_of(' ');
+  if (space == std::string_view::npos || space + 1 == v.size()) return false;
+  const std::string_view unit = v.substr(space + 1);
+  const bool letters = std::all_of(unit.begin(), unit.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); });
+  std::string_view number = v.substr(0, space);
+  while (!number.empty() && number.back() == ' ') number.remove_suffix(1);
+  return letters && (bare_word(number) || tolerance_word(number));
+}
+
 struct Segment {
   std::string name;
   std::vector<std::size_t> indices;
@@ -153,7 +165,7 @@ void apply_override(Reader& r, toml::table& root, const Override& ov, std::size_
   try {
     parsed = toml::parse(std::string_view(text), std::string_view(source));
   } catch (const toml::parse_error& e) {
-    if (!bare_word(ov.value) && !tolerance_word(ov.value)) {
+    if (!bare_word(ov.value) && !tolerance_word(ov.value) && !unit_word(ov.value)) {
       r.fail(ov.key, "cannot read '" + shown(ov.value) + "' as a TOML value (" +
                          one_line(e.description()) + "); quote strings: KEY='\"text\"'");
     }

@@ -49,7 +49,8 @@ CriteriaParams read_criteria(const Reader& r, const toml::table& root) {
 
 namespace {
 
-LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const std::string& key) {
+// rho's rows are lengths (read_length); theta's are angles.
+LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const std::string& key, bool lengths) {
   const std::string what = "[min, max] for every actuator, or three rows [[min, max], [min, max], [min, max]]";
   const toml::array& a = read_array(r, n, key, what);
   const bool one_row = !a.empty() && !a[0].is_array();
@@ -57,7 +58,9 @@ LimitsParams::Rows read_limit_rows(const Reader& r, const toml::node& n, const s
   LimitsParams::Rows rows;
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string row_key = one_row ? key : indexed(key, i);
-    const std::vector<Real> row = read_reals(r, one_row ? n : a[i], row_key, 2, "a row [min, max]");
+    const toml::node& given = one_row ? n : a[i];
+    const std::vector<Real> row = lengths ? read_lengths(r, given, row_key, 2, "a row [min, max]")
+                                          : read_reals(r, given, row_key, 2, "a row [min, max]");
     if (!exactly_less(row[0], row[1])) {
       r.fail(row_key, "expected min < max, got [" + short_text(row[0].literal) + ", " + short_text(row[1].literal) + "]");
     }
@@ -80,14 +83,14 @@ std::optional<LimitsParams> read_limits(const Reader& r, const toml::table& root
   const std::string half_turn = limits.angle_units == "deg" ? "180" : "pi";
   if (const toml::node* rho = t->get("rho")) {
     if (revolute) r.fail("limits.rho", "only for linear actuators; preset \"delta\" takes limits.theta (arm angles)");
-    limits.rho = read_limit_rows(r, *rho, "limits.rho");
+    limits.rho = read_limit_rows(r, *rho, "limits.rho", true);
     std::array<std::array<Interval, 2>, 3> bounds;
     for (std::size_t i = 0; i < 3; ++i) bounds[i] = {(*limits.rho)[i][0].value, (*limits.rho)[i][1].value};
     limits.joint_bounds = bounds;
   }
   if (const toml::node* theta = t->get("theta")) {
     if (!revolute) r.fail("limits.theta", "only for revolute actuators (preset \"delta\"); linear actuators take limits.rho");
-    limits.theta = read_limit_rows(r, *theta, "limits.theta");
+    limits.theta = read_limit_rows(r, *theta, "limits.theta", false);
     const bool one_row = !theta->as_array()->empty() && !(*theta->as_array())[0].is_array();
     // The Delta's joints are t = tan(theta / 2), increasing on (-pi, pi).
     std::array<std::array<Interval, 2>, 3> bounds;

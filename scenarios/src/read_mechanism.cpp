@@ -79,9 +79,9 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
       r.fail(k, std::string("missing; every leg needs a ") + name + " " + vec +
                     (std::string_view(name) == "direction" ? " (or azimuth and elevation)" : ""));
     }
-    const std::vector<Real> xyz = read_reals(r, *v, k, 3, vec,
-                                             std::string_view(name) == "offset" ? Tolerance::Allowed
-                                                                                : Tolerance::Refused);
+    const bool offset = std::string_view(name) == "offset";
+    const std::vector<Real> xyz = offset ? read_lengths(r, *v, k, 3, vec, Tolerance::Allowed)
+                                         : read_reals(r, *v, k, 3, vec, Tolerance::Refused);
     Vec3<Real>& dst = std::string_view(name) == "direction" ? leg.direction : leg.offset;
     for (int i = 0; i < 3; ++i) dst[static_cast<std::size_t>(i)] = xyz[static_cast<std::size_t>(i)];
   }
@@ -97,7 +97,7 @@ LegParams read_leg(const Reader& r, const toml::node& n, const std::string& key,
                "values such as \"3/5\", or as azimuth and elevation");
   }
   if (const toml::node* v = t.get("length")) {
-    leg.length = read_real(r, *v, join(key, "length"), Tolerance::Allowed);
+    leg.length = read_length(r, *v, join(key, "length"), Tolerance::Allowed);
   } else if (default_length) {
     leg.length = *default_length;
   } else {
@@ -164,7 +164,7 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
       }
       continue;
     }
-    Real x = read_real(r, *v, key, Tolerance::Allowed);
+    Real x = read_length(r, *v, key, Tolerance::Allowed);
     require_sign(r, k.sign, x, key);
     m.*k.slot = std::move(x);
   }

@@ -2,6 +2,7 @@
 // (reader.hpp).
 #include <toml++/toml.h>
 
+#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -85,8 +86,44 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
   return out;
 }
 
-Real read_real(const Reader& r, const toml::node& n, const std::string& key,
-               Tolerance tolerance) {
+namespace {
+
+// How many of a unit make a metre, as an exact fraction 1 / per_metre.
+struct LengthUnit {
+  const char* name;
+  unsigned long per_metre;
+};
+constexpr LengthUnit kLengthUnits[] = {{"m", 1}, {"cm", 100}, {"mm", 1000}};
+
+const LengthUnit* find_length_unit(std::string_view name) {
+  for (const LengthUnit& u : kLengthUnits) {
+    if (name == u.name) return &u;
+  }
+  return nullptr;
+}
+
+// A literal's text and the unit word after it: "800 mm" -> ("800", "mm"),
+// "0.8m" -> ("0.8", "m"). A word is a unit when a space sets it apart or
+// when it is one of the length units; "inf" or "1e" stay whole, for the
+// literal's own error.
+struct UnitSplit {
+  std::string_view number, unit;
+};
+
+UnitSplit split_unit(std::string_view text) {
+  std::size_t i = text.size();
+  while (i > 0 && std::isalpha(static_cast<unsigned char>(text[i - 1])) != 0) --i;
+  const std::string_view number = trim(text.substr(0, i));
+  const std::string_view unit = text.substr(i);
+  if (unit.empty() || number.empty()) return {text, {}};
+  const bool spaced = std::isspace(static_cast<unsigned char>(text[i - 1])) != 0;
+  if (!spaced && find_length_unit(unit) == nullptr) return {text, {}};
+  return {number, unit};
+}
+
+std::string scaled(const NumberLiteral& x, const Rational& factor) { return (Rational(x) * factor).to_literal(); }
+
+Real read_number(const Reader& r, const toml::node& n, const std::string& key, Tolerance tolerance, bool length) {
   if (const auto* i = n.as_integer()) return enclose_literal(r, std::to_string(i->get()), key);
   if (const auto* f = n.as_floating_point()) {
     if (!std::isfinite(f->get())) {
@@ -94,34 +131,110 @@ Real read_real(const Reader& r, const toml::node& n, const std::string& key,
     }
     return enclose_literal(r, r.float_literal(*f), key);
   }
-  if (const auto* s = n.as_string()) return enclose_literal(r, std::string(trim(s->get())), key, tolerance);
+  if (const auto* s = n.as_string()) {
+    const std::string_view text = trim(s->get());
+    if (length) return enclose_literal(r, length_in_units(r, text, key), key, tolerance);
+    const UnitSplit split = split_unit(text);
+    if (!split.unit.empty()) {
+      r.fail(key, "expected a number without a unit (only lengths take one, such as \"800 mm\"), got \"" +
+                      short_text(std::string(text)) + "\"");
+    }
+    return enclose_literal(r, std::string(text), key, tolerance);
+  }
   r.fail(key, std::string("expected a number or a string holding a decimal or rational "
                           "literal (\"3/26\"), got ") +
                   type_name(n));
 }
 
-// An array of reals, refused when it holds more than `most` elements
-// before any element is converted (`why` says where the cap comes from).
-std::vector<Real> read_reals_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
-                                     const std::string& why, Tolerance tolerance) {
+std::vector<Real> read_numbers_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
+                                       const std::string& why, Tolerance tolerance, bool length) {
   const toml::array& a = read_array(r, n, key, "an array of numbers");
   if (a.size() > most) {
     r.fail(key, "expected at most " + std::to_string(most) + " " + why + ", got " + std::to_string(a.size()));
   }
   std::vector<Real> out;
-  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_real(r, a[i], indexed(key, i), tolerance));
+  for (std::size_t i = 0; i < a.size(); ++i) out.push_back(read_number(r, a[i], indexed(key, i), tolerance, length));
   return out;
 }
 
-// A fixed number of reals (a vector or a [min, max] pair).
-std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
-                             std::size_t count, const std::string& what,
-                             Tolerance tolerance) {
+std::vector<Real> read_numbers(const Reader& r, const toml::node& n, const std::string& key, std::size_t count,
+                               const std::string& what, Tolerance tolerance, bool length) {
   const toml::array& a = read_array(r, n, key, what);
   if (a.size() != count) {
     r.fail(key, "expected " + what + ", got " + count_of(a.size(), "element"));
   }
-  return read_reals_at_most(r, n, key, count, what, tolerance);
+  return read_numbers_at_most(r, n, key, count, what, tolerance, length);
+}
+
+}  // namespace
+
+const std::vector<std::string>& length_units() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const LengthUnit& u : kLengthUnits) out.emplace_back(u.name);
+    return out;
+  }();
+  return names;
+}
+
+bool is_length_unit(const std::string& units) { return find_length_unit(units) != nullptr; }
+
+std::string length_in_units(const Reader& r, std::string_view text, const std::string& key) {
+  const UnitSplit split = split_unit(trim(text));
+  if (split.unit.empty()) return std::string(trim(text));
+  const LengthUnit* given = find_length_unit(split.unit);
+  if (given == nullptr) {
+    r.fail(key, "unknown length unit \"" + shown(split.unit) + "\"; expected " + quoted_list(length_units()) +
+                    ", in \"" + short_text(std::string(text)) + "\"");
+  }
+  const LengthUnit* declared = find_length_unit(r.units());
+  if (declared == nullptr) {
+    r.fail(key, "a length with a unit (\"" + short_text(std::string(text)) + "\") needs mechanism.units = " +
+                    quoted_list(length_units()) + ", the unit it is converted into and results are given in" +
+                    (r.units().empty() ? std::string(" (mechanism.units is not set)")
+                                       : " (mechanism.units is the label \"" + shown(r.units()) + "\")"));
+  }
+  // x given units = x * declared.per_metre / given.per_metre declared units, exactly.
+  const Rational factor = Rational::fraction(declared->per_metre, given->per_metre);
+  const std::string number(split.number);
+  Literal parsed;
+  try {
+    parsed = parse_literal(number);
+  } catch (const LiteralError&) {
+    return number;  // enclose_literal says why, naming the key
+  }
+  if (factor == Rational::fraction(1, 1)) return number;
+  std::string out = scaled(parsed.value, factor);
+  if (parsed.tolerance) out += " \u00b1 " + scaled(*parsed.tolerance, factor);
+  return out;
+}
+
+Real read_real(const Reader& r, const toml::node& n, const std::string& key, Tolerance tolerance) {
+  return read_number(r, n, key, tolerance, false);
+}
+
+Real read_length(const Reader& r, const toml::node& n, const std::string& key, Tolerance tolerance) {
+  return read_number(r, n, key, tolerance, true);
+}
+
+std::vector<Real> read_reals_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
+                                     const std::string& why, Tolerance tolerance) {
+  return read_numbers_at_most(r, n, key, most, why, tolerance, false);
+}
+
+std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key, std::size_t count,
+                             const std::string& what, Tolerance tolerance) {
+  return read_numbers(r, n, key, count, what, tolerance, false);
+}
+
+std::vector<Real> read_lengths_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
+                                       const std::string& why, Tolerance tolerance) {
+  return read_numbers_at_most(r, n, key, most, why, tolerance, true);
+}
+
+std::vector<Real> read_lengths(const Reader& r, const toml::node& n, const std::string& key, std::size_t count,
+                               const std::string& what, Tolerance tolerance) {
+  return read_numbers(r, n, key, count, what, tolerance, true);
 }
 
 void require_positive(const Reader& r, const Real& x, const std::string& key) {

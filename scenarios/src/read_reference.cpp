@@ -16,10 +16,10 @@ std::optional<Reference> read_reference(const Reader& r, const toml::table& root
   check_keys(r, *t, "reference", "reference");
   Reference ref;
   if (const toml::node* v = t->get("edge")) {
-    ref.edge = read_real(r, *v, "reference.edge");
+    ref.edge = read_length(r, *v, "reference.edge");
     require_positive(r, *ref.edge, "reference.edge");
   }
-  if (const toml::node* v = t->get("center")) ref.center = read_reals_at_most(r, *v, "reference.center", kMaxCoordinates, "coordinates");
+  if (const toml::node* v = t->get("center")) ref.center = read_lengths_at_most(r, *v, "reference.center", kMaxCoordinates, "coordinates");
   return ref;
 }
 

@@ -37,22 +37,27 @@ Parameter choose_parameter(const Reader& r, const toml::node* n, const std::stri
 // evenly spaced range (`values = {from = 0.9, to = 1.1, steps = 3}`),
 // whose points are exact literals (0.9, 1, 1.1), never rounded doubles.
 std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const std::string& key,
-                                   Tolerance tolerance) {
+                                   Tolerance tolerance, Quantity quantity) {
+  const bool length = quantity == Quantity::Length;
   const toml::table* range = n.as_table();
   if (range == nullptr) {
     if (n.as_array() == nullptr) {
       r.fail(key, std::string("expected an array of numbers or a range {from = A, to = B, steps = N}, got ") +
                       type_name(n));
     }
-    return read_reals_at_most(r, n, key, kMaxSweepPoints, "values (the most a sweep axis may have, as a range's steps)",
-                      tolerance);
+    const std::string why = "values (the most a sweep axis may have, as a range's steps)";
+    return length ? read_lengths_at_most(r, n, key, kMaxSweepPoints, why, tolerance)
+                  : read_reals_at_most(r, n, key, kMaxSweepPoints, why, tolerance);
   }
   check_keys(r, *range, "sweep.range", key);
   for (const char* part : {"from", "to", "steps"}) {
     if (range->get(part) == nullptr) r.fail(join(key, part), "missing; a range needs from, to and steps");
   }
-  const Real from = read_real(r, *range->get("from"), join(key, "from"));
-  const Real to = read_real(r, *range->get("to"), join(key, "to"));
+  const auto read_end = [&](const char* end) {
+    return length ? read_length(r, *range->get(end), join(key, end)) : read_real(r, *range->get(end), join(key, end));
+  };
+  const Real from = read_end("from");
+  const Real to = read_end("to");
   const std::int64_t steps = read_integer(r, *range->get("steps"), join(key, "steps"));
   constexpr auto kMaxSteps = static_cast<std::int64_t>(kMaxSweepPoints);
   if (steps < 2 || steps > kMaxSteps) {
@@ -91,7 +96,8 @@ SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::stri
   // Values are the parameter itself, so they may carry a tolerance; offsets
   // are exact.
   s.given = read_sweep_given(r, s.offsets ? *offsets : *values, key,
-                             s.offsets || !parameter.tolerance ? Tolerance::Refused : Tolerance::Allowed);
+                             s.offsets || !parameter.tolerance ? Tolerance::Refused : Tolerance::Allowed,
+                             parameter.quantity);
   if (s.given.empty()) r.fail(key, "expected at least one value");
   for (std::size_t i = 0; i < s.given.size(); ++i) {
     Real x = s.given[i];
@@ -179,7 +185,7 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, 
     if (given != n) {
       r.fail("sweep.paper", "expected " + count_of(n, "value") + ", one per sweep point, got " + std::to_string(given));
     }
-    s.paper = read_reals(r, *v, "sweep.paper", n, "values, one per sweep point");
+    s.paper = read_lengths(r, *v, "sweep.paper", n, "values, one per sweep point");
   }
   if (const toml::node* v = t->get("paper_centers")) {
     const toml::array& a = read_array(r, *v, "sweep.paper_centers", "an array of centres");
@@ -188,7 +194,7 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, 
                                         std::to_string(a.size()));
     }
     for (std::size_t i = 0; i < a.size(); ++i) {
-      s.paper_centers.push_back(read_reals_at_most(r, a[i], indexed("sweep.paper_centers", i), kMaxCoordinates, "coordinates"));
+      s.paper_centers.push_back(read_lengths_at_most(r, a[i], indexed("sweep.paper_centers", i), kMaxCoordinates, "coordinates"));
     }
   }
   return s;
@@ -242,7 +248,10 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
   const std::string key = o.offsets ? "optimize.offsets" : "optimize.values";
   const std::size_t count = read_array(r, o.offsets ? *offsets : *values, key, "an array [min, max]").size();
   if (count != 2) r.fail(key, "expected [min, max], two numbers, got " + std::to_string(count));
-  const std::vector<Real> given = read_reals(r, o.offsets ? *offsets : *values, key, 2, "numbers [min, max]");
+  const std::vector<Real> given =
+      parameter.quantity == Quantity::Length
+          ? read_lengths(r, o.offsets ? *offsets : *values, key, 2, "numbers [min, max]")
+          : read_reals(r, o.offsets ? *offsets : *values, key, 2, "numbers [min, max]");
   for (std::size_t i = 0; i < 2; ++i) {
     o.given[i] = given[i];
     Real x = given[i];
@@ -262,7 +271,8 @@ std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& 
                     short_text(o.given[1].literal) + "]");
   }
   if (const toml::node* v = t->get("min_width")) {
-    o.min_width = read_real(r, *v, "optimize.min_width");
+    o.min_width = parameter.quantity == Quantity::Length ? read_length(r, *v, "optimize.min_width")
+                                                         : read_real(r, *v, "optimize.min_width");
     require_positive(r, *o.min_width, "optimize.min_width");
   }
   if (const toml::node* v = t->get("max_pieces")) {

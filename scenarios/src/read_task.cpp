@@ -36,7 +36,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
                                     : TaskKind::Sweep;
 
   if (const toml::node* v = t.get("accuracy")) {
-    task.accuracy = read_real(r, *v, "task.accuracy");
+    task.accuracy = read_length(r, *v, "task.accuracy");
     require_positive(r, *task.accuracy, "task.accuracy");
   } else if (task.kind != TaskKind::Verify) {
     r.fail("task.accuracy", "missing; task kind \"" + k + "\" needs an accuracy > 0");
@@ -56,7 +56,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
     }
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const std::string key = indexed("task.region", i);
-      const std::vector<Real> row = read_reals(r, rows[i], key, 2, "a row [min, max]");
+      const std::vector<Real> row = read_lengths(r, rows[i], key, 2, "a row [min, max]");
       if (!exactly_less(row[0], row[1])) {
         r.fail(key, "expected min < max, got [" + short_text(row[0].literal) + ", " + short_text(row[1].literal) + "]");
       }
@@ -98,9 +98,9 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   }
   if (const toml::node* v = t.get("refresh_final")) task.refresh_final = read_bool(r, *v, "task.refresh_final");
   if (const toml::node* v = t.get("forecast")) task.forecast = read_bool(r, *v, "task.forecast");
-  if (const toml::node* v = t.get("center")) task.center = read_reals_at_most(r, *v, "task.center", kMaxCoordinates, "coordinates");
+  if (const toml::node* v = t.get("center")) task.center = read_lengths_at_most(r, *v, "task.center", kMaxCoordinates, "coordinates");
   if (const toml::node* v = t.get("edge")) {
-    task.edge = read_real(r, *v, "task.edge");
+    task.edge = read_length(r, *v, "task.edge");
     require_positive(r, *task.edge, "task.edge");
   }
   return task;

@@ -62,8 +62,15 @@ class Reader {
   // shortest round-trip decimal (see docs/scenarios.md, "Numbers").
   std::string float_literal(const toml::value<double>& node) const;
 
+  // mechanism.units as written (empty when not given): when it is a
+  // length unit ("m", "cm", "mm"), a length may carry a unit of its own,
+  // "800 mm", converted exactly into it (read_length); else it is a label.
+  const std::string& units() const { return units_; }
+  void set_units(std::string units) { units_ = std::move(units); }
+
  private:
   std::string file_;
+  std::string units_;
   // Line `line` (1-based) of `text`, found through an index of the line
   // starts built once per buffer, so that reading every float of a file
   // costs linear time (a sweep may hold 10,000 values).
@@ -134,6 +141,21 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
 Real read_real(const Reader& r, const toml::node& n, const std::string& key,
                Tolerance tolerance = Tolerance::Refused);
 
+// The units a length may be written in (docs/scenarios.md, "Units"), and
+// whether `units` (mechanism.units) is one of them.
+const std::vector<std::string>& length_units();
+bool is_length_unit(const std::string& units);
+
+// A length: a number in the mechanism's units, or a string that may end
+// in a unit ("800 mm", "0.8 m", "800 ± 0.05 mm") when mechanism.units is a
+// length unit; the literal is converted exactly into mechanism.units
+// ("0.8"), so every later reader (the echo, the certificate) sees a plain
+// literal. A unit on a value that is not a length is refused by read_real.
+Real read_length(const Reader& r, const toml::node& n, const std::string& key,
+                 Tolerance tolerance = Tolerance::Refused);
+// The literal text of a length converted as read_length does.
+std::string length_in_units(const Reader& r, std::string_view text, const std::string& key);
+
 // The most coordinates a point has (task.center, reference.center, a row
 // of sweep.paper_centers): refused beyond this before any is read; the
 // exact dimension is checked once the model is built.
@@ -144,6 +166,12 @@ std::vector<Real> read_reals_at_most(const Reader& r, const toml::node& n, const
 std::vector<Real> read_reals(const Reader& r, const toml::node& n, const std::string& key,
                              std::size_t count, const std::string& what,
                              Tolerance tolerance = Tolerance::Refused);
+// The same, of lengths (read_length).
+std::vector<Real> read_lengths_at_most(const Reader& r, const toml::node& n, const std::string& key, std::size_t most,
+                                       const std::string& why, Tolerance tolerance = Tolerance::Refused);
+std::vector<Real> read_lengths(const Reader& r, const toml::node& n, const std::string& key,
+                               std::size_t count, const std::string& what,
+                               Tolerance tolerance = Tolerance::Refused);
 void require_positive(const Reader& r, const Real& x, const std::string& key);
 void require_nonnegative(const Reader& r, const Real& x, const std::string& key);
 // A value a parameter of that sign may take (parameters.hpp): > 0, >= 0 or any.

@@ -291,6 +291,8 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
   s.compare = read_compare(r, root);
   if (s.compare) root = machine_root(r, root, *s.compare, 0, overrides.size());
+  // Lengths are read in mechanism.units (read_length), so it is known first.
+  if (const auto* units = root.at_path("mechanism.units").as_string()) r.set_units(std::string(trim(units->get())));
   s.mechanism = read_mechanism(r, root);
   s.criteria = read_criteria(r, root);
   s.limits = read_limits(r, root, s.mechanism);

@@ -4,6 +4,7 @@ add_executable(scenarios_tests
   ${PROJECT_SOURCE_DIR}/tests/main.cpp
   scenario_test.cpp
   tolerance_test.cpp
+  units_test.cpp
   robust_cube_test.cpp
   result_codec_test.cpp
   optimize_test.cpp
