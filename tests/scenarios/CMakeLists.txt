@@ -540,12 +540,21 @@ dexcube_sweep_equality_test(sweep_equals_set_uranesx_base_radius ${SCN}/uranesx-
   "--set" "sweep.paper_centers=[[-0.0178,-0.0045],[-0.0225,-0.0031]]")
 dexcube_sweep_equality_test(sweep_equals_set_uranesx_platform_radius ${SCN}/uranesx.toml
   --set task.kind=sweep "--set" "sweep={parameter = 'mechanism.platform_radius', values = ['3/26', '1/10']}")
+# Rows with tolerances: each is the robust solve with the same --set, and
+# the sweep by offsets keeps the swept parameter's tolerance.
+dexcube_sweep_equality_test(sweep_equals_set_robust ${SCN}/uranesx.toml
+  "--set" "mechanism.platform_radius=3/26+-0.002" --set task.kind=sweep
+  "--set" "sweep={parameter = 'mechanism.base_radius', offsets = [0, 0.1]}")
+dexcube_sweep_equality_test(sweep_equals_set_robust_swept ${SCN}/uranesx.toml
+  "--set" "mechanism.base_radius=7/13+-0.001" --set task.kind=sweep
+  "--set" "sweep={parameter = 'mechanism.base_radius', offsets = [0, 0.1]}")
 # ---- design maps: sweeps over several parameters (issue 13) -------------------
 # Each grid point is the solve with one --set per parameter (the shipped map
 # shrunk to 3 x 2 through --set on its axes; the Delta's arm and forearm).
 set(SMALL_MAP ${SCN}/uranesx-map.toml "--set" "sweep.axes[0].offsets={from = 0, to = 0.2, steps = 3}"
     "--set" "sweep.axes[1].values=[0.9, 1.1]")
 dexcube_sweep_equality_test(map_equals_set_uranesx ${SMALL_MAP})
+dexcube_sweep_equality_test(map_equals_set_robust ${SMALL_MAP} "--set" "mechanism.platform_radius=3/26+-0.002")
 dexcube_sweep_equality_test(map_equals_set_delta ${SCN}/delta.toml --set task.kind=sweep
   "--set" "sweep={axes = [{parameter = 'mechanism.arm_length', values = [0.33, 0.37]}, {parameter = 'mechanism.forearm_length', values = [0.75, 0.85]}]}")
 # ---- the parameter table (issue 19): any parameter by its --set key path -----
@@ -962,9 +971,19 @@ dexcube_cli_test(tolerance_certificate STATUS 2 NO_OUTPUT
   STDERR "--certificate: a machine with tolerances [(]mechanism[.]leg_length = 1[+]-0[.]001[)] has no certificate"
   ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json)
-dexcube_cli_test(tolerance_sweep STATUS 2 NO_OUTPUT
-  STDERR "mechanism[.]base_radius: a sweep does not take tolerances yet"
-  ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001)
+# A sweep's and a map's points take tolerances: each row is the robust
+# cube, for every machine within them (sweep_equals_set below: the row is
+# the robust solve with the same --set), and says so.
+dexcube_cli_test(tolerance_sweep JSON
+  STDOUT "each cube certified for every machine within tolerance [(]mechanism[.]platform_radius ± 0[.]002[)]"
+  ARGS solve ${SCN}/uranesx.toml --set mechanism.platform_radius=3/26+-0.002 --set task.kind=sweep
+       "--set" "sweep={parameter = 'mechanism.base_radius', offsets = [0, 0.1]}"
+  CHECKS task==sweep rows.0.robust==ON rows.0.tolerances.0.key==mechanism.platform_radius
+         "rows.0.edge>0.5" "rows.0.edge<0.519" "rows.1.edge>0.41" "rows.1.edge<0.428" "rows.0.edge_upper<0.5206")
+dexcube_cli_test(tolerance_sweep_certificate STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]base_radius: --certificate: a tolerance has no certificate yet"
+  ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance_sweep.cert.json)
 
 # task.kind = "optimize": the UraneSX's base radius R' = 7/13 + lambda over
 # lambda in [0, 0.2], with its certified bracket (docs/method.md §8).

@@ -108,14 +108,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     }
   }
   const std::vector<Scenario> points = sweep_points(s);
-  for (const Scenario& p : points) {
-    const auto params = toleranced_parameters(p);
-    if (!params.empty()) {
-      throw ScenarioError(s.file, params.front().first,
-                          "a design map does not take tolerances yet (got " + params.front().second.literal +
-                              "); solve each design with --set");
-    }
-  }
+  refuse_certificate_of_tolerances(ctx, points);
   std::string over;
   for (const SweepAxis& a : sweep.axes) {
     over += fmt::format("{}{} ({} {})", over.empty() ? "" : " \u00d7 ", a.parameter, a.values.size(),
@@ -123,8 +116,9 @@ nlohmann::json run_map(const TaskContext& ctx) {
   }
   std::vector<std::string> varied;
   for (const SweepAxis& a : sweep.axes) varied.push_back(a.parameter);
-  fmt::print(ctx.report, "dexcube sweep: {} over {} = {} points, {}, accuracy {}\n", machine_text(s), over,
-             points.size(), psi_range_text(s, varied), s.task.accuracy ? s.task.accuracy->literal : "?");
+  fmt::print(ctx.report, "dexcube sweep: {} over {} = {} points, {}, accuracy {}{}\n", machine_text(s), over,
+             points.size(), psi_range_text(s, varied), s.task.accuracy ? s.task.accuracy->literal : "?",
+             robust_points_text(points));
   std::vector<std::size_t> widths;
   std::string header = " ";
   for (const SweepAxis& a : sweep.axes) {
@@ -144,6 +138,7 @@ nlohmann::json run_map(const TaskContext& ctx) {
     const Scenario& p = points[n];
     const std::vector<std::size_t> at = grid_index(sweep, n);
     nlohmann::json row = cube_json(p, finish_solve(p, r), ctx.flags.local);
+    add_robust_fields(row, p);
     nlohmann::json index = nlohmann::json::array(), values = nlohmann::json::array(),
                    literals = nlohmann::json::array(), given = nlohmann::json::array();
     std::string line = " ";

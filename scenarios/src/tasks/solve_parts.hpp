@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dexcube/largest_cube.hpp"
+#include "dexcube/robust_cube.hpp"
 #include "exact_step.hpp"
 #include "task.hpp"
 
@@ -24,8 +25,25 @@ std::string short_key(const std::string& parameter);  // "base_radius" for "mech
 // limits, the interrupt flag).
 LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s);
 
-// One certified search, with a progress line prefixed by `label`.
+// One certified search, with a progress line prefixed by `label`. A
+// machine with tolerances gets the robust search (solve_robust), and its
+// result as one cube: the robust cube, with the best bound any of its
+// searches proved (robust_as_cube); so a sweep's or a map's point may
+// carry tolerances.
 LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label);
+
+// The robust search of a machine with tolerances, as `dexcube solve` and
+// every sweep point run it: the corners of the tolerances' box as the
+// members whose bounds close the bracket, each search in its own
+// machine's workspace bounds unless task.region is given. `label`
+// prefixes the progress line (none when ctx.show_progress is off).
+RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label);
+
+// The robust cube with the smallest bound of any of the searches
+// (rr.edge_upper), and the termination `dexcube solve` reports: the
+// nominal search's, unless a time limit or an interrupt stopped the robust
+// one.
+LargestCubeResult robust_as_cube(const RobustCubeResult& rr);
 
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).

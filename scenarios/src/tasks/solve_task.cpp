@@ -77,6 +77,7 @@ LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s) {
 }
 
 LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+  if (!toleranced_parameters(s).empty()) return robust_as_cube(solve_robust(ctx, s, label));
   LargestCubeOptions options = search_options(ctx, s);
   ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
@@ -88,6 +89,36 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   LargestCubeResult r = largest_cube(*s.model, solver_criteria(s), options);
   progress.clear();
   return r;
+}
+
+RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+  const Scenario nominal = nominal_scenario(s);
+  const std::vector<Scenario> corners = corner_machines(s);
+  RobustCubeOptions options;
+  options.search = search_options(ctx, s);
+  for (const Scenario& c : corners) options.members.push_back(c.model.get());
+  // Without task.region each search takes its own machine's workspace
+  // bounds, so the nominal search is exactly the solve without tolerances.
+  if (s.task.region.empty()) options.search.region.reset();
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
+  if (ctx.show_progress) {
+    options.progress = [&progress, &label](RobustPhase phase, const CubeProgress& p) {
+      progress.show(fmt::format("{}({}) {:.1f} s, {} centre boxes, {} open, edge in [{}, {}]", label,
+                                to_string(phase), p.seconds, p.boxes, p.open_boxes, fixed_down(p.edge, 6),
+                                fixed_up(p.edge_upper, 6)));
+    };
+  }
+  RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
+  progress.clear();
+  return rr;
+}
+
+LargestCubeResult robust_as_cube(const RobustCubeResult& rr) {
+  LargestCubeResult out = rr.robust;
+  out.edge_upper = rr.edge_upper;
+  const Termination t = rr.robust.termination;
+  out.termination = t == Termination::TimeLimit || t == Termination::Interrupted ? t : rr.nominal.termination;
+  return out;
 }
 
 namespace {
@@ -513,22 +544,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   }
   const Scenario nominal = nominal_scenario(s);
   const std::vector<Scenario> corners = corner_machines(s);
-  RobustCubeOptions options;
-  options.search = search_options(ctx, s);
-  for (const Scenario& c : corners) options.members.push_back(c.model.get());
-  // Without task.region each search takes its own machine's workspace
-  // bounds, so the nominal search is exactly the solve without tolerances.
-  if (s.task.region.empty()) options.search.region.reset();
-  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
-  if (ctx.show_progress) {
-    options.progress = [&progress](RobustPhase phase, const CubeProgress& p) {
-      progress.show(fmt::format("solve ({}): {:.1f} s, {} centre boxes, {} open, edge in [{}, {}]",
-                                to_string(phase), p.seconds, p.boxes, p.open_boxes, fixed_down(p.edge, 6),
-                                fixed_up(p.edge_upper, 6)));
-    };
-  }
-  const RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
-  progress.clear();
+  const RobustCubeResult rr = solve_robust(ctx, s, "solve: ");
   const SolvedCube robust = finish_solve(s, rr.robust);
   const SolvedCube nominal_cube = finish_solve(nominal, rr.nominal);
   const LargestCubeResult& r = robust.search;
@@ -575,7 +591,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
              upper_source, gap_text);
   if (!corners.empty()) {
     fmt::print(ctx.report, "  machines within tolerance searched for the bound: {} of {} corners (at most {}):\n",
-               rr.members.size(), corners.size(), options.max_members);
+               rr.members.size(), corners.size(), RobustCubeOptions{}.max_members);
     for (const MemberSearch& m : rr.members) {
       fmt::print(ctx.report, "    {}: edge {} to {}{}, {}\n", corner_text(corner_values(s, m.index)),
                  fixed_down(m.result.edge, 6), fixed_up(m.result.edge_upper, 6), units,
@@ -598,9 +614,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   // The nominal search decides the bound's accuracy; the robust one has a
   // budget of its own (robust.termination), and only a time limit or an
   // interrupt that stopped it makes the run stop early.
-  out["termination"] = to_string(r.termination == Termination::TimeLimit || r.termination == Termination::Interrupted
-                                     ? r.termination
-                                     : n.termination);
+  out["termination"] = to_string(robust_as_cube(rr).termination);
   nlohmann::json tolerances = nlohmann::json::array();
   for (const auto& [key, x] : params) {
     tolerances.push_back({{"key", key},
@@ -631,7 +645,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
                    {"searched", rr.robust_searched},
                    {"box_budget", rr.robust_budget},
                    {"termination", rr.robust_searched ? to_string(r.termination) : "not_run"},
-                   {"machine_cap", options.max_members},
+                   {"machine_cap", RobustCubeOptions{}.max_members},
                    {"corners", corners.size()},
                    {"machines", machines},
                    {"upper_machine", upper_machine}};
@@ -700,18 +714,11 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
   refuse_certificate_under_mpi(ctx);
   if (s.sweep->is_map()) return run_map(ctx);
   const std::vector<Scenario> points = sweep_points(s);
-  for (const Scenario& p : points) {
-    const auto params = toleranced_parameters(p);
-    if (!params.empty()) {
-      throw ScenarioError(s.file, params.front().first,
-                          "a sweep does not take tolerances yet (got " + params.front().second.literal +
-                              "); solve each point with --set " + s.sweep->parameter + "=VALUE");
-    }
-  }
+  refuse_certificate_of_tolerances(ctx, points);
   const SweepParams& sweep = *s.sweep;
-  fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), {}, accuracy {}\n", machine_text(s),
+  fmt::print(ctx.report, "dexcube sweep: {} over {} ({} points), {}, accuracy {}{}\n", machine_text(s),
              sweep.parameter, points.size(), psi_range_text(s, {sweep.parameter}),
-             s.task.accuracy ? s.task.accuracy->literal : "?");
+             s.task.accuracy ? s.task.accuracy->literal : "?", robust_points_text(points));
   const char* given_name = sweep.offsets ? "offset" : "value";  // the JSON key of the given column
   // The columns: the offset and the parameter it gives, or the parameter
   // as written and the decimal nearest it (the literal may be "7/13").
@@ -731,6 +738,7 @@ nlohmann::json run_sweep(const TaskContext& ctx) {
     const Scenario& p = points[n];
     const SolvedCube solved = finish_solve(p, r);
     nlohmann::json row = cube_json(p, solved, ctx.flags.local);
+    add_robust_fields(row, p);
     row["parameter"] = sweep.parameter;
     row["value"] = nearest_double(sweep.values[n]);
     row["value_literal"] = sweep.values[n].literal;

@@ -30,10 +30,13 @@ int process_threads(const Scenario& s) {
   return std::max(1, cores / mpi::local_size());
 }
 
+// Without a progress line: several points run at once.
 LargestCubeResult solve_point(const TaskContext& ctx, const Scenario& p, int threads) {
-  LargestCubeOptions options = search_options(ctx, p);
-  options.threads = threads;
-  return largest_cube(*p.model, solver_criteria(p), options);
+  TaskContext quiet = ctx;
+  quiet.show_progress = false;
+  Scenario point = p;
+  point.task.threads = threads;
+  return solve_certified(quiet, point, "");
 }
 
 // The points handed out and the results come back, shared by the solving
@@ -221,6 +224,38 @@ void refuse_certificate_under_mpi(const TaskContext& ctx) {
   throw ScenarioError(ctx.scenario.file, "--certificate",
                       "a sweep under mpirun writes no certificate yet (the rows solved by other processes come "
                       "back without their evidence); run it in one process");
+}
+
+std::string robust_points_text(const std::vector<Scenario>& points) {
+  for (const Scenario& p : points) {
+    const auto params = toleranced_parameters(p);
+    if (params.empty()) continue;
+    std::string list;
+    for (const auto& [key, x] : params) list += fmt::format("{}{} \u00b1 {}", list.empty() ? "" : ", ", key, x.tolerance);
+    return fmt::format("; each cube certified for every machine within tolerance ({})", list);
+  }
+  return "";
+}
+
+void add_robust_fields(nlohmann::json& row, const Scenario& point) {
+  const auto params = toleranced_parameters(point);
+  if (params.empty()) return;
+  nlohmann::json tolerances = nlohmann::json::array();
+  for (const auto& [key, x] : params) tolerances.push_back({{"key", key}, {"literal", x.literal}});
+  row["robust"] = true;
+  row["tolerances"] = std::move(tolerances);
+}
+
+void refuse_certificate_of_tolerances(const TaskContext& ctx, const std::vector<Scenario>& points) {
+  if (ctx.certificate == nullptr) return;
+  for (const Scenario& p : points) {
+    const auto params = toleranced_parameters(p);
+    if (params.empty()) continue;
+    throw ScenarioError(ctx.scenario.file, "--certificate",
+                        "a sweep's points with tolerances (" + params.front().first + " = " +
+                            params.front().second.literal +
+                            ") have no certificate yet; the sweep runs without --certificate");
+  }
 }
 
 void serve_sweep_points(const TaskContext& ctx, const std::vector<Scenario>& points) {

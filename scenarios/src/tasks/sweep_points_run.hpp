@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "dexcube/largest_cube.hpp"
@@ -57,6 +58,19 @@ const char* sweep_termination(const SweepRun& run, std::size_t points);
 // back by other MPI processes do not carry (result_codec.hpp): with
 // --certificate under mpirun, a ScenarioError before anything runs.
 void refuse_certificate_under_mpi(const TaskContext& ctx);
+
+// Points with tolerances: each is solved for every machine within them
+// (solve_certified, the robust search), and says so.
+// "; each cube certified for every machine within tolerance
+// (mechanism.platform_radius ± 0.001)", from the first point with
+// tolerances, or "" when no point has one.
+std::string robust_points_text(const std::vector<Scenario>& points);
+// A row of a point with tolerances: "robust": true and its "tolerances"
+// as {key, literal}.
+void add_robust_fields(nlohmann::json& row, const Scenario& point);
+// A sweep's rows with tolerances have no certificate yet: with
+// --certificate, a ScenarioError before anything runs.
+void refuse_certificate_of_tolerances(const TaskContext& ctx, const std::vector<Scenario>& points);
 
 // An MPI worker (rank > 0): solves the points rank 0 hands out until it
 // says there are no more. Prints nothing and writes no file.
