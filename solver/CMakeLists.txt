@@ -24,6 +24,8 @@ add_library(dexcube_solver
   src/huge_pages.cpp
   src/prove_cube.cpp
   src/largest_cube.cpp
+  src/cube_lower.cpp
+  src/cube_upper.cpp
   src/cube_ranges.cpp
   src/robust_cube.cpp
   src/optimize_design.cpp

@@ -470,9 +470,10 @@ dexcube_cli_test(pave_memory_limit JSON STATUS 3 TIMEOUT 60
   CHECKS termination==memory_limit "boxes.unfinished>0" scenario.task.max_memory==2097152)
 
 # No upper bound proven yet (stopped at once): edge_upper is the string
-# "inf", never null (issue 14).
+# "inf", never null (issue 14). 1e-12 s is under the clock's tick, so the
+# limit has passed at the search's first check, whatever the machine.
 dexcube_cli_test(solve_edge_upper_infinite JSON STATUS 3
-  ARGS solve ${SCN}/uranesx.toml --time-limit 0.000001
+  ARGS solve ${SCN}/uranesx.toml --time-limit 1e-12
   CHECKS termination==time_limit edge_upper==inf gap==inf)
 
 # ---- Ctrl-C: the first signal stops like a limit, the second kills (issue 10) --
