@@ -433,6 +433,10 @@ std::vector<Scenario> compare_machines(const Scenario& scenario) {
 
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
                                             const Interval& value) {
+  return scenario_with(scenario, parameter, value).model;
+}
+
+Scenario scenario_with(const Scenario& scenario, const std::string& parameter, const Interval& value) {
   Scenario out = scenario;
   const std::optional<Parameter> p = find_parameter(scenario, parameter);
   Real* slot = parameter_slot(out, parameter);
@@ -443,7 +447,7 @@ std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std:
   }
   slot->value = value;
   build_model(Reader(scenario.file), out, parameter);
-  return out.model;
+  return out;
 }
 
 Criteria solver_criteria(const Scenario& scenario) {

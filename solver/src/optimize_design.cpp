@@ -181,7 +181,9 @@ class DesignSearch {
     p.parameter = piece;
     p.upper = inherited_upper;
     // The one machine at the midpoint.
-    const LargestCubeResult point = largest_cube(*family_(Interval(mid(piece))), criteria_, search);
+    const Interval value(mid(piece));
+    const LargestCubeResult point = options_.point_search ? options_.point_search(value, search)
+                                                          : largest_cube(*family_(value), criteria_, search);
     stats_.verifications += point.stats.verifications;
     dimension_ = point.dimension;
     if (stopped(point.termination)) return halt(point.termination);
@@ -199,12 +201,15 @@ class DesignSearch {
     LargestCubeOptions family = search;
     family.propose = false;
     family.max_boxes = std::min(options_.search.max_boxes, std::max<std::size_t>(500, 10 * point.stats.boxes));
-    // What the point search left of the limit, not what it started with.
-    if (!set_time_left(family)) return std::nullopt;
-    const LargestCubeResult all = largest_cube(*family_(piece), criteria_, family);
-    stats_.verifications += all.stats.verifications;
-    if (stopped(all.termination)) return halt(all.termination);
-    p.upper = std::min(p.upper, all.edge_upper);
+    const std::vector<DesignFamily> own{family_};
+    for (const DesignFamily& f : options_.upper_families.empty() ? own : options_.upper_families) {
+      // What the searches before left of the limit, not what it started with.
+      if (!set_time_left(family)) return std::nullopt;
+      const LargestCubeResult all = largest_cube(*f(piece), criteria_, family);
+      stats_.verifications += all.stats.verifications;
+      if (stopped(all.termination)) return halt(all.termination);
+      p.upper = std::min(p.upper, all.edge_upper);
+    }
     return p;
   }
 

@@ -986,6 +986,17 @@ dexcube_cli_test(tolerance_sweep_certificate STATUS 2 NO_OUTPUT
   ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001
        --certificate ${DEXCUBE_CLI_DIR}/tolerance_sweep.cert.json)
 
+# optimize with a tolerance on another parameter: each value's lower bound
+# is its robust cube, each piece bounded by the corner machines' families.
+# The robust sweep's row at lambda = 0 certifies 0.518556 (tolerance_sweep's
+# problem with +-0.001), so a valid bound lies above it.
+dexcube_cli_test(optimize_robust JSON
+  STDOUT "for every machine within tolerance [(]mechanism[.]platform_radius = 3/26 ± 0[.]001[)].*and every machine within tolerance"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "mechanism.platform_radius=3/26 ± 0.001"
+       "--set" "optimize.offsets=[0, 0.1]" --set task.accuracy=0.002
+  CHECKS task==optimize robust==ON tolerances.0.key==mechanism.platform_radius termination==converged
+         bracket.offset.0==0 "bracket.offset.1<0.01" "edge>0.517" "edge_upper>0.518556" "edge_upper<0.5199")
+
 # task.kind = "optimize": the UraneSX's base radius R' = 7/13 + lambda over
 # lambda in [0, 0.2], with its certified bracket (docs/method.md §8).
 dexcube_cli_test(optimize_uranesx JSON

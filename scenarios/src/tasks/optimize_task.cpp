@@ -11,6 +11,7 @@
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
+#include "corner_machines.hpp"
 #include "solve_parts.hpp"
 #include "task.hpp"
 
@@ -54,10 +55,8 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     throw ScenarioError(s.file, "task.kind", "optimize runs the certified solver only; drop --method sampling");
   }
   if (!s.optimize) throw ScenarioError(s.file, "optimize", "missing; task kind \"optimize\" needs an [optimize] table");
-  if (const auto params = toleranced_parameters(s); !params.empty()) {
-    throw ScenarioError(s.file, params.front().first,
-                        "optimize does not take tolerances yet (got " + params.front().second.literal + ")");
-  }
+  const auto tolerances = toleranced_parameters(s);
+  const std::vector<Scenario> corners = tolerances.empty() ? std::vector<Scenario>{} : corner_machines(s);
   const OptimizeParams& o = *s.optimize;
   const Axis axis{o, base_of(s, o.parameter).value};
   // Every end enclosed outward: the pieces cover the exact interval.
@@ -75,14 +74,38 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   if (o.max_pieces) options.max_pieces = *o.max_pieces;
 
   const DesignFamily family = [&s, &o](const Interval& piece) { return model_with(s, o.parameter, piece); };
+  if (!tolerances.empty()) {
+    // Each value's lower bound is its robust cube; the pieces' families
+    // keep the tolerances' intervals, so their bounds hold for every machine.
+    TaskContext quiet = ctx;
+    quiet.show_progress = false;
+    options.point_search = [quiet, &s, &o](const Interval& value, const LargestCubeOptions& search) {
+      return robust_as_cube(solve_robust(quiet, scenario_with(s, o.parameter, value), "", &search));
+    };
+    // Up to four corners, else the two with every tolerance at the same end.
+    std::vector<std::size_t> picked;
+    for (std::size_t i = 0; i < corners.size(); ++i) picked.push_back(i);
+    if (corners.size() > 4) picked = {0, corners.size() - 1};
+    for (const std::size_t i : picked) {
+      const Scenario* corner = &corners[i];
+      options.upper_families.push_back(
+          [corner, &o](const Interval& piece) { return model_with(*corner, o.parameter, piece); });
+    }
+  }
 
   const std::string shape = s.dimension == 2 ? "square" : "cube";
   const std::string range_text =
       o.offsets ? fmt::format("{} = {} + λ, λ in [{}, {}]", o.parameter, base_of(s, o.parameter).literal,
                               o.given[0].literal, o.given[1].literal)
                 : fmt::format("{} in [{}, {}]", o.parameter, o.given[0].literal, o.given[1].literal);
-  fmt::print(ctx.report, "dexcube optimize: largest {} of {} over {}, {}, accuracy {}\n", shape,
-             machine_text(s), range_text, psi_range_text(s, {}), s.task.accuracy->literal);
+  std::string robust_text;  // "" without tolerances
+  for (const auto& [key, x] : tolerances) {
+    robust_text += fmt::format("{}{} = {}", robust_text.empty() ? "" : ", ", key, x.literal);
+  }
+  fmt::print(ctx.report, "dexcube optimize: largest {} of {}{} over {}, {}, accuracy {}\n", shape, machine_text(s),
+             robust_text.empty() ? "" : " for every machine within tolerance (" + robust_text + ")", range_text,
+             psi_range_text(s, {}), s.task.accuracy->literal);
+  const std::string within = tolerances.empty() ? "" : " and every machine within tolerance";
   const OptimizeDesignResult r = optimize_design(family, range, solver_criteria(s), options);
   const bool found = r.center.has_value();
   const std::string unit = length_unit(s);
@@ -92,10 +115,10 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   if (found) {
     std::string center;
     for (int k = 0; k < r.dimension; ++k) center += (k ? ", " : "") + fixed((*r.center)[static_cast<std::size_t>(k)], 6);
-    fmt::print(ctx.report, "  certified {}: edge {}{} at centre ({}) for the machine with {}\n", shape,
-               fixed_down(r.edge, 6), unit, center, axis.text(r.edge_piece));
-    fmt::print(ctx.report, "  certified for every machine with {}: edge {}{} at the same centre\n",
-               axis.text(r.bracket), fixed_down(r.bracket_edge, 6), unit);
+    fmt::print(ctx.report, "  certified {}: edge {}{} at centre ({}) for the machine with {}{}\n", shape,
+               fixed_down(r.edge, 6), unit, center, axis.text(r.edge_piece), within);
+    fmt::print(ctx.report, "  certified for every machine with {}{}: edge {}{} at the same centre\n",
+               axis.text(r.bracket), within, fixed_down(r.bracket_edge, 6), unit);
   } else {
     fmt::print(ctx.report, "  no {} certified\n", shape);
   }
@@ -125,6 +148,12 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     pieces.push_back(std::move(j));
   }
   out["pieces"] = pieces;
+  if (!tolerances.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& [key, x] : tolerances) list.push_back({{"key", key}, {"literal", x.literal}});
+    out["robust"] = true;
+    out["tolerances"] = std::move(list);
+  }
   out["stats"] = {{"seconds", r.stats.seconds},
                   {"pieces", r.stats.pieces},
                   {"discarded", r.stats.discarded},

@@ -37,7 +37,10 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 // members whose bounds close the bracket, each search in its own
 // machine's workspace bounds unless task.region is given. `label`
 // prefixes the progress line (none when ctx.show_progress is off).
-RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label);
+// `search`: the searches' options when not the scenario's (an optimize
+// run's point, at its own accuracy and time left).
+RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
+                              const LargestCubeOptions* search = nullptr);
 
 // The robust cube with the smallest bound of any of the searches
 // (rr.edge_upper), and the termination `dexcube solve` reports: the

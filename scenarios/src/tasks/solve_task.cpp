@@ -91,11 +91,12 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   return r;
 }
 
-RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label) {
+RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
+                              const LargestCubeOptions* search) {
   const Scenario nominal = nominal_scenario(s);
   const std::vector<Scenario> corners = corner_machines(s);
   RobustCubeOptions options;
-  options.search = search_options(ctx, s);
+  options.search = search != nullptr ? *search : search_options(ctx, s);
   for (const Scenario& c : corners) options.members.push_back(c.model.get());
   // Without task.region each search takes its own machine's workspace
   // bounds, so the nominal search is exactly the solve without tolerances.

@@ -35,6 +35,14 @@ namespace dexcube {
 // machine). Must be callable from the calling thread; may throw.
 using DesignFamily = std::function<std::shared_ptr<const Mechanism>(const Interval& piece)>;
 
+// The certified search at one design value (a thin interval), whose edge
+// is a lower bound on the optimum: by default largest_cube() on
+// family(value). A machine with tolerances gives its robust search here
+// (the cube certified for every machine within them, with the smallest
+// bound its searches proved); the family's upper bound then holds for the
+// robust optimum too, since each robust cube lies in every machine's W.
+using DesignPointSearch = std::function<LargestCubeResult(const Interval& value, const LargestCubeOptions& search)>;
+
 struct OptimizeDesignOptions {
   // Each piece's searches take these; search.accuracy is also the edge
   // bracket to reach, and search.time_limit and search.stop hold for the
@@ -44,6 +52,14 @@ struct OptimizeDesignOptions {
   double min_width = 0.0;
   // Pieces searched before giving up.
   std::size_t max_pieces = 4096;
+  // Empty: largest_cube() on the one machine (DesignPointSearch).
+  DesignPointSearch point_search{};
+  // The families whose searches bound each piece, its bound the smallest
+  // of theirs; empty: the family itself. With tolerances, the corner
+  // machines' families: every robust cube lies in each corner machine's W,
+  // so each one's bound holds for the robust optimum, and the smallest is
+  // far tighter than the bound of the family over the tolerances too.
+  std::vector<DesignFamily> upper_families{};
 };
 
 enum class DesignTermination {

@@ -323,4 +323,9 @@ std::vector<Scenario> compare_machines(const Scenario& scenario);
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
                                             const Interval& value);
 
+// The scenario itself with that parameter replaced by `value` and the
+// model rebuilt (its other tolerances kept): what a point of an optimize
+// run solves when the machine has tolerances (its robust cube).
+Scenario scenario_with(const Scenario& scenario, const std::string& parameter, const Interval& value);
+
 }  // namespace dexcube::scenarios
