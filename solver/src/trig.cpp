@@ -1,6 +1,8 @@
 #include "dexcube/trig.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -65,6 +67,27 @@ Interval tan_half_enclosure(const Interval& theta) {
   // angle within rounding of a half turn, where tan is unbounded: refused.
   if (!certainly_positive(c)) throw std::domain_error("tan_half_enclosure: theta too close to +-pi");
   return sin_enclosure(half) / c;
+}
+
+Interval theta_from_tan_half(const Interval& t) {
+  if (is_empty(t)) throw std::domain_error("theta_from_tan_half: empty argument");
+  const Interval pi = pi_enclosure();
+  // One end: theta with tan(theta / 2) <= x (lower) or >= x (upper).
+  const auto end = [&](double x, bool lower) {
+    if (std::isinf(x)) return lower ? -pi.sup() : pi.sup();
+    double theta = 2.0 * std::atan(x);
+    double step = 4.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(theta));
+    for (int k = 0; k < 64; ++k) {
+      if (!(theta > -pi.inf() && theta < pi.inf())) break;
+      const Interval tan_half = tan_half_enclosure(Interval(theta));
+      if (lower ? tan_half.sup() <= x : tan_half.inf() >= x) return theta;
+      theta = lower ? theta - step : theta + step;
+      step *= 2.0;
+    }
+    // Within rounding of a half turn: theta is in (-pi, pi) all the same.
+    return lower ? -pi.sup() : pi.sup();
+  };
+  return Interval(end(t.inf(), true), end(t.sup(), false));
 }
 
 Interval radians_from_degrees(const Interval& degrees) { return degrees * pi_enclosure() / Interval(180.0); }

@@ -133,6 +133,40 @@ TEST_CASE("tan of half a decimal angle in degrees contains MPFR's exact value", 
   CHECK(contains(evaluate(Fn::TanHalfDegrees, Interval(0.0)), 0.0));
 }
 
+TEST_CASE("theta_from_tan_half contains 2 atan(t) (MPFR) at random t and is a few ulps wide", "[trig][mpfr]") {
+  std::mt19937_64 rng(24);
+  std::uniform_real_distribution<double> moderate(-3.0, 3.0);
+  std::uniform_int_distribution<int> exponent(-40, 12);
+  mpfr_t x, r;
+  mpfr_inits2(256, x, r, static_cast<mpfr_ptr>(nullptr));
+  for (int n = 0; n < 20000; ++n) {
+    // tan(theta / 2) of the Delta's arms (moderate), tiny ones and large ones near a half turn
+    const double t = n % 2 == 0 ? moderate(rng) : std::ldexp(moderate(rng), exponent(rng));
+    const Interval y = dexcube::theta_from_tan_half(Interval(t));
+    mpfr_set_d(x, t, MPFR_RNDN);
+    mpfr_atan(r, x, MPFR_RNDN);
+    mpfr_mul_2ui(r, r, 1, MPFR_RNDN);
+    INFO("2 atan(" << t << "): [" << y.inf() << ", " << y.sup() << "]");
+    REQUIRE(mpfr_cmp_d(r, y.inf()) >= 0);
+    REQUIRE(mpfr_cmp_d(r, y.sup()) <= 0);
+    REQUIRE(dexcube::width(y) <= 64 * 0x1p-52 * std::max(std::fabs(dexcube::mid(y)), 1.0));
+  }
+  // an interval argument: both ends, in order; t = 1 is a quarter turn
+  const Interval wide = dexcube::theta_from_tan_half(Interval(-1.0, 1.0));
+  mpfr_const_pi(r, MPFR_RNDN);
+  mpfr_div_2ui(r, r, 1, MPFR_RNDN);
+  CHECK(mpfr_cmp_d(r, wide.sup()) <= 0);
+  mpfr_neg(r, r, MPFR_RNDN);
+  CHECK(mpfr_cmp_d(r, wide.inf()) >= 0);
+  CHECK(dexcube::width(wide) < 3.1416);
+  CHECK(contains(dexcube::theta_from_tan_half(Interval(0.0)), 0.0));
+  // unbounded: the half turns, outward
+  const Interval all = dexcube::theta_from_tan_half(Interval::entire());
+  CHECK(all.inf() <= -M_PI);
+  CHECK(all.sup() >= M_PI);
+  mpfr_clears(x, r, static_cast<mpfr_ptr>(nullptr));
+}
+
 TEST_CASE("angle enclosures refuse arguments outside their domain", "[trig]") {
   CHECK_THROWS_AS(dexcube::sin_enclosure(Interval(4.5)), std::domain_error);
   CHECK_THROWS_AS(dexcube::cos_enclosure(Interval(-1.0, 5.0)), std::domain_error);

@@ -27,6 +27,13 @@ Interval cos_enclosure(const Interval& x);
 // (-pi, pi) (then cos(theta / 2) > 0 on it).
 Interval tan_half_enclosure(const Interval& theta);
 
+// 2 atan(t) for every t in the argument, the inverse of tan(theta / 2):
+// each end is a double guess moved outward until tan_half_enclosure
+// proves it on its side of t (tan(theta / 2) is increasing on (-pi, pi)),
+// so no end rests on the libm's atan. An infinite end gives -pi or pi
+// (rounded outward). Throws std::domain_error for an empty argument.
+Interval theta_from_tan_half(const Interval& t);
+
 // theta * pi / 180.
 Interval radians_from_degrees(const Interval& degrees);
 
