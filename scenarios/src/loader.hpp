@@ -34,8 +34,11 @@ void check_dimensions(const Reader& r, const Scenario& s);
 void check_accuracy(const Reader& r, const Scenario& s);
 
 // read_sweep.cpp
+// In a comparison, `machines` are its machines: a parameter is then the
+// comparing scenario's own (criteria.*, limits.*) or one machine's,
+// compare.machines[I].mechanism.KEY.
 std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, const Scenario& scenario,
-                                      TaskKind kind);
+                                      TaskKind kind, const std::vector<Scenario>* machines = nullptr);
 std::optional<OptimizeParams> read_optimize(const Reader& r, const toml::table& root, const Scenario& scenario,
                                             TaskKind kind);
 

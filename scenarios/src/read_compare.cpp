@@ -147,10 +147,18 @@ toml::table machine_root(Reader& r, const toml::table& root, const CompareParams
   toml::table out = root;
   out.erase("compare");
   out.erase("reference");
+  // A comparison's [sweep] is the comparison's: a point reaches a machine
+  // through its sets (compare_sweep_points).
+  out.erase("sweep");
   const toml::table& entry = *root.get_as<toml::table>("compare")->get_as<toml::array>("machines")->get(i)->as_table();
   if (m.scenario.empty()) {
     r.add_origin("mechanism", m.key);
-    out.insert_or_assign("mechanism", toml::table(entry));
+    // An inline machine takes no `set` of its own; a sweep point's are
+    // applied to its table as to a file's [mechanism].
+    toml::table wrapper;
+    wrapper.insert_or_assign("mechanism", toml::table(entry));
+    for (std::size_t k = 0; k < m.sets.size(); ++k) apply_override(r, wrapper, m.sets[k], first_override + k);
+    out.insert_or_assign("mechanism", *wrapper.get_as<toml::table>("mechanism"));
     return out;
   }
   const std::string origin = join(m.key, "scenario");

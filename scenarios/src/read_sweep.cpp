@@ -19,12 +19,77 @@ namespace {
 // offsets or as a range's steps (docs/scenarios.md, "Limits").
 constexpr std::size_t kMaxSweepPoints = 10000;
 
+// The parameters a comparison's sweep may name: the comparing scenario's
+// own (criteria.*, limits.*, every machine's), and each machine's
+// mechanism parameters under its entry, compare.machines[I].mechanism.KEY.
+std::vector<std::string> compare_parameter_names(const Scenario& s, const std::vector<Scenario>& machines) {
+  std::vector<std::string> names;
+  for (const Parameter& p : parameters(s)) {
+    if (!p.machine) names.push_back(p.name);
+  }
+  for (std::size_t i = 0; i < machines.size(); ++i) {
+    for (const Parameter& p : parameters(machines[i])) {
+      if (p.machine) names.push_back(indexed("compare.machines", i) + "." + p.name);
+    }
+  }
+  return names;
+}
+
+// In a comparison a machine's parameter is named by its entry: a bare
+// mechanism.KEY would be ambiguous (which machine's, or every one that
+// has KEY?), so it is refused with the names that are not.
+Parameter choose_compare_parameter(const Reader& r, const std::string& name, const std::string& key, const Scenario& s,
+                                   const std::vector<Scenario>& machines) {
+  const std::vector<std::string> names = compare_parameter_names(s, machines);
+  const std::string prefix = "compare.machines[";
+  if (name.rfind("mechanism.", 0) == 0) {
+    std::string holders;
+    for (std::size_t i = 0; i < machines.size(); ++i) {
+      const std::optional<Parameter> p = find_parameter(machines[i], name);
+      if (p && p->machine) holders += (holders.empty() ? "" : ", ") + indexed("compare.machines", i) + "." + name;
+    }
+    r.fail(key, "\"" + shown(name) + "\" is ambiguous in a comparison (it has no [mechanism] of its own); name the "
+                "machine, compare.machines[I].mechanism.KEY" +
+                    (holders.empty() ? std::string("; no machine has it") : ": " + holders));
+  }
+  if (name.rfind(prefix, 0) == 0) {
+    const std::size_t close = name.find(']');
+    const std::string digits = close == std::string::npos ? "" : name.substr(prefix.size(), close - prefix.size());
+    const bool number = !digits.empty() && digits.size() < 4 &&
+                        digits.find_first_not_of("0123456789") == std::string::npos;
+    const std::size_t i = number ? std::stoul(digits) : machines.size();
+    const std::string rest = close == std::string::npos ? "" : name.substr(close + 1);
+    if (i >= machines.size() || rest.rfind(".mechanism.", 0) != 0) {
+      r.fail(key, "\"" + shown(name) + "\": expected compare.machines[I].mechanism.KEY with I from 0 to " +
+                      std::to_string(machines.size() - 1) + "; expected " + quoted_list(names));
+    }
+    const std::string own = rest.substr(1);
+    const std::optional<Parameter> p = find_parameter(machines[i], own);
+    if (!p || !p->machine) {
+      const std::string why = why_not_a_parameter(machines[i], own);
+      r.fail(key, indexed("compare.machines", i) + " (" + machines[i].model->name() + "): " +
+                      (why.empty() ? "no parameter \"" + shown(own) + "\"; expected " + quoted_list(names) : why));
+    }
+    Parameter out = *p;
+    out.name = out.key = name;
+    out.tolerance = false;  // a comparison takes no tolerances
+    return out;
+  }
+  if (const std::optional<Parameter> p = find_parameter(s, name); p && !p->machine) return *p;
+  const std::string hint = closest(name, names);
+  r.fail(key, "unknown parameter \"" + shown(name) + "\" for a comparison; expected " + quoted_list(names) +
+                  (hint.empty() ? "" : " (did you mean \"" + hint + "\"?)"));
+}
+
 // The parameter a sweep axis, a map axis or optimize names, from the
-// parameter table of the scenario read so far (parameters.hpp).
-Parameter choose_parameter(const Reader& r, const toml::node* n, const std::string& key, const Scenario& s) {
-  const std::vector<std::string> names = parameter_names(s);
+// parameter table of the scenario read so far (parameters.hpp), or, in a
+// comparison, of its machines.
+Parameter choose_parameter(const Reader& r, const toml::node* n, const std::string& key, const Scenario& s,
+                           const std::vector<Scenario>* machines = nullptr) {
+  const std::vector<std::string> names = machines ? compare_parameter_names(s, *machines) : parameter_names(s);
   if (n == nullptr) r.fail(key, "missing; expected a parameter: " + quoted_list(names));
   const std::string name = read_string(r, *n, key);
+  if (machines != nullptr) return choose_compare_parameter(r, name, key, s, *machines);
   if (auto p = find_parameter(s, name)) return *p;
   const std::string why = why_not_a_parameter(s, name);
   if (!why.empty()) r.fail(key, why);
@@ -73,9 +138,10 @@ std::vector<Real> read_sweep_given(const Reader& r, const toml::node& n, const s
 
 // One swept parameter, from the [sweep] table itself or one [[sweep.axes]]
 // entry (`prefix` names it in errors: "sweep" or "sweep.axes[1]").
-SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::string& prefix, const Scenario& scenario) {
+SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::string& prefix, const Scenario& scenario,
+                          const std::vector<Scenario>* machines) {
   SweepAxis s;
-  const Parameter parameter = choose_parameter(r, t.get("parameter"), join(prefix, "parameter"), scenario);
+  const Parameter parameter = choose_parameter(r, t.get("parameter"), join(prefix, "parameter"), scenario, machines);
   s.parameter = parameter.name;
   s.key = parameter.key;
   const std::optional<Real> base = parameter.value;
@@ -115,7 +181,8 @@ SweepAxis read_sweep_axis(const Reader& r, const toml::table& t, const std::stri
 }
 
 // A design map: the axes of [[sweep.axes]], two or more distinct parameters.
-std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, const Scenario& scenario) {
+std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, const Scenario& scenario,
+                                       const std::vector<Scenario>* machines) {
   const toml::array& a = read_array(r, n, "sweep.axes", "an array of tables ([[sweep.axes]])");
   if (a.size() < 2) {
     r.fail("sweep.axes", "expected two or more axes, got " + std::to_string(a.size()) +
@@ -130,7 +197,7 @@ std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, con
     const std::string prefix = indexed("sweep.axes", i);
     const toml::table& t = as_table(r, a[i], prefix);
     check_keys(r, t, "sweep.axes", prefix);
-    axes.push_back(read_sweep_axis(r, t, prefix, scenario));
+    axes.push_back(read_sweep_axis(r, t, prefix, scenario, machines));
     for (std::size_t k = 0; k < i; ++k) {
       if (axes[k].parameter == axes[i].parameter) {
         r.fail(join(prefix, "parameter"), axes[i].parameter + " is already swept by " + indexed("sweep.axes", k));
@@ -147,7 +214,7 @@ std::vector<SweepAxis> read_sweep_axes(const Reader& r, const toml::node& n, con
 }  // namespace
 
 std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, const Scenario& scenario,
-                                      TaskKind kind) {
+                                      TaskKind kind, const std::vector<Scenario>* machines) {
   const toml::table* t = optional_table(r, root, "", "sweep");
   if (t == nullptr) {
     if (kind == TaskKind::Sweep) {
@@ -164,9 +231,9 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, 
                                           std::string(single) + " or sweep.axes");
       }
     }
-    s.axes = read_sweep_axes(r, *axes, scenario);
+    s.axes = read_sweep_axes(r, *axes, scenario, machines);
   } else {
-    SweepAxis axis = read_sweep_axis(r, *t, "sweep", scenario);
+    SweepAxis axis = read_sweep_axis(r, *t, "sweep", scenario, machines);
     s.parameter = std::move(axis.parameter);
     s.key = std::move(axis.key);
     s.offsets = axis.offsets;
@@ -174,6 +241,14 @@ std::optional<SweepParams> read_sweep(const Reader& r, const toml::table& root, 
     s.values = std::move(axis.values);
   }
   const std::size_t n = s.point_count();
+  if (machines != nullptr) {
+    for (const char* key : {"paper", "paper_centers"}) {
+      if (t->get(key) != nullptr) {
+        r.fail(join("sweep", key), "a comparison's sweep takes no paper values; give them in each machine's own "
+                                   "sweep scenario");
+      }
+    }
+  }
   if (const toml::node* v = t->get("paper")) {
     const std::size_t given = read_array(r, *v, "sweep.paper", "an array of numbers").size();
     if (given != n) {

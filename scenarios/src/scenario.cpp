@@ -290,6 +290,9 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   s.overrides = overrides;
   if (const toml::node* v = root.get("description")) s.description = read_string(r, *v, "description");
   s.compare = read_compare(r, root);
+  // The comparison's [sweep], read once its machines are (below).
+  const bool compare_sweep = s.compare && root.get("sweep") != nullptr;
+  const toml::table compare_root = compare_sweep ? root : toml::table();
   if (s.compare) root = machine_root(r, root, *s.compare, 0, overrides.size());
   s.mechanism = read_mechanism(r, root);
   s.criteria = read_criteria(r, root);
@@ -313,7 +316,27 @@ Scenario read_scenario(Reader r, toml::table root, toml::table reference_root,
   build_model(r, s, model_key);
   check_dimensions(r, s);
   if (s.task.accuracy) check_accuracy(r, s);
+  if (compare_sweep) {
+    const std::vector<Scenario> machines = compare_machines(s);
+    s.sweep = read_sweep(r, compare_root, s, s.task.kind, &machines);
+  }
   return s;
+}
+
+// The scenarios of a comparison's machines, from the comparing scenario's
+// `root` (its overrides applied) and `compare` (a sweep point's sets
+// added to its machines'), as compare_machines() describes.
+std::vector<Scenario> machines_of(const Reader& reader, const toml::table& root, const CompareParams& compare,
+                                  const Scenario& scenario, std::size_t first_override) {
+  std::vector<Scenario> machines;
+  for (std::size_t i = 0; i < compare.machines.size(); ++i) {
+    Reader r = reader;
+    toml::table machine = machine_root(r, root, compare, i, first_override);
+    machine.get_as<toml::table>("task")->insert_or_assign("kind", "largest_cube");
+    machines.push_back(read_scenario(std::move(r), machine, machine, scenario.source, scenario.file,
+                                     scenario.overrides, nullptr));
+  }
+  return machines;
 }
 
 }  // namespace
@@ -348,6 +371,7 @@ Scenario parse_scenario(std::string_view text, const std::string& file,
   // reaches it.
   (void)sweep_points(s);
   (void)compare_machines(s);
+  (void)compare_sweep_points(s);
   return s;
 }
 
@@ -416,17 +440,37 @@ Scenario corner_scenario(const Scenario& scenario, unsigned long corner) {
 }
 
 std::vector<Scenario> compare_machines(const Scenario& scenario) {
-  std::vector<Scenario> machines;
-  if (!scenario.compare) return machines;
-  Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
-  for (std::size_t i = 0; i < scenario.compare->machines.size(); ++i) {
+  if (!scenario.compare) return {};
+  const Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
+  return machines_of(p.reader, p.root, *scenario.compare, scenario, scenario.overrides.size());
+}
+
+std::vector<std::vector<Scenario>> compare_sweep_points(const Scenario& scenario) {
+  std::vector<std::vector<Scenario>> points;
+  if (!scenario.compare || !scenario.sweep) return points;
+  const Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
+  const std::string prefix = "compare.machines[";
+  for (std::size_t n = 0; n < scenario.sweep->point_count(); ++n) {
+    const SweepPoint point = sweep_point(*scenario.sweep, n);
     Reader r = p.reader;
-    toml::table root = machine_root(r, p.root, *scenario.compare, i, scenario.overrides.size());
-    root.get_as<toml::table>("task")->insert_or_assign("kind", "largest_cube");
-    machines.push_back(read_scenario(std::move(r), root, root, scenario.source, scenario.file, scenario.overrides,
-                                     nullptr));
+    toml::table root = p.root;
+    CompareParams compare = *scenario.compare;
+    std::size_t index = scenario.overrides.size();
+    for (const SweepPoint::Setting& setting : point.settings) {
+      const std::string value = "\"" + setting.value.literal + "\"";
+      if (setting.parameter.rfind(prefix, 0) == 0) {
+        // compare.machines[I].mechanism.KEY (read_sweep checked the form):
+        // one more set of machine I, after its own.
+        const std::size_t close = setting.parameter.find(']');
+        const std::size_t i = std::stoul(setting.parameter.substr(prefix.size(), close - prefix.size()));
+        compare.machines[i].sets.push_back({setting.parameter.substr(close + 2), value, setting.origin});
+      } else {
+        apply_override(r, root, {setting.parameter, value, setting.origin}, index++);
+      }
+    }
+    points.push_back(machines_of(r, root, compare, scenario, index));
   }
-  return machines;
+  return points;
 }
 
 std::shared_ptr<const Mechanism> model_with(const Scenario& scenario, const std::string& parameter,
@@ -514,7 +558,7 @@ std::size_t SweepParams::point_count() const {
 
 std::vector<Scenario> sweep_points(const Scenario& scenario) {
   std::vector<Scenario> points;
-  if (!scenario.sweep) return points;
+  if (!scenario.sweep || scenario.compare) return points;  // a comparison's: compare_sweep_points()
   Prepared p = prepare(scenario.source, scenario.file, scenario.overrides);
   p.root.erase("sweep");
   p.reference_root.erase("sweep");

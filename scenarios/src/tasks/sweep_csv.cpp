@@ -30,7 +30,14 @@ std::string field(const std::string& text) {
 
 std::string csv_column_name(const std::string& parameter) {
   std::string out;
-  for (char c : short_key(parameter)) {
+  // A comparison's machine parameter, compare.machines[1].mechanism.base_radius: machines_1_base_radius.
+  std::string name = short_key(parameter);
+  const std::string machines = "compare.machines[", mechanism = "].mechanism.";
+  if (name.rfind(machines, 0) == 0 && name.find(mechanism) != std::string::npos) {
+    const std::size_t at = name.find(mechanism);
+    name = "machines_" + name.substr(machines.size(), at - machines.size()) + "_" + name.substr(at + mechanism.size());
+  }
+  for (char c : name) {
     const bool word = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
     if (word) {
       out += c;
@@ -42,24 +49,36 @@ std::string csv_column_name(const std::string& parameter) {
   return out;
 }
 
-SweepCsv::SweepCsv(std::vector<CsvAxis> axes) : axes_(std::move(axes)) {
-  for (const CsvAxis& a : axes_) {
+std::string csv_axis_header(const std::vector<CsvAxis>& axes) {
+  std::string out;
+  for (const CsvAxis& a : axes) {
     const std::string name = csv_column_name(a.parameter);
-    text_ += name + "," + name + "_literal,";
-    if (a.offsets) text_ += name + "_offset," + name + "_offset_literal,";
+    out += name + "," + name + "_literal,";
+    if (a.offsets) out += name + "_offset," + name + "_offset_literal,";
   }
-  text_ += "center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
+  return out;
+}
+
+std::string csv_axis_cells(const std::vector<CsvAxis>& axes, const std::vector<const Real*>& values,
+                           const std::vector<const Real*>& given) {
+  if (values.size() != axes.size() || given.size() != axes.size()) {
+    throw std::logic_error("csv_axis_cells: one value and one given per axis");
+  }
+  std::string out;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    out += number(nearest_double(*values[k])) + "," + field(values[k]->literal) + ",";
+    if (axes[k].offsets) out += number(nearest_double(*given[k])) + "," + field(given[k]->literal) + ",";
+  }
+  return out;
+}
+
+SweepCsv::SweepCsv(std::vector<CsvAxis> axes) : axes_(std::move(axes)) {
+  text_ = csv_axis_header(axes_) + "center_x,center_y,center_z,edge,edge_upper,paper,termination,seconds\n";
 }
 
 void SweepCsv::add_row(const std::vector<const Real*>& values, const std::vector<const Real*>& given,
                        const LargestCubeResult& r, std::optional<double> paper) {
-  if (values.size() != axes_.size() || given.size() != axes_.size()) {
-    throw std::logic_error("SweepCsv::add_row: one value and one given per axis");
-  }
-  for (std::size_t k = 0; k < axes_.size(); ++k) {
-    text_ += number(nearest_double(*values[k])) + "," + field(values[k]->literal) + ",";
-    if (axes_[k].offsets) text_ += number(nearest_double(*given[k])) + "," + field(given[k]->literal) + ",";
-  }
+  text_ += csv_axis_cells(axes_, values, given);
   const std::optional<Point>& c = r.center;
   text_ += fmt::format("{},{},{},{},{},{},{},{:.6g}\n", c ? number((*c)[0]) : "", c ? number((*c)[1]) : "",
                        c && r.dimension == 3 ? number((*c)[2]) : "", number(r.edge), number(r.edge_upper),

@@ -23,8 +23,15 @@ struct CsvAxis {
 
 // "base_radius" for mechanism.base_radius, "criteria_psi_max" for
 // criteria.psi_max, "leg_0_offset_1" for mechanism.leg[0].offset[1]: a
-// name that is an identifier, which genfromtxt(names=True) keeps as it is.
+// name that is an identifier, which genfromtxt(names=True) keeps as it is;
+// "machines_1_base_radius" for a comparison's compare.machines[1].mechanism.base_radius.
 std::string csv_column_name(const std::string& parameter);
+
+// The parameter columns, each followed by a comma: the header's, and one
+// row's (per axis its value and what was written).
+std::string csv_axis_header(const std::vector<CsvAxis>& axes);
+std::string csv_axis_cells(const std::vector<CsvAxis>& axes, const std::vector<const Real*>& values,
+                           const std::vector<const Real*>& given);
 
 class SweepCsv {
  public:

@@ -317,6 +317,15 @@ std::vector<Scenario> sweep_points(const Scenario& scenario);
 // limits and task. Empty for a scenario that compares nothing.
 std::vector<Scenario> compare_machines(const Scenario& scenario);
 
+// A comparison over a parameter ([compare] with [sweep]): per sweep point,
+// its machines as compare_machines() gives them, with the point's value
+// set. A machine's parameter (compare.machines[I].mechanism.KEY) becomes
+// one more `set` of machine I, after its own; a parameter of the
+// comparing scenario (criteria.*, limits.*) is set as --set would, for
+// every machine. Empty unless the scenario compares over a sweep; a
+// comparison's sweep_points() are empty.
+std::vector<std::vector<Scenario>> compare_sweep_points(const Scenario& scenario);
+
 // The scenario's model with one mechanism parameter (an [optimize]
 // parameter) replaced by `value`, an interval: the family of machines whose
 // parameter lies in it (a thin interval: one machine).
