@@ -271,8 +271,20 @@ int exit_status(const nlohmann::json& result) {
                                     : 0;
   if (task == "compare") {
     if (stopped_by_limit(result)) return kLimitStatus;
-    for (const nlohmann::json& m : result["machines"]) {
-      if (stopped_by_limit(m) || stopped_by_limit(m["paving"])) return kLimitStatus;
+    // One comparison's machines, or a comparison over a sweep's, point by point.
+    const auto limited_machines = [](const nlohmann::json& comparison) {
+      const auto machines = comparison.find("machines");
+      if (machines == comparison.end()) return false;
+      for (const nlohmann::json& m : *machines) {
+        if (stopped_by_limit(m) || stopped_by_limit(m.at("paving"))) return true;
+      }
+      return false;
+    };
+    if (limited_machines(result)) return kLimitStatus;
+    if (const auto points = result.find("points"); points != result.end()) {
+      for (const nlohmann::json& point : *points) {
+        if (stopped_by_limit(point) || limited_machines(point)) return kLimitStatus;
+      }
     }
   }
   if (task == "sweep") {

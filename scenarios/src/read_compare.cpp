@@ -17,7 +17,7 @@ namespace dexcube::scenarios::detail {
 
 namespace {
 
-const std::vector<std::string> kNormalise = {"leg_length", "none"};
+const std::vector<std::string> kNormalise = {"leg_length", "overall_size", "none"};
 
 // The tables a machine's set may not reach into.
 const std::vector<std::string> kTables = {"description", "criteria", "limits", "task", "sweep",

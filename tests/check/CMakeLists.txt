@@ -265,6 +265,22 @@ certificate_case(compare_paper solve ${SCN}/paper-comparison.toml)
 tamper_case(compare_row_edge_raised compare_paper compare_row_edge_raised 1
             "evidence.rows\\[1\\]: evidence.lower.cube: does not contain the claimed cube")
 tamper_case(compare_row_removed compare_paper compare_row_removed 2 "evidence.rows: expected an array of 2 elements")
+# A comparison over a sweep (issue 24): every point's machines, point by
+# point; a row's problem is its point's machine, so a row moved back to
+# R = 7/13 no longer proves its edge_upper (a box its proof calls
+# outside W is not, for that machine).
+certificate_case(compare_sweep_paper solve ${SCN}/paper-comparison-sweep.toml)
+add_test(NAME check/summary/compare_sweep_rows
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/compare_sweep_paper.json -DSTATUS=0
+          "-DMESSAGE=valid: compare over a sweep: 10 of 10 machines at their points, each one's largest cube valid:.*row 9: largest cube: edge 0[.]3239"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/compare_sweep_rows PROPERTIES FIXTURES_REQUIRED cert_compare_sweep_paper TIMEOUT 300)
+tamper_case(compare_sweep_row_edge_raised compare_sweep_paper compare_row_edge_raised 1
+            "evidence.rows\\[9\\]: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(compare_sweep_row_radius_reset compare_sweep_paper compare_row_radius_reset 1
+            "evidence.rows\\[9\\]: evidence.upper.leaves\\[[0-9]+\\] \\(proof [0-9]+\\): the box is not proven outside W")
+tamper_case(compare_sweep_row_removed compare_sweep_paper compare_row_removed 2
+            "evidence.rows: expected an array of 10 elements")
 certificate_case(tsai_azimuths solve ${SCN}/tsai-3upu.toml "--set" "mechanism.azimuths=[10, 130, 250]"
                  --set mechanism.angle_units=deg)
 tamper_case(tsai_edge_raised tsai edge_raised 1 "evidence.lower.cube: does not contain the claimed cube")

@@ -349,13 +349,15 @@ void mutate(json& c, const std::string& what) {
     c = json();  // written truncated
     return;
   }
-  if (c.at("claims").at("task") == "compare") {
+  if (c.at("claims").at("task") == "compare" || c.at("claims").at("task") == "compare_sweep") {
     json& rows = c.at("evidence").at("rows");
     if (what == "compare_row_edge_raised") {  // the last machine's cube
       json& claims = rows.at(rows.size() - 1).at("claims");
       claims["edge"] = claims.at("edge").get<double>() * 1.01;
     } else if (what == "compare_row_removed") {
       rows.erase(rows.size() - 1);
+    } else if (what == "compare_row_radius_reset") {  // the last point's UraneSX back to R = 7/13
+      rows.at(rows.size() - 1).at("problem").at("mechanism")["base_radius"] = "7/13";
     } else {
       throw std::runtime_error("unknown mutation for a comparison: " + what);
     }

@@ -1106,3 +1106,88 @@ dexcube_cli_test(error_compare_table_without_kind NO_OUTPUT STATUS 2 STDERR "com
   ARGS solve ${SCN}/orthoglide.toml "--set" "compare.normalise=none")
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)
+# A comparison over a parameter (issue 24): the paper's sweep of the
+# UraneSX's R' = 7/13 + lambda beside the Orthoglide, one comparison per
+# lambda; compare_sweep_checks.py runs it with --json, --csv and --svg and
+# checks each point's machines against their solves alone.
+add_test(NAME cli/compare_sweep_checks
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare_sweep_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/paper-comparison-sweep.toml ${DEXCUBE_CLI_DIR}/compare_sweep ${SCN}/orthoglide.toml ${SCN}/uranesx.toml)
+set_tests_properties(cli/compare_sweep_checks PROPERTIES LABELS cli TIMEOUT 300)
+dexcube_cli_test(compare_sweep_paper JSON
+  STDOUT "dexcube compare over compare[.]machines[[]1[]][.]mechanism[.]base_radius [(]uranesx[)] [(]5 points[)].*\n  edge / L: orthoglide; orthoglide; orthoglide; orthoglide; orthoglide\n"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml
+  CHECKS task==compare sweep.parameters.0==compare.machines[1].mechanism.base_radius sweep.points==5
+         points.0.parameters.0.literal==7/13 points.4.parameters.0.literal==48/65 points.4.parameters.0.offset==0.2
+         "points.0.machines.1.edge>0.51848" "points.0.machines.1.edge_upper<0.52050"
+         "points.4.machines.1.edge>0.32306" "points.4.machines.1.edge_upper<0.32507"
+         "points.4.machines.0.edge>0.6438" points.4.rows.1.winner==orthoglide termination==converged)
+# A parameter of the comparing scenario is every machine's.
+dexcube_cli_test(compare_sweep_shared_psi JSON
+  ARGS solve ${SCN}/paper-comparison-sweep.toml --set task.accuracy=0.01 --set sweep.parameter=criteria.psi_max
+       "--set" "sweep.offsets=[-0.5, 0]"
+  CHECKS points.0.parameters.0.literal==1.5 "points.0.machines.0.edge>0.46" "points.0.machines.0.edge_upper<0.48"
+         points.0.machines.1.edge==0 points.0.rows.0.winner==orthoglide "points.1.machines.0.edge>0.64"
+         "points.1.machines.1.edge>0.518")
+# A design map of comparisons: inline machines take the point's values too.
+dexcube_cli_test(compare_map_inline JSON
+  ARGS solve ${DATA}/compare-inline.toml --set task.accuracy=0.01
+       "--set" "sweep.axes=[{parameter = 'compare.machines[0].mechanism.leg_length', values = [1, 1.2]}, {parameter = 'compare.machines[1].mechanism.base_radius', values = ['0.6', '0.65']}]"
+  CHECKS sweep.points==4 points.3.parameters.0.literal==1.2 points.3.parameters.1.literal==0.65
+         "points.2.machines.0.edge>0.77" "points.0.machines.0.edge<0.66" "points.0.machines.1.edge>0.46"
+         "points.1.machines.1.edge_upper<0.43")
+dexcube_cli_test(error_compare_sweep_ambiguous NO_OUTPUT STATUS 2
+  STDERR "paper-comparison-sweep[.]toml: --set sweep[.]parameter: \"mechanism[.]base_radius\" is ambiguous in a comparison .*name the machine, compare[.]machines[[]I[]][.]mechanism[.]KEY: compare[.]machines[[]1[]][.]mechanism[.]base_radius"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml --set sweep.parameter=mechanism.base_radius)
+dexcube_cli_test(error_compare_sweep_machine_index NO_OUTPUT STATUS 2
+  STDERR "--set sweep[.]parameter: \"compare[.]machines[[]2[]][.]mechanism[.]base_radius\": expected compare[.]machines[[]I[]][.]mechanism[.]KEY with I from 0 to 1"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml "--set" "sweep.parameter=compare.machines[2].mechanism.base_radius")
+dexcube_cli_test(error_compare_sweep_other_preset NO_OUTPUT STATUS 2
+  STDERR "--set sweep[.]parameter: compare[.]machines[[]0[]] [(]orthoglide[)]: preset \"orthoglide\" has no mechanism[.]base_radius"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml "--set" "sweep.parameter=compare.machines[0].mechanism.base_radius")
+dexcube_cli_test(error_compare_sweep_paper NO_OUTPUT STATUS 2
+  STDERR "--set sweep[.]paper: a comparison's sweep takes no paper values"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml "--set" "sweep.paper=[0.51, 0.47, 0.42, 0.37, 0.32]")
+# A point whose value the machine refuses names the point.
+dexcube_cli_test(error_compare_sweep_bad_value NO_OUTPUT STATUS 2
+  STDERR "--set sweep[.]offsets [(]sweep[.]offsets[[]1[]][)]: expected a number > 0, got -6/13"
+  ARGS solve ${SCN}/paper-comparison-sweep.toml "--set" "sweep.offsets=[0, -1]")
+# The Delta's rows (issue 24): strokes as theta_i's range over the cube
+# in rad, and the velocity equation's determinants over their Hadamard
+# bounds f^3 and (f a)^3. The bounds checked against an independent
+# double-precision evaluation (5^3 points of the cube, theta = 2 atan t from
+# dexcube eval, A's rows c_i - e_i, B_ii = (c_i - e_i) . de_i/dtheta):
+# stroke 1 at least 1.7281454, min |det A| / f^3 at most 0.5537056,
+# min |det B| / (f a)^3 at most 0.2056091.
+dexcube_cli_test(compare_delta JSON
+  ARGS solve ${DATA}/compare-delta.toml
+  CHECKS machines.0.stroke_unit==rad "machines.0.det_normalised_by.det_b==(f a)^3"
+         "machines.0.strokes.0.0>1.72814" "machines.0.strokes.0.0<1.7281455" "machines.0.strokes.0.1>1.7281454"
+         "machines.0.strokes.0.1<1.72815" "machines.0.strokes.1.0>1.8769" "machines.0.strokes.1.1<1.877"
+         "machines.0.det_a_min.0>0.5536" "machines.0.det_a_min.0<0.5537056" "machines.0.det_a_min.1<0.55371"
+         "machines.0.det_b_min.0>0.2055" "machines.0.det_b_min.0<0.2056091" "machines.0.det_b_min.1<0.2058"
+         rows.3.winner==delta rows.4.winner==delta rows.5.winner==delta-short-arm)
+# The same overall size: S is 2L for the Orthoglide and
+# L - 3d/2 + sqrt(L^2 - 3d^2/4) = 1.2958439 for the UraneSX (d = R - r);
+# at the same S the UraneSX's square is the larger (its reach box is x-y only).
+dexcube_cli_test(compare_overall_size JSON
+  STDOUT "overall size S [[]2[.]000000, 2[.]000000[]].*overall size S [[]1[.]29584[0-9]*, 1[.]29584[0-9]*[]].*edge / S [(]overall size[)] +[[]0[.]32[0-9]+, 0[.]32[0-9]+[]] +[[]0[.]40[0-9]+, 0[.]40[0-9]+[]] +uranesx"
+  ARGS solve ${DATA}/compare-size.toml
+  CHECKS normalise==overall_size machines.0.overall_size.0==2 machines.0.overall_size.1==2
+         "machines.1.overall_size.0>1.29584" "machines.1.overall_size.0<1.2958439" "machines.1.overall_size.1>1.2958439"
+         "machines.1.overall_size.1<1.295845" "machines.1.reach_box.0.min.0<-0.576923076" "machines.1.reach_box.0.min.1>-0.577"
+         "machines.1.edge_over_S.0>0.4006" rows.1.row==edge_over_S rows.1.winner==uranesx)
+# A Delta against an Orthoglide at the same overall size: its strokes are
+# angles and its psi a length per radian, so those rows are not compared.
+dexcube_cli_test(compare_delta_orthoglide JSON
+  ARGS solve ${DATA}/compare-delta-orthoglide.toml
+  CHECKS "machines.0.overall_size.0>1.78" "machines.0.overall_size.1<1.81" rows.1.winner==delta
+         "rows.3.verdict==not comparable (an angle against a length)"
+         "rows.6.verdict==not comparable (psi in length per radian against a ratio)")
+dexcube_cli_test(error_compare_delta_leg_length NO_OUTPUT STATUS 2
+  STDERR "compare[.]normalise: \"leg_length\" needs one leg length per machine, and compare[.]machines[[]0[]] [(]delta[)] has arms and forearms; use compare[.]normalise = \"overall_size\" or \"none\""
+  ARGS solve ${DATA}/compare-delta.toml --set compare.normalise=leg_length)
+dexcube_cli_test(error_compare_map_svg NO_OUTPUT STATUS 2 STDERR "--svg: a comparison over a design map"
+  ARGS solve ${DATA}/compare-inline.toml
+       "--set" "sweep.axes=[{parameter = 'compare.machines[0].mechanism.leg_length', values = [1, 1.2]}, {parameter = 'criteria.psi_max', values = [1.8, 2]}]"
+       --svg ${DEXCUBE_CLI_DIR}/compare-map.svg)

@@ -121,4 +121,54 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
   return svg.str();
 }
 
+std::string compare_sweep_svg(const std::vector<double>& xs, const std::vector<CompareSweepSeries>& series,
+                              const std::string& title, const std::string& xlabel, const std::string& ylabel) {
+  // Okabe and Ito's palette, one colour a machine.
+  static const char* const kColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                         "#e69f00", "#56b4e9", "#f0e442", "#000000"};
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (double x : xs) x0 = std::min(x0, x), x1 = std::max(x1, x);
+  for (const CompareSweepSeries& m : series) {
+    for (const auto& b : m.brackets) {
+      if (!b) continue;
+      y0 = std::min(y0, (*b)[0]);
+      if (std::isfinite((*b)[1])) y1 = std::max(y1, (*b)[1]);
+      y1 = std::max(y1, (*b)[0]);
+    }
+  }
+  if (!(x1 > x0)) x0 -= 0.5, x1 += 0.5;
+  if (!(y1 > y0)) y0 -= 0.5, y1 += 0.5;
+  const double px = 0.08 * (x1 - x0), py = 0.12 * (y1 - y0);
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    legend.push_back({LegendEntry::Symbol::Marker, kColours[i % 8], series[i].name + ": certified [lower, upper]"});
+  }
+  const Frame f{90, 60, 560, 340, x0 - px, x1 + px, y0 - py, y1 + py};
+  Svg svg(f.left + f.width + 50 + Svg::legend_width(legend), f.top + f.height + 70);
+  svg.text(f.left, 28, title, R"(font-size="14" font-weight="bold")");
+  // Each machine's points a little apart in x, so that brackets at one
+  // value do not hide each other; the bar is the certified bracket, the dot
+  // its lower end (the edge proven inside W).
+  const double spread = 6.0;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string colour = kColours[i % 8];
+    const double shift = (static_cast<double>(i) - 0.5 * static_cast<double>(series.size() - 1)) * spread;
+    std::string path;
+    for (std::size_t n = 0; n < xs.size() && n < series[i].brackets.size(); ++n) {
+      const auto& b = series[i].brackets[n];
+      if (!b) continue;
+      const double x = f.px(xs[n]) + shift;
+      const double top = std::isfinite((*b)[1]) ? (*b)[1] : f.ymax;
+      svg.line(x, f.py((*b)[0]), x, f.py(top), "stroke=\"" + colour + "\" stroke-width=\"3\"");
+      svg.line(x - 4, f.py(top), x + 4, f.py(top), "stroke=\"" + colour + "\" stroke-width=\"1.5\"");
+      svg.circle(x, f.py((*b)[0]), 3.5, "fill=\"" + colour + "\"");
+      path += num(x, 2) + "," + num(f.py((*b)[0]), 2) + " ";
+    }
+    if (!path.empty()) svg.polyline(path, "fill=\"none\" stroke=\"" + colour + "\" stroke-opacity=\"0.5\"");
+  }
+  svg.axes(f, xlabel, ylabel);
+  svg.legend(f.left + f.width + 20, f.top, legend);
+  return svg.str();
+}
+
 }  // namespace dexcube::scenarios::figures

@@ -130,6 +130,16 @@ struct ComparePanel {
 // cylinders along z.
 std::string compare_svg(const std::vector<ComparePanel>& panels, const std::string& title);
 
+// A comparison over a parameter: one series a machine, its certified
+// bracket [lo, hi] of a row (edge / L) at each swept value as a bar from
+// lo (a dot) to hi; absent where the machine had no cube.
+struct CompareSweepSeries {
+  std::string name;
+  std::vector<std::optional<std::array<double, 2>>> brackets;
+};
+std::string compare_sweep_svg(const std::vector<double>& xs, const std::vector<CompareSweepSeries>& series,
+                              const std::string& title, const std::string& xlabel, const std::string& ylabel);
+
 // VTK legacy ASCII unstructured grid: every inner and boundary box as a
 // hexahedron (shared corners written once), then the cube, with the cell
 // field "kind": 1 inner, 2 boundary, 3 cube. A planar paving (dimension 2)

@@ -17,6 +17,7 @@
 #include "dexcube/largest_cube.hpp"
 #include "dexcube/pave.hpp"
 #include "dexcube/rounding.hpp"
+#include "dexcube/trig.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/verify.hpp"
@@ -24,6 +25,7 @@
 #include "../figures/figures.hpp"
 #include "certificate.hpp"
 #include "figures_task.hpp"
+#include "sweep_csv.hpp"
 #include "progress.hpp"
 #include "solve_parts.hpp"
 #include "task.hpp"
@@ -53,7 +55,8 @@ std::string bracket_text(const std::optional<Bracket>& b, int digits = 4) {
 // [x / y] for x, y enclosures: the quotient's ends rounded outward.
 Bracket divided(const Bracket& x, const Interval& y) {
   const Interval lo = Interval(x.lo) / y, hi = Interval(x.hi) / y;
-  return {std::min(lo.inf(), hi.inf()), std::max(lo.sup(), hi.sup())};
+  // + 0.0: an upward-rounded 0 / y may be -0, printed so.
+  return {std::min(lo.inf(), hi.inf()) + 0.0, std::max(lo.sup(), hi.sup()) + 0.0};
 }
 
 // Bounds on min over `box` of a function f, from an enclosure of f over a
@@ -117,11 +120,16 @@ struct MachineResult {
   std::string name;
   SolvedCube solved;
   PaveResult paving;
-  Interval leg_length;                 // L, what every ratio is taken to (1 under normalise = "none")
+  // What every ratio is taken to: L under normalise = "leg_length", the
+  // overall size S under "overall_size", 1 under "none".
+  Interval scale;
   std::optional<Interval> own_length;  // the machine's one leg length, when it has one
+  std::optional<Bracket> overall_size;  // S, under normalise = "overall_size"
+  std::array<std::array<Bracket, 2>, 3> reach_box{};  // the bounding box of the reach, [min, max] per coordinate
   Box cube{};                          // the compared cube (a planar square extruded over z in [0, edge])
   std::optional<Bracket> edge, edge_over_l, measure, measure_over_l, psi_margin, det_a, det_b, max_stroke_over_edge;
   std::array<std::optional<Bracket>, 3> strokes{}, square_strokes{};
+  bool revolute = false;  // strokes are arm angles theta_i in rad (the Delta), else lengths
 };
 
 // The machine's one leg length L_i (all three equal), enclosed; none for a
@@ -201,12 +209,15 @@ Bracket psi_margin(const Scenario& s, const MachineResult& m, const Box& inner, 
 // clearance and u_i . u_j its Gram entries (mechanism.hpp), so over a box
 //   |det B| / (L_1 L_2 L_3) = prod sqrt(clearance_i / L_i^2),
 //   |det A| / (L_1 L_2 L_3) = sqrt(det G / prod L_i^2),  G_ij = u_i . u_j,
-// both in [0, 1] (Hadamard), enclosed by interval arithmetic.
-Interval det_b_over(const Mechanism& mech, const Box& box) {
+// both in [0, 1] (Hadamard), enclosed by interval arithmetic. The Delta's
+// A p' = B theta' has rows u_i = c_i - e_i (|u_i| = f, its length_squared)
+// and B_ii^2 = its clearance, with |B_ii| = |u_i . de_i/dtheta| <= f a
+// (models/delta.hpp): `b_bound_sq` is each B_ii's bound squared, L_i^2 or
+// (f a)^2, so both rows are the determinant over its Hadamard bound.
+Interval det_b_over(const Mechanism& mech, const std::array<Interval, 3>& b_bound_sq, const Box& box) {
   const LegGram<Interval> g = mech.legs(Vec3<Interval>{box[0], box[1], box[2]});
-  const std::array<Interval, 3> l2 = mech.length_squared();
   Interval out(1.0);
-  for (std::size_t i = 0; i < 3; ++i) out = out * sqrt(g.clearance[i] / l2[i]);
+  for (std::size_t i = 0; i < 3; ++i) out = out * sqrt(g.clearance[i] / b_bound_sq[i]);
   return out;
 }
 
@@ -254,14 +265,109 @@ std::pair<Box, Box> compared_cube(const LargestCubeResult& r) {
 }
 
 // The stroke actuator i needs over a box: max - min of its joint
-// coordinate, each bracketed by minimum_over().
-Bracket stroke_over(const Mechanism& mech, const Box& box, const Box& inner, int dim, int i, double accuracy) {
+// coordinate, each bracketed by minimum_over(). A revolute machine's
+// joints() are t_i = tan(theta_i / 2) (models/delta.hpp), increasing in
+// theta_i: its stroke is in theta = 2 atan t, each end's bracket mapped
+// by theta_from_tan_half (outward, proven by tan_half_enclosure).
+Bracket stroke_over(const Mechanism& mech, const Box& box, const Box& inner, int dim, int i, double accuracy,
+                    bool revolute) {
   const auto joint = [&](const Box& b) { return mech.joints(Vec3<Interval>{b[0], b[1], b[2]})[static_cast<std::size_t>(i)]; };
   const Bracket low = minimum_over(box, inner, dim, joint, accuracy);
   const Bracket high = minimum_over(box, inner, dim, [&](const Box& b) { return -joint(b); }, accuracy);
-  // max = -min(-rho): in [-high.hi, -high.lo]
-  const double lo = rounding::sub_down(-high.hi, low.hi), hi = rounding::sub_up(-high.lo, low.lo);
+  // min in [low.lo, low.hi]; max = -min(-q): in [-high.hi, -high.lo]
+  Interval least(low.lo, low.hi), most(-high.hi, -high.lo);
+  if (revolute) {
+    least = theta_from_tan_half(least);
+    most = theta_from_tan_half(most);
+  }
+  const double lo = rounding::sub_down(most.inf(), least.sup()), hi = rounding::sub_up(most.sup(), least.inf());
   return {std::max(0.0, lo), hi};
+}
+
+// Bounds on max of sign * p_k over the reach: the points of `region` where
+// every leg's clearance is >= 0 (mechanism.hpp: inside every leg cylinder,
+// each Delta leg within reach). Best first by the piece's own bound; a
+// piece proven in the reach attains its bound (its face is in it), one
+// proven outside is dropped; the lower end is the best point proven in the
+// reach (a face centre). Stops `accuracy` apart or after `budget` pieces.
+Bracket reach_extent(const Mechanism& mech, const Box& region, int dim, int k, bool upward, double accuracy,
+                     std::size_t budget = 40'000) {
+  enum class Reach { Inside, Outside, Unknown };
+  const auto reach = [&](const Box& b) {
+    // Each clearance by its mean-value form c(m) + grad c(X) . (X - m),
+    // intersected with the natural enclosure: the natural one alone
+    // overestimates so much near the Delta's extremes that the search
+    // stalled 1% short.
+    Vec3<DualI> x;
+    for (int d = 0; d < 3; ++d) x[d] = DualI::variable(b[static_cast<std::size_t>(d)], d);
+    const LegGram<DualI> over = mech.legs(x);
+    const Point m = mid(b);
+    const LegGram<Interval> at = mech.legs(Vec3<Interval>{Interval(m[0]), Interval(m[1]), Interval(m[2])});
+    std::array<Interval, 3> clearance;
+    for (std::size_t q = 0; q < 3; ++q) {
+      Interval c = at.clearance[q];
+      for (std::size_t d = 0; d < 3; ++d) c = c + over.clearance[q].d[d] * (b[d] - Interval(m[d]));
+      clearance[q] = intersect(c, over.clearance[q].v);
+    }
+    bool inside = true;
+    for (const Interval& c : clearance) {
+      if (is_empty(c) || c.sup() < 0.0) return Reach::Outside;
+      if (!(c.inf() >= 0.0)) inside = false;
+    }
+    return inside ? Reach::Inside : Reach::Unknown;
+  };
+  const auto i = static_cast<std::size_t>(k);
+  const auto bound = [&](const Box& b) { return upward ? b[i].sup() : -b[i].inf(); };
+  struct Piece {
+    double upper;
+    Box box;
+    bool inside;
+  };
+  const auto lower_first = [](const Piece& a, const Piece& b) { return a.upper < b.upper; };
+  std::priority_queue<Piece, std::vector<Piece>, decltype(lower_first)> open(lower_first);
+  double lower = -kInf;
+  const auto consider = [&](const Box& b) {
+    const Reach v = reach(b);
+    if (v == Reach::Outside) return;
+    open.push({bound(b), b, v == Reach::Inside});
+    Point face = mid(b);
+    face[i] = upward ? b[i].sup() : b[i].inf();
+    if (reach(thin_box(face)) == Reach::Inside) lower = std::max(lower, upward ? face[i] : -face[i]);
+  };
+  consider(region);
+  std::size_t spent = 1;
+  while (!open.empty() && spent < budget && !(open.top().upper - lower <= accuracy)) {
+    const Piece top = open.top();
+    if (top.inside) {
+      lower = std::max(lower, top.upper);
+      break;
+    }
+    open.pop();
+    for (const Box& half : bisect(top.box, widest_coordinate(top.box, dim))) consider(half);
+    spent += 2;
+  }
+  const double upper = open.empty() ? lower : std::max(lower, open.top().upper);
+  return upward ? Bracket{lower, upper} : Bracket{-upper, -lower};
+}
+
+// The overall size S: the longest side of the bounding box of the reach
+// within the task's region (x and y for a planar machine), bracketed from
+// each coordinate's extents.
+Bracket overall_size(const Scenario& s, std::array<std::array<Bracket, 2>, 3>& box) {
+  const Box region = task_region(s);
+  double scale = 0.0;
+  for (int k = 0; k < s.dimension; ++k) scale = std::max(scale, width(region[static_cast<std::size_t>(k)]));
+  const double accuracy = 1e-6 * scale;
+  Bracket size{0.0, 0.0};
+  for (int k = 0; k < s.dimension; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    box[i][0] = reach_extent(*s.model, region, s.dimension, k, false, accuracy);
+    box[i][1] = reach_extent(*s.model, region, s.dimension, k, true, accuracy);
+    // side = max - min
+    size.lo = std::max(size.lo, rounding::sub_down(box[i][1].lo, box[i][0].hi));
+    size.hi = std::max(size.hi, rounding::sub_up(box[i][1].hi, box[i][0].lo));
+  }
+  return size;
 }
 
 PaveResult pave_machine(const Scenario& s, const CompareParams& c) {
@@ -287,16 +393,22 @@ MachineResult run_machine(const TaskContext& ctx, const Scenario& s, const Compa
   m.solved = finish_solve(s, solve_certified(ctx, s, label));
   m.paving = pave_machine(s, c);
   m.own_length = one_leg_length(s);
-  m.leg_length = c.normalise == "leg_length" ? *m.own_length : Interval(1.0);
+  m.revolute = s.machine.actuation == Actuation::Revolute;
+  m.scale = Interval(1.0);
+  if (c.normalise == "leg_length") m.scale = *m.own_length;
+  if (c.normalise == "overall_size") {
+    m.overall_size = overall_size(s, m.reach_box);
+    m.scale = Interval(m.overall_size->lo, m.overall_size->hi);
+  }
   const LargestCubeResult& r = m.solved.search;
   const int dim = s.dimension;
   m.edge = Bracket{r.edge, r.edge_upper};
-  m.edge_over_l = divided(*m.edge, m.leg_length);
+  m.edge_over_l = divided(*m.edge, m.scale);
   const Interval measure = m.paving.inner_volume;
   const Interval outer = m.paving.inner_volume + m.paving.boundary_volume + m.paving.unfinished_volume;
   m.measure = Bracket{measure.inf(), outer.sup()};
-  Interval scale = m.leg_length * m.leg_length;
-  if (dim == 3) scale = scale * m.leg_length;
+  Interval scale = m.scale * m.scale;
+  if (dim == 3) scale = scale * m.scale;
   m.measure_over_l = divided(*m.measure, scale);
   if (!r.center) return m;
   const std::pair<Box, Box> boxes = compared_cube(r);
@@ -304,29 +416,37 @@ MachineResult run_machine(const TaskContext& ctx, const Scenario& s, const Compa
   const Box& inner = boxes.second;
   m.cube = cube;
   m.psi_margin = psi_margin(s, m, inner, dim);
-  if (s.machine.actuation != Actuation::Linear) return m;
   // Over the square for a planar machine: they do not depend on z.
   const auto box_dim = dim;
   constexpr double kDetAccuracy = 1e-4;
-  // The Gram form is A's and B's own rows only for parallelogram legs on
-  // rails (the machines with leg cylinders); the 3-UPU's model scales row
-  // i by 1 / rho_i (models/tsai_3upu.hpp), so its determinants would not
-  // be the velocity equation's: left out, like the Delta's.
-  if (!s.machine.cylinders.empty()) {
-    m.det_a = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_a_over(*s.model, b); }, kDetAccuracy);
-    m.det_b = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_b_over(*s.model, b); }, kDetAccuracy);
+  // The Gram form is A's and B's own rows for parallelogram legs on rails
+  // (the machines with leg cylinders) and for the Delta (its forearms
+  // c_i - e_i, models/delta.hpp); the 3-UPU's model scales row i by
+  // 1 / rho_i (models/tsai_3upu.hpp), so its determinants would not be the
+  // velocity equation's: left out.
+  std::optional<std::array<Interval, 3>> b_bound_sq;
+  if (!s.machine.cylinders.empty()) b_bound_sq = s.model->length_squared();
+  if (s.mechanism.preset == "delta") {
+    const Interval fa = s.mechanism.forearm_length->value * s.mechanism.arm_length->value;
+    b_bound_sq = std::array<Interval, 3>{sqr(fa), sqr(fa), sqr(fa)};
   }
-  const double stroke_accuracy = 1e-5 * mid(m.leg_length);
+  if (b_bound_sq) {
+    m.det_a = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_a_over(*s.model, b); }, kDetAccuracy);
+    m.det_b = minimum_over(cube, inner, box_dim, [&](const Box& b) { return det_b_over(*s.model, *b_bound_sq, b); },
+                           kDetAccuracy);
+  }
+  // A tan(theta / 2) or a length: the accuracy of its ends.
+  const double stroke_accuracy = m.revolute ? 1e-6 : 1e-5 * (c.normalise == "leg_length" ? mid(m.scale) : 1.0);
   Bracket most{0.0, 0.0};
   for (int i = 0; i < 3; ++i) {
     // A planar machine's cube adds z, which its actuators follow: over
     // the cube, not the square, so its z stroke is in the bracket.
     const auto k = static_cast<std::size_t>(i);
-    m.strokes[k] = stroke_over(*s.model, cube, inner, 3, i, stroke_accuracy);
+    m.strokes[k] = stroke_over(*s.model, cube, inner, 3, i, stroke_accuracy, m.revolute);
     if (dim == 2) {
       Box square = cube, square_inner = inner;
       square[2] = square_inner[2] = Interval(0.0);
-      m.square_strokes[k] = stroke_over(*s.model, square, square_inner, 2, i, stroke_accuracy);
+      m.square_strokes[k] = stroke_over(*s.model, square, square_inner, 2, i, stroke_accuracy, m.revolute);
     }
     most.lo = std::max(most.lo, m.strokes[k]->lo);
     most.hi = std::max(most.hi, m.strokes[k]->hi);
@@ -374,8 +494,12 @@ void judge(Row& row, const std::vector<MachineResult>& machines, const std::stri
 
 std::vector<Row> table_rows(const std::vector<MachineResult>& machines, const CompareParams& c) {
   const bool normalised = c.normalise == "leg_length";
-  bool same_dimension = true;
-  for (const MachineResult& m : machines) same_dimension = same_dimension && m.scenario->dimension == machines[0].scenario->dimension;
+  const bool sized = c.normalise == "overall_size";
+  bool same_dimension = true, same_actuation = true;
+  for (const MachineResult& m : machines) {
+    same_dimension = same_dimension && m.scenario->dimension == machines[0].scenario->dimension;
+    same_actuation = same_actuation && m.revolute == machines[0].revolute;
+  }
   const auto pick = [&](auto member) {
     std::vector<std::optional<Bracket>> out;
     for (const MachineResult& m : machines) out.push_back(m.*member);
@@ -383,9 +507,11 @@ std::vector<Row> table_rows(const std::vector<MachineResult>& machines, const Co
   };
   std::vector<Row> rows;
   rows.push_back({"edge", "cube edge (a planar machine's square, extruded)", true, pick(&MachineResult::edge), "", {}});
-  rows.push_back({"edge_over_L", normalised ? "edge / L" : "edge (normalise = none)", true,
+  rows.push_back({sized ? "edge_over_S" : "edge_over_L",
+                  normalised ? "edge / L" : sized ? "edge / S (overall size)" : "edge (normalise = none)", true,
                   pick(&MachineResult::edge_over_l), "", {}});
   rows.push_back({"dextrous_measure", normalised ? "dextrous volume / L^3 (area / L^2 if planar)"
+                                      : sized    ? "dextrous volume / S^3 (area / S^2 if planar)"
                                                  : "dextrous volume (area if planar)",
                   true, pick(&MachineResult::measure_over_l), "", {}});
   rows.push_back({"max_stroke_over_edge", "largest stroke / edge", false, pick(&MachineResult::max_stroke_over_edge),
@@ -394,7 +520,12 @@ std::vector<Row> table_rows(const std::vector<MachineResult>& machines, const Co
   rows.push_back({"det_b_min", "min |det B| / L^3 over the cube", true, pick(&MachineResult::det_b), "", {}});
   rows.push_back({"psi_margin_min", "min psi margin over the cube", true, pick(&MachineResult::psi_margin), "", {}});
   for (Row& row : rows) {
-    judge(row, machines, row.key == "dextrous_measure" && !same_dimension ? "a volume against an area" : "");
+    std::string incomparable;
+    if (row.key == "dextrous_measure" && !same_dimension) incomparable = "a volume against an area";
+    // A Delta's stroke is an angle and its psi a length per radian.
+    if (row.key == "max_stroke_over_edge" && !same_actuation) incomparable = "an angle against a length";
+    if (row.key == "psi_margin_min" && !same_actuation) incomparable = "psi in length per radian against a ratio";
+    judge(row, machines, incomparable);
   }
   return rows;
 }
@@ -411,11 +542,21 @@ nlohmann::json machine_json(const MachineResult& m, const CompareParams& c, Loca
   out["center"] = point_json(r.center, s.dimension);
   out["termination"] = to_string(r.termination);
   out["leg_length"] = m.own_length ? to_json(*m.own_length) : nlohmann::json(nullptr);
-  out["normalised_by"] = to_json(m.leg_length);
-  out["edge_over_L"] = bracket_json(m.edge_over_l);
+  out["normalised_by"] = to_json(m.scale);
+  if (m.overall_size) {
+    nlohmann::json box = nlohmann::json::array();
+    for (int k = 0; k < s.dimension; ++k) {
+      const auto& e = m.reach_box[static_cast<std::size_t>(k)];
+      box.push_back({{"min", bracket_json(e[0])}, {"max", bracket_json(e[1])}});
+    }
+    out["overall_size"] = bracket_json(m.overall_size);
+    out["reach_box"] = box;
+  }
+  out[c.normalise == "overall_size" ? "edge_over_S" : "edge_over_L"] = bracket_json(m.edge_over_l);
   const char* measure = s.dimension == 2 ? "dextrous_area" : "dextrous_volume";
   out[measure] = bracket_json(m.measure);
-  out[std::string(measure) + (s.dimension == 2 ? "_over_L2" : "_over_L3")] = bracket_json(m.measure_over_l);
+  const char* per = c.normalise == "overall_size" ? "_over_S" : "_over_L";
+  out[std::string(measure) + per + (s.dimension == 2 ? "2" : "3")] = bracket_json(m.measure_over_l);
   out["paving"] = {{"accuracy", nearest_double(c.pave_accuracy)},
                    {"termination", to_string(m.paving.termination)},
                    {"inner", to_json(m.paving.inner_volume)},
@@ -427,6 +568,8 @@ nlohmann::json machine_json(const MachineResult& m, const CompareParams& c, Loca
     per_edge.push_back(b ? bracket_json(divided(*b, Interval(r.edge))) : nlohmann::json(nullptr));
   }
   out["strokes"] = strokes;
+  // The Delta's actuators turn: theta_i's range over the cube, in rad.
+  out["stroke_unit"] = m.revolute ? "rad" : "length";
   out["stroke_over_edge"] = per_edge;
   out["max_stroke_over_edge"] = bracket_json(m.max_stroke_over_edge);
   if (s.dimension == 2) {
@@ -441,6 +584,11 @@ nlohmann::json machine_json(const MachineResult& m, const CompareParams& c, Loca
     out["cube"] = {{"certified", "the certified cube"}};
   }
   out["binding"] = m.solved.binding ? nlohmann::json(m.solved.binding->constraint) : nlohmann::json(nullptr);
+  if (m.det_a) {
+    // What each determinant is divided by: the product of its rows' largest norms (Hadamard).
+    out["det_normalised_by"] = m.revolute ? nlohmann::json({{"det_a", "f^3"}, {"det_b", "(f a)^3"}})
+                                          : nlohmann::json({{"det_a", "L_1 L_2 L_3"}, {"det_b", "L_1 L_2 L_3"}});
+  }
   out["det_a_min"] = bracket_json(m.det_a);
   out["det_b_min"] = bracket_json(m.det_b);
   out["psi_margin_min"] = bracket_json(m.psi_margin);
@@ -504,15 +652,10 @@ bool limited(Termination t) {
          t == Termination::Interrupted;
 }
 
-}  // namespace
-
-nlohmann::json run_compare(const TaskContext& ctx) {
-  const Scenario& s = ctx.scenario;
-  const CompareParams& c = *s.compare;
-  if (ctx.flags.sampling) {
-    throw ScenarioError(s.file, "task.kind", "a comparison runs the certified solver only; drop --method sampling");
-  }
-  const std::vector<Scenario> scenarios = compare_machines(s);
+// What a comparison refuses before it runs: tolerances, a leg length to
+// normalise by that a machine lacks, a region no machine reaches.
+void check_machines(const Scenario& s, const CompareParams& c, const std::vector<Scenario>& scenarios,
+                    const std::string& where) {
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& m = scenarios[i];
     const std::string key = c.machines[i].key;
@@ -526,22 +669,25 @@ nlohmann::json run_compare(const TaskContext& ctx) {
                               ") has " +
                               (m.machine.actuation == Actuation::Revolute ? "arms and forearms"
                                                                           : "legs of different lengths") +
-                              "; use compare.normalise = \"none\"");
+                              where + "; use compare.normalise = \"overall_size\" or \"none\"");
     }
     if (unreachable_region(m)) {
-      throw ScenarioError(s.file, key, m.model->name() + ": " + unreachable_region(m)->why);
+      throw ScenarioError(s.file, key, m.model->name() + ": " + unreachable_region(m)->why + where);
     }
   }
-  const auto start = std::chrono::steady_clock::now();
+}
+
+std::vector<MachineResult> run_machines(const TaskContext& ctx, const std::vector<Scenario>& scenarios,
+                                        const CompareParams& c) {
   std::vector<MachineResult> machines;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     machines.push_back(run_machine(ctx, scenarios[i], c, i, scenarios.size()));
   }
-  const std::vector<Row> rows = table_rows(machines, c);
+  return machines;
+}
 
-  fmt::print(ctx.report, "dexcube compare: {} machines, {}, accuracy {}, paving accuracy {}, normalise = {}\n",
-             machines.size(), psi_range_text(s, {}), s.task.accuracy->literal,
-             c.pave_accuracy.literal, c.normalise);
+void print_comparison(const TaskContext& ctx, const CompareParams& c, const std::vector<MachineResult>& machines,
+                      const std::vector<Row>& rows) {
   for (std::size_t i = 0; i < machines.size(); ++i) {
     const MachineResult& m = machines[i];
     const LargestCubeResult& r = m.solved.search;
@@ -551,13 +697,18 @@ nlohmann::json run_compare(const TaskContext& ctx) {
                fixed_down(r.edge, 6), fixed_up(r.edge_upper, 6),
                point_text(r.center, dim), to_string(r.termination),
                m.solved.binding ? m.solved.binding->constraint : std::string("-"));
+    if (m.overall_size) {
+      fmt::print(ctx.report, "    overall size S {} (the longest side of the box bounding the points its legs "
+                             "reach)\n", bracket_text(m.overall_size, 6));
+    }
+    const char* unit = m.revolute ? " (theta_i, rad)" : "";
     if (dim == 2 && m.strokes[0]) {
-      fmt::print(ctx.report, "    strokes over the square {}, {}, {}; over the cube {}, {}, {} (z adds the edge)\n",
+      fmt::print(ctx.report, "    strokes over the square {}, {}, {}; over the cube {}, {}, {} (z adds the edge){}\n",
                  bracket_text(m.square_strokes[0]), bracket_text(m.square_strokes[1]), bracket_text(m.square_strokes[2]),
-                 bracket_text(m.strokes[0]), bracket_text(m.strokes[1]), bracket_text(m.strokes[2]));
+                 bracket_text(m.strokes[0]), bracket_text(m.strokes[1]), bracket_text(m.strokes[2]), unit);
     } else if (m.strokes[0]) {
-      fmt::print(ctx.report, "    strokes over the cube {}, {}, {}\n", bracket_text(m.strokes[0]),
-                 bracket_text(m.strokes[1]), bracket_text(m.strokes[2]));
+      fmt::print(ctx.report, "    strokes over the cube {}, {}, {}{}\n", bracket_text(m.strokes[0]),
+                 bracket_text(m.strokes[1]), bracket_text(m.strokes[2]), unit);
     }
   }
   std::size_t title_width = 0, cell_width = 0;
@@ -580,12 +731,15 @@ nlohmann::json run_compare(const TaskContext& ctx) {
                 (m.solved.binding ? m.solved.binding->constraint : std::string("-"));
   }
   fmt::print(ctx.report, "  binding constraint (double precision, at a point proven outside W): {}\n", bindings);
-  fmt::print(ctx.report, "  every bracket is certified; a winner is named only when its bracket lies beyond "
-                         "every other's\n");
+}
 
-  nlohmann::json out = result_header(s, "compare");
+// One comparison's results: the machines, the rows and how it ended.
+nlohmann::json comparison_json(const TaskContext& ctx, const CompareParams& c,
+                               const std::vector<MachineResult>& machines, const std::vector<Row>& rows,
+                               Termination& worst) {
+  nlohmann::json out;
   nlohmann::json list = nlohmann::json::array(), mechanisms = nlohmann::json::array();
-  Termination worst = Termination::Converged;
+  worst = Termination::Converged;
   for (const MachineResult& m : machines) {
     nlohmann::json j = machine_json(m, c, ctx.flags.local);
     mechanisms.push_back(result_header(*m.scenario, "largest_cube")["mechanism"]);
@@ -607,8 +761,211 @@ nlohmann::json run_compare(const TaskContext& ctx) {
                      {"verdict", row.verdict}});
   }
   out["rows"] = table;
+  out["termination"] = to_string(worst);
+  return out;
+}
+
+// ---- a comparison over a parameter ([compare] with [sweep]) ----
+
+// The swept parameters as the table, the CSV and the figure name them.
+std::vector<SweepAxis> sweep_axes(const SweepParams& sweep) {
+  if (sweep.is_map()) return sweep.axes;
+  return {SweepAxis{sweep.parameter, sweep.key, sweep.offsets, sweep.given, sweep.values}};
+}
+
+// Point n's position on each axis, the last axis fastest (sweep_point()).
+std::vector<std::size_t> grid_position(const std::vector<SweepAxis>& axes, std::size_t n) {
+  std::vector<std::size_t> at(axes.size());
+  for (std::size_t k = axes.size(); k-- > 0;) {
+    at[k] = n % axes[k].values.size();
+    n /= axes[k].values.size();
+  }
+  return at;
+}
+
+// "compare.machines[1].mechanism.base_radius (uranesx)": which machine a
+// parameter is, for the summary and the figure; a shared one as it is.
+std::string axis_label(const std::string& parameter, const std::vector<Scenario>& machines) {
+  const std::string prefix = "compare.machines[";
+  if (parameter.rfind(prefix, 0) != 0) return parameter + " (every machine)";
+  const std::size_t i = std::stoul(parameter.substr(prefix.size()));
+  return parameter + " (" + (i < machines.size() ? machines[i].model->name() : std::string("?")) + ")";
+}
+
+void draw_compare_sweep_figure(const TaskContext& ctx, const std::vector<SweepAxis>& axes,
+                               const std::vector<std::vector<MachineResult>>& points, const std::string& ylabel,
+                               const std::string& xlabel) {
+  if (ctx.figures == nullptr || !ctx.figures->wants(figures::FigureFormat::Svg)) return;
+  std::vector<figures::CompareSweepSeries> series(points.front().size());
+  std::vector<double> xs;
+  for (std::size_t n = 0; n < points.size(); ++n) {
+    xs.push_back(nearest_double(axes[0].given[n]));
+    for (std::size_t i = 0; i < points[n].size(); ++i) {
+      const MachineResult& m = points[n][i];
+      series[i].name = m.name;
+      const std::optional<Bracket>& b = m.edge_over_l;
+      series[i].brackets.push_back(b ? std::optional<std::array<double, 2>>({b->lo, b->hi}) : std::nullopt);
+    }
+  }
+  const Scenario& s = ctx.scenario;
+  ctx.figures->set(figures::FigureFormat::Svg,
+                   figures::compare_sweep_svg(xs, series,
+                                              fmt::format("{} of each machine (certified brackets), psi in "
+                                                          "[{}, {}]",
+                                                          ylabel, s.criteria.psi_min.literal,
+                                                          s.criteria.psi_max.literal),
+                                              xlabel, ylabel));
+}
+
+nlohmann::json run_compare_sweep(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const CompareParams& c = *s.compare;
+  const SweepParams& sweep = *s.sweep;
+  if (ctx.figures != nullptr && ctx.figures->wants(figures::FigureFormat::Svg) && sweep.is_map()) {
+    throw ScenarioError(s.file, "--svg", "a comparison over a design map ([[sweep.axes]]) draws no figure yet; "
+                                         "compare over one parameter (sweep.parameter) for its figure");
+  }
+  const std::vector<std::vector<Scenario>> scenarios = compare_sweep_points(s);
+  const std::vector<SweepAxis> axes = sweep_axes(sweep);
+  for (std::size_t n = 0; n < scenarios.size(); ++n) {
+    std::string where;
+    const std::vector<std::size_t> at = grid_position(axes, n);
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      where += (where.empty() ? " (at " : ", ") + axes[k].parameter + " = " + axes[k].values[at[k]].literal;
+    }
+    check_machines(s, c, scenarios[n], where + ")");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::string axis_names;
+  std::vector<std::string> swept;
+  for (const SweepAxis& a : axes) swept.push_back(a.parameter);
+  for (const SweepAxis& a : axes) axis_names += (axis_names.empty() ? "" : ", ") + axis_label(a.parameter, scenarios[0]);
+  fmt::print(ctx.report, "dexcube compare over {} ({} points): {} machines, {}, accuracy {}, paving accuracy {}, "
+                         "normalise = {}\n",
+             axis_names, scenarios.size(), c.machines.size(), psi_range_text(s, swept), s.task.accuracy->literal,
+             c.pave_accuracy.literal, c.normalise);
+  std::vector<std::vector<MachineResult>> results;
+  std::vector<std::vector<Row>> tables;
+  nlohmann::json points = nlohmann::json::array();
+  std::vector<CsvAxis> csv_axes;
+  for (const SweepAxis& a : axes) csv_axes.push_back({a.parameter, a.offsets});
+  std::string csv;
+  Termination worst = Termination::Converged;
+  for (std::size_t n = 0; n < scenarios.size(); ++n) {
+    if (interrupt_flag().load()) break;
+    const std::vector<std::size_t> at = grid_position(axes, n);
+    std::string heading;
+    nlohmann::json parameters = nlohmann::json::array();
+    std::vector<const Real*> values, given;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const Real& v = axes[k].values[at[k]];
+      heading += (heading.empty() ? "" : ", ") + axes[k].parameter + " = " + v.literal;
+      if (axes[k].offsets) heading += " (offset " + axes[k].given[at[k]].literal + ")";
+      nlohmann::json p = {{"parameter", axes[k].parameter}, {"value", nearest_double(v)}, {"literal", v.literal}};
+      if (axes[k].offsets) {
+        p["offset"] = nearest_double(axes[k].given[at[k]]);
+        p["offset_literal"] = axes[k].given[at[k]].literal;
+      }
+      parameters.push_back(std::move(p));
+      values.push_back(&v);
+      given.push_back(&axes[k].given[at[k]]);
+    }
+    fmt::print(ctx.report, " point {}/{}: {}\n", n + 1, scenarios.size(), heading);
+    results.push_back(run_machines(ctx, scenarios[n], c));
+    tables.push_back(table_rows(results.back(), c));
+    print_comparison(ctx, c, results.back(), tables.back());
+    Termination t = Termination::Converged;
+    nlohmann::json point = comparison_json(ctx, c, results.back(), tables.back(), t);
+    if (limited(t)) worst = t;
+    point["parameters"] = parameters;
+    points.push_back(std::move(point));
+    // One CSV row per machine, after the point's parameter columns.
+    const std::string cells = csv_axis_cells(csv_axes, values, given);
+    const std::string table = csv_text(results.back(), tables.back());
+    std::size_t line = table.find('\n') + 1;
+    if (csv.empty()) csv = csv_axis_header(csv_axes) + table.substr(0, line);
+    while (line < table.size()) {
+      const std::size_t next = table.find('\n', line) + 1;
+      csv += cells + table.substr(line, next - line);
+      line = next;
+    }
+  }
+  // The summary table: each row's winner at each point.
+  if (!tables.empty()) {
+    const std::vector<Row>& first = tables.front();
+    fmt::print(ctx.report, " winners over the sweep (a machine only where its bracket lies beyond every other's):\n");
+    for (std::size_t row = 0; row < first.size(); ++row) {
+      std::string line = fmt::format("  {}:", first[row].title);
+      for (std::size_t n = 0; n < tables.size(); ++n) line += (n ? "; " : " ") + tables[n][row].verdict;
+      fmt::print(ctx.report, "{}\n", line);
+    }
+  }
+  if (results.size() < scenarios.size()) {
+    fmt::print(ctx.report, "  interrupted: {} of {} points run\n", results.size(), scenarios.size());
+    worst = Termination::Interrupted;
+  }
+  fmt::print(ctx.report, "  every bracket is certified; a winner is named only when its bracket lies beyond "
+                         "every other's\n");
+  nlohmann::json out = result_header(s, "compare");
+  nlohmann::json parameters = nlohmann::json::array();
+  for (const SweepAxis& a : axes) parameters.push_back(a.parameter);
+  out["sweep"] = {{"parameters", parameters}, {"points", scenarios.size()}};
+  out["points"] = points;
   out["normalise"] = c.normalise;
   out["termination"] = to_string(worst);
+  out["stats"] = {{"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
+  if (ctx.csv != nullptr) *ctx.csv = csv;
+  if (!results.empty()) {
+    const std::string ylabel = c.normalise == "leg_length"     ? "edge / L"
+                               : c.normalise == "overall_size" ? "edge / S"
+                                                               : "edge";
+    const SweepAxis& a = axes[0];
+    draw_compare_sweep_figure(ctx, axes, results, ylabel,
+                              (a.offsets ? "offset of " : "") + axis_label(a.parameter, scenarios[0]));
+  }
+  // One bundle: every point's machines' largest-cube certificates, point
+  // by point, each a row of its own (docs/certificate.md).
+  if (ctx.certificate != nullptr) {
+    std::vector<Scenario> rows;
+    std::vector<LargestCubeResult> cubes;
+    for (std::size_t n = 0; n < results.size(); ++n) {
+      for (std::size_t i = 0; i < results[n].size(); ++i) {
+        rows.push_back(scenarios[n][i]);
+        cubes.push_back(results[n][i].solved.search);
+      }
+    }
+    *ctx.certificate = bundle_certificate(s, "compare_sweep", rows, cubes);
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json run_compare(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  const CompareParams& c = *s.compare;
+  if (ctx.flags.sampling) {
+    throw ScenarioError(s.file, "task.kind", "a comparison runs the certified solver only; drop --method sampling");
+  }
+  if (s.sweep) return run_compare_sweep(ctx);
+  const std::vector<Scenario> scenarios = compare_machines(s);
+  check_machines(s, c, scenarios, "");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<MachineResult> machines = run_machines(ctx, scenarios, c);
+  const std::vector<Row> rows = table_rows(machines, c);
+
+  fmt::print(ctx.report, "dexcube compare: {} machines, {}, accuracy {}, paving accuracy {}, normalise = {}\n",
+             machines.size(), psi_range_text(s, {}), s.task.accuracy->literal,
+             c.pave_accuracy.literal, c.normalise);
+  print_comparison(ctx, c, machines, rows);
+  fmt::print(ctx.report, "  every bracket is certified; a winner is named only when its bracket lies beyond "
+                         "every other's\n");
+
+  nlohmann::json out = result_header(s, "compare");
+  Termination worst = Termination::Converged;
+  const nlohmann::json fields = comparison_json(ctx, c, machines, rows, worst);
+  for (const auto& [k, v] : fields.items()) out[k] = v;
+  out["normalise"] = c.normalise;
   out["stats"] = {{"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
   if (ctx.csv != nullptr) *ctx.csv = csv_text(machines, rows);
   draw_compare_figure(ctx, machines);

@@ -1028,7 +1028,7 @@ std::string check_certificate(const json& cert) {
     throw Unreadable("format: not a dexcube-certificate of version 1 or 2");
   }
   const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
-  if (task == "sweep" || task == "compare") return check_sweep(cert);
+  if (task == "sweep" || task == "compare" || task == "compare_sweep") return check_sweep(cert);
   const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
   std::string summary;
   if (task == "largest_cube") {
@@ -1046,8 +1046,10 @@ std::string check_certificate(const json& cert) {
   return summary;
 }
 
-// A sweep or a design map (claims.task "sweep"), or a comparison of
-// machines ("compare", a row a machine): claims.rows rows, each a
+// A sweep or a design map (claims.task "sweep"), a comparison of
+// machines ("compare", a row a machine), or a comparison over a sweep
+// ("compare_sweep", a row a machine at a point, point by point):
+// claims.rows rows, each a
 // largest-cube certificate of one point of the grid, whose problem is
 // that point's scenario (the swept parameters as their literals). The
 // bundle proves what each row proves, for its own machine; problem is the
@@ -1077,8 +1079,12 @@ std::string check_sweep(const json& cert) {
     }
   }
   const std::string task = text(field(claims, "task", "claims"), "claims.task");
-  return task == "compare" ? "compare: " + std::to_string(n) + " machines, each one's largest cube valid:" + out
-                           : "sweep: " + std::to_string(n) + " of " + std::to_string(points) + " rows, each valid:" + out;
+  if (task == "compare") return "compare: " + std::to_string(n) + " machines, each one's largest cube valid:" + out;
+  if (task == "compare_sweep") {
+    return "compare over a sweep: " + std::to_string(n) + " of " + std::to_string(points) +
+           " machines at their points, each one's largest cube valid:" + out;
+  }
+  return "sweep: " + std::to_string(n) + " of " + std::to_string(points) + " rows, each valid:" + out;
 }
 
 int run(const std::string& path) {

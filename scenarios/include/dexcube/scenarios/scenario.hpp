@@ -237,7 +237,10 @@ struct CompareMachine {
 struct CompareParams {
   // "leg_length": every ratio is taken to the machine's leg length L
   // (edge/L, volume/L^3, stroke/L, det/L^3), which is the machine scaled to
-  // L = 1 (psi does not change with scale); "none": raw lengths.
+  // L = 1 (psi does not change with scale); "overall_size": to the
+  // machine's overall size S, the longest side of the bounding box of the
+  // points of the task's region that every leg reaches (docs/scenarios.md);
+  // "none": raw lengths.
   std::string normalise = "leg_length";
   Real pave_accuracy;  // the paving behind each volume bracket
   std::vector<CompareMachine> machines;
