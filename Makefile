@@ -84,6 +84,8 @@ figures:
 	    --svg $(FIGURES_DIR)/tsai-3upu.svg
 	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison.toml \
 	    --svg $(FIGURES_DIR)/paper-comparison.svg
+	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison-sweep.toml \
+	    --svg $(FIGURES_DIR)/paper-comparison-sweep.svg
 
 # The figures in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/,
 # to look at them as a reader will before calling one done (librsvg, the
