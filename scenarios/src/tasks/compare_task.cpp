@@ -926,12 +926,14 @@ nlohmann::json run_compare_sweep(const TaskContext& ctx) {
   // One bundle: every point's machines' largest-cube certificates, point
   // by point, each a row of its own (docs/certificate.md).
   if (ctx.certificate != nullptr) {
+    // Every machine at every point (claims.points), the rows those run
+    // (fewer after an interrupt).
     std::vector<Scenario> rows;
     std::vector<LargestCubeResult> cubes;
-    for (std::size_t n = 0; n < results.size(); ++n) {
-      for (std::size_t i = 0; i < results[n].size(); ++i) {
+    for (std::size_t n = 0; n < scenarios.size(); ++n) {
+      for (std::size_t i = 0; i < scenarios[n].size(); ++i) {
         rows.push_back(scenarios[n][i]);
-        cubes.push_back(results[n][i].solved.search);
+        if (n < results.size()) cubes.push_back(results[n][i].solved.search);
       }
     }
     *ctx.certificate = bundle_certificate(s, "compare_sweep", rows, cubes);
