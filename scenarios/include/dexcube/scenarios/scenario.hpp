@@ -237,7 +237,10 @@ struct CompareMachine {
 struct CompareParams {
   // "leg_length": every ratio is taken to the machine's leg length L
   // (edge/L, volume/L^3, stroke/L, det/L^3), which is the machine scaled to
-  // L = 1 (psi does not change with scale); "none": raw lengths.
+  // L = 1 (psi does not change with scale); "overall_size": to the
+  // machine's overall size S, the longest side of the bounding box of the
+  // points of the task's region that every leg reaches (docs/scenarios.md);
+  // "none": raw lengths.
   std::string normalise = "leg_length";
   Real pave_accuracy;  // the paving behind each volume bracket
   std::vector<CompareMachine> machines;
@@ -316,6 +319,15 @@ std::vector<Scenario> sweep_points(const Scenario& scenario);
 // is exactly the solve of that machine alone under the same criteria,
 // limits and task. Empty for a scenario that compares nothing.
 std::vector<Scenario> compare_machines(const Scenario& scenario);
+
+// A comparison over a parameter ([compare] with [sweep]): per sweep point,
+// its machines as compare_machines() gives them, with the point's value
+// set. A machine's parameter (compare.machines[I].mechanism.KEY) becomes
+// one more `set` of machine I, after its own; a parameter of the
+// comparing scenario (criteria.*, limits.*) is set as --set would, for
+// every machine. Empty unless the scenario compares over a sweep; a
+// comparison's sweep_points() are empty.
+std::vector<std::vector<Scenario>> compare_sweep_points(const Scenario& scenario);
 
 // The scenario's model with one mechanism parameter (an [optimize]
 // parameter) replaced by `value`, an interval: the family of machines whose
