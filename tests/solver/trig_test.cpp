@@ -116,8 +116,10 @@ TEST_CASE("tan of half a decimal angle in degrees contains MPFR's exact value", 
   Exact exact;
   for (int n = 0; n < 5000; ++n) {
     const int m = millidegrees(rng);
-    const std::string literal = (m < 0 ? "-" : "") + std::to_string(std::abs(m) / 1000) + "." +
-                                std::to_string(1000 + std::abs(m) % 1000).substr(1);
+    // (built by append: GCC 12 warns falsely, -Wrestrict, on "-" + std::string)
+    std::string literal = m < 0 ? "-" : "";
+    literal.append(std::to_string(std::abs(m) / 1000)).append(".");
+    literal.append(std::to_string(1000 + std::abs(m) % 1000).substr(1));
     const Interval y = evaluate(Fn::TanHalfDegrees, Interval::enclose(literal));
     exact.set(literal);
     exact.apply(Fn::TanHalfDegrees);
