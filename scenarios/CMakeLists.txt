@@ -34,6 +34,7 @@ add_library(dexcube_scenarios
   src/figures/layout.cpp
   src/figures/log_plot.cpp
   src/figures/mesh.cpp
+  src/figures/inner_surface.cpp
   src/figures/vtu.cpp
   src/figures/png.cpp
   src/figures/figure_files.cpp

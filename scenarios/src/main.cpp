@@ -177,9 +177,11 @@ void add_figure_options(CLI::App& cmd, CommonOptions& o) {
   cmd.add_option("--svg", o.figures.svg, "Draw the paving and the cube (or the sweep) as SVG")
       ->type_name("FILE");
   cmd.add_option("--vtk", o.figures.vtk,
-                 "Write the boxes and the cube as a VTK grid, for ParaView (FILE.vtu: binary XML, else ASCII)")
+                 "Write the boxes and the cube as a VTK grid, for ParaView (FILE.vtu: binary XML, else ASCII); "
+                 "FILE.vtp: the cube and the inner boxes' closed surface as VTK XML polygons")
       ->type_name("FILE");
-  cmd.add_option("--obj", o.figures.obj, "Write the cube and the inner boxes' surface as Wavefront OBJ")
+  cmd.add_option("--obj", o.figures.obj, "Write the inner boxes' closed, oriented surface (and the cube) as Wavefront OBJ; "
+                 "FILE.ply: the surface as binary PLY")
       ->type_name("FILE");
   cmd.add_option("--png", o.figures.png, "Render the --svg figure to PNG (librsvg, in-process)")->type_name("FILE");
 }

@@ -1046,6 +1046,13 @@ add_test(NAME cli/vtu_read_by_vtk
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/vtu)
 set_tests_properties(cli/vtu_read_by_vtk PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --obj (OBJ, PLY) and --vtk FILE.vtp, the inner boxes' surface on
+# the shipped Orthoglide paving: closed, oriented outwards face by face, no
+# T-junctions, its volume exactly the inner boxes' (NumPy, python3-vtk9).
+add_test(NAME cli/inner_surface_closed
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/mesh)
+set_tests_properties(cli/inner_surface_closed PROPERTIES LABELS cli TIMEOUT 600)
 # Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
 add_test(NAME cli/png_rendered_by_librsvg
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>

@@ -67,7 +67,10 @@ std::size_t header_count(const std::string& text, const std::string& keyword) {
 }
 
 struct ObjCounts {
-  std::size_t vertices = 0, faces = 0, max_index = 0;
+  std::size_t vertices = 0, faces = 0, max_index = 0, corners = 0;
+  // Edges (1-based vertex pairs) not traversed exactly once each way by
+  // the faces of their object: 0 for a closed, consistently oriented mesh.
+  std::size_t open_edges = 0;
   std::vector<std::string> objects;
   // Volume enclosed by each object's faces (divergence theorem): positive
   // and equal to the solid's volume only if every face points outwards and
@@ -77,6 +80,7 @@ struct ObjCounts {
 
 ObjCounts obj_counts(const std::string& text) {
   ObjCounts c;
+  std::map<std::string, std::map<std::pair<std::size_t, std::size_t>, int>> directed;
   std::vector<std::array<double, 3>> points;
   std::istringstream in(text);
   std::string line;
@@ -96,8 +100,12 @@ ObjCounts obj_counts(const std::string& text) {
       std::size_t idx = 0;
       std::vector<std::size_t> ids;
       while (ls >> idx) c.max_index = std::max(c.max_index, idx), ids.push_back(idx);
-      if (ids.size() != 4) throw std::runtime_error("a face that is not a quad: " + line);
+      if (ids.size() < 4) throw std::runtime_error("a face of fewer than 4 corners: " + line);
       if (c.max_index > points.size()) throw std::runtime_error("a face before its vertices: " + line);
+      c.corners += ids.size();
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        ++directed[c.objects.empty() ? "" : c.objects.back()][{ids[k], ids[(k + 1) % ids.size()]}];
+      }
       const auto det = [&](std::size_t a, std::size_t b, std::size_t d) {
         const auto& p = points[a - 1];
         const auto& q = points[b - 1];
@@ -105,8 +113,15 @@ ObjCounts obj_counts(const std::string& text) {
         return (p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
                 p[2] * (q[0] * r[1] - q[1] * r[0])) / 6.0;
       };
-      c.volume[c.objects.empty() ? "" : c.objects.back()] +=
-          det(ids[0], ids[1], ids[2]) + det(ids[0], ids[2], ids[3]);
+      for (std::size_t k = 1; k + 1 < ids.size(); ++k) {
+        c.volume[c.objects.empty() ? "" : c.objects.back()] += det(ids[0], ids[k], ids[k + 1]);
+      }
+    }
+  }
+  for (const auto& [object, edges] : directed) {
+    for (const auto& [e, n] : edges) {
+      const auto back = edges.find({e.second, e.first});
+      if (n != 1 || back == edges.end() || back->second != 1) ++c.open_edges;
     }
   }
   return c;
@@ -379,6 +394,7 @@ TEST_CASE("VTK and OBJ of a real planar paving are extruded and counted", "[figu
   // area times the extrusion height.
   CHECK(c.volume.at("cube") == Approx(0.3 * 0.3 * 0.3));
   CHECK(c.volume.at("inner_union") == Approx(mid(p.inner_volume) * 0.3).epsilon(1e-9));
+  CHECK(c.open_edges == 0);
 }
 
 TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "[figures]") {
@@ -412,6 +428,50 @@ TEST_CASE("OBJ: the cube and the outer faces of the union of the inner boxes", "
     p.inner = {box3(0, 2, 0, 2, 0, 2), box3(2, 3, 0, 1, 0, 1), box3(2, 3, 1, 2, 0, 1)};
     const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
     CHECK(c.volume.at("inner_union") == Approx(8.0 + 2.0));
+    // No T-junctions: on y = 0 the rectangle [0, 3] x [0, 1] (in x, z)
+    // meets [0, 2] x [1, 2] along z = 1, so its edge passes through
+    // (2, 0, 1); an edge not split there would be open.
+    CHECK(c.open_edges == 0);
+    CHECK(c.vertices == 14);
+    CHECK(c.corners > 4 * c.faces);
+  }
+  SECTION("a face between four smaller neighbours has them all as corners") {
+    // [0, 2] x [0, 2] x [0, 1] under four unit boxes: the union is the
+    // cube [0, 2]^3, six rectangles over its eight corners.
+    p.inner = {box3(0, 2, 0, 2, 0, 1), box3(0, 1, 0, 1, 1, 2), box3(1, 2, 0, 1, 1, 2), box3(0, 1, 1, 2, 1, 2),
+               box3(1, 2, 1, 2, 1, 2)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.faces == 6);
+    CHECK(c.vertices == 8);
+    CHECK(c.open_edges == 0);
+    CHECK(c.volume.at("inner_union") == Approx(8.0));
+  }
+  SECTION("boxes meeting only along an edge are two sheets") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 1, 2, 0, 1)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.faces == 12);
+    // The shared edge's two ends are written once per box.
+    CHECK(c.vertices == 16);
+    CHECK(c.open_edges == 0);
+    CHECK(c.volume.at("inner_union") == Approx(2.0));
+    CHECK(fig::paving_obj(p, std::nullopt, "t").find("2 vertices repeated where inner boxes meet") != std::string::npos);
+  }
+  SECTION("boxes meeting only at a corner are two sheets") {
+    p.inner = {box3(0, 1, 0, 1, 0, 1), box3(1, 2, 1, 2, 1, 2)};
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.vertices == 16);
+    CHECK(c.open_edges == 0);
+  }
+  SECTION("a cavity is a shell of its own, oriented inwards") {
+    // A 3 x 3 x 3 block of unit boxes without its centre.
+    for (int i = 0; i < 27; ++i) {
+      if (i != 13) p.inner.push_back(box3(i % 3, i % 3 + 1, i / 3 % 3, i / 3 % 3 + 1, i / 9, i / 9 + 1));
+    }
+    const ObjCounts c = obj_counts(fig::paving_obj(p, std::nullopt, "t"));
+    CHECK(c.faces == 12);
+    CHECK(c.vertices == 16);
+    CHECK(c.open_edges == 0);
+    CHECK(c.volume.at("inner_union") == Approx(26.0));
   }
   SECTION("too fine a plane is refused") {
     p.inner = {box3(0, 1, 0, 1, 0, 1), box3(0, 1, 2, 3, 0, 1)};

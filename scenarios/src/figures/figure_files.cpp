@@ -42,14 +42,18 @@ void check_extension(const std::string& path, FigureFormat f) {
   if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return;
   const std::string ext = extension(path);
   if (ext.empty() || ext == extension_of(f)) return;
-  if (f == FigureFormat::Vtk && ext == ".vtu") return;  // VTK XML (vtu.cpp)
+  if (f == FigureFormat::Vtk && (ext == ".vtu" || ext == ".vtp")) return;  // VTK XML (vtu.cpp, vtp.cpp)
+  if (f == FigureFormat::Obj && ext == ".ply") return;                    // the same surface as PLY (mesh.cpp)
   throw std::runtime_error(std::string(flag_name(f)) + " " + path + ": writes " +
                            (f == FigureFormat::Svg   ? "SVG"
-                            : f == FigureFormat::Vtk ? "a legacy VTK file (.vtk) or a VTK XML grid (.vtu)"
+                            : f == FigureFormat::Vtk ? "a legacy VTK file (.vtk) or VTK XML (.vtu grid, .vtp surfaces)"
                             : f == FigureFormat::Png ? "PNG"
-                                                     : "Wavefront OBJ") +
+                                                     : "Wavefront OBJ (.obj) or PLY (.ply)") +
                            ", so the file name must end in " +
-                           (f == FigureFormat::Vtk ? std::string(".vtk or .vtu") : extension_of(f)) + ", not " + ext +
+                           (f == FigureFormat::Vtk   ? std::string(".vtk, .vtu or .vtp")
+                            : f == FigureFormat::Obj ? std::string(".obj or .ply")
+                                                     : extension_of(f)) +
+                           ", not " + ext +
                            " (dexcube converts to no other format)");
 }
 
@@ -73,7 +77,10 @@ FigureFiles::FigureFiles(const FigurePaths& paths) {
     if (*p[i] == "-") throw std::runtime_error(std::string(flag) + ": a figure needs a file name, not -");
     check_extension(*p[i], static_cast<FigureFormat>(i));
   }
-  vtk_xml_ = extension(paths.vtk) == ".vtu";
+  vtk_ = extension(paths.vtk) == ".vtu"   ? VtkFile::Grid
+         : extension(paths.vtk) == ".vtp" ? VtkFile::Surfaces
+                                          : VtkFile::Legacy;
+  ply_ = extension(paths.obj) == ".ply";
   for (std::size_t i = 0; i < 4; ++i) {
     if (!p[i]->empty()) files_[i].emplace(*p[i], flag_name(static_cast<FigureFormat>(i)));
   }

@@ -33,8 +33,13 @@ class FigureFiles {
     return files_[index(f)].has_value() || (f == FigureFormat::Svg && files_[index(FigureFormat::Png)]);
   }
   bool any() const;
-  // --vtk FILE.vtu asks for VTK XML; any other name for the legacy format.
-  bool vtk_xml() const { return vtk_xml_; }
+  // --vtk FILE.vtu asks for the VTK XML grid of boxes, FILE.vtp for the VTK
+  // XML surfaces (the cube and the inner union); any other name for the
+  // legacy format.
+  enum class VtkFile { Legacy, Grid, Surfaces };
+  VtkFile vtk_file() const { return vtk_; }
+  // --obj FILE.ply asks for the inner surface as PLY; any other name for OBJ.
+  bool ply() const { return ply_; }
   void set(FigureFormat f, std::string text);
   // Writes every figure's temporary file (OutputFile::stage); throws
   // std::runtime_error, before writing any, when one that was asked for
@@ -47,7 +52,8 @@ class FigureFiles {
   static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }
   std::array<std::optional<OutputFile>, 4> files_;
   std::array<std::optional<std::string>, 4> texts_;
-  bool vtk_xml_ = false;
+  VtkFile vtk_ = VtkFile::Legacy;
+  bool ply_ = false;
 };
 
 }  // namespace dexcube::scenarios::figures

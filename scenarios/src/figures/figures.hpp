@@ -146,13 +146,29 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0);
 
-// Wavefront OBJ with two objects: "cube", and "inner_union", the outer
-// faces of the union of the inner boxes (exact: on each plane holding box
-// faces, the parts where an inner box meets no inner neighbour, merged into
-// rectangles, so a vertex may lie on a neighbour's edge). Planar pavings
-// are extruded as for paving_vtk(). Throws std::runtime_error when one
-// plane's grid of face endpoints would exceed max_cells.
+// VTK XML polygon data (.vtp, binary, zlib): the inner surface as
+// paving_obj() writes it (cell field "part" 1) and the cube's six faces
+// ("part" 3), the coordinates as Float64 (the boxes' own doubles).
+std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                       const std::string& title, double height = 0.0,
+                       std::size_t max_cells = 64'000'000);
+
+// Wavefront OBJ with two objects: "cube" (when there is one), and
+// "inner_union", the boundary of the union of the inner boxes as
+// union_surface() builds it (inner_surface.hpp): closed, oriented outwards,
+// coplanar faces merged into rectangles whose edges pass through every
+// vertex on them (polygons of 4 or more corners, no T-junctions), the
+// boxes' coordinates written exactly (%.17g). Planar pavings are extruded
+// as for paving_vtk(). Throws std::runtime_error when one plane's grid of
+// face endpoints would exceed max_cells.
 std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                       const std::string& title, double height = 0.0,
+                       std::size_t max_cells = 64'000'000);
+
+// The same inner surface as binary little-endian PLY (doubles, int32
+// indices; the corner count a uchar, or a uint when a polygon has more than
+// 255 corners), without the cube.
+std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);
 

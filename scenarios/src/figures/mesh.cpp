@@ -1,13 +1,17 @@
 // The 3D paving for other viewers: a VTK unstructured grid of hexahedra
-// (ParaView) and a Wavefront OBJ surface of the cube and the inner boxes.
+// (ParaView), and the closed surface of the inner boxes (inner_surface.hpp)
+// as Wavefront OBJ, with the cube, or binary PLY.
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 
 #include "figures.hpp"
+#include "inner_surface.hpp"
 #include "mesh_blocks.hpp"
 
 namespace dexcube::scenarios::figures {
@@ -118,136 +122,59 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
 
 namespace {
 
-// Writes quads into OBJ text, numbering vertices from `base` + 1.
-class ObjWriter {
- public:
-  explicit ObjWriter(std::size_t base) : base_(base) {}
-
-  // Corners in counter-clockwise order seen from outside.
-  void quad(const std::array<Corner, 4>& q) {
-    std::array<std::size_t, 4> ids{};
-    for (std::size_t i = 0; i < 4; ++i) {
-      const auto [it, added] = ids_.try_emplace(q[i], base_ + ids_.size() + 1);
-      if (added) vertices_ += point_line("v ", q[i]);
-      ids[i] = it->second;
-    }
-    faces_ += "f " + std::to_string(ids[0]) + " " + std::to_string(ids[1]) + " " +
-              std::to_string(ids[2]) + " " + std::to_string(ids[3]) + "\n";
-  }
-
-  std::size_t vertex_count() const { return ids_.size(); }
-  std::string text() const { return vertices_ + faces_; }
-
- private:
-  std::size_t base_;
-  std::map<Corner, std::size_t> ids_;
-  std::string vertices_, faces_;
-};
-
-// The face of the cell grid with normal +axis (sign > 0) or -axis, spanning
-// [u0, u1] x [v0, v1] at coordinate c along axis; (u, v, axis) cyclic.
-std::array<Corner, 4> face(int axis, int sign, double c, double u0, double u1, double v0, double v1) {
-  const auto at = [axis, c](double u, double v) {
-    Corner p{};
-    p[static_cast<std::size_t>(axis)] = c;
-    p[static_cast<std::size_t>((axis + 1) % 3)] = u;
-    p[static_cast<std::size_t>((axis + 2) % 3)] = v;
-    return p;
-  };
-  if (sign > 0) return {at(u0, v0), at(u1, v0), at(u1, v1), at(u0, v1)};
-  return {at(u0, v0), at(u0, v1), at(u1, v1), at(u1, v0)};
+std::string obj_vertex(const Corner& c) {
+  // %.17g: the exact double back when read (the volume test relies on it).
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", c[0], c[1], c[2]);
+  return buf;
 }
 
-void cube_faces(ObjWriter& w, const Block& b) {
-  for (int axis = 0; axis < 3; ++axis) {
-    const auto u = static_cast<std::size_t>((axis + 1) % 3), v = static_cast<std::size_t>((axis + 2) % 3);
-    const auto a = static_cast<std::size_t>(axis);
-    w.quad(face(axis, -1, b.lo[a], b.lo[u], b.hi[u], b.lo[v], b.hi[v]));
-    w.quad(face(axis, +1, b.hi[a], b.lo[u], b.hi[u], b.lo[v], b.hi[v]));
+// The cube's six faces, counter-clockwise seen from outside, numbered from
+// base + 1.
+std::string cube_obj(const Block& b, std::size_t base) {
+  std::string out;
+  for (int m = 0; m < 8; ++m) {
+    out += obj_vertex({m & 1 ? b.hi[0] : b.lo[0], m & 2 ? b.hi[1] : b.lo[1], m & 4 ? b.hi[2] : b.lo[2]});
   }
+  // Corner m has bit k set where it lies at the top of axis k.
+  static constexpr int kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                       {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& f : kFaces) {
+    out += "f";
+    for (int k : f) out.append(" ").append(std::to_string(base + static_cast<std::size_t>(k) + 1));
+    out += "\n";
+  }
+  return out;
 }
 
-// The boundary of the union of non-overlapping blocks, plane by plane: on
-// the plane {p_axis = c} the union's outward faces are where blocks ending
-// at c (normal +axis) do not meet blocks starting at c (normal -axis), and
-// the reverse. Each plane is resolved on the grid of its own rectangles'
-// endpoints and greedily merged into rectangles.
-void union_faces(ObjWriter& w, const std::vector<Block>& blocks, std::size_t max_cells) {
-  struct Face {
-    double c;
-    int sign;  // +1: a block ends here, -1: a block starts here
-    double u0, u1, v0, v1;
-  };
-  for (int axis = 0; axis < 3; ++axis) {
-    const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
-               va = static_cast<std::size_t>((axis + 2) % 3);
-    std::vector<Face> faces;
-    faces.reserve(2 * blocks.size());
-    for (const Block& b : blocks) {
-      faces.push_back({b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
-      faces.push_back({b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
-    }
-    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
-    std::vector<double> us, vs;
-    std::vector<signed char> mask;
-    for (std::size_t first = 0; first < faces.size();) {
-      std::size_t last = first;
-      while (last < faces.size() && faces[last].c == faces[first].c) ++last;
-      us.clear(), vs.clear();
-      for (std::size_t i = first; i < last; ++i) {
-        us.push_back(faces[i].u0), us.push_back(faces[i].u1);
-        vs.push_back(faces[i].v0), vs.push_back(faces[i].v1);
-      }
-      for (auto* axis_values : {&us, &vs}) {
-        std::sort(axis_values->begin(), axis_values->end());
-        axis_values->erase(std::unique(axis_values->begin(), axis_values->end()), axis_values->end());
-      }
-      const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
-      if (static_cast<double>(nu) * static_cast<double>(nv) > static_cast<double>(max_cells)) {
-        throw std::runtime_error("--obj: one plane of the inner boxes needs a grid of " + std::to_string(nu) +
-                                 " x " + std::to_string(nv) + " cells, more than " +
-                                 std::to_string(max_cells) + "; pave more coarsely");
-      }
-      mask.assign(nu * nv, 0);
-      const auto at = [](const std::vector<double>& g, double x) {
-        return static_cast<std::size_t>(std::lower_bound(g.begin(), g.end(), x) - g.begin());
-      };
-      // Blocks do not overlap, so a cell is covered by at most one block
-      // ending and one starting here: the sum is +1, -1 or 0.
-      for (std::size_t i = first; i < last; ++i) {
-        const Face& f = faces[i];
-        const std::size_t i0 = at(us, f.u0), i1 = at(us, f.u1), j0 = at(vs, f.v0), j1 = at(vs, f.v1);
-        for (std::size_t jv = j0; jv < j1; ++jv) {
-          for (std::size_t iu = i0; iu < i1; ++iu) {
-            mask[jv * nu + iu] = static_cast<signed char>(mask[jv * nu + iu] + f.sign);
-          }
-        }
-      }
-      for (std::size_t jv = 0; jv < nv; ++jv) {
-        for (std::size_t iu = 0; iu < nu;) {
-          const signed char m = mask[jv * nu + iu];
-          if (m == 0) {
-            ++iu;
-            continue;
-          }
-          std::size_t wu = 1;
-          while (iu + wu < nu && mask[jv * nu + iu + wu] == m) ++wu;
-          std::size_t hv = 1;
-          for (; jv + hv < nv; ++hv) {
-            bool row = true;
-            for (std::size_t t = 0; t < wu && row; ++t) row = mask[(jv + hv) * nu + iu + t] == m;
-            if (!row) break;
-          }
-          for (std::size_t r = 0; r < hv; ++r) {
-            for (std::size_t t = 0; t < wu; ++t) mask[(jv + r) * nu + iu + t] = 0;
-          }
-          w.quad(face(axis, m, faces[first].c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]));
-          iu += wu;
-        }
-      }
-      first = last;
+std::string surface_comment(const PaveResult& paving, double h, const detail::Surface& s) {
+  std::string out = "the boundary of the union of the " + std::to_string(paving.inner.size()) +
+                    " inner boxes, closed and oriented outwards, no T-junctions";
+  if (paving.dimension == 2) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", h);
+    out += std::string("; squares extruded to z in [0, ") + buf + "]";
+  }
+  if (s.pinched_copies > 0) {
+    out += "; " + std::to_string(s.pinched_copies) + " vertices repeated where inner boxes meet only along an edge or at a corner";
+  }
+  return out;
+}
+
+// PLY's header is ASCII: the title's Greek letters spelled out, other
+// non-ASCII characters dropped.
+std::string ascii(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.compare(i, 2, "\u03c8") == 0) {
+      out += "psi", ++i;
+    } else if (s.compare(i, 3, "\u2208") == 0) {
+      out += "in", i += 2;
+    } else if (static_cast<unsigned char>(s[i]) < 0x80) {
+      out += s[i];
     }
   }
+  return out;
 }
 
 }  // namespace
@@ -256,22 +183,57 @@ std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>
                        const std::string& title, double height, std::size_t max_cells) {
   const int dim = paving.dimension;
   const double h = extrusion_height(paving, cube, height);
+  const detail::Surface s = detail::inner_union(paving, h, max_cells);
   std::string out = "# " + single_line(title.empty() ? "dexcube paving" : title) + "\n";
-  out += "# inner_union: the outer faces of the union of the inner boxes";
-  out += dim == 2 ? ", squares extruded to z in [0, " + std::to_string(h) + "]\n" : "\n";
-  std::size_t vertices = 0;
+  out += "# inner_union: " + surface_comment(paving, h, s) + "\n";
+  std::size_t base = 0;
   if (cube) {
-    ObjWriter w(vertices);
-    cube_faces(w, cube_block(*cube, dim));
-    out += "o cube\n" + w.text();
-    vertices += w.vertex_count();
+    out += "o cube\n" + cube_obj(cube_block(*cube, dim), base);
+    base += 8;
   }
-  std::vector<Block> blocks;
-  blocks.reserve(paving.inner.size());
-  for (const Box& b : paving.inner) blocks.push_back(block(b, dim, h));
-  ObjWriter w(vertices);
-  union_faces(w, blocks, max_cells);
-  out += "o inner_union\n" + w.text();
+  out += "o inner_union\n";
+  out.reserve(out.size() + 60 * s.vertices.size() + 10 * s.corners.size());
+  for (const Corner& c : s.vertices) out += obj_vertex(c);
+  for (std::size_t f = 0; f < s.polygons(); ++f) {
+    out += "f";
+    for (std::uint32_t k = s.starts[f]; k < s.starts[f + 1]; ++k) {
+      out += " ";
+      out += std::to_string(base + s.corners[k] + 1);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, std::size_t max_cells) {
+  const double h = extrusion_height(paving, cube, height);
+  const detail::Surface s = detail::inner_union(paving, h, max_cells);
+  std::size_t widest = 0;
+  for (std::size_t f = 0; f < s.polygons(); ++f) widest = std::max<std::size_t>(widest, s.starts[f + 1] - s.starts[f]);
+  // A corner count of one byte, as most readers expect, unless a polygon needs more.
+  const bool byte_counts = widest <= 255;
+  std::string out = "ply\nformat binary_little_endian 1.0\n";
+  out += "comment " + ascii(single_line(title.empty() ? "dexcube paving" : title)) + "\n";
+  out += "comment " + ascii(single_line(surface_comment(paving, h, s))) + "\n";
+  out += "element vertex " + std::to_string(s.vertices.size()) + "\n";
+  out += "property double x\nproperty double y\nproperty double z\n";
+  out += "element face " + std::to_string(s.polygons()) + "\n";
+  out += std::string("property list ") + (byte_counts ? "uchar" : "uint") + " int vertex_indices\nend_header\n";
+  static_assert(std::endian::native == std::endian::little, "the PLY writer writes the native byte order");
+  const std::size_t head = out.size();
+  out.resize(head + 24 * s.vertices.size() + (byte_counts ? 1 : 4) * s.polygons() + 4 * s.corners.size());
+  char* p = out.data() + head;
+  for (const Corner& c : s.vertices) std::memcpy(p, c.data(), 24), p += 24;
+  for (std::size_t f = 0; f < s.polygons(); ++f) {
+    const std::uint32_t k = s.starts[f + 1] - s.starts[f];
+    if (byte_counts) {
+      *p++ = static_cast<char>(static_cast<std::uint8_t>(k));
+    } else {
+      std::memcpy(p, &k, 4), p += 4;
+    }
+    std::memcpy(p, s.corners.data() + s.starts[f], 4 * std::size_t{k}), p += 4 * std::size_t{k};
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "figures.hpp"
+#include "inner_surface.hpp"
 #include "mesh_blocks.hpp"
 
 namespace dexcube::scenarios::figures {
@@ -222,6 +223,51 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
          "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n";
   out += "<Piece NumberOfPoints=\"" + std::to_string(points.size() / 3) + "\" NumberOfCells=\"" +
          std::to_string(cells.size()) + "\">\n" + piece + "</Piece>\n</UnstructuredGrid>\n";
+  out += "<AppendedData encoding=\"raw\">\n_";
+  out += a.data();
+  out += "\n</AppendedData>\n</VTKFile>\n";
+  return out;
+}
+
+std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, std::size_t max_cells) {
+  const double h = detail::extrusion_height(paving, cube, height);
+  detail::Surface s = detail::inner_union(paving, h, max_cells);
+  std::vector<std::uint8_t> part(s.polygons(), 1);
+  if (cube) {
+    // The cube's corner m lies at the top of axis k where bit k of m is set.
+    const Block b = detail::cube_block(*cube, paving.dimension);
+    const auto base = static_cast<std::uint32_t>(s.vertices.size());
+    for (int m = 0; m < 8; ++m) {
+      s.vertices.push_back({m & 1 ? b.hi[0] : b.lo[0], m & 2 ? b.hi[1] : b.lo[1], m & 4 ? b.hi[2] : b.lo[2]});
+    }
+    static constexpr std::uint32_t kFaces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                                                   {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+    for (const auto& f : kFaces) {
+      for (std::uint32_t k : f) s.corners.push_back(base + k);
+      s.starts.push_back(static_cast<std::uint32_t>(s.corners.size()));
+      part.push_back(3);
+    }
+  }
+  std::vector<double> points;
+  points.reserve(3 * s.vertices.size());
+  for (const Corner& c : s.vertices) points.insert(points.end(), c.begin(), c.end());
+  Appended a;
+  std::string piece = "<Points>\n" + a.array(points, "Points", 3) + "</Points>\n<Polys>\n";
+  piece += a.array(std::vector<std::int32_t>(s.corners.begin(), s.corners.end()), "connectivity");
+  piece += a.array(std::vector<std::int32_t>(s.starts.begin() + 1, s.starts.end()), "offsets");
+  piece += "</Polys>\n<CellData Scalars=\"part\">\n" + a.array(part, "part") + "</CellData>\n";
+
+  std::string out = "<?xml version=\"1.0\"?>\n";
+  out += comment(title.empty() ? "dexcube paving" : title);
+  out += comment("part 1: the boundary of the union of the inner boxes, closed, oriented outwards, no T-junctions; "
+                 "part 3: the certified cube");
+  out += std::string("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"") +
+         (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
+         "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<PolyData>\n";
+  out += "<Piece NumberOfPoints=\"" + std::to_string(s.vertices.size()) +
+         "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+         std::to_string(s.polygons()) + "\">\n" + piece + "</Piece>\n</PolyData>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
   out += a.data();
   out += "\n</AppendedData>\n</VTKFile>\n";

@@ -136,11 +136,15 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   }
   const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");
   if (ctx.figures->wants(FigureFormat::Vtk)) {
-    ctx.figures->set(FigureFormat::Vtk, ctx.figures->vtk_xml() ? figures::paving_vtu(*paving, cube, title)
-                                                               : figures::paving_vtk(*paving, cube, title));
+    using VtkFile = figures::FigureFiles::VtkFile;
+    const VtkFile kind = ctx.figures->vtk_file();
+    ctx.figures->set(FigureFormat::Vtk, kind == VtkFile::Grid       ? figures::paving_vtu(*paving, cube, title)
+                                        : kind == VtkFile::Surfaces ? figures::paving_vtp(*paving, cube, title)
+                                                                    : figures::paving_vtk(*paving, cube, title));
   }
   if (ctx.figures->wants(FigureFormat::Obj)) {
-    ctx.figures->set(FigureFormat::Obj, figures::paving_obj(*paving, cube, title));
+    ctx.figures->set(FigureFormat::Obj, ctx.figures->ply() ? figures::paving_ply(*paving, cube, title)
+                                                           : figures::paving_obj(*paving, cube, title));
   }
   if (own) return own->termination;
   return std::nullopt;

@@ -1,0 +1,318 @@
+#include "inner_surface.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace dexcube::scenarios::figures::detail {
+
+namespace {
+
+// A merged face: on the plane {p_axis = c}, [u0, u1] x [v0, v1] in the
+// axes (axis + 1, axis + 2) mod 3, outward normal sign * e_axis.
+struct Rect {
+  int axis;
+  int sign;
+  double c, u0, u1, v0, v1;
+};
+
+Corner at(int axis, double c, double u, double v) {
+  Corner p{};
+  p[static_cast<std::size_t>(axis)] = c;
+  p[static_cast<std::size_t>((axis + 1) % 3)] = u;
+  p[static_cast<std::size_t>((axis + 2) % 3)] = v;
+  return p;
+}
+
+// Counter-clockwise seen from outside: (u, v, axis) is right-handed.
+std::array<Corner, 4> rect_corners(const Rect& r) {
+  if (r.sign > 0) {
+    return {at(r.axis, r.c, r.u0, r.v0), at(r.axis, r.c, r.u1, r.v0), at(r.axis, r.c, r.u1, r.v1),
+            at(r.axis, r.c, r.u0, r.v1)};
+  }
+  return {at(r.axis, r.c, r.u0, r.v0), at(r.axis, r.c, r.u0, r.v1), at(r.axis, r.c, r.u1, r.v1),
+          at(r.axis, r.c, r.u1, r.v0)};
+}
+
+// On the plane {p_axis = c} the union's outward faces are where blocks
+// ending at c (normal +axis) do not meet blocks starting at c (normal
+// -axis), and the reverse. Each plane is resolved on the grid of its own
+// rectangles' endpoints and greedily merged into rectangles.
+std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_cells) {
+  struct Face {
+    double c;
+    int sign;  // +1: a block ends here, -1: a block starts here
+    double u0, u1, v0, v1;
+  };
+  std::vector<Rect> out;
+  for (int axis = 0; axis < 3; ++axis) {
+    const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
+               va = static_cast<std::size_t>((axis + 2) % 3);
+    std::vector<Face> faces;
+    faces.reserve(2 * blocks.size());
+    for (const Block& b : blocks) {
+      faces.push_back({b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
+      faces.push_back({b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
+    }
+    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
+    std::vector<double> us, vs;
+    std::vector<signed char> mask;
+    for (std::size_t first = 0; first < faces.size();) {
+      std::size_t last = first;
+      while (last < faces.size() && faces[last].c == faces[first].c) ++last;
+      us.clear(), vs.clear();
+      for (std::size_t i = first; i < last; ++i) {
+        us.push_back(faces[i].u0), us.push_back(faces[i].u1);
+        vs.push_back(faces[i].v0), vs.push_back(faces[i].v1);
+      }
+      for (auto* axis_values : {&us, &vs}) {
+        std::sort(axis_values->begin(), axis_values->end());
+        axis_values->erase(std::unique(axis_values->begin(), axis_values->end()), axis_values->end());
+      }
+      const std::size_t nu = us.size() - 1, nv = vs.size() - 1;
+      if (static_cast<double>(nu) * static_cast<double>(nv) > static_cast<double>(max_cells)) {
+        throw std::runtime_error("--obj: one plane of the inner boxes needs a grid of " + std::to_string(nu) +
+                                 " x " + std::to_string(nv) + " cells, more than " +
+                                 std::to_string(max_cells) + "; pave more coarsely");
+      }
+      mask.assign(nu * nv, 0);
+      const auto index = [](const std::vector<double>& g, double x) {
+        return static_cast<std::size_t>(std::lower_bound(g.begin(), g.end(), x) - g.begin());
+      };
+      // Blocks do not overlap, so a cell is covered by at most one block
+      // ending and one starting here: the sum is +1, -1 or 0.
+      for (std::size_t i = first; i < last; ++i) {
+        const Face& f = faces[i];
+        const std::size_t i0 = index(us, f.u0), i1 = index(us, f.u1), j0 = index(vs, f.v0), j1 = index(vs, f.v1);
+        for (std::size_t jv = j0; jv < j1; ++jv) {
+          for (std::size_t iu = i0; iu < i1; ++iu) {
+            mask[jv * nu + iu] = static_cast<signed char>(mask[jv * nu + iu] + f.sign);
+          }
+        }
+      }
+      for (std::size_t jv = 0; jv < nv; ++jv) {
+        for (std::size_t iu = 0; iu < nu;) {
+          const signed char m = mask[jv * nu + iu];
+          if (m == 0) {
+            ++iu;
+            continue;
+          }
+          std::size_t wu = 1;
+          while (iu + wu < nu && mask[jv * nu + iu + wu] == m) ++wu;
+          std::size_t hv = 1;
+          for (; jv + hv < nv; ++hv) {
+            bool row = true;
+            for (std::size_t t = 0; t < wu && row; ++t) row = mask[(jv + hv) * nu + iu + t] == m;
+            if (!row) break;
+          }
+          for (std::size_t r = 0; r < hv; ++r) {
+            for (std::size_t t = 0; t < wu; ++t) mask[(jv + r) * nu + iu + t] = 0;
+          }
+          out.push_back({axis, m, faces[first].c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]});
+          iu += wu;
+        }
+      }
+      first = last;
+    }
+  }
+  return out;
+}
+
+std::uint32_t narrow(std::size_t n, const char* what) {
+  // PLY and VTK read the indices as signed 32-bit integers.
+  if (n >= static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+    throw std::runtime_error(std::string("--obj: the inner surface has too many ") + what + " for one mesh");
+  }
+  return static_cast<std::uint32_t>(n);
+}
+
+// Union-find over polygon corners (the corners meeting at one vertex of
+// one sheet of the surface).
+class Sets {
+ public:
+  explicit Sets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), std::uint32_t{0}); }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void join(std::uint32_t a, std::uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+}  // namespace
+
+Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
+  const std::vector<Rect> rects = union_rects(blocks, max_cells);
+
+  // The distinct rectangle corners, in lexicographic order.
+  std::vector<Corner> points;
+  points.reserve(4 * rects.size());
+  for (const Rect& r : rects) {
+    for (const Corner& p : rect_corners(r)) points.push_back(p);
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  narrow(points.size(), "vertices");
+  const auto id = [&points](const Corner& p) {
+    return static_cast<std::uint32_t>(std::lower_bound(points.begin(), points.end(), p) - points.begin());
+  };
+
+  // For each direction k, the vertices ordered along the lines parallel to
+  // e_k: by the two other coordinates, then by the k-th.
+  std::array<std::vector<std::uint32_t>, 3> lines;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<std::uint32_t>& l = lines[k];
+    l.resize(points.size());
+    std::iota(l.begin(), l.end(), std::uint32_t{0});
+    const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
+    std::sort(l.begin(), l.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const Corner &x = points[a], &y = points[b];
+      return std::tie(x[p1], x[p2], x[k]) < std::tie(y[p1], y[p2], y[k]);
+    });
+  }
+
+  // Each rectangle as a polygon whose edges pass through every vertex
+  // lying on them.
+  Surface s;
+  std::vector<std::uint8_t> axis_of;  // per polygon: its normal's axis, and its sign
+  std::vector<std::int8_t> sign_of;
+  s.corners.reserve(5 * rects.size());
+  for (const Rect& r : rects) {
+    const std::array<Corner, 4> q = rect_corners(r);
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Corner &p = q[i], &e = q[(i + 1) % 4];
+      s.corners.push_back(id(p));
+      const std::size_t k = p[0] != e[0] ? 0 : p[1] != e[1] ? 1 : 2;
+      const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
+      const std::vector<std::uint32_t>& l = lines[k];
+      const double lo = std::min(p[k], e[k]), hi = std::max(p[k], e[k]);
+      const auto key = [&](std::uint32_t v) { return std::tie(points[v][p1], points[v][p2], points[v][k]); };
+      const auto first = std::upper_bound(l.begin(), l.end(), std::make_tuple(p[p1], p[p2], lo),
+                                          [&](const auto& t, std::uint32_t v) { return t < key(v); });
+      auto last = first;
+      while (last != l.end() && points[*last][p1] == p[p1] && points[*last][p2] == p[p2] && points[*last][k] < hi) {
+        ++last;
+      }
+      if (p[k] < e[k]) {
+        for (auto it = first; it != last; ++it) s.corners.push_back(*it);
+      } else {
+        for (auto it = last; it != first;) s.corners.push_back(*--it);
+      }
+    }
+    s.starts.push_back(narrow(s.corners.size(), "polygon corners"));
+    axis_of.push_back(static_cast<std::uint8_t>(r.axis));
+    sign_of.push_back(static_cast<std::int8_t>(r.sign));
+  }
+  const std::size_t n = s.corners.size();
+  std::vector<std::uint32_t> polygon_of(n), next(n);
+  for (std::uint32_t f = 0; f < s.polygons(); ++f) {
+    for (std::uint32_t j = s.starts[f]; j < s.starts[f + 1]; ++j) {
+      polygon_of[j] = f;
+      next[j] = j + 1 == s.starts[f + 1] ? s.starts[f] : j + 1;
+    }
+  }
+
+  // Half-edge j runs from corners[j] to corners[next[j]]; its twin is the
+  // half-edge running back along the same segment on the same solid side.
+  // A segment holds two half-edges, or four where two blocks meet only
+  // along it: those are paired by the quadrant around the segment that
+  // their polygon bounds (the solid lies against the outward normal, on
+  // the side the polygon extends to).
+  const auto quadrant = [&](std::uint32_t j) {
+    const std::uint32_t f = polygon_of[j];
+    const Corner &p = points[s.corners[j]], &e = points[s.corners[next[j]]];
+    const std::size_t k = p[0] != e[0] ? 0 : p[1] != e[1] ? 1 : 2;
+    const std::size_t a = axis_of[f], m = 3 - a - k;
+    // The polygon's extent along m from the segment, seen at any corner off it.
+    int along_m = 0;
+    for (std::uint32_t i = s.starts[f]; i < s.starts[f + 1] && along_m == 0; ++i) {
+      const double x = points[s.corners[i]][m];
+      along_m = x > p[m] ? 1 : x < p[m] ? -1 : 0;
+    }
+    const int along_a = -sign_of[f];
+    // Signs along the lower-numbered perpendicular axis, then the higher.
+    return a < m ? std::pair{along_a, along_m} : std::pair{along_m, along_a};
+  };
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), std::uint32_t{0});
+  const auto segment = [&](std::uint32_t j) {
+    const std::uint32_t a = s.corners[j], b = s.corners[next[j]];
+    return std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
+  };
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return segment(x) < segment(y); });
+  std::vector<std::uint32_t> twin(n, std::numeric_limits<std::uint32_t>::max());
+  for (std::size_t first = 0; first < n;) {
+    std::size_t last = first;
+    while (last < n && segment(order[last]) == segment(order[first])) ++last;
+    const std::size_t count = last - first;
+    bool paired = false;
+    if (count == 2) {
+      const std::uint32_t x = order[first], y = order[first + 1];
+      paired = s.corners[x] == s.corners[next[y]];
+      if (paired) twin[x] = y, twin[y] = x;
+    } else if (count == 4) {
+      paired = true;
+      for (std::size_t i = first; i < last; ++i) {
+        const std::uint32_t x = order[i];
+        if (twin[x] != std::numeric_limits<std::uint32_t>::max()) continue;
+        for (std::size_t t = i + 1; t < last; ++t) {
+          const std::uint32_t y = order[t];
+          if (twin[y] == std::numeric_limits<std::uint32_t>::max() && s.corners[x] == s.corners[next[y]] &&
+              quadrant(x) == quadrant(y)) {
+            twin[x] = y, twin[y] = x;
+            break;
+          }
+        }
+        paired = paired && twin[x] != std::numeric_limits<std::uint32_t>::max();
+      }
+    }
+    if (!paired) {
+      // The construction rules this out; a file that is not closed is not written.
+      throw std::logic_error("--obj: the inner surface has a segment on " + std::to_string(count) +
+                             " polygons that do not pair up");
+    }
+    first = last;
+  }
+
+  // The corners around one vertex of one sheet: from corner j (leaving by
+  // half-edge j), the twin of half-edge j arrives at the vertex, and the
+  // next corner around leaves by the half-edge after it.
+  Sets sheets(n);
+  for (std::uint32_t j = 0; j < n; ++j) sheets.join(j, next[twin[j]]);
+  std::vector<std::uint32_t> renumbered(n);
+  std::vector<std::uint32_t> by_vertex(n);
+  std::iota(by_vertex.begin(), by_vertex.end(), std::uint32_t{0});
+  std::vector<std::uint32_t> root(n);
+  for (std::uint32_t j = 0; j < n; ++j) root[j] = sheets.find(j);
+  std::sort(by_vertex.begin(), by_vertex.end(), [&](std::uint32_t x, std::uint32_t y) {
+    return std::pair{s.corners[x], root[x]} < std::pair{s.corners[y], root[y]};
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t j = by_vertex[i];
+    if (i == 0 || s.corners[j] != s.corners[by_vertex[i - 1]] || root[j] != root[by_vertex[i - 1]]) {
+      if (i > 0 && s.corners[j] == s.corners[by_vertex[i - 1]]) ++s.pinched_copies;
+      s.vertices.push_back(points[s.corners[j]]);
+    }
+    renumbered[j] = narrow(s.vertices.size() - 1, "vertices");
+  }
+  s.corners = std::move(renumbered);
+  return s;
+}
+
+Surface inner_union(const PaveResult& paving, double height, std::size_t max_cells) {
+  std::vector<Block> blocks;
+  blocks.reserve(paving.inner.size());
+  for (const Box& b : paving.inner) blocks.push_back(block(b, paving.dimension, height));
+  return union_surface(blocks, max_cells);
+}
+
+}  // namespace dexcube::scenarios::figures::detail
