@@ -73,3 +73,8 @@ if(BUILD_TESTING)
     set_tests_properties(bench/${b}/bounds_printed_outward PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# The 3-D figure writers (.vtk, .vtu, .vtp, OBJ, PLY) against the paving they draw (issue 23, docs/performance.md).
+add_executable(figure_bench figure_bench.cpp)
+target_link_libraries(figure_bench PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
+target_include_directories(figure_bench PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)

@@ -4,7 +4,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(ZLIB REQUIRED)  # the .vtu writer's compressed arrays (src/figures/vtu.cpp)
+find_package(LibLZMA REQUIRED)  # the .vtu/.vtp writers' compressed arrays (src/figures/vtu.cpp)
 find_package(PkgConfig REQUIRED)
 # --png: the SVG figures rendered in-process (src/figures/png.cpp, librsvg2-dev).
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
@@ -46,7 +46,7 @@ target_include_directories(dexcube_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_definitions(dexcube_scenarios PRIVATE DEXCUBE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(dexcube_scenarios
   PUBLIC dexcube::solver dexcube::models nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus dexcube::rational ZLIB::ZLIB TBB::tbb PkgConfig::RSVG dexcube_warnings)
+  PRIVATE tomlplusplus::tomlplusplus dexcube::rational LibLZMA::LibLZMA TBB::tbb PkgConfig::RSVG dexcube_warnings)
 
 # The tasks (verify, eval, pave, solve, sweep, map, optimize): a library
 # that the dexcube command and the Python module (python/) both call, each

@@ -89,6 +89,11 @@ slack = 1e-12 * boxes["inner"] * hi
 check(lo - slack <= inner <= hi + slack, f"pave.vtu: inner volume {inner!r} outside [{lo!r}, {hi!r}]")
 check(all(w == max(b[1] - b[0], b[3] - b[2], b[5] - b[4]) for (b, _, _), w in zip(xml, widths)),
       "pave.vtu: width is each box's largest side")
+# Issue 23's goal, kept: the XML file (with the outer boxes too) at most
+# an eighth of the legacy ASCII file (inner and boundary boxes only).
+check(b'compressor="vtkLZMADataCompressor"' in open(vtu, "rb").read(400), "pave.vtu: not LZMA-compressed")
+check(8 * os.path.getsize(vtu) <= os.path.getsize(legacy),
+      f"pave.vtu: {os.path.getsize(vtu)} bytes, more than 1/8 of the legacy file's {os.path.getsize(legacy)}")
 old = read(legacy, legacy=True)
 old_cells = cells(old, "kind")
 check(sorted((b, k) for b, _, k in old_cells) == sorted((b, k) for b, _, k in xml if k != 0),

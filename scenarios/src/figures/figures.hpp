@@ -139,14 +139,16 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
                        const std::string& title, double height = 0.0);
 
 // VTK XML unstructured grid (.vtu, binary appended data compressed with
-// zlib): every inner, boundary and outer box as a hexahedron (shared
-// corners written once), then the cube, with the cell fields "verdict"
-// (1 inner, 2 boundary, 0 outer, 3 cube) and "width" (a box's largest
-// side, the cube's edge). Planar pavings are extruded as for paving_vtk().
+// LZMA, vtkLZMADataCompressor): every inner, boundary and outer box and the
+// cube as a hexahedron, in the order of their lowest corner (shared corners
+// written once), with the cell fields "verdict" (1 inner, 2 boundary,
+// 0 outer, 3 cube) and "width" (a box's largest side, the cube's edge).
+// Coordinates and widths are exact: Float32 only when every value is a
+// float exactly, else Float64. Planar pavings are extruded as for paving_vtk().
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0);
 
-// VTK XML polygon data (.vtp, binary, zlib): the inner surface as
+// VTK XML polygon data (.vtp, binary, LZMA): the inner surface as
 // paving_obj() writes it (cell field "part" 1) and the cube's six faces
 // ("part" 3), the coordinates as Float64 (the boxes' own doubles).
 std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube,

@@ -1,14 +1,17 @@
-// The paving as a VTK XML unstructured grid (.vtu) for ParaView: every box
-// a hexahedron, the arrays in one appended block of raw binary, each array
-// compressed with zlib the way VTK's vtkZLibDataCompressor reads it. The
-// legacy ASCII writer (mesh.cpp) stays for .vtk.
+// The paving as a VTK XML unstructured grid (.vtu) for ParaView, and the
+// inner surface as VTK XML polygons (.vtp): the arrays in one appended
+// block of raw binary, each array compressed the way VTK's
+// vtkLZMADataCompressor reads it (VTK >= 8.1, ParaView >= 5.5). The legacy
+// ASCII writer (mesh.cpp) stays for .vtk.
+#include <lzma.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <limits>
+#include <unordered_set>
 #include <stdexcept>
 #include <vector>
 
@@ -23,7 +26,7 @@ namespace {
 using detail::Block;
 using detail::Corner;
 
-// Uncompressed bytes per zlib block (VTK's reader takes any block size).
+// Uncompressed bytes per compressed block (VTK's reader takes any block size).
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;
 
 template <class T>
@@ -44,26 +47,53 @@ const char* vtk_type<std::uint8_t>() { return "UInt8"; }
 // compressed size of each block], then the compressed blocks.
 class Appended {
  public:
-  // Appends `bytes` bytes and returns the array's offset in the block.
-  std::size_t add(const void* data, std::size_t bytes) {
+  // Appends `bytes` bytes, elements of `stride` bytes, and returns the
+  // array's offset in the block.
+  std::size_t add(const void* data, std::size_t bytes, std::uint32_t stride) {
     const std::size_t offset = data_.size();
     const std::size_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
     std::vector<std::uint64_t> header{blocks, kBlockBytes, bytes % kBlockBytes};
     std::vector<std::string> compressed(blocks);
-    std::vector<int> status(blocks, Z_OK);
-    const auto* in = static_cast<const Bytef*>(data);
-    // The blocks are independent: compressed on every core TBB gives us.
+    std::vector<lzma_ret> status(blocks, LZMA_OK);
+    const auto* in = static_cast<const std::uint8_t*>(data);
+    // Each block an .xz stream that VTK's lzma_stream_buffer_decode() reads
+    // whatever its filters: a byte delta over one element (the next corner's
+    // coordinates, the next index), then LZMA2 in its fast mode with short
+    // matches (hash chains of 3 bytes, one try, 4 bytes enough) and
+    // literals aligned to 4 bytes. On the shipped Orthoglide paving this
+    // file is under half the size zlib level 1 gave, in about the same time
+    // (docs/performance.md).
+    lzma_options_lzma lzma2{};
+    lzma_lzma_preset(&lzma2, 0);
+    lzma2.lc = 0, lzma2.lp = 2, lzma2.pb = 2;
+    lzma2.mode = LZMA_MODE_FAST, lzma2.mf = LZMA_MF_HC3, lzma2.nice_len = 4, lzma2.depth = 1;
+    lzma_options_delta delta{};
+    delta.type = LZMA_DELTA_TYPE_BYTE;
+    delta.dist = std::clamp<std::uint32_t>(stride, LZMA_DELTA_DIST_MIN, LZMA_DELTA_DIST_MAX);
+    // The blocks are independent: compressed on every core TBB gives us,
+    // each thread reusing its encoder's buffers from block to block (a new
+    // encoder per block spends its time having the kernel zero pages).
     tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
+      lzma_filter filters[3] = {{LZMA_FILTER_DELTA, &delta}, {LZMA_FILTER_LZMA2, &lzma2}, {LZMA_VLI_UNKNOWN, nullptr}};
       const std::size_t n = std::min(kBlockBytes, bytes - b * kBlockBytes);
-      uLongf size = compressBound(static_cast<uLong>(n));
-      compressed[b].resize(size);
-      // Level 1: on the shipped Orthoglide paving 8% larger than level 6, in half the time.
-      status[b] = compress2(reinterpret_cast<Bytef*>(compressed[b].data()), &size, in + b * kBlockBytes,
-                            static_cast<uLong>(n), 1);
-      compressed[b].resize(size);
+      Encoder& e = encoders_.local();
+      e.out.resize(std::max(e.out.size(), lzma_stream_buffer_bound(n)));
+      lzma_ret r = lzma_stream_encoder(&e.stream, filters, LZMA_CHECK_CRC32);
+      if (r == LZMA_OK) {
+        e.stream.next_in = in + b * kBlockBytes, e.stream.avail_in = n;
+        e.stream.next_out = e.out.data(), e.stream.avail_out = e.out.size();
+        r = lzma_code(&e.stream, LZMA_FINISH);
+      }
+      if (r == LZMA_STREAM_END) {
+        compressed[b].assign(reinterpret_cast<const char*>(e.out.data()), e.out.size() - e.stream.avail_out);
+        r = LZMA_OK;
+      } else if (r == LZMA_OK) {
+        r = LZMA_BUF_ERROR;  // the bound was not enough: not expected
+      }
+      status[b] = r;
     });
-    if (std::any_of(status.begin(), status.end(), [](int z) { return z != Z_OK; })) {
-      throw std::runtime_error("--vtk: zlib could not compress the grid");
+    if (std::any_of(status.begin(), status.end(), [](lzma_ret z) { return z != LZMA_OK; })) {
+      throw std::runtime_error("--vtk: liblzma could not compress the file's arrays");
     }
     for (const std::string& c : compressed) header.push_back(c.size());
     data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
@@ -72,8 +102,10 @@ class Appended {
   }
 
   template <class T>
-  std::string array(const std::vector<T>& v, const std::string& name, int components = 1) {
-    const std::size_t offset = add(v.data(), v.size() * sizeof(T));
+  // `stride` elements apart are subtracted before LZMA2 (default: one tuple).
+  std::string array(const std::vector<T>& v, const std::string& name, int components = 1, int stride = 1) {
+    const std::size_t offset =
+        add(v.data(), v.size() * sizeof(T), static_cast<std::uint32_t>(sizeof(T)) * static_cast<std::uint32_t>(components * stride));
     return std::string("<DataArray type=\"") + vtk_type<T>() + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
            std::to_string(components) + "\" format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
   }
@@ -81,6 +113,15 @@ class Appended {
   const std::string& data() const { return data_; }
 
  private:
+  struct Encoder {
+    lzma_stream stream = LZMA_STREAM_INIT;
+    std::vector<std::uint8_t> out;
+    Encoder() = default;
+    Encoder(const Encoder&) = delete;
+    Encoder& operator=(const Encoder&) = delete;
+    ~Encoder() { lzma_end(&stream); }
+  };
+  tbb::enumerable_thread_specific<Encoder> encoders_;
   std::string data_;
 };
 
@@ -97,14 +138,27 @@ std::string comment(std::string s) {
   return "<!-- " + out + " -->\n";
 }
 
-// The connectivity and offsets, Int32 when every index fits.
+// The connectivity of the cells in `order` and the offsets, Int32 when
+// every index fits. A hexahedron's corners less the previous one's (a
+// neighbour, in this order) are small and repeat: the delta spans a cell.
 template <class Index>
-std::string cells_xml(Appended& a, const std::vector<std::uint64_t>& connectivity, std::size_t cells) {
-  std::vector<Index> conn(connectivity.begin(), connectivity.end());
-  std::vector<Index> offsets(cells);
-  for (std::size_t i = 0; i < cells; ++i) offsets[i] = static_cast<Index>(8 * (i + 1));
-  std::string out = a.array(conn, "connectivity");
+std::string cells_xml(Appended& a, const std::vector<std::uint64_t>& connectivity,
+                      const std::vector<std::size_t>& order) {
+  std::vector<Index> conn(connectivity.size());
+  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t j) {
+    for (std::size_t k = 0; k < 8; ++k) conn[8 * j + k] = static_cast<Index>(connectivity[8 * order[j] + k]);
+  });
+  std::vector<Index> offsets(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) offsets[i] = static_cast<Index>(8 * (i + 1));
+  std::string out = a.array(conn, "connectivity", 1, 8);
   out += a.array(offsets, "offsets");
+  return out;
+}
+
+template <class T>
+std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::size_t>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t j = 0; j < order.size(); ++j) out[j] = v[order[j]];
   return out;
 }
 
@@ -142,13 +196,14 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
   // then the top face); one radix sort of those keys then numbers the
   // corners in lexicographic order.
   std::array<std::vector<double>, 3> axis;
-  for (std::size_t k = 0; k < 3; ++k) {
+  tbb::parallel_for(std::size_t{0}, std::size_t{3}, [&](std::size_t k) {
+    // The few distinct values first (a hash set), then only those sorted.
+    std::unordered_set<double> distinct;
+    for (const Block& b : cells) distinct.insert(b.lo[k]), distinct.insert(b.hi[k]);
     std::vector<double>& v = axis[k];
-    v.reserve(2 * cells.size());
-    for (const Block& b : cells) v.push_back(b.lo[k]), v.push_back(b.hi[k]);
+    v.assign(distinct.begin(), distinct.end());
     std::sort(v.begin(), v.end());
-    v.erase(std::unique(v.begin(), v.end()), v.end());
-  }
+  });
   const auto rank = [&axis](std::size_t k, double x) {
     return static_cast<std::uint64_t>(std::lower_bound(axis[k].begin(), axis[k].end(), x) - axis[k].begin());
   };
@@ -161,7 +216,7 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
   }
   std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
   const int zb = bits(static_cast<std::uint64_t>(nz)), yb = bits(static_cast<std::uint64_t>(ny));
-  for (std::size_t i = 0; i < cells.size(); ++i) {
+  tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
     const Block& b = cells[i];
     const std::uint64_t x0 = rank(0, b.lo[0]), x1 = rank(0, b.hi[0]), y0 = rank(1, b.lo[1]), y1 = rank(1, b.hi[1]),
                         z0 = rank(2, b.lo[2]), z1 = rank(2, b.hi[2]);
@@ -170,7 +225,7 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
         ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
         ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
     for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
-  }
+  });
   // LSD radix sort on the key bits only (the slot bits below need no order).
   constexpr int kDigit = 11;
   for (int shift = slot_bits; shift < slot_bits + key_bits; shift += kDigit) {
@@ -184,6 +239,12 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
   spare = {};
   std::vector<double> points;
   std::vector<std::uint64_t> connectivity(keys.size());
+  // The cells are written in the order of their first corner (the sort is
+  // stable, so the slots of one corner stay in cell order): neighbours
+  // follow each other, and their connectivity compresses to a third of the
+  // paving's own order's (docs/performance.md).
+  std::vector<std::size_t> order;
+  order.reserve(cells.size());
   const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::uint64_t corner = keys[i] >> slot_bits;
@@ -192,27 +253,32 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
       points.push_back(axis[1][(corner >> zb) & ((std::uint64_t{1} << yb) - 1)]);
       points.push_back(axis[2][corner & ((std::uint64_t{1} << zb) - 1)]);
     }
-    connectivity[keys[i] & slot_mask] = points.size() / 3 - 1;
+    const std::uint64_t slot = keys[i] & slot_mask;
+    connectivity[slot] = points.size() / 3 - 1;
+    if (slot % 8 == 0) order.push_back(slot / 8);
   }
   keys = {};
 
   Appended a;
   // The corners as they are: Float32 when every coordinate is a float
   // exactly (a bisected region's dyadic ends usually are), else Float64.
-  const bool floats = std::all_of(points.begin(), points.end(), [](double x) {
-    return static_cast<double>(static_cast<float>(x)) == x;
-  });
+  const auto exact_floats = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
+  };
+  const bool floats = exact_floats(points);
   std::string piece = "<Points>\n" +
                       (floats ? a.array(std::vector<float>(points.begin(), points.end()), "Points", 3)
                               : a.array(points, "Points", 3)) +
                       "</Points>\n<Cells>\n";
   const bool narrow = connectivity.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-  piece += narrow ? cells_xml<std::int32_t>(a, connectivity, cells.size())
-                  : cells_xml<std::int64_t>(a, connectivity, cells.size());
+  piece += narrow ? cells_xml<std::int32_t>(a, connectivity, order) : cells_xml<std::int64_t>(a, connectivity, order);
   piece += a.array(std::vector<std::uint8_t>(cells.size(), 12), "types");  // VTK_HEXAHEDRON
   piece += "</Cells>\n<CellData Scalars=\"verdict\">\n";
-  piece += a.array(verdict, "verdict");
-  piece += a.array(width, "width");
+  piece += a.array(permuted(verdict, order), "verdict");
+  // The widths likewise: Float32 when that is each one exactly.
+  width = permuted(width, order);
+  piece += exact_floats(width) ? a.array(std::vector<float>(width.begin(), width.end()), "width")
+                               : a.array(width, "width");
   piece += "</CellData>\n";
 
   std::string out = "<?xml version=\"1.0\"?>\n";
@@ -220,7 +286,7 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
   out += comment("verdict: 1 inner, 2 boundary, 0 outer, 3 the certified cube; width: a box's largest side");
   out += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"") +
          (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
-         "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<UnstructuredGrid>\n";
+         "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<UnstructuredGrid>\n";
   out += "<Piece NumberOfPoints=\"" + std::to_string(points.size() / 3) + "\" NumberOfCells=\"" +
          std::to_string(cells.size()) + "\">\n" + piece + "</Piece>\n</UnstructuredGrid>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
@@ -264,7 +330,7 @@ std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>
                  "part 3: the certified cube");
   out += std::string("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"") +
          (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
-         "\" header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n<PolyData>\n";
+         "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<PolyData>\n";
   out += "<Piece NumberOfPoints=\"" + std::to_string(s.vertices.size()) +
          "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
          std::to_string(s.polygons()) + "\">\n" + piece + "</Piece>\n</PolyData>\n";
