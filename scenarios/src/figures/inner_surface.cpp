@@ -1,5 +1,7 @@
 #include "inner_surface.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -48,8 +50,10 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     int sign;  // +1: a block ends here, -1: a block starts here
     double u0, u1, v0, v1;
   };
-  std::vector<Rect> out;
-  for (int axis = 0; axis < 3; ++axis) {
+  // The three normal directions are independent: one task each.
+  std::array<std::vector<Rect>, 3> per_axis;
+  tbb::parallel_for(0, 3, [&](int axis) {
+    std::vector<Rect>& out = per_axis[static_cast<std::size_t>(axis)];
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
     std::vector<Face> faces;
@@ -61,13 +65,31 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
     std::vector<double> us, vs;
     std::vector<signed char> mask;
+    std::vector<Face> plane;
     for (std::size_t first = 0; first < faces.size();) {
       std::size_t last = first;
       while (last < faces.size() && faces[last].c == faces[first].c) ++last;
-      us.clear(), vs.clear();
+      const double c = faces[first].c;
+      // Neighbours of one size share whole faces: an ending and a starting
+      // face on the same rectangle cancel before the grid is made, which
+      // leaves most planes empty and the others' grids small.
+      const auto rect = [](const Face& f) { return std::tie(f.u0, f.v0, f.u1, f.v1); };
+      std::sort(faces.begin() + static_cast<std::ptrdiff_t>(first), faces.begin() + static_cast<std::ptrdiff_t>(last),
+                [&](const Face& x, const Face& y) { return std::pair{rect(x), x.sign} < std::pair{rect(y), y.sign}; });
+      plane.clear();
       for (std::size_t i = first; i < last; ++i) {
-        us.push_back(faces[i].u0), us.push_back(faces[i].u1);
-        vs.push_back(faces[i].v0), vs.push_back(faces[i].v1);
+        if (i + 1 < last && rect(faces[i]) == rect(faces[i + 1]) && faces[i].sign != faces[i + 1].sign) {
+          ++i;
+          continue;
+        }
+        plane.push_back(faces[i]);
+      }
+      first = last;
+      if (plane.empty()) continue;
+      us.clear(), vs.clear();
+      for (const Face& f : plane) {
+        us.push_back(f.u0), us.push_back(f.u1);
+        vs.push_back(f.v0), vs.push_back(f.v1);
       }
       for (auto* axis_values : {&us, &vs}) {
         std::sort(axis_values->begin(), axis_values->end());
@@ -85,8 +107,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       };
       // Blocks do not overlap, so a cell is covered by at most one block
       // ending and one starting here: the sum is +1, -1 or 0.
-      for (std::size_t i = first; i < last; ++i) {
-        const Face& f = faces[i];
+      for (const Face& f : plane) {
         const std::size_t i0 = index(us, f.u0), i1 = index(us, f.u1), j0 = index(vs, f.v0), j1 = index(vs, f.v1);
         for (std::size_t jv = j0; jv < j1; ++jv) {
           for (std::size_t iu = i0; iu < i1; ++iu) {
@@ -112,13 +133,15 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
           for (std::size_t r = 0; r < hv; ++r) {
             for (std::size_t t = 0; t < wu; ++t) mask[(jv + r) * nu + iu + t] = 0;
           }
-          out.push_back({axis, m, faces[first].c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]});
+          out.push_back({axis, m, c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]});
           iu += wu;
         }
       }
-      first = last;
     }
-  }
+  });
+  std::vector<Rect> out;
+  out.reserve(per_axis[0].size() + per_axis[1].size() + per_axis[2].size());
+  for (const auto& rects : per_axis) out.insert(out.end(), rects.begin(), rects.end());
   return out;
 }
 
@@ -169,7 +192,7 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   // For each direction k, the vertices ordered along the lines parallel to
   // e_k: by the two other coordinates, then by the k-th.
   std::array<std::vector<std::uint32_t>, 3> lines;
-  for (std::size_t k = 0; k < 3; ++k) {
+  tbb::parallel_for(std::size_t{0}, std::size_t{3}, [&](std::size_t k) {
     std::vector<std::uint32_t>& l = lines[k];
     l.resize(points.size());
     std::iota(l.begin(), l.end(), std::uint32_t{0});
@@ -178,7 +201,7 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
       const Corner &x = points[a], &y = points[b];
       return std::tie(x[p1], x[p2], x[k]) < std::tie(y[p1], y[p2], y[k]);
     });
-  }
+  });
 
   // Each rectangle as a polygon whose edges pass through every vertex
   // lying on them.
@@ -242,13 +265,16 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
     // Signs along the lower-numbered perpendicular axis, then the higher.
     return a < m ? std::pair{along_a, along_m} : std::pair{along_m, along_a};
   };
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), std::uint32_t{0});
   const auto segment = [&](std::uint32_t j) {
     const std::uint32_t a = s.corners[j], b = s.corners[next[j]];
     return std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
   };
-  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return segment(x) < segment(y); });
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> by_segment(n);
+  for (std::uint32_t j = 0; j < n; ++j) by_segment[j] = {segment(j), j};
+  std::sort(by_segment.begin(), by_segment.end());
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = by_segment[i].second;
+  by_segment = {};
   std::vector<std::uint32_t> twin(n, std::numeric_limits<std::uint32_t>::max());
   for (std::size_t first = 0; first < n;) {
     std::size_t last = first;
@@ -289,13 +315,14 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   Sets sheets(n);
   for (std::uint32_t j = 0; j < n; ++j) sheets.join(j, next[twin[j]]);
   std::vector<std::uint32_t> renumbered(n);
-  std::vector<std::uint32_t> by_vertex(n);
-  std::iota(by_vertex.begin(), by_vertex.end(), std::uint32_t{0});
   std::vector<std::uint32_t> root(n);
   for (std::uint32_t j = 0; j < n; ++j) root[j] = sheets.find(j);
-  std::sort(by_vertex.begin(), by_vertex.end(), [&](std::uint32_t x, std::uint32_t y) {
-    return std::pair{s.corners[x], root[x]} < std::pair{s.corners[y], root[y]};
-  });
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  for (std::uint32_t j = 0; j < n; ++j) keyed[j] = {std::uint64_t{s.corners[j]} << 32 | root[j], j};
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> by_vertex(n);
+  for (std::size_t i = 0; i < n; ++i) by_vertex[i] = keyed[i].second;
+  keyed = {};
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t j = by_vertex[i];
     if (i == 0 || s.corners[j] != s.corners[by_vertex[i - 1]] || root[j] != root[by_vertex[i - 1]]) {

@@ -35,7 +35,7 @@ struct Surface {
 // written once per side, so the mesh is a closed 2-manifold whose
 // enclosed volume (divergence theorem) is exactly the blocks' total.
 // Coordinates are the blocks' own doubles. Throws std::runtime_error when
-// one plane's grid of face endpoints would exceed max_cells cells, or the
+// one plane's grid of face endpoints (after the faces that cancel) would exceed max_cells cells, or the
 // mesh more than 2^31 - 1 vertices or corners.
 Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells);
 
