@@ -35,8 +35,9 @@ struct Surface {
 // written once per side, so the mesh is a closed 2-manifold whose
 // enclosed volume (divergence theorem) is exactly the blocks' total.
 // Coordinates are the blocks' own doubles. Throws std::runtime_error when
-// one plane's grid of face endpoints (after the faces that cancel) would exceed max_cells cells, or the
-// mesh more than 2^31 - 1 vertices or corners.
+// one plane's grid of face endpoints (once the whole faces two blocks
+// share have cancelled) would exceed max_cells cells, or the mesh has
+// more than 2^31 - 1 vertices or corners.
 Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells);
 
 // The surface of a paving's inner boxes, a planar paving's squares
