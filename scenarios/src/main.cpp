@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
@@ -141,6 +142,7 @@ struct CommonOptions {
   std::optional<std::string> time_limit;
   figures::FigurePaths figures;           // --svg, --vtk, --obj, --png
   std::optional<double> figure_accuracy;  // --figure-accuracy
+  std::vector<std::string> sections;      // --section AXIS=VALUE (repeatable)
   std::string certificate;                // --certificate
   bool quiet = false;                     // --quiet: no progress line
 };
@@ -184,6 +186,42 @@ void add_figure_options(CLI::App& cmd, CommonOptions& o) {
                  "FILE.ply: the surface as binary PLY")
       ->type_name("FILE");
   cmd.add_option("--png", o.figures.png, "Render the --svg figure to PNG (librsvg, in-process)")->type_name("FILE");
+  cmd.add_option("--section", o.sections,
+                 "A spatial paving's figure: the section plane normal to AXIS (x, y or z) at VALUE, instead of "
+                 "through the binding point (repeatable, one per axis)")
+      ->type_name("AXIS=VALUE")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
+// --section z=0.1 ...: per axis, the plane asked for. Only a spatial
+// paving's figure (pave, or a largest-cube solve) has sections; the value
+// is where the figure cuts, so its nearest double is enough.
+std::array<std::optional<double>, 3> section_planes(const CommonOptions& common, const Scenario& s, bool sections_drawn) {
+  std::array<std::optional<double>, 3> at{};
+  if (common.sections.empty()) return at;
+  if (common.figures.svg.empty() && common.figures.png.empty()) {
+    throw UsageError("--section: no figure asked for (--svg or --png)");
+  }
+  if (s.dimension != 3 || !sections_drawn) {
+    throw UsageError(std::string("--section: ") +
+                     (s.dimension != 3 ? "a planar machine's figure is its whole x-y paving, with no sections"
+                                       : "only a paving's figure (pave, or a largest-cube solve) has sections"));
+  }
+  for (const std::string& text : common.sections) {
+    const auto eq = text.find('=');
+    const std::string axis = text.substr(0, eq);
+    const std::size_t k = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : 3;
+    char* end = nullptr;
+    const std::string value = eq == std::string::npos ? "" : text.substr(eq + 1);
+    const double v = value.empty() ? 0.0 : std::strtod(value.c_str(), &end);
+    if (k == 3 || value.empty() || end != value.c_str() + value.size() || !std::isfinite(v)) {
+      throw UsageError("--section: '" + text + "' is not AXIS=VALUE with AXIS x, y or z and VALUE a number (z=0.1)");
+    }
+    if (at[k]) throw UsageError("--section: two planes normal to " + axis + " (" + text + ")");
+    at[k] = v;
+  }
+  return at;
 }
 
 void add_figure_accuracy(CLI::App& cmd, CommonOptions& o) {
@@ -437,6 +475,8 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   }
   TaskFlags task_flags = flags;
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
+  task_flags.section = section_planes(common, scenario,
+                                      task == run_pave || (task == run_largest_cube && !flags.sampling));
   task_flags.certificate = certificate_file.has_value();
   nlohmann::json certificate;
   std::string csv;

@@ -1111,5 +1111,15 @@ dexcube_cli_test(error_compare_mechanism_table NO_OUTPUT STATUS 2 STDERR "mechan
   ARGS solve ${SCN}/paper-comparison.toml "--set" "mechanism.preset=orthoglide")
 dexcube_cli_test(error_compare_table_without_kind NO_OUTPUT STATUS 2 STDERR "compare: only task[.]kind = \"compare\" reads"
   ARGS solve ${SCN}/orthoglide.toml "--set" "compare.normalise=none")
+# --section AXIS=VALUE: refused without a figure, on a planar machine, and
+# when it is not AXIS=VALUE (the chosen plane itself: figures_test.cpp).
+dexcube_cli_test(error_section_without_figure NO_OUTPUT STATUS 2 STDERR "--section: no figure asked for"
+  ARGS pave ${SCN}/orthoglide-pave.toml --section z=0.1)
+dexcube_cli_test(error_section_planar NO_OUTPUT STATUS 2 STDERR "--section: a planar machine's figure is its whole x-y paving"
+  ARGS pave ${SCN}/uranesx.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1)
+dexcube_cli_test(error_section_axis NO_OUTPUT STATUS 2 STDERR "--section: 'w=0.1' is not AXIS=VALUE"
+  ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section w=0.1)
+dexcube_cli_test(error_section_twice NO_OUTPUT STATUS 2 STDERR "--section: two planes normal to z"
+  ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1 --section z=0.2)
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)

@@ -276,6 +276,26 @@ TEST_CASE("sections SVG: three panels, half-open selection, traces", "[figures]"
   CHECK(headings == 3);
 }
 
+TEST_CASE("sections SVG: a plane chosen (--section) cuts there, and shows the cube only if it cuts it", "[figures]") {
+  PaveResult p;
+  p.dimension = 3;
+  p.inner = {box3(0, 0.5, 0, 0.5, 0, 0.5), box3(0, 0.5, 0, 0.5, 0.5, 1)};
+  fig::FigureInfo info;
+  info.title = "orthoglide";
+  const fig::CubeFigure cube{{0.25, 0.25, 0.25}, 0.4, std::nullopt};
+  fig::PavingSvgOptions options;
+  options.section_at[2] = 0.75;  // above the cube (z in [0.05, 0.45]), through the upper box
+  const std::string svg = fig::sections_svg(p, info, cube.center, cube, std::nullopt, options);
+  const auto xs = parse_xml(svg);
+  CHECK(svg.find("section at z = 0.75 (chosen)") != std::string::npos);
+  CHECK(svg.find("section at x = 0.25") != std::string::npos);
+  std::size_t cubes = 0;
+  for (const Element& e : xs) cubes += e.attrs.count("class") && e.attrs.at("class") == "cube";
+  CHECK(cubes == 2);  // the y-z and x-z panels; the x-y plane misses the cube
+  // x-y at z = 0.75: the upper box only; y-z and x-z: both, merged.
+  CHECK(count(xs, "rect", "inner") == 3);
+}
+
 TEST_CASE("sweep SVG: a dot per point, rings for the paper, the bracket widths as bars", "[figures]") {
   const std::vector<fig::SweepPointFigure> pts{{0.0, 0.51, 0.511, 0.510}, {0.05, 0.47, 0.4712, 0.470},
                                                {0.1, 0.42, 0.421, std::nullopt}};

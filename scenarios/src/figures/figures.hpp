@@ -4,6 +4,7 @@
 // (figure_files.hpp).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -53,6 +54,9 @@ struct PavingSvgOptions {
   // panel onto its pixel grid (one rectangle per run of pixels of a kind).
   std::size_t max_rects = 40'000;
   double plot_size = 640.0;  // pixels, the longer side of a panel
+  // sections_svg(): per axis, the plane normal to it chosen by the user
+  // (--section), in place of section_planes()' choice.
+  std::array<std::optional<double>, 3> section_at{};
 };
 
 // Planar machine: the x-y paving (outer, inner and boundary boxes in three

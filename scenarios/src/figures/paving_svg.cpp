@@ -372,9 +372,17 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
   svg.open_group(R"(class="cylinders")");
   for (const Cylinder& c : info.cylinders) draw_cylinder(svg, f, c, p.a, p.b, p.n < 0 ? 2 : p.n, p.t);
   svg.close_group();
-  if (cube) draw_square(svg, f, *cube, p.a, p.b, false);
-  if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
-  if (cube && cube->binding) draw_binding(svg, f, *cube->binding, p.a, p.b);
+  // A section (n >= 0) shows a cube only where its plane cuts it (a plane
+  // chosen with --section may pass beside it), and the binding point only
+  // on a plane the cube holds.
+  const auto cut = [&p](const CubeFigure& c) {
+    if (p.n < 0) return true;
+    const auto n = static_cast<std::size_t>(p.n);
+    return std::abs(p.t - c.center[n]) <= c.edge / 2;
+  };
+  if (cube && cut(*cube)) draw_square(svg, f, *cube, p.a, p.b, false);
+  if (reference && cut(*reference)) draw_square(svg, f, *reference, p.a, p.b, true);
+  if (cube && cube->binding && cut(*cube)) draw_binding(svg, f, *cube->binding, p.a, p.b);
   svg.close_group();
   svg.axes(f, axis_label(axis_name(p.a), info.unit), axis_label(axis_name(p.b), info.unit));
   if (!p.heading.empty()) {
@@ -420,7 +428,10 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
   const std::array<std::array<int, 3>, 3> planes{{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
   const double size = options.plot_size * 0.6;
   const double gap = 85, left = 80, top = 71 + 19 * subtitle_rows(info);
-  const Point planes_at = section_planes(center, cube);
+  Point planes_at = section_planes(center, cube);
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (options.section_at[k]) planes_at[k] = *options.section_at[k];
+  }
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
   std::array<Layers, 3> layers;
@@ -446,7 +457,9 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     // Which face of the cube the plane is, when the binding point lies beyond it.
     static const char* const kFaces[3][2] = {{"\u2212x", "+x"}, {"\u2212y", "+y"}, {"bottom", "top"}};
     std::string where = cube ? " (the centre)" : "";
-    if (cube && cube->binding) {
+    if (options.section_at[N]) {
+      where = " (chosen)";
+    } else if (cube && cube->binding) {
       where = (*cube->binding)[N] == t ? " (through the binding point)"
                                        : std::string(", the cube's ") + kFaces[N][t > cube->center[N]] + " face";
     }

@@ -46,12 +46,14 @@ std::string coord4(double x) {
 
 // The subtitle's second line: the point that limits the cube, what it
 // violates and, for the sections, where they cut.
-std::string binding_line(const CubeFigure& cube, int dimension) {
+std::string binding_line(const CubeFigure& cube, int dimension, bool sections_chosen) {
   const Point& w = *cube.binding;
   std::string line = "limited by the binding point (" + coord4(w[0]) + ", " + coord4(w[1]) +
                      (dimension == 2 ? ")" : ", " + coord4(w[2]) + ")") + ", proven outside W";
   if (!cube.binding_constraint.empty()) line += ": " + cube.binding_constraint;
-  if (dimension == 3) {
+  if (dimension == 3 && sections_chosen) {
+    line += "; sections through it where not chosen (--section)";
+  } else if (dimension == 3) {
     // How far the point lies beyond the cube's faces the sections are moved
     // to (0 when it lies within the cube's span on every axis).
     double beyond = 0.0;
@@ -120,7 +122,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
-  if (cube && cube->binding) sub.append("\n").append(binding_line(*cube, s.dimension));
+  const bool chosen = std::any_of(ctx.flags.section.begin(), ctx.flags.section.end(),
+                                  [](const std::optional<double>& t) { return t.has_value(); });
+  if (cube && cube->binding) sub.append("\n").append(binding_line(*cube, s.dimension, chosen));
   info.subtitle = sub;
   info.unit = length_unit(s).empty() ? std::string() : length_unit(s).substr(1);
   const std::optional<CubeFigure> reference = reference_cube(s);
@@ -131,7 +135,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     } else {
       // Through the cube, else through the paper's cube, else the region's centre.
       const Point center = cube ? cube->center : reference ? reference->center : mid(task_region(s));
-      ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference));
+      figures::PavingSvgOptions options;
+      options.section_at = ctx.flags.section;
+      ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference, options));
     }
   }
   const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");

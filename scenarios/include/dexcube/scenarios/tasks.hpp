@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -29,6 +30,7 @@ struct TaskFlags {
   bool single = false;       // verify: one verify() rather than the bisection prove_cube()
   bool write_boxes = false;  // pave: list every box in the JSON result
   double figure_accuracy = 0.02;  // solve: the accuracy of the paving drawn around the cube
+  std::array<std::optional<double>, 3> section{};  // --section AXIS=VALUE: a section plane chosen, per axis
   LocalSolver local = LocalSolver::Nlopt;  // solve: --local nlopt|ipopt
   bool sampling = false;                   // solve: --method sampling (not certified)
   std::size_t samples = 100'000;           // solve: --samples N
