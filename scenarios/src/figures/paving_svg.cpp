@@ -7,6 +7,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures.hpp"
 #include "svg.hpp"
@@ -15,14 +16,21 @@ namespace dexcube::scenarios::figures {
 
 FigureInfo figure_info(const Scenario& s) {
   FigureInfo info;
+  const std::string unit = length_unit(s);
+  // psi is a ratio of two lengths for linear actuators, a length per radian
+  // for revolute ones (docs/method.md §1): said where it has a unit.
+  const std::string psi_unit =
+      s.machine.actuation == Actuation::Revolute ? " " + (unit.empty() ? std::string("lengths") : unit.substr(1)) + "/rad"
+      : unit.empty()                             ? std::string()
+                                                 : std::string(" (dimensionless)");
   info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
-               ", " + s.criteria.psi_max.literal + "]";
+               ", " + s.criteria.psi_max.literal + "]" + psi_unit;
   if (s.criteria.kappa) info.title += ", \u03ba \u2264 " + s.criteria.kappa->literal;
   if (s.mechanism.preset == "uranesx" && s.mechanism.base_radius && s.mechanism.platform_radius) {
-    info.title += ", R = " + s.mechanism.base_radius->literal + ", r = " +
-                  s.mechanism.platform_radius->literal;
+    info.title += ", R = " + s.mechanism.base_radius->literal + unit + ", r = " +
+                  s.mechanism.platform_radius->literal + unit;
   }
-  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal;
+  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal + unit;
   info.cylinders = s.machine.cylinders;  // none for the Delta
   return info;
 }

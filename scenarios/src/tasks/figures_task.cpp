@@ -114,11 +114,16 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   // the figures at --figure-accuracy.
   const std::string accuracy = own || !s.task.accuracy ? fmt::format("{:.4g}", ctx.flags.figure_accuracy)
                                                       : s.task.accuracy->literal;
-  std::string sub = fmt::format("paving \u03b5 = {}: {} inner, {} boundary, {} outer boxes", accuracy,
-                                paving->inner.size(), paving->boundary.size(), paving->outer.size());
+  // Lengths in the scenario's unit (none for normalized ones), the inner
+  // volume (an area for a planar machine) in its power, rounded down.
+  const std::string unit = length_unit(s);
+  const std::string power = unit.empty() ? "" : unit + (planar ? "\u00b2" : "\u00b3");
+  std::string sub = fmt::format("paving \u03b5 = {}{}: {} inner, {} boundary, {} outer boxes; inner {} {}{}", accuracy,
+                                unit, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
+                                planar ? "area" : "volume", down4(paving->inner_volume.inf()), power);
   if (cube) {
-    sub += fmt::format("; certified {} edge {}", planar ? "square" : "cube", down4(cube->edge));
-    if (cube->edge_upper) sub += fmt::format(" (none larger than {})", up4(*cube->edge_upper));
+    sub += fmt::format("; certified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);
+    if (cube->edge_upper) sub += fmt::format(" (none larger than {}{})", up4(*cube->edge_upper), unit);
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
