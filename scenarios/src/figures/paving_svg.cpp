@@ -368,6 +368,7 @@ struct Panel {
   int a, b, n;   // drawn axes and the section's normal (-1: none)
   double t;      // the section's coordinate along n
   std::string heading;
+  bool chosen = false;  // t chosen by the user (--section)
 };
 
 void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
@@ -380,17 +381,14 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
   svg.open_group(R"(class="cylinders")");
   for (const Cylinder& c : info.cylinders) draw_cylinder(svg, f, c, p.a, p.b, p.n < 0 ? 2 : p.n, p.t);
   svg.close_group();
-  // A section (n >= 0) shows a cube only where its plane cuts it (a plane
-  // chosen with --section may pass beside it), and the binding point only
-  // on a plane the cube holds.
-  const auto cut = [&p](const CubeFigure& c) {
-    if (p.n < 0) return true;
-    const auto n = static_cast<std::size_t>(p.n);
-    return std::abs(p.t - c.center[n]) <= c.edge / 2;
-  };
-  if (cube && cut(*cube)) draw_square(svg, f, *cube, p.a, p.b, false);
-  if (reference && cut(*reference)) draw_square(svg, f, *reference, p.a, p.b, true);
-  if (cube && cube->binding && cut(*cube)) draw_binding(svg, f, *cube->binding, p.a, p.b);
+  // A plane chosen with --section may pass beside the certified cube: that
+  // section then shows neither the cube nor its binding point (the planes
+  // chosen by section_planes() always cut it). The paper's cube stays, as
+  // the outline it always is.
+  const bool misses = p.chosen && cube && std::abs(p.t - cube->center[static_cast<std::size_t>(p.n)]) > cube->edge / 2;
+  if (cube && !misses) draw_square(svg, f, *cube, p.a, p.b, false);
+  if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
+  if (cube && cube->binding && !misses) draw_binding(svg, f, *cube->binding, p.a, p.b);
   svg.close_group();
   svg.axes(f, axis_label(axis_name(p.a), info.unit), axis_label(axis_name(p.b), info.unit));
   if (!p.heading.empty()) {
@@ -473,7 +471,7 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     }
     const std::string heading = std::string(axis_name(a)) + "\u2013" + axis_name(b) + " section at " +
                                 axis_name(n) + " = " + num(t, 4) + where;
-    draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading}, cube, reference,
+    draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading, options.section_at[N].has_value()}, cube, reference,
                options, std::string("section-") + axis_name(a) + axis_name(b));
   }
   svg.legend(legend_x, top, entries);

@@ -38,6 +38,18 @@ namespace {
 // Certified bounds shown rounded the safe way: the edge down, the bound up.
 std::string down4(double x) { return fmt::format("{:.4f}", std::floor(x * 1e4) / 1e4); }
 std::string up4(double x) { return fmt::format("{:.4f}", std::ceil(x * 1e4) / 1e4); }
+// Four significant digits, rounded down (a volume of 0.0022 m^3 keeps its
+// digits): x is first shrunk by a few ulps so the product's rounding cannot
+// lift it to the next digit.
+std::string down_digits4(double x) {
+  if (!(x > 0)) return "0";
+  const int d = std::max(0, 3 - static_cast<int>(std::floor(std::log10(x))));
+  std::string q = fmt::format("{:.0f}", std::floor(x * (1 - 0x1p-50) * std::pow(10.0, d)));
+  if (d == 0) return q;
+  if (q.size() <= static_cast<std::size_t>(d)) q.insert(0, static_cast<std::size_t>(d) + 1 - q.size(), '0');
+  q.insert(q.size() - static_cast<std::size_t>(d), ".");
+  return q;
+}
 // A coordinate, without the "-0.0000" of a tiny negative.
 std::string coord4(double x) {
   const std::string s = fmt::format("{:.4f}", x);
@@ -120,7 +132,7 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   const std::string power = unit.empty() ? "" : unit + (planar ? "\u00b2" : "\u00b3");
   std::string sub = fmt::format("paving \u03b5 = {}{}: {} inner, {} boundary, {} outer boxes; inner {} {}{}", accuracy,
                                 unit, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
-                                planar ? "area" : "volume", down4(paving->inner_volume.inf()), power);
+                                planar ? "area" : "volume", down_digits4(paving->inner_volume.inf()), power);
   if (cube) {
     sub += fmt::format("; certified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);
     if (cube->edge_upper) sub += fmt::format(" (none larger than {}{})", up4(*cube->edge_upper), unit);
