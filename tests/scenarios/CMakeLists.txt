@@ -1078,6 +1078,13 @@ add_test(NAME cli/vtu_read_by_vtk
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtu_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/vtu)
 set_tests_properties(cli/vtu_read_by_vtk PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: --obj (OBJ, PLY) and --vtk FILE.vtp, the inner boxes' surface on
+# the shipped Orthoglide paving: closed, oriented outwards face by face, no
+# T-junctions, its volume exactly the inner boxes' (NumPy, python3-vtk9).
+add_test(NAME cli/inner_surface_closed
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_checks.py $<TARGET_FILE:dexcube>
+          ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/mesh)
+set_tests_properties(cli/inner_surface_closed PROPERTIES LABELS cli TIMEOUT 600)
 # Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
 add_test(NAME cli/png_rendered_by_librsvg
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
@@ -1136,6 +1143,16 @@ dexcube_cli_test(error_compare_mechanism_table NO_OUTPUT STATUS 2 STDERR "mechan
   ARGS solve ${SCN}/paper-comparison.toml "--set" "mechanism.preset=orthoglide")
 dexcube_cli_test(error_compare_table_without_kind NO_OUTPUT STATUS 2 STDERR "compare: only task[.]kind = \"compare\" reads"
   ARGS solve ${SCN}/orthoglide.toml "--set" "compare.normalise=none")
+# --section AXIS=VALUE: refused without a figure, on a planar machine, and
+# when it is not AXIS=VALUE (the chosen plane itself: figures_test.cpp).
+dexcube_cli_test(error_section_without_figure NO_OUTPUT STATUS 2 STDERR "--section: no figure asked for"
+  ARGS pave ${SCN}/orthoglide-pave.toml --section z=0.1)
+dexcube_cli_test(error_section_planar NO_OUTPUT STATUS 2 STDERR "--section: a planar machine's figure is its whole x-y paving"
+  ARGS pave ${SCN}/uranesx.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1)
+dexcube_cli_test(error_section_axis NO_OUTPUT STATUS 2 STDERR "--section: 'w=0.1' is not AXIS=VALUE"
+  ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section w=0.1)
+dexcube_cli_test(error_section_twice NO_OUTPUT STATUS 2 STDERR "--section: two planes normal to z"
+  ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1 --section z=0.2)
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)
 # A comparison over a parameter (issue 24): the paper's sweep of the

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <tuple>
 
+#include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures.hpp"
 #include "svg.hpp"
@@ -15,14 +16,21 @@ namespace dexcube::scenarios::figures {
 
 FigureInfo figure_info(const Scenario& s) {
   FigureInfo info;
+  const std::string unit = length_unit(s);
+  // psi is a ratio of two lengths for linear actuators, a length per radian
+  // for revolute ones (docs/method.md §1): said where it has a unit.
+  const std::string psi_unit =
+      s.machine.actuation == Actuation::Revolute ? " " + (unit.empty() ? std::string("lengths") : unit.substr(1)) + "/rad"
+      : unit.empty()                             ? std::string()
+                                                 : std::string(" (dimensionless)");
   info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
-               ", " + s.criteria.psi_max.literal + "]";
+               ", " + s.criteria.psi_max.literal + "]" + psi_unit;
   if (s.criteria.kappa) info.title += ", \u03ba \u2264 " + s.criteria.kappa->literal;
   if (s.mechanism.preset == "uranesx" && s.mechanism.base_radius && s.mechanism.platform_radius) {
-    info.title += ", R = " + s.mechanism.base_radius->literal + ", r = " +
-                  s.mechanism.platform_radius->literal;
+    info.title += ", R = " + s.mechanism.base_radius->literal + unit + ", r = " +
+                  s.mechanism.platform_radius->literal + unit;
   }
-  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal;
+  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal + unit;
   info.cylinders = s.machine.cylinders;  // none for the Delta
   return info;
 }
@@ -360,6 +368,7 @@ struct Panel {
   int a, b, n;   // drawn axes and the section's normal (-1: none)
   double t;      // the section's coordinate along n
   std::string heading;
+  bool chosen = false;  // t chosen by the user (--section)
 };
 
 void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
@@ -372,9 +381,14 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
   svg.open_group(R"(class="cylinders")");
   for (const Cylinder& c : info.cylinders) draw_cylinder(svg, f, c, p.a, p.b, p.n < 0 ? 2 : p.n, p.t);
   svg.close_group();
-  if (cube) draw_square(svg, f, *cube, p.a, p.b, false);
+  // A plane chosen with --section may pass beside the certified cube: that
+  // section then shows neither the cube nor its binding point (the planes
+  // chosen by section_planes() always cut it). The paper's cube stays, as
+  // the outline it always is.
+  const bool misses = p.chosen && cube && std::abs(p.t - cube->center[static_cast<std::size_t>(p.n)]) > cube->edge / 2;
+  if (cube && !misses) draw_square(svg, f, *cube, p.a, p.b, false);
   if (reference) draw_square(svg, f, *reference, p.a, p.b, true);
-  if (cube && cube->binding) draw_binding(svg, f, *cube->binding, p.a, p.b);
+  if (cube && cube->binding && !misses) draw_binding(svg, f, *cube->binding, p.a, p.b);
   svg.close_group();
   svg.axes(f, axis_label(axis_name(p.a), info.unit), axis_label(axis_name(p.b), info.unit));
   if (!p.heading.empty()) {
@@ -420,7 +434,10 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
   const std::array<std::array<int, 3>, 3> planes{{{0, 1, 2}, {1, 2, 0}, {0, 2, 1}}};
   const double size = options.plot_size * 0.6;
   const double gap = 85, left = 80, top = 71 + 19 * subtitle_rows(info);
-  const Point planes_at = section_planes(center, cube);
+  Point planes_at = section_planes(center, cube);
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (options.section_at[k]) planes_at[k] = *options.section_at[k];
+  }
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
   std::array<Layers, 3> layers;
@@ -446,13 +463,15 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     // Which face of the cube the plane is, when the binding point lies beyond it.
     static const char* const kFaces[3][2] = {{"\u2212x", "+x"}, {"\u2212y", "+y"}, {"bottom", "top"}};
     std::string where = cube ? " (the centre)" : "";
-    if (cube && cube->binding) {
+    if (options.section_at[N]) {
+      where = " (chosen)";
+    } else if (cube && cube->binding) {
       where = (*cube->binding)[N] == t ? " (through the binding point)"
                                        : std::string(", the cube's ") + kFaces[N][t > cube->center[N]] + " face";
     }
     const std::string heading = std::string(axis_name(a)) + "\u2013" + axis_name(b) + " section at " +
                                 axis_name(n) + " = " + num(t, 4) + where;
-    draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading}, cube, reference,
+    draw_panel(svg, frames[i], layers[i], info, Panel{a, b, n, t, heading, options.section_at[N].has_value()}, cube, reference,
                options, std::string("section-") + axis_name(a) + axis_name(b));
   }
   svg.legend(legend_x, top, entries);

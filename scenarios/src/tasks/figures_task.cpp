@@ -38,6 +38,18 @@ namespace {
 // Certified bounds shown rounded the safe way: the edge down, the bound up.
 std::string down4(double x) { return fmt::format("{:.4f}", std::floor(x * 1e4) / 1e4); }
 std::string up4(double x) { return fmt::format("{:.4f}", std::ceil(x * 1e4) / 1e4); }
+// Four significant digits, rounded down (a volume of 0.0022 m^3 keeps its
+// digits): x is first shrunk by a few ulps so the product's rounding cannot
+// lift it to the next digit.
+std::string down_digits4(double x) {
+  if (!(x > 0)) return "0";
+  const int d = std::max(0, 3 - static_cast<int>(std::floor(std::log10(x))));
+  std::string q = fmt::format("{:.0f}", std::floor(x * (1 - 0x1p-50) * std::pow(10.0, d)));
+  if (d == 0) return q;
+  if (q.size() <= static_cast<std::size_t>(d)) q.insert(0, static_cast<std::size_t>(d) + 1 - q.size(), '0');
+  q.insert(q.size() - static_cast<std::size_t>(d), ".");
+  return q;
+}
 // A coordinate, without the "-0.0000" of a tiny negative.
 std::string coord4(double x) {
   const std::string s = fmt::format("{:.4f}", x);
@@ -46,12 +58,14 @@ std::string coord4(double x) {
 
 // The subtitle's second line: the point that limits the cube, what it
 // violates and, for the sections, where they cut.
-std::string binding_line(const CubeFigure& cube, int dimension) {
+std::string binding_line(const CubeFigure& cube, int dimension, bool sections_chosen) {
   const Point& w = *cube.binding;
   std::string line = "limited by the binding point (" + coord4(w[0]) + ", " + coord4(w[1]) +
                      (dimension == 2 ? ")" : ", " + coord4(w[2]) + ")") + ", proven outside W";
   if (!cube.binding_constraint.empty()) line += ": " + cube.binding_constraint;
-  if (dimension == 3) {
+  if (dimension == 3 && sections_chosen) {
+    line += "; sections through it where not chosen (--section)";
+  } else if (dimension == 3) {
     // How far the point lies beyond the cube's faces the sections are moved
     // to (0 when it lies within the cube's span on every axis).
     double beyond = 0.0;
@@ -112,15 +126,22 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   // the figures at --figure-accuracy.
   const std::string accuracy = own || !s.task.accuracy ? fmt::format("{:.4g}", ctx.flags.figure_accuracy)
                                                       : s.task.accuracy->literal;
-  std::string sub = fmt::format("paving \u03b5 = {}: {} inner, {} boundary, {} outer boxes", accuracy,
-                                paving->inner.size(), paving->boundary.size(), paving->outer.size());
+  // Lengths in the scenario's unit (none for normalized ones), the inner
+  // volume (an area for a planar machine) in its power, rounded down.
+  const std::string unit = length_unit(s);
+  const std::string power = unit.empty() ? "" : unit + (planar ? "\u00b2" : "\u00b3");
+  std::string sub = fmt::format("paving \u03b5 = {}{}: {} inner, {} boundary, {} outer boxes; inner {} {}{}", accuracy,
+                                unit, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
+                                planar ? "area" : "volume", down_digits4(paving->inner_volume.inf()), power);
   if (cube) {
-    sub += fmt::format("; certified {} edge {}", planar ? "square" : "cube", down4(cube->edge));
-    if (cube->edge_upper) sub += fmt::format(" (none larger than {})", up4(*cube->edge_upper));
+    sub += fmt::format("; certified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);
+    if (cube->edge_upper) sub += fmt::format(" (none larger than {}{})", up4(*cube->edge_upper), unit);
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
   }
-  if (cube && cube->binding) sub.append("\n").append(binding_line(*cube, s.dimension));
+  const bool chosen = std::any_of(ctx.flags.section.begin(), ctx.flags.section.end(),
+                                  [](const std::optional<double>& t) { return t.has_value(); });
+  if (cube && cube->binding) sub.append("\n").append(binding_line(*cube, s.dimension, chosen));
   info.subtitle = sub;
   info.unit = length_unit(s).empty() ? std::string() : length_unit(s).substr(1);
   const std::optional<CubeFigure> reference = reference_cube(s);
@@ -131,16 +152,22 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     } else {
       // Through the cube, else through the paper's cube, else the region's centre.
       const Point center = cube ? cube->center : reference ? reference->center : mid(task_region(s));
-      ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference));
+      figures::PavingSvgOptions options;
+      options.section_at = ctx.flags.section;
+      ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference, options));
     }
   }
   const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");
   if (ctx.figures->wants(FigureFormat::Vtk)) {
-    ctx.figures->set(FigureFormat::Vtk, ctx.figures->vtk_xml() ? figures::paving_vtu(*paving, cube, title)
-                                                               : figures::paving_vtk(*paving, cube, title));
+    using VtkFile = figures::FigureFiles::VtkFile;
+    const VtkFile kind = ctx.figures->vtk_file();
+    ctx.figures->set(FigureFormat::Vtk, kind == VtkFile::Grid       ? figures::paving_vtu(*paving, cube, title)
+                                        : kind == VtkFile::Surfaces ? figures::paving_vtp(*paving, cube, title)
+                                                                    : figures::paving_vtk(*paving, cube, title));
   }
   if (ctx.figures->wants(FigureFormat::Obj)) {
-    ctx.figures->set(FigureFormat::Obj, figures::paving_obj(*paving, cube, title));
+    ctx.figures->set(FigureFormat::Obj, ctx.figures->ply() ? figures::paving_ply(*paving, cube, title)
+                                                           : figures::paving_obj(*paving, cube, title));
   }
   if (own) return own->termination;
   return std::nullopt;
