@@ -171,8 +171,10 @@ class Search {
   // Does cube(m, h) hold a non-dextrous point? A worst-point search: the
   // grid of the cube's corners, edge and face points (5 per axis in the
   // plane), then one local descent.
-  bool violated(const Criteria& criteria, const Point& m, double h, Point& w) const {
-    const local::WorstPoint wp = local::worst_point(mech_, criteria, cube_box(m, h, dim_), local::Backend::Nlopt,
+  // `on`: the double-precision model searched (the mechanism's, or the
+  // witness model's).
+  bool violated(const Mechanism& on, const Criteria& criteria, const Point& m, double h, Point& w) const {
+    const local::WorstPoint wp = local::worst_point(on, criteria, cube_box(m, h, dim_), local::Backend::Nlopt,
                                                     dim_ == 2, 0.0, 1);
     if (wp.margin < 0.0) {
       w = wp.point;
@@ -185,6 +187,10 @@ class Search {
   // never above the box's proven bound `ub`.
   Estimate estimate(const Criteria& criteria, const Point& m, double hint_lo, double hint_hi, double ub,
                     double tol, int max_tests) const {
+    return estimate_on(mech_, criteria, m, hint_lo, hint_hi, ub, tol, max_tests);
+  }
+  Estimate estimate_on(const Mechanism& on, const Criteria& criteria, const Point& m, double hint_lo, double hint_hi,
+                       double ub, double tol, int max_tests) const {
     Estimate e;
     e.hi = ub;
     int tests = 0;
@@ -192,7 +198,7 @@ class Search {
       if (!(h > e.lo && h < e.hi)) return;
       ++tests;
       Point w{};
-      if (violated(criteria, m, h, w)) {
+      if (violated(on, criteria, m, h, w)) {
         e.hi = h;
         e.w = w;
         e.has_w = true;
@@ -251,6 +257,18 @@ class Search {
       e = estimate(criteria_, m, hint_lo, hint_hi, ub, tol, splittable ? 12 : 80);
       estimated = true;
     }
+    bool proven = e.has_w && upper_.prove_witness(m, e.w, out.verifications);
+    if (!proven && estimated && options_.witness_model != nullptr) {
+      // The midpoint machine's witness is inside some machine's W: sought
+      // again on the witness model, and pushed outward until proven.
+      const double tol = std::max(0.5 * r, std::min(options_.accuracy / 16.0, 0.125 * ub));
+      Estimate far = estimate_on(*options_.witness_model, criteria_, m, kNaN, kNaN, ub, tol, 12);
+      if (far.has_w && prove_pushed(m, far.w, out.verifications)) {
+        far.lo = e.lo;  // the proposals' guess stays the midpoint machine's
+        e = far;
+        proven = true;
+      }
+    }
     // With psi_max clamped in the model, the scenario's bracket may hold
     // cubes across a singularity's thin wall (the witness side needs
     // them: only points of the true wall are proven outside); the guess
@@ -260,12 +278,12 @@ class Search {
     if (estimated && model_differs_ && e.lo > 0.0 && (!have_lower || e.lo > h_lower + options_.accuracy / 8.0)) {
       // The model's W lies in the scenario's: its h*(m) is below e.hi.
       Point w{};
-      if (violated(model_, m, e.lo, w)) {
+      if (violated(mech_, model_, m, e.lo, w)) {
         const double tol = std::max(0.5 * r, std::min(options_.accuracy / 16.0, 0.125 * ub));
         guess = estimate(model_, m, kNaN, kNaN, e.lo, tol, 12).lo;
       }
     }
-    if (e.has_w && upper_.prove_witness(m, e.w, out.verifications)) {
+    if (proven) {
       out.witnesses.push_back(e.w);
       const double from_witness = upper_.witness_bound(e.w, node.box);
       if (record_ && from_witness < ub) {
@@ -351,6 +369,26 @@ class Search {
   LargestCubeResult run();
 
  private:
+  // UpperProver::prove_witness, then w pushed outward along w - m by
+  // accuracy / 64, 4 times more each try, up to the accuracy or |w - m| / 16
+  // (LargestCubeOptions::witness_model).
+  bool prove_pushed(const Point& m, Point& w, std::size_t& verifications) const {
+    if (upper_.prove_witness(m, w, verifications)) return true;
+    double norm = 0.0;
+    for (int k = 0; k < dim_; ++k) norm = std::max(norm, std::fabs(w[k] - m[k]));
+    if (!(norm > 0.0)) return false;
+    for (double push = options_.accuracy / 64; push <= std::max(options_.accuracy, norm / 16); push *= 4) {
+      Point v = w;
+      for (int k = 0; k < dim_; ++k) v[k] = w[k] + push * (w[k] - m[k]) / norm;
+      ++verifications;
+      if (verifier_(thin_box(v)) == Verdict::Outside) {
+        w = v;
+        return true;
+      }
+    }
+    return false;
+  }
+
   bool out_of_time() const { return deadline_.time_passed(); }
 
   // False when the deadline cut one of the psi ranges' proofs short.

@@ -205,12 +205,47 @@ class DesignSearch {
     for (const DesignFamily& f : options_.upper_families.empty() ? own : options_.upper_families) {
       // What the searches before left of the limit, not what it started with.
       if (!set_time_left(family)) return std::nullopt;
-      const LargestCubeResult all = largest_cube(*f(piece), criteria_, family);
+      const std::shared_ptr<const Mechanism> machines = f(piece);
+      family.witness_model = nullptr;
+      const LargestCubeResult all = largest_cube(*machines, criteria_, family);
       stats_.verifications += all.stats.verifications;
       if (stopped(all.termination)) return halt(all.termination);
+      const bool stalled = !(all.edge_upper < p.upper);
       p.upper = std::min(p.upper, all.edge_upper);
+      // Nothing better than the piece's inherited bound: where the
+      // parameter grows the reach, the midpoint machine's witnesses lie
+      // inside the larger machines' W. Searched again with the witnesses of
+      // the machine that reaches farthest (LargestCubeOptions::witness_model).
+      const std::shared_ptr<const Mechanism> farthest = stalled ? farthest_end(f, piece) : nullptr;
+      if (farthest == nullptr) continue;
+      if (!set_time_left(family)) return std::nullopt;
+      family.witness_model = farthest.get();
+      const LargestCubeResult far = largest_cube(*machines, criteria_, family);
+      stats_.verifications += far.stats.verifications;
+      if (stopped(far.termination)) return halt(far.termination);
+      p.upper = std::min(p.upper, far.edge_upper);
     }
     return p;
+  }
+
+  // The machine at the end of the piece whose workspace bounds contain the
+  // other end's (LargestCubeOptions::witness_model): the parameter then
+  // grows the machine's reach, as a leg length does. Null when neither's
+  // contains the other's.
+  static std::shared_ptr<const Mechanism> farthest_end(const DesignFamily& f, const Interval& piece) {
+    std::shared_ptr<const Mechanism> lo = f(Interval(piece.inf())), hi = f(Interval(piece.sup()));
+    const auto contains_box = [](const Mechanism& outer, const Mechanism& inner) {
+      const Box a = outer.workspace_bounds(), b = inner.workspace_bounds();
+      bool larger = false;
+      for (int k = 0; k < outer.dimension(); ++k) {
+        if (!(a[k].inf() <= b[k].inf() && b[k].sup() <= a[k].sup())) return false;
+        larger = larger || a[k].inf() < b[k].inf() || b[k].sup() < a[k].sup();
+      }
+      return larger;
+    };
+    if (contains_box(*hi, *lo)) return hi;
+    if (contains_box(*lo, *hi)) return lo;
+    return nullptr;
   }
 
   // The largest edge (to accuracy / 4, by bisection) of a cube at `center`

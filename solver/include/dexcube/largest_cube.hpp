@@ -82,6 +82,16 @@ struct LargestCubeOptions {
   // widened accuracy makes that ladder coarse, and whose proposals come
   // from the midpoint machine, too large for the worst one. 0: none.
   int certificate_bisections = 0;
+  // For a family of machines (propose off): a machine whose double-
+  // precision model a box's witness is sought on when the one found on the
+  // family's midpoint machine cannot be proven outside W for every machine
+  // of the family; null: none. When the parameter scales the workspace,
+  // the machine that reaches farthest has boundary points outside every
+  // other machine's W, where the midpoint's lie inside the larger
+  // machines'. That witness is pushed outward, by accuracy / 64 up to the
+  // accuracy (or |w - m| / 16), until proven (its bound looser by as much).
+  // Every proof uses the searched mechanism.
+  const Mechanism* witness_model = nullptr;
   // Called from the calling thread about every 0.2 s; must be cheap.
   std::function<void(const CubeProgress&)> progress{};
   // Keep the proof behind both bounds in LargestCubeResult::evidence (for a
