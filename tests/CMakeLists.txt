@@ -19,6 +19,7 @@ add_executable(solver_tests
   solver/prove_cube_test.cpp
   solver/family_verify_test.cpp
   solver/family_taylor_test.cpp
+  solver/eigenvalues_test.cpp
 )
 target_link_libraries(solver_tests PRIVATE dexcube::solver dexcube::rational dexcube::models Catch2::Catch2 PkgConfig::MPFR dexcube_warnings)
 target_compile_definitions(solver_tests PRIVATE DEXCUBE_ITF1788_DIR="${DEXCUBE_ITF1788_DIR}")
