@@ -73,3 +73,8 @@ if(BUILD_TESTING)
     set_tests_properties(bench/${b}/bounds_printed_outward PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# The point evaluation's eigenvalues and point_margins, one at a time and in
+# batches (docs/performance.md, "Point evaluation").
+add_executable(eigenvalues_bench eigenvalues_bench.cpp)
+target_link_libraries(eigenvalues_bench PRIVATE dexcube::core dexcube::models Eigen3::Eigen dexcube_warnings)

@@ -22,7 +22,9 @@
 #include <span>
 #include <vector>
 
+#include "dexcube/constraint.hpp"
 #include "dexcube/eigenvalues.hpp"
+#include "dexcube/models/linear_pkm.hpp"
 
 using namespace dexcube;
 
@@ -237,6 +239,27 @@ TEST_CASE("eigenvalues: near double and triple eigenvalues, within 8 u max|lambd
   CHECK(e.direct > 1e3);
 }
 
+TEST_CASE("eigenvalues: transmission matrices of the Orthoglide near its isotropic point", "[eigenvalues][mpfr]") {
+  // M = I at the origin (psi = 1, 1, 1): every point near it has three
+  // close eigenvalues, the machine's own near-triple case.
+  const auto orthoglide = make_mechanism(orthoglide_spec("1"));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coord(-1.0, 1.0), exponent(-9.0, -1.0);
+  std::vector<Sym3<double>> set;
+  for (int i = 0; i < 1000; ++i) {
+    const double r = std::pow(10.0, exponent(rng));
+    const Point p{r * coord(rng), r * coord(rng), r * coord(rng)};
+    const TransmissionMatrix t = transmission_matrix(*orthoglide, p);
+    REQUIRE(t.in_cylinders);
+    set.push_back(t.m);
+  }
+  const Errors e = measure(set);
+  INFO("Orthoglide near the isotropic point: closed form " << e.closed_form << ", iterative " << e.iterative
+                                                            << ", computeDirect " << e.direct << " (u max|lambda|)");
+  CHECK(e.closed_form <= kBound);
+  CHECK(e.closed_form <= e.iterative);
+}
+
 namespace {
 
 // Equal to the bit, NaN equal to NaN.
@@ -266,4 +289,38 @@ TEST_CASE("eigenvalues: the batch gives each matrix's eigenvalues to the bit", "
     for (std::size_t k = 0; k < 3; ++k) differ += !same(one[k], batch[i][k]);
   }
   CHECK(differ == 0);
+}
+
+TEST_CASE("point_margins: the batch gives each point's margins to the bit, kappa's as its own margin()",
+          "[eigenvalues][kappa]") {
+  Criteria criteria{Interval::enclose("0.5"), Interval::enclose("2")};
+  criteria.kappa_max = Interval::enclose("2");
+  criteria.joint_lo = std::array<Interval, 3>{Interval(-1.5), Interval(-1.5), Interval(-1.5)};
+  const auto orthoglide = make_mechanism(orthoglide_spec("1"));
+  const auto uranesx = make_mechanism(uranesx_spec("1", "7/13", "3/26"));
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-1.2, 1.2);
+  for (const Mechanism* mech : {orthoglide.get(), uranesx.get()}) {
+    std::vector<Point> p(3000);
+    for (Point& x : p) x = Point{coord(rng), coord(rng), mech->dimension() == 2 ? 0.0 : coord(rng)};
+    std::vector<PointMargins> batch(p.size());
+    point_margins(*mech, std::span<const Point>(p), criteria, std::span<PointMargins>(batch));
+    int differ = 0, kappa_differ = 0, inside = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const PointMargins one = point_margins(*mech, p[i], criteria);
+      const PointMargins& b = batch[i];
+      differ += one.in_cylinders != b.in_cylinders;
+      for (std::size_t k = 0; k < 3; ++k) differ += !same(one.psi[k], b.psi[k]) + !same(one.clearance[k], b.clearance[k]);
+      differ += !same(one.lower, b.lower) + !same(one.upper, b.upper) + !same(one.joints, b.joints) +
+                !same(one.kappa, b.kappa);
+      if (!one.in_cylinders) continue;
+      ++inside;
+      for_each_constraint(criteria, [&](const Constraint& c) {
+        if (c.kind() == ConstraintKind::Kappa) kappa_differ += !same(c.margin(*mech, criteria, p[i]), one.kappa);
+      });
+    }
+    CHECK(inside > 500);
+    CHECK(differ == 0);
+    CHECK(kappa_differ == 0);
+  }
 }

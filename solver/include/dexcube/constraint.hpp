@@ -13,9 +13,12 @@
 //
 // A constraint gives what each consumer needs, and the consumers iterate
 // the list (for_each_constraint) instead of knowing the criteria:
+//   kind()    which criterion it is (which field of PointMargins its
+//             margin is);
 //   margin()  at a point in double precision, >= 0 iff it holds there, of
 //             order one (for proposals, witnesses, sampling and which
-//             criterion binds);
+//             criterion binds); margin_given() the same from the
+//             eigenvalues point_margins has already found there;
 //   rows()    the same as smooth functions with their gradients, for the
 //             local max-min solve (their minimum is margin());
 //   verdict() over a box: Inside when every point of the box meets it,
@@ -60,9 +63,19 @@ struct MarginRows {
   }
 };
 
+// The registered criteria (registry.cpp), for what a consumer keeps apart:
+// point_margins puts kappa's margin in PointMargins::kappa and the limits'
+// in PointMargins::joints.
+enum class ConstraintKind {
+  PassiveLimit,  // passive_limit.cpp
+  JointLimit,    // joint_limits.cpp
+  Kappa,         // kappa.cpp
+};
+
 class Constraint {
  public:
   virtual ~Constraint() = default;
+  virtual ConstraintKind kind() const = 0;
   // Its name for the binding constraint and the JSON: "joint_limit",
   // "passive_limit", "kappa".
   virtual std::string_view name() const = 0;
@@ -71,6 +84,14 @@ class Constraint {
   // At p, >= 0 iff it holds (double precision, relative scale); -1 or
   // below where it is not defined (a leg cannot reach p).
   virtual double margin(const Mechanism& mech, const Criteria& criteria, const Point& p) const = 0;
+  // margin() at p inside the cylinders, given the eigenvalues `lambda`
+  // (ascending) of M = transmission_matrix(mech, p).m there, which a
+  // criterion of the spectrum (kappa) then does not compute again. The
+  // same number as margin(); by default margin() itself.
+  virtual double margin_given(const Mechanism& mech, const Criteria& criteria, const Point& p,
+                              const std::array<double, 3>& /*lambda*/) const {
+    return margin(mech, criteria, p);
+  }
   // Its smooth pieces at p with their gradients (z part 0 for dimension 2).
   virtual void rows(const Mechanism& mech, const Criteria& criteria, const Point& p, MarginRows& out) const = 0;
   // Over `box`, rigorous.

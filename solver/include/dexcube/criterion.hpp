@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
+#include <span>
 
 #include "dexcube/interval.hpp"
 #include "dexcube/mechanism.hpp"
@@ -133,14 +134,21 @@ struct PointMargins {
 
 PointMargins point_margins(const Mechanism& mech, const Point& p, const Criteria& criteria);
 
+// The same at many points: out[i] = point_margins(mech, p[i], criteria) to
+// the bit, M's eigenvalues found a block of points at a time in one
+// vectorised pass (eigenvalues.hpp), for Scenario.eval's 10^6 points;
+// min(p.size(), out.size()) of them.
+void point_margins(const Mechanism& mech, std::span<const Point> p, const Criteria& criteria,
+                   std::span<PointMargins> out);
+
 // M = |B|^{-1} A A^T |B|^{-1} at p in double precision, whose eigenvalues
 // are 1/psi_i^2 (the matrix point_margins and the kappa criterion take
-// apart): its entries row by row, and 1/sqrt(clearance_i). Only the
-// clearances when p is outside a cylinder.
+// apart), and 1/sqrt(clearance_i). Only the clearances when p is outside a
+// cylinder.
 struct TransmissionMatrix {
   bool in_cylinders = false;
   std::array<double, 3> clearance{};
-  std::array<double, 9> m{};
+  Sym3<double> m{};
   std::array<double, 3> inv_sqrt_clearance{};
 };
 

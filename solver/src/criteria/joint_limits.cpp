@@ -11,6 +11,7 @@ namespace {
 
 class JointLimits final : public Constraint {
  public:
+  ConstraintKind kind() const override { return ConstraintKind::JointLimit; }
   std::string_view name() const override { return "joint_limit"; }
 
   bool active(const Criteria& criteria) const override { return criteria.joint_lo || criteria.joint_hi; }

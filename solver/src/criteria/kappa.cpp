@@ -23,6 +23,7 @@
 #include <limits>
 
 #include "criteria.hpp"
+#include "dexcube/eigenvalues.hpp"
 
 namespace dexcube {
 namespace {
@@ -30,10 +31,22 @@ namespace {
 // Outside a cylinder or at a singularity (lambda_min = 0, kappa infinite).
 constexpr double kUndefined = -50.0;
 
-// The spectrum of M (transmission_matrix, criterion.hpp) in double precision.
+// Where kappa is defined: lambda_min > 0 (and the spectrum finite).
+bool defined(const std::array<double, 3>& lambda) { return lambda[0] > 0.0 && std::isfinite(lambda[2]); }
+
+// 2 log kappa_max - log(lambda_max / lambda_min) = 2 log(kappa_max / kappa).
+double margin_of(const Criteria& criteria, const std::array<double, 3>& lambda) {
+  if (!defined(lambda)) return kUndefined;
+  return 2.0 * std::log(mid(*criteria.kappa_max)) - std::log(lambda[2] / lambda[0]);
+}
+
+// The spectrum of M (transmission_matrix, criterion.hpp) in double
+// precision: the eigenvalues point_margins finds (eigenvalues(), so that
+// the rows' values are margin()'s to the bit), the eigenvectors by Eigen's
+// iterative solver.
 struct Spectrum {
   bool defined = false;  // inside every cylinder, lambda_min > 0
-  Eigen::Vector3d lambda;    // ascending
+  std::array<double, 3> lambda{};  // ascending
   Eigen::Matrix3d vectors;   // of M, columns
   Eigen::Vector3d inv_sqrt_c;
 };
@@ -43,11 +56,11 @@ Spectrum spectrum(const Mechanism& mech, const Point& p) {
   const TransmissionMatrix t = transmission_matrix(mech, p);  // criterion.hpp
   if (!t.in_cylinders) return s;
   for (int i = 0; i < 3; ++i) s.inv_sqrt_c[i] = t.inv_sqrt_clearance[static_cast<std::size_t>(i)];
-  const Eigen::Matrix3d M = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(t.m.data());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(M);
-  s.lambda = eig.eigenvalues();
-  s.vectors = eig.eigenvectors();
-  s.defined = s.lambda[0] > 0.0 && std::isfinite(s.lambda[2]);
+  Eigen::Matrix3d M;
+  M << t.m.a00, t.m.a01, t.m.a02, t.m.a01, t.m.a11, t.m.a12, t.m.a02, t.m.a12, t.m.a22;
+  s.vectors = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M).eigenvectors();
+  s.lambda = eigenvalues(t.m);
+  s.defined = defined(s.lambda);
   return s;
 }
 
@@ -80,15 +93,20 @@ T clearance_form(const LegGram<T>& g, const Eigen::Vector3d& v) {
 
 class Kappa final : public Constraint {
  public:
+  ConstraintKind kind() const override { return ConstraintKind::Kappa; }
   std::string_view name() const override { return "kappa"; }
 
   bool active(const Criteria& criteria) const override { return criteria.kappa_max.has_value(); }
 
-  // 2 log kappa_max - log(lambda_max / lambda_min) = 2 log(kappa_max / kappa).
   double margin(const Mechanism& mech, const Criteria& criteria, const Point& p) const override {
-    const Spectrum s = spectrum(mech, p);
-    if (!s.defined) return kUndefined;
-    return 2.0 * std::log(mid(*criteria.kappa_max)) - std::log(s.lambda[2] / s.lambda[0]);
+    const TransmissionMatrix t = transmission_matrix(mech, p);
+    if (!t.in_cylinders) return kUndefined;
+    return margin_of(criteria, eigenvalues(t.m));
+  }
+
+  double margin_given(const Mechanism&, const Criteria& criteria, const Point&,
+                      const std::array<double, 3>& lambda) const override {
+    return margin_of(criteria, lambda);
   }
 
   // The same, with d lambda_k = w_k^T dM w_k for the unit eigenvectors w_k
@@ -121,7 +139,7 @@ class Kappa final : public Constraint {
       }
       grad[static_cast<std::size_t>(k)] = dmin / s.lambda[0] - dmax / s.lambda[2];
     }
-    out.add(2.0 * std::log(mid(*criteria.kappa_max)) - std::log(s.lambda[2] / s.lambda[0]), grad);
+    out.add(margin_of(criteria, s.lambda), grad);
   }
 
   Verdict verdict(const Mechanism& mech, const Criteria& criteria, const Box& box) const override {

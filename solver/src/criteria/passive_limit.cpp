@@ -45,6 +45,7 @@ Vec3<Interval> passive_enclosure(const Mechanism& mech, const Box& box, const In
 
 class PassiveLimit final : public Constraint {
  public:
+  ConstraintKind kind() const override { return ConstraintKind::PassiveLimit; }
   std::string_view name() const override { return "passive_limit"; }
 
   bool active(const Criteria& criteria) const override { return criteria.passive_cos_min.has_value(); }
