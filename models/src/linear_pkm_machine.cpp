@@ -1,5 +1,5 @@
 // The description of a linear machine (machine.hpp), from its spec.
-#include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 #include "dexcube/models/linear_pkm.hpp"
@@ -7,27 +7,51 @@
 namespace dexcube {
 namespace {
 
+// A leg's constants in double precision (the midpoints of its enclosures),
+// taken once rather than at every point.
+struct LegPoint {
+  std::array<double, 3> direction{};
+  std::array<double, 3> offset{};
+  double length_sq = 0.0;
+  int branch = +1;
+};
+
+std::array<LegPoint, 3> leg_points(const std::array<LegSpec, 3>& legs) {
+  std::array<LegPoint, 3> out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t k = 0; k < 3; ++k) {
+      out[i].direction[k] = mid(legs[i].direction[k]);
+      out[i].offset[k] = mid(legs[i].offset[k]);
+    }
+    out[i].length_sq = mid(legs[i].length) * mid(legs[i].length);
+    out[i].branch = legs[i].branch;
+  }
+  return out;
+}
+
 // eq. (2)-(3): A has rows u_i = q_i perp + eta_i e_i, B = diag(eta_i), with
 // q_i = p + offset_i and eta_i = branch_i sqrt(L_i^2 - |q_i perp|^2), in
 // double precision; nothing when p is outside a cylinder (eta_i is not real).
-std::optional<VelocityDeterminants> determinants(const std::array<LegSpec, 3>& legs, const Point& p) {
-  Eigen::Matrix3d a;
+std::optional<VelocityDeterminants> determinants(const std::array<LegPoint, 3>& legs, const Point& p) {
+  double a[3][3];
   double det_b = 1.0;
-  for (int i = 0; i < 3; ++i) {
-    const LegSpec& leg = legs[static_cast<std::size_t>(i)];
-    Eigen::Vector3d e, q;
-    for (int k = 0; k < 3; ++k) {
-      e[k] = mid(leg.direction[static_cast<std::size_t>(k)]);
-      q[k] = p[static_cast<std::size_t>(k)] + mid(leg.offset[static_cast<std::size_t>(k)]);
-    }
-    const Eigen::Vector3d perp = q - q.dot(e) * e;
-    const double clearance = mid(leg.length) * mid(leg.length) - perp.squaredNorm();
+  for (std::size_t i = 0; i < 3; ++i) {
+    const LegPoint& leg = legs[i];
+    const std::array<double, 3>& e = leg.direction;
+    const double q[3] = {p[0] + leg.offset[0], p[1] + leg.offset[1], p[2] + leg.offset[2]};
+    const double along = q[0] * e[0] + q[1] * e[1] + q[2] * e[2];
+    const double perp[3] = {q[0] - along * e[0], q[1] - along * e[1], q[2] - along * e[2]};
+    const double clearance = leg.length_sq - (perp[0] * perp[0] + perp[1] * perp[1] + perp[2] * perp[2]);
     if (!(clearance > 0.0)) return std::nullopt;
     const double eta = leg.branch * std::sqrt(clearance);
-    a.row(i) = (perp + eta * e).transpose();
+    for (std::size_t k = 0; k < 3; ++k) a[i][k] = perp[k] + eta * e[k];
     det_b *= eta;
   }
-  return VelocityDeterminants{a.determinant(), det_b};
+  // cofactor expansion along the first row
+  const double det_a = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                       a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                       a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  return VelocityDeterminants{det_a, det_b};
 }
 
 }  // namespace
@@ -49,7 +73,7 @@ Machine make_machine(const PkmSpec& spec) {
   }
   if (spec.has_exact) d.exact = spec.exact;
   d.exact_is_nominal = spec.exact_is_nominal;
-  d.determinants = [legs = spec.legs](const Point& p) { return determinants(legs, p); };
+  d.determinants = [legs = leg_points(spec.legs)](const Point& p) { return determinants(legs, p); };
   return m;
 }
 

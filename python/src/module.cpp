@@ -29,11 +29,13 @@
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
+#include <array>
 #include <exception>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -296,10 +298,14 @@ py::dict eval_points(const PyScenario& p, const py::array_t<double, py::array::c
   const bool limits = criteria.joint_lo || criteria.joint_hi || criteria.passive_cos_min;
   const bool determinants = static_cast<bool>(s.machine.determinants);
   const auto sn = static_cast<py::ssize_t>(n);
+  // Only the arrays the result holds: each is written, page by page, by
+  // the loop below (the kernel zeroes every page first; 8 MB an array).
+  const py::ssize_t none = 0;
   py::array_t<double> psi({sn, py::ssize_t{3}}), joints({sn, py::ssize_t{3}}), clearance({sn, py::ssize_t{3}});
-  py::array_t<double> kappa(sn), lower(sn), upper(sn), margin(sn), joint_margin(sn), det_a(sn), det_b(sn);
+  py::array_t<double> kappa(sn), lower(sn), upper(sn), margin(sn);
+  py::array_t<double> joint_margin(limits ? sn : none), det_a(determinants ? sn : none), det_b(determinants ? sn : none);
   py::array_t<bool> in_cylinders(sn);
-  py::array_t<signed char> verdict(sn);
+  py::array_t<signed char> verdict(certified ? sn : none);
   const double* in = points.data();
   double* psi_out = psi.mutable_data();
   double* joints_out = joints.mutable_data();
@@ -314,10 +320,7 @@ py::dict eval_points(const PyScenario& p, const py::array_t<double, py::array::c
   bool* in_out = in_cylinders.mutable_data();
   signed char* verdict_out = verdict.mutable_data();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto one = [&](std::size_t i) {
-    Point at{0.0, 0.0, 0.0};
-    for (int k = 0; k < d; ++k) at[static_cast<std::size_t>(k)] = in[i * static_cast<std::size_t>(d) + static_cast<std::size_t>(k)];
-    const PointMargins m = point_margins(*s.model, at, criteria);
+  const auto one = [&](std::size_t i, const Point& at, const PointMargins& m) {
     in_out[i] = m.in_cylinders;
     for (std::size_t q = 0; q < 3; ++q) clearance_out[3 * i + q] = m.clearance[q];
     margin_out[i] = m.margin();
@@ -330,15 +333,18 @@ py::dict eval_points(const PyScenario& p, const py::array_t<double, py::array::c
       kappa_out[i] = m.psi[2] / m.psi[0];
       lower_out[i] = m.lower;
       upper_out[i] = m.upper;
-      joint_out[i] = limits ? m.joints : nan;
-      const std::optional<VelocityDeterminants> jac = determinants ? s.machine.determinants(at) : std::nullopt;
-      det_a_out[i] = jac ? jac->det_a : nan;
-      det_b_out[i] = jac ? jac->det_b : nan;
+      if (limits) joint_out[i] = m.joints;
+      if (determinants) {
+        const std::optional<VelocityDeterminants> jac = s.machine.determinants(at);
+        det_a_out[i] = jac ? jac->det_a : nan;
+        det_b_out[i] = jac ? jac->det_b : nan;
+      }
     } else {
       for (std::size_t q = 0; q < 3; ++q) psi_out[3 * i + q] = joints_out[3 * i + q] = nan;
-      kappa_out[i] = lower_out[i] = upper_out[i] = joint_out[i] = det_a_out[i] = det_b_out[i] = nan;
+      kappa_out[i] = lower_out[i] = upper_out[i] = nan;
+      if (limits) joint_out[i] = nan;
+      if (determinants) det_a_out[i] = det_b_out[i] = nan;
     }
-    verdict_out[i] = 0;
     if (certified) {
       Box box{Interval(0.0), Interval(0.0), Interval(0.0)};
       for (int k = 0; k < d; ++k) box[static_cast<std::size_t>(k)] = Interval(at[static_cast<std::size_t>(k)]);
@@ -346,12 +352,30 @@ py::dict eval_points(const PyScenario& p, const py::array_t<double, py::array::c
       verdict_out[i] = v == Verdict::Inside ? 1 : v == Verdict::Outside ? -1 : 0;
     }
   };
+  // Blocks of points through the batch point_margins (its eigenvalues in
+  // one vectorised pass), then each point's other numbers.
+  const auto block = [&](std::size_t first, std::size_t last) {
+    constexpr std::size_t kBlock = 256;
+    std::array<Point, kBlock> at;
+    std::array<PointMargins, kBlock> m;
+    for (std::size_t b = first; b < last; b += kBlock) {
+      const std::size_t count = std::min(kBlock, last - b);
+      for (std::size_t j = 0; j < count; ++j) {
+        at[j] = Point{0.0, 0.0, 0.0};
+        for (int k = 0; k < d; ++k) {
+          at[j][static_cast<std::size_t>(k)] = in[(b + j) * static_cast<std::size_t>(d) + static_cast<std::size_t>(k)];
+        }
+      }
+      point_margins(*s.model, std::span<const Point>(at.data(), count), criteria,
+                    std::span<PointMargins>(m.data(), count));
+      for (std::size_t j = 0; j < count; ++j) one(b + j, at[j], m[j]);
+    }
+  };
   {
     py::gil_scoped_release released;
     const auto loop = [&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t i = r.begin(); i != r.end(); ++i) one(i);
-      });
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+                        [&](const tbb::blocked_range<std::size_t>& r) { block(r.begin(), r.end()); });
     };
     if (threads > 0) {
       tbb::task_arena arena(threads);
