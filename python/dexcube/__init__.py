@@ -230,7 +230,24 @@ class Result:
         return f"termination={self.termination!r}"
 
 
-class SolveResult(Result):
+class _CubeResult(Result):
+    """What a solve and an optimize both give: ``edge`` (certified),
+    ``edge_upper`` (proven; None while not), ``center``, ``gap``,
+    ``stats``."""
+
+    def __init__(self, data: dict, summary: str = ""):
+        super().__init__(data, summary)
+        self.edge = data.get("edge")
+        self.edge_upper = data.get("edge_upper")
+        self.center = _array(data.get("center"))
+        self.gap = data.get("gap")
+        self.stats = data.get("stats", {})
+
+    def _brief(self) -> str:
+        return f"edge={self.edge!r} edge_upper={self.edge_upper!r} termination={self.termination!r}"
+
+
+class SolveResult(_CubeResult):
     """A largest-cube solve: ``edge`` (certified: the cube of that edge at
     ``center`` is inside), ``edge_upper`` (no larger cube anywhere in the
     region; None while not proven), ``termination``, ``strokes``,
@@ -239,20 +256,12 @@ class SolveResult(Result):
 
     def __init__(self, data: dict, summary: str = ""):
         super().__init__(data, summary)
-        self.edge = data.get("edge")
-        self.edge_upper = data.get("edge_upper")
-        self.center = _array(data.get("center"))
-        self.gap = data.get("gap")
         self.certified = data.get("certified")
         self.strokes = _array(data.get("strokes"))
         self.joint_ranges = _array(data.get("joint_ranges"))
         self.psi_range = _array(data.get("psi_range"))
         self.binding = data.get("binding")
         self.binding_constraint = (self.binding or {}).get("constraint")
-        self.stats = data.get("stats", {})
-
-    def _brief(self) -> str:
-        return f"edge={self.edge!r} edge_upper={self.edge_upper!r} termination={self.termination!r}"
 
 
 class VerifyResult(Result):
@@ -362,7 +371,7 @@ def _axis(g, j):
     return g[tuple(index)].copy()
 
 
-class OptimizeResult(Result):
+class OptimizeResult(_CubeResult):
     """optimize: the largest certified cube over an interval of one design
     parameter. ``edge`` (certified, at the design ``edge_piece`` and
     ``center``), ``edge_upper`` (no design of the range does better),
@@ -370,19 +379,11 @@ class OptimizeResult(Result):
 
     def __init__(self, data: dict, summary: str = ""):
         super().__init__(data, summary)
-        self.edge = data.get("edge")
-        self.edge_upper = data.get("edge_upper")
-        self.center = _array(data.get("center"))
-        self.gap = data.get("gap")
         self.parameter = data.get("parameter")
         self.range = data.get("range")
         self.bracket = data.get("bracket")
         self.edge_piece = data.get("edge_piece")
         self.pieces = data.get("pieces", [])
-        self.stats = data.get("stats", {})
-
-    def _brief(self) -> str:
-        return f"edge={self.edge!r} edge_upper={self.edge_upper!r} termination={self.termination!r}"
 
 
 class EvalResult:

@@ -34,18 +34,20 @@ class Result:
     def to_json(self, indent: int | None = ...) -> str: ...
     def __getitem__(self, key: str) -> Any: ...
 
-class SolveResult(Result):
+class _CubeResult(Result):
     edge: float | None
     edge_upper: float | None
     center: FloatArray | None
     gap: float | None
+    stats: dict[str, Any]
+
+class SolveResult(_CubeResult):
     certified: bool | None
     strokes: FloatArray | None
     joint_ranges: FloatArray | None
     psi_range: FloatArray | None
     binding: dict[str, Any] | None
     binding_constraint: str | None
-    stats: dict[str, Any]
 
 class VerifyResult(Result):
     verdict: Literal["inside", "outside", "not_inside", "unknown"]
@@ -85,17 +87,12 @@ class SweepResult(Result):
     best: dict[str, Any] | None
     stats: dict[str, Any]
 
-class OptimizeResult(Result):
-    edge: float | None
-    edge_upper: float | None
-    center: FloatArray | None
-    gap: float | None
+class OptimizeResult(_CubeResult):
     parameter: str | None
     range: dict[str, Any] | None
     bracket: dict[str, Any] | None
     edge_piece: dict[str, Any] | None
     pieces: list[dict[str, Any]]
-    stats: dict[str, Any]
 
 class EvalResult:
     n: int
