@@ -16,14 +16,16 @@ add_library(dexcube_core
   src/criteria/kappa.cpp
 )
 add_library(dexcube::core ALIAS dexcube_core)
-# The batch eigenvalues' loop is vectorised only when the compiler may
+# The batch loops of the point evaluation (the eigenvalues, point_margins'
+# transmission matrices and psi) are vectorised only when the compiler may
 # evaluate both sides of a select, which it does not assume while FP
 # exceptions could trap. Nothing in dexcube reads or traps on them (rounding
 # does not touch the FP environment), and the values are unchanged: no
 # contraction, reassociation or other fast-math license comes with it
-# (tests/solver/eigenvalues_test.cpp checks the batch against the scalar
-# path to the bit).
-set_source_files_properties(src/eigenvalues.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+# (tests/solver/eigenvalues_test.cpp checks each batch against the scalar
+# path to the bit). Both files hold double-precision code only, nothing
+# certified.
+set_source_files_properties(src/eigenvalues.cpp src/criterion.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 target_include_directories(dexcube_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dexcube_core PUBLIC dexcube::flags Eigen3::Eigen PRIVATE dexcube_warnings)
 

@@ -165,27 +165,47 @@ std::array<double, 3> eigenvalues(const Sym3<double>& m) {
   return eigenvalues_otherwise(m);
 }
 
-void eigenvalues(std::span<const Sym3<double>> m, std::span<std::array<double, 3>> out) {
-  const std::size_t n = std::min(m.size(), out.size());
-  // Blocks of the entries one array each, so that the kernel's loop is
-  // vectorised; the results are eigenvalues(m[i])'s to the bit (the same
-  // IEEE operations, in the same order, in each lane).
+void eigenvalues(const Sym3Columns& m, std::size_t n, const Ascending3Columns& out) {
+  // Through arrays of this function's own, a block at a time: the compiler
+  // vectorises the kernel's loop over them, and not over the caller's
+  // (which it cannot prove apart). The results are eigenvalues(m[i])'s to
+  // the bit: the same IEEE operations, in the same order, in each lane.
   constexpr std::size_t kBlock = 64;
+  double a00[kBlock], a01[kBlock], a02[kBlock], a11[kBlock], a12[kBlock], a22[kBlock];
+  double lo[kBlock], mid[kBlock], hi[kBlock];
+  bool ok[kBlock];
   for (std::size_t first = 0; first < n; first += kBlock) {
     const std::size_t count = std::min(kBlock, n - first);
-    double a00[kBlock], a01[kBlock], a02[kBlock], a11[kBlock], a12[kBlock], a22[kBlock];
-    double lo[kBlock], mid[kBlock], hi[kBlock];
-    bool ok[kBlock];
     for (std::size_t i = 0; i < count; ++i) {
-      const Sym3<double>& x = m[first + i];
-      a00[i] = x.a00, a01[i] = x.a01, a02[i] = x.a02, a11[i] = x.a11, a12[i] = x.a12, a22[i] = x.a22;
+      a00[i] = m.a00[first + i], a01[i] = m.a01[first + i], a02[i] = m.a02[first + i];
+      a11[i] = m.a11[first + i], a12[i] = m.a12[first + i], a22[i] = m.a22[first + i];
     }
     for (std::size_t i = 0; i < count; ++i) {
       ok[i] = eigenvalues_kernel(a00[i], a01[i], a02[i], a11[i], a12[i], a22[i], lo[i], mid[i], hi[i]);
     }
     for (std::size_t i = 0; i < count; ++i) {
-      out[first + i] = ok[i] ? std::array<double, 3>{lo[i], mid[i], hi[i]} : eigenvalues_otherwise(m[first + i]);
+      if (!ok[i]) {
+        const std::array<double, 3> l = eigenvalues_otherwise(Sym3<double>{a00[i], a01[i], a02[i], a11[i], a12[i], a22[i]});
+        lo[i] = l[0], mid[i] = l[1], hi[i] = l[2];
+      }
+      out.lo[first + i] = lo[i], out.mid[first + i] = mid[i], out.hi[first + i] = hi[i];
     }
+  }
+}
+
+void eigenvalues(std::span<const Sym3<double>> m, std::span<std::array<double, 3>> out) {
+  const std::size_t n = std::min(m.size(), out.size());
+  constexpr std::size_t kBlock = 64;
+  double a00[kBlock], a01[kBlock], a02[kBlock], a11[kBlock], a12[kBlock], a22[kBlock];
+  double lo[kBlock], mid[kBlock], hi[kBlock];
+  for (std::size_t first = 0; first < n; first += kBlock) {
+    const std::size_t count = std::min(kBlock, n - first);
+    for (std::size_t i = 0; i < count; ++i) {
+      const Sym3<double>& x = m[first + i];
+      a00[i] = x.a00, a01[i] = x.a01, a02[i] = x.a02, a11[i] = x.a11, a12[i] = x.a12, a22[i] = x.a22;
+    }
+    eigenvalues(Sym3Columns{a00, a01, a02, a11, a12, a22}, count, Ascending3Columns{lo, mid, hi});
+    for (std::size_t i = 0; i < count; ++i) out[first + i] = {lo[i], mid[i], hi[i]};
   }
 }
 

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <span>
 
 #include "dexcube/criterion.hpp"
@@ -21,5 +22,16 @@ std::array<double, 3> eigenvalues(const Sym3<double>& m);
 // one vectorised pass (the batch point evaluation); min(m.size(),
 // out.size()) of them.
 void eigenvalues(std::span<const Sym3<double>> m, std::span<std::array<double, 3>> out);
+
+// The same with the entries and the results one array each (n of each,
+// no two overlapping), the layout the compiler vectorises (point_margins'
+// batch builds M so).
+struct Sym3Columns {
+  const double *a00, *a01, *a02, *a11, *a12, *a22;
+};
+struct Ascending3Columns {
+  double *lo, *mid, *hi;
+};
+void eigenvalues(const Sym3Columns& m, std::size_t n, const Ascending3Columns& out);
 
 }  // namespace dexcube
