@@ -1,7 +1,8 @@
 """The Python module's speed (issue 22, docs/python.md), medians of several
 runs in one process:
   1. Scenario.eval on 10^6 points against the same model in NumPy
-     (tests/python/numpy_model.py), the ratio of the two medians;
+     (tests/python/numpy_model.py), runs interleaved, the ratio of the two
+     medians;
   2. a largest-cube solve from Python against the dexcube command on the
      same scenario and threads (the command's own "seconds", and its wall
      time as a process, against the module's call).
@@ -44,9 +45,14 @@ def main():
         s = dexcube.load(name)
         pts = np.random.default_rng(0).uniform(-0.9, 0.9, size=(a.points, s.dimension))
         d = s.to_dict()
-        t_np = median_time(lambda: numpy_model.evaluate(d, pts, 0.5, 2.0), a.runs)
-        t_1 = median_time(lambda: s.eval(pts, threads=1), a.runs)
-        t_all = median_time(lambda: s.eval(pts), a.runs)
+        # interleaved, so that on a shared machine both see the same load
+        runs = [(lambda: numpy_model.evaluate(d, pts, 0.5, 2.0)), (lambda: s.eval(pts, threads=1)),
+                (lambda: s.eval(pts))]
+        times = [[] for _ in runs]
+        for _ in range(a.runs):
+            for f, t in zip(runs, times):
+                t.append(median_time(f, 1))
+        t_np, t_1, t_all = (statistics.median(t) for t in times)
         print(f"eval {name}, {a.points} points: NumPy {t_np:.3f} s, s.eval 1 thread {t_1:.3f} s "
               f"({t_np / t_1:.1f}x), all cores {t_all:.3f} s ({t_np / t_all:.1f}x)")
 
