@@ -23,13 +23,13 @@
 
 #include <signal.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
-#include <array>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -298,8 +298,9 @@ py::dict eval_points(const PyScenario& p, const py::array_t<double, py::array::c
   const bool limits = criteria.joint_lo || criteria.joint_hi || criteria.passive_cos_min;
   const bool determinants = static_cast<bool>(s.machine.determinants);
   const auto sn = static_cast<py::ssize_t>(n);
-  // Only the arrays the result holds: each is written, page by page, by
-  // the loop below (the kernel zeroes every page first; 8 MB an array).
+  // Only the arrays the result holds: the kernel zeroes each fresh page
+  // (8 bytes a point for each array), a fifth of eval's time
+  // (docs/performance.md).
   const py::ssize_t none = 0;
   py::array_t<double> psi({sn, py::ssize_t{3}}), joints({sn, py::ssize_t{3}}), clearance({sn, py::ssize_t{3}});
   py::array_t<double> kappa(sn), lower(sn), upper(sn), margin(sn);
