@@ -78,3 +78,8 @@ endif()
 add_executable(figure_bench figure_bench.cpp)
 target_link_libraries(figure_bench PRIVATE dexcube::solver dexcube::models dexcube::scenarios dexcube_warnings)
 target_include_directories(figure_bench PRIVATE ${PROJECT_SOURCE_DIR}/scenarios/src)
+
+# The point evaluation's eigenvalues and point_margins, one at a time and in
+# batches (docs/performance.md, "Point evaluation").
+add_executable(eigenvalues_bench eigenvalues_bench.cpp)
+target_link_libraries(eigenvalues_bench PRIVATE dexcube::core dexcube::models Eigen3::Eigen dexcube_warnings)
