@@ -8,16 +8,19 @@ find_package(Threads REQUIRED)
 find_path(MPFI_INCLUDE_DIR mpfi.h REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 pkg_check_modules(CHECK_MPFR REQUIRED IMPORTED_TARGET mpfr)
+# GMP's rationals: a tolerance's interval ends, compared exactly (tolerance.cpp)
+pkg_check_modules(CHECK_GMP REQUIRED IMPORTED_TARGET gmp)
 
 add_executable(dexcube-check
   src/main.cpp
   src/machine.cpp
   src/read.cpp
   src/tiling.cpp
+  src/tolerance.cpp
   src/interval_mpfi.cpp
 )
 target_include_directories(dexcube-check PRIVATE ${MPFI_INCLUDE_DIR})
-target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR nlohmann_json::nlohmann_json
+target_link_libraries(dexcube-check PRIVATE ${MPFI_LIBRARY} PkgConfig::CHECK_MPFR PkgConfig::CHECK_GMP nlohmann_json::nlohmann_json
                       Threads::Threads)
 # The same floating-point flags as dexcube's own targets (CMakeLists.txt),
 # written here so as not to link dexcube_flags: the outward rounding of

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "../literal.hpp"
 #include "dexcube/scenarios/output.hpp"
 
 namespace dexcube::scenarios {
@@ -106,6 +107,43 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
           {"problem", scenario_json(s)},
           {"claims", claims},
           {"evidence", {{"lower", lower}, {"upper", upper}}}};
+}
+
+json robust_cube_certificate(const Scenario& s, const LargestCubeResult& robust, double edge_upper,
+                             const std::string& termination, const LargestCubeResult& upper,
+                             const std::optional<UpperMachine>& machine) {
+  if (!upper.evidence) throw std::logic_error("robust_cube_certificate: the upper search carries no evidence");
+  // The upper part is the evidence of the search whose bound it is; the
+  // lower part the robust search's cube and pieces (none when it was
+  // skipped or found no cube: then the claim is edge 0).
+  json out = largest_cube_certificate(s, upper);
+  json& claims = out["claims"];
+  claims["center"] = nullptr;
+  claims["edge"] = 0.0;
+  out["evidence"]["lower"] = {{"cube", nullptr}, {"inside", json::array()}};
+  if (robust.evidence && robust.center) {
+    const json lower = largest_cube_certificate(s, robust);
+    claims["center"] = lower.at("claims").at("center");
+    claims["edge"] = lower.at("claims").at("edge");
+    out["evidence"]["lower"] = lower.at("evidence").at("lower");
+  }
+  claims["edge_upper"] = edge_upper;
+  claims["termination"] = termination;
+  json tolerances = json::array();
+  for (const auto& [key, x] : toleranced_parameters(s)) {
+    const ToleranceLiteral parts = split_tolerance(x.literal).value();
+    tolerances.push_back({{"key", key}, {"lower", parts.lower}, {"upper", parts.upper}});
+  }
+  claims["tolerances"] = tolerances;
+  json& upper_part = out["evidence"]["upper"];
+  if (machine) {
+    json values = json::array();
+    for (const auto& [key, v] : machine->parameters) values.push_back({{"key", key}, {"value", v}});
+    upper_part["machine"] = {{"kind", "member"}, {"parameters", values}};
+  } else {
+    upper_part["machine"] = {{"kind", "every"}};
+  }
+  return out;
 }
 
 json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r) {

@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dexcube/largest_cube.hpp"
@@ -24,6 +26,22 @@ inline constexpr int kCertificateVersionLimits = 2;
 
 // A largest-cube certificate; `r` must carry evidence (record_evidence).
 nlohmann::json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r);
+
+// The machine whose search gave a tolerance certificate's edge_upper:
+// one machine of the parameter box (the nominal machine or a corner), each
+// toleranced parameter's literal, or (empty) every machine of the box, the
+// robust search's own bound.
+struct UpperMachine {
+  std::vector<std::pair<std::string, std::string>> parameters;  // key, literal
+};
+
+// A tolerance certificate (docs/certificate.md): the lower bound is the
+// robust search's cube (`robust`, proven for every machine of the box),
+// the upper bound `edge_upper` that of the search `upper` of the machine
+// `machine`; both must carry evidence. `termination` is the run's.
+nlohmann::json robust_cube_certificate(const Scenario& s, const LargestCubeResult& robust, double edge_upper,
+                                       const std::string& termination, const LargestCubeResult& upper,
+                                       const std::optional<UpperMachine>& machine);
 
 // A verify certificate of the cube `cube` (task_cube: the real cube of the
 // literals, outward rounded); `r` must carry its leaves (record_leaves)

@@ -504,13 +504,6 @@ std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& para
 nlohmann::json run_robust_cube(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   const auto params = toleranced_parameters(s);
-  if (ctx.flags.certificate) {
-    throw ScenarioError(s.file, "--certificate",
-                        "a machine with tolerances (" + tolerance_list(params) +
-                            ") has no certificate yet: dexcube-check replays one machine from its literals, "
-                            "and the robust cube's pieces are proven with the mean-value form in the "
-                            "parameters, which it does not have (docs/certificate.md, \"Not yet\")");
-  }
   const Scenario nominal = nominal_scenario(s);
   const std::vector<Scenario> corners = corner_machines(s);
   RobustCubeOptions options;
@@ -643,6 +636,23 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   add_reference(out, s, r.edge, rr.edge_upper);
   if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
   draw_figures(ctx, nullptr, cube_to_draw(robust));
+  if (ctx.certificate != nullptr) {
+    // The bound's own search and machine, as finish_upper chose them: a
+    // corner, else the nominal machine, else the robust search's own.
+    const LargestCubeResult* upper = &rr.robust;
+    std::optional<UpperMachine> machine;
+    if (rr.upper_member >= 0) {
+      const MemberSearch& m = rr.members[static_cast<std::size_t>(rr.upper_member)];
+      upper = &m.result;
+      machine = UpperMachine{corner_values(s, m.index)};
+    } else if (rr.edge_upper == rr.nominal.edge_upper) {
+      upper = &rr.nominal;
+      machine = UpperMachine{};
+      for (const auto& [key, x] : params) machine->parameters.emplace_back(key, x.nominal);
+    }
+    *ctx.certificate = robust_cube_certificate(s, r, rr.edge_upper, out["termination"].get<std::string>(), *upper,
+                                               machine);
+  }
   return out;
 }
 

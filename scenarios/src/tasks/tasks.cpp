@@ -116,8 +116,8 @@ void refuse_certificate_of_tolerances(const Scenario& s) {
   const auto tolerances = toleranced_parameters(s);
   if (tolerances.empty()) return;
   throw ScenarioError(s.file, tolerances.front().first,
-                      "--certificate: a tolerance has no certificate yet; dexcube-check replays one machine from "
-                      "its literals (docs/certificate.md, \"Not yet\")");
+                      "--certificate: a tolerance has no certificate yet for this task: only a largest cube's "
+                      "(solve) is replayed over the parameter box (docs/certificate.md, \"Not yet\")");
 }
 
 }  // namespace dexcube::scenarios

@@ -610,6 +610,65 @@ std::array<std::array<I, 3>, 3> pencil_enclosure(const Machine& m, const Box& x,
 }
 I det_pencil_enclosure(const Machine& m, const Box& x, int which) { return det_enclosure(m, x, which); }
 
+// Every symmetric matrix A with |A_ij - a_ij| <= r_ij, for the entries'
+// enclosures [a_ij - r_ij, a_ij + r_ij] (a the midpoints), is positive
+// definite when a - r I is, r >= max_i sum_j r_ij: by Weyl's inequality
+// lambda_min(A) >= lambda_min(a) - |A - a|_2, and for the symmetric A - a,
+// |A - a|_2 = its spectral radius <= its largest row sum <= r. a - r I is
+// tested by Sylvester on its enclosure. Unlike the determinant of the
+// enclosures, this keeps the entries' dependency on the parameters out of
+// the cancellation in det P near a contact (docs/certificate.md).
+bool positive_definite_entrywise(const std::array<std::array<I, 3>, 3>& a) {
+  std::array<double, 3> mid_row{};
+  std::array<std::array<double, 3>, 3> mid{};
+  double r = 0.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    I row(0.0);
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (!a[i][j].is_bounded()) return false;
+      const double c = 0.5 * (a[i][j].inf_down() + a[i][j].sup_up());
+      mid[i][j] = c;
+      // the radius about c, rounded up: max(sup - c, c - inf)
+      const I up = I(a[i][j].sup_up()) - I(c), down = I(c) - I(a[i][j].inf_down());
+      row = row + I(std::max(up.sup_up(), down.sup_up()));
+    }
+    mid_row[i] = row.sup_up();
+    r = std::max(r, mid_row[i]);
+  }
+  std::array<std::array<I, 3>, 3> shifted_a;
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = 0; j < 3; ++j) shifted_a[i][j] = i == j ? I(mid[i][j]) - I(r) : I(mid[i][j]);
+  }
+  // mid is symmetric: a[i][j] and a[j][i] are the same enclosure
+  return positive_definite(shifted_a);
+}
+
+bool inside_entrywise(const Machine& m, const Box& x) {
+  if (m.delta && !delta_mode_holds(*m.delta, x)) return false;
+  if (m.tsai && !(x.hi[2] <= 0.0)) return false;  // the working mode (machine.hpp)
+  if (!all_clear(clearances(m, interval_point(x)))) return false;
+  // each entry by its natural extension intersected with its mean-value
+  // form in x, f(mid) + grad f(X) . (X - mid)
+  const Legs<D> over = legs_at(m, dual_point(x));
+  const Legs<I> center = legs_at(m, interval_point(thin(midpoint(x))));
+  const std::array<double, 3> c = midpoint(x);
+  for (int which = 0; which < 2; ++which) {
+    const auto P = pencil_of(m, over, which);
+    auto a = pencil_of(m, center, which);
+    for (std::size_t i = 0; i < 3; ++i) {
+      for (std::size_t j = 0; j < 3; ++j) {
+        I mv = a[i][j];
+        for (int k = 0; k < 3; ++k) {
+          mv = mv + P[i][j].d[static_cast<std::size_t>(k)] * (box_interval(x, k) - I(c[static_cast<std::size_t>(k)]));
+        }
+        a[i][j] = intersect(P[i][j].v, mv);
+      }
+    }
+    if (!positive_definite_entrywise(a)) return false;
+  }
+  return rho_within(m, x) && theta_within(m, x) && passive_within(m, x) && kappa_within(m, x);
+}
+
 bool inside(const Machine& m, const Box& x) {
   if (m.delta && !delta_mode_holds(*m.delta, x)) return false;
   if (m.tsai && !(x.hi[2] <= 0.0)) return false;  // the working mode (machine.hpp)

@@ -90,6 +90,13 @@ bool finish_machine(Machine& m, std::string& why);
 // limits, every rho_i certainly within them on the box).
 bool inside(const Machine& m, const Box& x);
 
+// Proven as inside() is, with the pencils' positive definiteness over the
+// whole box shown from their entries' enclosures by a perturbation bound
+// (machine.cpp) instead of their determinants and the midpoint: looser
+// in x, and far tighter where the entries depend on interval parameters
+// (a tolerance certificate's family of machines).
+bool inside_entrywise(const Machine& m, const Box& x);
+
 // Proven: no point of the box is in W (outside a cylinder, or a principal
 // minor of P_lo or P_hi certainly negative on the whole box, or some rho_i
 // certainly beyond a limit at every point of the box inside cylinder i).

@@ -27,6 +27,7 @@
 #include "machine.hpp"
 #include "read.hpp"
 #include "tiling.hpp"
+#include "tolerance.hpp"
 
 namespace check {
 namespace {
@@ -46,6 +47,14 @@ struct Invalid : std::runtime_error {
 constexpr int kInsideDepth = 6;
 constexpr int kOutsideDepth = 12;
 constexpr int kPairDepth = 6;
+// A tolerance certificate's pieces (tolerance.hpp): the parameter box may
+// be halved 24 times along a path (each parameter's interval in turn) and
+// the piece 10 times, whichever widens the pencils' entries more, at most
+// Family::kBudget tests a piece. A piece at the Orthoglide's contact with
+// leg_length = 1 ± 0.001 needs the length cut to about 1/30 of its
+// interval; the machines are built as the tests reach them.
+constexpr int kParameterDepth = 24;
+constexpr int kFamilyInsideDepth = 10;
 
 // Every number is validated against its meaning before it is used
 // (docs/certificate.md, "What the checker refuses"): its type (an integer
@@ -127,6 +136,19 @@ I literal(const json& j, const std::string& where) {
   }
   if (!x.is_bounded()) throw Invalid(where + ": not a finite number");
   return x;
+}
+
+// A mechanism parameter: a literal, or a literal with a tolerance
+// ("1 ± 0.001", "1 +- 0.001"), the closed interval [1 - 0.001, 1 + 0.001],
+// enclosed from its exact ends (tolerance.hpp).
+I parameter_literal(const json& j, const std::string& where) {
+  if (!j.is_string() || !has_tolerance_sign(j.get<std::string>())) return literal(j, where);
+  std::string error;
+  const std::optional<ToleranceText> t = split_tolerance(j.get<std::string>(), error);
+  if (!t) throw Unreadable(where + ": " + error);
+  const I lo = t->lower.enclosure(), hi = t->upper.enclosure();
+  if (!lo.is_bounded() || !hi.is_bounded()) throw Invalid(where + ": not a finite interval");
+  return I::from_ends(lo.inf_down(), hi.sup_up());
 }
 
 // Three rows [min, max] of literals, min < max (one row an actuator, as
@@ -213,7 +235,7 @@ Machine machine_of(const json& problem, int version) {
   const json& mech = field(problem, "mechanism", "problem");
   const std::string preset = text(field(mech, "preset", "problem.mechanism"), "problem.mechanism.preset");
   const auto param = [&](const char* key) {
-    return literal(field(mech, key, "problem.mechanism"), std::string("problem.mechanism.") + key);
+    return parameter_literal(field(mech, key, "problem.mechanism"), std::string("problem.mechanism.") + key);
   };
   Machine m;
   const I zero(0.0), one(1.0);
@@ -311,7 +333,7 @@ Machine machine_of(const json& problem, int version) {
         const std::string units = text(field(legs[i], "angle_units", where), where + ".angle_units");
         if (units != "rad" && units != "deg") throw Unreadable(where + ".angle_units: expected \"rad\" or \"deg\"");
         const auto radians = [&](const char* key) {
-          const I angle = literal(field(legs[i], key, where), where + "." + key);
+          const I angle = parameter_literal(field(legs[i], key, where), where + "." + key);
           return units == "deg" ? angle * I::pi() / I(180.0) : angle;
         };
         const I a = radians("azimuth"), e = radians("elevation");
@@ -321,8 +343,8 @@ Machine machine_of(const json& problem, int version) {
         const json& direction = array_of(field(legs[i], "direction", where), 3, where + ".direction");
         for (std::size_t k = 0; k < 3; ++k) leg.e[k] = literal(direction[k], where + ".direction");
       }
-      for (std::size_t k = 0; k < 3; ++k) leg.offset[k] = literal(offset[k], where + ".offset");
-      leg.length = literal(field(legs[i], "length", where), where + ".length");
+      for (std::size_t k = 0; k < 3; ++k) leg.offset[k] = parameter_literal(offset[k], where + ".offset");
+      leg.length = parameter_literal(field(legs[i], "length", where), where + ".length");
       const long long branch = integer(field(legs[i], "branch", where), where + ".branch");
       if (branch != 1 && branch != -1) throw Invalid(where + ".branch: not +1 or -1");
       leg.branch = static_cast<int>(branch);
@@ -411,7 +433,8 @@ std::string box_text(const Box& b, int dim) {
 
 // The region of centres the upper bound is about: task.region's literals,
 // or (without one) a box holding W, since a cube in W has its centre in W.
-void check_region(const Machine& m, const json& task, const Box& root, const std::string& name) {
+void check_region(const Family& f, const json& task, const Box& root, const std::string& name) {
+  const Machine& m = f.whole();
   const int dim = m.dim;
   if (task.contains("region")) {
     const json& rows = array_of(task.at("region"), static_cast<std::size_t>(dim), "problem.task.region");
@@ -441,12 +464,12 @@ void check_region(const Machine& m, const json& task, const Box& root, const std
     if (holds && w.lo[k] < root.lo[k]) {
       Box slab = w;
       slab.hi[k] = std::min(root.lo[k], w.hi[k]);
-      holds = outside_by_bisection(m, slab, kOutsideDepth);
+      holds = f.outside(slab, kOutsideDepth);
     }
     if (holds && root.hi[k] < w.hi[k]) {
       Box slab = w;
       slab.lo[k] = std::max(root.hi[k], w.lo[k]);
-      holds = outside_by_bisection(m, slab, kOutsideDepth);
+      holds = f.outside(slab, kOutsideDepth);
     }
     if (!holds) {
       throw Invalid(name + ": does not contain the workspace (no task.region given), " + box_text(w, dim));
@@ -528,11 +551,17 @@ Proof proof_of(const json& p, int dim, const std::string& where) {
 
 // The upper bound: every leaf's proof holds, and gives h*(c) <= u for all
 // centres c of the leaf with u <= edge_upper / 2.
-void check_upper(const Machine& m, const json& problem, const json& upper, double edge_upper, Counts& counts) {
+void check_upper(const Family& f, const json& problem, const json& upper, double edge_upper, Counts& counts) {
+  const Machine& m = f.whole();
   const int dim = m.dim;
-  only_keys(upper, {"region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
+  // machine: a tolerance certificate's, read by check_largest_cube
+  if (f.toleranced() || upper.contains("machine")) {
+    only_keys(upper, {"machine", "region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
+  } else {
+    only_keys(upper, {"region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
+  }
   const Box root = box_of(field(upper, "region", "evidence.upper"), dim, "evidence.upper.region");
-  check_region(m, problem.at("task"), root, "evidence.upper.region");
+  check_region(f, problem.at("task"), root, "evidence.upper.region");
   // Informative (the checker uses its own), but a box all the same.
   if (upper.contains("workspace_bounds")) {
     const json& wb = upper.at("workspace_bounds");
@@ -590,7 +619,7 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
       case Proof::Kind::Witness: {
         // w is not in W, and cube(c, h) holds w once h >= |w - c|_inf
         auto known = witness_outside.find(pi);
-        if (known == witness_outside.end()) known = witness_outside.emplace(pi, outside(m, Box{p.point, p.point})).first;
+        if (known == witness_outside.end()) known = witness_outside.emplace(pi, f.outside(Box{p.point, p.point}, 0)).first;
         if (!known->second) throw Invalid(where + ": the witness is not proven outside W");
         bound = 0.0;
         for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
@@ -601,7 +630,7 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
       case Proof::Kind::MovingBox:
         // c + h s is not in W for any c in C, and cube(c, h') holds c + h s
         // once h' >= |h s|_inf: the bound is the length of the step taken
-        if (!outside_by_bisection(m, shifted(c, p.h, p.s[0], dim), kOutsideDepth)) {
+        if (!f.outside(shifted(c, p.h, p.s[0], dim), kOutsideDepth)) {
           throw Invalid(where + ": the moving box is not proven outside W");
         }
         bound = step_length_up(p.h, {p.s[0]}, dim);
@@ -610,14 +639,14 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
         // a f_1(c) + b f_2(c) < 0 with a, b >= 0 makes some f_j(c) < 0: the
         // point c + h s_j is outside W, and cube(c, h') holds both points
         // once h' >= max_j |h s_j|_inf
-        if (!pair_holds(m, c, p.s, p.h, p.pencils, p.weights, kPairDepth)) {
+        if (!f.pair(c, p.s, p.h, p.pencils, p.weights, kPairDepth)) {
           throw Invalid(where + ": the pair certificate does not hold");
         }
         bound = step_length_up(p.h, {p.s[0], p.s[1]}, dim);
         break;
       case Proof::Kind::NoDextrousCenter:
         // no centre of C is in W, so no cube centred in C is
-        if (!outside_by_bisection(m, c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
+        if (!f.outside(c, kOutsideDepth)) throw Invalid(where + ": the box is not proven outside W");
         bound = -std::numeric_limits<double>::infinity();
         break;
     }
@@ -634,13 +663,13 @@ void check_upper(const Machine& m, const json& problem, const json& upper, doubl
   counts.leaves = leaves.size();
 }
 
-void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside, const std::string& where);
+void check_all(const Family& f, const std::vector<Box>& boxes, bool want_inside, const std::string& where);
 std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where);
 
 // The lower bound: the cube(center, edge / 2) lies in evidence.lower.cube,
 // which the leaves tile, each proven inside W.
-void check_lower(const Machine& m, const json& claims, const json& lower, Counts& counts) {
-  const int dim = m.dim;
+void check_lower(const Family& f, const json& claims, const json& lower, Counts& counts) {
+  const int dim = f.whole().dim;
   const auto c = point_of(claims.at("center"), dim, "claims.center");
   const double edge = finite(claims.at("edge"), "claims.edge");
   if (!(edge > 0.0)) throw Invalid("claims.edge: a certified cube needs an edge > 0");
@@ -654,7 +683,7 @@ void check_lower(const Machine& m, const json& claims, const json& lower, Counts
   const std::vector<Box> leaves = boxes_of(lower.at("inside"), dim, "evidence.lower.inside");
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid("evidence.lower.inside: do not tile the cube: " + tiling);
-  check_all(m, leaves, true, "evidence.lower.inside");
+  check_all(f, leaves, true, "evidence.lower.inside");
   counts.inside = leaves.size();
 }
 
@@ -677,10 +706,98 @@ std::string centers_text(const json& problem) {
   return printable(out, 400);
 }
 
-std::string check_largest_cube(const Machine& m, const json& cert) {
+// The parameter of row `i` of a list naming every toleranced parameter
+// once, in any order (`seen` marks those named so far).
+const Parameter& named_parameter(const std::vector<Parameter>& params, const std::string& key, std::vector<bool>& seen,
+                                 const std::string& where) {
+  for (std::size_t k = 0; k < params.size(); ++k) {
+    if (params[k].key != key) continue;
+    if (seen[k]) throw Invalid(where + ": " + params[k].key + " named twice");
+    seen[k] = true;
+    return params[k];
+  }
+  std::string list;
+  for (const Parameter& p : params) list += (list.empty() ? "" : ", ") + p.key;
+  throw Invalid(where + ": '" + printable(key) + "' is not a parameter with a tolerance in problem.mechanism (" + list +
+                ")");
+}
+
+// claims.tolerances: the parameter box the claims are about, which must be
+// the problem's exactly, a row a toleranced parameter: {"key", "lower",
+// "upper"}, the interval's ends as literals (compared as rationals with
+// value - tolerance and value + tolerance of the problem's literal).
+void check_tolerance_claims(const std::vector<Parameter>& params, const json& rows) {
+  const std::string where = "claims.tolerances";
+  const json& list = array_of(rows, params.size(), where);
+  std::vector<bool> seen(params.size(), false);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    only_keys(list[i], {"key", "lower", "upper"}, at);
+    const Parameter& p = named_parameter(params, text(field(list[i], "key", at), at + ".key"), seen, at + ".key");
+    for (const char* end : {"lower", "upper"}) {
+      const std::string t = text(field(list[i], end, at), at + "." + end);
+      const std::optional<Exact> x = Exact::of_literal(t);
+      if (!x || has_tolerance_sign(t)) throw Unreadable(at + "." + end + ": not a decimal or rational literal");
+      const Exact& own = std::string(end) == "lower" ? p.lower : p.upper;
+      if (compare(*x, own) != 0) {
+        throw Invalid(at + "." + end + ": " + printable(t) + " is not the " + end + " end of problem." + p.key + " = " +
+                      printable(p.literal) + " (" + own.literal() + ")");
+      }
+    }
+  }
+}
+
+// evidence.upper.machine of a tolerance certificate: the machine whose
+// upper bound the claim is. {"kind": "member", "parameters": [{"key",
+// "value"}, ...]}: one machine, each toleranced parameter set to a literal
+// that must lie in its interval exactly (a corner or the nominal machine);
+// the upper bound of a machine of the box bounds the cube inside W for
+// every machine of it. {"kind": "every"}: the family itself (proven
+// outside W for every machine of the box).
+Family upper_machine(const json& problem, int version, const Family& family, const json& upper,
+                     std::string& which) {
+  const std::string where = "evidence.upper.machine";
+  const json& machine = field(upper, "machine", "evidence.upper");
+  const std::string kind = text(field(machine, "kind", where), where + ".kind");
+  if (kind == "every") {
+    only_keys(machine, {"kind"}, where);
+    which = "every machine of the box";
+    return family;
+  }
+  if (kind != "member") throw Unreadable(where + ".kind: expected \"member\" or \"every\"");
+  only_keys(machine, {"kind", "parameters"}, where);
+  const auto& params = family.parameters();
+  const json& rows = array_of(field(machine, "parameters", where), params.size(), where + ".parameters");
+  json member = problem;
+  std::vector<bool> seen(params.size(), false);
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    const std::string at = where + ".parameters[" + std::to_string(i) + "]";
+    only_keys(rows[i], {"key", "value"}, at);
+    const Parameter& p = named_parameter(params, text(field(rows[i], "key", at), at + ".key"), seen, at + ".key");
+    const std::string value = text(field(rows[i], "value", at), at + ".value");
+    const std::optional<Exact> x = Exact::of_literal(value);
+    if (!x || has_tolerance_sign(value)) throw Unreadable(at + ".value: not a decimal or rational literal");
+    if (compare(*x, p.lower) < 0 || compare(*x, p.upper) > 0) {
+      throw Invalid(at + ".value: " + printable(value) + " lies outside problem." + p.key + " = " + printable(p.literal) +
+                    ": not a machine of the box");
+    }
+    member = with_literal(std::move(member), p, value);
+    which += (which.empty() ? "the machine " : ", ") + p.key.substr(10) + " = " + printable(value);
+  }
+  which += " of the box";
+  return Family(machine_of(member, version));
+}
+
+std::string check_largest_cube(const Family& family, const json& cert, int version) {
+  const Machine& m = family.whole();
   const json& claims = cert.at("claims");
   const json& evidence = cert.at("evidence");
-  only_keys(claims, {"task", "dimension", "center", "edge", "edge_upper", "termination"}, "claims");
+  if (family.toleranced()) {
+    only_keys(claims, {"task", "dimension", "center", "edge", "edge_upper", "termination", "tolerances"}, "claims");
+    check_tolerance_claims(family.parameters(), field(claims, "tolerances", "claims"));
+  } else {
+    only_keys(claims, {"task", "dimension", "center", "edge", "edge_upper", "termination"}, "claims");
+  }
   check_dimension(m, claims);
   Counts counts;
   // edge_upper may be +inf (a leaf without a bound), never NaN or < 0.
@@ -691,15 +808,27 @@ std::string check_largest_cube(const Machine& m, const json& cert) {
   const double edge = non_negative(field(claims, "edge", "claims"), "claims.edge");
   const bool has_cube = !field(claims, "center", "claims").is_null();
   if (has_cube) {
-    check_lower(m, claims, evidence.at("lower"), counts);
+    check_lower(family, claims, evidence.at("lower"), counts);
   } else if (edge != 0.0) {
     throw Invalid("claims.edge: an edge without a centre");
   }
-  check_upper(m, cert.at("problem"), evidence.at("upper"), edge_upper, counts);
+  const json& upper = field(evidence, "upper", "evidence");
+  std::string upper_machine_text;
+  if (family.toleranced()) {
+    const Family bound = upper_machine(cert.at("problem"), version, family, upper, upper_machine_text);
+    check_upper(bound, cert.at("problem"), upper, edge_upper, counts);
+  } else {
+    check_upper(family, cert.at("problem"), upper, edge_upper, counts);
+  }
   if (!(edge <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
-  std::string out = "largest cube: edge " + lower_text(edge) + " proven inside W by " +
+  std::string box;
+  for (const Parameter& p : family.parameters()) box += (box.empty() ? "" : ", ") + p.key.substr(10) + " = " + printable(p.literal);
+  std::string out = "largest cube: edge " + lower_text(edge) + " proven inside W" +
+                    (family.toleranced() ? " for every machine of the box " + box : "") + " by " +
                     std::to_string(counts.inside) + " pieces; edge_upper " + upper_text(edge_upper) + " for " +
-                    centers_text(cert.at("problem")) + " by " + std::to_string(counts.leaves) + " centre boxes (";
+                    centers_text(cert.at("problem")) +
+                    (family.toleranced() ? " (the bound of " + upper_machine_text + ")" : "") + " by " +
+                    std::to_string(counts.leaves) + " centre boxes (";
   bool first = true;
   for (const auto& [kind, n] : counts.proofs) {
     out += (first ? "" : ", ") + kind + " " + std::to_string(n);
@@ -740,10 +869,11 @@ std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where) {
 
 // Every box of `boxes` is proven inside W (or, with want_inside false,
 // outside), by the checker's own tests, bisecting when undecided.
-void check_all(const Machine& m, const std::vector<Box>& boxes, bool want_inside, const std::string& where) {
+void check_all(const Family& f, const std::vector<Box>& boxes, bool want_inside, const std::string& where) {
+  const Machine& m = f.whole();
   const std::size_t bad = first_failure(boxes.size(), [&](std::size_t i) {
-    return want_inside ? inside_by_bisection(m, boxes[i], kInsideDepth)
-                       : outside_by_bisection(m, boxes[i], kOutsideDepth);
+    return want_inside ? f.inside(boxes[i], f.toleranced() ? kFamilyInsideDepth : kInsideDepth)
+                       : f.outside(boxes[i], kOutsideDepth);
   });
   if (bad < boxes.size()) {
     throw Invalid(where + "[" + std::to_string(bad) + "]: not proven " + (want_inside ? "inside" : "outside") +
@@ -817,7 +947,7 @@ std::string check_verify(const Machine& m, const json& cert) {
   const std::vector<Box> leaves = boxes_of(evidence.at(key), dim, name);
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid(name + ": do not tile the cube: " + tiling);
-  check_all(m, leaves, in, name);
+  check_all(Family(m), leaves, in, name);
   return "verify: " + verdict + ", " + std::to_string(leaves.size()) + (leaves.size() == 1 ? " piece" : " pieces") +
          " proven " + verdict + " W";
 }
@@ -984,13 +1114,14 @@ std::string check_pave(const Machine& m, const json& cert) {
   only_keys(claims, {"task", "dimension", "inner_volume", "outer_volume", "termination"}, "claims");
   check_dimension(m, claims);
   const Box root = box_of(evidence.at("region"), dim, "evidence.region");
-  check_region(m, cert.at("problem").at("task"), root, "evidence.region");
+  const Family f(m);
+  check_region(f, cert.at("problem").at("task"), root, "evidence.region");
   only_keys(evidence, {"region", "tree", "verdicts"}, "evidence");
   std::size_t nodes = 0;
   const std::array<std::vector<Box>, 4> boxes = tree_leaves(evidence, root, dim, nodes);
   const std::string tiling_text = " (a bisection tree of " + std::to_string(nodes) + " nodes)";
-  check_all(m, boxes[0], true, "evidence.inner");
-  check_all(m, boxes[1], false, "evidence.outer");
+  check_all(f, boxes[0], true, "evidence.inner");
+  check_all(f, boxes[1], false, "evidence.outer");
   check_volume(claims.at("inner_volume"), boxes[0], dim, "claims.inner_volume");
   check_volume(claims.at("outer_volume"), boxes[1], dim, "claims.outer_volume");
   char buf[240];
@@ -1029,10 +1160,24 @@ std::string check_certificate(const json& cert) {
   }
   const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
   if (task == "sweep" || task == "compare") return check_sweep(cert);
-  const Machine m = machine_of(field(cert, "problem", "the certificate"), static_cast<int>(version));
+  const json& problem = field(cert, "problem", "the certificate");
+  std::vector<Parameter> params;
+  try {
+    params = toleranced_parameters(problem);
+  } catch (const std::invalid_argument& e) {
+    throw Unreadable(e.what());
+  }
+  const Machine m = machine_of(problem, static_cast<int>(version));
+  if (!params.empty() && task != "largest_cube") {
+    throw Unreadable("problem." + params.front().key + ": a tolerance is replayed in largest-cube certificates only");
+  }
   std::string summary;
   if (task == "largest_cube") {
-    summary = check_largest_cube(m, cert);
+    const Family family = params.empty() ? Family(m)
+                                         : Family(problem, params, kParameterDepth, [&](const json& p) {
+                                             return machine_of(p, static_cast<int>(version));
+                                           });
+    summary = check_largest_cube(family, cert, static_cast<int>(version));
   } else if (task == "verify") {
     summary = check_verify(m, cert);
   } else if (task == "pave") {
