@@ -394,10 +394,43 @@ catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
 add_executable(certificate_corpus certificate_corpus.cpp)
 target_include_directories(certificate_corpus PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(certificate_corpus PRIVATE dexcube::models dexcube::solver nlohmann_json::nlohmann_json)
-foreach(family robustness tilted delta limits)
+foreach(family robustness tilted delta limits tolerances)
   file(MAKE_DIRECTORY ${CERT_DIR}/corpus-${family})
   add_test(NAME check/corpus/${family}
     COMMAND certificate_corpus $<TARGET_FILE:dexcube> $<TARGET_FILE:dexcube-check> ${CERT_DIR}/corpus-${family} ${family})
   set_tests_properties(check/corpus/${family} PROPERTIES LABELS corpus TIMEOUT 600
     PASS_REGULAR_EXPRESSION "[1-9][0-9]* certificates replayed, 0 invalid, 0 refused")
 endforeach()
+
+# ---- tolerances (issue 21): the robust cube over the parameter box -------------
+# A solve with tolerances writes the robust search's pieces (replayed for
+# every machine of the box), the box in claims.tolerances and the machine
+# whose bound is edge_upper in evidence.upper.machine (docs/certificate.md).
+certificate_case(orthoglide_tolerance solve ${SCN}/orthoglide.toml "--set" "mechanism.leg_length=1 ± 0.001")
+certificate_case(uranesx_tolerance solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.0001"
+                 "--set" "mechanism.platform_radius=3/26+-0.0001" "--set" "mechanism.leg_length=1 +- 0.0001")
+certificate_case(custom_angles_tolerance solve ${PROJECT_SOURCE_DIR}/tests/scenarios/data/custom-angles.toml
+                 "--set" "mechanism.leg[0].elevation=10 ± 0.5")
+add_test(NAME check/summary/tolerance_box
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/orthoglide_tolerance.json -DSTATUS=0
+          "-DMESSAGE=valid: largest cube: edge 0[.]64[0-9]+ proven inside W for every machine of the box leg_length = 1 ± 0[.]001 by [0-9]+ pieces; edge_upper 0[.]64[0-9]+ for every centre [(]the bound of the machine leg_length = 0[.]999 of the box[)]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/tolerance_box PROPERTIES FIXTURES_REQUIRED cert_orthoglide_tolerance TIMEOUT 300)
+tamper_case(tolerance_claim_widened orthoglide_tolerance tolerance_claim_widened 1
+            "invalid: claims.tolerances\\[0\\].upper: 1.002 is not the upper end of problem.mechanism.leg_length")
+tamper_case(tolerance_member_outside orthoglide_tolerance member_outside_box 1
+            "invalid: evidence.upper.machine.parameters\\[0\\].value: 0.998 lies outside problem.mechanism.leg_length = 1 ± 0.001")
+tamper_case(tolerance_narrowed orthoglide_tolerance tolerance_narrowed 1
+            "invalid: evidence.upper.machine.parameters\\[0\\].value: 0.999 lies outside problem.mechanism.leg_length = 1 ± 0.0005")
+tamper_case(tolerance_widened orthoglide_tolerance tolerance_widened 1
+            "invalid: evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tolerance_dropped orthoglide_tolerance tolerance_dropped 2
+            "unreadable: claims.tolerances: not a key this checker replays")
+tamper_case(tolerance_cube_leaf_removed orthoglide_tolerance cube_leaf_removed 1
+            "invalid: evidence.lower.inside: do not tile the cube")
+tamper_case(tolerance_edge_raised_ulp orthoglide_tolerance edge_raised_ulp 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tolerance_edge_upper_lowered uranesx_tolerance edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(tolerance_uranesx_edge_raised uranesx_tolerance edge_raised 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tolerance_psi_narrowed orthoglide_tolerance psi_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")

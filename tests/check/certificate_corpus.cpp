@@ -12,6 +12,8 @@
 //   limits      rho limits (Orthoglide, tilted custom, Tsai's 3-UPU of
 //               random radii and strokes), theta limits (Delta), passive
 //               limits (Orthoglide, Delta, tilted custom)
+//   tolerances  machines with tolerances (the robust cube over the
+//               parameter box): Orthoglide, UraneSX, Tsai, tilted custom
 //
 // For each machine: solve (largest cube), then verify a cube inside the
 // certified one and a cube wider than edge_upper at the same centre, and
@@ -348,9 +350,70 @@ void limits(const Settings& s, Tally& t) {
 
 }  // namespace
 
+// Machines with tolerances (the robust cube, every machine of the
+// parameter box): solve only (verify and pave refuse a certificate with
+// tolerances). The Orthoglide's leg length, the UraneSX's three
+// parameters, one of them, and a scale of them, Tsai's base radius, and
+// random tilted custom machines (seed 2113) with a tolerance on their
+// shared leg length (the legs that copy it vary together), on one leg's
+// offset, or on one rail's elevation.
+void tolerances(const Settings& s, Tally& t) {
+  const std::string og =
+      write_scenario(s, "tol-og", "[mechanism]\npreset = \"orthoglide\"\nleg_length = 1\n" + criteria_task("0.5", "2", "0.01"));
+  for (const char* tol : {"0.001", "0.0003", "0.003"}) {
+    solve_and_verify(s, t, std::string("tol-og-L-") + tol, og, {"--set", std::string("mechanism.leg_length=1 ± ") + tol},
+                     false);
+  }
+  solve_and_verify(s, t, "tol-og-psi0.6-L", og,
+                   {"--set", "criteria.psi=[0.6,2]", "--set", "mechanism.leg_length=1 +- 0.001"}, false);
+  const std::string ura = write_scenario(s, "tol-ura",
+                                         "[mechanism]\npreset = \"uranesx\"\nleg_length = 1\nbase_radius = \"7/13\"\n"
+                                         "platform_radius = \"3/26\"\n" +
+                                             criteria_task("0.5", "2", "0.01"));
+  for (const char* tol : {"0.0001", "0.001"}) {
+    solve_and_verify(s, t, std::string("tol-ura-all-") + tol, ura,
+                     {"--set", std::string("mechanism.base_radius=7/13 ± ") + tol, "--set",
+                      std::string("mechanism.platform_radius=3/26 ± ") + tol, "--set",
+                      std::string("mechanism.leg_length=1 ± ") + tol},
+                     false);
+  }
+  solve_and_verify(s, t, "tol-ura-R", ura, {"--set", "mechanism.base_radius=7/13 ± 0.002"}, false);
+  solve_and_verify(s, t, "tol-ura-r", ura, {"--set", "mechanism.platform_radius=3/26+-0.002"}, false);
+  const std::string tsai = write_scenario(
+      s, "tol-tsai",
+      "[mechanism]\npreset = \"tsai_3upu\"\nbase_radius = 0.4\nplatform_radius = 0.1\n[limits]\nrho = [0.3, 0.45]\n" +
+          criteria_task("0.85", "1.2", "0.005"));
+  solve_and_verify(s, t, "tol-tsai-R", tsai, {"--set", "mechanism.base_radius=0.4 ± 0.001"}, false);
+  std::mt19937_64 gen(2113);
+  const char* forms[] = {"rational", "decimal", "angles"};
+  for (int n = 0; n < 6; ++n) {
+    const std::string form = forms[n % 3];
+    const std::string name = "tol-tilted-" + std::to_string(n) + "-" + form;
+    std::string legs = tilted_legs(gen, form);
+    std::vector<std::string> set;
+    if (n % 3 == 0) {
+      // every leg copies the shared length
+      std::string copied;
+      std::istringstream in(legs);
+      for (std::string line; std::getline(in, line);) {
+        if (line.rfind("length = ", 0) != 0) copied += line + "\n";
+      }
+      legs = copied;
+      set = {"--set", "mechanism.leg_length=1 ± 0.001"};
+    } else if (n % 3 == 1) {
+      set = {"--set", "mechanism.leg[1].offset[0]=0.01 ± 0.001"};
+    } else {
+      set = {"--set", "mechanism.leg[2].elevation=80 ± 0.2"};
+    }
+    const std::string region = n % 2 == 0 ? "" : "[[-0.6, 0.6], [-0.6, 0.6], [-0.6, 0.6]]";
+    const std::string path = write_scenario(s, name, legs + criteria_task("0.5", "2", "0.05", region));
+    solve_and_verify(s, t, name, path, set, false);
+  }
+}
+
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr, "usage: certificate_corpus DEXCUBE CHECK DIR robustness|tilted|delta|limits\n");
+    std::fprintf(stderr, "usage: certificate_corpus DEXCUBE CHECK DIR robustness|tilted|delta|limits|tolerances\n");
     return 2;
   }
   const Settings s{argv[1], argv[2], argv[3]};
@@ -364,6 +427,8 @@ int main(int argc, char** argv) {
     delta(s, t);
   } else if (family == "limits") {
     limits(s, t);
+  } else if (family == "tolerances") {
+    tolerances(s, t);
   } else {
     std::fprintf(stderr, "certificate_corpus: unknown family '%s'\n", family.c_str());
     return 2;

@@ -345,6 +345,41 @@ void mutate(json& c, const std::string& what) {
     return;
   }
   if (mutate_limits(c, what)) return;
+  // A tolerance certificate (claims.tolerances, evidence.upper.machine).
+  if (what == "tolerance_claim_widened") {  // the claim's box wider than the problem's
+    c.at("claims").at("tolerances").at(0)["upper"] = "1.002";
+    return;
+  }
+  if (what == "member_outside_box") {  // the bound's machine below the box
+    c.at("evidence").at("upper").at("machine").at("parameters").at(0)["value"] = "0.998";
+    return;
+  }
+  if (what == "tolerance_narrowed") {
+    // The problem and the claim agree on half the interval the evidence's
+    // bound was proven for: its machine (0.999) is not in that box.
+    c.at("problem").at("mechanism")["leg_length"] = "1 ± 0.0005";
+    c.at("claims").at("tolerances").at(0)["lower"] = "0.9995";
+    c.at("claims").at("tolerances").at(0)["upper"] = "1.0005";
+    return;
+  }
+  if (what == "tolerance_widened") {
+    // Both widened to 1 ± 0.005, the member machine too: the pieces proven
+    // for 1 ± 0.001 are not inside W for all of these machines.
+    c.at("problem").at("mechanism")["leg_length"] = "1 ± 0.005";
+    c.at("claims").at("tolerances").at(0)["lower"] = "0.995";
+    c.at("claims").at("tolerances").at(0)["upper"] = "1.005";
+    c.at("evidence").at("upper").at("machine").at("parameters").at(0)["value"] = "0.995";
+    return;
+  }
+  if (what == "tolerance_dropped") {  // one machine, with the box's claims and evidence
+    c.at("problem").at("mechanism")["leg_length"] = "1";
+    return;
+  }
+  if (what == "edge_raised_ulp") {
+    json& claims = c.at("claims");
+    claims["edge"] = std::nextafter(claims.at("edge").get<double>(), std::numeric_limits<double>::infinity());
+    return;
+  }
   if (what == "not_json") {
     c = json();  // written truncated
     return;

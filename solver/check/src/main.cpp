@@ -551,11 +551,13 @@ Proof proof_of(const json& p, int dim, const std::string& where) {
 
 // The upper bound: every leaf's proof holds, and gives h*(c) <= u for all
 // centres c of the leaf with u <= edge_upper / 2.
-void check_upper(const Family& f, const json& problem, const json& upper, double edge_upper, Counts& counts) {
+// `toleranced`: a tolerance certificate's, whose evidence.upper.machine
+// check_largest_cube has read (f is that machine, or the whole family).
+void check_upper(const Family& f, const json& problem, const json& upper, double edge_upper, Counts& counts,
+                 bool toleranced) {
   const Machine& m = f.whole();
   const int dim = m.dim;
-  // machine: a tolerance certificate's, read by check_largest_cube
-  if (f.toleranced() || upper.contains("machine")) {
+  if (toleranced) {
     only_keys(upper, {"machine", "region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
   } else {
     only_keys(upper, {"region", "workspace_bounds", "proofs", "leaves"}, "evidence.upper");
@@ -816,9 +818,9 @@ std::string check_largest_cube(const Family& family, const json& cert, int versi
   std::string upper_machine_text;
   if (family.toleranced()) {
     const Family bound = upper_machine(cert.at("problem"), version, family, upper, upper_machine_text);
-    check_upper(bound, cert.at("problem"), upper, edge_upper, counts);
+    check_upper(bound, cert.at("problem"), upper, edge_upper, counts, true);
   } else {
-    check_upper(family, cert.at("problem"), upper, edge_upper, counts);
+    check_upper(family, cert.at("problem"), upper, edge_upper, counts, false);
   }
   if (!(edge <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
   std::string box;
