@@ -371,18 +371,21 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
        !common.figures.png.empty())) {
     throw UsageError("--svg, --png, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  // dexcube-check replays one machine from its literals: a toleranced one
-  // ("1 +- 0.001") would be written but unreadable to it (exit 2). A
-  // largest-cube solve refuses it itself, listing every tolerance
-  // (run_robust_cube), before it runs.
+  // dexcube-check replays tolerances in a largest-cube certificate only (a
+  // solve with tolerances writes one, run_robust_cube); verify and pave of
+  // a toleranced machine are refused before they run.
   if (!common.certificate.empty() && task != run_largest_cube) refuse_certificate_of_tolerances(scenario);
   // The bound over the whole interval rests on searches over families of
-  // machines (docs/method.md §8), proven with the mean-value form in the
-  // parameters, which dexcube-check does not have (docs/certificate.md).
+  // machines (docs/method.md §8). dexcube-check replays such a search (a
+  // tolerance certificate whose bound is the family's own), but
+  // optimize_design keeps no evidence of its pieces' searches (a piece's
+  // bound may be its parent's) nor of the best design's cube, and its
+  // pieces' ends are doubles that would have to be written as the exact
+  // literals they are: refused (docs/certificate.md, "Not yet").
   if (!common.certificate.empty() && task == run_optimize) {
     throw ScenarioError(scenario.file, "--certificate",
-                        "optimize writes no certificate yet: its bound over the whole interval is proven over "
-                        "families of machines, which dexcube-check does not replay (docs/certificate.md, \"Not "
+                        "optimize writes no certificate yet: it keeps no evidence of the searches over its pieces "
+                        "of the interval (families of machines) that prove its bound (docs/certificate.md, \"Not "
                         "yet\"); certify the best design's cube with --set " +
                             (scenario.optimize ? scenario.optimize->parameter : std::string("PARAMETER")) +
                             "=VALUE and task.kind=largest_cube");

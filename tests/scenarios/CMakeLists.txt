@@ -862,7 +862,8 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
-# A machine with tolerances has no certificate: refused before the run.
+# A verify of a machine with tolerances has no certificate (only a solve's
+# largest cube has): refused before the run.
 dexcube_cli_test(error_tolerance_certificate
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
@@ -957,10 +958,12 @@ dexcube_cli_test(tolerance_missing STATUS 2 NO_OUTPUT
 dexcube_cli_test(tolerance_two_signs STATUS 2 NO_OUTPUT
   STDERR "mechanism[.]base_radius: expected VALUE ± TOLERANCE.*one tolerance sign"
   ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± +- 0.001")
-dexcube_cli_test(tolerance_certificate STATUS 2 NO_OUTPUT
-  STDERR "--certificate: a machine with tolerances [(]mechanism[.]leg_length = 1[+]-0[.]001[)] has no certificate"
-  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
-       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json)
+# A solve with tolerances writes a certificate (issue 21; tests/check
+# replays it and its tamperings).
+dexcube_cli_test(tolerance_certificate JSON
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001 --set task.accuracy=0.01
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
+  CHECKS termination==converged tolerances.0.key==mechanism.leg_length)
 dexcube_cli_test(tolerance_sweep STATUS 2 NO_OUTPUT
   STDERR "mechanism[.]base_radius: a sweep does not take tolerances yet"
   ARGS solve ${SCN}/uranesx-sweep.toml --set mechanism.base_radius=7/13+-0.001)
