@@ -375,24 +375,10 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   // solve with tolerances writes one, run_robust_cube); verify and pave of
   // a toleranced machine are refused before they run.
   if (!common.certificate.empty() && task != run_largest_cube) refuse_certificate_of_tolerances(scenario);
-  // The bound over the whole interval rests on searches over families of
-  // machines (docs/method.md §8). dexcube-check replays such a search (a
-  // tolerance certificate whose bound is the family's own), but
-  // optimize_design keeps no evidence of its pieces' searches (a piece's
-  // bound may be its parent's) nor of the best design's cube, and its
-  // pieces' ends are doubles that would have to be written as the exact
-  // literals they are: refused (docs/certificate.md, "Not yet").
-  if (!common.certificate.empty() && task == run_optimize) {
-    throw ScenarioError(scenario.file, "--certificate",
-                        "optimize writes no certificate yet: it keeps no evidence of the searches over its pieces "
-                        "of the interval (families of machines) that prove its bound (docs/certificate.md, \"Not "
-                        "yet\"); certify the best design's cube with --set " +
-                            (scenario.optimize ? scenario.optimize->parameter : std::string("PARAMETER")) +
-                            "=VALUE and task.kind=largest_cube");
-  }
   if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep || task == run_compare ||
+                                       task == run_optimize ||
                                        (task == run_largest_cube && !flags.sampling))) {
-    throw UsageError("--certificate: only verify, pave, a certified largest_cube solve and a sweep write a "
+    throw UsageError("--certificate: only verify, pave, a certified largest_cube solve, a sweep and optimize write a "
                      "certificate (docs/certificate.md)");
   }
   const figures::FigurePaths& fp = common.figures;

@@ -61,6 +61,7 @@ class DesignSearch {
         out.edge = p.point_edge;
         out.edge_piece = Interval(mid(p.parameter));
         out.center = p.point_center;
+        out.edge_evidence = p.point_evidence;
       }
     };
     const auto add = [&](const DesignPiece& p) {
@@ -82,6 +83,7 @@ class DesignSearch {
     while (termination_ == DesignTermination::Converged) {
       // Discard what cannot hold a maximiser.
       while (!open.empty() && open.top().piece.upper < out.edge) {
+        keep_bound(out, open.top().piece);
         open.pop();
         ++stats_.discarded;
       }
@@ -107,7 +109,7 @@ class DesignSearch {
       bool complete = true;
       for (const Interval& half : {Interval(p.parameter.inf(), m), Interval(m, p.parameter.sup())}) {
         // The half's machines are among the piece's, so the piece's bound holds for them.
-        if (auto h = evaluate(half, p.upper)) {
+        if (auto h = evaluate(half, p.upper, p.bound)) {
           add(*h);
         } else {
           complete = false;
@@ -127,6 +129,7 @@ class DesignSearch {
       open.pop();
     }
     for (const DesignPiece& p : narrow) {
+      keep_bound(out, p);
       if (p.upper >= out.edge) {
         out.pieces.push_back(p);
       } else {
@@ -163,9 +166,19 @@ class DesignSearch {
   }
 
  private:
+  // The proof of a piece of the final partition, once each.
+  static void keep_bound(OptimizeDesignResult& out, const DesignPiece& p) {
+    if (!p.bound) return;
+    for (const auto& b : out.bounds) {
+      if (b == p.bound) return;
+    }
+    out.bounds.push_back(p.bound);
+  }
+
   // The searches on one piece; nullopt when a time limit or an interrupt
   // struck (termination_ says which).
-  std::optional<DesignPiece> evaluate(const Interval& piece, double inherited_upper) {
+  std::optional<DesignPiece> evaluate(const Interval& piece, double inherited_upper,
+                                      std::shared_ptr<const DesignBound> inherited_bound = nullptr) {
     if (options_.search.stop && options_.search.stop->load()) {
       termination_ = DesignTermination::Interrupted;
       return std::nullopt;
@@ -180,6 +193,7 @@ class DesignSearch {
     DesignPiece p;
     p.parameter = piece;
     p.upper = inherited_upper;
+    p.bound = std::move(inherited_bound);
     // The one machine at the midpoint.
     const LargestCubeResult point = largest_cube(*family_(Interval(mid(piece))), criteria_, search);
     stats_.verifications += point.stats.verifications;
@@ -187,7 +201,9 @@ class DesignSearch {
     if (stopped(point.termination)) return halt(point.termination);
     p.point_edge = point.edge;
     p.point_center = point.center;
+    if (point.evidence) p.point_evidence = std::make_shared<const LargestCubeEvidence>(*point.evidence);
     if (is_thin(piece)) {
+      if (point.edge_upper < p.upper || !p.bound) own_bound(p, piece, point);
       p.upper = std::min(p.upper, point.edge_upper);
       return p;
     }
@@ -204,8 +220,15 @@ class DesignSearch {
     const LargestCubeResult all = largest_cube(*family_(piece), criteria_, family);
     stats_.verifications += all.stats.verifications;
     if (stopped(all.termination)) return halt(all.termination);
+    if (all.edge_upper < p.upper || !p.bound) own_bound(p, piece, all);
     p.upper = std::min(p.upper, all.edge_upper);
     return p;
+  }
+
+  // The piece's bound is its own search's (with evidence recorded).
+  static void own_bound(DesignPiece& p, const Interval& piece, const LargestCubeResult& r) {
+    if (!r.evidence) return;
+    p.bound = std::make_shared<const DesignBound>(DesignBound{piece, r.edge_upper, *r.evidence});
   }
 
   // The largest edge (to accuracy / 4, by bisection) of a cube at `center`

@@ -364,10 +364,25 @@ tamper_case(sweep_row_not_a_cube sweep sweep_row_not_a_cube 2 "evidence.rows\\[1
 # verify, pave, a certified largest-cube solve and a sweep write
 # certificates; optimize is refused before it runs (exit 2), and writes no
 # file.
-add_test(NAME check/write/refused_for_optimize
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--certificate: optimize writes no certificate yet: .*--set mechanism[.]"
-          -DNO_OUTPUT=${CERT_DIR}/optimize.json -P ${PROJECT_SOURCE_DIR}/tests/scenarios/run_cli.cmake
-          -- $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-optimize.toml --certificate ${CERT_DIR}/optimize.json)
+# optimize (issue 21): the best design's cube and the bound over the whole
+# interval, every piece of it with its family's proof.
+certificate_case(optimize_uranesx solve ${SCN}/uranesx-optimize.toml)
+add_test(NAME check/summary/optimize
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/optimize_uranesx.json -DSTATUS=0
+          "-DMESSAGE=valid: optimize: edge 0[.]519[0-9]+ proven inside W by [0-9]+ pieces for the machine base_radius = 0[.]538[0-9.]+; edge_upper 0[.]519[0-9]+ for every machine with base_radius in [[]7/13, 48/65[]] by [0-9]+ pieces"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/optimize PROPERTIES FIXTURES_REQUIRED cert_optimize_uranesx TIMEOUT 300)
+tamper_case(optimize_piece_dropped optimize_uranesx optimize_piece_dropped 1
+            "invalid: evidence.pieces: do not cover the range's lower end 7/13")
+tamper_case(optimize_range_widened optimize_uranesx optimize_range_widened 1
+            "invalid: evidence.pieces: do not cover the range's upper end")
+tamper_case(optimize_design_outside optimize_uranesx optimize_design_outside 1 "invalid: claims.design: not within claims.range")
+tamper_case(optimize_edge_upper_lowered optimize_uranesx optimize_edge_upper_lowered 1
+            "invalid: evidence.pieces\\[[0-9]+\\]: evidence.upper.leaves\\[[0-9]+\\] .*exceeds claims.edge_upper / 2")
+tamper_case(optimize_edge_raised optimize_uranesx optimize_edge_raised 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(optimize_leaf_moved_ulp optimize_uranesx optimize_leaf_moved_ulp 1
+            "invalid: evidence.pieces\\[[0-9]+\\]: evidence.upper.leaves: do not tile the region")
 
 # The checker shares no code with solver/ or models/.
 add_test(NAME check/independent
@@ -394,7 +409,7 @@ catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
 add_executable(certificate_corpus certificate_corpus.cpp)
 target_include_directories(certificate_corpus PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(certificate_corpus PRIVATE dexcube::models dexcube::solver nlohmann_json::nlohmann_json)
-foreach(family robustness tilted delta limits tolerances)
+foreach(family robustness tilted delta limits tolerances optimize)
   file(MAKE_DIRECTORY ${CERT_DIR}/corpus-${family})
   add_test(NAME check/corpus/${family}
     COMMAND certificate_corpus $<TARGET_FILE:dexcube> $<TARGET_FILE:dexcube-check> ${CERT_DIR}/corpus-${family} ${family})

@@ -14,6 +14,7 @@
 //               limits (Orthoglide, Delta, tilted custom)
 //   tolerances  machines with tolerances (the robust cube over the
 //               parameter box): Orthoglide, UraneSX, Tsai, tilted custom
+//   optimize    optimize's bracket (the UraneSX)
 //
 // For each machine: solve (largest cube), then verify a cube inside the
 // certified one and a cube wider than edge_upper at the same centre, and
@@ -411,9 +412,25 @@ void tolerances(const Settings& s, Tally& t) {
   }
 }
 
+// optimize: the best design's cube and the bound over the whole interval
+// (every piece with its family's proof), coarse: the UraneSX's base
+// radius R + lambda, lambda in [0, 0.2], and its leg length in [0.9, 1.1]
+// (an Orthoglide's leg length over [0.95, 1.05] took 56 s: left out).
+void optimize(const Settings& s, Tally& t) {
+  const std::string ura = "[mechanism]\npreset = \"uranesx\"\nleg_length = 1\nbase_radius = \"7/13\"\n"
+                          "platform_radius = \"3/26\"\n[criteria]\npsi = [0.5, 2.0]\n[task]\nkind = \"optimize\"\n"
+                          "accuracy = 0.005\n";
+  certify(s, t, "opt-ura-R",
+          {"solve", write_scenario(s, "opt-ura-R",
+                                   ura + "[optimize]\nparameter = \"mechanism.base_radius\"\noffsets = [0, 0.2]\n")});
+  certify(s, t, "opt-ura-L",
+          {"solve", write_scenario(s, "opt-ura-L",
+                                   ura + "[optimize]\nparameter = \"mechanism.leg_length\"\nvalues = [0.9, 1.1]\n")});
+}
+
 int main(int argc, char** argv) {
   if (argc != 5) {
-    std::fprintf(stderr, "usage: certificate_corpus DEXCUBE CHECK DIR robustness|tilted|delta|limits|tolerances\n");
+    std::fprintf(stderr, "usage: certificate_corpus DEXCUBE CHECK DIR robustness|tilted|delta|limits|tolerances|optimize\n");
     return 2;
   }
   const Settings s{argv[1], argv[2], argv[3]};
@@ -429,6 +446,8 @@ int main(int argc, char** argv) {
     limits(s, t);
   } else if (family == "tolerances") {
     tolerances(s, t);
+  } else if (family == "optimize") {
+    optimize(s, t);
   } else {
     std::fprintf(stderr, "certificate_corpus: unknown family '%s'\n", family.c_str());
     return 2;

@@ -345,6 +345,36 @@ void mutate(json& c, const std::string& what) {
     return;
   }
   if (mutate_limits(c, what)) return;
+  // An optimize certificate (claims.design, evidence.pieces).
+  if (what == "optimize_piece_dropped") {  // the piece that holds the range's lower end
+    json& pieces = c.at("evidence").at("pieces");
+    std::size_t first = 0;
+    for (std::size_t i = 1; i < pieces.size(); ++i) {
+      if (pieces[i].at("parameter").at(0).get<double>() < pieces[first].at("parameter").at(0).get<double>()) first = i;
+    }
+    pieces.erase(first);
+    return;
+  }
+  if (what == "optimize_range_widened") {  // problem and claim to 7/13 + 0.3: the pieces stop at 0.2
+    c.at("problem").at("optimize")["range"][1] = "109/130";
+    c.at("claims")["range"][1] = "109/130";
+    return;
+  }
+  if (what == "optimize_design_outside") {
+    c.at("claims")["design"] = "0.5";
+    return;
+  }
+  if (what == "optimize_edge_upper_lowered" || what == "optimize_edge_raised") {
+    json& claims = c.at("claims");
+    const char* key = what == "optimize_edge_raised" ? "edge" : "edge_upper";
+    // edge_upper by 0.05 %: still above the edge (the gap is 0.1 %), below the pieces' largest bound
+    claims[key] = claims.at(key).get<double>() * (what == "optimize_edge_raised" ? 1.01 : 0.9995);
+    return;
+  }
+  if (what == "optimize_leaf_moved_ulp") {  // a centre leaf of the last piece, one ulp up
+    nudge_box(c.at("evidence").at("pieces").back().at("upper").at("leaves").at(0));
+    return;
+  }
   // A tolerance certificate (claims.tolerances, evidence.upper.machine).
   if (what == "tolerance_claim_widened") {  // the claim's box wider than the problem's
     c.at("claims").at("tolerances").at(0)["upper"] = "1.002";

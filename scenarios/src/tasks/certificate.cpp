@@ -1,6 +1,7 @@
 #include "certificate.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -71,7 +72,69 @@ json format_json(const Scenario& s) {
   return {{"name", kCertificateFormat}, {"version", s.limits ? kCertificateVersionLimits : kCertificateVersion}};
 }
 
+// evidence.lower: the cube and its pieces proven inside.
+json lower_json(const LargestCubeEvidence& ev, bool found, int dim) {
+  json inside = json::array();
+  for (const Box& b : ev.cube_leaves) inside.push_back(box_json(b, dim));
+  return {{"cube", found ? box_json(ev.cube, dim) : json(nullptr)}, {"inside", inside}};
+}
+
+// evidence.upper: the search's region, its proofs and the leaves' partition.
+json upper_json(const LargestCubeEvidence& ev, int dim) {
+  json proofs = json::array();
+  for (const BoundEvidence& e : ev.proofs) proofs.push_back(proof_json(e, dim));
+  json leaves = json::array();
+  for (const CenterLeaf& leaf : ev.leaves) {
+    json row = box_json(leaf.box, dim);
+    row.push_back(leaf.proof);
+    leaves.push_back(row);
+  }
+  return {{"region", box_json(ev.region, dim)},
+          {"workspace_bounds", box_json(ev.bounds, dim)},
+          {"proofs", proofs},
+          {"leaves", leaves}};
+}
+
+// The exact decimal of a finite double (glibc prints it exactly; a double
+// is m / 2^k, a decimal of at most 1074 places), without trailing zeros.
+std::string exact_decimal(double x) {
+  std::vector<char> buf(1500);
+  std::snprintf(buf.data(), buf.size(), "%.1080f", x);
+  std::string out(buf.data());
+  if (out.find('.') != std::string::npos) {
+    while (out.back() == '0') out.pop_back();
+    if (out.back() == '.') out.pop_back();
+  }
+  return out;
+}
+
 }  // namespace
+
+json optimize_certificate(const Scenario& s, const OptimizeDesignResult& r) {
+  const int dim = r.dimension;
+  const bool found = r.center.has_value();
+  if (found && !r.edge_evidence) throw std::logic_error("optimize_certificate: the best cube carries no evidence");
+  const OptimizeParams& o = *s.optimize;
+  json claims = {{"task", "optimize"},
+                 {"dimension", dim},
+                 {"parameter", o.parameter},
+                 {"range", json::array({o.range[0].literal, o.range[1].literal})},
+                 {"design", found ? json(exact_decimal(mid(r.edge_piece))) : json(nullptr)},
+                 {"center", found ? point_json(*r.center, dim) : json(nullptr)},
+                 {"edge", r.edge},
+                 {"edge_upper", r.edge_upper},
+                 {"termination", to_string(r.termination)}};
+  json lower = found ? lower_json(*r.edge_evidence, true, dim) : json({{"cube", nullptr}, {"inside", json::array()}});
+  json pieces = json::array();
+  for (const auto& b : r.bounds) {
+    pieces.push_back({{"parameter", json::array({b->parameter.inf(), b->parameter.sup()})},
+                      {"upper", upper_json(b->evidence, dim)}});
+  }
+  return {{"format", format_json(s)},
+          {"problem", scenario_json(s)},
+          {"claims", claims},
+          {"evidence", {{"lower", lower}, {"pieces", pieces}}}};
+}
 
 json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
   if (!r.evidence) throw std::logic_error("largest_cube_certificate: the result carries no evidence");
@@ -86,27 +149,10 @@ json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r) {
                  {"edge_upper", r.edge_upper},
                  {"termination", to_string(r.termination)}};
 
-  json inside = json::array();
-  for (const Box& b : ev.cube_leaves) inside.push_back(box_json(b, dim));
-  json lower = {{"cube", found ? box_json(ev.cube, dim) : json(nullptr)}, {"inside", inside}};
-
-  json proofs = json::array();
-  for (const BoundEvidence& e : ev.proofs) proofs.push_back(proof_json(e, dim));
-  json leaves = json::array();
-  for (const CenterLeaf& leaf : ev.leaves) {
-    json row = box_json(leaf.box, dim);
-    row.push_back(leaf.proof);
-    leaves.push_back(row);
-  }
-  json upper = {{"region", box_json(ev.region, dim)},
-                {"workspace_bounds", box_json(ev.bounds, dim)},
-                {"proofs", proofs},
-                {"leaves", leaves}};
-
   return {{"format", format_json(s)},
           {"problem", scenario_json(s)},
           {"claims", claims},
-          {"evidence", {{"lower", lower}, {"upper", upper}}}};
+          {"evidence", {{"lower", lower_json(ev, found, dim)}, {"upper", upper_json(ev, dim)}}}};
 }
 
 json robust_cube_certificate(const Scenario& s, const LargestCubeResult& robust, double edge_upper,

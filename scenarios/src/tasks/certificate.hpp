@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dexcube/largest_cube.hpp"
+#include "dexcube/optimize_design.hpp"
 #include "dexcube/pave.hpp"
 #include "dexcube/prove_cube.hpp"
 #include "dexcube/scenarios/scenario.hpp"
@@ -42,6 +43,12 @@ struct UpperMachine {
 nlohmann::json robust_cube_certificate(const Scenario& s, const LargestCubeResult& robust, double edge_upper,
                                        const std::string& termination, const LargestCubeResult& upper,
                                        const std::optional<UpperMachine>& machine);
+
+// An optimize certificate (docs/certificate.md): the best design's cube
+// (the point search's evidence at mid(edge_piece), its parameter written as
+// the double's exact decimal) and the proofs of every piece's bound, whose
+// intervals cover the range; `r` must carry them (search.record_evidence).
+nlohmann::json optimize_certificate(const Scenario& s, const OptimizeDesignResult& r);
 
 // A verify certificate of the cube `cube` (task_cube: the real cube of the
 // literals, outward rounded); `r` must carry its leaves (record_leaves)

@@ -11,6 +11,7 @@
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
+#include "certificate.hpp"
 #include "solve_parts.hpp"
 #include "task.hpp"
 
@@ -71,6 +72,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   options.search.local = ctx.flags.local;
   if (s.task.max_boxes) options.search.max_boxes = *s.task.max_boxes;
   options.search.stop = &interrupt_flag();
+  options.search.record_evidence = ctx.certificate != nullptr;
   if (o.min_width) options.min_width = o.min_width->value.inf();
   if (o.max_pieces) options.max_pieces = *o.max_pieces;
 
@@ -125,6 +127,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     pieces.push_back(std::move(j));
   }
   out["pieces"] = pieces;
+  if (ctx.certificate != nullptr) *ctx.certificate = optimize_certificate(s, r);
   out["stats"] = {{"seconds", r.stats.seconds},
                   {"pieces", r.stats.pieces},
                   {"discarded", r.stats.discarded},

@@ -839,6 +839,114 @@ std::string check_largest_cube(const Family& family, const json& cert, int versi
   return out + ")";
 }
 
+// optimize: the cube of claims.edge at claims.center lies in the W of the
+// machine with problem.optimize's parameter at the literal claims.design
+// (within the range), and no machine with the parameter anywhere in the
+// range has a cube of edge above claims.edge_upper: evidence.pieces are
+// intervals of the parameter covering the range, each with the upper
+// evidence of the search over its family of machines (replayed for every
+// machine of it, as a tolerance's).
+std::string check_optimize(const json& cert, int version) {
+  const json& problem = cert.at("problem");
+  const json& claims = cert.at("claims");
+  const json& evidence = field(cert, "evidence", "the certificate");
+  only_keys(claims, {"task", "dimension", "parameter", "range", "design", "center", "edge", "edge_upper", "termination"},
+            "claims");
+  only_keys(evidence, {"lower", "pieces"}, "evidence");
+  const std::string key = text(field(claims, "parameter", "claims"), "claims.parameter");
+  const json& optimize = field(problem, "optimize", "problem");
+  if (field(optimize, "parameter", "problem.optimize") != claims.at("parameter") ||
+      field(optimize, "range", "problem.optimize") != field(claims, "range", "claims")) {
+    throw Invalid("claims: the parameter and range are not problem.optimize's");
+  }
+  const std::optional<json::json_pointer> place = parameter_place(problem, key);
+  if (!place) throw Unreadable("claims.parameter: '" + printable(key) + "' is not a literal of problem.mechanism");
+  const json& range = array_of(claims.at("range"), 2, "claims.range");
+  std::array<Exact, 2> ends;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string t = text(range[k], "claims.range");
+    const std::optional<Exact> x = Exact::of_literal(t);
+    if (!x || has_tolerance_sign(t)) throw Unreadable("claims.range: not a decimal or rational literal");
+    ends[k] = *x;
+  }
+  if (compare(ends[0], ends[1]) >= 0) throw Invalid("claims.range: expected min < max");
+  Parameter param{key, {*place}, "[" + range[0].get<std::string>() + ", " + range[1].get<std::string>() + "]", ends[0],
+                  ends[1]};
+  const Machine scenario_machine = machine_of(problem, version);
+  check_dimension(scenario_machine, claims);
+  const json& upper_field = field(claims, "edge_upper", "claims");
+  if (!upper_field.is_number()) throw Unreadable("claims.edge_upper: expected a number");
+  const double edge_upper = upper_field.get<double>();
+  if (!(edge_upper >= 0.0)) throw Invalid("claims.edge_upper: expected a number >= 0");
+  const double edge = non_negative(field(claims, "edge", "claims"), "claims.edge");
+  Counts counts;
+  std::string design_text = "no cube certified";
+  if (!field(claims, "design", "claims").is_null()) {
+    const std::string design = text(claims.at("design"), "claims.design");
+    const std::optional<Exact> d = Exact::of_literal(design);
+    if (!d || has_tolerance_sign(design)) throw Unreadable("claims.design: not a decimal or rational literal");
+    if (compare(*d, ends[0]) < 0 || compare(*d, ends[1]) > 0) throw Invalid("claims.design: not within claims.range");
+    if (field(claims, "center", "claims").is_null()) throw Invalid("claims.center: a design without a cube");
+    const Family machine(machine_of(with_literal(problem, param, design), version));
+    check_lower(machine, claims, field(evidence, "lower", "evidence"), counts);
+    design_text = "edge " + lower_text(edge) + " proven inside W by " + std::to_string(counts.inside) +
+                  " pieces for the machine " + key.substr(10) + " = " + printable(design, 40);
+  } else if (edge != 0.0 || !claims.at("center").is_null()) {
+    throw Invalid("claims.edge: an edge without a design");
+  }
+  if (!(edge <= edge_upper)) throw Invalid("claims: edge exceeds edge_upper");
+  // The pieces' intervals, each with its family's upper evidence, cover
+  // the range (exactly: their ends are doubles, the range's ends literals).
+  const json& pieces = field(evidence, "pieces", "evidence");
+  if (!pieces.is_array()) throw Unreadable("evidence.pieces: expected an array");
+  std::vector<std::pair<double, double>> spans;
+  std::size_t leaves = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const std::string where = "evidence.pieces[" + std::to_string(i) + "]";
+    only_keys(pieces[i], {"parameter", "upper"}, where);
+    const json& span = array_of(field(pieces[i], "parameter", where), 2, where + ".parameter");
+    const double a = finite(span[0], where + ".parameter"), b = finite(span[1], where + ".parameter");
+    if (!(a <= b)) throw Invalid(where + ".parameter: not an interval");
+    Parameter p = param;
+    p.lower = Exact::of_double(a);
+    p.upper = Exact::of_double(b);
+    const Family family(problem, {p}, kParameterDepth, [&](const json& q) { return machine_of(q, version); });
+    Counts piece_counts;
+    try {
+      check_upper(family, problem, field(pieces[i], "upper", where), edge_upper, piece_counts, false);
+    } catch (const Invalid& e) {
+      throw Invalid(where + ": " + e.what());
+    } catch (const Unreadable& e) {
+      throw Unreadable(where + ": " + e.what());
+    }
+    leaves += piece_counts.leaves;
+    spans.emplace_back(a, b);
+  }
+  if (!std::isfinite(edge_upper) && spans.empty()) {
+    return "optimize: " + design_text + "; no bound claimed (edge_upper inf)";
+  }
+  std::sort(spans.begin(), spans.end());
+  if (spans.empty() || compare(Exact::of_double(spans.front().first), ends[0]) > 0) {
+    throw Invalid("evidence.pieces: do not cover the range's lower end " + range[0].get<std::string>());
+  }
+  double reach = spans.front().second;
+  for (const auto& [a, b] : spans) {
+    if (a > reach) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "evidence.pieces: do not cover the range: a gap (%.17g, %.17g)", reach, a);
+      throw Invalid(buf);
+    }
+    reach = std::max(reach, b);
+  }
+  if (compare(Exact::of_double(reach), ends[1]) < 0) {
+    throw Invalid("evidence.pieces: do not cover the range's upper end " + range[1].get<std::string>());
+  }
+  return "optimize: " + design_text + "; edge_upper " + upper_text(edge_upper) + " for every machine with " +
+         key.substr(10) + " in [" + printable(range[0].get<std::string>(), 40) + ", " +
+         printable(range[1].get<std::string>(), 40) + "] by " + std::to_string(spans.size()) + " pieces (" +
+         std::to_string(leaves) + " centre boxes)";
+}
+
 // The first index i < n with !ok(i), or n. `ok` runs on all cores; indices
 // are taken in increasing order, so every index below a failure is checked
 // and the answer does not depend on the threads.
@@ -1162,6 +1270,12 @@ std::string check_certificate(const json& cert) {
   }
   const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
   if (task == "sweep" || task == "compare") return check_sweep(cert);
+  if (task == "optimize") {
+    if (!toleranced_parameters(field(cert, "problem", "the certificate")).empty()) {
+      throw Unreadable("problem.mechanism: optimize takes no tolerances");
+    }
+    return check_optimize(cert, static_cast<int>(version));
+  }
   const json& problem = field(cert, "problem", "the certificate");
   std::vector<Parameter> params;
   try {

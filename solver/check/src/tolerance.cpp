@@ -98,6 +98,12 @@ std::optional<Exact> Exact::of_literal(const std::string& text) {
   return out;
 }
 
+Exact Exact::of_double(double x) {
+  Exact out;
+  mpq_set_d(out.q_, x);  // exact for a finite double
+  return out;
+}
+
 Exact operator+(const Exact& a, const Exact& b) {
   Exact r;
   mpq_add(r.q_, a.q_, b.q_);
@@ -234,6 +240,43 @@ std::vector<Parameter> toleranced_parameters(const json& problem) {
     }
   }
   return out;
+}
+
+std::optional<json::json_pointer> parameter_place(const json& problem, const std::string& key) {
+  const std::string head = "mechanism.";
+  if (key.rfind(head, 0) != 0) return std::nullopt;
+  std::string pointer = "/mechanism";
+  std::string part;
+  const auto flush = [&] {
+    if (part.empty()) return false;
+    pointer += "/" + part;
+    part.clear();
+    return true;
+  };
+  for (std::size_t i = head.size(); i < key.size(); ++i) {
+    const char c = key[i];
+    if (c == '.') {
+      if (!flush()) return std::nullopt;
+    } else if (c == '[') {
+      if (!flush()) return std::nullopt;
+      const std::size_t close = key.find(']', i);
+      if (close == std::string::npos || close == i + 1) return std::nullopt;
+      const std::string index = key.substr(i + 1, close - i - 1);
+      if (index.find_first_not_of("0123456789") != std::string::npos || index.size() > 3) return std::nullopt;
+      pointer += "/" + index;
+      i = close;
+      if (i + 1 < key.size() && key[i + 1] != '.' && key[i + 1] != '[') return std::nullopt;
+      if (i + 1 < key.size() && key[i + 1] == '.') ++i;
+    } else if (std::isalnum(static_cast<unsigned char>(c)) || c == '_') {
+      part += c;
+    } else {
+      return std::nullopt;
+    }
+  }
+  flush();
+  const json::json_pointer place(pointer);
+  if (!problem.contains(place) || !problem.at(place).is_string()) return std::nullopt;
+  return place;
 }
 
 json with_literal(json problem, const Parameter& p, const std::string& literal) {

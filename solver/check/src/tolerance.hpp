@@ -36,6 +36,8 @@ class Exact {
   // A decimal ("0.086", "-1.5e-3") or "p/q" literal of decimals; nullopt
   // when the text is neither.
   static std::optional<Exact> of_literal(const std::string& text);
+  // A finite double, exactly.
+  static Exact of_double(double x);
   friend Exact operator+(const Exact& a, const Exact& b);
   friend Exact operator-(const Exact& a, const Exact& b);
   Exact half() const;
@@ -76,6 +78,11 @@ struct Parameter {
 // one). Literals with a tolerance elsewhere in the problem are not
 // parameters; the checker's literal() refuses them.
 std::vector<Parameter> toleranced_parameters(const nlohmann::json& problem);
+
+// The place in problem.mechanism of a parameter named as dexcube names it
+// ("mechanism.base_radius", "mechanism.leg[0].offset[1]"); nullopt when
+// the name is not of that form or the problem holds no literal there.
+std::optional<nlohmann::json::json_pointer> parameter_place(const nlohmann::json& problem, const std::string& key);
 
 // The problem with every place of `p` holding `literal` instead.
 nlohmann::json with_literal(nlohmann::json problem, const Parameter& p, const std::string& literal);

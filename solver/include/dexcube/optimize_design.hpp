@@ -56,6 +56,16 @@ enum class DesignTermination {
 
 const char* to_string(DesignTermination t);  // "converged", "width_limit", ...
 
+// With search.record_evidence: the search whose edge_upper is a piece's
+// bound, and the parameter interval it was proven over (the piece itself,
+// or an ancestor piece whose bound it inherited; thin for the one machine
+// of a thin piece).
+struct DesignBound {
+  Interval parameter;
+  double edge_upper = 0.0;
+  LargestCubeEvidence evidence;
+};
+
 struct DesignPiece {
   Interval parameter;  // the piece (its ends are doubles)
   // Certified for the one machine at mid(parameter): the cube of this edge
@@ -66,6 +76,10 @@ struct DesignPiece {
   // in the region (the smaller of its family search's bound and its
   // parent's).
   double upper = 0.0;
+  // With search.record_evidence: the proof of `upper`, and the evidence of
+  // the point search (the machine at mid(parameter)).
+  std::shared_ptr<const DesignBound> bound;
+  std::shared_ptr<const LargestCubeEvidence> point_evidence;
 };
 
 struct OptimizeDesignStats {
@@ -95,6 +109,12 @@ struct OptimizeDesignResult {
   double edge_upper = 0.0;
   DesignTermination termination = DesignTermination::Converged;
   std::vector<DesignPiece> pieces;  // the pieces left, in parameter order
+  // With search.record_evidence: the evidence of `edge` (the point search
+  // of the machine edge_piece), and the proofs of the bounds of every piece
+  // of the final partition, left or discarded (their intervals cover the
+  // range; each bound is at most edge_upper), in the order first met.
+  std::shared_ptr<const LargestCubeEvidence> edge_evidence;
+  std::vector<std::shared_ptr<const DesignBound>> bounds;
   OptimizeDesignStats stats;
 };
 
