@@ -391,12 +391,15 @@ add_test(NAME check/independent
 
 # The checker's own rho enclosure against MPFR at 256 bits (it is built from
 # the checker's source, like dexcube-check, and links no dexcube library).
+pkg_check_modules(CHECK_TESTS_GMP REQUIRED IMPORTED_TARGET gmp)
 add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp delta_enclosure_test.cpp
-               interval_test.cpp tsai_enclosure_test.cpp
+               interval_test.cpp tsai_enclosure_test.cpp tolerance_test.cpp
                ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp
-               ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp)
+               ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp
+               ${PROJECT_SOURCE_DIR}/solver/check/src/tolerance.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
-target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
+target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR PkgConfig::CHECK_TESTS_GMP
+                      nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
                        -fno-finite-math-only -fno-math-errno $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
@@ -449,3 +452,6 @@ tamper_case(tolerance_edge_upper_lowered uranesx_tolerance edge_upper_lowered 1 
 tamper_case(tolerance_uranesx_edge_raised uranesx_tolerance edge_raised 1
             "invalid: evidence.lower.cube: does not contain the claimed cube")
 tamper_case(tolerance_psi_narrowed orthoglide_tolerance psi_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+# The bound's machine replaced by every machine of the box: the corner's
+# proofs do not hold for the longer legs.
+tamper_case(tolerance_upper_every orthoglide_tolerance upper_machine_every 1 "invalid: evidence.upper")

@@ -401,6 +401,10 @@ void mutate(json& c, const std::string& what) {
     c.at("evidence").at("upper").at("machine").at("parameters").at(0)["value"] = "0.995";
     return;
   }
+  if (what == "upper_machine_every") {
+    c.at("evidence").at("upper")["machine"] = {{"kind", "every"}};
+    return;
+  }
   if (what == "tolerance_dropped") {  // one machine, with the box's claims and evidence
     c.at("problem").at("mechanism")["leg_length"] = "1";
     return;
