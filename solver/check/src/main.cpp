@@ -1271,9 +1271,13 @@ std::string check_certificate(const json& cert) {
   const std::string task = text(field(field(cert, "claims", "the certificate"), "task", "claims"), "claims.task");
   if (task == "sweep" || task == "compare") return check_sweep(cert);
   if (task == "optimize") {
-    if (!toleranced_parameters(field(cert, "problem", "the certificate")).empty()) {
-      throw Unreadable("problem.mechanism: optimize takes no tolerances");
+    bool toleranced = true;
+    try {
+      toleranced = !toleranced_parameters(field(cert, "problem", "the certificate")).empty();
+    } catch (const std::invalid_argument& e) {
+      throw Unreadable(e.what());
     }
+    if (toleranced) throw Unreadable("problem.mechanism: optimize takes no tolerances");
     return check_optimize(cert, static_cast<int>(version));
   }
   const json& problem = field(cert, "problem", "the certificate");

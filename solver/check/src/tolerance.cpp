@@ -323,19 +323,21 @@ json Family::sub_problem(std::size_t node) const {
   return sub;
 }
 
-const Machine& Family::node(std::size_t n) const {
-  if (n == 0) return *whole_;
+std::shared_ptr<const Machine> Family::node(std::size_t n) const {
+  if (n == 0) return whole_;
   {
     const std::lock_guard<std::mutex> lock(cache_->mutex);
     const auto it = cache_->machines.find(n);
-    if (it != cache_->machines.end()) return *it->second;
+    if (it != cache_->machines.end()) return it->second;
   }
   // built outside the lock (MPFI, JSON); a twin built by another thread
-  // at the same time is the same machine, and the first one stays
-  auto built = std::make_unique<Machine>(build_(sub_problem(n)));
+  // at the same time is the same machine, and the first one stays. Past
+  // kCached machines (a forged certificate could ask for a new one at
+  // every test) they are built for the test and not kept.
+  auto built = std::make_shared<const Machine>(build_(sub_problem(n)));
   const std::lock_guard<std::mutex> lock(cache_->mutex);
-  const auto [it, inserted] = cache_->machines.emplace(n, std::move(built));
-  return *it->second;
+  if (cache_->machines.size() >= kCached) return built;
+  return cache_->machines.emplace(n, std::move(built)).first->second;
 }
 
 bool Family::has_children(std::size_t n) const { return !params_.empty() && static_cast<int>(level(n)) < depth_; }
@@ -344,7 +346,8 @@ bool Family::has_children(std::size_t n) const { return !params_.empty() && stat
 // entry's width at x's midpoint over the parameter box, over its width on
 // the whole box (NaN, read as x's, where the pencils are undefined).
 double Family::parameter_share(const Box& x, std::size_t node) const {
-  const Machine& m = this->node(node);
+  const std::shared_ptr<const Machine> held = this->node(node);
+  const Machine& m = *held;
   std::array<double, 3> mid{};
   for (std::size_t k = 0; k < 3; ++k) mid[k] = 0.5 * (x.lo[k] + x.hi[k]);
   const Box c{mid, mid};
@@ -364,7 +367,8 @@ double Family::parameter_share(const Box& x, std::size_t node) const {
 bool Family::prove(const Box& x, std::size_t node, int x_depth, bool want_inside, std::size_t& budget) const {
   if (budget == 0) return false;
   --budget;
-  const Machine& m = this->node(node);
+  const std::shared_ptr<const Machine> held = this->node(node);
+  const Machine& m = *held;
   // inside: also by the entries' perturbation bound, which the
   // parameters' dependency spoils far less than the determinant
   if (want_inside ? check::inside(m, x) || inside_entrywise(m, x) : check::outside(m, x)) return true;
@@ -395,7 +399,7 @@ bool Family::outside(const Box& x, int x_depth) const {
 }
 
 bool Family::prove_pair(std::size_t node, const std::function<bool(const Machine&)>& holds) const {
-  if (holds(this->node(node))) return true;
+  if (holds(*this->node(node))) return true;
   const std::size_t lower = 2 * node + 1;
   return has_children(node) && prove_pair(lower, holds) && prove_pair(lower + 1, holds);
 }

@@ -118,11 +118,13 @@ class Family {
   static constexpr std::size_t kBudget = std::size_t{1} << 16;
   struct Cache {
     std::mutex mutex;
-    std::map<std::size_t, std::unique_ptr<Machine>> machines;
+    std::map<std::size_t, std::shared_ptr<const Machine>> machines;
   };
   static std::size_t level(std::size_t node);
   nlohmann::json sub_problem(std::size_t node) const;
-  const Machine& node(std::size_t n) const;
+  // At most this many machines kept (a few hundred bytes each).
+  static constexpr std::size_t kCached = std::size_t{1} << 17;
+  std::shared_ptr<const Machine> node(std::size_t n) const;
   bool has_children(std::size_t n) const;
   double parameter_share(const Box& x, std::size_t node) const;
   bool prove(const Box& x, std::size_t node, int x_depth, bool want_inside, std::size_t& budget) const;
@@ -132,7 +134,7 @@ class Family {
   int depth_ = 0;
   nlohmann::json problem_;
   std::function<Machine(const nlohmann::json&)> build_;
-  std::shared_ptr<Machine> whole_;
+  std::shared_ptr<const Machine> whole_;
   std::shared_ptr<Cache> cache_;  // shared by copies: the same family
 };
 
