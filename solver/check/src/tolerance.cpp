@@ -367,6 +367,8 @@ double Family::parameter_share(const Box& x, std::size_t node) const {
 bool Family::prove(const Box& x, std::size_t node, int x_depth, bool want_inside, std::size_t& budget) const {
   if (budget == 0) return false;
   --budget;
+  // and at most kTotal tests over the whole family (all pieces, all threads)
+  if (cache_->tests.fetch_add(1, std::memory_order_relaxed) >= kTotal) return false;
   const std::shared_ptr<const Machine> held = this->node(node);
   const Machine& m = *held;
   // inside: also by the entries' perturbation bound, which the

@@ -15,6 +15,7 @@
 
 #include <array>
 #include <functional>
+#include <atomic>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -114,9 +115,14 @@ class Family {
             const std::array<double, 2>& weights, int depth) const;
 
  private:
-  // At most this many tests a box (a forged piece must not take hours).
-  static constexpr std::size_t kBudget = std::size_t{1} << 16;
+  // At most this many tests a box, and in all (a forged certificate must
+  // not keep the checker for hours: a genuine one's pieces took at most
+  // 1459 tests each, tests/check's and the corpus's certificates); a box
+  // left undecided by a spent budget is not proven.
+  static constexpr std::size_t kBudget = std::size_t{1} << 13;
+  static constexpr std::size_t kTotal = std::size_t{1} << 24;
   struct Cache {
+    std::atomic<std::size_t> tests{0};
     std::mutex mutex;
     std::map<std::size_t, std::shared_ptr<const Machine>> machines;
   };
