@@ -145,9 +145,11 @@ set_tests_properties(check/broken_pipe PROPERTIES FIXTURES_REQUIRED cert_uranesx
 # The mutation suite: every numeric field of genuine certificates negated,
 # zeroed, halved, doubled, set to +-inf and NaN (CBOR); no mutant may claim
 # more than the genuine certificate and be accepted (tests/check/mutations.cpp).
+# uranesx_tolerance: a tolerance certificate (its literals are strings, not
+# mutated; its boxes and proofs are, about 400 mutants).
 add_executable(certificate_mutations mutations.cpp)
 target_link_libraries(certificate_mutations PRIVATE nlohmann_json::nlohmann_json)
-foreach(cert uranesx verify_uranesx pave_uranesx_coarse custom_skewed_coarse)
+foreach(cert uranesx verify_uranesx pave_uranesx_coarse custom_skewed_coarse uranesx_tolerance)
   file(MAKE_DIRECTORY ${CERT_DIR}/mutations-${cert})
   add_test(NAME check/mutations/${cert}
     COMMAND certificate_mutations $<TARGET_FILE:dexcube-check> ${CERT_DIR}/${cert}.json ${CERT_DIR}/mutations-${cert})
