@@ -145,9 +145,11 @@ set_tests_properties(check/broken_pipe PROPERTIES FIXTURES_REQUIRED cert_uranesx
 # The mutation suite: every numeric field of genuine certificates negated,
 # zeroed, halved, doubled, set to +-inf and NaN (CBOR); no mutant may claim
 # more than the genuine certificate and be accepted (tests/check/mutations.cpp).
+# uranesx_tolerance: a tolerance certificate (its literals are strings, not
+# mutated; its boxes and proofs are, about 400 mutants).
 add_executable(certificate_mutations mutations.cpp)
 target_link_libraries(certificate_mutations PRIVATE nlohmann_json::nlohmann_json)
-foreach(cert uranesx verify_uranesx pave_uranesx_coarse custom_skewed_coarse)
+foreach(cert uranesx verify_uranesx pave_uranesx_coarse custom_skewed_coarse uranesx_tolerance)
   file(MAKE_DIRECTORY ${CERT_DIR}/mutations-${cert})
   add_test(NAME check/mutations/${cert}
     COMMAND certificate_mutations $<TARGET_FILE:dexcube-check> ${CERT_DIR}/${cert}.json ${CERT_DIR}/mutations-${cert})
@@ -380,10 +382,25 @@ tamper_case(sweep_row_not_a_cube sweep sweep_row_not_a_cube 2 "evidence.rows\\[1
 # verify, pave, a certified largest-cube solve and a sweep write
 # certificates; optimize is refused before it runs (exit 2), and writes no
 # file.
-add_test(NAME check/write/refused_for_optimize
-  COMMAND ${CMAKE_COMMAND} -DEXPECT_STATUS=2 "-DEXPECT_STDERR=--certificate: optimize writes no certificate yet: .*--set mechanism[.]"
-          -DNO_OUTPUT=${CERT_DIR}/optimize.json -P ${PROJECT_SOURCE_DIR}/tests/scenarios/run_cli.cmake
-          -- $<TARGET_FILE:dexcube> solve ${SCN}/uranesx-optimize.toml --certificate ${CERT_DIR}/optimize.json)
+# optimize (issue 21): the best design's cube and the bound over the whole
+# interval, every piece of it with its family's proof.
+certificate_case(optimize_uranesx solve ${SCN}/uranesx-optimize.toml)
+add_test(NAME check/summary/optimize
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/optimize_uranesx.json -DSTATUS=0
+          "-DMESSAGE=valid: optimize: edge 0[.]519[0-9]+ proven inside W by [0-9]+ pieces for the machine base_radius = 0[.]538[0-9.]+; edge_upper 0[.]519[0-9]+ for every machine with base_radius in [[]7/13, 48/65[]] by [0-9]+ pieces"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/optimize PROPERTIES FIXTURES_REQUIRED cert_optimize_uranesx TIMEOUT 300)
+tamper_case(optimize_piece_dropped optimize_uranesx optimize_piece_dropped 1
+            "invalid: evidence.pieces: do not cover the range's lower end 7/13")
+tamper_case(optimize_range_widened optimize_uranesx optimize_range_widened 1
+            "invalid: evidence.pieces: do not cover the range's upper end")
+tamper_case(optimize_design_outside optimize_uranesx optimize_design_outside 1 "invalid: claims.design: not within claims.range")
+tamper_case(optimize_edge_upper_lowered optimize_uranesx optimize_edge_upper_lowered 1
+            "invalid: evidence.pieces\\[[0-9]+\\]: evidence.upper.leaves\\[[0-9]+\\] .*exceeds claims.edge_upper / 2")
+tamper_case(optimize_edge_raised optimize_uranesx optimize_edge_raised 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(optimize_leaf_moved_ulp optimize_uranesx optimize_leaf_moved_ulp 1
+            "invalid: evidence.pieces\\[[0-9]+\\]: evidence.upper.leaves: do not tile the region")
 
 # The checker shares no code with solver/ or models/.
 add_test(NAME check/independent
@@ -392,12 +409,15 @@ add_test(NAME check/independent
 
 # The checker's own rho enclosure against MPFR at 256 bits (it is built from
 # the checker's source, like dexcube-check, and links no dexcube library).
+pkg_check_modules(CHECK_TESTS_GMP REQUIRED IMPORTED_TARGET gmp)
 add_executable(check_machine_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp rho_enclosure_test.cpp delta_enclosure_test.cpp
-               interval_test.cpp tsai_enclosure_test.cpp
+               interval_test.cpp tsai_enclosure_test.cpp tolerance_test.cpp
                ${PROJECT_SOURCE_DIR}/solver/check/src/machine.cpp
-               ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp)
+               ${PROJECT_SOURCE_DIR}/solver/check/src/interval_mpfi.cpp
+               ${PROJECT_SOURCE_DIR}/solver/check/src/tolerance.cpp)
 target_include_directories(check_machine_tests PRIVATE ${PROJECT_SOURCE_DIR}/solver/check/src ${MPFI_INCLUDE_DIR})
-target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR Catch2::Catch2)
+target_link_libraries(check_machine_tests PRIVATE ${MPFI_LIBRARY} PkgConfig::MPFR PkgConfig::CHECK_TESTS_GMP
+                      nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_options(check_machine_tests PRIVATE -Wall -Wextra -Wpedantic -ffp-contract=off -fno-fast-math
                        -fno-finite-math-only -fno-math-errno $<$<BOOL:${DEXCUBE_FMA}>:-mfma -mavx2>)
 catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
@@ -410,10 +430,46 @@ catch_discover_tests(check_machine_tests TEST_PREFIX "check/")
 add_executable(certificate_corpus certificate_corpus.cpp)
 target_include_directories(certificate_corpus PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(certificate_corpus PRIVATE dexcube::models dexcube::solver nlohmann_json::nlohmann_json)
-foreach(family robustness tilted delta limits)
+foreach(family robustness tilted delta limits tolerances optimize)
   file(MAKE_DIRECTORY ${CERT_DIR}/corpus-${family})
   add_test(NAME check/corpus/${family}
     COMMAND certificate_corpus $<TARGET_FILE:dexcube> $<TARGET_FILE:dexcube-check> ${CERT_DIR}/corpus-${family} ${family})
   set_tests_properties(check/corpus/${family} PROPERTIES LABELS corpus TIMEOUT 600
     PASS_REGULAR_EXPRESSION "[1-9][0-9]* certificates replayed, 0 invalid, 0 refused")
 endforeach()
+
+# ---- tolerances (issue 21): the robust cube over the parameter box -------------
+# A solve with tolerances writes the robust search's pieces (replayed for
+# every machine of the box), the box in claims.tolerances and the machine
+# whose bound is edge_upper in evidence.upper.machine (docs/certificate.md).
+certificate_case(orthoglide_tolerance solve ${SCN}/orthoglide.toml "--set" "mechanism.leg_length=1 ± 0.001")
+certificate_case(uranesx_tolerance solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± 0.0001"
+                 "--set" "mechanism.platform_radius=3/26+-0.0001" "--set" "mechanism.leg_length=1 +- 0.0001")
+certificate_case(custom_angles_tolerance solve ${PROJECT_SOURCE_DIR}/tests/scenarios/data/custom-angles.toml
+                 "--set" "mechanism.leg[0].elevation=10 ± 0.5")
+add_test(NAME check/summary/tolerance_box
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/orthoglide_tolerance.json -DSTATUS=0
+          "-DMESSAGE=valid: largest cube: edge 0[.]64[0-9]+ proven inside W for every machine of the box leg_length = 1 ± 0[.]001 by [0-9]+ pieces; edge_upper 0[.]64[0-9]+ for every centre [(]the bound of the machine leg_length = 0[.]999 of the box[)]"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/tolerance_box PROPERTIES FIXTURES_REQUIRED cert_orthoglide_tolerance TIMEOUT 300)
+tamper_case(tolerance_claim_widened orthoglide_tolerance tolerance_claim_widened 1
+            "invalid: claims.tolerances\\[0\\].upper: 1.002 is not the upper end of problem.mechanism.leg_length")
+tamper_case(tolerance_member_outside orthoglide_tolerance member_outside_box 1
+            "invalid: evidence.upper.machine.parameters\\[0\\].value: 0.998 lies outside problem.mechanism.leg_length = 1 ± 0.001")
+tamper_case(tolerance_narrowed orthoglide_tolerance tolerance_narrowed 1
+            "invalid: evidence.upper.machine.parameters\\[0\\].value: 0.999 lies outside problem.mechanism.leg_length = 1 ± 0.0005")
+tamper_case(tolerance_widened orthoglide_tolerance tolerance_widened 1
+            "invalid: evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(tolerance_dropped orthoglide_tolerance tolerance_dropped 2
+            "unreadable: claims.tolerances: not a key this checker replays")
+tamper_case(tolerance_cube_leaf_removed orthoglide_tolerance cube_leaf_removed 1
+            "invalid: evidence.lower.inside: do not tile the cube")
+tamper_case(tolerance_edge_raised_ulp orthoglide_tolerance edge_raised_ulp 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tolerance_edge_upper_lowered uranesx_tolerance edge_upper_lowered 1 "exceeds claims.edge_upper / 2")
+tamper_case(tolerance_uranesx_edge_raised uranesx_tolerance edge_raised 1
+            "invalid: evidence.lower.cube: does not contain the claimed cube")
+tamper_case(tolerance_psi_narrowed orthoglide_tolerance psi_narrowed 1 "evidence.lower.inside\\[[0-9]+\\]: not proven inside W")
+# The bound's machine replaced by every machine of the box: the corner's
+# proofs do not hold for the longer legs.
+tamper_case(tolerance_upper_every orthoglide_tolerance upper_machine_every 1 "invalid: evidence.upper")

@@ -873,7 +873,8 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
-# A machine with tolerances has no certificate: refused before the run.
+# A verify of a machine with tolerances has no certificate (only a solve's
+# largest cube has): refused before the run.
 dexcube_cli_test(error_tolerance_certificate
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
@@ -968,10 +969,12 @@ dexcube_cli_test(tolerance_missing STATUS 2 NO_OUTPUT
 dexcube_cli_test(tolerance_two_signs STATUS 2 NO_OUTPUT
   STDERR "mechanism[.]base_radius: expected VALUE ± TOLERANCE.*one tolerance sign"
   ARGS solve ${SCN}/uranesx.toml "--set" "mechanism.base_radius=7/13 ± +- 0.001")
-dexcube_cli_test(tolerance_certificate STATUS 2 NO_OUTPUT
-  STDERR "--certificate: a machine with tolerances [(]mechanism[.]leg_length = 1[+]-0[.]001[)] has no certificate"
-  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001
-       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json)
+# A solve with tolerances writes a certificate (issue 21; tests/check
+# replays it and its tamperings).
+dexcube_cli_test(tolerance_certificate JSON
+  ARGS solve ${SCN}/orthoglide.toml --set mechanism.leg_length=1+-0.001 --set task.accuracy=0.01
+       --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
+  CHECKS termination==converged tolerances.0.key==mechanism.leg_length)
 # A sweep's and a map's points take tolerances: each row is the robust
 # cube, for every machine within them (sweep_equals_set below: the row is
 # the robust solve with the same --set), and says so.
@@ -996,6 +999,10 @@ dexcube_cli_test(optimize_robust JSON
        "--set" "optimize.offsets=[0, 0.1]" --set task.accuracy=0.002
   CHECKS task==optimize robust==ON tolerances.0.key==mechanism.platform_radius termination==converged
          bracket.offset.0==0 "bracket.offset.1<0.01" "edge>0.517" "edge_upper>0.518556" "edge_upper<0.5199")
+dexcube_cli_test(optimize_robust_certificate STATUS 2 NO_OUTPUT
+  STDERR "mechanism[.]platform_radius: --certificate: a tolerance has no certificate yet for this task"
+  ARGS solve ${SCN}/uranesx-optimize.toml "--set" "mechanism.platform_radius=3/26 ± 0.001"
+       --certificate ${DEXCUBE_CLI_DIR}/optimize_robust.cert.json)
 
 # task.kind = "optimize": the UraneSX's base radius R' = 7/13 + lambda over
 # lambda in [0, 0.2], with its certified bracket (docs/method.md §8).

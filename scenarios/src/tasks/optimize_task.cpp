@@ -11,6 +11,7 @@
 #include "dexcube/optimize_design.hpp"
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/scenarios/parameters.hpp"
+#include "certificate.hpp"
 #include "corner_machines.hpp"
 #include "solve_parts.hpp"
 #include "task.hpp"
@@ -56,6 +57,14 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   }
   if (!s.optimize) throw ScenarioError(s.file, "optimize", "missing; task kind \"optimize\" needs an [optimize] table");
   const auto tolerances = toleranced_parameters(s);
+  if (ctx.flags.certificate && !tolerances.empty()) {
+    throw ScenarioError(s.file, "--certificate",
+                        "an optimize run with tolerances (" + tolerances.front().first + " = " +
+                            tolerances.front().second.literal +
+                            ") has no certificate yet: its values' robust cubes and its pieces' bounds on the "
+                            "corner machines are not what dexcube-check replays (one family per piece); run it "
+                            "without --certificate");
+  }
   const std::vector<Scenario> corners = tolerances.empty() ? std::vector<Scenario>{} : corner_machines(s);
   const OptimizeParams& o = *s.optimize;
   const Axis axis{o, base_of(s, o.parameter).value};
@@ -70,6 +79,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
   options.search.local = ctx.flags.local;
   if (s.task.max_boxes) options.search.max_boxes = *s.task.max_boxes;
   options.search.stop = &interrupt_flag();
+  options.search.record_evidence = ctx.certificate != nullptr;
   if (o.min_width) options.min_width = o.min_width->value.inf();
   if (o.max_pieces) options.max_pieces = *o.max_pieces;
 
@@ -154,6 +164,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     out["robust"] = true;
     out["tolerances"] = std::move(list);
   }
+  if (ctx.certificate != nullptr) *ctx.certificate = optimize_certificate(s, r);
   out["stats"] = {{"seconds", r.stats.seconds},
                   {"pieces", r.stats.pieces},
                   {"discarded", r.stats.discarded},
