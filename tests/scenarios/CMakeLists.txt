@@ -1004,6 +1004,17 @@ dexcube_cli_test(optimize_robust_certificate STATUS 2 NO_OUTPUT
   ARGS solve ${SCN}/uranesx-optimize.toml "--set" "mechanism.platform_radius=3/26 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/optimize_robust.cert.json)
 
+# optimize over a parameter that grows the workspace (the Orthoglide's leg
+# length): the family searches that stall on the midpoint machine's
+# witnesses are searched again with the longest leg's, and the bracket
+# closes (it stayed at the workspace bounds' 1.66-2.1 before). The cube
+# grows with L, so the best design is the longest leg: e*(1.2) = 1.2 x
+# 0.643826... = 0.77259; a valid bound lies above the certified 0.7719.
+dexcube_cli_test(optimize_leg_length_closes JSON TIMEOUT 900
+  ARGS solve ${SCN}/orthoglide.toml --set task.kind=optimize --set optimize.parameter=mechanism.leg_length
+       "--set" "optimize.values=[\"1.15\", \"1.2\"]" --set task.accuracy=0.01 --time-limit 600
+  CHECKS termination==converged "edge>0.77" "edge_upper>0.7725" "edge_upper<0.782" "bracket.parameter.1>1.1999")
+
 # task.kind = "optimize": the UraneSX's base radius R' = 7/13 + lambda over
 # lambda in [0, 0.2], with its certified bracket (docs/method.md §8).
 dexcube_cli_test(optimize_uranesx JSON
