@@ -189,15 +189,20 @@ MechanismParams read_mechanism(const Reader& r, const toml::table& root) {
 
 namespace {
 
+// Any of the machine's scalars (the table of machine keys, parameters.cpp)
+// or its legs' values.
 bool any_tolerance(const MechanismParams& m) {
-  for (const auto* x : {&m.leg_length, &m.base_radius, &m.platform_radius, &m.arm_length, &m.forearm_length,
-                        &m.rail_radius, &m.effector_offset, &m.rod_length}) {
-    if (*x && (*x)->has_tolerance()) return true;
+  for (const MachineKey& k : machine_keys()) {
+    const std::optional<Real>& x = m.*k.slot;
+    if (x && x->has_tolerance()) return true;
   }
   for (const LegParams& leg : m.legs) {
     if (leg.length.has_tolerance()) return true;
     for (const Real& x : leg.offset) {
       if (x.has_tolerance()) return true;
+    }
+    for (const std::optional<Real>* angle : {&leg.azimuth, &leg.elevation}) {
+      if (*angle && (*angle)->has_tolerance()) return true;
     }
   }
   return false;

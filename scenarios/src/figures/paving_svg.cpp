@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures.hpp"
 #include "svg.hpp"
@@ -26,11 +27,12 @@ FigureInfo figure_info(const Scenario& s) {
   info.title = s.model->name() + ": dextrous workspace, \u03c8 \u2208 [" + s.criteria.psi_min.literal +
                ", " + s.criteria.psi_max.literal + "]" + psi_unit;
   if (s.criteria.kappa) info.title += ", \u03ba \u2264 " + s.criteria.kappa->literal;
-  if (s.mechanism.preset == "uranesx" && s.mechanism.base_radius && s.mechanism.platform_radius) {
-    info.title += ", R = " + s.mechanism.base_radius->literal + unit + ", r = " +
-                  s.mechanism.platform_radius->literal + unit;
+  // The machine's scalars from the table of machine keys (parameters.hpp),
+  // as the preset gives them: "L = 1", "R = 7/13, r = 3/26", "R = ..., a = ...".
+  for (const MachineKey& k : machine_keys()) {
+    const std::optional<Real>& x = s.mechanism.*k.slot;
+    if (x) info.title += std::string(", ") + k.symbol + " = " + x->literal + unit;
   }
-  if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal + unit;
   info.cylinders = s.machine.cylinders;  // none for the Delta
   return info;
 }
