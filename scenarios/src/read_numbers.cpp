@@ -71,8 +71,9 @@ Real enclose_literal(const Reader& r, std::string literal, const std::string& ke
     return out;
   }
   if (tolerance == Tolerance::Refused) {
-    r.fail(key, "expected a number without a tolerance (only mechanism lengths, radii and leg offsets may carry "
-                "one), got \"" + short_text(literal) + "\"");
+    r.fail(key, "expected a number without a tolerance (only the machine's dimensions may carry one: its "
+                "lengths, radii, leg offsets and custom legs' rail angles; a criterion, a limit or a task value "
+                "is a requirement, to be swept instead), got \"" + short_text(literal) + "\"");
   }
   (void)enclose_number(r, parsed.value, key);  // the value itself must be finite
   // The exact ends, written as literals, are enclosed like any literal.
