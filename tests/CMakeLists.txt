@@ -14,6 +14,7 @@ add_executable(solver_tests
   solver/ball_test.cpp
   solver/dual_test.cpp
   solver/verify_test.cpp
+  solver/criterion_verdicts_test.cpp
   solver/pave_test.cpp
   solver/sampling_test.cpp
   solver/prove_cube_test.cpp

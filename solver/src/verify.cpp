@@ -532,4 +532,41 @@ CertifyResult certify_inside(const Mechanism& mech, const Box& box, const Criter
   return result;
 }
 
+Criteria CriterionVerifier::relaxed(const Criteria& criteria, bool keep_min) {
+  // Only the pencils: the constraints are judged one by one.
+  Criteria r{.psi_min = criteria.psi_min, .psi_max = criteria.psi_max};
+  // Any wider bounds would do: a relaxed verdict only claims its own set.
+  if (keep_min) {
+    r.psi_max = criteria.psi_max * Interval(kRelax);
+  } else {
+    r.psi_min = criteria.psi_min / Interval(kRelax);
+  }
+  return r;
+}
+
+CriterionVerifier::CriterionVerifier(const Mechanism& mech, const Criteria& criteria)
+    : mech_(mech),
+      criteria_(criteria),
+      psi_min_(mech, relaxed(criteria, true)),
+      psi_max_(mech, relaxed(criteria, false)) {}
+
+std::vector<CriterionVerdict> CriterionVerifier::operator()(const Box& box) const {
+  std::vector<CriterionVerdict> out;
+  out.push_back({"psi_min", psi_min_(box)});
+  out.push_back({"psi_max", psi_max_(box)});
+  const LegGram<Interval> g = mech_.legs(box);
+  Verdict reach = Verdict::Inside;
+  for (const Interval& c : g.clearance) {
+    // an empty enclosure has no sign
+    if (!is_empty(c) && c.sup() < 0.0) {
+      reach = Verdict::Outside;
+      break;
+    }
+    if (!certainly_positive(c)) reach = Verdict::Unknown;
+  }
+  out.push_back({"reach", reach});
+  for_each_constraint(criteria_, [&](const Constraint& c) { out.push_back({c.name(), c.verdict(mech_, criteria_, box)}); });
+  return out;
+}
+
 }  // namespace dexcube

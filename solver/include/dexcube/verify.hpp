@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 #include "dexcube/box.hpp"
@@ -123,6 +124,37 @@ class BoxVerifier {
   Ball lo_b_, hi_b_;
   std::array<Ball, 3> lsq_b_;
   bool forecasting_ = true;
+};
+
+// Each criterion of W on its own over a box, to say which one keeps a
+// boundary box of a paving undecided (the figures colour it so). In the
+// order psi_min, psi_max, reach, then the active constraints
+// (registered_constraints()), named as the solver reports a binding
+// constraint ("joint_limit" for either kind of actuator).
+//   psi_min: the pencil test with psi_max relaxed to kRelax times itself;
+//   psi_max: the pencil test with psi_min relaxed to 1/kRelax times itself
+//            (so an Inside from one proves its own bound on the whole box,
+//            the reach too, since either pencil needs the clearances);
+//   reach:   every leg's clearance over the box, by interval arithmetic;
+//   each constraint: its own verdict().
+// Every verdict is rigorous for the criterion it names; a box undecided
+// for W may have every one Inside (only their conjunction undecided).
+struct CriterionVerdict {
+  std::string_view name;
+  Verdict verdict;
+};
+
+class CriterionVerifier {
+ public:
+  static constexpr double kRelax = 1e3;
+  CriterionVerifier(const Mechanism& mech, const Criteria& criteria);
+  std::vector<CriterionVerdict> operator()(const Box& box) const;
+
+ private:
+  static Criteria relaxed(const Criteria& criteria, bool keep_min);
+  const Mechanism& mech_;
+  Criteria criteria_;
+  BoxVerifier psi_min_, psi_max_;
 };
 
 struct CertifyOptions {
