@@ -223,6 +223,55 @@ TEST_CASE("planar paving SVG: one rect per box, cylinders, legend, square", "[fi
   }
 }
 
+TEST_CASE("paving SVG: boundary boxes coloured by the criteria left undecided, a legend of those present", "[figures]") {
+  // Boundary boxes told apart by their x: psi_min, psi_max, both, none.
+  const PaveResult p = planar({box2(-0.2, 0.0, -0.2, 0.0)},
+                              {box2(0.4, 0.45, 0.0, 0.05), box2(0.5, 0.55, 0.0, 0.05), box2(0.6, 0.65, 0.0, 0.05),
+                               box2(0.7, 0.75, 0.0, 0.05), box2(0.8, 0.85, 0.0, 0.05)},
+                              {box2(-0.6, -0.5, -0.6, -0.5)});
+  fig::PavingSvgOptions options{.merge = false};
+  options.undecided_by = [](const Box& b) -> std::vector<std::string> {
+    const double x = b[0].inf();
+    if (x < 0.45) return {"psi_min"};
+    if (x < 0.55) return {"psi_max"};
+    if (x < 0.65) return {"psi_max", "reach"};
+    if (x < 0.75) return {"joint_limit"};
+    return {};
+  };
+  fig::FigureInfo info = uranesx_info();
+  info.joint_limit = "theta_limit";
+  const auto xs = parse_xml(fig::paving_svg(p, info, std::nullopt, std::nullopt, options));
+  CHECK(count(xs, "rect", "psi_min") == 1);
+  CHECK(count(xs, "rect", "psi_max") == 1);
+  CHECK(count(xs, "rect", "several") == 1);
+  CHECK(count(xs, "rect", "joint_limit") == 1);
+  CHECK(count(xs, "rect", "conjunction") == 1);
+  CHECK(count(xs, "rect", "boundary") == 0);
+  CHECK(count(xs, "rect", "reach") == 0);
+  std::vector<std::string> legend;
+  for (const Element& e : xs) {
+    if (e.name == "text" && inside_class(e, "legend")) legend.push_back(e.text);
+  }
+  const auto has = [&](const std::string& word) {
+    return std::any_of(legend.begin(), legend.end(), [&](const std::string& t) { return t.find(word) != std::string::npos; });
+  };
+  CHECK(has("psi_min"));
+  CHECK(has("psi_max"));
+  CHECK(has("theta_limit"));
+  CHECK(has("several"));
+  CHECK(has("each criterion proven alone"));
+  CHECK(legend[legend.size() - 3].find("each criterion proven alone") != std::string::npos);  // then outer, cylinders
+  CHECK_FALSE(has("reach"));
+  CHECK_FALSE(has("kappa"));
+  CHECK_FALSE(has("rho_limit"));
+  // inner, outer, five boundary kinds, the cylinders
+  CHECK(legend.size() == 8);
+  // Without a classifier: one boundary colour, as before.
+  const auto plain = parse_xml(fig::paving_svg(p, info, std::nullopt, std::nullopt, {.merge = false}));
+  CHECK(count(plain, "rect", "boundary") == 5);
+  CHECK(count(plain, "rect", "psi_min") == 0);
+}
+
 TEST_CASE("paving SVG merges boxes sharing a face and rasterises huge pavings", "[figures]") {
   SECTION("merge") {
     const PaveResult p = planar({box2(0, 1, 0, 1), box2(1, 2, 0, 1), box2(0, 1, 1, 2), box2(1, 2, 1, 2)}, {}, {});

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ struct FigureInfo {
   std::string subtitle;             // e.g. "paving accuracy 0.02; square edge in [0.51, 0.511]"
   std::vector<Cylinder> cylinders;  // drawn as their traces
   std::string unit;                 // of the axes: "mm", or empty for normalized lengths
+  // The actuator limits' name in the legend, as the solver reports a
+  // binding one: "rho_limit" (linear actuators) or "theta_limit".
+  std::string joint_limit = "rho_limit";
 };
 
 // The title and cylinders of a loaded scenario.
@@ -57,6 +61,10 @@ struct PavingSvgOptions {
   // sections_svg(): per axis, the plane normal to it chosen by the user
   // (--section), in place of section_planes()' choice.
   std::array<std::optional<double>, 3> section_at{};
+  // The names of the criteria whose own verdict over a boundary box is not
+  // Inside (CriterionVerifier's names): each boundary box drawn is
+  // coloured by them. Empty function: boundary boxes in one colour.
+  std::function<std::vector<std::string>(const Box&)> undecided_by{};
 };
 
 // Planar machine: the x-y paving (outer, inner and boundary boxes in three

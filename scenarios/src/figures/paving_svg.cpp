@@ -32,6 +32,7 @@ FigureInfo figure_info(const Scenario& s) {
   }
   if (s.mechanism.leg_length) info.title += ", L = " + s.mechanism.leg_length->literal + unit;
   info.cylinders = s.machine.cylinders;  // none for the Delta
+  info.joint_limit = s.machine.actuation == Actuation::Revolute ? "theta_limit" : "rho_limit";
   return info;
 }
 
@@ -52,14 +53,69 @@ const char* const kBindingColour = "#cc79a7";
 const char* const kCylinderDash = "2 3";
 const char* const kReferenceDash = "7 4";
 
-enum Kind { Outer = 0, Inner = 1, Boundary = 2 };
+// Boundary boxes by the criterion whose own verdict is not Inside
+// (PavingSvgOptions::undecided_by): orange and bluish green for the psi
+// bounds, the rest of the palette for the others, and two colours apart
+// for a box that several criteria leave undecided and for one that each
+// criterion proves alone (so it lies in W, which the paver's test, with
+// gradients inherited from the box's parents, did not prove). A pixel of
+// several kinds shows the last one (rasterise).
+enum Kind {
+  Outer = 0,
+  Inner,
+  Boundary,     // not classified
+  Conjunction,  // every criterion Inside alone
+  PsiMin,
+  PsiMax,
+  Reach,
+  JointLimit,
+  PassiveLimit,
+  Kappa,
+  Several,
+  kKinds
+};
+
+struct KindStyle {
+  const char* colour;
+  const char* name;   // the SVG class, and the criterion's name as the solver reports it
+  const char* label;  // in the legend
+};
+
+const KindStyle kKindStyles[kKinds] = {
+    {kOuterColour, "outer", "outer: proven not dextrous"},
+    {kInnerColour, "inner", "inner: proven dextrous"},
+    {kBoundaryColour, "boundary", "boundary: undecided, \u2264 \u03b5"},
+    {"#f7c6d9", "conjunction", "boundary: each criterion proven alone"},
+    {kBoundaryColour, "psi_min", "boundary: psi_min undecided"},
+    {"#009e73", "psi_max", "boundary: psi_max undecided"},
+    {"#0072b2", "reach", "boundary: reach undecided"},
+    {"#f0e442", "joint_limit", "boundary: joint limit undecided"},
+    {"#a0522d", "passive_limit", "boundary: passive_limit undecided"},
+    {"#882255", "kappa", "boundary: kappa undecided"},
+    {"#6b6b6b", "several", "boundary: several criteria undecided"},
+};
+
+// The kind of a boundary box from the names of the criteria it leaves
+// undecided.
+Kind boundary_kind(const std::vector<std::string>& names) {
+  if (names.empty()) return Conjunction;
+  if (names.size() > 1) return Several;
+  const std::string& n = names.front();
+  if (n == "psi_min") return PsiMin;
+  if (n == "psi_max") return PsiMax;
+  if (n == "reach") return Reach;
+  if (n == "joint_limit") return JointLimit;
+  if (n == "passive_limit") return PassiveLimit;
+  if (n == "kappa") return Kappa;
+  return Several;  // a criterion this figure has no colour for
+}
 
 // An axis-aligned rectangle in data coordinates.
 struct Rect {
   double x0, x1, y0, y1;
 };
 
-using Layers = std::array<std::vector<Rect>, 3>;  // by Kind
+using Layers = std::array<std::vector<Rect>, kKinds>;  // by Kind
 
 // Joins rectangles that share a whole edge: first along x within rows of
 // equal y-range, then along y within columns of equal x-range. Box
@@ -108,7 +164,7 @@ Layers rasterise(const Layers& layers, const Frame& f) {
     }
     return std::pair{std::clamp(i0, 0, n), std::clamp(i1, 0, n)};
   };
-  for (int kind = Outer; kind <= Boundary; ++kind) {
+  for (int kind = Outer; kind < kKinds; ++kind) {
     for (const Rect& r : layers[static_cast<std::size_t>(kind)]) {
       const auto [i0, i1] = span(f.px(r.x0) - f.left, f.px(r.x1) - f.left, w);
       const auto [j0, j1] = span(f.py(r.y1) - f.top, f.py(r.y0) - f.top, h);
@@ -155,13 +211,9 @@ Layers rasterise(const Layers& layers, const Frame& f) {
 
 double round2(double x) { return std::round(x * 100.0) / 100.0; }
 
-const char* kind_colour(int kind) {
-  return kind == Inner ? kInnerColour : kind == Boundary ? kBoundaryColour : kOuterColour;
-}
+const char* kind_colour(int kind) { return kKindStyles[kind].colour; }
 
-const char* kind_name(int kind) {
-  return kind == Inner ? "inner" : kind == Boundary ? "boundary" : "outer";
-}
+const char* kind_name(int kind) { return kKindStyles[kind].name; }
 
 // The boxes, as rectangles in frame f, clipped to it.
 void draw_boxes(Svg& svg, const Frame& f, Layers layers, const PavingSvgOptions& options) {
@@ -176,7 +228,8 @@ void draw_boxes(Svg& svg, const Frame& f, Layers layers, const PavingSvgOptions&
                 std::to_string(options.max_rects) + "; one rectangle per run of pixels");
     layers = rasterise(layers, f);
   }
-  for (int kind = Outer; kind <= Boundary; ++kind) {
+  for (int kind = Outer; kind < kKinds; ++kind) {
+    if (layers[static_cast<std::size_t>(kind)].empty() && kind > Boundary) continue;
     svg.open_group(std::string("class=\"") + kind_name(kind) + "\" fill=\"" + kind_colour(kind) +
                    "\" shape-rendering=\"crispEdges\"");
     for (const Rect& r : layers[static_cast<std::size_t>(kind)]) {
@@ -260,14 +313,38 @@ void draw_binding(Svg& svg, const Frame& f, const Point& w, int a, int b) {
               std::string("class=\"binding\" fill=\"") + kBindingColour + "\" stroke=\"#000\" stroke-width=\"1\"");
 }
 
+// Which kinds the panels draw: the legend lists only those (inner and
+// outer always, and the unclassified boundary kind when nothing is).
+std::array<bool, kKinds> kinds_present(const std::vector<const Layers*>& panels) {
+  std::array<bool, kKinds> present{};
+  present[Inner] = present[Outer] = true;
+  bool classified = false;
+  for (const Layers* l : panels) {
+    for (int k = Boundary; k < kKinds; ++k) {
+      if (!(*l)[static_cast<std::size_t>(k)].empty()) {
+        present[static_cast<std::size_t>(k)] = true;
+        classified = classified || k > Boundary;
+      }
+    }
+  }
+  if (!classified) present[Boundary] = true;
+  return present;
+}
+
 std::vector<LegendEntry> legend_entries(const FigureInfo& info, const std::optional<CubeFigure>& cube,
-                                        bool has_reference, bool spatial) {
+                                        bool has_reference, bool spatial, const std::array<bool, kKinds>& present) {
   using S = LegendEntry::Symbol;
   std::vector<LegendEntry> out{
-      {S::Fill, kInnerColour, "inner: proven dextrous"},
-      {S::Fill, kBoundaryColour, "boundary: undecided, \u2264 \u03b5"},
-      {S::Fill, kOuterColour, "outer: proven not dextrous"},
+      {S::Fill, kInnerColour, kKindStyles[Inner].label},
   };
+  // The criteria first, the box every criterion proves alone last.
+  for (int k : {Boundary, PsiMin, PsiMax, Reach, JointLimit, PassiveLimit, Kappa, Several, Conjunction}) {
+    if (!present[static_cast<std::size_t>(k)]) continue;
+    std::string label = kKindStyles[k].label;
+    if (k == JointLimit) label = "boundary: " + info.joint_limit + " undecided";
+    out.push_back({S::Fill, kKindStyles[k].colour, label});
+  }
+  out.push_back({S::Fill, kOuterColour, kKindStyles[Outer].label});
   // The Delta has none to draw.
   if (!info.cylinders.empty()) {
     out.push_back({S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L", kCylinderDash, 1.2});
@@ -312,7 +389,9 @@ std::array<double, 4> extent(const Layers& layers, const std::vector<const CubeF
   return {x0 - pad, x1 + pad, y0 - pad, y1 + pad};
 }
 
-Layers project(const PaveResult& p, int a, int b, int n, double t, double top) {
+// Only the boxes drawn are classified, so the cost is that of the
+// figure, not of the paving.
+Layers project(const PaveResult& p, int a, int b, int n, double t, double top, const PavingSvgOptions& options) {
   Layers out;
   const auto add = [&](const std::vector<Box>& boxes, Kind kind) {
     for (const Box& x : boxes) {
@@ -322,7 +401,8 @@ Layers project(const PaveResult& p, int a, int b, int n, double t, double top) {
       }
       const Interval& u = x[static_cast<std::size_t>(a)];
       const Interval& v = x[static_cast<std::size_t>(b)];
-      out[kind].push_back(Rect{u.inf(), u.sup(), v.inf(), v.sup()});
+      const Kind k = kind == Boundary && options.undecided_by ? boundary_kind(options.undecided_by(x)) : kind;
+      out[k].push_back(Rect{u.inf(), u.sup(), v.inf(), v.sup()});
     }
   };
   add(p.outer, Outer);
@@ -402,14 +482,14 @@ void draw_panel(Svg& svg, const Frame& f, const Layers& layers,
 std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
                        const std::optional<CubeFigure>& cube,
                        const std::optional<CubeFigure>& reference, const PavingSvgOptions& options) {
-  const Layers layers = project(paving, 0, 1, -1, 0.0, 0.0);
+  const Layers layers = project(paving, 0, 1, -1, 0.0, 0.0, options);
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
   const auto [x0, x1, y0, y1] = extent(layers, squares, 0, 1);
   const double left = 80, top = 51 + 19 * subtitle_rows(info);
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
-  const auto entries = legend_entries(info, cube, reference.has_value(), false);
+  const auto entries = legend_entries(info, cube, reference.has_value(), false, kinds_present({&layers}));
   Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, 760.0), f.top + f.height + 60);
   draw_titles(svg, info, left - 60);
   draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
@@ -446,14 +526,15 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b, n] = planes[i];
     const double t = planes_at[static_cast<std::size_t>(n)];
-    layers[i] = project(paving, a, b, n, t, top_along(paving, n));
+    layers[i] = project(paving, a, b, n, t, top_along(paving, n), options);
     const auto [x0, x1, y0, y1] = extent(layers[i], squares, a, b);
     frames[i] = equal_aspect_frame(x, top, size, size, x0, x1, y0, y1);
     x = frames[i].left + frames[i].width + gap;
     height = std::max(height, frames[i].height);
   }
   const double legend_x = x - gap + 30;
-  const auto entries = legend_entries(info, cube, reference.has_value(), true);
+  const auto entries =
+      legend_entries(info, cube, reference.has_value(), true, kinds_present({&layers[0], &layers[1], &layers[2]}));
   Svg svg(legend_x + Svg::legend_width(entries) + 20, top + height + 60);
   draw_titles(svg, info, left - 60);
   for (std::size_t i = 0; i < 3; ++i) {

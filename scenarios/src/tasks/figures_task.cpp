@@ -8,6 +8,7 @@
 
 #include "../figures/figure_files.hpp"
 #include "dexcube/scenarios/output.hpp"
+#include "dexcube/verify.hpp"
 #include "progress.hpp"
 
 namespace dexcube::scenarios {
@@ -147,12 +148,22 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   const std::optional<CubeFigure> reference = reference_cube(s);
 
   if (ctx.figures->wants(FigureFormat::Svg)) {
+    // Each boundary box drawn is judged again criterion by criterion, to
+    // colour it by the ones that leave it undecided.
+    const CriterionVerifier criteria(*s.model, solver_criteria(s));
+    figures::PavingSvgOptions options;
+    options.undecided_by = [&criteria](const Box& box) {
+      std::vector<std::string> names;
+      for (const CriterionVerdict& v : criteria(box)) {
+        if (v.verdict != Verdict::Inside) names.emplace_back(v.name);
+      }
+      return names;
+    };
     if (planar) {
-      ctx.figures->set(FigureFormat::Svg, figures::paving_svg(*paving, info, cube, reference));
+      ctx.figures->set(FigureFormat::Svg, figures::paving_svg(*paving, info, cube, reference, options));
     } else {
       // Through the cube, else through the paper's cube, else the region's centre.
       const Point center = cube ? cube->center : reference ? reference->center : mid(task_region(s));
-      figures::PavingSvgOptions options;
       options.section_at = ctx.flags.section;
       ctx.figures->set(FigureFormat::Svg, figures::sections_svg(*paving, info, center, cube, reference, options));
     }
