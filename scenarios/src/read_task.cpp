@@ -11,6 +11,7 @@
 #include <cstring>
 #include <thread>
 
+#include "dexcube/scenarios/output.hpp"
 #include "loader.hpp"
 
 namespace dexcube::scenarios::detail {
@@ -76,7 +77,7 @@ TaskParams read_task(const Reader& r, const toml::table& root) {
   if (const toml::node* v = t.get("time_limit")) {
     const Real limit = read_real(r, *v, "task.time_limit");
     require_nonnegative(r, limit, "task.time_limit");
-    task.time_limit = mid(limit.value);
+    task.time_limit = nearest_double(limit);  // the literal's own double: "1e-12" is 1e-12
   }
   if (const toml::node* v = t.get("max_boxes")) {
     const std::int64_t n = read_integer(r, *v, "task.max_boxes");

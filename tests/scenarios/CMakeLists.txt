@@ -459,10 +459,13 @@ dexcube_cli_test(solve_figure_paving_time_limit JSON STATUS 3 TIMEOUT 40
   CHECKS figure_paving.termination==time_limit "stats.seconds<4.5")
 # Sampling checks the clock between chunks (20 million samples take far
 # longer than 2 s here).
+# (1e-12 s is under the clock's tick: the limit has passed after the first
+# chunk of 65536 samples, whatever the machine's speed; a limit of seconds
+# tested the speed of the evaluation, which now does 20 million in under 2 s.)
 dexcube_cli_test(solve_sampling_time_limit JSON STATUS 3 TIMEOUT 40
-  STDOUT "time_limit: stopped by task[.]time_limit = 2 s after [0-9]+ of 20000000 samples"
-  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples 20000000 --time-limit 2
-  CHECKS termination==time_limit "samples.evaluated<20000000" "samples.evaluated>0" "stats.seconds<6")
+  STDOUT "time_limit: stopped by task[.]time_limit = 1e-12 s after 65536 of 20000000 samples"
+  ARGS solve ${SCN}/orthoglide.toml --method sampling --samples 20000000 --time-limit 1e-12
+  CHECKS termination==time_limit samples.evaluated==65536 samples.requested==20000000)
 # Memory has its own limit, a termination of its own.
 dexcube_cli_test(pave_memory_limit JSON STATUS 3 TIMEOUT 60
   STDOUT "memory_limit: .*[(]the budget task[.]max_memory = 2097152 bytes is spent"
