@@ -749,6 +749,31 @@ void check_tolerance_claims(const std::vector<Parameter>& params, const json& ro
   }
 }
 
+// A verify or pave certificate's claims: `known`, and with tolerances
+// also claims.tolerances, the problem's box exactly.
+void check_task_claims(const Family& f, const json& claims, std::initializer_list<const char*> known) {
+  if (!f.toleranced()) {
+    only_keys(claims, known, "claims");
+    return;
+  }
+  std::vector<const char*> keys(known);
+  keys.push_back("tolerances");
+  if (!claims.is_object()) throw Unreadable("claims: expected an object");
+  for (const auto& [key, value] : claims.items()) {
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) only_keys(claims, known, "claims");
+  }
+  check_tolerance_claims(f.parameters(), field(claims, "tolerances", "claims"));
+}
+
+// What a verify or pave summary adds with tolerances: the machines its
+// verdicts hold for.
+std::string family_text(const Family& f) {
+  if (!f.toleranced()) return "";
+  std::string box;
+  for (const Parameter& p : f.parameters()) box += (box.empty() ? "" : ", ") + p.key.substr(10) + " = " + printable(p.literal);
+  return ", for every machine of the box " + box;
+}
+
 // evidence.upper.machine of a tolerance certificate: the machine whose
 // upper bound the claim is. {"kind": "member", "parameters": [{"key",
 // "value"}, ...]}: one machine, each toleranced parameter set to a literal
@@ -994,12 +1019,17 @@ void check_all(const Family& f, const std::vector<Box>& boxes, bool want_inside,
 // verify: the real cube of the literals claims.center and claims.edge
 // (which must be problem.task's) is inside W, outside W, or holds a point
 // outside W; an unknown verdict claims nothing.
-std::string check_verify(const Machine& m, const json& cert) {
+// With tolerances (claims.tolerances, the problem's box exactly), each
+// verdict is for every machine of the box: the pieces and the witness are
+// replayed over the family (Family), so inside is inside every W(theta),
+// and outside and the witness miss every W(theta).
+std::string check_verify(const Family& f, const json& cert) {
+  const Machine& m = f.whole();
   const int dim = m.dim;
   const json& claims = cert.at("claims");
   const json& task = cert.at("problem").at("task");
   const json& evidence = cert.at("evidence");
-  only_keys(claims, {"task", "dimension", "center", "edge", "verdict", "termination"}, "claims");
+  check_task_claims(f, claims, {"task", "dimension", "center", "edge", "verdict", "termination"});
   check_dimension(m, claims);
   if (claims.at("center") != task.at("center") || claims.at("edge") != task.at("edge")) {
     throw Invalid("claims: the cube is not problem.task's center and edge");
@@ -1018,6 +1048,7 @@ std::string check_verify(const Machine& m, const json& cert) {
     hi[k] = c + h;
   }
   const std::string verdict = text(field(claims, "verdict", "claims"), "claims.verdict");
+  const std::string family = family_text(f);
   if (verdict == "unknown") return "verify: the verdict is unknown; the certificate claims nothing";
 
   if (verdict == "not_inside") {
@@ -1028,7 +1059,7 @@ std::string check_verify(const Machine& m, const json& cert) {
         throw Invalid("evidence.witness.point: not certainly in the cube of claims.center and claims.edge");
       }
     }
-    bool proven = outside(m, Box{p, p});
+    bool proven = f.outside(Box{p, p}, 0);
     if (!proven && !w.at("piece").is_null()) {
       // The point lies in a piece proven outside as a whole.
       const Box piece = box_of(w.at("piece"), dim, "evidence.witness.piece");
@@ -1036,10 +1067,10 @@ std::string check_verify(const Machine& m, const json& cert) {
       for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k) {
         holds = holds && piece.lo[k] <= p[k] && p[k] <= piece.hi[k];
       }
-      proven = holds && outside_by_bisection(m, piece, kOutsideDepth);
+      proven = holds && f.outside(piece, kOutsideDepth);
     }
     if (!proven) throw Invalid("evidence.witness: the witness is not proven outside W");
-    return "verify: not_inside, the witness is proven outside W";
+    return "verify: not_inside, the witness is proven outside W" + family;
   }
   if (verdict != "inside" && verdict != "outside") {
     throw Unreadable("claims.verdict: '" + printable(verdict) + "' is not inside, outside, not_inside or unknown");
@@ -1057,9 +1088,9 @@ std::string check_verify(const Machine& m, const json& cert) {
   const std::vector<Box> leaves = boxes_of(evidence.at(key), dim, name);
   const std::string tiling = tiling_error(root, leaves, dim);
   if (!tiling.empty()) throw Invalid(name + ": do not tile the cube: " + tiling);
-  check_all(Family(m), leaves, in, name);
+  check_all(f, leaves, in, name);
   return "verify: " + verdict + ", " + std::to_string(leaves.size()) + (leaves.size() == 1 ? " piece" : " pieces") +
-         " proven " + verdict + " W";
+         " proven " + verdict + " W" + family;
 }
 
 // The sum of the boxes' volumes (areas for dim 2), enclosed at 256 bits
@@ -1217,14 +1248,17 @@ std::array<std::vector<Box>, 4> tree_leaves(const json& evidence, const Box& roo
 // inner box is inside W, every outer box outside, and the claimed volumes
 // enclose the sums of the inner and of the outer boxes. The boxes are the
 // leaves of the bisection tree evidence.tree, so they tile the region.
-std::string check_pave(const Machine& m, const json& cert) {
+// With tolerances, inner boxes are inside W(theta) and outer boxes miss
+// W(theta) for every machine theta of the box (replayed over the family),
+// and the region holds every W(theta).
+std::string check_pave(const Family& f, const json& cert) {
+  const Machine& m = f.whole();
   const int dim = m.dim;
   const json& claims = cert.at("claims");
   const json& evidence = cert.at("evidence");
-  only_keys(claims, {"task", "dimension", "inner_volume", "outer_volume", "termination"}, "claims");
+  check_task_claims(f, claims, {"task", "dimension", "inner_volume", "outer_volume", "termination"});
   check_dimension(m, claims);
   const Box root = box_of(evidence.at("region"), dim, "evidence.region");
-  const Family f(m);
   check_region(f, cert.at("problem").at("task"), root, "evidence.region");
   only_keys(evidence, {"region", "tree", "verdicts"}, "evidence");
   std::size_t nodes = 0;
@@ -1240,7 +1274,7 @@ std::string check_pave(const Machine& m, const json& cert) {
                 bound_text(claims.at("inner_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[0].size(),
                 bound_text(claims.at("outer_volume").at(0).get<double>(), MPFR_RNDD, 9).c_str(), boxes[1].size(),
                 boxes[2].size(), boxes[3].size());
-  return buf + tiling_text;
+  return buf + tiling_text + family_text(f);
 }
 
 // The wall time of the run that wrote the certificate (informative), when
@@ -1288,20 +1322,21 @@ std::string check_certificate(const json& cert) {
     throw Unreadable(e.what());
   }
   const Machine m = machine_of(problem, static_cast<int>(version));
-  if (!params.empty() && task != "largest_cube") {
-    throw Unreadable("problem." + params.front().key + ": a tolerance is replayed in largest-cube certificates only");
+  if (!params.empty() && task != "largest_cube" && task != "verify" && task != "pave") {
+    throw Unreadable("problem." + params.front().key +
+                     ": a tolerance is replayed in largest-cube, verify and pave certificates only");
   }
+  const Family family = params.empty() ? Family(m)
+                                       : Family(problem, params, kParameterDepth, [&](const json& p) {
+                                           return machine_of(p, static_cast<int>(version));
+                                         });
   std::string summary;
   if (task == "largest_cube") {
-    const Family family = params.empty() ? Family(m)
-                                         : Family(problem, params, kParameterDepth, [&](const json& p) {
-                                             return machine_of(p, static_cast<int>(version));
-                                           });
     summary = check_largest_cube(family, cert, static_cast<int>(version));
   } else if (task == "verify") {
-    summary = check_verify(m, cert);
+    summary = check_verify(family, cert);
   } else if (task == "pave") {
-    summary = check_pave(m, cert);
+    summary = check_pave(family, cert);
   } else {
     throw Unreadable("claims.task: '" + printable(task) + "' is not a task this checker knows");
   }
