@@ -423,10 +423,12 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
        !common.figures.png.empty())) {
     throw UsageError("--svg, --png, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  // dexcube-check replays tolerances in a largest-cube certificate only (a
-  // solve with tolerances writes one, run_robust_cube); verify and pave of
-  // a toleranced machine are refused before they run.
-  if (!common.certificate.empty() && task != run_largest_cube) refuse_certificate_of_tolerances(scenario);
+  // dexcube-check replays tolerances in largest-cube (a solve with
+  // tolerances, run_robust_cube), verify and pave certificates; the other
+  // tasks of a toleranced machine are refused before they run.
+  if (!common.certificate.empty() && task != run_largest_cube && task != run_verify && task != run_pave) {
+    refuse_certificate_of_tolerances(scenario);
+  }
   if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep || task == run_compare ||
                                        task == run_optimize ||
                                        (task == run_largest_cube && !flags.sampling))) {

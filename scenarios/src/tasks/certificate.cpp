@@ -110,6 +110,15 @@ std::string exact_decimal(double x) {
 
 }  // namespace
 
+json tolerances_json(const Scenario& s) {
+  json tolerances = json::array();
+  for (const auto& [key, x] : toleranced_parameters(s)) {
+    const ToleranceLiteral parts = split_tolerance(x.literal).value();
+    tolerances.push_back({{"key", key}, {"lower", parts.lower}, {"upper", parts.upper}});
+  }
+  return tolerances;
+}
+
 json optimize_certificate(const Scenario& s, const OptimizeDesignResult& r) {
   const int dim = r.dimension;
   const bool found = r.center.has_value();
@@ -175,12 +184,7 @@ json robust_cube_certificate(const Scenario& s, const LargestCubeResult& robust,
   }
   claims["edge_upper"] = edge_upper;
   claims["termination"] = termination;
-  json tolerances = json::array();
-  for (const auto& [key, x] : toleranced_parameters(s)) {
-    const ToleranceLiteral parts = split_tolerance(x.literal).value();
-    tolerances.push_back({{"key", key}, {"lower", parts.lower}, {"upper", parts.upper}});
-  }
-  claims["tolerances"] = tolerances;
+  claims["tolerances"] = tolerances_json(s);
   json& upper_part = out["evidence"]["upper"];
   if (machine) {
     json values = json::array();
@@ -196,11 +200,13 @@ json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r
   const int dim = s.dimension;
   json center = json::array();
   for (const Real& c : s.task.center) center.push_back(c.literal);
-  const json claims = {{"task", "verify"},
-                       {"dimension", dim},
-                       {"center", center},
-                       {"edge", s.task.edge->literal},
-                       {"verdict", to_string(r.verdict)}};
+  json claims = {{"task", "verify"},
+                 {"dimension", dim},
+                 {"center", center},
+                 {"edge", s.task.edge->literal},
+                 {"verdict", to_string(r.verdict)}};
+  // The verdict is the interval model's, for every machine of the box.
+  if (!toleranced_parameters(s).empty()) claims["tolerances"] = tolerances_json(s);
   json evidence = {{"cube", box_json(cube, dim)}, {"inside", json::array()}, {"outside", json::array()},
                    {"witness", nullptr}};
   switch (r.verdict) {
@@ -334,11 +340,13 @@ json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r)
   // The outer volume is not in PaveResult; summed here with outward rounding.
   Interval outer_volume(0.0);
   for (const Box& b : r.outer) outer_volume = outer_volume + measure_enclosure(b, dim);
-  const json claims = {{"task", "pave"},
-                       {"dimension", dim},
-                       {"inner_volume", to_json(r.inner_volume)},
-                       {"outer_volume", to_json(outer_volume)},
-                       {"termination", to_string(r.termination)}};
+  json claims = {{"task", "pave"},
+                 {"dimension", dim},
+                 {"inner_volume", to_json(r.inner_volume)},
+                 {"outer_volume", to_json(outer_volume)},
+                 {"termination", to_string(r.termination)}};
+  // Inner and outer for every machine of the box (the interval model's).
+  if (!toleranced_parameters(s).empty()) claims["tolerances"] = tolerances_json(s);
   TreeWriter tree(r, dim);
   tree.write(region);
   json out = {{"format", format_json(s)}, {"problem", scenario_json(s)}, {"claims", claims}};

@@ -25,6 +25,10 @@ inline constexpr int kCertificateVersion = 1;
 // Version 2 adds problem.limits (rho limits), written only with [limits].
 inline constexpr int kCertificateVersionLimits = 2;
 
+// claims.tolerances: the parameter box, a row {"key", "lower", "upper"}
+// a toleranced parameter of `s` (its exact ends as literals).
+nlohmann::json tolerances_json(const Scenario& s);
+
 // A largest-cube certificate; `r` must carry evidence (record_evidence).
 nlohmann::json largest_cube_certificate(const Scenario& s, const LargestCubeResult& r);
 
@@ -52,10 +56,13 @@ nlohmann::json optimize_certificate(const Scenario& s, const OptimizeDesignResul
 
 // A verify certificate of the cube `cube` (task_cube: the real cube of the
 // literals, outward rounded); `r` must carry its leaves (record_leaves)
-// for an inside or outside verdict, and a witness for not_inside.
+// for an inside or outside verdict, and a witness for not_inside. With
+// tolerances it carries claims.tolerances (the verdict holds for every
+// machine of the box).
 nlohmann::json verify_certificate(const Scenario& s, const Box& cube, const ProveResult& r);
 
-// A pave certificate of the paving `r` of `region`.
+// A pave certificate of the paving `r` of `region` (with tolerances,
+// claims.tolerances: inner and outer for every machine of the box).
 nlohmann::json pave_certificate(const Scenario& s, const Box& region, const PaveResult& r);
 
 // A sweep's or a design map's certificate: one largest-cube certificate a

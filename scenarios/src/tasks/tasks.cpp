@@ -117,7 +117,8 @@ void refuse_certificate_of_tolerances(const Scenario& s) {
   if (tolerances.empty()) return;
   throw ScenarioError(s.file, tolerances.front().first,
                       "--certificate: a tolerance has no certificate yet for this task: only a largest cube's "
-                      "(solve) is replayed over the parameter box (docs/certificate.md, \"Not yet\")");
+                      "(solve), verify's and pave's are replayed over the parameter box (docs/certificate.md, "
+                      "\"Not yet\")");
 }
 
 }  // namespace dexcube::scenarios

@@ -110,10 +110,9 @@ PsiSeen psi_seen(const Scenario& s, int per_axis);
 // ends in ".cbor", else compact JSON with a final newline.
 std::string certificate_bytes(const nlohmann::json& certificate, const std::string& path);
 
-// dexcube-check replays one machine from its literals, so a toleranced
-// scenario has no certificate: throws ScenarioError naming the first
-// tolerance when `s` has one (a largest-cube solve refuses it itself,
-// listing every tolerance).
+// For the tasks whose certificates dexcube-check does not replay over a
+// parameter box (all but a largest-cube solve, verify and pave): throws
+// ScenarioError naming the first tolerance when `s` has one.
 void refuse_certificate_of_tolerances(const Scenario& s);
 
 // "[-0.5, 0.5] x [0, 1]", each end to 6 significant digits.
