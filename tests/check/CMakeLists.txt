@@ -473,3 +473,63 @@ tamper_case(tolerance_psi_narrowed orthoglide_tolerance psi_narrowed 1 "evidence
 # The bound's machine replaced by every machine of the box: the corner's
 # proofs do not hold for the longer legs.
 tamper_case(tolerance_upper_every orthoglide_tolerance upper_machine_every 1 "invalid: evidence.upper")
+
+# ---- verify and pave with tolerances: every machine of the parameter box ------
+# A verify's verdict and a pave's inner and outer boxes hold for every
+# machine within tolerance (the interval model's); the certificate carries
+# the box in claims.tolerances and the checker replays the pieces over its
+# family (docs/certificate.md, "Verify and pave with tolerances").
+set(TOL_L "--set" "mechanism.leg_length=1 ± 0.001")
+# The paper cube (edge 0.64; the robust solve certifies 0.6422): inside for
+# every machine of 1 ± 0.001, not for every one of 1 ± 0.05.
+certificate_case(verify_tolerance_inside verify ${SCN}/orthoglide.toml ${PAPER_CUBE} ${TOL_L})
+certificate_case(verify_tolerance_outside verify ${SCN}/orthoglide.toml --center 3,3,3 --edge 0.5 ${TOL_L})
+certificate_case(verify_tolerance_not_inside verify ${SCN}/orthoglide.toml --set "criteria.psi=[0.5,1.5]"
+                 ${PAPER_CUBE} ${TOL_L})
+certificate_case(pave_tolerance pave ${SCN}/orthoglide-pave.toml --set task.accuracy=0.05 ${TOL_L})
+add_test(NAME check/summary/verify_tolerance_box
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/verify_tolerance_inside.json -DSTATUS=0
+          "-DMESSAGE=valid: verify: inside, [0-9]+ pieces proven inside W, for every machine of the box leg_length = 1 ± 0[.]001"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/verify_tolerance_box PROPERTIES FIXTURES_REQUIRED cert_verify_tolerance_inside TIMEOUT 300)
+add_test(NAME check/summary/verify_tolerance_not_inside
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/verify_tolerance_not_inside.json -DSTATUS=0
+          "-DMESSAGE=valid: verify: not_inside, the witness is proven outside W, for every machine of the box"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/verify_tolerance_not_inside PROPERTIES FIXTURES_REQUIRED cert_verify_tolerance_not_inside TIMEOUT 300)
+add_test(NAME check/summary/pave_tolerance_box
+  COMMAND ${CMAKE_COMMAND} -DCHECK=$<TARGET_FILE:dexcube-check> -DCERT=${CERT_DIR}/pave_tolerance.json -DSTATUS=0
+          "-DMESSAGE=valid: pave: inner volume >= [0-9.]+ [(][1-9][0-9]* boxes inside W[)], outer volume >= [0-9.]+ [(][1-9][0-9]* boxes outside W[)].*, for every machine of the box leg_length = 1 ± 0[.]001"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_check.cmake)
+set_tests_properties(check/summary/pave_tolerance_box PROPERTIES FIXTURES_REQUIRED cert_pave_tolerance TIMEOUT 300)
+# The box widened in the claim alone, or in the problem and the claim alike.
+tamper_case(verify_tolerance_claim_widened verify_tolerance_inside tolerance_claim_widened 1
+            "invalid: claims.tolerances\\[0\\].upper: 1.002 is not the upper end of problem.mechanism.leg_length")
+tamper_case(verify_tolerance_widened verify_tolerance_inside tolerance_widened_alike 1
+            "invalid: evidence.inside\\[[0-9]+\\]: not proven inside W")
+tamper_case(verify_tolerance_outside_widened verify_tolerance_outside tolerance_claim_widened 1
+            "invalid: claims.tolerances\\[0\\].upper: 1.002 is not the upper end")
+tamper_case(verify_tolerance_dropped verify_tolerance_inside tolerance_dropped 2
+            "unreadable: claims.tolerances: not a key this checker replays")
+tamper_case(verify_tolerance_leaf_removed verify_tolerance_inside verify_leaf_removed 1
+            "evidence.inside: do not tile the cube")
+tamper_case(verify_tolerance_leaf_moved_ulp verify_tolerance_inside verify_leaf_moved_ulp 1
+            "evidence.inside: do not tile the cube")
+tamper_case(verify_tolerance_verdict_flipped verify_tolerance_inside verify_verdict_flipped 1
+            "evidence.outside\\[[0-9]+\\]: not proven outside W")
+tamper_case(verify_tolerance_witness_to_centre verify_tolerance_not_inside witness_to_centre 1
+            "the witness is not proven outside W")
+tamper_case(pave_tolerance_claim_widened pave_tolerance tolerance_claim_widened 1
+            "invalid: claims.tolerances\\[0\\].upper: 1.002 is not the upper end of problem.mechanism.leg_length")
+tamper_case(pave_tolerance_widened pave_tolerance tolerance_widened_alike 1
+            "invalid: evidence.(inner|outer)\\[[0-9]+\\]: not proven (inside|outside) W")
+tamper_case(pave_tolerance_dropped pave_tolerance tolerance_dropped 2
+            "unreadable: claims.tolerances: not a key this checker replays")
+tamper_case(pave_tolerance_leaf_dropped pave_tolerance tree_leaf_dropped 1
+            "evidence.tree: the tree is (not complete|complete after)")
+tamper_case(pave_tolerance_verdict_changed pave_tolerance tree_verdict_changed 1
+            "evidence.inner\\[[0-9]+\\]: not proven inside W")
+tamper_case(pave_tolerance_inner_called_outer pave_tolerance inner_box_called_outer 1
+            "evidence.outer\\[[0-9]+\\]: not proven outside W")
+tamper_case(pave_tolerance_region_moved_ulp pave_tolerance pave_region_moved_ulp 1
+            "evidence.region: does not contain problem.task.region")

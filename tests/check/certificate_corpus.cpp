@@ -12,8 +12,9 @@
 //   limits      rho limits (Orthoglide, tilted custom, Tsai's 3-UPU of
 //               random radii and strokes), theta limits (Delta), passive
 //               limits (Orthoglide, Delta, tilted custom)
-//   tolerances  machines with tolerances (the robust cube over the
-//               parameter box): Orthoglide, UraneSX, Tsai, tilted custom
+//   tolerances  machines with tolerances (the robust cube, verify's
+//               verdicts and pave's boxes over the parameter box):
+//               Orthoglide, UraneSX, Tsai, tilted custom
 //   optimize    optimize's bracket (the UraneSX)
 //
 // For each machine: solve (largest cube), then verify a cube inside the
@@ -352,8 +353,9 @@ void limits(const Settings& s, Tally& t) {
 }  // namespace
 
 // Machines with tolerances (the robust cube, every machine of the
-// parameter box): solve only (verify and pave refuse a certificate with
-// tolerances). The Orthoglide's leg length, the UraneSX's three
+// parameter box; verify's verdicts and pave's inner and outer boxes, for
+// every machine of it): solve, and for some verify and a coarse pave.
+// The Orthoglide's leg length, the UraneSX's three
 // parameters, one of them, and a scale of them, Tsai's base radius, and
 // random tilted custom machines (seed 2113) with a tolerance on their
 // shared leg length (the legs that copy it vary together), on one leg's
@@ -362,8 +364,9 @@ void tolerances(const Settings& s, Tally& t) {
   const std::string og =
       write_scenario(s, "tol-og", "[mechanism]\npreset = \"orthoglide\"\nleg_length = 1\n" + criteria_task("0.5", "2", "0.01"));
   for (const char* tol : {"0.001", "0.0003", "0.003"}) {
-    solve_and_verify(s, t, std::string("tol-og-L-") + tol, og, {"--set", std::string("mechanism.leg_length=1 ± ") + tol},
-                     false);
+    const std::vector<std::string> set{"--set", std::string("mechanism.leg_length=1 ± ") + tol};
+    solve_and_verify(s, t, std::string("tol-og-L-") + tol, og, set, std::string(tol) != "0.0003");
+    if (std::string(tol) == "0.001") pave(s, t, std::string("tol-og-L-") + tol, og, set, "0.2");
   }
   solve_and_verify(s, t, "tol-og-psi0.6-L", og,
                    {"--set", "criteria.psi=[0.6,2]", "--set", "mechanism.leg_length=1 +- 0.001"}, false);
@@ -376,15 +379,16 @@ void tolerances(const Settings& s, Tally& t) {
                      {"--set", std::string("mechanism.base_radius=7/13 ± ") + tol, "--set",
                       std::string("mechanism.platform_radius=3/26 ± ") + tol, "--set",
                       std::string("mechanism.leg_length=1 ± ") + tol},
-                     false);
+                     std::string(tol) == "0.0001");
   }
   solve_and_verify(s, t, "tol-ura-R", ura, {"--set", "mechanism.base_radius=7/13 ± 0.002"}, false);
+  pave(s, t, "tol-ura-R", ura, {"--set", "mechanism.base_radius=7/13 ± 0.002"}, "0.05");
   solve_and_verify(s, t, "tol-ura-r", ura, {"--set", "mechanism.platform_radius=3/26+-0.002"}, false);
   const std::string tsai = write_scenario(
       s, "tol-tsai",
       "[mechanism]\npreset = \"tsai_3upu\"\nbase_radius = 0.4\nplatform_radius = 0.1\n[limits]\nrho = [0.3, 0.45]\n" +
           criteria_task("0.85", "1.2", "0.005"));
-  solve_and_verify(s, t, "tol-tsai-R", tsai, {"--set", "mechanism.base_radius=0.4 ± 0.001"}, false);
+  solve_and_verify(s, t, "tol-tsai-R", tsai, {"--set", "mechanism.base_radius=0.4 ± 0.001"}, true);
   std::mt19937_64 gen(2113);
   const char* forms[] = {"rational", "decimal", "angles"};
   for (int n = 0; n < 6; ++n) {
@@ -408,7 +412,8 @@ void tolerances(const Settings& s, Tally& t) {
     }
     const std::string region = n % 2 == 0 ? "" : "[[-0.6, 0.6], [-0.6, 0.6], [-0.6, 0.6]]";
     const std::string path = write_scenario(s, name, legs + criteria_task("0.5", "2", "0.05", region));
-    solve_and_verify(s, t, name, path, set, false);
+    solve_and_verify(s, t, name, path, set, n % 2 == 0);
+    if (n == 1) pave(s, t, name, path, set, "0.2");
   }
 }
 

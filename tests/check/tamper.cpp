@@ -121,6 +121,14 @@ bool mutate_verify_or_pave(json& c, const std::string& what) {
     // The problem and the claim agree, on a bigger cube than the evidence's.
     c.at("problem").at("task")["edge"] = "0.66";
     claims["edge"] = "0.66";
+  } else if (what == "verify_verdict_flipped") {
+    // An inside verdict claimed outside, its pieces moved along.
+    claims["verdict"] = "outside";
+    evidence["outside"] = evidence.at("inside");
+    evidence["inside"] = json::array();
+  } else if (what == "pave_region_moved_ulp") {
+    // The paving's root moved one ulp up along x: every leaf with it.
+    nudge_box(evidence.at("region"));
   } else if (what == "verify_leaf_moved_ulp") {
     json& leaves = evidence.at("inside");
     nudge_box(leaves.at(leaves.size() / 2));
@@ -399,6 +407,15 @@ void mutate(json& c, const std::string& what) {
     c.at("claims").at("tolerances").at(0)["lower"] = "0.995";
     c.at("claims").at("tolerances").at(0)["upper"] = "1.005";
     c.at("evidence").at("upper").at("machine").at("parameters").at(0)["value"] = "0.995";
+    return;
+  }
+  if (what == "tolerance_widened_alike") {
+    // Problem and claim widened alike to 1 ± 0.05 (a verify or pave
+    // certificate has no bound's machine): the pieces proven for 1 ± 0.001
+    // do not hold for all of these machines.
+    c.at("problem").at("mechanism")["leg_length"] = "1 ± 0.05";
+    c.at("claims").at("tolerances").at(0)["lower"] = "0.95";
+    c.at("claims").at("tolerances").at(0)["upper"] = "1.05";
     return;
   }
   if (what == "upper_machine_every") {

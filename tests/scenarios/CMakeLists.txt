@@ -873,12 +873,13 @@ dexcube_cli_test(eval_delta_theta_limits JSON
 dexcube_cli_test(solve_orthoglide_passive_limit JSON
   ARGS solve ${SCN}/orthoglide.toml --set limits.passive=30 --set limits.angle_units=deg
   CHECKS termination==converged edge>0.588 edge<0.590 binding.constraint==passive_limit)
-# A verify of a machine with tolerances has no certificate (only a solve's
-# largest cube has): refused before the run.
-dexcube_cli_test(error_tolerance_certificate
+# A verify of a machine with tolerances writes its certificate (its
+# verdict for every machine of the box), which tests/check replays; the
+# CLI says the verdict holds for all of them.
+dexcube_cli_test(tolerance_verify_certificate JSON
   ARGS verify ${SCN}/orthoglide.toml --center 0,0,0 --edge 0.2 "--set" "mechanism.leg_length=1 ± 0.001"
        --certificate ${DEXCUBE_CLI_DIR}/tolerance.cert.json
-  STATUS 2 STDERR "orthoglide.toml: mechanism.leg_length: --certificate: a tolerance has no certificate")
+  CHECKS verdict==inside)
 
 # The linear Delta printer is the UraneSX in a printer's terms: the same
 # square as preset "uranesx" with R = rail_radius, r = effector_offset,
