@@ -1006,6 +1006,7 @@ std::vector<Box> boxes_of(const json& rows, int dim, const std::string& where) {
 // outside), by the checker's own tests, bisecting when undecided.
 void check_all(const Family& f, const std::vector<Box>& boxes, bool want_inside, const std::string& where) {
   const Machine& m = f.whole();
+  f.allow(boxes.size());
   const std::size_t bad = first_failure(boxes.size(), [&](std::size_t i) {
     return want_inside ? f.inside(boxes[i], f.toleranced() ? kFamilyInsideDepth : kInsideDepth)
                        : f.outside(boxes[i], kOutsideDepth);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -367,8 +368,10 @@ double Family::parameter_share(const Box& x, std::size_t node) const {
 bool Family::prove(const Box& x, std::size_t node, int x_depth, bool want_inside, std::size_t& budget) const {
   if (budget == 0) return false;
   --budget;
-  // and at most kTotal tests over the whole family (all pieces, all threads)
-  if (cache_->tests.fetch_add(1, std::memory_order_relaxed) >= kTotal) return false;
+  // and at most the family's allowance over all (all pieces, all threads)
+  if (cache_->tests.fetch_add(1, std::memory_order_relaxed) >= cache_->allowed.load(std::memory_order_relaxed)) {
+    return false;
+  }
   const std::shared_ptr<const Machine> held = this->node(node);
   const Machine& m = *held;
   // inside: also by the entries' perturbation bound, which the
@@ -386,6 +389,15 @@ bool Family::prove(const Box& x, std::size_t node, int x_depth, bool want_inside
   const auto halves = bisect(x, widest(x, m.dim));
   return prove(halves[0], node, x_depth - 1, want_inside, budget) &&
          prove(halves[1], node, x_depth - 1, want_inside, budget);
+}
+
+void Family::allow(std::size_t boxes) const {
+  if (!toleranced()) return;
+  const std::size_t cap = std::numeric_limits<std::size_t>::max() / 2;
+  const std::size_t more = boxes > cap / kPerBox ? cap : kPerBox * boxes;
+  std::size_t now = cache_->allowed.load();
+  while (!cache_->allowed.compare_exchange_weak(now, now > cap - more ? cap : now + more)) {
+  }
 }
 
 bool Family::inside(const Box& x, int x_depth) const {

@@ -114,15 +114,26 @@ class Family {
   bool pair(const Box& c, const std::array<std::array<double, 3>, 2>& s, double h, const std::array<int, 2>& pencils,
             const std::array<double, 2>& weights, int depth) const;
 
+  // Raises the family's budget in all by kPerBox tests for each of `boxes`
+  // boxes a certificate lists (check_all), so that a pave of 460k leaves
+  // is not cut short by a budget sized for one cube's pieces.
+  void allow(std::size_t boxes) const;
+
  private:
-  // At most this many tests a box, and in all (a forged certificate must
-  // not keep the checker for hours: a genuine one's pieces took at most
-  // 1459 tests each, tests/check's and the corpus's certificates); a box
-  // left undecided by a spent budget is not proven.
+  // At most this many tests a box, and in all kTotal plus kPerBox a listed
+  // box (a forged certificate must not keep the checker for hours: its
+  // cost stays linear in its size, as without tolerances, where an outside
+  // box may take 8191 tests; a genuine one's pieces took at most 1459 tests
+  // each, tests/check's and the corpus's certificates, and the Orthoglide's
+  // paving with leg_length 1 ± 0.001 at accuracy 0.01, 462k inner and outer
+  // leaves, about 80 on average); a box left undecided by a spent budget is
+  // not proven.
   static constexpr std::size_t kBudget = std::size_t{1} << 13;
   static constexpr std::size_t kTotal = std::size_t{1} << 24;
+  static constexpr std::size_t kPerBox = std::size_t{1} << 8;
   struct Cache {
     std::atomic<std::size_t> tests{0};
+    std::atomic<std::size_t> allowed{kTotal};
     std::mutex mutex;
     std::map<std::size_t, std::shared_ptr<const Machine>> machines;
   };
