@@ -161,11 +161,10 @@ std::tuple<std::string, py::dict, std::string, bool> run_task(const PyScenario& 
   if (req.task == "solve") task = find_task(s.task.kind);
   if (task == nullptr) throw py::value_error("no task '" + req.task + "' for " + to_string(s.task.kind));
   // The command's checks before a run (main.cpp's run()).
-  if (!req.certificate.empty() && task != run_largest_cube) refuse_certificate_of_tolerances(s);
-  if (!req.certificate.empty() && !(task == run_verify || task == run_pave ||
-                                    (task == run_largest_cube && !req.sampling))) {
-    throw py::value_error("certificate: only verify, pave and a certified largest_cube solve write a "
-                          "certificate (docs/certificate.md)");
+  if (!req.certificate.empty()) {
+    if (const std::string why = certificate_refusal(task, s, req.sampling); !why.empty()) {
+      throw py::value_error("certificate: " + why);
+    }
   }
   if (!req.csv.empty() && s.task.kind != TaskKind::Sweep) {
     throw py::value_error(std::string("csv: only a sweep (task.kind = \"sweep\") writes a table; this scenario's "

@@ -423,17 +423,10 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
        !common.figures.png.empty())) {
     throw UsageError("--svg, --png, --vtk, --obj: optimize draws no figure yet" + see_help("solve"));
   }
-  // dexcube-check replays tolerances in largest-cube (a solve with
-  // tolerances, run_robust_cube), verify and pave certificates; the other
-  // tasks of a toleranced machine are refused before they run.
-  if (!common.certificate.empty() && task != run_largest_cube && task != run_verify && task != run_pave) {
-    refuse_certificate_of_tolerances(scenario);
-  }
-  if (!common.certificate.empty() && !(task == run_verify || task == run_pave || task == run_sweep || task == run_compare ||
-                                       task == run_optimize ||
-                                       (task == run_largest_cube && !flags.sampling))) {
-    throw UsageError("--certificate: only verify, pave, a certified largest_cube solve, a sweep and optimize write a "
-                     "certificate (docs/certificate.md)");
+  if (!common.certificate.empty()) {
+    if (const std::string why = certificate_refusal(task, scenario, flags.sampling); !why.empty()) {
+      throw UsageError("--certificate: " + why);
+    }
   }
   const figures::FigurePaths& fp = common.figures;
   if (by_kind && flags.sampling && !(fp.svg.empty() && fp.vtk.empty() && fp.obj.empty() && fp.png.empty())) {

@@ -149,6 +149,20 @@ def test_certificate_is_the_commands_and_checks(tmp_path):
     assert subprocess.run([check, str(pave_cert)], capture_output=True).returncode == 0
 
 
+def test_every_certificate_the_command_writes(tmp_path):
+    # The module takes the command's certificate checks (certificate_refusal):
+    # an optimize run and a comparison write theirs, which dexcube-check
+    # accepts, and a sampling solve is refused as on the command line.
+    check = os.path.join(os.path.dirname(EXE), "dexcube-check")
+    for name in ("uranesx-optimize.toml", "paper-comparison.toml"):
+        cert = tmp_path / (name + ".cert.json")
+        dexcube.load(scenario(name)).solve(threads=2, certificate=cert)
+        run = subprocess.run([check, str(cert)], capture_output=True, text=True)
+        assert run.returncode == 0, name + ": " + run.stdout + run.stderr
+    with pytest.raises(ValueError, match="certificate: only verify, pave, a certified largest_cube solve"):
+        dexcube.load(scenario("uranesx.toml")).solve(method="sampling", samples=100, certificate=tmp_path / "s.json")
+
+
 def test_csv_of_a_sweep(tmp_path):
     path = scenario("uranesx-sweep.toml")
     table = tmp_path / "sweep.csv"

@@ -121,4 +121,15 @@ void refuse_certificate_of_tolerances(const Scenario& s) {
                       "\"Not yet\")");
 }
 
+std::string certificate_refusal(TaskFunction task, const Scenario& s, bool sampling) {
+  // dexcube-check replays tolerances in largest-cube (a solve with
+  // tolerances, run_robust_cube), verify and pave certificates.
+  if (task != run_largest_cube && task != run_verify && task != run_pave) refuse_certificate_of_tolerances(s);
+  const bool writes = task == run_verify || task == run_pave || task == run_sweep || task == run_compare ||
+                      task == run_optimize || (task == run_largest_cube && !sampling);
+  if (writes) return "";
+  return "only verify, pave, a certified largest_cube solve, a sweep, a comparison and optimize write a "
+         "certificate (docs/certificate.md)";
+}
+
 }  // namespace dexcube::scenarios

@@ -115,6 +115,13 @@ std::string certificate_bytes(const nlohmann::json& certificate, const std::stri
 // ScenarioError naming the first tolerance when `s` has one.
 void refuse_certificate_of_tolerances(const Scenario& s);
 
+// The checks a certificate request gets before `task` runs, the same for
+// the command and the Python module: refuse_certificate_of_tolerances for
+// the tasks that do not replay tolerances (throws ScenarioError), then
+// why `task` writes no certificate at all ("" when it writes one: verify,
+// pave, a certified largest-cube solve, a sweep, a comparison, optimize).
+std::string certificate_refusal(TaskFunction task, const Scenario& s, bool sampling);
+
 // "[-0.5, 0.5] x [0, 1]", each end to 6 significant digits.
 std::string box_text(const Box& box, int dim);
 
