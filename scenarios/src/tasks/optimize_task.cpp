@@ -90,7 +90,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     TaskContext quiet = ctx;
     quiet.show_progress = false;
     options.point_search = [quiet, &s, &o](const Interval& value, const LargestCubeOptions& search) {
-      return robust_as_cube(solve_robust(quiet, scenario_with(s, o.parameter, value), "", &search));
+      return robust_as_cube(solve_robust(quiet, scenario_with(s, o.parameter, value), "", &search).result);
     };
     // Up to four corners, else the two with every tolerance at the same end.
     std::vector<std::size_t> picked;
@@ -108,10 +108,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
       o.offsets ? fmt::format("{} = {} + λ, λ in [{}, {}]", o.parameter, base_of(s, o.parameter).literal,
                               o.given[0].literal, o.given[1].literal)
                 : fmt::format("{} in [{}, {}]", o.parameter, o.given[0].literal, o.given[1].literal);
-  std::string robust_text;  // "" without tolerances
-  for (const auto& [key, x] : tolerances) {
-    robust_text += fmt::format("{}{} = {}", robust_text.empty() ? "" : ", ", key, x.literal);
-  }
+  const std::string robust_text = tolerance_list(tolerances);  // "" without tolerances
   fmt::print(ctx.report, "dexcube optimize: largest {} of {}{} over {}, {}, accuracy {}\n", shape, machine_text(s),
              robust_text.empty() ? "" : " for every machine within tolerance (" + robust_text + ")", range_text,
              psi_range_text(s, {}), s.task.accuracy->literal);
@@ -158,12 +155,7 @@ nlohmann::json run_optimize(const TaskContext& ctx) {
     pieces.push_back(std::move(j));
   }
   out["pieces"] = pieces;
-  if (!tolerances.empty()) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const auto& [key, x] : tolerances) list.push_back({{"key", key}, {"literal", x.literal}});
-    out["robust"] = true;
-    out["tolerances"] = std::move(list);
-  }
+  add_robust_fields(out, s);
   if (ctx.certificate != nullptr) *ctx.certificate = optimize_certificate(s, r);
   out["stats"] = {{"seconds", r.stats.seconds},
                   {"pieces", r.stats.pieces},

@@ -39,14 +39,29 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
 // prefixes the progress line (none when ctx.show_progress is off).
 // `search`: the searches' options when not the scenario's (an optimize
 // run's point, at its own accuracy and time left).
-RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
-                              const LargestCubeOptions* search = nullptr);
+// Returns the nominal machine and the corners it searched with the result,
+// for a caller that reports them.
+struct RobustSolve {
+  Scenario nominal;
+  std::vector<Scenario> corners;
+  RobustCubeResult result;
+};
+RobustSolve solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
+                         const LargestCubeOptions* search = nullptr);
 
 // The robust cube with the smallest bound of any of the searches
 // (rr.edge_upper), and the termination `dexcube solve` reports: the
 // nominal search's, unless a time limit or an interrupt stopped the robust
 // one.
 LargestCubeResult robust_as_cube(const RobustCubeResult& rr);
+
+// "mechanism.leg_length = 1 ± 0.001, ...": the toleranced parameters as written.
+std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& params);
+
+// A result about a machine with tolerances (a sweep's row, an optimize
+// run): "robust": true and its "tolerances" as {key, literal}; nothing
+// without tolerances.
+void add_robust_fields(nlohmann::json& out, const Scenario& s);
 
 // Which constraint the point that limits the cube violates, in double
 // precision (the point itself is proven outside W).

@@ -77,7 +77,7 @@ LargestCubeOptions search_options(const TaskContext& ctx, const Scenario& s) {
 }
 
 LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, const std::string& label) {
-  if (!toleranced_parameters(s).empty()) return robust_as_cube(solve_robust(ctx, s, label));
+  if (!toleranced_parameters(s).empty()) return robust_as_cube(solve_robust(ctx, s, label).result);
   LargestCubeOptions options = search_options(ctx, s);
   ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
@@ -91,10 +91,11 @@ LargestCubeResult solve_certified(const TaskContext& ctx, const Scenario& s, con
   return r;
 }
 
-RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
-                              const LargestCubeOptions* search) {
-  const Scenario nominal = nominal_scenario(s);
-  const std::vector<Scenario> corners = corner_machines(s);
+RobustSolve solve_robust(const TaskContext& ctx, const Scenario& s, const std::string& label,
+                         const LargestCubeOptions* search) {
+  RobustSolve out{nominal_scenario(s), corner_machines(s), {}};
+  const Scenario& nominal = out.nominal;
+  const std::vector<Scenario>& corners = out.corners;
   RobustCubeOptions options;
   options.search = search != nullptr ? *search : search_options(ctx, s);
   for (const Scenario& c : corners) options.members.push_back(c.model.get());
@@ -109,9 +110,24 @@ RobustCubeResult solve_robust(const TaskContext& ctx, const Scenario& s, const s
                                 fixed_up(p.edge_upper, 6)));
     };
   }
-  RobustCubeResult rr = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
+  out.result = robust_largest_cube(*s.model, *nominal.model, solver_criteria(s), options);
   progress.clear();
-  return rr;
+  return out;
+}
+
+std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& params) {
+  std::string out;
+  for (const auto& [key, x] : params) out += (out.empty() ? "" : ", ") + key + " = " + x.literal;
+  return out;
+}
+
+void add_robust_fields(nlohmann::json& out, const Scenario& s) {
+  const auto params = toleranced_parameters(s);
+  if (params.empty()) return;
+  nlohmann::json tolerances = nlohmann::json::array();
+  for (const auto& [key, x] : params) tolerances.push_back({{"key", key}, {"literal", x.literal}});
+  out["robust"] = true;
+  out["tolerances"] = std::move(tolerances);
 }
 
 LargestCubeResult robust_as_cube(const RobustCubeResult& rr) {
@@ -524,11 +540,6 @@ nlohmann::json run_sampling(const TaskContext& ctx) {
   return out;
 }
 
-std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& params) {
-  std::string out;
-  for (const auto& [key, x] : params) out += (out.empty() ? "" : ", ") + key + " = " + x.literal;
-  return out;
-}
 
 // A machine with tolerances: the largest cube inside W for every machine
 // within them (the search on the interval model), and the nominal design's
@@ -536,9 +547,10 @@ std::string tolerance_list(const std::vector<std::pair<std::string, Real>>& para
 nlohmann::json run_robust_cube(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   const auto params = toleranced_parameters(s);
-  const Scenario nominal = nominal_scenario(s);
-  const std::vector<Scenario> corners = corner_machines(s);
-  const RobustCubeResult rr = solve_robust(ctx, s, "solve: ");
+  const RobustSolve solved = solve_robust(ctx, s, "solve: ");
+  const Scenario& nominal = solved.nominal;
+  const std::vector<Scenario>& corners = solved.corners;
+  const RobustCubeResult& rr = solved.result;
   const SolvedCube robust = finish_solve(s, rr.robust);
   const SolvedCube nominal_cube = finish_solve(nominal, rr.nominal);
   const LargestCubeResult& r = robust.search;

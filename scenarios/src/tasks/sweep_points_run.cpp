@@ -237,15 +237,6 @@ std::string robust_points_text(const std::vector<Scenario>& points) {
   return "";
 }
 
-void add_robust_fields(nlohmann::json& row, const Scenario& point) {
-  const auto params = toleranced_parameters(point);
-  if (params.empty()) return;
-  nlohmann::json tolerances = nlohmann::json::array();
-  for (const auto& [key, x] : params) tolerances.push_back({{"key", key}, {"literal", x.literal}});
-  row["robust"] = true;
-  row["tolerances"] = std::move(tolerances);
-}
-
 void refuse_certificate_of_tolerances(const TaskContext& ctx, const std::vector<Scenario>& points) {
   if (ctx.certificate == nullptr) return;
   for (const Scenario& p : points) {

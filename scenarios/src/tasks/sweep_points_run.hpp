@@ -65,9 +65,6 @@ void refuse_certificate_under_mpi(const TaskContext& ctx);
 // (mechanism.platform_radius ± 0.001)", from the first point with
 // tolerances, or "" when no point has one.
 std::string robust_points_text(const std::vector<Scenario>& points);
-// A row of a point with tolerances: "robust": true and its "tolerances"
-// as {key, literal}.
-void add_robust_fields(nlohmann::json& row, const Scenario& point);
 // A sweep's rows with tolerances have no certificate yet: with
 // --certificate, a ScenarioError before anything runs.
 void refuse_certificate_of_tolerances(const TaskContext& ctx, const std::vector<Scenario>& points);
