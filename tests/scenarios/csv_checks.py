@@ -20,15 +20,10 @@ import subprocess
 import sys
 
 import numpy
+from output_checks import check, finish
 
 dexcube, sweep_scenario, map_scenario, outdir = sys.argv[1:5]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
 
 
 def run(name, scenario, *sets):
@@ -122,6 +117,5 @@ check([(x["base_radius_offset_literal"], x["leg_length_literal"]) for x in lines
       [("0", "0.9"), ("0", "1.1"), ("0.1", "0.9"), ("0.1", "1.1")], "map: the grid in order, first axis slowest")
 check(lines[2]["base_radius_literal"] == "83/130", f"map: 7/13 + 0.1 exact, {lines[2]['base_radius_literal']}")
 
-if failures:
-    sys.exit("csv checks failed:\n  " + "\n  ".join(failures))
-print("csv checks: sweep and map tables read by csv and numpy" + ("" if "pandas" not in sys.modules else " and pandas"))
+finish("csv", "csv checks: sweep and map tables read by csv and numpy"
+       + ("" if "pandas" not in sys.modules else " and pandas"))

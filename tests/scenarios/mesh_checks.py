@@ -30,7 +30,6 @@ import json
 import os
 import random
 import struct
-import subprocess
 import sys
 from bisect import bisect_right
 from fractions import Fraction
@@ -38,22 +37,15 @@ from fractions import Fraction
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+import output_checks
+from output_checks import check, finish
 
 dexcube, pave_scenario, solve_scenario, planar_scenario, outdir = sys.argv[1:6]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
-    return ok
 
 
 def run(args):
-    r = subprocess.run([dexcube] + args + ["--quiet"], capture_output=True, text=True, encoding="utf-8")
-    if r.returncode != 0:
-        sys.exit(f"{' '.join(args)}: status {r.returncode}\n{r.stderr}")
+    output_checks.run(dexcube, args)
 
 
 def read_obj(path):
@@ -280,6 +272,4 @@ check(volume == exact_volume(inner), "planar.obj: not the extruded inner squares
 check(all(v[2] >= 0 for v in vertices), "planar.obj: squares extruded from z = 0")
 normals_outward("planar.obj", vertices, polygons, inner)
 
-if failures:
-    sys.exit("mesh checks failed:\n  " + "\n  ".join(failures))
-print("mesh checks: pave .obj/.ply, solve .obj/.vtp and planar .obj closed, oriented, exact volumes")
+finish("mesh", "mesh checks: pave .obj/.ply, solve .obj/.vtp and planar .obj closed, oriented, exact volumes")

@@ -12,28 +12,21 @@ SVG file where none was asked for.
 import math
 import os
 import re
-import subprocess
 import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.image
 import numpy
+import output_checks
+from output_checks import check, finish
 
 dexcube, planar, sweep, outdir = sys.argv[1:5]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
 
 
 def run(args):
-    r = subprocess.run([dexcube] + args + ["--quiet"], capture_output=True, text=True, encoding="utf-8")
-    if r.returncode != 0:
-        sys.exit(f"{' '.join(args)}: status {r.returncode}\n{r.stderr}")
+    output_checks.run(dexcube, args)
 
 
 def image(path):
@@ -68,6 +61,4 @@ check(drawn > 0.02, f"sweep.png: only {drawn:.3f} of the pixels drawn on")
 check(not [f for f in os.listdir(outdir) if f.startswith("sweep") and f.endswith(".svg")],
       "sweep: an SVG written without --svg")
 
-if failures:
-    sys.exit("png checks failed:\n  " + "\n  ".join(failures))
-print("png checks: the paving and the sweep rendered by librsvg")
+finish("png", "png checks: the paving and the sweep rendered by librsvg")

@@ -14,26 +14,19 @@ and a planar scenario's squares are extruded along z.
 """
 import json
 import os
-import subprocess
 import sys
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+import output_checks
+from output_checks import check, finish
 
 dexcube, pave_scenario, solve_scenario, planar_scenario, outdir = sys.argv[1:6]
 os.makedirs(outdir, exist_ok=True)
-failures = []
-
-
-def check(ok, what):
-    if not ok:
-        failures.append(what)
 
 
 def run(args):
-    r = subprocess.run([dexcube] + args + ["--quiet"], capture_output=True, text=True, encoding="utf-8")
-    if r.returncode != 0:
-        sys.exit(f"{' '.join(args)}: status {r.returncode}\n{r.stderr}")
+    output_checks.run(dexcube, args)
 
 
 class Errors:
@@ -121,6 +114,4 @@ planar = cells(read(vtu), "verdict")
 check(len(planar) == boxes["inner"] + boxes["boundary"] + boxes["outer"], f"planar.vtu: {len(planar)} cells")
 check(all(b[4] == 0.0 and b[5] > 0 for b, _, _ in planar), "planar.vtu: every square extruded from z = 0")
 
-if failures:
-    sys.exit("vtu checks failed:\n  " + "\n  ".join(failures))
-print("vtu checks: pave, solve and planar .vtu files read by VTK")
+finish("vtu", "vtu checks: pave, solve and planar .vtu files read by VTK")
