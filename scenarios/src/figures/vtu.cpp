@@ -5,13 +5,16 @@
 // ASCII writer (mesh.cpp) stays for .vtk.
 #include <lzma.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <limits>
-#include <unordered_set>
+#include <memory>
+#include <string>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -44,75 +47,75 @@ const char* vtk_type<std::uint8_t>() { return "UInt8"; }
 
 // The appended data: each array as VTK's compressed layout with a UInt64
 // header, [blocks, block size, last block's size (0 when full),
-// compressed size of each block], then the compressed blocks.
+// compressed size of each block], then the compressed blocks. The arrays
+// are kept as they are added and compressed together by finish(), every
+// block of every array on every core TBB gives us.
 class Appended {
  public:
-  // Appends `bytes` bytes, elements of `stride` bytes, and returns the
-  // array's offset in the block.
-  std::size_t add(const void* data, std::size_t bytes, std::uint32_t stride) {
-    const std::size_t offset = data_.size();
-    const std::size_t blocks = (bytes + kBlockBytes - 1) / kBlockBytes;
-    std::vector<std::uint64_t> header{blocks, kBlockBytes, bytes % kBlockBytes};
-    std::vector<std::string> compressed(blocks);
-    std::vector<lzma_ret> status(blocks, LZMA_OK);
-    const auto* in = static_cast<const std::uint8_t*>(data);
-    // Each block an .xz stream that VTK's lzma_stream_buffer_decode() reads
-    // whatever its filters: a byte delta over one element (the next corner's
-    // coordinates, the next index), then LZMA2 in its fast mode with short
-    // matches (hash chains of 3 bytes, one try, 4 bytes enough) and
-    // literals aligned to 4 bytes. On the shipped Orthoglide paving this
-    // file is under half the size zlib level 1 gave, in about the same time
-    // (docs/performance.md).
-    lzma_options_lzma lzma2{};
-    lzma_lzma_preset(&lzma2, 0);
-    lzma2.lc = 0, lzma2.lp = 2, lzma2.pb = 2;
-    lzma2.mode = LZMA_MODE_FAST, lzma2.mf = LZMA_MF_HC3, lzma2.nice_len = 4, lzma2.depth = 1;
-    lzma_options_delta delta{};
-    delta.type = LZMA_DELTA_TYPE_BYTE;
-    delta.dist = std::clamp<std::uint32_t>(stride, LZMA_DELTA_DIST_MIN, LZMA_DELTA_DIST_MAX);
-    // The blocks are independent: compressed on every core TBB gives us,
-    // each thread reusing its encoder's buffers from block to block (a new
-    // encoder per block spends its time having the kernel zero pages).
-    tbb::parallel_for(std::size_t{0}, blocks, [&](std::size_t b) {
-      lzma_filter filters[3] = {{LZMA_FILTER_DELTA, &delta}, {LZMA_FILTER_LZMA2, &lzma2}, {LZMA_VLI_UNKNOWN, nullptr}};
-      const std::size_t n = std::min(kBlockBytes, bytes - b * kBlockBytes);
-      Encoder& e = encoders_.local();
-      e.out.resize(std::max(e.out.size(), lzma_stream_buffer_bound(n)));
-      lzma_ret r = lzma_stream_encoder(&e.stream, filters, LZMA_CHECK_CRC32);
-      if (r == LZMA_OK) {
-        e.stream.next_in = in + b * kBlockBytes, e.stream.avail_in = n;
-        e.stream.next_out = e.out.data(), e.stream.avail_out = e.out.size();
-        r = lzma_code(&e.stream, LZMA_FINISH);
-      }
-      if (r == LZMA_STREAM_END) {
-        compressed[b].assign(reinterpret_cast<const char*>(e.out.data()), e.out.size() - e.stream.avail_out);
-        r = LZMA_OK;
-      } else if (r == LZMA_OK) {
-        r = LZMA_BUF_ERROR;  // the bound was not enough: not expected
-      }
-      status[b] = r;
+  // Takes the array and returns its DataArray element, whose offset
+  // finish() fills in. `stride` elements apart are subtracted before LZMA2
+  // (default: one tuple).
+  template <class T>
+  std::string array(std::vector<T> v, const std::string& name, int components = 1, int stride = 1) {
+    auto owner = std::make_shared<std::vector<T>>(std::move(v));
+    arrays_.push_back({owner, reinterpret_cast<const std::uint8_t*>(owner->data()), owner->size() * sizeof(T),
+                       static_cast<std::uint32_t>(sizeof(T)) * static_cast<std::uint32_t>(components * stride), {}});
+    return std::string("<DataArray type=\"") + vtk_type<T>() + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
+           std::to_string(components) + "\" format=\"appended\" offset=\"" + marker(arrays_.size() - 1) + "\"/>\n";
+  }
+
+  // Compresses every array, puts each one's offset in `xml` (the elements
+  // array() returned) and returns the appended block.
+  std::string finish(std::string& xml) {
+    struct Job {
+      std::size_t array, block;
+    };
+    std::vector<Job> jobs;
+    for (std::size_t i = 0; i < arrays_.size(); ++i) {
+      Pending& p = arrays_[i];
+      p.blocks.resize((p.bytes + kBlockBytes - 1) / kBlockBytes);
+      for (std::size_t b = 0; b < p.blocks.size(); ++b) jobs.push_back({i, b});
+    }
+    // Largest arrays' blocks are all full: they go first, the short last
+    // blocks fill the gaps.
+    std::vector<int> failed(jobs.size(), 0);
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+      Pending& p = arrays_[jobs[j].array];
+      const std::size_t b = jobs[j].block;
+      const std::size_t n = std::min(kBlockBytes, p.bytes - b * kBlockBytes);
+      failed[j] = !compress(p.data + b * kBlockBytes, n, p.stride, p.blocks[b]);
     });
-    if (std::any_of(status.begin(), status.end(), [](lzma_ret z) { return z != LZMA_OK; })) {
+    if (std::any_of(failed.begin(), failed.end(), [](int f) { return f != 0; })) {
       throw std::runtime_error("--vtk: liblzma could not compress the file's arrays");
     }
-    for (const std::string& c : compressed) header.push_back(c.size());
-    data_.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
-    for (const std::string& c : compressed) data_ += c;
-    return offset;
+    std::string data;
+    std::size_t total = 0;
+    for (const Pending& p : arrays_) {
+      total += 8 * (3 + p.blocks.size());
+      for (const std::string& c : p.blocks) total += c.size();
+    }
+    data.reserve(total);
+    for (std::size_t i = 0; i < arrays_.size(); ++i) {
+      Pending& p = arrays_[i];
+      const std::string m = marker(i);
+      xml.replace(xml.find(m), m.size(), std::to_string(data.size()));
+      std::vector<std::uint64_t> header{p.blocks.size(), kBlockBytes, p.bytes % kBlockBytes};
+      for (const std::string& c : p.blocks) header.push_back(c.size());
+      data.append(reinterpret_cast<const char*>(header.data()), header.size() * sizeof(std::uint64_t));
+      for (std::string& c : p.blocks) data += c, c = {};
+      p.owner.reset();
+    }
+    return data;
   }
-
-  template <class T>
-  // `stride` elements apart are subtracted before LZMA2 (default: one tuple).
-  std::string array(const std::vector<T>& v, const std::string& name, int components = 1, int stride = 1) {
-    const std::size_t offset =
-        add(v.data(), v.size() * sizeof(T), static_cast<std::uint32_t>(sizeof(T)) * static_cast<std::uint32_t>(components * stride));
-    return std::string("<DataArray type=\"") + vtk_type<T>() + "\" Name=\"" + name + "\" NumberOfComponents=\"" +
-           std::to_string(components) + "\" format=\"appended\" offset=\"" + std::to_string(offset) + "\"/>\n";
-  }
-
-  const std::string& data() const { return data_; }
 
  private:
+  struct Pending {
+    std::shared_ptr<const void> owner;
+    const std::uint8_t* data;
+    std::size_t bytes;
+    std::uint32_t stride;
+    std::vector<std::string> blocks;
+  };
   struct Encoder {
     lzma_stream stream = LZMA_STREAM_INIT;
     std::vector<std::uint8_t> out;
@@ -121,8 +124,46 @@ class Appended {
     Encoder& operator=(const Encoder&) = delete;
     ~Encoder() { lzma_end(&stream); }
   };
+
+  // The placeholder of array i's offset (no DataArray attribute holds '#').
+  static std::string marker(std::size_t i) {
+    std::string m(1, '#');
+    m.append(std::to_string(i)).push_back('#');
+    return m;
+  }
+
+  // One block as an .xz stream that VTK's lzma_stream_buffer_decode() reads
+  // whatever its filters: a byte delta over `stride` bytes (the next
+  // corner's coordinates, the next cell's corners), then LZMA2 in its fast
+  // mode (hash chains of 3 bytes, one try, a match of 32 bytes enough) with
+  // literals aligned to 4 bytes, and no check (the file's readers check
+  // nothing either way; CRC32 cost 2% of the write). On the shipped
+  // Orthoglide paving this file is under half the size zlib level 1 gave,
+  // in about the same time (docs/performance.md). Each thread reuses its
+  // encoder's buffers from block to block (a new encoder per block spends
+  // its time having the kernel zero pages).
+  bool compress(const std::uint8_t* in, std::size_t n, std::uint32_t stride, std::string& out) {
+    lzma_options_lzma lzma2{};
+    lzma_lzma_preset(&lzma2, 0);
+    lzma2.lc = 0, lzma2.lp = 2, lzma2.pb = 2;
+    lzma2.mode = LZMA_MODE_FAST, lzma2.mf = LZMA_MF_HC3, lzma2.nice_len = 32, lzma2.depth = 1;
+    lzma_options_delta delta{};
+    delta.type = LZMA_DELTA_TYPE_BYTE;
+    delta.dist = std::clamp<std::uint32_t>(stride, LZMA_DELTA_DIST_MIN, LZMA_DELTA_DIST_MAX);
+    lzma_filter filters[3] = {{LZMA_FILTER_DELTA, &delta}, {LZMA_FILTER_LZMA2, &lzma2}, {LZMA_VLI_UNKNOWN, nullptr}};
+    Encoder& e = encoders_.local();
+    e.out.resize(std::max(e.out.size(), lzma_stream_buffer_bound(n)));
+    lzma_ret r = lzma_stream_encoder(&e.stream, filters, LZMA_CHECK_NONE);
+    if (r != LZMA_OK) return false;
+    e.stream.next_in = in, e.stream.avail_in = n;
+    e.stream.next_out = e.out.data(), e.stream.avail_out = e.out.size();
+    if (lzma_code(&e.stream, LZMA_FINISH) != LZMA_STREAM_END) return false;  // the bound was enough: not expected
+    out.assign(reinterpret_cast<const char*>(e.out.data()), e.out.size() - e.stream.avail_out);
+    return true;
+  }
+
+  std::vector<Pending> arrays_;
   tbb::enumerable_thread_specific<Encoder> encoders_;
-  std::string data_;
 };
 
 // A comment holds no "--" and does not end in "-".
@@ -138,20 +179,183 @@ std::string comment(std::string s) {
   return "<!-- " + out + " -->\n";
 }
 
-// The connectivity of the cells in `order` and the offsets, Int32 when
-// every index fits. A hexahedron's corners less the previous one's (a
-// neighbour, in this order) are small and repeat: the delta spans a cell.
+// The distinct values of one axis among the corners, and each one's rank:
+// an open-addressing table of their bit patterns (a paving has a few
+// thousand, so it stays in cache; std::unordered_set took a fifth of the
+// write).
+class AxisValues {
+ public:
+  AxisValues() : slots_(std::size_t{1} << 10, kEmpty) {}
+
+  void insert(double x) {
+    const std::uint64_t k = bits(x);
+    std::size_t i = home(k);
+    while (slots_[i] != k) {
+      if (slots_[i] == kEmpty) {
+        slots_[i] = k;
+        if (2 * ++size_ > slots_.size()) grow();
+        return;
+      }
+      i = (i + 1) & (slots_.size() - 1);
+    }
+  }
+
+  // The values of every table, sorted, then each one's rank; find() is then
+  // the rank of a value that was inserted.
+  void merge(const std::vector<const AxisValues*>& parts) {
+    for (const AxisValues* part : parts) {
+      for (const std::uint64_t k : part->slots_) {
+        if (k != kEmpty) sorted.push_back(std::bit_cast<double>(k));
+      }
+    }
+    std::sort(sorted.begin(), sorted.end());
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    slots_.assign(std::bit_ceil(4 * sorted.size() + 4), kEmpty);
+    ranks_.assign(slots_.size(), 0);
+    for (std::size_t r = 0; r < sorted.size(); ++r) {
+      const std::uint64_t k = bits(sorted[r]);
+      std::size_t i = home(k);
+      while (slots_[i] != kEmpty) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = k, ranks_[i] = static_cast<std::uint32_t>(r);
+    }
+  }
+
+  std::uint64_t find(double x) const {
+    const std::uint64_t k = bits(x);
+    std::size_t i = home(k);
+    while (slots_[i] != k) i = (i + 1) & (slots_.size() - 1);
+    return ranks_[i];
+  }
+
+  std::vector<double> sorted;  // after merge()
+
+ private:
+  // A NaN's pattern: no corner of a box is one.
+  static constexpr std::uint64_t kEmpty = 0x7ff8'dead'beef'0001;
+  // -0 and +0 are one value.
+  static std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x == 0 ? 0.0 : x); }
+  std::size_t home(std::uint64_t k) const {
+    return static_cast<std::size_t>((k * 0x9e37'79b9'7f4a'7c15) >> (64 - std::countr_zero(slots_.size())));
+  }
+  void grow() {
+    std::vector<std::uint64_t> old(2 * slots_.size(), kEmpty);
+    old.swap(slots_);
+    size_ = 0;
+    for (const std::uint64_t k : old) {
+      if (k != kEmpty) insert(std::bit_cast<double>(k));
+    }
+  }
+
+  std::vector<std::uint64_t> slots_;
+  std::vector<std::uint32_t> ranks_;
+  std::size_t size_ = 0;
+};
+
+// The corners of `cells`, each written once, numbered in lexicographic
+// order, and the cells in the order of their first corner (neighbours
+// follow each other there, and their connectivity compresses to a third
+// of the paving's own order's, docs/performance.md).
 template <class Index>
-std::string cells_xml(Appended& a, const std::vector<std::uint64_t>& connectivity,
-                      const std::vector<std::size_t>& order) {
-  std::vector<Index> conn(connectivity.size());
-  tbb::parallel_for(std::size_t{0}, order.size(), [&](std::size_t j) {
-    for (std::size_t k = 0; k < 8; ++k) conn[8 * j + k] = static_cast<Index>(connectivity[8 * order[j] + k]);
+struct Numbered {
+  std::vector<double> points;       // x, y, z of each corner
+  std::vector<Index> connectivity;  // 8 per cell, in `order`
+  std::vector<std::size_t> order;   // the cells as written
+};
+
+// Each coordinate is replaced by its rank among that axis's distinct
+// values, a corner by its rank triple packed with the slot it fills, in
+// VTK_HEXAHEDRON's order (the bottom face counter-clockwise, then the top
+// face); one radix sort of those keys then numbers the corners.
+template <class Index>
+Numbered<Index> number_corners(const std::vector<Block>& cells, std::array<AxisValues, 3>& axis) {
+  const auto bits = [](std::uint64_t n) { return n <= 1 ? 0 : std::bit_width(n - 1); };
+  const int slot_bits = bits(8 * cells.size());
+  const int xb = bits(axis[0].sorted.size()), yb = bits(axis[1].sorted.size()), zb = bits(axis[2].sorted.size());
+  if (slot_bits + xb + yb + zb > 64) {
+    throw std::runtime_error("--vtk: the paving has too many distinct corners for one file");
+  }
+  std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Block& b = cells[i];
+      const std::uint64_t x0 = axis[0].find(b.lo[0]), x1 = axis[0].find(b.hi[0]), y0 = axis[1].find(b.lo[1]),
+                          y1 = axis[1].find(b.hi[1]), z0 = axis[2].find(b.lo[2]), z1 = axis[2].find(b.hi[2]);
+      const std::array<std::uint64_t, 8> corner{
+          ((x0 << yb | y0) << zb | z0), ((x1 << yb | y0) << zb | z0), ((x1 << yb | y1) << zb | z0),
+          ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
+          ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
+      for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
+    }
   });
-  std::vector<Index> offsets(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) offsets[i] = static_cast<Index>(8 * (i + 1));
-  std::string out = a.array(conn, "connectivity", 1, 8);
-  out += a.array(offsets, "offsets");
+  // LSD radix sort on the key bits only (the slot bits below need no order),
+  // each pass on every core: each part's digits counted, then scattered
+  // from the counts' prefix sums in (digit, part) order, which keeps it
+  // stable.
+  constexpr int kDigit = 11;
+  constexpr std::size_t kDigits = std::size_t{1} << kDigit;
+  const std::size_t parts = std::min<std::size_t>(64, std::max<std::size_t>(1, keys.size() / 65536));
+  const auto part_begin = [&](std::size_t c) { return keys.size() * c / parts; };
+  std::vector<std::size_t> count(kDigits * parts);
+  for (int shift = slot_bits; shift < slot_bits + xb + yb + zb; shift += kDigit) {
+    const std::uint64_t mask = kDigits - 1;
+    std::fill(count.begin(), count.end(), 0);
+    tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t c) {
+      std::size_t* mine = count.data() + c * kDigits;
+      for (std::size_t i = part_begin(c); i < part_begin(c + 1); ++i) ++mine[(keys[i] >> shift) & mask];
+    });
+    std::size_t total = 0;
+    for (std::size_t d = 0; d < kDigits; ++d) {
+      for (std::size_t c = 0; c < parts; ++c) total += std::exchange(count[c * kDigits + d], total);
+    }
+    tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t c) {
+      std::size_t* mine = count.data() + c * kDigits;
+      for (std::size_t i = part_begin(c); i < part_begin(c + 1); ++i) spare[mine[(keys[i] >> shift) & mask]++] = keys[i];
+    });
+    keys.swap(spare);
+  }
+  spare = {};
+
+  // The sorted keys in chunks: each chunk's new corners and first slots
+  // counted, then numbered from those counts' prefix sums, on every core.
+  // The sort is stable, so the slots of one corner stay in cell order.
+  const std::size_t n = keys.size();
+  const std::size_t chunks = std::min<std::size_t>(256, n == 0 ? 1 : n);
+  const auto chunk_begin = [&](std::size_t c) { return n * c / chunks; };
+  const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
+  const auto is_new = [&](std::size_t i) { return i == 0 || keys[i] >> slot_bits != keys[i - 1] >> slot_bits; };
+  std::vector<std::size_t> new_points(chunks + 1, 0), first_slots(chunks + 1, 0);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    for (std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
+      new_points[c + 1] += is_new(i);
+      first_slots[c + 1] += (keys[i] & slot_mask) % 8 == 0;
+    }
+  });
+  for (std::size_t c = 0; c < chunks; ++c) new_points[c + 1] += new_points[c], first_slots[c + 1] += first_slots[c];
+  Numbered<Index> out;
+  out.points.resize(3 * new_points[chunks]);
+  out.order.resize(cells.size());
+  std::vector<Index> by_slot(n);
+  const std::uint64_t ymask = (std::uint64_t{1} << yb) - 1, zmask = (std::uint64_t{1} << zb) - 1;
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    std::size_t point = new_points[c], cell = first_slots[c];
+    for (std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
+      if (is_new(i)) {
+        const std::uint64_t corner = keys[i] >> slot_bits;
+        out.points[3 * point] = axis[0].sorted[corner >> (yb + zb)];
+        out.points[3 * point + 1] = axis[1].sorted[(corner >> zb) & ymask];
+        out.points[3 * point + 2] = axis[2].sorted[corner & zmask];
+        ++point;
+      }
+      const std::uint64_t slot = keys[i] & slot_mask;
+      by_slot[slot] = static_cast<Index>(point - 1);
+      if (slot % 8 == 0) out.order[cell++] = slot / 8;
+    }
+  });
+  keys = {};
+  out.connectivity.resize(n);
+  tbb::parallel_for(std::size_t{0}, out.order.size(), [&](std::size_t j) {
+    for (std::size_t k = 0; k < 8; ++k) out.connectivity[8 * j + k] = by_slot[8 * out.order[j] + k];
+  });
   return out;
 }
 
@@ -160,6 +364,40 @@ std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::size_t>&
   std::vector<T> out(order.size());
   for (std::size_t j = 0; j < order.size(); ++j) out[j] = v[order[j]];
   return out;
+}
+
+// The file's Points, Cells and CellData elements for `cells`, the arrays
+// added to `a`.
+template <class Index>
+std::string grid_piece(Appended& a, const std::vector<Block>& cells, std::array<AxisValues, 3>& axis,
+                       const std::vector<std::uint8_t>& verdict, const std::vector<double>& width) {
+  Numbered<Index> g = number_corners<Index>(cells, axis);
+  // The corners as they are: Float32 when every coordinate is a float
+  // exactly (a bisected region's dyadic ends usually are), else Float64.
+  const auto exact_floats = [](const std::vector<double>& v) {
+    return std::all_of(v.begin(), v.end(), [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
+  };
+  const bool floats = std::all_of(axis.begin(), axis.end(), [&](const AxisValues& v) { return exact_floats(v.sorted); });
+  const std::size_t points = g.points.size() / 3;
+  std::string piece = "<Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfCells=\"" +
+                      std::to_string(cells.size()) + "\">\n<Points>\n";
+  piece += floats ? a.array(std::vector<float>(g.points.begin(), g.points.end()), "Points", 3)
+                  : a.array(std::move(g.points), "Points", 3);
+  piece += "</Points>\n<Cells>\n";
+  // A hexahedron's corners less the previous one's (a neighbour, in this
+  // order) are small and repeat: the delta spans a cell.
+  piece += a.array(std::move(g.connectivity), "connectivity", 1, 8);
+  std::vector<Index> offsets(cells.size());
+  for (std::size_t i = 0; i < offsets.size(); ++i) offsets[i] = static_cast<Index>(8 * (i + 1));
+  piece += a.array(std::move(offsets), "offsets");
+  piece += a.array(std::vector<std::uint8_t>(cells.size(), 12), "types");  // VTK_HEXAHEDRON
+  piece += "</Cells>\n<CellData Scalars=\"verdict\">\n";
+  piece += a.array(permuted(verdict, g.order), "verdict");
+  // The widths likewise: Float32 when that is each one exactly.
+  std::vector<double> w = permuted(width, g.order);
+  piece += exact_floats(w) ? a.array(std::vector<float>(w.begin(), w.end()), "width") : a.array(std::move(w), "width");
+  piece += "</CellData>\n</Piece>\n";
+  return piece;
 }
 
 }  // namespace
@@ -189,97 +427,27 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
     width.push_back(cube->edge);
   }
 
-  // Corners shared by neighbouring boxes are written once. Each
-  // coordinate is replaced by its rank among that axis's distinct values
-  // (a paving has few), a corner by its rank triple packed with the slot
-  // it fills, in VTK_HEXAHEDRON's order (the bottom face counter-clockwise,
-  // then the top face); one radix sort of those keys then numbers the
-  // corners in lexicographic order.
-  std::array<std::vector<double>, 3> axis;
-  tbb::parallel_for(std::size_t{0}, std::size_t{3}, [&](std::size_t k) {
-    // The few distinct values first (a hash set), then only those sorted.
-    std::unordered_set<double> distinct;
-    for (const Block& b : cells) distinct.insert(b.lo[k]), distinct.insert(b.hi[k]);
-    std::vector<double>& v = axis[k];
-    v.assign(distinct.begin(), distinct.end());
-    std::sort(v.begin(), v.end());
-  });
-  const auto rank = [&axis](std::size_t k, double x) {
-    return static_cast<std::uint64_t>(std::lower_bound(axis[k].begin(), axis[k].end(), x) - axis[k].begin());
-  };
-  const auto bits = [](std::uint64_t n) { return n <= 1 ? 0 : std::bit_width(n - 1); };
-  const int slot_bits = bits(8 * cells.size());
-  const int ny = static_cast<int>(axis[1].size()), nz = static_cast<int>(axis[2].size());
-  const int key_bits = bits(axis[0].size()) + bits(axis[1].size()) + bits(axis[2].size());
-  if (slot_bits + key_bits > 64) {
-    throw std::runtime_error("--vtk: the paving has too many distinct corners for one file");
-  }
-  std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
-  const int zb = bits(static_cast<std::uint64_t>(nz)), yb = bits(static_cast<std::uint64_t>(ny));
-  tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) {
-    const Block& b = cells[i];
-    const std::uint64_t x0 = rank(0, b.lo[0]), x1 = rank(0, b.hi[0]), y0 = rank(1, b.lo[1]), y1 = rank(1, b.hi[1]),
-                        z0 = rank(2, b.lo[2]), z1 = rank(2, b.hi[2]);
-    const std::array<std::uint64_t, 8> corner{
-        ((x0 << yb | y0) << zb | z0), ((x1 << yb | y0) << zb | z0), ((x1 << yb | y1) << zb | z0),
-        ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
-        ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
-    for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
-  });
-  // LSD radix sort on the key bits only (the slot bits below need no order).
-  constexpr int kDigit = 11;
-  for (int shift = slot_bits; shift < slot_bits + key_bits; shift += kDigit) {
-    std::vector<std::size_t> count((std::size_t{1} << kDigit) + 1, 0);
-    const std::uint64_t mask = (std::uint64_t{1} << kDigit) - 1;
-    for (const std::uint64_t k : keys) ++count[((k >> shift) & mask) + 1];
-    for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
-    for (const std::uint64_t k : keys) spare[count[(k >> shift) & mask]++] = k;
-    keys.swap(spare);
-  }
-  spare = {};
-  std::vector<double> points;
-  std::vector<std::uint64_t> connectivity(keys.size());
-  // The cells are written in the order of their first corner (the sort is
-  // stable, so the slots of one corner stay in cell order): neighbours
-  // follow each other, and their connectivity compresses to a third of the
-  // paving's own order's (docs/performance.md).
-  std::vector<std::size_t> order;
-  order.reserve(cells.size());
-  const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const std::uint64_t corner = keys[i] >> slot_bits;
-    if (i == 0 || corner != keys[i - 1] >> slot_bits) {
-      points.push_back(axis[0][corner >> (yb + zb)]);
-      points.push_back(axis[1][(corner >> zb) & ((std::uint64_t{1} << yb) - 1)]);
-      points.push_back(axis[2][corner & ((std::uint64_t{1} << zb) - 1)]);
+  // Each axis's distinct corner values: a table per thread, then merged.
+  tbb::enumerable_thread_specific<std::array<AxisValues, 3>> local;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    std::array<AxisValues, 3>& mine = local.local();
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      for (std::size_t k = 0; k < 3; ++k) mine[k].insert(cells[i].lo[k]), mine[k].insert(cells[i].hi[k]);
     }
-    const std::uint64_t slot = keys[i] & slot_mask;
-    connectivity[slot] = points.size() / 3 - 1;
-    if (slot % 8 == 0) order.push_back(slot / 8);
+  });
+  std::array<AxisValues, 3> axis;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<const AxisValues*> parts;
+    for (const std::array<AxisValues, 3>& t : local) parts.push_back(&t[k]);
+    axis[k].merge(parts);
   }
-  keys = {};
 
   Appended a;
-  // The corners as they are: Float32 when every coordinate is a float
-  // exactly (a bisected region's dyadic ends usually are), else Float64.
-  const auto exact_floats = [](const std::vector<double>& v) {
-    return std::all_of(v.begin(), v.end(), [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
-  };
-  const bool floats = exact_floats(points);
-  std::string piece = "<Points>\n" +
-                      (floats ? a.array(std::vector<float>(points.begin(), points.end()), "Points", 3)
-                              : a.array(points, "Points", 3)) +
-                      "</Points>\n<Cells>\n";
-  const bool narrow = connectivity.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-  piece += narrow ? cells_xml<std::int32_t>(a, connectivity, order) : cells_xml<std::int64_t>(a, connectivity, order);
-  piece += a.array(std::vector<std::uint8_t>(cells.size(), 12), "types");  // VTK_HEXAHEDRON
-  piece += "</Cells>\n<CellData Scalars=\"verdict\">\n";
-  piece += a.array(permuted(verdict, order), "verdict");
-  // The widths likewise: Float32 when that is each one exactly.
-  width = permuted(width, order);
-  piece += exact_floats(width) ? a.array(std::vector<float>(width.begin(), width.end()), "width")
-                               : a.array(width, "width");
-  piece += "</CellData>\n";
+  const bool narrow = 8 * cells.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
+  std::string piece = narrow ? grid_piece<std::int32_t>(a, cells, axis, verdict, width)
+                             : grid_piece<std::int64_t>(a, cells, axis, verdict, width);
+  cells = {};
+  const std::string data = a.finish(piece);
 
   std::string out = "<?xml version=\"1.0\"?>\n";
   out += comment(title.empty() ? "dexcube paving" : title);
@@ -287,10 +455,9 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
   out += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"") +
          (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
          "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<UnstructuredGrid>\n";
-  out += "<Piece NumberOfPoints=\"" + std::to_string(points.size() / 3) + "\" NumberOfCells=\"" +
-         std::to_string(cells.size()) + "\">\n" + piece + "</Piece>\n</UnstructuredGrid>\n";
+  out += piece + "</UnstructuredGrid>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
-  out += a.data();
+  out += data;
   out += "\n</AppendedData>\n</VTKFile>\n";
   return out;
 }
@@ -319,10 +486,14 @@ std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>
   points.reserve(3 * s.vertices.size());
   for (const Corner& c : s.vertices) points.insert(points.end(), c.begin(), c.end());
   Appended a;
-  std::string piece = "<Points>\n" + a.array(points, "Points", 3) + "</Points>\n<Polys>\n";
+  std::string piece = "<Piece NumberOfPoints=\"" + std::to_string(s.vertices.size()) +
+                      "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
+                      std::to_string(s.polygons()) + "\">\n";
+  piece += "<Points>\n" + a.array(std::move(points), "Points", 3) + "</Points>\n<Polys>\n";
   piece += a.array(std::vector<std::int32_t>(s.corners.begin(), s.corners.end()), "connectivity");
   piece += a.array(std::vector<std::int32_t>(s.starts.begin() + 1, s.starts.end()), "offsets");
-  piece += "</Polys>\n<CellData Scalars=\"part\">\n" + a.array(part, "part") + "</CellData>\n";
+  piece += "</Polys>\n<CellData Scalars=\"part\">\n" + a.array(std::move(part), "part") + "</CellData>\n</Piece>\n";
+  const std::string data = a.finish(piece);
 
   std::string out = "<?xml version=\"1.0\"?>\n";
   out += comment(title.empty() ? "dexcube paving" : title);
@@ -331,11 +502,9 @@ std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>
   out += std::string("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"") +
          (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
          "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<PolyData>\n";
-  out += "<Piece NumberOfPoints=\"" + std::to_string(s.vertices.size()) +
-         "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
-         std::to_string(s.polygons()) + "\">\n" + piece + "</Piece>\n</PolyData>\n";
+  out += piece + "</PolyData>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
-  out += a.data();
+  out += data;
   out += "\n</AppendedData>\n</VTKFile>\n";
   return out;
 }
