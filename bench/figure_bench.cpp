@@ -77,7 +77,11 @@ int main(int argc, char** argv) {
   const std::string title = "orthoglide: dextrous workspace";
   std::vector<Writer> writers{
       {"legacy VTK (ASCII)", "bench.vtk", [&](const PaveResult& p) { return fig::paving_vtk(p, std::nullopt, title); }, {}, {}, {}},
-      {".vtu (binary, LZMA)", "bench.vtu", [&](const PaveResult& p) { return fig::paving_vtu(p, std::nullopt, title); }, {}, {}, {}},
+      {".vtu (binary, LZMA; verdict and width)", "bench-plain.vtu", [&](const PaveResult& p) { return fig::paving_vtu(p, std::nullopt, title); }, {}, {}, {}},
+      {".vtu (binary, LZMA; and margin, binding: as the command writes it)", "bench.vtu", [&](const PaveResult& p) {
+         const fig::BoxMargins m = fig::box_margins(*ortho, criteria, p);
+         return fig::paving_vtu(p, std::nullopt, title, 0.0, &m);
+       }, {}, {}, {}},
       {".vtp surface", "bench.vtp", [&](const PaveResult& p) { return fig::paving_vtp(p, std::nullopt, title); }, {}, {}, {}},
       {"OBJ surface", "bench.obj", [&](const PaveResult& p) { return fig::paving_obj(p, std::nullopt, title); }, {}, {}, {}},
       {"PLY surface", "bench.ply", [&](const PaveResult& p) { return fig::paving_ply(p, std::nullopt, title); }, {}, {}, {}},

@@ -84,9 +84,22 @@ check(all(w == max(b[1] - b[0], b[3] - b[2], b[5] - b[4]) for (b, _, _), w in zi
       "pave.vtu: width is each box's largest side")
 # Issue 23's goal, kept: the XML file (with the outer boxes too) at most
 # an eighth of the legacy ASCII file (inner and boundary boxes only).
-check(b'compressor="vtkLZMADataCompressor"' in open(vtu, "rb").read(400), "pave.vtu: not LZMA-compressed")
+check(b'compressor="vtkLZMADataCompressor"' in open(vtu, "rb").read(4000), "pave.vtu: not LZMA-compressed")
 check(8 * os.path.getsize(vtu) <= os.path.getsize(legacy),
       f"pave.vtu: {os.path.getsize(vtu)} bytes, more than 1/8 of the legacy file's {os.path.getsize(legacy)}")
+# The criterion at each box's centre, a guide beside the proof: an inner
+# box's centre is dextrous (margin >= 0), an outer box's is not (<= 0), up
+# to double-precision rounding; "binding" names the least term (1..5), and
+# on a machine with no joint limit and no kappa it is psi_min, psi_max or
+# the reach.
+margins = vtk_to_numpy(grid.GetCellData().GetArray("margin"))
+binding = vtk_to_numpy(grid.GetCellData().GetArray("binding"))
+verdicts = [v for _, _, v in xml]
+check(all(m >= -1e-9 for m, v in zip(margins, verdicts) if v == 1), "pave.vtu: an inner box's centre has margin < 0")
+check(all(m <= 1e-9 for m, v in zip(margins, verdicts) if v == 0), "pave.vtu: an outer box's centre has margin > 0")
+check(set(int(b) for b in binding) <= {1, 2, 5} and {1, 2} <= set(int(b) for b in binding),
+      f"pave.vtu: binding codes {sorted(set(int(b) for b in binding))}")
+check(b"binding: which term it is" in open(vtu, "rb").read(2000), "pave.vtu: the comment naming the binding codes")
 old = read(legacy, legacy=True)
 old_cells = cells(old, "kind")
 check(sorted((b, k) for b, _, k in old_cells) == sorted((b, k) for b, _, k in xml if k != 0),
@@ -98,7 +111,11 @@ vtu = os.path.join(outdir, "solve.vtu")
 run(["solve", solve_scenario, "--set", "task.accuracy=0.01", "--figure-accuracy", "0.1", "--json", solve_json,
      "--vtk", vtu])
 result = json.load(open(solve_json, encoding="utf-8"))
-cube = [(b, v) for b, _, v in cells(read(vtu), "verdict") if v == 3]
+solve_grid = read(vtu)
+cube = [(b, v) for b, _, v in cells(solve_grid, "verdict") if v == 3]
+cube_margin = [m for m, v in zip(vtk_to_numpy(solve_grid.GetCellData().GetArray("margin")),
+                                 vtk_to_numpy(solve_grid.GetCellData().GetArray("verdict"))) if v == 3]
+check(len(cube_margin) == 1 and cube_margin[0] != cube_margin[0], f"solve.vtu: the cube's margin {cube_margin}, not NaN")
 check(len(cube) == 1, f"solve.vtu: {len(cube)} cube cells")
 if cube:
     c, e = result["center"], result["edge"]

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -167,8 +168,25 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
 // 0 outer, 3 cube) and "width" (a box's largest side, the cube's edge).
 // Coordinates and widths are exact: Float32 only when every value is a
 // float exactly, else Float64. Planar pavings are extruded as for paving_vtk().
+//
+// With `margins`, two more cell fields from the criterion at each box's
+// centre in double precision: "margin" (PointMargins::margin() to 8
+// significant bits, cut towards zero; >= 0 where the centre is dextrous)
+// and "binding" (which term of it is least, a code
+// of kBindingNames). They are a guide for looking at the file, not a proof:
+// the verdict is the proof. The cube's cell has margin NaN, binding 0.
+struct BoxMargins {
+  // Per box of the paving, inner then boundary then outer, as PaveResult
+  // holds them.
+  std::vector<float> margin;
+  std::vector<std::uint8_t> binding;
+};
+// The criterion at the centre of each box of `paving`, on every core.
+BoxMargins box_margins(const Mechanism& mech, const Criteria& criteria, const PaveResult& paving);
+inline constexpr std::array<const char*, 6> kBindingNames{"none", "psi_min", "psi_max", "kappa", "joint_limit",
+                                                          "reach"};
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube,
-                       const std::string& title, double height = 0.0);
+                       const std::string& title, double height = 0.0, const BoxMargins* margins = nullptr);
 
 // VTK XML polygon data (.vtp, binary, LZMA): the inner surface as
 // paving_obj() writes it (cell field "part" 1) and the cube's six faces

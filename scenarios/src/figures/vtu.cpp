@@ -13,11 +13,13 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <stdexcept>
 #include <vector>
 
+#include "dexcube/criterion.hpp"
 #include "figures.hpp"
 #include "inner_surface.hpp"
 #include "mesh_blocks.hpp"
@@ -370,7 +372,8 @@ std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::size_t>&
 // added to `a`.
 template <class Index>
 std::string grid_piece(Appended& a, const std::vector<Block>& cells, std::array<AxisValues, 3>& axis,
-                       const std::vector<std::uint8_t>& verdict, const std::vector<double>& width) {
+                       const std::vector<std::uint8_t>& verdict, const std::vector<double>& width,
+                       const BoxMargins* margins) {
   Numbered<Index> g = number_corners<Index>(cells, axis);
   // The corners as they are: Float32 when every coordinate is a float
   // exactly (a bisected region's dyadic ends usually are), else Float64.
@@ -396,14 +399,65 @@ std::string grid_piece(Appended& a, const std::vector<Block>& cells, std::array<
   // The widths likewise: Float32 when that is each one exactly.
   std::vector<double> w = permuted(width, g.order);
   piece += exact_floats(w) ? a.array(std::vector<float>(w.begin(), w.end()), "width") : a.array(std::move(w), "width");
+  if (margins) {
+    // The cube's cell (the last, when there is one) has none.
+    const auto at = [&](const auto& v, std::size_t cell, auto none) { return cell < v.size() ? v[cell] : none; };
+    std::vector<float> margin(g.order.size());
+    std::vector<std::uint8_t> binding(g.order.size());
+    for (std::size_t j = 0; j < g.order.size(); ++j) {
+      margin[j] = at(margins->margin, g.order[j], std::numeric_limits<float>::quiet_NaN());
+      binding[j] = at(margins->binding, g.order[j], std::uint8_t{0});
+    }
+    // A guide needs no 24 bits: kept to 8 significant bits (bfloat16's,
+    // within 1%), cut towards zero so that no sign changes and 0 stays 0;
+    // in full the noise of its last bits doubled the file's compressed size
+    // and time.
+    for (float& x : margin) x = std::bit_cast<float>(std::bit_cast<std::uint32_t>(x) & 0xffff'0000u);
+    piece += a.array(std::move(margin), "margin");
+    piece += a.array(std::move(binding), "binding");
+  }
   piece += "</CellData>\n</Piece>\n";
   return piece;
 }
 
 }  // namespace
 
+BoxMargins box_margins(const Mechanism& mech, const Criteria& criteria, const PaveResult& paving) {
+  std::vector<Point> centers;
+  centers.reserve(paving.inner.size() + paving.boundary.size() + paving.outer.size());
+  for (const std::vector<Box>* boxes : {&paving.inner, &paving.boundary, &paving.outer}) {
+    for (const Box& b : *boxes) centers.push_back(mid(b));
+  }
+  BoxMargins out;
+  out.margin.resize(centers.size());
+  out.binding.resize(centers.size());
+  constexpr std::size_t kBlock = 4096;
+  tbb::parallel_for(std::size_t{0}, (centers.size() + kBlock - 1) / kBlock, [&](std::size_t b) {
+    const std::size_t first = b * kBlock, n = std::min(kBlock, centers.size() - first);
+    std::vector<PointMargins> m(n);
+    point_margins(mech, std::span<const Point>(centers).subspan(first, n), criteria, m);
+    for (std::size_t i = 0; i < n; ++i) {
+      const PointMargins& p = m[i];
+      // kBindingNames: 1 psi_min, 2 psi_max, 3 kappa, 4 joint_limit, 5 reach.
+      const double least = p.margin();
+      out.margin[first + i] = static_cast<float>(least);
+      out.binding[first + i] = !p.in_cylinders    ? 5
+                               : least == p.lower ? 1
+                               : least == p.upper ? 2
+                               : least == p.kappa ? 3
+                                                  : 4;
+    }
+  });
+  return out;
+}
+
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
-                       double height) {
+                       double height, const BoxMargins* margins) {
+  const std::size_t boxes = paving.inner.size() + paving.boundary.size() + paving.outer.size();
+  if (margins && (margins->margin.size() != boxes || margins->binding.size() != boxes)) {
+    throw std::logic_error("paving_vtu: margins for " + std::to_string(margins->margin.size()) + " boxes of " +
+                           std::to_string(boxes));
+  }
   const int dim = paving.dimension;
   const double h = detail::extrusion_height(paving, cube, height);
   std::vector<Block> cells;
@@ -444,14 +498,21 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
 
   Appended a;
   const bool narrow = 8 * cells.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max());
-  std::string piece = narrow ? grid_piece<std::int32_t>(a, cells, axis, verdict, width)
-                             : grid_piece<std::int64_t>(a, cells, axis, verdict, width);
+  std::string piece = narrow ? grid_piece<std::int32_t>(a, cells, axis, verdict, width, margins)
+                             : grid_piece<std::int64_t>(a, cells, axis, verdict, width, margins);
   cells = {};
   const std::string data = a.finish(piece);
 
   std::string out = "<?xml version=\"1.0\"?>\n";
   out += comment(title.empty() ? "dexcube paving" : title);
   out += comment("verdict: 1 inner, 2 boundary, 0 outer, 3 the certified cube; width: a box's largest side");
+  if (margins) {
+    std::string codes;
+    for (std::size_t k = 1; k < kBindingNames.size(); ++k) codes += (k > 1 ? ", " : "") + std::to_string(k) + " " + kBindingNames[k];
+    out += comment("margin: the criterion's least margin at the box's centre, in double precision, to 8 significant "
+                   "bits (>= 0: dextrous there); binding: which term it is,");
+    out += comment(codes + " (a guide, not a proof: the verdict is the proof)");
+  }
   out += std::string("<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"") +
          (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +
          "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<UnstructuredGrid>\n";

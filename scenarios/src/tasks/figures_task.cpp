@@ -172,7 +172,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   if (ctx.figures->wants(FigureFormat::Vtk)) {
     using VtkFile = figures::FigureFiles::VtkFile;
     const VtkFile kind = ctx.figures->vtk_file();
-    ctx.figures->set(FigureFormat::Vtk, kind == VtkFile::Grid       ? figures::paving_vtu(*paving, cube, title)
+    const std::optional<figures::BoxMargins> margins =
+        kind == VtkFile::Grid ? std::optional(figures::box_margins(*s.model, solver_criteria(s), *paving)) : std::nullopt;
+    ctx.figures->set(FigureFormat::Vtk, kind == VtkFile::Grid       ? figures::paving_vtu(*paving, cube, title, 0.0, &*margins)
                                         : kind == VtkFile::Surfaces ? figures::paving_vtp(*paving, cube, title)
                                                                     : figures::paving_vtk(*paving, cube, title));
   }
