@@ -33,6 +33,7 @@ add_library(dexcube_scenarios
   src/figures/map_svg.cpp
   src/figures/layout.cpp
   src/figures/log_plot.cpp
+  src/figures/corners.cpp
   src/figures/mesh.cpp
   src/figures/inner_surface.cpp
   src/figures/vtu.cpp

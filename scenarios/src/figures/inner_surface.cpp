@@ -1,6 +1,8 @@
 #include "inner_surface.hpp"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -53,7 +55,6 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
   // The three normal directions are independent: one task each.
   std::array<std::vector<Rect>, 3> per_axis;
   tbb::parallel_for(0, 3, [&](int axis) {
-    std::vector<Rect>& out = per_axis[static_cast<std::size_t>(axis)];
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
     std::vector<Face> faces;
@@ -62,13 +63,28 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       faces.push_back({b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
       faces.push_back({b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
     }
-    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
-    std::vector<double> us, vs;
-    std::vector<signed char> mask;
-    std::vector<Face> plane;
-    for (std::size_t first = 0; first < faces.size();) {
-      std::size_t last = first;
-      while (last < faces.size() && faces[last].c == faces[first].c) ++last;
+    tbb::parallel_sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
+    // The planes {p_axis = c} are independent too: each one's rectangles
+    // found on any core, then put in the planes' order.
+    std::vector<std::size_t> starts;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+      if (i == 0 || faces[i].c != faces[i - 1].c) starts.push_back(i);
+    }
+    starts.push_back(faces.size());
+    struct Scratch {
+      std::vector<double> us, vs;
+      std::vector<signed char> mask;
+      std::vector<Face> plane;
+    };
+    tbb::enumerable_thread_specific<Scratch> scratch;
+    std::vector<std::vector<Rect>> per_plane(starts.size() - 1);
+    tbb::parallel_for(std::size_t{0}, per_plane.size(), [&](std::size_t pi) {
+      Scratch& w = scratch.local();
+      std::vector<double>&us = w.us, &vs = w.vs;
+      std::vector<signed char>& mask = w.mask;
+      std::vector<Face>& plane = w.plane;
+      std::vector<Rect>& out = per_plane[pi];
+      const std::size_t first = starts[pi], last = starts[pi + 1];
       const double c = faces[first].c;
       // Neighbours of one size share whole faces: an ending and a starting
       // face on the same rectangle cancel before the grid is made, which
@@ -84,8 +100,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
         }
         plane.push_back(faces[i]);
       }
-      first = last;
-      if (plane.empty()) continue;
+      if (plane.empty()) return;
       us.clear(), vs.clear();
       for (const Face& f : plane) {
         us.push_back(f.u0), us.push_back(f.u1);
@@ -137,7 +152,9 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
           iu += wu;
         }
       }
-    }
+    });
+    std::vector<Rect>& out = per_axis[static_cast<std::size_t>(axis)];
+    for (const std::vector<Rect>& rects : per_plane) out.insert(out.end(), rects.begin(), rects.end());
   });
   std::vector<Rect> out;
   out.reserve(per_axis[0].size() + per_axis[1].size() + per_axis[2].size());
@@ -182,7 +199,7 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   for (const Rect& r : rects) {
     for (const Corner& p : rect_corners(r)) points.push_back(p);
   }
-  std::sort(points.begin(), points.end());
+  tbb::parallel_sort(points.begin(), points.end());
   points.erase(std::unique(points.begin(), points.end()), points.end());
   narrow(points.size(), "vertices");
   const auto id = [&points](const Corner& p) {
@@ -197,52 +214,70 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
     l.resize(points.size());
     std::iota(l.begin(), l.end(), std::uint32_t{0});
     const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
-    std::sort(l.begin(), l.end(), [&](std::uint32_t a, std::uint32_t b) {
+    tbb::parallel_sort(l.begin(), l.end(), [&](std::uint32_t a, std::uint32_t b) {
       const Corner &x = points[a], &y = points[b];
       return std::tie(x[p1], x[p2], x[k]) < std::tie(y[p1], y[p2], y[k]);
     });
   });
 
   // Each rectangle as a polygon whose edges pass through every vertex
-  // lying on them.
+  // lying on them: chunks of rectangles on every core, then joined in order.
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (rects.size() + kChunk - 1) / kChunk;
+  std::vector<std::vector<std::uint32_t>> chunk_corners(chunks), chunk_ends(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    std::vector<std::uint32_t>& corners = chunk_corners[c];
+    std::vector<std::uint32_t>& ends = chunk_ends[c];
+    for (std::size_t ri = c * kChunk; ri < std::min(rects.size(), (c + 1) * kChunk); ++ri) {
+      const std::array<Corner, 4> q = rect_corners(rects[ri]);
+      for (std::size_t i = 0; i < 4; ++i) {
+        const Corner &p = q[i], &e = q[(i + 1) % 4];
+        corners.push_back(id(p));
+        const std::size_t k = p[0] != e[0] ? 0 : p[1] != e[1] ? 1 : 2;
+        const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
+        const std::vector<std::uint32_t>& l = lines[k];
+        const double lo = std::min(p[k], e[k]), hi = std::max(p[k], e[k]);
+        const auto key = [&](std::uint32_t v) { return std::tie(points[v][p1], points[v][p2], points[v][k]); };
+        const auto first = std::upper_bound(l.begin(), l.end(), std::make_tuple(p[p1], p[p2], lo),
+                                            [&](const auto& t, std::uint32_t v) { return t < key(v); });
+        auto last = first;
+        while (last != l.end() && points[*last][p1] == p[p1] && points[*last][p2] == p[p2] && points[*last][k] < hi) {
+          ++last;
+        }
+        if (p[k] < e[k]) {
+          for (auto it = first; it != last; ++it) corners.push_back(*it);
+        } else {
+          for (auto it = last; it != first;) corners.push_back(*--it);
+        }
+      }
+      ends.push_back(static_cast<std::uint32_t>(corners.size()));  // a chunk holds few
+    }
+  });
   Surface s;
   std::vector<std::uint8_t> axis_of;  // per polygon: its normal's axis, and its sign
   std::vector<std::int8_t> sign_of;
-  s.corners.reserve(5 * rects.size());
+  axis_of.reserve(rects.size()), sign_of.reserve(rects.size());
   for (const Rect& r : rects) {
-    const std::array<Corner, 4> q = rect_corners(r);
-    for (std::size_t i = 0; i < 4; ++i) {
-      const Corner &p = q[i], &e = q[(i + 1) % 4];
-      s.corners.push_back(id(p));
-      const std::size_t k = p[0] != e[0] ? 0 : p[1] != e[1] ? 1 : 2;
-      const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
-      const std::vector<std::uint32_t>& l = lines[k];
-      const double lo = std::min(p[k], e[k]), hi = std::max(p[k], e[k]);
-      const auto key = [&](std::uint32_t v) { return std::tie(points[v][p1], points[v][p2], points[v][k]); };
-      const auto first = std::upper_bound(l.begin(), l.end(), std::make_tuple(p[p1], p[p2], lo),
-                                          [&](const auto& t, std::uint32_t v) { return t < key(v); });
-      auto last = first;
-      while (last != l.end() && points[*last][p1] == p[p1] && points[*last][p2] == p[p2] && points[*last][k] < hi) {
-        ++last;
-      }
-      if (p[k] < e[k]) {
-        for (auto it = first; it != last; ++it) s.corners.push_back(*it);
-      } else {
-        for (auto it = last; it != first;) s.corners.push_back(*--it);
-      }
-    }
-    s.starts.push_back(narrow(s.corners.size(), "polygon corners"));
     axis_of.push_back(static_cast<std::uint8_t>(r.axis));
     sign_of.push_back(static_cast<std::int8_t>(r.sign));
   }
+  std::size_t total = 0;
+  for (const auto& c : chunk_corners) total += c.size();
+  s.corners.reserve(total);
+  for (std::size_t c = 0; c < chunks; ++c) {
+    const std::size_t base = s.corners.size();
+    for (const std::uint32_t e : chunk_ends[c]) s.starts.push_back(narrow(base + e, "polygon corners"));
+    s.corners.insert(s.corners.end(), chunk_corners[c].begin(), chunk_corners[c].end());
+    chunk_corners[c] = {}, chunk_ends[c] = {};
+  }
   const std::size_t n = s.corners.size();
   std::vector<std::uint32_t> polygon_of(n), next(n);
-  for (std::uint32_t f = 0; f < s.polygons(); ++f) {
+  tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(s.polygons()), [&](std::uint32_t f) {
     for (std::uint32_t j = s.starts[f]; j < s.starts[f + 1]; ++j) {
       polygon_of[j] = f;
       next[j] = j + 1 == s.starts[f + 1] ? s.starts[f] : j + 1;
     }
-  }
+  });
 
   // Half-edge j runs from corners[j] to corners[next[j]]; its twin is the
   // half-edge running back along the same segment on the same solid side.
@@ -270,8 +305,8 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
     return std::uint64_t{std::min(a, b)} << 32 | std::max(a, b);
   };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> by_segment(n);
-  for (std::uint32_t j = 0; j < n; ++j) by_segment[j] = {segment(j), j};
-  std::sort(by_segment.begin(), by_segment.end());
+  tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(n), [&](std::uint32_t j) { by_segment[j] = {segment(j), j}; });
+  tbb::parallel_sort(by_segment.begin(), by_segment.end());
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = by_segment[i].second;
   by_segment = {};
@@ -318,8 +353,9 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   std::vector<std::uint32_t> root(n);
   for (std::uint32_t j = 0; j < n; ++j) root[j] = sheets.find(j);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
-  for (std::uint32_t j = 0; j < n; ++j) keyed[j] = {std::uint64_t{s.corners[j]} << 32 | root[j], j};
-  std::sort(keyed.begin(), keyed.end());
+  tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(n),
+                    [&](std::uint32_t j) { keyed[j] = {std::uint64_t{s.corners[j]} << 32 | root[j], j}; });
+  tbb::parallel_sort(keyed.begin(), keyed.end());
   std::vector<std::uint32_t> by_vertex(n);
   for (std::size_t i = 0; i < n; ++i) by_vertex[i] = keyed[i].second;
   keyed = {};

@@ -1,15 +1,20 @@
 // The 3D paving for other viewers: a VTK unstructured grid of hexahedra
 // (ParaView), and the closed surface of the inner boxes (inner_surface.hpp)
 // as Wavefront OBJ, with the cube, or binary PLY.
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
 
+#include "corners.hpp"
 #include "figures.hpp"
 #include "inner_surface.hpp"
 #include "mesh_blocks.hpp"
@@ -55,19 +60,40 @@ using detail::block;
 using detail::cube_block;
 using detail::extrusion_height;
 
-// VTK_HEXAHEDRON's corner order: the bottom face counter-clockwise, then
-// the top face above it.
-std::array<Corner, 8> corners(const Block& b) {
-  return {Corner{b.lo[0], b.lo[1], b.lo[2]}, Corner{b.hi[0], b.lo[1], b.lo[2]},
-          Corner{b.hi[0], b.hi[1], b.lo[2]}, Corner{b.lo[0], b.hi[1], b.lo[2]},
-          Corner{b.lo[0], b.lo[1], b.hi[2]}, Corner{b.hi[0], b.lo[1], b.hi[2]},
-          Corner{b.hi[0], b.hi[1], b.hi[2]}, Corner{b.lo[0], b.hi[1], b.hi[2]}};
+// "x y z" as printf's %.<digits>g writes each one (std::to_chars, as the C++
+// standard defines it), after `prefix`.
+char* point_text(char* p, const char* prefix, const Corner& c, int digits) {
+  for (; *prefix != 0; ++prefix) *p++ = *prefix;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (k > 0) *p++ = ' ';
+    p = std::to_chars(p, p + 32, c[k], std::chars_format::general, digits).ptr;
+  }
+  *p++ = '\n';
+  return p;
 }
 
-std::string point_line(const char* prefix, const Corner& c) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%s%.10g %.10g %.10g\n", prefix, c[0], c[1], c[2]);
-  return buf;
+char* index_text(char* p, std::size_t i) { return std::to_chars(p, p + 24, i).ptr; }
+
+// The lines line(i, buffer) writes for i in [0, n), each at most `longest`
+// characters, formatted in chunks on every core and appended to `out` in
+// order.
+template <class Line>
+void append_lines(std::string& out, std::size_t n, std::size_t longest, const Line& line) {
+  constexpr std::size_t kChunk = 16384;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::string> text(chunks);
+  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
+    const std::size_t first = c * kChunk, last = std::min(n, first + kChunk);
+    std::string& t = text[c];
+    t.resize((last - first) * longest);
+    char* p = t.data();
+    for (std::size_t i = first; i < last; ++i) p = line(i, p);
+    t.resize(static_cast<std::size_t>(p - t.data()));
+  });
+  std::size_t total = out.size();
+  for (const std::string& t : text) total += t.size();
+  out.reserve(total);
+  for (std::string& t : text) out += t, t = {};
 }
 
 // One line: VTK's header line and OBJ comments must not break.
@@ -84,49 +110,50 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
                        const std::string& title, double height) {
   const int dim = paving.dimension;
   const double h = extrusion_height(paving, cube, height);
-  std::vector<std::pair<Block, int>> cells;
-  for (const Box& b : paving.inner) cells.emplace_back(block(b, dim, h), 1);
-  for (const Box& b : paving.boundary) cells.emplace_back(block(b, dim, h), 2);
-  if (cube) cells.emplace_back(cube_block(*cube, dim), 3);
+  std::vector<Block> cells;
+  std::vector<char> kind;
+  cells.reserve(paving.inner.size() + paving.boundary.size() + 1);
+  for (const Box& b : paving.inner) cells.push_back(block(b, dim, h)), kind.push_back('1');
+  for (const Box& b : paving.boundary) cells.push_back(block(b, dim, h)), kind.push_back('2');
+  if (cube) cells.push_back(cube_block(*cube, dim)), kind.push_back('3');
 
-  // Corners shared by neighbouring boxes are written once.
-  std::vector<Corner> points;
-  points.reserve(cells.size() * 8);
-  for (const auto& [b, kind] : cells) {
-    for (const Corner& c : corners(b)) points.push_back(c);
-  }
-  std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  const auto index = [&points](const Corner& c) {
-    return static_cast<std::size_t>(std::lower_bound(points.begin(), points.end(), c) - points.begin());
-  };
+  // Corners shared by neighbouring boxes are written once, in lexicographic
+  // order (detail::number_corners, the .vtu's numbering).
+  const detail::NumberedCorners<std::int64_t> g = detail::number_corners<std::int64_t>(cells);
+  const std::size_t points = g.points.size() / 3;
 
   std::string out = "# vtk DataFile Version 3.0\n";
   out += single_line(title.empty() ? "dexcube paving" : title) + "\n";
   out += "ASCII\nDATASET UNSTRUCTURED_GRID\n";
-  out += "POINTS " + std::to_string(points.size()) + " double\n";
-  for (const Corner& c : points) out += point_line("", c);
+  out += "POINTS " + std::to_string(points) + " double\n";
+  append_lines(out, points, 3 * 24 + 3, [&](std::size_t i, char* p) {
+    return point_text(p, "", {g.points[3 * i], g.points[3 * i + 1], g.points[3 * i + 2]}, 10);
+  });
   out += "CELLS " + std::to_string(cells.size()) + " " + std::to_string(cells.size() * 9) + "\n";
-  for (const auto& [b, kind] : cells) {
-    out += "8";
-    for (const Corner& c : corners(b)) out.append(" ").append(std::to_string(index(c)));
-    out += "\n";
-  }
+  append_lines(out, cells.size(), 8 * 21 + 2, [&](std::size_t i, char* p) {
+    *p++ = '8';
+    for (std::size_t k = 0; k < 8; ++k) *p++ = ' ', p = index_text(p, static_cast<std::size_t>(g.by_slot[8 * i + k]));
+    *p++ = '\n';
+    return p;
+  });
   out += "CELL_TYPES " + std::to_string(cells.size()) + "\n";
-  for (std::size_t i = 0; i < cells.size(); ++i) out += "12\n";  // VTK_HEXAHEDRON
+  append_lines(out, cells.size(), 3, [](std::size_t, char* p) { return std::copy_n("12\n", 3, p); });  // VTK_HEXAHEDRON
   out += "CELL_DATA " + std::to_string(cells.size()) + "\n";
   out += "SCALARS kind int 1\nLOOKUP_TABLE default\n";
-  for (const auto& [b, kind] : cells) out += std::to_string(kind) + "\n";
+  append_lines(out, cells.size(), 2, [&](std::size_t i, char* p) {
+    *p++ = kind[i];
+    *p++ = '\n';
+    return p;
+  });
   return out;
 }
 
 namespace {
 
+// %.17g: the exact double back when read (the volume test relies on it).
 std::string obj_vertex(const Corner& c) {
-  // %.17g: the exact double back when read (the volume test relies on it).
   char buf[96];
-  std::snprintf(buf, sizeof buf, "v %.17g %.17g %.17g\n", c[0], c[1], c[2]);
-  return buf;
+  return std::string(buf, point_text(buf, "v ", c, 17));
 }
 
 // The cube's six faces, counter-clockwise seen from outside, numbered from
@@ -192,16 +219,16 @@ std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>
     base += 8;
   }
   out += "o inner_union\n";
-  out.reserve(out.size() + 60 * s.vertices.size() + 10 * s.corners.size());
-  for (const Corner& c : s.vertices) out += obj_vertex(c);
-  for (std::size_t f = 0; f < s.polygons(); ++f) {
-    out += "f";
-    for (std::uint32_t k = s.starts[f]; k < s.starts[f + 1]; ++k) {
-      out += " ";
-      out += std::to_string(base + s.corners[k] + 1);
-    }
-    out += "\n";
-  }
+  append_lines(out, s.vertices.size(), 3 * 25 + 4,
+               [&](std::size_t i, char* p) { return point_text(p, "v ", s.vertices[i], 17); });
+  std::size_t widest = 0;
+  for (std::size_t f = 0; f < s.polygons(); ++f) widest = std::max<std::size_t>(widest, s.starts[f + 1] - s.starts[f]);
+  append_lines(out, s.polygons(), 21 * widest + 2, [&](std::size_t f, char* p) {
+    *p++ = 'f';
+    for (std::uint32_t k = s.starts[f]; k < s.starts[f + 1]; ++k) *p++ = ' ', p = index_text(p, base + s.corners[k] + 1);
+    *p++ = '\n';
+    return p;
+  });
   return out;
 }
 
