@@ -193,22 +193,29 @@ class Sets {
 Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   const std::vector<Rect> rects = union_rects(blocks, max_cells);
 
-  // The distinct rectangle corners, in lexicographic order.
+  // The distinct rectangle corners, in lexicographic order, and the one
+  // each rectangle's corner i is (corner_id[4 r + i]): one sort of the
+  // corners with their slots.
+  std::vector<std::pair<Corner, std::uint32_t>> keyed_corners(4 * rects.size());
+  narrow(keyed_corners.size(), "rectangle corners");
+  tbb::parallel_for(std::size_t{0}, rects.size(), [&](std::size_t r) {
+    const std::array<Corner, 4> q = rect_corners(rects[r]);
+    for (std::size_t i = 0; i < 4; ++i) keyed_corners[4 * r + i] = {q[i], static_cast<std::uint32_t>(4 * r + i)};
+  });
+  tbb::parallel_sort(keyed_corners.begin(), keyed_corners.end());
   std::vector<Corner> points;
-  points.reserve(4 * rects.size());
-  for (const Rect& r : rects) {
-    for (const Corner& p : rect_corners(r)) points.push_back(p);
+  std::vector<std::uint32_t> corner_id(keyed_corners.size());
+  for (std::size_t i = 0; i < keyed_corners.size(); ++i) {
+    if (i == 0 || keyed_corners[i].first != keyed_corners[i - 1].first) points.push_back(keyed_corners[i].first);
+    corner_id[keyed_corners[i].second] = static_cast<std::uint32_t>(points.size() - 1);
   }
-  tbb::parallel_sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
+  keyed_corners = {};
   narrow(points.size(), "vertices");
-  const auto id = [&points](const Corner& p) {
-    return static_cast<std::uint32_t>(std::lower_bound(points.begin(), points.end(), p) - points.begin());
-  };
 
   // For each direction k, the vertices ordered along the lines parallel to
-  // e_k: by the two other coordinates, then by the k-th.
-  std::array<std::vector<std::uint32_t>, 3> lines;
+  // e_k (by the two other coordinates, then by the k-th), and where each
+  // vertex is in that order.
+  std::array<std::vector<std::uint32_t>, 3> lines, place;
   tbb::parallel_for(std::size_t{0}, std::size_t{3}, [&](std::size_t k) {
     std::vector<std::uint32_t>& l = lines[k];
     l.resize(points.size());
@@ -218,10 +225,13 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
       const Corner &x = points[a], &y = points[b];
       return std::tie(x[p1], x[p2], x[k]) < std::tie(y[p1], y[p2], y[k]);
     });
+    place[k].resize(points.size());
+    for (std::uint32_t i = 0; i < l.size(); ++i) place[k][l[i]] = i;
   });
 
   // Each rectangle as a polygon whose edges pass through every vertex
-  // lying on them: chunks of rectangles on every core, then joined in order.
+  // lying on them (those between the edge's ends on their line): chunks
+  // of rectangles on every core, then joined in order.
   constexpr std::size_t kChunk = 4096;
   const std::size_t chunks = (rects.size() + kChunk - 1) / kChunk;
   std::vector<std::vector<std::uint32_t>> chunk_corners(chunks), chunk_ends(chunks);
@@ -229,25 +239,17 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
     std::vector<std::uint32_t>& corners = chunk_corners[c];
     std::vector<std::uint32_t>& ends = chunk_ends[c];
     for (std::size_t ri = c * kChunk; ri < std::min(rects.size(), (c + 1) * kChunk); ++ri) {
-      const std::array<Corner, 4> q = rect_corners(rects[ri]);
       for (std::size_t i = 0; i < 4; ++i) {
-        const Corner &p = q[i], &e = q[(i + 1) % 4];
-        corners.push_back(id(p));
+        const std::uint32_t a = corner_id[4 * ri + i], b = corner_id[4 * ri + (i + 1) % 4];
+        corners.push_back(a);
+        const Corner &p = points[a], &e = points[b];
         const std::size_t k = p[0] != e[0] ? 0 : p[1] != e[1] ? 1 : 2;
-        const std::size_t p1 = (k + 1) % 3, p2 = (k + 2) % 3;
         const std::vector<std::uint32_t>& l = lines[k];
-        const double lo = std::min(p[k], e[k]), hi = std::max(p[k], e[k]);
-        const auto key = [&](std::uint32_t v) { return std::tie(points[v][p1], points[v][p2], points[v][k]); };
-        const auto first = std::upper_bound(l.begin(), l.end(), std::make_tuple(p[p1], p[p2], lo),
-                                            [&](const auto& t, std::uint32_t v) { return t < key(v); });
-        auto last = first;
-        while (last != l.end() && points[*last][p1] == p[p1] && points[*last][p2] == p[p2] && points[*last][k] < hi) {
-          ++last;
-        }
-        if (p[k] < e[k]) {
-          for (auto it = first; it != last; ++it) corners.push_back(*it);
+        const std::uint32_t from = place[k][a], to = place[k][b];
+        if (from < to) {
+          for (std::uint32_t t = from + 1; t < to; ++t) corners.push_back(l[t]);
         } else {
-          for (auto it = last; it != first;) corners.push_back(*--it);
+          for (std::uint32_t t = from - 1; t > to; --t) corners.push_back(l[t]);
         }
       }
       ends.push_back(static_cast<std::uint32_t>(corners.size()));  // a chunk holds few
