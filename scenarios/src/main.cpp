@@ -143,6 +143,7 @@ struct CommonOptions {
   figures::FigurePaths figures;           // --svg, --vtk, --obj, --png
   std::optional<double> figure_accuracy;  // --figure-accuracy
   std::vector<std::string> sections;      // --section AXIS=VALUE (repeatable)
+  std::optional<std::string> view;        // --view workspace|region
   std::string certificate;                // --certificate
   bool quiet = false;                     // --quiet: no progress line
 };
@@ -192,6 +193,29 @@ void add_figure_options(CLI::App& cmd, CommonOptions& o) {
       ->type_name("AXIS=VALUE")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  cmd.add_option("--view", o.view,
+                 "A paving's figure shows the workspace (default: the inner and boundary boxes, zoomed) or the "
+                 "whole region paved")
+      ->type_name("workspace|region");
+}
+
+// --view workspace|region: only a paving's figure (pave, or a largest-cube
+// solve) has a view to choose; true for region.
+bool whole_region_view(const CommonOptions& common, bool paving_drawn, const std::string& command) {
+  if (!common.view) return false;
+  const std::string& v = *common.view;
+  if (v != "workspace" && v != "region") {
+    const std::string near = closest(v, {"workspace", "region"});
+    throw UsageError("--view: unknown value '" + v + "'; expected workspace or region" +
+                     (near.empty() ? "" : " (did you mean '" + near + "'?)") + see_help(command));
+  }
+  if (common.figures.svg.empty() && common.figures.png.empty()) {
+    throw UsageError("--view: no figure asked for (--svg or --png)" + see_help(command));
+  }
+  if (!paving_drawn) {
+    throw UsageError("--view: only a paving's figure (pave, or a largest-cube solve) shows a region" + see_help(command));
+  }
+  return v == "region";
 }
 
 // --section z=0.1 ...: per axis, the plane asked for. Only a spatial
@@ -471,8 +495,9 @@ int run(const CommonOptions& common, const std::vector<Override>& extra, TaskFun
   }
   TaskFlags task_flags = flags;
   if (common.figure_accuracy) task_flags.figure_accuracy = *common.figure_accuracy;
-  task_flags.section = section_planes(common, scenario,
-                                      task == run_pave || (task == run_largest_cube && !flags.sampling));
+  const bool paving_drawn = task == run_pave || (task == run_largest_cube && !flags.sampling);
+  task_flags.section = section_planes(common, scenario, paving_drawn);
+  task_flags.whole_region = whole_region_view(common, paving_drawn, task == run_pave ? "pave" : "solve");
   task_flags.certificate = certificate_file.has_value();
   nlohmann::json certificate;
   std::string csv;

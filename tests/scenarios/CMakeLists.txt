@@ -1175,6 +1175,15 @@ dexcube_cli_test(error_section_axis NO_OUTPUT STATUS 2 STDERR "--section: 'w=0.1
   ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section w=0.1)
 dexcube_cli_test(error_section_twice NO_OUTPUT STATUS 2 STDERR "--section: two planes normal to z"
   ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1 --section z=0.2)
+# --view workspace|region: refused when it is neither, without a figure,
+# and on a figure that is no paving (what each view shows: figure_checks.py).
+dexcube_cli_test(error_view_value NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --view: unknown value 'regoin'; expected workspace or region [(]did you mean 'region'[?][)]"
+  ARGS pave ${SCN}/uranesx.toml --svg ${DEXCUBE_CLI_DIR}/view.svg --view regoin)
+dexcube_cli_test(error_view_without_figure NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --view: no figure asked for"
+  ARGS solve ${SCN}/orthoglide.toml --view region)
+dexcube_cli_test(error_view_sweep NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --view: only a paving's figure"
+  ARGS solve ${SCN}/uranesx-sweep.toml --svg ${DEXCUBE_CLI_DIR}/view-sweep.svg --view workspace)
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)
 # A comparison over a parameter (issue 24): the paper's sweep of the

@@ -51,7 +51,13 @@ struct FigureInfo {
 // The title and cylinders of a loaded scenario.
 FigureInfo figure_info(const Scenario& scenario);
 
+// What a paving figure's panels show (--view): the hull of the inner and
+// boundary boxes, so that a small workspace in a large region is not a
+// speck, or the whole paved region as paved.
+enum class View { Workspace, Region };
+
 struct PavingSvgOptions {
+  View view = View::Workspace;
   // Merge boxes of one kind that share a whole face into larger rectangles.
   bool merge = true;
   // More rectangles than this (after merging) in one panel: rasterise that

@@ -368,13 +368,16 @@ std::string axis_label(const char* name, const std::string& unit) {
   return std::string(name) + (unit.empty() ? " (normalized)" : " [" + unit + "]");
 }
 
-// The data rectangle a panel shows: the hull of the boxes (and squares),
-// padded by 3%.
+// The data rectangle a panel shows: the hull of the boxes (View::Region)
+// or of the inner and boundary ones (View::Workspace; all of them when the
+// section holds none), and of the squares, padded by 3%.
 std::array<double, 4> extent(const Layers& layers, const std::vector<const CubeFigure*>& squares,
-                             int a, int b) {
+                             int a, int b, View view) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
-  for (const auto& layer : layers) {
-    for (const Rect& r : layer) {
+  const bool workspace = view == View::Workspace &&
+                         std::any_of(layers.begin() + Inner, layers.end(), [](const auto& l) { return !l.empty(); });
+  for (std::size_t k = workspace ? Inner : Outer; k < layers.size(); ++k) {
+    for (const Rect& r : layers[k]) {
       x0 = std::min(x0, r.x0), x1 = std::max(x1, r.x1);
       y0 = std::min(y0, r.y0), y1 = std::max(y1, r.y1);
     }
@@ -487,7 +490,7 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
   const Layers layers = project(paving, 0, 1, -1, 0.0, 0.0, options);
   std::vector<const CubeFigure*> squares;
   if (cube) squares.push_back(&*cube);
-  const auto [x0, x1, y0, y1] = extent(layers, squares, 0, 1);
+  const auto [x0, x1, y0, y1] = extent(layers, squares, 0, 1, options.view);
   const double left = 80, top = 51 + 19 * subtitle_rows(info);
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
@@ -529,7 +532,7 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     const auto [a, b, n] = planes[i];
     const double t = planes_at[static_cast<std::size_t>(n)];
     layers[i] = project(paving, a, b, n, t, top_along(paving, n), options);
-    const auto [x0, x1, y0, y1] = extent(layers[i], squares, a, b);
+    const auto [x0, x1, y0, y1] = extent(layers[i], squares, a, b, options.view);
     frames[i] = equal_aspect_frame(x, top, size, size, x0, x1, y0, y1);
     x = frames[i].left + frames[i].width + gap;
     height = std::max(height, frames[i].height);

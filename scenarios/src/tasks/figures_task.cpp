@@ -152,6 +152,7 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     // colour it by the ones that leave it undecided.
     const CriterionVerifier criteria(*s.model, solver_criteria(s));
     figures::PavingSvgOptions options;
+    options.view = ctx.flags.whole_region ? figures::View::Region : figures::View::Workspace;
     options.undecided_by = [&criteria](const Box& box) {
       std::vector<std::string> names;
       for (const CriterionVerdict& v : criteria(box)) {

@@ -31,6 +31,7 @@ struct TaskFlags {
   bool write_boxes = false;  // pave: list every box in the JSON result
   double figure_accuracy = 0.02;  // solve: the accuracy of the paving drawn around the cube
   std::array<std::optional<double>, 3> section{};  // --section AXIS=VALUE: a section plane chosen, per axis
+  bool whole_region = false;  // --view region: a paving's figure shows the region paved, not the workspace
   LocalSolver local = LocalSolver::Nlopt;  // solve: --local nlopt|ipopt
   bool sampling = false;                   // solve: --method sampling (not certified)
   std::size_t samples = 100'000;           // solve: --samples N
