@@ -72,7 +72,7 @@ add_library(dexcube_tasks STATIC
   src/tasks/sweep_csv.cpp
 )
 add_library(dexcube::tasks ALIAS dexcube_tasks)
-target_link_libraries(dexcube_tasks PUBLIC dexcube::scenarios PRIVATE dexcube::exact fmt::fmt dexcube_warnings)
+target_link_libraries(dexcube_tasks PUBLIC dexcube::scenarios PRIVATE dexcube::exact fmt::fmt TBB::tbb dexcube_warnings)
 
 add_executable(dexcube src/main.cpp)
 target_link_libraries(dexcube PRIVATE dexcube::tasks dexcube::scenarios dexcube::exact CLI11::CLI11 fmt::fmt dexcube_warnings)

@@ -1112,6 +1112,11 @@ add_test(NAME cli/png_rendered_by_librsvg
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/uranesx.toml ${SCN}/uranesx-sweep.toml ${DEXCUBE_CLI_DIR}/png)
 set_tests_properties(cli/png_rendered_by_librsvg PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: the figure paving refined around the cube, and --view.
+add_test(NAME cli/figure_refined_near_cube_and_view
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figure_checks.py $<TARGET_FILE:dexcube>
+          ${SCN} ${DEXCUBE_CLI_DIR}/figure-checks)
+set_tests_properties(cli/figure_refined_near_cube_and_view PROPERTIES LABELS cli TIMEOUT 120)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.

@@ -1,6 +1,8 @@
 #include "figures_task.hpp"
 
 #include <fmt/core.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <chrono>
@@ -77,11 +79,13 @@ std::string binding_line(const CubeFigure& cube, int dimension, bool sections_ch
   return line;
 }
 
-PaveResult figure_paving(const TaskContext& ctx) {
+// The figure paving's options over `region` at `accuracy`, within what is
+// left of task.time_limit.
+PaveOptions figure_pave_options(const TaskContext& ctx, const Box& region, double accuracy) {
   const Scenario& s = ctx.scenario;
   PaveOptions options;
-  options.accuracy = ctx.flags.figure_accuracy;
-  options.region = task_region(s);
+  options.accuracy = accuracy;
+  options.region = region;
   options.threads = s.task.threads;
   options.max_memory = max_memory_of(s);
   options.stop = &interrupt_flag();
@@ -90,6 +94,83 @@ PaveResult figure_paving(const TaskContext& ctx) {
     // Already spent: stop at once (a time limit of 0 would mean none).
     options.time_limit = std::max(s.task.time_limit - spent, 1e-9);
   }
+  return options;
+}
+
+// Refinement around the cube (issue 23): at the figure accuracy the cube's
+// corner, and on the Delta most of its faces, lie in boundary boxes, which
+// the certifier decides with its own, finer bisection. Each boundary box
+// that meets the cube grown by kNearCube figure accuracies is paved again,
+// as a region of its own, at accuracy / kRefineBy; its leaves replace it,
+// so the boxes still tile the region and every box keeps the paver's own
+// verdict (inner and outer proven, boundary undecided at the finer width).
+constexpr double kNearCube = 2.0;
+constexpr double kRefineBy = 4.0;
+
+// Returns how the refinement ended; nullopt when no boundary box was near.
+std::optional<Termination> refine_near_cube(const TaskContext& ctx, PaveResult& r, const CubeFigure& cube, double accuracy) {
+  const int dim = r.dimension;
+  const Box near = cube_box(cube.center, cube.edge / 2 + kNearCube * accuracy, dim);
+  const auto meets = [&](const Box& x) {
+    for (int k = 0; k < dim; ++k) {
+      if (!(x[k].inf() < near[k].sup() && near[k].inf() < x[k].sup())) return false;
+    }
+    return true;
+  };
+  std::vector<Box> kept, again;
+  for (const Box& x : r.boundary) (meets(x) ? again : kept).push_back(x);
+  if (again.empty()) return std::nullopt;
+  const double fine = accuracy / kRefineBy;
+  const auto t0 = std::chrono::steady_clock::now();
+  // One box a task, each paved on one thread: a paving's own start-up
+  // (its thread arena) costs more than these small regions' verifications.
+  const auto criteria = solver_criteria(ctx.scenario);
+  std::vector<PaveResult> parts(again.size());
+  tbb::task_arena arena(ctx.scenario.task.threads > 0 ? ctx.scenario.task.threads : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, again.size(), [&](std::size_t i) {
+      PaveOptions options = figure_pave_options(ctx, again[i], fine);
+      options.threads = 1;
+      parts[i] = pave(*ctx.scenario.model, criteria, options);
+    });
+  });
+  // Joined in the boxes' order, so the figure does not depend on the
+  // thread count (unless a limit stopped some parts).
+  std::size_t inner = 0, boundary = 0, outer = 0, left = 0;
+  Termination stopped = Termination::Converged;
+  for (const PaveResult& p : parts) {
+    if (p.termination != Termination::Converged && p.termination != Termination::Empty) {
+      stopped = p.termination;
+      left += p.unfinished.size();
+    }
+    r.inner.insert(r.inner.end(), p.inner.begin(), p.inner.end());
+    r.outer.insert(r.outer.end(), p.outer.begin(), p.outer.end());
+    // A box left unfinished by a limit is undecided, drawn as boundary.
+    kept.insert(kept.end(), p.boundary.begin(), p.boundary.end());
+    kept.insert(kept.end(), p.unfinished.begin(), p.unfinished.end());
+    r.inner_volume = r.inner_volume + p.inner_volume;
+    r.verifications += p.verifications;
+    inner += p.inner.size(), boundary += p.boundary.size() + p.unfinished.size(), outer += p.outer.size();
+  }
+  r.boundary = std::move(kept);
+  Interval volume(0.0);
+  for (const Box& x : r.boundary) volume = volume + measure_enclosure(x, dim);
+  r.boundary_volume = volume;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  fmt::print(ctx.report,
+             "  figures: the {} boundary boxes near the {} paved again at accuracy {}: {} inner, {} boundary, {} outer "
+             "boxes ({:.3g} s)\n",
+             again.size(), dim == 2 ? "square" : "cube", fine, inner, boundary, outer, seconds);
+  if (stopped != Termination::Converged) {
+    fmt::print(ctx.report, "  figures: that refinement stopped ({}): {} boxes near the {} are left unfinished, drawn as boundary boxes\n",
+               to_string(stopped), left, dim == 2 ? "square" : "cube");
+  }
+  return stopped;
+}
+
+PaveResult figure_paving(const TaskContext& ctx) {
+  const Scenario& s = ctx.scenario;
+  PaveOptions options = figure_pave_options(ctx, task_region(s), ctx.flags.figure_accuracy);
   ProgressLine progress(ctx.show_progress, ctx.progress_sink);
   if (ctx.show_progress) {
     options.progress = [&progress](const PaveProgress& p) {
@@ -117,8 +198,17 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   if (ctx.figures == nullptr || !ctx.figures->any()) return std::nullopt;
   const Scenario& s = ctx.scenario;
   std::optional<PaveResult> own;
+  std::optional<double> refined;  // the accuracy near the cube, when finer
   if (paving == nullptr) {
     own = figure_paving(ctx);
+    // Refined only when the whole region was paved (a limit that stopped
+    // it has left no time), the finer accuracy then said in the subtitle.
+    if (cube && (own->termination == Termination::Converged || own->termination == Termination::Empty)) {
+      if (const auto t = refine_near_cube(ctx, *own, *cube, ctx.flags.figure_accuracy)) {
+        refined = ctx.flags.figure_accuracy / kRefineBy;
+        if (*t != Termination::Converged) own->termination = *t;
+      }
+    }
     paving = &*own;
   }
   figures::FigureInfo info = figures::figure_info(s);
@@ -131,8 +221,9 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
   // volume (an area for a planar machine) in its power, rounded down.
   const std::string unit = length_unit(s);
   const std::string power = unit.empty() ? "" : unit + (planar ? "\u00b2" : "\u00b3");
-  std::string sub = fmt::format("paving \u03b5 = {}{}: {} inner, {} boundary, {} outer boxes; inner {} {}{}", accuracy,
-                                unit, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
+  const std::string near = refined ? fmt::format(" ({:.4g}{} near the {})", *refined, unit, planar ? "square" : "cube") : "";
+  std::string sub = fmt::format("paving \u03b5 = {}{}{}: {} inner, {} boundary, {} outer boxes; inner {} {}{}", accuracy,
+                                unit, near, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
                                 planar ? "area" : "volume", down_digits4(paving->inner_volume.inf()), power);
   if (cube) {
     sub += fmt::format("; certified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);

@@ -18,7 +18,9 @@ namespace dexcube::scenarios {
 // paves task_region() at ctx.flags.figure_accuracy first, within what is
 // left of task.time_limit and within task.max_memory, and returns how that
 // paving ended (nullopt when it did not pave); a paving stopped by a limit
-// is drawn with its unfinished boxes as boundary boxes.
+// is drawn with its unfinished boxes as boundary boxes. With a cube, the
+// boundary boxes near it are then paved again at a quarter of the figure
+// accuracy (figures_task.cpp, refine_near_cube), within the same limits.
 std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
                   const std::optional<figures::CubeFigure>& cube);
 
