@@ -67,6 +67,23 @@ std::vector<std::string> overlapping_texts(const std::vector<Element>& xs) {
   return out;
 }
 
+// Every title and subtitle line whose box reaches beyond the canvas's
+// right edge (the <svg> element's width), as its text. (The legend is
+// sized by its own, narrower estimate, Svg::legend_width.)
+std::vector<std::string> titles_beyond_canvas(const std::vector<Element>& xs) {
+  double width = 0.0;
+  for (const Element& e : xs) {
+    if (e.name == "svg") width = attr(e, "width");
+  }
+  std::vector<std::string> out;
+  for (const Element& e : xs) {
+    const auto c = e.attrs.find("class");
+    const bool title = c != e.attrs.end() && (c->second == "title" || c->second == "subtitle");
+    if (e.name == "text" && title && box_of(e).x1 > width) out.push_back(unescaped(e.text));
+  }
+  return out;
+}
+
 std::vector<const Element*> with_class(const std::vector<Element>& xs, const std::string& name,
                                        const std::string& cls) {
   std::vector<const Element*> out;
@@ -358,6 +375,34 @@ TEST_CASE("dexcube solve --svg on the Orthoglide shows the binding corner on all
   const auto problems = overlapping_texts(xs);
   CHECK(problems.empty());
   for (const std::string& p : problems) WARN(p);
+  // The title and the subtitle's lines (issue 23: the UraneSX's ran off it).
+  const auto beyond = titles_beyond_canvas(xs);
+  CHECK(beyond.empty());
+  for (const std::string& t : beyond) WARN(t);
+}
+
+TEST_CASE("dexcube solve --svg on the UraneSX: the titles on the canvas, no cylinder named that the view leaves out",
+          "[figures][layout][cli]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(DEXCUBE_TEST_OUTPUT_DIR) / "figures-layout";
+  fs::create_directories(dir);
+  for (const char* view : {"workspace", "region"}) {
+    const std::string svg = (dir / (std::string("uranesx-") + view + ".svg")).string();
+    REQUIRE(run_dexcube(std::string("solve ") + DEXCUBE_SCENARIO_DIR + "/uranesx.toml --figure-accuracy 0.01 --view " +
+                        view + " --svg " + svg) == 0);
+    const auto xs = parse_xml(read_all(svg));
+    const auto beyond = titles_beyond_canvas(xs);
+    CHECK(beyond.empty());
+    for (const std::string& t : beyond) WARN(t);
+    CHECK(overlapping_texts(xs).empty());
+    // The leg cylinders lie beyond the UraneSX's workspace: in the legend
+    // only when the whole region is shown.
+    bool named = false;
+    for (const Element& e : xs) {
+      named |= e.name == "text" && inside_class(e, "legend") && e.text.find("cylinders") != std::string::npos;
+    }
+    CHECK(named == (std::string(view) == "region"));
+  }
 }
 
 TEST_CASE("dexcube solve --svg on the UraneSX sweep: the x axis is lambda, labels do not overlap",

@@ -76,7 +76,7 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
 
   const double n = static_cast<double>(panels.size());
   Svg svg(kMargin + n * kPanel + (n - 1) * kGap + kMargin / 2, kTop + kPanel + kMargin + kLegend);
-  svg.text(kMargin, 28, title, R"(font-size="16" font-weight="bold")");
+  svg.text(kMargin, 28, title, R"(font-family="sans-serif" font-size="16" font-weight="bold")");
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const ComparePanel& p = panels[i];
     const Frame f = equal_aspect_frame(kMargin + static_cast<double>(i) * (kPanel + kGap), kTop, kPanel, kPanel, xmin,
@@ -84,19 +84,23 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
     const std::string clip = "panel" + std::to_string(i);
     svg.clip_to(f, clip);
     svg.text(f.left, kTop - 26, p.title + (p.dimension == 3 ? ", section z = " + num(plane_of(p), 4) : ""),
-             R"(font-size="13")");
+             R"(font-family="sans-serif" font-size="13")");
     if (p.cube) {
       svg.text(f.left, kTop - 10,
                (p.dimension == 2 ? "certified square (extruded to the cube), edge " : "certified cube, edge ") +
                    num(p.cube->edge, 4),
-               R"(font-size="12")");
+               R"(font-family="sans-serif" font-size="12")");
     }
     svg.open_group("clip-path=\"url(#" + clip + ")\"");
     for (int kind = 0; kind < 2; ++kind) {
-      const std::string fill = std::string("fill=\"") + (kind == 0 ? kInnerColour : kBoundaryColour) + "\"";
+      // Crisp edges: antialiased, neighbouring rectangles leave pale seams.
+      svg.open_group(std::string(kind == 0 ? "class=\"inner\"" : "class=\"boundary\"") + " fill=\"" +
+                     (kind == 0 ? kInnerColour : kBoundaryColour) +
+                     "\" shape-rendering=\"crispEdges\"");
       for (const Rect& r : layers[i][static_cast<std::size_t>(kind)]) {
-        svg.rect(f.px(r.x0), f.py(r.y1), (r.x1 - r.x0) * f.sx(), (r.y1 - r.y0) * f.sy(), fill);
+        svg.rect(f.px(r.x0), f.py(r.y1), (r.x1 - r.x0) * f.sx(), (r.y1 - r.y0) * f.sy());
       }
+      svg.close_group();
     }
     // The cylinders along z are circles in this plane; the others cut it
     // in lines or ellipses, which the section's boxes already show.
@@ -111,13 +115,18 @@ std::string compare_svg(const std::vector<ComparePanel>& panels, const std::stri
                std::string("fill=\"none\" stroke=\"") + kCubeColour + "\" stroke-width=\"2\"");
     }
     svg.close_group();
-    const std::string unit = p.unit.empty() ? "" : " [" + p.unit + "]";
+    const std::string unit = p.unit.empty() ? " (normalized)" : " [" + p.unit + "]";
     svg.axes(f, "x" + unit, "y" + unit);
   }
-  svg.legend(kMargin, kTop + kPanel + kMargin + 4,
-             {{LegendEntry::Symbol::Fill, kInnerColour, "proven dextrous"},
-              {LegendEntry::Symbol::Fill, kBoundaryColour, "boundary (undecided)"},
-              {LegendEntry::Symbol::Outline, kCubeColour, "certified cube (square)", "", 2.0}});
+  std::vector<LegendEntry> legend{{LegendEntry::Symbol::Fill, kInnerColour, "proven dextrous"},
+                                  {LegendEntry::Symbol::Fill, kBoundaryColour, "boundary (undecided)"},
+                                  {LegendEntry::Symbol::Outline, kCubeColour, "certified cube (square)", "", 2.0}};
+  const bool along_z = std::any_of(panels.begin(), panels.end(), [](const ComparePanel& p) {
+    return std::any_of(p.cylinders.begin(), p.cylinders.end(),
+                       [](const Cylinder& c) { return std::fabs(std::fabs(c.direction[2]) - 1.0) <= 1e-12; });
+  });
+  if (along_z) legend.push_back({LegendEntry::Symbol::DashedLine, kCylinderColour, "leg cylinders along z", "2 3", 1.0});
+  svg.legend(kMargin, kTop + kPanel + kMargin + 4, legend);
   return svg.str();
 }
 
@@ -145,7 +154,7 @@ std::string compare_sweep_svg(const std::vector<double>& xs, const std::vector<C
   }
   const Frame f{90, 60, 560, 340, x0 - px, x1 + px, y0 - py, y1 + py};
   Svg svg(f.left + f.width + 50 + Svg::legend_width(legend), f.top + f.height + 70);
-  svg.text(f.left, 28, title, R"(font-size="14" font-weight="bold")");
+  svg.text(f.left, 28, title, R"(font-family="sans-serif" font-size="14" font-weight="bold")");
   // Each machine's points a little apart in x, so that brackets at one
   // value do not hide each other; the bar is the certified bracket, the dot
   // its lower end (the edge proven inside W).

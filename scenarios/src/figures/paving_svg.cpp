@@ -11,6 +11,7 @@
 #include "dexcube/scenarios/parameters.hpp"
 #include "dexcube/scenarios/scenario.hpp"
 #include "figures.hpp"
+#include "layout.hpp"
 #include "svg.hpp"
 
 namespace dexcube::scenarios::figures {
@@ -287,6 +288,44 @@ void draw_cylinder(Svg& svg, const Frame& f, const Cylinder& c, int a, int b, in
   }
 }
 
+// Whether draw_cylinder() draws anything inside frame f: the trace sampled
+// (an ellipse) or its lines tested against the frame's corners, so that
+// the legend names no cylinder the view (--view workspace) leaves out.
+bool cylinder_visible(const Frame& f, const Cylinder& c, int a, int b, int n, double t) {
+  const auto A = static_cast<std::size_t>(a), B = static_cast<std::size_t>(b),
+             N = static_cast<std::size_t>(n);
+  const double en = c.direction[N], ea = c.direction[A], eb = c.direction[B];
+  const double norm = std::hypot(ea, eb);
+  const double ua = norm > 1e-12 ? ea / norm : 1.0, ub = norm > 1e-12 ? eb / norm : 0.0;
+  const auto inside = [&f](double x, double y) { return f.xmin <= x && x <= f.xmax && f.ymin <= y && y <= f.ymax; };
+  if (std::abs(en) > 1e-12) {
+    const double s = (t - c.axis_point[N]) / en;
+    const double ca = c.axis_point[A] + s * ea, cb = c.axis_point[B] + s * eb;
+    const double along = c.radius / std::abs(en);
+    for (int i = 0; i < 720; ++i) {
+      const double u = std::cos(i * std::numbers::pi / 360), v = std::sin(i * std::numbers::pi / 360);
+      if (inside(ca + along * u * ua - c.radius * v * ub, cb + along * u * ub + c.radius * v * ua)) return true;
+    }
+    return false;
+  }
+  const double dist = std::abs(c.axis_point[N] - t);
+  if (dist >= c.radius) return false;
+  const double half = std::sqrt(c.radius * c.radius - dist * dist);
+  for (double side : {-1.0, 1.0}) {
+    const double pa = c.axis_point[A] - side * half * ub, pb = c.axis_point[B] + side * half * ua;
+    // The line crosses the frame when its corners are not all on one side.
+    double lo = INFINITY, hi = -INFINITY;
+    for (double x : {f.xmin, f.xmax}) {
+      for (double y : {f.ymin, f.ymax}) {
+        const double d = -(x - pa) * ub + (y - pb) * ua;
+        lo = std::min(lo, d), hi = std::max(hi, d);
+      }
+    }
+    if (lo <= 0 && 0 <= hi) return true;
+  }
+  return false;
+}
+
 void draw_square(Svg& svg, const Frame& f, const CubeFigure& c, int a, int b, bool reference) {
   const double h = c.edge / 2;
   const double ca = c.center[static_cast<std::size_t>(a)], cb = c.center[static_cast<std::size_t>(b)];
@@ -334,7 +373,8 @@ std::array<bool, kKinds> kinds_present(const std::vector<const Layers*>& panels)
 }
 
 std::vector<LegendEntry> legend_entries(const FigureInfo& info, const std::optional<CubeFigure>& cube,
-                                        bool has_reference, bool spatial, const std::array<bool, kKinds>& present) {
+                                        bool has_reference, bool spatial, const std::array<bool, kKinds>& present,
+                                        bool cylinders_shown) {
   using S = LegendEntry::Symbol;
   std::vector<LegendEntry> out{
       {S::Fill, kInnerColour, kKindStyles[Inner].label},
@@ -347,8 +387,9 @@ std::vector<LegendEntry> legend_entries(const FigureInfo& info, const std::optio
     out.push_back({S::Fill, kKindStyles[k].colour, label});
   }
   out.push_back({S::Fill, kOuterColour, kKindStyles[Outer].label});
-  // The Delta has none to draw.
-  if (!info.cylinders.empty()) {
+  // The Delta has none to draw, and a view zoomed to the workspace may
+  // leave every trace out.
+  if (cylinders_shown) {
     out.push_back({S::DashedLine, kCylinderColour, "leg cylinders |q\u1d62\u22a5| = L", kCylinderDash, 1.2});
   }
   if (cube) {
@@ -449,6 +490,20 @@ double subtitle_rows(const FigureInfo& info) {
   return 1.0 + static_cast<double>(std::count(info.subtitle.begin(), info.subtitle.end(), '\n'));
 }
 
+// Where the title and the subtitle's longest line end, drawn from x (so
+// that the canvas is made wide enough for them); bold text taken 10% wider.
+double titles_right(const FigureInfo& info, double x) {
+  double right = x + 1.1 * (text_box(x, 26, info.title, 17).x1 - x);
+  std::size_t start = 0;
+  while (start < info.subtitle.size()) {
+    std::size_t end = info.subtitle.find('\n', start);
+    if (end == std::string::npos) end = info.subtitle.size();
+    right = std::max(right, text_box(x, 0, info.subtitle.substr(start, end - start), 13).x1);
+    start = end + 1;
+  }
+  return right;
+}
+
 struct Panel {
   int a, b, n;   // drawn axes and the section's normal (-1: none)
   double t;      // the section's coordinate along n
@@ -494,8 +549,12 @@ std::string paving_svg(const PaveResult& paving, const FigureInfo& info,
   const double left = 80, top = 51 + 19 * subtitle_rows(info);
   const Frame f = equal_aspect_frame(left, top, options.plot_size, options.plot_size, x0, x1, y0, y1);
   const double legend_x = f.left + f.width + 30;
-  const auto entries = legend_entries(info, cube, reference.has_value(), false, kinds_present({&layers}));
-  Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, 760.0), f.top + f.height + 60);
+  const bool cylinders_shown = std::any_of(info.cylinders.begin(), info.cylinders.end(),
+                                           [&f](const Cylinder& c) { return cylinder_visible(f, c, 0, 1, 2, 0.0); });
+  const auto entries =
+      legend_entries(info, cube, reference.has_value(), false, kinds_present({&layers}), cylinders_shown);
+  Svg svg(std::max({legend_x + Svg::legend_width(entries) + 20, 760.0, titles_right(info, left - 60) + 20}),
+          f.top + f.height + 60);
   draw_titles(svg, info, left - 60);
   draw_panel(svg, f, layers, info, Panel{0, 1, -1, 0.0, ""}, cube, reference, options, "plot");
   svg.legend(legend_x, f.top, entries);
@@ -538,9 +597,16 @@ std::string sections_svg(const PaveResult& paving, const FigureInfo& info, const
     height = std::max(height, frames[i].height);
   }
   const double legend_x = x - gap + 30;
-  const auto entries =
-      legend_entries(info, cube, reference.has_value(), true, kinds_present({&layers[0], &layers[1], &layers[2]}));
-  Svg svg(legend_x + Svg::legend_width(entries) + 20, top + height + 60);
+  bool cylinders_shown = false;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto [a, b, n] = planes[i];
+    for (const Cylinder& c : info.cylinders) {
+      cylinders_shown = cylinders_shown || cylinder_visible(frames[i], c, a, b, n, planes_at[static_cast<std::size_t>(n)]);
+    }
+  }
+  const auto entries = legend_entries(info, cube, reference.has_value(), true,
+                                      kinds_present({&layers[0], &layers[1], &layers[2]}), cylinders_shown);
+  Svg svg(std::max(legend_x + Svg::legend_width(entries) + 20, titles_right(info, left - 60) + 20), top + height + 60);
   draw_titles(svg, info, left - 60);
   for (std::size_t i = 0; i < 3; ++i) {
     const auto [a, b, n] = planes[i];

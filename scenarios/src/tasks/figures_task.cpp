@@ -226,7 +226,8 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
                                 unit, near, paving->inner.size(), paving->boundary.size(), paving->outer.size(),
                                 planar ? "area" : "volume", down_digits4(paving->inner_volume.inf()), power);
   if (cube) {
-    sub += fmt::format("; certified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);
+    // On a line of its own: the first would not fit beside the legend.
+    sub += fmt::format("\ncertified {} edge {}{}", planar ? "square" : "cube", down4(cube->edge), unit);
     if (cube->edge_upper) sub += fmt::format(" (none larger than {}{})", up4(*cube->edge_upper), unit);
     sub += " at (" + coord4(cube->center[0]) + ", " + coord4(cube->center[1]) +
            (planar ? ")" : ", " + coord4(cube->center[2]) + ")");
