@@ -1107,10 +1107,11 @@ add_test(NAME cli/inner_surface_closed
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/mesh)
 set_tests_properties(cli/inner_surface_closed PROPERTIES LABELS cli TIMEOUT 600)
-# Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
+# Issue 23: --png, every kind of figure rendered in-process (librsvg), read
+# back by matplotlib.
 add_test(NAME cli/png_rendered_by_librsvg
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
-          ${SCN}/uranesx.toml ${SCN}/uranesx-sweep.toml ${DEXCUBE_CLI_DIR}/png)
+          ${SCN} ${DEXCUBE_CLI_DIR}/png)
 set_tests_properties(cli/png_rendered_by_librsvg PROPERTIES LABELS cli TIMEOUT 300)
 # Issue 23: the figure paving refined around the cube, and --view.
 add_test(NAME cli/figure_refined_near_cube_and_view
