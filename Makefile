@@ -62,8 +62,9 @@ fuzz:
 	    -max_len=4096 corpus
 
 # The paving and cube figures in docs/figures/, regenerated from the shipped
-# scenarios by the dexcube command (README.md, "Figures", says what each
-# one shows). docs/figures/certifier_vs_sampling.svg is the bench's:
+# scenarios by the dexcube command, each as SVG and as the PNG the docs show
+# (--png, rendered in-process; README.md, "Figures", says what each one
+# shows). docs/figures/certifier_vs_sampling.svg is the bench's:
 # build/bench/certifier_vs_sampling writes it with its page.
 FIGURES_DIR ?= docs/figures
 .PHONY: figures
@@ -71,25 +72,26 @@ figures:
 	$(MAKE) --no-print-directory build
 	mkdir -p $(FIGURES_DIR)
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx.toml --figure-accuracy 0.01 \
-	    --svg $(FIGURES_DIR)/uranesx-paving.svg
+	    --svg $(FIGURES_DIR)/uranesx-paving.svg --png $(FIGURES_DIR)/uranesx-paving.png
 	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide.toml --figure-accuracy 0.02 \
-	    --svg $(FIGURES_DIR)/orthoglide-sections.svg
+	    --svg $(FIGURES_DIR)/orthoglide-sections.svg --png $(FIGURES_DIR)/orthoglide-sections.png
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-sweep.toml \
-	    --svg $(FIGURES_DIR)/uranesx-sweep.svg
+	    --svg $(FIGURES_DIR)/uranesx-sweep.svg --png $(FIGURES_DIR)/uranesx-sweep.png
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-map.toml \
-	    --svg $(FIGURES_DIR)/uranesx-map.svg
+	    --svg $(FIGURES_DIR)/uranesx-map.svg --png $(FIGURES_DIR)/uranesx-map.png
 	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide-kappa.toml --figure-accuracy 0.02 \
-	    --svg $(FIGURES_DIR)/orthoglide-kappa.svg
+	    --svg $(FIGURES_DIR)/orthoglide-kappa.svg --png $(FIGURES_DIR)/orthoglide-kappa.png
 	./$(BUILD_DIR)/dexcube solve scenarios/tsai-3upu.toml --figure-accuracy 0.005 \
-	    --svg $(FIGURES_DIR)/tsai-3upu.svg
+	    --svg $(FIGURES_DIR)/tsai-3upu.svg --png $(FIGURES_DIR)/tsai-3upu.png
 	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison.toml \
-	    --svg $(FIGURES_DIR)/paper-comparison.svg
+	    --svg $(FIGURES_DIR)/paper-comparison.svg --png $(FIGURES_DIR)/paper-comparison.png
 	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison-sweep.toml \
-	    --svg $(FIGURES_DIR)/paper-comparison-sweep.svg
+	    --svg $(FIGURES_DIR)/paper-comparison-sweep.svg --png $(FIGURES_DIR)/paper-comparison-sweep.png
 
-# The figures in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/,
-# to look at them as a reader will before calling one done (librsvg, the
-# renderer GNOME uses; install-deps --figures installs it).
+# Every SVG in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/
+# by rsvg-convert, the bench's certifier_vs_sampling.svg included, which
+# `make figures` does not draw (librsvg, the renderer GNOME uses;
+# install-deps --figures installs it).
 .PHONY: figures-png
 figures-png:
 	scripts/install-deps --figures
