@@ -65,7 +65,8 @@ fuzz:
 # scenarios by the dexcube command, each as SVG and as the PNG the docs show
 # (--png, rendered in-process; README.md, "Figures", says what each one
 # shows). docs/figures/certifier_vs_sampling.svg is the bench's:
-# build/bench/certifier_vs_sampling writes it with its page.
+# build/bench/certifier_vs_sampling writes it with its page, and --replot
+# redraws it and its PNG from its committed points without measuring.
 FIGURES_DIR ?= docs/figures
 .PHONY: figures
 figures:
@@ -87,6 +88,8 @@ figures:
 	    --svg $(FIGURES_DIR)/paper-comparison.svg --png $(FIGURES_DIR)/paper-comparison.png
 	./$(BUILD_DIR)/dexcube solve scenarios/paper-comparison-sweep.toml \
 	    --svg $(FIGURES_DIR)/paper-comparison-sweep.svg --png $(FIGURES_DIR)/paper-comparison-sweep.png
+	./$(BUILD_DIR)/bench/certifier_vs_sampling --replot $(FIGURES_DIR)/certifier_vs_sampling.csv \
+	    --out $(FIGURES_DIR)/..
 
 # Every SVG in docs/figures/ rendered to PNG in $(BUILD_DIR)/figures-png/
 # by rsvg-convert, the bench's certifier_vs_sampling.svg included, which

@@ -9,9 +9,10 @@
 // the reported cube: certify_inside() on it, and the certified largest
 // cube about the same centre, which says by how much it is too big.
 // Writes DIR/certifier_vs_sampling.md, DIR/figures/certifier_vs_sampling.svg
-// and the plotted points as DIR/figures/certifier_vs_sampling.csv (DIR
-// defaults to the source tree's docs/) and prints the markdown. --replot CSV
-// only redraws the SVG from such a CSV.
+// with the PNG the page shows beside it, and the plotted points as
+// DIR/figures/certifier_vs_sampling.csv (DIR defaults to the source tree's
+// docs/) and prints the markdown. --replot CSV only redraws the SVG and PNG
+// from such a CSV.
 // Times are medians of N runs (default 5; --quick: 1 run, fewer samples).
 #include <sys/utsname.h>
 
@@ -39,6 +40,7 @@
 #include "dexcube/scenarios/output.hpp"
 #include "dexcube/verify.hpp"
 #include "figures/log_plot.hpp"
+#include "figures/png.hpp"
 #include "median.hpp"
 
 #ifndef DEXCUBE_DOCS_DIR
@@ -306,8 +308,10 @@ int main(int argc, char** argv) {
     }
     const std::filesystem::path svg = std::filesystem::path(out_dir) / "figures" / "certifier_vs_sampling.svg";
     std::filesystem::create_directories(svg.parent_path());
-    std::ofstream(svg) << figure_svg(records, notes);
-    std::fprintf(stderr, "wrote %s from %s\n", svg.c_str(), replot.c_str());
+    const std::string text = figure_svg(records, notes);
+    std::ofstream(svg) << text;
+    std::ofstream(std::filesystem::path(svg).replace_extension(".png"), std::ios::binary) << figures::svg_to_png(text);
+    std::fprintf(stderr, "wrote %s and its .png from %s\n", svg.c_str(), replot.c_str());
     return 0;
   }
   if (quick) runs = 1;
@@ -546,7 +550,7 @@ int main(int argc, char** argv) {
       std::string(date) + ", build/bench/" + command + "."};
   const std::string csv = csv_text(records, notes);
   std::string svg = figure_svg(records, notes);
-  md << "\n## Figure\n\n![edge error against time](figures/certifier_vs_sampling.svg)\n\n"
+  md << "\n## Figure\n\n[![edge error against time](figures/certifier_vs_sampling.png)](figures/certifier_vs_sampling.svg)\n\n"
         "Its points are in [figures/certifier_vs_sampling.csv](figures/certifier_vs_sampling.csv); "
         "`build/bench/certifier_vs_sampling --replot docs/figures/certifier_vs_sampling.csv` redraws it from them.\n";
 
@@ -554,9 +558,11 @@ int main(int argc, char** argv) {
   fs::create_directories(fs::path(out_dir) / "figures");
   std::ofstream(fs::path(out_dir) / "certifier_vs_sampling.md") << md.str();
   std::ofstream(fs::path(out_dir) / "figures" / "certifier_vs_sampling.svg") << svg;
+  // The PNG the page shows, rendered in-process as dexcube --png does.
+  std::ofstream(fs::path(out_dir) / "figures" / "certifier_vs_sampling.png", std::ios::binary) << figures::svg_to_png(svg);
   std::ofstream(fs::path(out_dir) / "figures" / "certifier_vs_sampling.csv") << csv;
   std::fputs(md.str().c_str(), stdout);
-  std::fprintf(stderr, "wrote %s/certifier_vs_sampling.md and figures/certifier_vs_sampling.{svg,csv}\n",
+  std::fprintf(stderr, "wrote %s/certifier_vs_sampling.md and figures/certifier_vs_sampling.{svg,png,csv}\n",
                out_dir.c_str());
   return 0;
 }

@@ -10,6 +10,12 @@ if(NOT differ EQUAL 0)
   message(FATAL_ERROR "docs/figures/certifier_vs_sampling.svg is not what docs/figures/certifier_vs_sampling.csv "
                       "draws: run build/bench/certifier_vs_sampling --replot docs/figures/certifier_vs_sampling.csv")
 endif()
+# The PNG beside it, which the page shows (its bytes are librsvg's and
+# cairo's, so only its PNG signature is checked).
+file(READ ${OUT}/figures/certifier_vs_sampling.png signature LIMIT 8 HEX)
+if(NOT signature STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "certifier_vs_sampling --replot wrote no PNG beside the SVG (signature '${signature}')")
+endif()
 execute_process(COMMAND ${EXE} --replot ${DOCS}/certifier_vs_sampling.md --out ${OUT}/bad RESULT_VARIABLE rc
                 ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "not a CSV this bench wrote")
