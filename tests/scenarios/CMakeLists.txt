@@ -457,6 +457,13 @@ dexcube_cli_test(solve_figure_paving_time_limit JSON STATUS 3 TIMEOUT 40
   ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_time_limit.svg --figure-accuracy 0.001
        --time-limit 4
   CHECKS figure_paving.termination==time_limit "stats.seconds<4.5")
+# The refinement around the cube obeys task.max_memory too: 21 MB lets the
+# figure's paving at 0.02 finish (about 20 MB of boxes) but not the boxes
+# near the cube at 0.005, each refinement given an equal share of the rest.
+dexcube_cli_test(solve_figure_refinement_memory_limit JSON STATUS 3
+  STDOUT "figures: that refinement stopped [(]memory_limit[)]: [0-9]+ boxes near the cube are left unfinished"
+  ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_refinement_memory.svg --set task.max_memory=21000000
+  CHECKS termination==converged figure_paving.termination==memory_limit figure_paving.accuracy_near_cube==0.005)
 # Sampling checks the clock between chunks (20 million samples take far
 # longer than 2 s here).
 # (1e-12 s is under the clock's tick: the limit has passed after the first

@@ -125,12 +125,18 @@ std::optional<Termination> refine_near_cube(const TaskContext& ctx, PaveResult& 
   // One box a task, each paved on one thread: a paving's own start-up
   // (its thread arena) costs more than these small regions' verifications.
   const auto criteria = solver_criteria(ctx.scenario);
+  // What task.max_memory leaves after the boxes kept, shared equally: the
+  // refinements run at once, so none may take it all.
+  const std::size_t budget = max_memory_of(ctx.scenario);
+  const std::size_t used = (r.inner.size() + r.boundary.size() + r.outer.size()) * kPaveBytesPerBox;
+  const std::size_t share = budget > used ? std::max<std::size_t>((budget - used) / again.size(), 1) : 1;
   std::vector<PaveResult> parts(again.size());
   tbb::task_arena arena(ctx.scenario.task.threads > 0 ? ctx.scenario.task.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, again.size(), [&](std::size_t i) {
       PaveOptions options = figure_pave_options(ctx, again[i], fine);
       options.threads = 1;
+      if (budget > 0) options.max_memory = share;
       parts[i] = pave(*ctx.scenario.model, criteria, options);
     });
   });
@@ -193,8 +199,8 @@ PaveResult figure_paving(const TaskContext& ctx) {
 
 }  // namespace
 
-std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
-                                        const std::optional<CubeFigure>& cube) {
+std::optional<FigurePavingEnd> draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                                            const std::optional<CubeFigure>& cube) {
   if (ctx.figures == nullptr || !ctx.figures->any()) return std::nullopt;
   const Scenario& s = ctx.scenario;
   std::optional<PaveResult> own;
@@ -273,7 +279,7 @@ std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult
     ctx.figures->set(FigureFormat::Obj, ctx.figures->ply() ? figures::paving_ply(*paving, cube, title)
                                                            : figures::paving_obj(*paving, cube, title));
   }
-  if (own) return own->termination;
+  if (own) return FigurePavingEnd{own->termination, refined};
   return std::nullopt;
 }
 

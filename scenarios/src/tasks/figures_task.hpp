@@ -21,8 +21,12 @@ namespace dexcube::scenarios {
 // is drawn with its unfinished boxes as boundary boxes. With a cube, the
 // boundary boxes near it are then paved again at a quarter of the figure
 // accuracy (figures_task.cpp, refine_near_cube), within the same limits.
-std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
-                  const std::optional<figures::CubeFigure>& cube);
+struct FigurePavingEnd {
+  Termination termination = Termination::Converged;  // of the paving, or of the refinement after it
+  std::optional<double> accuracy_near_cube{};         // the refinement's accuracy, when it paved again
+};
+std::optional<FigurePavingEnd> draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                                            const std::optional<figures::CubeFigure>& cube);
 
 // The sweep plot for --svg (the sweep draws no 3D figure).
 void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,

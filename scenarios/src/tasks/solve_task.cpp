@@ -721,9 +721,12 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
       fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
     }
   }
-  if (const std::optional<Termination> t = draw_figures(ctx, nullptr, cube_to_draw(solved))) {
+  if (const std::optional<FigurePavingEnd> t = draw_figures(ctx, nullptr, cube_to_draw(solved))) {
     // The figure's own paving: a limit that stopped it is exit status 3.
-    out["figure_paving"] = {{"termination", to_string(*t)}, {"accuracy", ctx.flags.figure_accuracy}};
+    out["figure_paving"] = {{"termination", to_string(t->termination)},
+                            {"accuracy", ctx.flags.figure_accuracy},
+                            {"accuracy_near_cube", t->accuracy_near_cube ? nlohmann::json(*t->accuracy_near_cube)
+                                                                         : nlohmann::json(nullptr)}};
   }
   if (ctx.certificate != nullptr) *ctx.certificate = largest_cube_certificate(s, r);
   return out;
