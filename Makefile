@@ -80,6 +80,8 @@ figures:
 	    --svg $(FIGURES_DIR)/uranesx-sweep.svg --png $(FIGURES_DIR)/uranesx-sweep.png
 	./$(BUILD_DIR)/dexcube solve scenarios/uranesx-map.toml \
 	    --svg $(FIGURES_DIR)/uranesx-map.svg --png $(FIGURES_DIR)/uranesx-map.png
+	./$(BUILD_DIR)/dexcube solve scenarios/delta.toml --figure-accuracy 0.02 \
+	    --svg $(FIGURES_DIR)/delta-sections.svg --png $(FIGURES_DIR)/delta-sections.png
 	./$(BUILD_DIR)/dexcube solve scenarios/orthoglide-kappa.toml --figure-accuracy 0.02 \
 	    --svg $(FIGURES_DIR)/orthoglide-kappa.svg --png $(FIGURES_DIR)/orthoglide-kappa.png
 	./$(BUILD_DIR)/dexcube solve scenarios/tsai-3upu.toml --figure-accuracy 0.005 \
