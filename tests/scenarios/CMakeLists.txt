@@ -457,6 +457,13 @@ dexcube_cli_test(solve_figure_paving_time_limit JSON STATUS 3 TIMEOUT 40
   ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_time_limit.svg --figure-accuracy 0.001
        --time-limit 4
   CHECKS figure_paving.termination==time_limit "stats.seconds<4.5")
+# The refinement around the cube obeys task.max_memory too: 21 MB lets the
+# figure's paving at 0.02 finish (about 20 MB of boxes) but not the boxes
+# near the cube at 0.005, each refinement given an equal share of the rest.
+dexcube_cli_test(solve_figure_refinement_memory_limit JSON STATUS 3
+  STDOUT "figures: that refinement stopped [(]memory_limit[)]: [0-9]+ boxes near the cube are left unfinished"
+  ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_refinement_memory.svg --set task.max_memory=21000000
+  CHECKS termination==converged figure_paving.termination==memory_limit figure_paving.accuracy_near_cube==0.005)
 # Sampling checks the clock between chunks (20 million samples take far
 # longer than 2 s here).
 # (1e-12 s is under the clock's tick: the limit has passed after the first
@@ -1107,11 +1114,17 @@ add_test(NAME cli/inner_surface_closed
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/mesh_checks.py $<TARGET_FILE:dexcube>
           ${SCN}/orthoglide-pave.toml ${SCN}/orthoglide.toml ${SCN}/uranesx.toml ${DEXCUBE_CLI_DIR}/mesh)
 set_tests_properties(cli/inner_surface_closed PROPERTIES LABELS cli TIMEOUT 600)
-# Issue 23: --png, the SVG rendered in-process (librsvg), read back by matplotlib.
+# Issue 23: --png, every kind of figure rendered in-process (librsvg), read
+# back by matplotlib.
 add_test(NAME cli/png_rendered_by_librsvg
   COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/png_checks.py $<TARGET_FILE:dexcube>
-          ${SCN}/uranesx.toml ${SCN}/uranesx-sweep.toml ${DEXCUBE_CLI_DIR}/png)
+          ${SCN} ${DEXCUBE_CLI_DIR}/png)
 set_tests_properties(cli/png_rendered_by_librsvg PROPERTIES LABELS cli TIMEOUT 300)
+# Issue 23: the figure paving refined around the cube, and --view.
+add_test(NAME cli/figure_refined_near_cube_and_view
+  COMMAND ${DEXCUBE_DEBIAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/figure_checks.py $<TARGET_FILE:dexcube>
+          ${SCN} ${DEXCUBE_CLI_DIR}/figure-checks)
+set_tests_properties(cli/figure_refined_near_cube_and_view PROPERTIES LABELS cli TIMEOUT 120)
 # §4.4's claims as the run proves them: the Orthoglide's cube is larger at
 # the same leg length, the volumes are not compared (a volume against an
 # area), the UraneSX's strokes add the square's edge.
@@ -1175,6 +1188,15 @@ dexcube_cli_test(error_section_axis NO_OUTPUT STATUS 2 STDERR "--section: 'w=0.1
   ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section w=0.1)
 dexcube_cli_test(error_section_twice NO_OUTPUT STATUS 2 STDERR "--section: two planes normal to z"
   ARGS pave ${SCN}/orthoglide-pave.toml --svg ${DEXCUBE_CLI_DIR}/section.svg --section z=0.1 --section z=0.2)
+# --view workspace|region: refused when it is neither, without a figure,
+# and on a figure that is no paving (what each view shows: figure_checks.py).
+dexcube_cli_test(error_view_value NO_OUTPUT STATUS 2
+  STDERR "^dexcube: error: --view: unknown value 'regoin'; expected workspace or region [(]did you mean 'region'[?][)]"
+  ARGS pave ${SCN}/uranesx.toml --svg ${DEXCUBE_CLI_DIR}/view.svg --view regoin)
+dexcube_cli_test(error_view_without_figure NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --view: no figure asked for"
+  ARGS solve ${SCN}/orthoglide.toml --view region)
+dexcube_cli_test(error_view_sweep NO_OUTPUT STATUS 2 STDERR "^dexcube: error: --view: only a paving's figure"
+  ARGS solve ${SCN}/uranesx-sweep.toml --svg ${DEXCUBE_CLI_DIR}/view-sweep.svg --view workspace)
 dexcube_cli_test(error_compare_vtk NO_OUTPUT STATUS 2 STDERR "--vtk: a comparison draws no 3D figure"
   ARGS solve ${SCN}/paper-comparison.toml --vtk ${DEXCUBE_CLI_DIR}/compare.vtk)
 # A comparison over a parameter (issue 24): the paper's sweep of the

@@ -18,9 +18,15 @@ namespace dexcube::scenarios {
 // paves task_region() at ctx.flags.figure_accuracy first, within what is
 // left of task.time_limit and within task.max_memory, and returns how that
 // paving ended (nullopt when it did not pave); a paving stopped by a limit
-// is drawn with its unfinished boxes as boundary boxes.
-std::optional<Termination> draw_figures(const TaskContext& ctx, const PaveResult* paving,
-                  const std::optional<figures::CubeFigure>& cube);
+// is drawn with its unfinished boxes as boundary boxes. With a cube, the
+// boundary boxes near it are then paved again at a quarter of the figure
+// accuracy (figures_task.cpp, refine_near_cube), within the same limits.
+struct FigurePavingEnd {
+  Termination termination = Termination::Converged;  // of the paving, or of the refinement after it
+  std::optional<double> accuracy_near_cube{};         // the refinement's accuracy, when it paved again
+};
+std::optional<FigurePavingEnd> draw_figures(const TaskContext& ctx, const PaveResult* paving,
+                                            const std::optional<figures::CubeFigure>& cube);
 
 // The sweep plot for --svg (the sweep draws no 3D figure).
 void draw_sweep_figure(const TaskContext& ctx, const std::vector<figures::SweepPointFigure>& points,
