@@ -464,6 +464,13 @@ dexcube_cli_test(solve_figure_refinement_memory_limit JSON STATUS 3
   STDOUT "figures: that refinement stopped [(]memory_limit[)]: [0-9]+ boxes near the cube are left unfinished"
   ARGS solve ${SCN}/orthoglide.toml --svg ${DEXCUBE_CLI_DIR}/figure_refinement_memory.svg --set task.max_memory=21000000
   CHECKS termination==converged figure_paving.termination==memory_limit figure_paving.accuracy_near_cube==0.005)
+# The robust solve's figure paving is reported the same way: a limit that
+# stops it is exit status 3 and figure_paving says so (it was dropped).
+dexcube_cli_test(solve_robust_figure_memory_limit JSON STATUS 3
+  STDOUT "figures: the paving stopped [(]memory_limit[)]"
+  ARGS solve ${SCN}/orthoglide.toml --set "mechanism.leg_length=1 ± 0.001" --svg ${DEXCUBE_CLI_DIR}/robust_figure_memory.svg
+       --set task.max_memory=21000000
+  CHECKS termination==converged figure_paving.termination==memory_limit figure_paving.accuracy==0.02)
 # Sampling checks the clock between chunks (20 million samples take far
 # longer than 2 s here).
 # (1e-12 s is under the clock's tick: the limit has passed after the first

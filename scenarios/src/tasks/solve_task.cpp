@@ -486,6 +486,16 @@ void add_reference(nlohmann::json& out, const Scenario& s, double edge, double e
   out["reference"] = ref;
 }
 
+// The figure's own paving, when it made one: a limit that stopped it is
+// exit status 3 (main.cpp reads "figure_paving").
+void add_figure_paving(nlohmann::json& out, const TaskContext& ctx, const std::optional<FigurePavingEnd>& t) {
+  if (!t) return;
+  out["figure_paving"] = {{"termination", to_string(t->termination)},
+                          {"accuracy", ctx.flags.figure_accuracy},
+                          {"accuracy_near_cube", t->accuracy_near_cube ? nlohmann::json(*t->accuracy_near_cube)
+                                                                       : nlohmann::json(nullptr)}};
+}
+
 nlohmann::json run_sampling(const TaskContext& ctx) {
   const Scenario& s = ctx.scenario;
   SamplingOptions options;
@@ -662,7 +672,7 @@ nlohmann::json run_robust_cube(const TaskContext& ctx) {
   out["tolerance_cost_upper"] = robust_found ? bound_json(n.edge_upper - r.edge) : nlohmann::json(nullptr);
   add_reference(out, s, r.edge, rr.edge_upper);
   if (out.contains("reference")) fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
-  draw_figures(ctx, nullptr, cube_to_draw(robust));
+  add_figure_paving(out, ctx, draw_figures(ctx, nullptr, cube_to_draw(robust)));
   if (ctx.certificate != nullptr) {
     // The bound's own search and machine, as finish_upper chose them: a
     // corner, else the nominal machine, else the robust search's own.
@@ -721,13 +731,7 @@ nlohmann::json run_largest_cube(const TaskContext& ctx) {
       fmt::print(ctx.report, "  paper: {}\n", out["reference"]["verdict"].get<std::string>());
     }
   }
-  if (const std::optional<FigurePavingEnd> t = draw_figures(ctx, nullptr, cube_to_draw(solved))) {
-    // The figure's own paving: a limit that stopped it is exit status 3.
-    out["figure_paving"] = {{"termination", to_string(t->termination)},
-                            {"accuracy", ctx.flags.figure_accuracy},
-                            {"accuracy_near_cube", t->accuracy_near_cube ? nlohmann::json(*t->accuracy_near_cube)
-                                                                         : nlohmann::json(nullptr)}};
-  }
+  add_figure_paving(out, ctx, draw_figures(ctx, nullptr, cube_to_draw(solved)));
   if (ctx.certificate != nullptr) *ctx.certificate = largest_cube_certificate(s, r);
   return out;
 }
