@@ -6,6 +6,9 @@
 //
 //   build/bench/figure_bench [--runs N] [--threads T] [--out DIR] [--only vtu]
 //
+// Each file is streamed to disk in the parts its writer makes
+// (write_paving_*), as the command does, without the command's fsync.
+//
 // Each run paves once and writes every format once, so each writer's time
 // is divided by the paving time of its own run; the table gives the medians
 // over N runs (default 5) of the times and of those ratios (wall time, and
@@ -51,7 +54,7 @@ double median(std::vector<double> v) {
 struct Writer {
   const char* name;
   const char* file;
-  std::function<std::string(const PaveResult&)> draw;
+  std::function<void(const fig::Emit&, const PaveResult&)> draw;  // streams the file as the command does
   std::vector<double> seconds, ratio, cpu_ratio;
   std::size_t bytes = 0;
 };
@@ -76,15 +79,15 @@ int main(int argc, char** argv) {
 
   const std::string title = "orthoglide: dextrous workspace";
   std::vector<Writer> writers{
-      {"legacy VTK (ASCII)", "bench.vtk", [&](const PaveResult& p) { return fig::paving_vtk(p, std::nullopt, title); }, {}, {}, {}},
-      {".vtu (binary, LZMA; verdict and width)", "bench-plain.vtu", [&](const PaveResult& p) { return fig::paving_vtu(p, std::nullopt, title); }, {}, {}, {}},
-      {".vtu (binary, LZMA; and margin, binding: as the command writes it)", "bench.vtu", [&](const PaveResult& p) {
+      {"legacy VTK (ASCII)", "bench.vtk", [&](const fig::Emit& e, const PaveResult& p) { fig::write_paving_vtk(e, p, std::nullopt, title); }, {}, {}, {}},
+      {".vtu (binary, LZMA; verdict and width)", "bench-plain.vtu", [&](const fig::Emit& e, const PaveResult& p) { fig::write_paving_vtu(e, p, std::nullopt, title); }, {}, {}, {}},
+      {".vtu (binary, LZMA; and margin, binding: as the command writes it)", "bench.vtu", [&](const fig::Emit& e, const PaveResult& p) {
          const fig::BoxMargins m = fig::box_margins(*ortho, criteria, p);
-         return fig::paving_vtu(p, std::nullopt, title, 0.0, &m);
+         fig::write_paving_vtu(e, p, std::nullopt, title, 0.0, &m);
        }, {}, {}, {}},
-      {".vtp surface", "bench.vtp", [&](const PaveResult& p) { return fig::paving_vtp(p, std::nullopt, title); }, {}, {}, {}},
-      {"OBJ surface", "bench.obj", [&](const PaveResult& p) { return fig::paving_obj(p, std::nullopt, title); }, {}, {}, {}},
-      {"PLY surface", "bench.ply", [&](const PaveResult& p) { return fig::paving_ply(p, std::nullopt, title); }, {}, {}, {}},
+      {".vtp surface", "bench.vtp", [&](const fig::Emit& e, const PaveResult& p) { fig::write_paving_vtp(e, p, std::nullopt, title); }, {}, {}, {}},
+      {"OBJ surface", "bench.obj", [&](const fig::Emit& e, const PaveResult& p) { fig::write_paving_obj(e, p, std::nullopt, title); }, {}, {}, {}},
+      {"PLY surface", "bench.ply", [&](const fig::Emit& e, const PaveResult& p) { fig::write_paving_ply(e, p, std::nullopt, title); }, {}, {}, {}},
   };
   if (!only.empty()) {
     std::erase_if(writers, [&](const Writer& w) { return std::string(w.file).find(only) == std::string::npos; });
@@ -100,15 +103,18 @@ int main(int argc, char** argv) {
     for (Writer& w : writers) {
       t0 = std::chrono::steady_clock::now();
       c0 = cpu_seconds();
-      const std::string text = w.draw(r);
       std::ofstream f(out + "/" + w.file, std::ios::binary);
-      f.write(text.data(), static_cast<std::streamsize>(text.size()));
+      std::size_t bytes = 0;
+      w.draw([&](std::string_view part) {
+        f.write(part.data(), static_cast<std::streamsize>(part.size()));
+        bytes += part.size();
+      }, r);
       f.close();
       const double tw = seconds_since(t0);
       w.seconds.push_back(tw);
       w.ratio.push_back(tw / tp);
       w.cpu_ratio.push_back((cpu_seconds() - c0) / cp);
-      w.bytes = text.size();
+      w.bytes = bytes;
     }
   }
   std::printf("## 3-D figures of scenarios/orthoglide-pave.toml (median of %d runs)\n\n", runs);

@@ -358,12 +358,22 @@ int open_direct(const std::string& path, const std::string& named) {
 
 }  // namespace
 
-void OutputFile::stage(std::string_view text) {
-  staged_ = true;
+void OutputFile::append(std::string_view text) {
+  if (staged_) throw std::logic_error("OutputFile::append after stage");
   if (to_stdout() || direct_) {
-    pending_ = std::string(text);
+    pending_.append(text);
     return;
   }
+  write_all(fd_, text, flag_ + " " + path_);
+}
+
+void OutputFile::stage(std::string_view text) {
+  if (to_stdout() || direct_) {
+    pending_.append(text);
+    staged_ = true;
+    return;
+  }
+  staged_ = true;
   const std::string named = flag_ + " " + path_;
   write_all(fd_, text, named);
   if (::fsync(fd_) != 0) io_error(named, "cannot write");

@@ -98,6 +98,14 @@ void FigureFiles::set(FigureFormat f, std::string text) {
   if (files_[index(f)]) texts_[index(f)] = std::move(text);
 }
 
+void FigureFiles::stream(FigureFormat f, const std::function<void(const Emit&)>& write) {
+  if (f == FigureFormat::Svg) throw std::logic_error("FigureFiles::stream: an SVG is set whole (--png draws from it)");
+  if (!files_[index(f)]) return;
+  OutputFile& file = *files_[index(f)];
+  write([&file](std::string_view part) { file.append(part); });
+  texts_[index(f)] = std::string();
+}
+
 void FigureFiles::stage() {
   for (std::size_t i = 0; i < files_.size(); ++i) {
     if (files_[i] && !texts_[i]) {

@@ -5,8 +5,10 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dexcube/scenarios/output_file.hpp"
@@ -41,6 +43,12 @@ class FigureFiles {
   // --obj FILE.ply asks for the inner surface as PLY; any other name for OBJ.
   bool ply() const { return ply_; }
   void set(FigureFormat f, std::string text);
+  // A figure written as it is made: write(emit) calls emit with each part
+  // of the file in order, and each part goes straight to the temporary
+  // file (OutputFile::append), so the whole file is never held in memory.
+  // Not for Svg (the PNG is drawn from the whole SVG).
+  using Emit = std::function<void(std::string_view)>;
+  void stream(FigureFormat f, const std::function<void(const Emit&)>& write);
   // Writes every figure's temporary file (OutputFile::stage); throws
   // std::runtime_error, before writing any, when one that was asked for
   // was not drawn.
@@ -51,7 +59,7 @@ class FigureFiles {
  private:
   static std::size_t index(FigureFormat f) { return static_cast<std::size_t>(f); }
   std::array<std::optional<OutputFile>, 4> files_;
-  std::array<std::optional<std::string>, 4> texts_;
+  std::array<std::optional<std::string>, 4> texts_;  // streamed: the empty last part
   VtkFile vtk_ = VtkFile::Legacy;
   bool ply_ = false;
 };

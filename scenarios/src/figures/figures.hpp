@@ -10,6 +10,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "dexcube/box.hpp"
@@ -159,6 +160,11 @@ struct CompareSweepSeries {
 std::string compare_sweep_svg(const std::vector<double>& xs, const std::vector<CompareSweepSeries>& series,
                               const std::string& title, const std::string& xlabel, const std::string& ylabel);
 
+// The 3D writers below return their file whole; each write_paving_*()
+// twin passes it to emit in parts, in order, as it makes them (the command
+// streams them to the file, so no file is held whole: FigureFiles::stream).
+using Emit = std::function<void(std::string_view)>;
+
 // VTK legacy ASCII unstructured grid: every inner and boundary box as a
 // hexahedron (shared corners written once), then the cube, with the cell
 // field "kind": 1 inner, 2 boundary, 3 cube. A planar paving (dimension 2)
@@ -166,6 +172,8 @@ std::string compare_sweep_svg(const std::vector<double>& xs, const std::vector<C
 // tenth of the paving's larger width when there is no cube.
 std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0);
+void write_paving_vtk(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height = 0.0);
 
 // VTK XML unstructured grid (.vtu, binary appended data compressed with
 // LZMA, vtkLZMADataCompressor): every inner, boundary and outer box and the
@@ -193,6 +201,8 @@ inline constexpr std::array<const char*, 6> kBindingNames{"none", "psi_min", "ps
                                                           "reach"};
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0, const BoxMargins* margins = nullptr);
+void write_paving_vtu(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height = 0.0, const BoxMargins* margins = nullptr);
 
 // VTK XML polygon data (.vtp, binary, LZMA): the inner surface as
 // paving_obj() writes it (cell field "part" 1) and the cube's six faces
@@ -200,6 +210,8 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
 std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);
+void write_paving_vtp(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height = 0.0, std::size_t max_cells = 64'000'000);
 
 // Wavefront OBJ with two objects: "cube" (when there is one), and
 // "inner_union", the boundary of the union of the inner boxes as
@@ -212,6 +224,8 @@ std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>
 std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);
+void write_paving_obj(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height = 0.0, std::size_t max_cells = 64'000'000);
 
 // The same inner surface as binary little-endian PLY (doubles, int32
 // indices; the corner count a uchar, or a uint when a polygon has more than
@@ -219,5 +233,7 @@ std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>
 std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);
+void write_paving_ply(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height = 0.0, std::size_t max_cells = 64'000'000);
 
 }  // namespace dexcube::scenarios::figures

@@ -75,25 +75,27 @@ char* point_text(char* p, const char* prefix, const Corner& c, int digits) {
 char* index_text(char* p, std::size_t i) { return std::to_chars(p, p + 24, i).ptr; }
 
 // The lines line(i, buffer) writes for i in [0, n), each at most `longest`
-// characters, formatted in chunks on every core and appended to `out` in
-// order.
+// characters, formatted on every core a round of chunks at a time, and
+// each chunk passed on in order: the file is never held whole.
 template <class Line>
-void append_lines(std::string& out, std::size_t n, std::size_t longest, const Line& line) {
-  constexpr std::size_t kChunk = 16384;
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::string> text(chunks);
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-    const std::size_t first = c * kChunk, last = std::min(n, first + kChunk);
-    std::string& t = text[c];
-    t.resize((last - first) * longest);
-    char* p = t.data();
-    for (std::size_t i = first; i < last; ++i) p = line(i, p);
-    t.resize(static_cast<std::size_t>(p - t.data()));
-  });
-  std::size_t total = out.size();
-  for (const std::string& t : text) total += t.size();
-  out.reserve(total);
-  for (std::string& t : text) out += t, t = {};
+void append_lines(detail::Parts& out, std::size_t n, std::size_t longest, const Line& line) {
+  constexpr std::size_t kChunk = 8192, kRound = 16;
+  out.flush();
+  std::vector<std::string> text(kRound);
+  for (std::size_t round = 0; round * kChunk * kRound < n; ++round) {
+    const std::size_t base = round * kChunk * kRound;
+    tbb::parallel_for(std::size_t{0}, kRound, [&](std::size_t c) {
+      const std::size_t first = std::min(n, base + c * kChunk), last = std::min(n, first + kChunk);
+      std::string& t = text[c];
+      t.resize((last - first) * longest);
+      char* p = t.data();
+      for (std::size_t i = first; i < last; ++i) p = line(i, p);
+      t.resize(static_cast<std::size_t>(p - t.data()));
+    });
+    for (const std::string& t : text) {
+      if (!t.empty()) out.emit(t);
+    }
+  }
 }
 
 // One line: VTK's header line and OBJ comments must not break.
@@ -106,8 +108,8 @@ std::string single_line(std::string s) {
 
 }  // namespace
 
-std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube,
-                       const std::string& title, double height) {
+void write_paving_vtk(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height) {
   const int dim = paving.dimension;
   const double h = extrusion_height(paving, cube, height);
   std::vector<Block> cells;
@@ -122,7 +124,8 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
   const detail::NumberedCorners<std::int64_t> g = detail::number_corners<std::int64_t>(cells);
   const std::size_t points = g.points.size() / 3;
 
-  std::string out = "# vtk DataFile Version 3.0\n";
+  detail::Parts out(emit);
+  out += "# vtk DataFile Version 3.0\n";
   out += single_line(title.empty() ? "dexcube paving" : title) + "\n";
   out += "ASCII\nDATASET UNSTRUCTURED_GRID\n";
   out += "POINTS " + std::to_string(points) + " double\n";
@@ -145,7 +148,7 @@ std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>
     *p++ = '\n';
     return p;
   });
-  return out;
+  out.flush();
 }
 
 namespace {
@@ -206,12 +209,13 @@ std::string ascii(const std::string& s) {
 
 }  // namespace
 
-std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube,
-                       const std::string& title, double height, std::size_t max_cells) {
+void write_paving_obj(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height, std::size_t max_cells) {
   const int dim = paving.dimension;
   const double h = extrusion_height(paving, cube, height);
   const detail::Surface s = detail::inner_union(paving, h, max_cells);
-  std::string out = "# " + single_line(title.empty() ? "dexcube paving" : title) + "\n";
+  detail::Parts out(emit);
+  out += "# " + single_line(title.empty() ? "dexcube paving" : title) + "\n";
   out += "# inner_union: " + surface_comment(paving, h, s) + "\n";
   std::size_t base = 0;
   if (cube) {
@@ -229,18 +233,19 @@ std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>
     *p++ = '\n';
     return p;
   });
-  return out;
+  out.flush();
 }
 
-std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
-                       double height, std::size_t max_cells) {
+void write_paving_ply(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height, std::size_t max_cells) {
   const double h = extrusion_height(paving, cube, height);
   const detail::Surface s = detail::inner_union(paving, h, max_cells);
   std::size_t widest = 0;
   for (std::size_t f = 0; f < s.polygons(); ++f) widest = std::max<std::size_t>(widest, s.starts[f + 1] - s.starts[f]);
   // A corner count of one byte, as most readers expect, unless a polygon needs more.
   const bool byte_counts = widest <= 255;
-  std::string out = "ply\nformat binary_little_endian 1.0\n";
+  detail::Parts out(emit);
+  out += "ply\nformat binary_little_endian 1.0\n";
   out += "comment " + ascii(single_line(title.empty() ? "dexcube paving" : title)) + "\n";
   out += "comment " + ascii(single_line(surface_comment(paving, h, s))) + "\n";
   out += "element vertex " + std::to_string(s.vertices.size()) + "\n";
@@ -248,20 +253,44 @@ std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>
   out += "element face " + std::to_string(s.polygons()) + "\n";
   out += std::string("property list ") + (byte_counts ? "uchar" : "uint") + " int vertex_indices\nend_header\n";
   static_assert(std::endian::native == std::endian::little, "the PLY writer writes the native byte order");
-  const std::size_t head = out.size();
-  out.resize(head + 24 * s.vertices.size() + (byte_counts ? 1 : 4) * s.polygons() + 4 * s.corners.size());
-  char* p = out.data() + head;
-  for (const Corner& c : s.vertices) std::memcpy(p, c.data(), 24), p += 24;
-  for (std::size_t f = 0; f < s.polygons(); ++f) {
+  append_lines(out, s.vertices.size(), 24, [&](std::size_t i, char* p) {
+    std::memcpy(p, s.vertices[i].data(), 24);
+    return p + 24;
+  });
+  append_lines(out, s.polygons(), 4 + 4 * widest, [&](std::size_t f, char* p) {
     const std::uint32_t k = s.starts[f + 1] - s.starts[f];
     if (byte_counts) {
       *p++ = static_cast<char>(static_cast<std::uint8_t>(k));
     } else {
       std::memcpy(p, &k, 4), p += 4;
     }
-    std::memcpy(p, s.corners.data() + s.starts[f], 4 * std::size_t{k}), p += 4 * std::size_t{k};
-  }
-  return out;
+    std::memcpy(p, s.corners.data() + s.starts[f], 4 * std::size_t{k});
+    return p + 4 * std::size_t{k};
+  });
+  out.flush();
+}
+
+// The whole file, for callers that want it as one text.
+namespace {
+template <class Write>
+std::string whole(const Write& write) {
+  std::string text;
+  write([&text](std::string_view part) { text.append(part); });
+  return text;
+}
+}  // namespace
+
+std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height) {
+  return whole([&](const Emit& e) { write_paving_vtk(e, paving, cube, title, height); });
+}
+std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, std::size_t max_cells) {
+  return whole([&](const Emit& e) { write_paving_obj(e, paving, cube, title, height, max_cells); });
+}
+std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, std::size_t max_cells) {
+  return whole([&](const Emit& e) { write_paving_ply(e, paving, cube, title, height, max_cells); });
 }
 
 }  // namespace dexcube::scenarios::figures

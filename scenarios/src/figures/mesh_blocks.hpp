@@ -4,6 +4,8 @@
 
 #include <array>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "figures.hpp"
 
@@ -20,5 +22,30 @@ struct Block {
 double extrusion_height(const PaveResult& p, const std::optional<CubeFigure>& cube, double height);
 Block block(const Box& b, int dim, double height);
 Block cube_block(const CubeFigure& c, int dim);
+
+// A file's text as a writer makes it, passed to emit in parts of about
+// kFlush bytes (or as append_lines() formats them), in order.
+class Parts {
+ public:
+  explicit Parts(const Emit& emit) : emit_(emit) {}
+  Parts& operator+=(std::string_view s) {
+    buffer_ += s;
+    if (buffer_.size() >= kFlush) flush();
+    return *this;
+  }
+  // Passes on what is kept, then `part` itself.
+  void emit(std::string_view part) {
+    flush();
+    emit_(part);
+  }
+  void flush() {
+    if (!buffer_.empty()) emit_(buffer_), buffer_.clear();
+  }
+
+ private:
+  static constexpr std::size_t kFlush = std::size_t{1} << 20;
+  const Emit& emit_;
+  std::string buffer_;
+};
 
 }  // namespace dexcube::scenarios::figures::detail

@@ -279,8 +279,8 @@ BoxMargins box_margins(const Mechanism& mech, const Criteria& criteria, const Pa
   return out;
 }
 
-std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
-                       double height, const BoxMargins* margins) {
+void write_paving_vtu(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height, const BoxMargins* margins) {
   const std::size_t boxes = paving.inner.size() + paving.boundary.size() + paving.outer.size();
   if (margins && (margins->margin.size() != boxes || margins->binding.size() != boxes)) {
     throw std::logic_error("paving_vtu: margins for " + std::to_string(margins->margin.size()) + " boxes of " +
@@ -331,13 +331,13 @@ std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>
          "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<UnstructuredGrid>\n";
   out += piece + "</UnstructuredGrid>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
-  out += data;
-  out += "\n</AppendedData>\n</VTKFile>\n";
-  return out;
+  emit(out);
+  emit(data);
+  emit("\n</AppendedData>\n</VTKFile>\n");
 }
 
-std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
-                       double height, std::size_t max_cells) {
+void write_paving_vtp(const Emit& emit, const PaveResult& paving, const std::optional<CubeFigure>& cube,
+                      const std::string& title, double height, std::size_t max_cells) {
   const double h = detail::extrusion_height(paving, cube, height);
   detail::Surface s = detail::inner_union(paving, h, max_cells);
   std::vector<std::uint8_t> part(s.polygons(), 1);
@@ -378,9 +378,23 @@ std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>
          "\" header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n<PolyData>\n";
   out += piece + "</PolyData>\n";
   out += "<AppendedData encoding=\"raw\">\n_";
-  out += data;
-  out += "\n</AppendedData>\n</VTKFile>\n";
-  return out;
+  emit(out);
+  emit(data);
+  emit("\n</AppendedData>\n</VTKFile>\n");
+}
+
+std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, const BoxMargins* margins) {
+  std::string text;
+  write_paving_vtu([&text](std::string_view part) { text.append(part); }, paving, cube, title, height, margins);
+  return text;
+}
+
+std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
+                       double height, std::size_t max_cells) {
+  std::string text;
+  write_paving_vtp([&text](std::string_view part) { text.append(part); }, paving, cube, title, height, max_cells);
+  return text;
 }
 
 }  // namespace dexcube::scenarios::figures

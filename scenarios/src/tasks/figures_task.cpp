@@ -268,18 +268,30 @@ std::optional<FigurePavingEnd> draw_figures(const TaskContext& ctx, const PaveRe
     }
   }
   const std::string title = info.title + (planar ? " (squares extruded to z in [0, h])" : "");
+  // The 3D files go to their temporary files as they are made.
+  using figures::Emit;
   if (ctx.figures->wants(FigureFormat::Vtk)) {
     using VtkFile = figures::FigureFiles::VtkFile;
     const VtkFile kind = ctx.figures->vtk_file();
-    const std::optional<figures::BoxMargins> margins =
-        kind == VtkFile::Grid ? std::optional(figures::box_margins(*s.model, solver_criteria(s), *paving)) : std::nullopt;
-    ctx.figures->set(FigureFormat::Vtk, kind == VtkFile::Grid       ? figures::paving_vtu(*paving, cube, title, 0.0, &*margins)
-                                        : kind == VtkFile::Surfaces ? figures::paving_vtp(*paving, cube, title)
-                                                                    : figures::paving_vtk(*paving, cube, title));
+    ctx.figures->stream(FigureFormat::Vtk, [&](const Emit& emit) {
+      if (kind == VtkFile::Grid) {
+        const figures::BoxMargins margins = figures::box_margins(*s.model, solver_criteria(s), *paving);
+        figures::write_paving_vtu(emit, *paving, cube, title, 0.0, &margins);
+      } else if (kind == VtkFile::Surfaces) {
+        figures::write_paving_vtp(emit, *paving, cube, title);
+      } else {
+        figures::write_paving_vtk(emit, *paving, cube, title);
+      }
+    });
   }
   if (ctx.figures->wants(FigureFormat::Obj)) {
-    ctx.figures->set(FigureFormat::Obj, ctx.figures->ply() ? figures::paving_ply(*paving, cube, title)
-                                                           : figures::paving_obj(*paving, cube, title));
+    ctx.figures->stream(FigureFormat::Obj, [&](const Emit& emit) {
+      if (ctx.figures->ply()) {
+        figures::write_paving_ply(emit, *paving, cube, title);
+      } else {
+        figures::write_paving_obj(emit, *paving, cube, title);
+      }
+    });
   }
   if (own) return FigurePavingEnd{own->termination, refined};
   return std::nullopt;

@@ -71,6 +71,11 @@ class OutputFile {
   // device. publish_order() is 0 for a device or standard output (written
   // first: the writes that can still fail), 1 for a rename.
   void stage(std::string_view text);
+  // The staged text in parts, for a file written as it is made (the 3D
+  // figures): append writes each part to the temporary file (or keeps it
+  // for a device); stage then writes the last part and syncs. Nothing
+  // reaches the destination before publish.
+  void append(std::string_view text);
   void publish();
   int publish_order() const { return direct_ || to_stdout() ? 0 : 1; }
 
