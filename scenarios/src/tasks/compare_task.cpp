@@ -641,7 +641,7 @@ void draw_compare_figure(const TaskContext& ctx, const std::vector<MachineResult
   }
   const Scenario& s = *machines[0].scenario;
   ctx.figures->set(figures::FigureFormat::Svg,
-                   figures::compare_svg(panels, fmt::format("dextrous workspaces at the same scale, psi in [{}, {}]; "
+                   figures::compare_svg(panels, fmt::format("dextrous workspaces at the same scale, \u03c8 \u2208 [{}, {}]; "
                                                             "paving accuracy {}",
                                                             s.criteria.psi_min.literal, s.criteria.psi_max.literal,
                                                             ctx.scenario.compare->pave_accuracy.literal)));
@@ -810,7 +810,7 @@ void draw_compare_sweep_figure(const TaskContext& ctx, const std::vector<SweepAx
   const Scenario& s = ctx.scenario;
   ctx.figures->set(figures::FigureFormat::Svg,
                    figures::compare_sweep_svg(xs, series,
-                                              fmt::format("{} of each machine (certified brackets), psi in "
+                                              fmt::format("{} of each machine (certified brackets), \u03c8 \u2208 "
                                                           "[{}, {}]",
                                                           ylabel, s.criteria.psi_min.literal,
                                                           s.criteria.psi_max.literal),
