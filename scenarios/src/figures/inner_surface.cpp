@@ -1,5 +1,7 @@
 #include "inner_surface.hpp"
 
+#include "corners.hpp"
+
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -57,20 +59,31 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
   tbb::parallel_for(0, 3, [&](int axis) {
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
-    std::vector<Face> faces;
-    faces.reserve(2 * blocks.size());
-    for (const Block& b : blocks) {
-      faces.push_back({b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
-      faces.push_back({b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]});
+    // The faces grouped by plane, the planes in the order of c: a counting
+    // sort on c's rank among the axis's few distinct values (a comparison
+    // sort of the faces took a third of the surface's time).
+    AxisValues planes;
+    for (const Block& b : blocks) planes.insert(b.lo[a]), planes.insert(b.hi[a]);
+    planes.merge({&planes});
+    std::vector<std::size_t> starts(planes.sorted.size() + 1, 0);
+    std::vector<std::uint32_t> rank_lo(blocks.size()), rank_hi(blocks.size());
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      rank_lo[i] = static_cast<std::uint32_t>(planes.find(blocks[i].lo[a]));
+      rank_hi[i] = static_cast<std::uint32_t>(planes.find(blocks[i].hi[a]));
+      ++starts[rank_lo[i] + 1], ++starts[rank_hi[i] + 1];
     }
-    tbb::parallel_sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.c < y.c; });
+    for (std::size_t k = 1; k < starts.size(); ++k) starts[k] += starts[k - 1];
+    std::vector<Face> faces(2 * blocks.size());
+    {
+      std::vector<std::size_t> next(starts.begin(), starts.end() - 1);
+      for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const Block& b = blocks[i];
+        faces[next[rank_hi[i]]++] = {b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]};
+        faces[next[rank_lo[i]]++] = {b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]};
+      }
+    }
     // The planes {p_axis = c} are independent too: each one's rectangles
     // found on any core, then put in the planes' order.
-    std::vector<std::size_t> starts;
-    for (std::size_t i = 0; i < faces.size(); ++i) {
-      if (i == 0 || faces[i].c != faces[i - 1].c) starts.push_back(i);
-    }
-    starts.push_back(faces.size());
     struct Scratch {
       std::vector<double> us, vs;
       std::vector<signed char> mask;
@@ -79,6 +92,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     tbb::enumerable_thread_specific<Scratch> scratch;
     std::vector<std::vector<Rect>> per_plane(starts.size() - 1);
     tbb::parallel_for(std::size_t{0}, per_plane.size(), [&](std::size_t pi) {
+      if (starts[pi] == starts[pi + 1]) return;
       Scratch& w = scratch.local();
       std::vector<double>&us = w.us, &vs = w.vs;
       std::vector<signed char>& mask = w.mask;
