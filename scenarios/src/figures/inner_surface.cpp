@@ -49,10 +49,23 @@ std::array<Corner, 4> rect_corners(const Rect& r) {
 // -axis), and the reverse. Each plane is resolved on the grid of its own
 // rectangles' endpoints and greedily merged into rectangles.
 std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_cells) {
+  // Every coordinate as its rank among its axis's few distinct values: the
+  // faces are sorted, cancelled and gridded on integers, and only the
+  // rectangles found get their doubles back.
+  std::array<AxisValues, 3> values;
+  std::array<std::vector<std::uint32_t>, 3> lo_rank, hi_rank;
+  tbb::parallel_for(std::size_t{0}, std::size_t{3}, [&](std::size_t k) {
+    for (const Block& b : blocks) values[k].insert(b.lo[k]), values[k].insert(b.hi[k]);
+    values[k].merge({&values[k]});
+    lo_rank[k].resize(blocks.size()), hi_rank[k].resize(blocks.size());
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      lo_rank[k][i] = static_cast<std::uint32_t>(values[k].find(blocks[i].lo[k]));
+      hi_rank[k][i] = static_cast<std::uint32_t>(values[k].find(blocks[i].hi[k]));
+    }
+  });
   struct Face {
-    double c;
-    int sign;  // +1: a block ends here, -1: a block starts here
-    double u0, u1, v0, v1;
+    std::uint32_t u0, v0, u1, v1;  // ranks on the plane's axes
+    int sign;                      // +1: a block ends here, -1: a block starts here
   };
   // The three normal directions are independent: one task each.
   std::array<std::vector<Rect>, 3> per_axis;
@@ -60,32 +73,25 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
     // The faces grouped by plane, the planes in the order of c: a counting
-    // sort on c's rank among the axis's few distinct values (a comparison
-    // sort of the faces took a third of the surface's time).
-    AxisValues planes;
-    for (const Block& b : blocks) planes.insert(b.lo[a]), planes.insert(b.hi[a]);
-    planes.merge({&planes});
-    std::vector<std::size_t> starts(planes.sorted.size() + 1, 0);
-    std::vector<std::uint32_t> rank_lo(blocks.size()), rank_hi(blocks.size());
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-      rank_lo[i] = static_cast<std::uint32_t>(planes.find(blocks[i].lo[a]));
-      rank_hi[i] = static_cast<std::uint32_t>(planes.find(blocks[i].hi[a]));
-      ++starts[rank_lo[i] + 1], ++starts[rank_hi[i] + 1];
-    }
+    // sort on c's rank (a comparison sort of the faces took a third of the
+    // surface's time).
+    const std::vector<std::uint32_t>&lo = lo_rank[a], &hi = hi_rank[a];
+    std::vector<std::size_t> starts(values[a].sorted.size() + 1, 0);
+    for (std::size_t i = 0; i < blocks.size(); ++i) ++starts[lo[i] + 1], ++starts[hi[i] + 1];
     for (std::size_t k = 1; k < starts.size(); ++k) starts[k] += starts[k - 1];
     std::vector<Face> faces(2 * blocks.size());
     {
       std::vector<std::size_t> next(starts.begin(), starts.end() - 1);
       for (std::size_t i = 0; i < blocks.size(); ++i) {
-        const Block& b = blocks[i];
-        faces[next[rank_hi[i]]++] = {b.hi[a], +1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]};
-        faces[next[rank_lo[i]]++] = {b.lo[a], -1, b.lo[ua], b.hi[ua], b.lo[va], b.hi[va]};
+        const std::uint32_t u0 = lo_rank[ua][i], u1 = hi_rank[ua][i], v0 = lo_rank[va][i], v1 = hi_rank[va][i];
+        faces[next[hi[i]]++] = {u0, v0, u1, v1, +1};
+        faces[next[lo[i]]++] = {u0, v0, u1, v1, -1};
       }
     }
     // The planes {p_axis = c} are independent too: each one's rectangles
     // found on any core, then put in the planes' order.
     struct Scratch {
-      std::vector<double> us, vs;
+      std::vector<std::uint32_t> us, vs;
       std::vector<signed char> mask;
       std::vector<Face> plane;
     };
@@ -94,12 +100,12 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     tbb::parallel_for(std::size_t{0}, per_plane.size(), [&](std::size_t pi) {
       if (starts[pi] == starts[pi + 1]) return;
       Scratch& w = scratch.local();
-      std::vector<double>&us = w.us, &vs = w.vs;
+      std::vector<std::uint32_t>&us = w.us, &vs = w.vs;
       std::vector<signed char>& mask = w.mask;
       std::vector<Face>& plane = w.plane;
       std::vector<Rect>& out = per_plane[pi];
       const std::size_t first = starts[pi], last = starts[pi + 1];
-      const double c = faces[first].c;
+      const double c = values[a].sorted[pi];
       // Neighbours of one size share whole faces: an ending and a starting
       // face on the same rectangle cancel before the grid is made, which
       // leaves most planes empty and the others' grids small.
@@ -131,7 +137,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
                                  std::to_string(max_cells) + "; pave more coarsely");
       }
       mask.assign(nu * nv, 0);
-      const auto index = [](const std::vector<double>& g, double x) {
+      const auto index = [](const std::vector<std::uint32_t>& g, std::uint32_t x) {
         return static_cast<std::size_t>(std::lower_bound(g.begin(), g.end(), x) - g.begin());
       };
       // Blocks do not overlap, so a cell is covered by at most one block
@@ -144,6 +150,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
           }
         }
       }
+      const std::vector<double>&u_at = values[ua].sorted, &v_at = values[va].sorted;
       for (std::size_t jv = 0; jv < nv; ++jv) {
         for (std::size_t iu = 0; iu < nu;) {
           const signed char m = mask[jv * nu + iu];
@@ -162,7 +169,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
           for (std::size_t r = 0; r < hv; ++r) {
             for (std::size_t t = 0; t < wu; ++t) mask[(jv + r) * nu + iu + t] = 0;
           }
-          out.push_back({axis, m, c, us[iu], us[iu + wu], vs[jv], vs[jv + hv]});
+          out.push_back({axis, m, c, u_at[us[iu]], u_at[us[iu + wu]], v_at[vs[jv]], v_at[vs[jv + hv]]});
           iu += wu;
         }
       }
