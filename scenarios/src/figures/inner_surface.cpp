@@ -68,7 +68,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     int sign;                      // +1: a block ends here, -1: a block starts here
   };
   // The three normal directions are independent: one task each.
-  std::array<std::vector<Rect>, 3> per_axis;
+  std::array<std::vector<std::vector<Rect>>, 3> per_axis;
   tbb::parallel_for(0, 3, [&](int axis) {
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
@@ -96,7 +96,8 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       std::vector<Face> plane;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
-    std::vector<std::vector<Rect>> per_plane(starts.size() - 1);
+    std::vector<std::vector<Rect>>& per_plane = per_axis[a];
+    per_plane.resize(starts.size() - 1);
     tbb::parallel_for(std::size_t{0}, per_plane.size(), [&](std::size_t pi) {
       if (starts[pi] == starts[pi + 1]) return;
       Scratch& w = scratch.local();
@@ -174,12 +175,17 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
         }
       }
     });
-    std::vector<Rect>& out = per_axis[static_cast<std::size_t>(axis)];
-    for (const std::vector<Rect>& rects : per_plane) out.insert(out.end(), rects.begin(), rects.end());
   });
+  // In the axes' order, then the planes'.
+  std::size_t total = 0;
+  for (const auto& planes : per_axis) {
+    for (const std::vector<Rect>& rects : planes) total += rects.size();
+  }
   std::vector<Rect> out;
-  out.reserve(per_axis[0].size() + per_axis[1].size() + per_axis[2].size());
-  for (const auto& rects : per_axis) out.insert(out.end(), rects.begin(), rects.end());
+  out.reserve(total);
+  for (auto& planes : per_axis) {
+    for (std::vector<Rect>& rects : planes) out.insert(out.end(), rects.begin(), rects.end()), rects = {};
+  }
   return out;
 }
 
@@ -332,7 +338,6 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   tbb::parallel_sort(by_segment.begin(), by_segment.end());
   std::vector<std::uint32_t> order(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = by_segment[i].second;
-  by_segment = {};
   std::vector<std::uint32_t> twin(n, std::numeric_limits<std::uint32_t>::max());
   for (std::size_t first = 0; first < n;) {
     std::size_t last = first;
@@ -372,16 +377,19 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   // next corner around leaves by the half-edge after it.
   Sets sheets(n);
   for (std::uint32_t j = 0; j < n; ++j) sheets.join(j, next[twin[j]]);
-  std::vector<std::uint32_t> renumbered(n);
-  std::vector<std::uint32_t> root(n);
+  // Arrays done with serve again (fresh ones cost page faults, a tenth of
+  // the surface's time): order as root, by_segment as keyed, polygon_of as
+  // by_vertex, twin as renumbered.
+  std::vector<std::uint32_t>& root = order;
   for (std::uint32_t j = 0; j < n; ++j) root[j] = sheets.find(j);
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed = by_segment;
   tbb::parallel_for(std::uint32_t{0}, static_cast<std::uint32_t>(n),
                     [&](std::uint32_t j) { keyed[j] = {std::uint64_t{s.corners[j]} << 32 | root[j], j}; });
   tbb::parallel_sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> by_vertex(n);
+  std::vector<std::uint32_t>& by_vertex = polygon_of;
   for (std::size_t i = 0; i < n; ++i) by_vertex[i] = keyed[i].second;
   keyed = {};
+  std::vector<std::uint32_t>& renumbered = twin;
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint32_t j = by_vertex[i];
     if (i == 0 || s.corners[j] != s.corners[by_vertex[i - 1]] || root[j] != root[by_vertex[i - 1]]) {
