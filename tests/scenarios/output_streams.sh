@@ -77,6 +77,25 @@ grep -q "Broken pipe" err.txt || fail "check --json - | (reader gone): no Broken
 { sleep 0.5; "$dexcube" check in.toml --json /dev/stdout >/dev/null 2>err.txt; echo $? >rc.txt; } | true
 [ "$(cat rc.txt)" -eq 0 ] || fail "check --json /dev/stdout >/dev/null: $(cat err.txt)"
 
+# ---- 3-D figures, written as they are made -----------------------------------
+# Through a FIFO (a device: its parts kept, then written at the end) the
+# streamed files are the same bytes as the files renamed into place.
+mkfifo fig_fifo
+cat fig_fifo >streamed.obj &
+"$dexcube" pave urane.toml "${fast[@]}" --obj fig_fifo >/dev/null 2>err.txt
+expect "pave --obj FIFO" $? 0 "" err.txt
+wait
+"$dexcube" pave urane.toml "${fast[@]}" --obj out/f.obj --vtk out/f.vtu >/dev/null 2>err.txt
+expect "pave --obj FILE" $? 0 "" err.txt
+[ -s streamed.obj ] && cmp -s streamed.obj out/f.obj || fail "pave --obj: the FIFO's bytes differ from the file's"
+rm -f fig_fifo out/f.obj out/f.vtu
+# Nothing is left when the run is refused before it starts (and, below,
+# when a FIFO without a reader fails it after the streamed --obj is
+# written to its temporary file).
+"$dexcube" pave urane.toml "${fast[@]}" --obj out/g.obj --vtk out/g.vtk --json /nonexistent/r.json >/dev/null 2>err.txt
+expect "pave --obj, --json unwritable" $? 2 "dexcube: error: --json /nonexistent/r.json" err.txt
+no_temps "pave --obj, --json unwritable"
+
 # ---- FIFOs ---------------------------------------------------------------------
 mkfifo fifo
 # A reader that is there: the result goes through.
@@ -93,7 +112,7 @@ wait
 grep -q '"task": "check"' got2.json || fail "the late reader did not get the result"
 # No reader: a bounded wait, then status 1, and the other outputs not written.
 start=$(date +%s)
-"$dexcube" solve urane.toml "${fast[@]}" --json fifo --svg out/f.svg >/dev/null 2>err.txt
+"$dexcube" solve urane.toml "${fast[@]}" --json fifo --svg out/f.svg --obj out/f.obj >/dev/null 2>err.txt
 expect "solve --json FIFO (no reader)" $? 1 "dexcube: error: --json fifo: no process opened the FIFO for reading within 5 s" err.txt
 [ $(($(date +%s) - start)) -le 15 ] || fail "solve --json FIFO (no reader) took more than 15 s"
 no_temps "solve --json FIFO (no reader)"
