@@ -206,7 +206,8 @@ void write_paving_vtu(const Emit& emit, const PaveResult& paving, const std::opt
 
 // VTK XML polygon data (.vtp, binary, LZMA): the inner surface as
 // paving_obj() writes it (cell field "part" 1) and the cube's six faces
-// ("part" 3), the coordinates as Float64 (the boxes' own doubles).
+// ("part" 3), the coordinates exact: Float32 when every one is a float
+// exactly, else Float64 (the boxes' own doubles).
 std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube,
                        const std::string& title, double height = 0.0,
                        std::size_t max_cells = 64'000'000);

@@ -363,7 +363,13 @@ void write_paving_vtp(const Emit& emit, const PaveResult& paving, const std::opt
   std::string piece = "<Piece NumberOfPoints=\"" + std::to_string(s.vertices.size()) +
                       "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
                       std::to_string(s.polygons()) + "\">\n";
-  piece += "<Points>\n" + a.array(std::move(points), "Points", 3) + "</Points>\n<Polys>\n";
+  // Float32 when every coordinate is a float exactly, as for the grid.
+  const bool floats = std::all_of(points.begin(), points.end(),
+                                  [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
+  piece += "<Points>\n" +
+           (floats ? a.array(std::vector<float>(points.begin(), points.end()), "Points", 3)
+                   : a.array(std::move(points), "Points", 3)) +
+           "</Points>\n<Polys>\n";
   piece += a.array(std::vector<std::int32_t>(s.corners.begin(), s.corners.end()), "connectivity");
   piece += a.array(std::vector<std::int32_t>(s.starts.begin() + 1, s.starts.end()), "offsets");
   piece += "</Polys>\n<CellData Scalars=\"part\">\n" + a.array(std::move(part), "part") + "</CellData>\n</Piece>\n";
