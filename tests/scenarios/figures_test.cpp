@@ -18,6 +18,7 @@
 
 #include "dexcube/models/linear_pkm.hpp"
 #include "dexcube/pave.hpp"
+#include "figures/corners.hpp"
 #include "figures/figures.hpp"
 #include "figures/svg.hpp"
 #include "svg_reader.hpp"
@@ -666,3 +667,63 @@ TEST_CASE("dexcube solve --method sampling refuses figures: nothing it finds is 
   CHECK(!fs::exists(svg));
 }
 #endif
+
+// The corner numbering the .vtu and the legacy file share (corners.cpp,
+// numbered slab by slab along x) against the plainest reference: every
+// corner sorted lexicographically and deduplicated, each cell's corner
+// looked up, the cells ordered by (first corner, index). Random dyadic
+// boxes that overlap (as the cube overlaps the paving's boxes), flat
+// ones (zero width in x, y or z), repeats and -0.
+TEST_CASE("number_corners equals one sort of every corner", "[figures][vtu]") {
+  namespace d = dexcube::scenarios::figures::detail;
+  std::uint64_t state = 0x9e3779b97f4a7c15u;
+  const auto next = [&state] {
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return state;
+  };
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<d::Block> cells;
+    const int n = 1 + static_cast<int>(next() % 300);
+    for (int i = 0; i < n; ++i) {
+      d::Block b{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double lo = static_cast<double>(static_cast<int>(next() % 17) - 8) / 8;
+        const double w = static_cast<double>(next() % 5) / 8;  // 0: flat
+        b.lo[k] = lo == 0 && next() % 2 ? -0.0 : lo;
+        b.hi[k] = lo + w;
+      }
+      cells.push_back(b);
+      if (next() % 10 == 0) cells.push_back(b);  // a repeat
+    }
+    const auto corner = [&](std::size_t i, std::size_t k) {
+      static constexpr int kX[8]{0, 1, 1, 0, 0, 1, 1, 0}, kY[8]{0, 0, 1, 1, 0, 0, 1, 1}, kZ[8]{0, 0, 0, 0, 1, 1, 1, 1};
+      const d::Block& b = cells[i];
+      // -0 is 0: the numbering writes +0.
+      const auto plus = [](double v) { return v == 0 ? 0.0 : v; };
+      return d::Corner{plus(kX[k] ? b.hi[0] : b.lo[0]), plus(kY[k] ? b.hi[1] : b.lo[1]),
+                       plus(kZ[k] ? b.hi[2] : b.lo[2])};
+    };
+    std::vector<d::Corner> all;
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      for (std::size_t k = 0; k < 8; ++k) all.push_back(corner(i, k));
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    std::vector<std::size_t> order(cells.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return corner(a, 0) < corner(b, 0); });
+
+    const d::NumberedCorners<std::int32_t> g = d::number_corners<std::int32_t>(cells);
+    REQUIRE(g.points.size() == 3 * all.size());
+    for (std::size_t p = 0; p < all.size(); ++p) {
+      CHECK(d::Corner{g.points[3 * p], g.points[3 * p + 1], g.points[3 * p + 2]} == all[p]);
+    }
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      for (std::size_t k = 0; k < 8; ++k) {
+        const auto want = std::lower_bound(all.begin(), all.end(), corner(i, k)) - all.begin();
+        CHECK(g.by_slot[8 * i + k] == want);
+      }
+    }
+    CHECK(g.order == order);
+  }
+}

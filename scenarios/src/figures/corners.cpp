@@ -12,9 +12,9 @@
 namespace dexcube::scenarios::figures::detail {
 
 // Each coordinate is replaced by its rank among that axis's distinct
-// values, a corner by its rank triple packed with the slot it fills, in
-// VTK_HEXAHEDRON's order (the bottom face counter-clockwise, then the top
-// face); one radix sort of those keys then numbers the corners.
+// values; the corners are then numbered slab by slab along x, each slab's
+// (y, z) ranks with the slots they fill (in VTK_HEXAHEDRON's order: the
+// bottom face counter-clockwise, then the top face) sorted on their own.
 template <class Index>
 NumberedCorners<Index> number_corners(const std::vector<Block>& cells) {
   // Each axis's distinct corner values: a table per thread, then merged.
@@ -34,88 +34,116 @@ NumberedCorners<Index> number_corners(const std::vector<Block>& cells) {
 
   const auto bits = [](std::uint64_t n) { return n <= 1 ? 0 : std::bit_width(n - 1); };
   const int slot_bits = bits(8 * cells.size());
-  const int xb = bits(axis[0].sorted.size()), yb = bits(axis[1].sorted.size()), zb = bits(axis[2].sorted.size());
-  if (slot_bits + xb + yb + zb > 64) {
+  const int yb = bits(axis[1].sorted.size()), zb = bits(axis[2].sorted.size());
+  if (slot_bits + yb + zb > 64) {
     throw std::runtime_error("--vtk: the paving has too many distinct corners for one file");
   }
-  std::vector<std::uint64_t> keys(8 * cells.size()), spare(keys.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+  // Each cell's ranks, x0 x1 y0 y1 z0 z1.
+  const std::size_t n_cells = cells.size(), nx = axis[0].sorted.size();
+  std::vector<std::array<std::uint32_t, 6>> rank(n_cells);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n_cells), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const Block& b = cells[i];
-      const std::uint64_t x0 = axis[0].find(b.lo[0]), x1 = axis[0].find(b.hi[0]), y0 = axis[1].find(b.lo[1]),
-                          y1 = axis[1].find(b.hi[1]), z0 = axis[2].find(b.lo[2]), z1 = axis[2].find(b.hi[2]);
-      const std::array<std::uint64_t, 8> corner{
-          ((x0 << yb | y0) << zb | z0), ((x1 << yb | y0) << zb | z0), ((x1 << yb | y1) << zb | z0),
-          ((x0 << yb | y1) << zb | z0), ((x0 << yb | y0) << zb | z1), ((x1 << yb | y0) << zb | z1),
-          ((x1 << yb | y1) << zb | z1), ((x0 << yb | y1) << zb | z1)};
-      for (std::size_t k = 0; k < 8; ++k) keys[8 * i + k] = corner[k] << slot_bits | (8 * i + k);
+      for (std::size_t k = 0; k < 3; ++k) {
+        rank[i][2 * k] = static_cast<std::uint32_t>(axis[k].find(b.lo[k]));
+        rank[i][2 * k + 1] = static_cast<std::uint32_t>(axis[k].find(b.hi[k]));
+      }
     }
   });
-  // LSD radix sort on the key bits only (the slot bits below need no order),
-  // each pass on every core: each part's digits counted, then scattered
-  // from the counts' prefix sums in (digit, part) order, which keeps it
-  // stable.
-  constexpr int kDigit = 11;
-  constexpr std::size_t kDigits = std::size_t{1} << kDigit;
-  const std::size_t parts = std::min<std::size_t>(64, std::max<std::size_t>(1, keys.size() / 65536));
-  const auto part_begin = [&](std::size_t c) { return keys.size() * c / parts; };
-  std::vector<std::size_t> count(kDigits * parts);
-  for (int shift = slot_bits; shift < slot_bits + xb + yb + zb; shift += kDigit) {
-    const std::uint64_t mask = kDigits - 1;
-    std::fill(count.begin(), count.end(), 0);
-    tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t c) {
-      std::size_t* mine = count.data() + c * kDigits;
-      for (std::size_t i = part_begin(c); i < part_begin(c + 1); ++i) ++mine[(keys[i] >> shift) & mask];
-    });
-    std::size_t total = 0;
-    for (std::size_t d = 0; d < kDigits; ++d) {
-      for (std::size_t c = 0; c < parts; ++c) total += std::exchange(count[c * kDigits + d], total);
+  // The corners slab by slab, a slab the plane x = axis[0].sorted[s]: the
+  // cells that start there and those that end there, each list in cell
+  // order (a counting sort), each contributing its four corners on the
+  // slab. A slab's corners fit in cache, so each is sorted on its own, on
+  // any core, instead of all 8 n at once.
+  std::vector<std::size_t> starts(nx + 1, 0), ends(nx + 1, 0);
+  for (const auto& r : rank) ++starts[r[0] + 1], ++ends[r[1] + 1];
+  for (std::size_t x = 0; x < nx; ++x) starts[x + 1] += starts[x], ends[x + 1] += ends[x];
+  std::vector<std::uint32_t> starting(n_cells), ending(n_cells);
+  {
+    std::vector<std::size_t> a(starts.begin(), starts.end() - 1), e(ends.begin(), ends.end() - 1);
+    for (std::size_t i = 0; i < n_cells; ++i) {
+      starting[a[rank[i][0]]++] = static_cast<std::uint32_t>(i);
+      ending[e[rank[i][1]]++] = static_cast<std::uint32_t>(i);
     }
-    tbb::parallel_for(std::size_t{0}, parts, [&](std::size_t c) {
-      std::size_t* mine = count.data() + c * kDigits;
-      for (std::size_t i = part_begin(c); i < part_begin(c + 1); ++i) spare[mine[(keys[i] >> shift) & mask]++] = keys[i];
-    });
-    keys.swap(spare);
   }
-  spare = {};
-
-  // The sorted keys in chunks: each chunk's new corners and first slots
-  // counted, then numbered from those counts' prefix sums, on every core.
-  // The sort is stable, so the slots of one corner stay in cell order.
-  const std::size_t n = keys.size();
-  const std::size_t chunks = std::min<std::size_t>(256, n == 0 ? 1 : n);
-  const auto chunk_begin = [&](std::size_t c) { return n * c / chunks; };
+  // VTK_HEXAHEDRON's corners: which end of x, y and z each one takes.
+  static constexpr std::array<int, 8> kX{0, 1, 1, 0, 0, 1, 1, 0}, kY{0, 0, 1, 1, 0, 0, 1, 1}, kZ{0, 0, 0, 0, 1, 1, 1, 1};
   const std::uint64_t slot_mask = slot_bits == 0 ? 0 : (std::uint64_t{1} << slot_bits) - 1;
-  const auto is_new = [&](std::size_t i) { return i == 0 || keys[i] >> slot_bits != keys[i - 1] >> slot_bits; };
-  std::vector<std::size_t> new_points(chunks + 1, 0), first_slots(chunks + 1, 0);
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-    for (std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
-      new_points[c + 1] += is_new(i);
-      first_slots[c + 1] += (keys[i] & slot_mask) % 8 == 0;
+  // Slab x's corners at entries [4 (starts[x] + ends[x]), ...), each as its
+  // (y, z) ranks over its slot, sorted (stably: the slots of one corner in
+  // cell order, as one sort of all corners would leave them).
+  std::vector<std::uint64_t> entries(8 * n_cells);
+  std::vector<std::size_t> slab_points(nx + 1, 0);
+  tbb::enumerable_thread_specific<std::vector<std::uint64_t>> scratch;
+  tbb::parallel_for(std::size_t{0}, nx, [&](std::size_t x) {
+    std::uint64_t* out = entries.data() + 4 * (starts[x] + ends[x]);
+    std::uint64_t* p = out;
+    // The two lists merged in cell order, each cell's corners on the slab
+    // in slot order (both ends when a cell is flat in x).
+    std::size_t i = starts[x], j = ends[x];
+    while (i < starts[x + 1] || j < ends[x + 1]) {
+      std::uint32_t c;
+      if (j == ends[x + 1] || (i < starts[x + 1] && starting[i] < ending[j])) {
+        c = starting[i++];
+      } else {
+        c = ending[j++];
+        if (i < starts[x + 1] && starting[i] == c) ++i;
+      }
+      const auto& r = rank[c];
+      for (std::size_t k = 0; k < 8; ++k) {
+        if (r[static_cast<std::size_t>(kX[k])] != x) continue;
+        const std::uint64_t yz = std::uint64_t{r[2 + static_cast<std::size_t>(kY[k])]} << zb | r[4 + static_cast<std::size_t>(kZ[k])];
+        *p++ = yz << slot_bits | (8 * std::uint64_t{c} + k);
+      }
     }
+    const std::size_t m = static_cast<std::size_t>(p - out);
+    // LSD radix on the (y, z) bits only.
+    std::vector<std::uint64_t>& spare = scratch.local();
+    spare.resize(std::max(spare.size(), m));
+    constexpr int kDigit = 11;
+    std::array<std::uint32_t, (1 << kDigit) + 1> count;
+    std::uint64_t* from = out;
+    std::uint64_t* to = spare.data();
+    for (int shift = slot_bits; shift < slot_bits + yb + zb; shift += kDigit) {
+      const std::uint64_t mask = (std::uint64_t{1} << kDigit) - 1;
+      count.fill(0);
+      for (std::size_t t = 0; t < m; ++t) ++count[((from[t] >> shift) & mask) + 1];
+      for (std::size_t d = 1; d < count.size(); ++d) count[d] += count[d - 1];
+      for (std::size_t t = 0; t < m; ++t) to[count[(from[t] >> shift) & mask]++] = from[t];
+      std::swap(from, to);
+    }
+    if (from != out) std::copy_n(from, m, out);
+    std::size_t distinct = 0;
+    for (std::size_t t = 0; t < m; ++t) distinct += t == 0 || out[t] >> slot_bits != out[t - 1] >> slot_bits;
+    slab_points[x + 1] = distinct;
   });
-  for (std::size_t c = 0; c < chunks; ++c) new_points[c + 1] += new_points[c], first_slots[c + 1] += first_slots[c];
+  for (std::size_t x = 0; x < nx; ++x) slab_points[x + 1] += slab_points[x];
+
+  // Numbered slab by slab from those counts: the points in lexicographic
+  // order, the cells in the order of their first corner (slot 0, which lies
+  // on the slab where the cell starts).
   NumberedCorners<Index> out;
-  out.points.resize(3 * new_points[chunks]);
-  out.order.resize(cells.size());
-  out.by_slot.resize(n);
+  out.points.resize(3 * slab_points[nx]);
+  out.order.resize(n_cells);
+  out.by_slot.resize(8 * n_cells);
   const std::uint64_t ymask = (std::uint64_t{1} << yb) - 1, zmask = (std::uint64_t{1} << zb) - 1;
-  tbb::parallel_for(std::size_t{0}, chunks, [&](std::size_t c) {
-    std::size_t point = new_points[c], cell = first_slots[c];
-    for (std::size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
-      if (is_new(i)) {
-        const std::uint64_t corner = keys[i] >> slot_bits;
-        out.points[3 * point] = axis[0].sorted[corner >> (yb + zb)];
-        out.points[3 * point + 1] = axis[1].sorted[(corner >> zb) & ymask];
-        out.points[3 * point + 2] = axis[2].sorted[corner & zmask];
+  tbb::parallel_for(std::size_t{0}, nx, [&](std::size_t x) {
+    const std::uint64_t* e = entries.data() + 4 * (starts[x] + ends[x]);
+    const std::size_t m = 4 * (starts[x + 1] - starts[x] + ends[x + 1] - ends[x]);
+    std::size_t point = slab_points[x], cell = starts[x];
+    for (std::size_t t = 0; t < m; ++t) {
+      if (t == 0 || e[t] >> slot_bits != e[t - 1] >> slot_bits) {
+        const std::uint64_t yz = e[t] >> slot_bits;
+        out.points[3 * point] = axis[0].sorted[x];
+        out.points[3 * point + 1] = axis[1].sorted[(yz >> zb) & ymask];
+        out.points[3 * point + 2] = axis[2].sorted[yz & zmask];
         ++point;
       }
-      const std::uint64_t slot = keys[i] & slot_mask;
+      const std::uint64_t slot = e[t] & slot_mask;
       out.by_slot[slot] = static_cast<Index>(point - 1);
       if (slot % 8 == 0) out.order[cell++] = slot / 8;
     }
   });
-  keys = {};
   for (std::size_t k = 0; k < 3; ++k) out.axis[k] = std::move(axis[k].sorted);
   return out;
 }
