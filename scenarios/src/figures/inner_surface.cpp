@@ -93,6 +93,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     struct Scratch {
       std::vector<std::uint32_t> us, vs;
       std::vector<signed char> mask;
+      std::vector<std::size_t> row_lo, row_hi;
       std::vector<Face> plane;
     };
     tbb::enumerable_thread_specific<Scratch> scratch;
@@ -103,6 +104,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       Scratch& w = scratch.local();
       std::vector<std::uint32_t>&us = w.us, &vs = w.vs;
       std::vector<signed char>& mask = w.mask;
+      std::vector<std::size_t>&row_lo = w.row_lo, &row_hi = w.row_hi;
       std::vector<Face>& plane = w.plane;
       std::vector<Rect>& out = per_plane[pi];
       const std::size_t first = starts[pi], last = starts[pi + 1];
@@ -137,7 +139,12 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
                                  " x " + std::to_string(nv) + " cells, more than " +
                                  std::to_string(max_cells) + "; pave more coarsely");
       }
-      mask.assign(nu * nv, 0);
+      // The grid is mostly empty (on the shipped paving its cells are nine
+      // times those the faces cover): the mask is all zeros between planes
+      // (the merge below clears every cell it emits), so it only grows,
+      // and each row is scanned only between the faces on it.
+      if (mask.size() < nu * nv) mask.resize(nu * nv, 0);
+      row_lo.assign(nv, nu), row_hi.assign(nv, 0);
       const auto index = [](const std::vector<std::uint32_t>& g, std::uint32_t x) {
         return static_cast<std::size_t>(std::lower_bound(g.begin(), g.end(), x) - g.begin());
       };
@@ -146,6 +153,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       for (const Face& f : plane) {
         const std::size_t i0 = index(us, f.u0), i1 = index(us, f.u1), j0 = index(vs, f.v0), j1 = index(vs, f.v1);
         for (std::size_t jv = j0; jv < j1; ++jv) {
+          row_lo[jv] = std::min(row_lo[jv], i0), row_hi[jv] = std::max(row_hi[jv], i1);
           for (std::size_t iu = i0; iu < i1; ++iu) {
             mask[jv * nu + iu] = static_cast<signed char>(mask[jv * nu + iu] + f.sign);
           }
@@ -153,7 +161,7 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
       }
       const std::vector<double>&u_at = values[ua].sorted, &v_at = values[va].sorted;
       for (std::size_t jv = 0; jv < nv; ++jv) {
-        for (std::size_t iu = 0; iu < nu;) {
+        for (std::size_t iu = row_lo[jv]; iu < row_hi[jv];) {
           const signed char m = mask[jv * nu + iu];
           if (m == 0) {
             ++iu;
