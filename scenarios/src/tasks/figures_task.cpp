@@ -5,8 +5,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 #include "../figures/figure_files.hpp"
 #include "dexcube/scenarios/output.hpp"
@@ -131,6 +133,12 @@ std::optional<Termination> refine_near_cube(const TaskContext& ctx, PaveResult& 
   const std::size_t used = (r.inner.size() + r.boundary.size() + r.outer.size()) * kPaveBytesPerBox;
   const std::size_t share = budget > used ? std::max<std::size_t>((budget - used) / again.size(), 1) : 1;
   std::vector<PaveResult> parts(again.size());
+  // Progress as the boxes are done, from whichever thread ends one (at
+  // most every 0.2 s, and never two threads at once).
+  ProgressLine progress(ctx.show_progress, ctx.progress_sink);
+  std::atomic<std::size_t> done{0};
+  std::mutex showing;
+  auto shown = std::chrono::steady_clock::now();
   tbb::task_arena arena(ctx.scenario.task.threads > 0 ? ctx.scenario.task.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, again.size(), [&](std::size_t i) {
@@ -138,8 +146,20 @@ std::optional<Termination> refine_near_cube(const TaskContext& ctx, PaveResult& 
       options.threads = 1;
       if (budget > 0) options.max_memory = share;
       parts[i] = pave(*ctx.scenario.model, criteria, options);
+      const std::size_t d = ++done;
+      if (ctx.show_progress && showing.try_lock()) {
+        const std::lock_guard lock(showing, std::adopt_lock);
+        const auto now = std::chrono::steady_clock::now();
+        if (now - shown >= std::chrono::milliseconds(200)) {
+          shown = now;
+          progress.show(fmt::format("figures: paving again near the {}, {} of {} boxes, {:.1f} s",
+                                    dim == 2 ? "square" : "cube", d, again.size(),
+                                    std::chrono::duration<double>(now - t0).count()));
+        }
+      }
     });
   });
+  progress.clear();
   // Joined in the boxes' order, so the figure does not depend on the
   // thread count (unless a limit stopped some parts).
   std::size_t inner = 0, boundary = 0, outer = 0, left = 0;
