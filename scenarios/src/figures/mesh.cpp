@@ -270,27 +270,17 @@ void write_paving_ply(const Emit& emit, const PaveResult& paving, const std::opt
   out.flush();
 }
 
-// The whole file, for callers that want it as one text.
-namespace {
-template <class Write>
-std::string whole(const Write& write) {
-  std::string text;
-  write([&text](std::string_view part) { text.append(part); });
-  return text;
-}
-}  // namespace
-
 std::string paving_vtk(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
                        double height) {
-  return whole([&](const Emit& e) { write_paving_vtk(e, paving, cube, title, height); });
+  return detail::whole([&](const Emit& e) { write_paving_vtk(e, paving, cube, title, height); });
 }
 std::string paving_obj(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
                        double height, std::size_t max_cells) {
-  return whole([&](const Emit& e) { write_paving_obj(e, paving, cube, title, height, max_cells); });
+  return detail::whole([&](const Emit& e) { write_paving_obj(e, paving, cube, title, height, max_cells); });
 }
 std::string paving_ply(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
                        double height, std::size_t max_cells) {
-  return whole([&](const Emit& e) { write_paving_ply(e, paving, cube, title, height, max_cells); });
+  return detail::whole([&](const Emit& e) { write_paving_ply(e, paving, cube, title, height, max_cells); });
 }
 
 }  // namespace dexcube::scenarios::figures

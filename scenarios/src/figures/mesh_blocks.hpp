@@ -48,4 +48,12 @@ class Parts {
   std::string buffer_;
 };
 
+// The whole file a write_paving_*() writer emits, as one text.
+template <class Write>
+std::string whole(const Write& write) {
+  std::string text;
+  write([&text](std::string_view part) { text.append(part); });
+  return text;
+}
+
 }  // namespace dexcube::scenarios::figures::detail

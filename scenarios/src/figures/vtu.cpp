@@ -79,8 +79,6 @@ class Appended {
       p.blocks.resize((p.bytes + kBlockBytes - 1) / kBlockBytes);
       for (std::size_t b = 0; b < p.blocks.size(); ++b) jobs.push_back({i, b});
     }
-    // Largest arrays' blocks are all full: they go first, the short last
-    // blocks fill the gaps.
     std::vector<int> failed(jobs.size(), 0);
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
       Pending& p = arrays_[jobs[j].array];
@@ -182,6 +180,12 @@ std::string comment(std::string s) {
   return "<!-- " + out + " -->\n";
 }
 
+// Whether every value is a float exactly (written as Float32 then, with
+// nothing rounded).
+bool exact_floats(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
+}
+
 template <class T>
 std::vector<T> permuted(const std::vector<T>& v, const std::vector<std::size_t>& order) {
   std::vector<T> out(order.size());
@@ -205,9 +209,6 @@ std::string grid_piece(Appended& a, const std::vector<Block>& cells, const std::
   g.by_slot = {};
   // The corners as they are: Float32 when every coordinate is a float
   // exactly (a bisected region's dyadic ends usually are), else Float64.
-  const auto exact_floats = [](const std::vector<double>& v) {
-    return std::all_of(v.begin(), v.end(), [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
-  };
   const bool floats = std::all_of(g.axis.begin(), g.axis.end(), exact_floats);
   const std::size_t points = g.points.size() / 3;
   std::string piece = "<Piece NumberOfPoints=\"" + std::to_string(points) + "\" NumberOfCells=\"" +
@@ -364,8 +365,7 @@ void write_paving_vtp(const Emit& emit, const PaveResult& paving, const std::opt
                       "\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" +
                       std::to_string(s.polygons()) + "\">\n";
   // Float32 when every coordinate is a float exactly, as for the grid.
-  const bool floats = std::all_of(points.begin(), points.end(),
-                                  [](double x) { return static_cast<double>(static_cast<float>(x)) == x; });
+  const bool floats = exact_floats(points);
   piece += "<Points>\n" +
            (floats ? a.array(std::vector<float>(points.begin(), points.end()), "Points", 3)
                    : a.array(std::move(points), "Points", 3)) +
@@ -391,16 +391,12 @@ void write_paving_vtp(const Emit& emit, const PaveResult& paving, const std::opt
 
 std::string paving_vtu(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
                        double height, const BoxMargins* margins) {
-  std::string text;
-  write_paving_vtu([&text](std::string_view part) { text.append(part); }, paving, cube, title, height, margins);
-  return text;
+  return detail::whole([&](const Emit& e) { write_paving_vtu(e, paving, cube, title, height, margins); });
 }
 
 std::string paving_vtp(const PaveResult& paving, const std::optional<CubeFigure>& cube, const std::string& title,
                        double height, std::size_t max_cells) {
-  std::string text;
-  write_paving_vtp([&text](std::string_view part) { text.append(part); }, paving, cube, title, height, max_cells);
-  return text;
+  return detail::whole([&](const Emit& e) { write_paving_vtp(e, paving, cube, title, height, max_cells); });
 }
 
 }  // namespace dexcube::scenarios::figures
