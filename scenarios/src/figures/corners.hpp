@@ -15,8 +15,9 @@ namespace dexcube::scenarios::figures::detail {
 
 // The distinct values of one axis among the corners, and each one's rank:
 // an open-addressing table of their bit patterns (a paving has a few
-// thousand, so it stays in cache; std::unordered_set took a fifth of the
-// write).
+// thousand, so it stays in cache; std::unordered_set for the values and
+// binary searches for the ranks took about a sixth of the .vtu's write,
+// phase timings under load).
 class AxisValues {
  public:
   AxisValues() : slots_(std::size_t{1} << 10, kEmpty) {}

@@ -73,8 +73,8 @@ std::vector<Rect> union_rects(const std::vector<Block>& blocks, std::size_t max_
     const auto a = static_cast<std::size_t>(axis), ua = static_cast<std::size_t>((axis + 1) % 3),
                va = static_cast<std::size_t>((axis + 2) % 3);
     // The faces grouped by plane, the planes in the order of c: a counting
-    // sort on c's rank (a comparison sort of the faces took a third of the
-    // surface's time).
+    // sort on c's rank (the comparison sort it replaced: PLY 0.31 s against
+    // 0.29 s in interleaved runs of figure_bench).
     const std::vector<std::uint32_t>&lo = lo_rank[a], &hi = hi_rank[a];
     std::vector<std::size_t> starts(values[a].sorted.size() + 1, 0);
     for (std::size_t i = 0; i < blocks.size(); ++i) ++starts[lo[i] + 1], ++starts[hi[i] + 1];
@@ -385,9 +385,9 @@ Surface union_surface(const std::vector<Block>& blocks, std::size_t max_cells) {
   // next corner around leaves by the half-edge after it.
   Sets sheets(n);
   for (std::uint32_t j = 0; j < n; ++j) sheets.join(j, next[twin[j]]);
-  // Arrays done with serve again (fresh ones cost page faults, a tenth of
-  // the surface's time): order as root, by_segment as keyed, polygon_of as
-  // by_vertex, twin as renumbered.
+  // Arrays done with serve again, so fewer are held at once: order as root,
+  // by_segment as keyed, polygon_of as by_vertex, twin as renumbered (no
+  // change in time was measurable).
   std::vector<std::uint32_t>& root = order;
   for (std::uint32_t j = 0; j < n; ++j) root[j] = sheets.find(j);
   std::vector<std::pair<std::uint64_t, std::uint32_t>>& keyed = by_segment;
